@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.25)
+project(lanecast VERSION 0.1.0 DESCRIPTION "A data-oriented SIMD ray caster" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LANECAST_BUILD_TESTS "Build the doctest suite" ON)
+option(LANECAST_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# ---- dependencies: Debian 12 packages (README: set-up) ---------------------------------------
+find_package(xsimd 8.1 REQUIRED CONFIG)
+# Debian 12's libxsimd-dev exports INTERFACE_LINK_LIBRARIES "xtl" but does not depend on xtl-dev,
+# so linking `xsimd` fails with "cannot find -lxtl". xsimd is header-only and we do not enable
+# XSIMD_ENABLE_XTL_COMPLEX: drop the bogus link item.
+if(TARGET xsimd AND NOT TARGET xtl)
+  set_property(TARGET xsimd PROPERTY INTERFACE_LINK_LIBRARIES "")
+endif()
+find_package(OpenImageIO REQUIRED CONFIG)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include directories without
+# depending on libopencv-dev; CMake refuses non-existent include paths, so keep only the real ones.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(_oiio_existing "")
+foreach(_dir IN LISTS _oiio_includes)
+  if(EXISTS "${_dir}")
+    list(APPEND _oiio_existing "${_dir}")
+  endif()
+endforeach()
+set_property(TARGET OpenImageIO::OpenImageIO PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+find_package(jsoncpp REQUIRED CONFIG)
+find_package(TBB REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+
+# ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
+add_library(lanecast_options INTERFACE)
+target_compile_options(lanecast_options INTERFACE
+  -march=x86-64-v3      # AVX2 + FMA; never -march=native (AVX-512 would make default batches 16 wide)
+  -ffp-contract=off     # no silent a*b+c fusion: scalar and SIMD lanes round identically
+  -Wall -Wextra -Wpedantic -Wshadow)
+
+# ---- soa/: the data layer, header-only ------------------------------------------------------
+add_library(lanecast_soa INTERFACE)
+add_library(lanecast::soa ALIAS lanecast_soa)
+target_include_directories(lanecast_soa INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(lanecast_soa INTERFACE xsimd lanecast_options)
+
+# ---- src/: the library tools embed ----------------------------------------------------------
+set(LANECAST_SOURCES
+  src/scene/effects.cpp
+)
+add_library(lanecast STATIC ${LANECAST_SOURCES})
+add_library(lanecast::lanecast ALIAS lanecast)
+target_link_libraries(lanecast
+  PUBLIC lanecast::soa TBB::tbb
+  PRIVATE OpenImageIO::OpenImageIO JsonCpp::JsonCpp)
+
+# ---- the command-line renderer --------------------------------------------------------------
+set(LANECAST_CLI_SOURCES
+)
+if(LANECAST_CLI_SOURCES)
+  add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})
+  set_target_properties(lanecast_cli PROPERTIES OUTPUT_NAME lanecast)
+  target_link_libraries(lanecast_cli PRIVATE lanecast::lanecast CLI11::CLI11 JsonCpp::JsonCpp)
+endif()
+
+# ---- tests ----------------------------------------------------------------------------------
+if(LANECAST_BUILD_TESTS)
+  find_package(doctest REQUIRED CONFIG)
+  enable_testing()
+  set(LANECAST_TEST_SOURCES
+    tests/main.cpp
+    tests/test_sphere_smoke.cpp
+  )
+  add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
+  target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
+  target_compile_definitions(lanecast_tests PRIVATE
+    LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  include(doctest)
+  doctest_discover_tests(lanecast_tests)
+endif()
+
+# ---- benchmarks -----------------------------------------------------------------------------
+if(LANECAST_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  set(LANECAST_BENCH_KERNEL_SOURCES
+  )
+  if(LANECAST_BENCH_KERNEL_SOURCES)
+    add_executable(bench_kernels ${LANECAST_BENCH_KERNEL_SOURCES})
+    target_link_libraries(bench_kernels PRIVATE lanecast::lanecast benchmark::benchmark)
+  endif()
+endif()

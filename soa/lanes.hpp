@@ -1,0 +1,333 @@
+// soa/lanes.hpp — lane types and the lane vocabulary shared by scalar and SIMD code.
+//
+// A kernel is a template over a lane type V: `float` or `double` (the scalar fallback and the
+// oracle) or `simd::floatv` (8 x float on xsimd::fma3<xsimd::avx2>), plus `simd::doublev`
+// (4 x double) for the precision experiments. Kernels spell every operation `simd::op(...)`,
+// qualified: with xsimd arguments an unqualified select/any/min is ambiguous (ADL also finds
+// xsimd's). This is the ONLY file that includes xsimd, so upgrading xsimd is a one-file change.
+//
+// Only exactly rounded operations live here (+ - * /, sqrt, fma, compares, select, bit moves),
+// so every SIMD lane equals the scalar instantiation bit for bit (-ffp-contract=off). The one
+// deliberate exception is `rcp_estimate`, a raw hardware estimate for the named fast modes.
+#pragma once
+
+#include <xsimd/xsimd.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+namespace lanecast::simd {
+
+// Fixed ISA, named explicitly: xsimd::batch<float> follows -march (16 wide under -march=native
+// on AVX-512) and plain xsimd::avx2 makes fma() two roundings. Every TU is built with
+// -march=x86-64-v3; a TU without AVX2+FMA fails to compile here (xsimd's static_assert).
+using arch = xsimd::fma3<xsimd::avx2>;
+template <class T>
+using batch = xsimd::batch<T, arch>;
+using floatv = batch<float>;
+using doublev = batch<double>;
+using intv = batch<std::int32_t>;
+using longv = batch<std::int64_t>;
+inline constexpr std::size_t kWidth = floatv::size;
+static_assert(kWidth == 8, "lanecast's default build is 8 lanes of float");
+
+// ---- traits: scalar_t<V>, mask_t<V>, index_t<V>, width_v<V> -------------------------------
+
+template <class V>
+struct lane_traits {
+    static_assert(std::is_floating_point_v<V> || std::is_integral_v<V>,
+                  "scalar lane types are float, double or an integer");
+    using scalar = V;
+    using mask = bool;
+    using index = std::int32_t;
+    static constexpr std::size_t width = 1;
+};
+template <class T, class A>
+struct lane_traits<xsimd::batch<T, A>> {
+    using scalar = T;
+    using mask = xsimd::batch_bool<T, A>;
+    // The index lane type pairs with a float lane type of the same width.
+    using index = std::conditional_t<sizeof(T) == 8, xsimd::batch<std::int64_t, A>,
+                                     xsimd::batch<std::int32_t, A>>;
+    static constexpr std::size_t width = xsimd::batch<T, A>::size;
+};
+template <class V>
+using scalar_t = typename lane_traits<V>::scalar;
+template <class V>
+using mask_t = typename lane_traits<V>::mask;
+template <class V>
+using index_t = typename lane_traits<V>::index;
+template <class V>
+inline constexpr std::size_t width_v = lane_traits<V>::width;
+template <class V>
+inline constexpr bool is_simd_v = (width_v<V> > 1);
+
+// ---- masks -----------------------------------------------------------------------------------
+// xsimd 8.1 has no scalar select/any/all/none (added in 9.0 and 11.0), so they are supplied here.
+
+template <class S, std::enable_if_t<std::is_arithmetic_v<S>, int> = 0>
+constexpr S select(bool m, S a, S b) noexcept {
+    return m ? a : b;
+}
+template <class T, class A>
+inline xsimd::batch<T, A> select(const xsimd::batch_bool<T, A>& m, const xsimd::batch<T, A>& a,
+                                 const xsimd::batch<T, A>& b) noexcept {
+    return xsimd::select(m, a, b);
+}
+// Index lanes chosen by a float mask of the same width (hit bookkeeping: prim ids, kinds).
+inline intv select(const xsimd::batch_bool<float, arch>& m, const intv& a, const intv& b) noexcept {
+    return xsimd::select(xsimd::bool_cast(m), a, b);
+}
+inline longv select(const xsimd::batch_bool<double, arch>& m, const longv& a,
+                    const longv& b) noexcept {
+    return xsimd::select(xsimd::bool_cast(m), a, b);
+}
+
+constexpr bool any(bool m) noexcept { return m; }
+constexpr bool all(bool m) noexcept { return m; }
+constexpr bool none(bool m) noexcept { return !m; }
+template <class T, class A>
+inline bool any(const xsimd::batch_bool<T, A>& m) noexcept { return xsimd::any(m); }
+template <class T, class A>
+inline bool all(const xsimd::batch_bool<T, A>& m) noexcept { return xsimd::all(m); }
+template <class T, class A>
+inline bool none(const xsimd::batch_bool<T, A>& m) noexcept { return xsimd::none(m); }
+
+// Number of set lanes (statistics only; never steers a kernel).
+constexpr int count(bool m) noexcept { return m ? 1 : 0; }
+inline int count(const xsimd::batch_bool<float, arch>& m) noexcept {
+    return std::popcount(static_cast<unsigned>(_mm256_movemask_ps(m)));
+}
+inline int count(const xsimd::batch_bool<double, arch>& m) noexcept {
+    return std::popcount(static_cast<unsigned>(_mm256_movemask_pd(m)));
+}
+// Lane i of a mask as a bitmask bit (tests, compaction of active lanes).
+constexpr unsigned bits(bool m) noexcept { return m ? 1u : 0u; }
+inline unsigned bits(const xsimd::batch_bool<float, arch>& m) noexcept {
+    return static_cast<unsigned>(_mm256_movemask_ps(m));
+}
+inline unsigned bits(const xsimd::batch_bool<double, arch>& m) noexcept {
+    return static_cast<unsigned>(_mm256_movemask_pd(m));
+}
+
+// Float mask from an index-lane comparison, and back.
+constexpr bool to_float_mask(bool m) noexcept { return m; }
+inline xsimd::batch_bool<float, arch> to_float_mask(const xsimd::batch_bool<std::int32_t, arch>& m) noexcept {
+    return xsimd::bool_cast(m);
+}
+inline xsimd::batch_bool<double, arch> to_float_mask(const xsimd::batch_bool<std::int64_t, arch>& m) noexcept {
+    return xsimd::bool_cast(m);
+}
+
+// A mask with every lane set to b.
+template <class V>
+inline mask_t<V> mask_of(bool b) noexcept {
+    if constexpr (is_simd_v<V>) {
+        return mask_t<V>(b);
+    } else {
+        return b;
+    }
+}
+
+// ---- arithmetic ------------------------------------------------------------------------------
+
+// std::min / std::max semantics in both instantiations: min(a, b) = (b < a) ? b : a. The batch
+// xsimd::min follows minps (returns the second operand on NaN), the scalar one does not, so
+// neither is used: a slab test with 0 * inf = NaN must behave the same in every lane.
+template <class V>
+inline V min(const V& a, const V& b) noexcept {
+    return simd::select(b < a, b, a);
+}
+template <class V>
+inline V max(const V& a, const V& b) noexcept {
+    return simd::select(a < b, b, a);
+}
+
+// Fused multiply-add, one rounding: std::fma for scalars, vfmadd for fma3<avx2> batches.
+inline float fma(float a, float b, float c) noexcept { return std::fma(a, b, c); }
+inline double fma(double a, double b, double c) noexcept { return std::fma(a, b, c); }
+template <class T, class A>
+inline xsimd::batch<T, A> fma(const xsimd::batch<T, A>& a, const xsimd::batch<T, A>& b,
+                              const xsimd::batch<T, A>& c) noexcept {
+    return xsimd::fma(a, b, c);
+}
+
+inline float sqrt(float x) noexcept { return std::sqrt(x); }
+inline double sqrt(double x) noexcept { return std::sqrt(x); }
+template <class T, class A>
+inline xsimd::batch<T, A> sqrt(const xsimd::batch<T, A>& x) noexcept {
+    return xsimd::sqrt(x);
+}
+
+inline float abs(float x) noexcept { return std::fabs(x); }
+inline double abs(double x) noexcept { return std::fabs(x); }
+template <class T, class A>
+inline xsimd::batch<T, A> abs(const xsimd::batch<T, A>& x) noexcept {
+    return xsimd::abs(x);
+}
+
+// |a| with the sign of b (exact: a bit move).
+inline float copysign(float a, float b) noexcept { return std::copysign(a, b); }
+inline double copysign(double a, double b) noexcept { return std::copysign(a, b); }
+template <class T, class A>
+inline xsimd::batch<T, A> copysign(const xsimd::batch<T, A>& a, const xsimd::batch<T, A>& b) noexcept {
+    return xsimd::copysign(a, b);
+}
+
+// True where x is finite (not NaN, not +-Inf): x - x is 0 exactly for finite x, NaN otherwise.
+template <class V>
+inline mask_t<V> is_finite(const V& x) noexcept {
+    return (x - x) == V(0);
+}
+
+// Raw reciprocal estimate (~12 bits on AVX: max relative error 1.5 * 2^-12). Only the named fast
+// accuracy modes use it; the scalar side emulates no hardware table, so those modes are tested
+// with tolerances, not bitwise. Scalars return the exact quotient.
+inline float rcp_estimate(float x) noexcept { return 1.0f / x; }
+inline double rcp_estimate(double x) noexcept { return 1.0 / x; }
+inline floatv rcp_estimate(const floatv& x) noexcept { return floatv(_mm256_rcp_ps(x)); }
+inline doublev rcp_estimate(const doublev& x) noexcept { return doublev(1.0) / x; }
+
+// ---- bit-level helpers for exactly rounded transcendental code (pow in Phong) ---------------
+
+// x = m * 2^e with m in [1, 2), for finite normal x > 0. Exact (a bit move).
+inline float split_exponent(float x, float& mantissa) noexcept {
+    const auto bits_x = std::bit_cast<std::int32_t>(x);
+    mantissa = std::bit_cast<float>((bits_x & 0x007fffff) | 0x3f800000);
+    return static_cast<float>((bits_x >> 23) - 127);
+}
+inline floatv split_exponent(const floatv& x, floatv& mantissa) noexcept {
+    const intv bits_x = xsimd::bitwise_cast<intv>(x);
+    mantissa = xsimd::bitwise_cast<floatv>((bits_x & intv(0x007fffff)) | intv(0x3f800000));
+    return xsimd::to_float((bits_x >> 23) - intv(127));
+}
+inline double split_exponent(double x, double& mantissa) noexcept {
+    const auto bits_x = std::bit_cast<std::int64_t>(x);
+    mantissa = std::bit_cast<double>((bits_x & 0x000fffffffffffffLL) | 0x3ff0000000000000LL);
+    return static_cast<double>((bits_x >> 52) - 1023);
+}
+
+// 2^n for integral n in [-126, 127] (float) or [-1022, 1023] (double). Exact.
+inline float pow2_int(float n) noexcept {
+    return std::bit_cast<float>((static_cast<std::int32_t>(n) + 127) << 23);
+}
+inline floatv pow2_int(const floatv& n) noexcept {
+    return xsimd::bitwise_cast<floatv>((xsimd::to_int(n) + intv(127)) << 23);
+}
+inline double pow2_int(double n) noexcept {
+    return std::bit_cast<double>((static_cast<std::int64_t>(n) + 1023) << 52);
+}
+
+// Round to the nearest integer, ties to even, in both instantiations (std::nearbyint in the
+// default rounding mode; vroundps with _MM_FROUND_TO_NEAREST_INT). Exact.
+inline float round_even(float x) noexcept { return std::nearbyint(x); }
+inline double round_even(double x) noexcept { return std::nearbyint(x); }
+inline floatv round_even(const floatv& x) noexcept { return xsimd::nearbyint(x); }
+
+// ---- loads, stores, gathers ------------------------------------------------------------------
+// Columns are 64-byte aligned and padded to kWidth (soa/aligned.hpp), so packet loads are
+// aligned; a scalar "load" is one element.
+
+template <class V>
+inline V load(const scalar_t<V>* p) noexcept {
+    if constexpr (is_simd_v<V>) {
+        return V::load_aligned(p);
+    } else {
+        return *p;
+    }
+}
+template <class V>
+inline V load_unaligned(const scalar_t<V>* p) noexcept {
+    if constexpr (is_simd_v<V>) {
+        return V::load_unaligned(p);
+    } else {
+        return *p;
+    }
+}
+template <class V>
+inline void store(scalar_t<V>* p, const V& v) noexcept {
+    if constexpr (is_simd_v<V>) {
+        v.store_aligned(p);
+    } else {
+        *p = v;
+    }
+}
+template <class V>
+inline void store_unaligned(scalar_t<V>* p, const V& v) noexcept {
+    if constexpr (is_simd_v<V>) {
+        v.store_unaligned(p);
+    } else {
+        *p = v;
+    }
+}
+
+// Gather base[index] per lane. Every lane's index must be valid (inactive lanes use 0).
+template <class V>
+inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
+    if constexpr (is_simd_v<V>) {
+        return V::gather(base, index);
+    } else {
+        return base[index];
+    }
+}
+
+// Index lanes paired with V: broadcast, load/store of int32 columns, and the lane sequence.
+template <class V>
+inline index_t<V> index_of(std::int32_t i) noexcept {
+    return index_t<V>(i);
+}
+template <class V>
+inline index_t<V> load_index(const std::int32_t* p) noexcept {
+    if constexpr (std::is_same_v<V, floatv>) {
+        return intv::load_aligned(p);
+    } else {
+        static_assert(!is_simd_v<V>, "index columns are loaded for float and floatv lanes");
+        return *p;
+    }
+}
+template <class V>
+inline void store_index(std::int32_t* p, const index_t<V>& v) noexcept {
+    if constexpr (std::is_same_v<V, floatv>) {
+        v.store_aligned(p);
+    } else {
+        static_assert(!is_simd_v<V>, "index columns are stored for float and floatv lanes");
+        *p = v;
+    }
+}
+// (0, 1, ..., width-1): lane numbers, for masks built from counts.
+template <class V>
+inline V lane_sequence() noexcept {
+    if constexpr (std::is_same_v<V, floatv>) {
+        return floatv(0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f);
+    } else if constexpr (std::is_same_v<V, doublev>) {
+        return doublev(0.0, 1.0, 2.0, 3.0);
+    } else {
+        return V(0);
+    }
+}
+
+// Lane i of a value (tests, statistics and checksums only: one spill per call).
+template <class V>
+inline scalar_t<V> get(const V& v, std::size_t i) noexcept {
+    if constexpr (is_simd_v<V>) {
+        return v.get(i);
+    } else {
+        (void)i;
+        return v;
+    }
+}
+inline bool get(bool m, std::size_t) noexcept { return m; }
+template <class T, class A>
+inline bool get(const xsimd::batch_bool<T, A>& m, std::size_t i) noexcept {
+    return m.get(i);
+}
+
+// Refuse to run (instead of SIGILL) on CPUs without AVX2 + FMA.
+inline bool cpu_supported() noexcept { return xsimd::available_architectures().fma3_avx2 != 0; }
+inline const char* arch_name() noexcept { return arch::name(); }
+
+}  // namespace lanecast::simd

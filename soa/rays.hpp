@@ -1,0 +1,143 @@
+// soa/rays.hpp — rays and hits as structure-of-arrays columns, and their in-register packets.
+//
+// RaySoA holds one column per component (Embree's RTCRay8 naming: org_x ... t_max), padded to
+// the lane width. RayPacket<V> is width_v<V> consecutive rays in registers: varying across lanes
+// in the packet kernels, or one ray broadcast to all lanes when a kernel runs 8 primitives
+// (varying) against one ray (uniform) inside BVH leaves.
+//
+// Lane invariants:
+//  * a ray is the segment {org + t dir : t_min <= t <= t_max} (inclusive, as Embree);
+//  * padding and inactive rays hold org 0, dir (0, 0, 1), t_min 1, t_max 0: an empty segment
+//    of finite values, so no kernel can report a hit and no NaN is created;
+//  * a hit packet's kind is kMissKind (-1) in lanes without a hit, and t there is the ray's t_max.
+#pragma once
+
+#include "soa/aligned.hpp"
+#include "soa/vec3.hpp"
+
+#include <cstdint>
+
+namespace lanecast {
+
+inline constexpr std::int32_t kMissKind = -1;
+
+struct RaySoA {
+    AlignedVector<float> org_x, org_y, org_z;
+    AlignedVector<float> dir_x, dir_y, dir_z;
+    AlignedVector<float> t_min, t_max;
+    std::size_t count = 0;  // live rays; every column holds padded_size(count)
+
+    // Resize to n live rays; every lane (live and padding) starts as an empty, inactive ray.
+    void resize(std::size_t n) {
+        count = n;
+        const std::size_t p = padded_size(n);
+        for (auto* c : {&org_x, &org_y, &org_z, &dir_x, &dir_y}) c->assign(p, 0.0f);
+        dir_z.assign(p, 1.0f);
+        t_min.assign(p, 1.0f);
+        t_max.assign(p, 0.0f);
+    }
+    void set(std::size_t i, const Vec3<float>& org, const Vec3<float>& dir, float tmin, float tmax) noexcept {
+        org_x[i] = org.x, org_y[i] = org.y, org_z[i] = org.z;
+        dir_x[i] = dir.x, dir_y[i] = dir.y, dir_z[i] = dir.z;
+        t_min[i] = tmin, t_max[i] = tmax;
+    }
+    // Make ray i an empty segment (it can never hit; its origin and direction are kept).
+    void deactivate(std::size_t i) noexcept {
+        t_min[i] = 1.0f;
+        t_max[i] = 0.0f;
+    }
+    std::size_t padded() const noexcept { return org_x.size(); }
+};
+
+template <class V>
+struct RayPacket {
+    Vec3<V> org, dir;
+    V t_min, t_max;
+};
+
+template <class V>
+inline RayPacket<V> load_rays(const RaySoA& r, std::size_t i) noexcept {
+    using simd::load;
+    return {{load<V>(&r.org_x[i]), load<V>(&r.org_y[i]), load<V>(&r.org_z[i])},
+            {load<V>(&r.dir_x[i]), load<V>(&r.dir_y[i]), load<V>(&r.dir_z[i])},
+            load<V>(&r.t_min[i]),
+            load<V>(&r.t_max[i])};
+}
+
+// One scalar ray broadcast to every lane (ray uniform, primitives varying).
+template <class V>
+inline RayPacket<V> broadcast_ray(const RayPacket<float>& r) noexcept {
+    return {Vec3<V>(V(r.org.x), V(r.org.y), V(r.org.z)), Vec3<V>(V(r.dir.x), V(r.dir.y), V(r.dir.z)),
+            V(r.t_min), V(r.t_max)};
+}
+
+// True in lanes whose segment is not empty (t_min <= t_max): the rays still worth tracing.
+template <class V>
+inline simd::mask_t<V> active_lanes(const RayPacket<V>& r) noexcept {
+    return r.t_min <= r.t_max;
+}
+
+// Closest-hit records. u, v are the kind's surface parameters (barycentrics for triangles).
+struct HitSoA {
+    AlignedVector<float> t, u, v;
+    AlignedVector<std::int32_t> prim, kind;
+    std::size_t count = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        const std::size_t p = padded_size(n);
+        t.assign(p, 0.0f);
+        u.assign(p, 0.0f);
+        v.assign(p, 0.0f);
+        prim.assign(p, 0);
+        kind.assign(p, kMissKind);
+    }
+    bool is_hit(std::size_t i) const noexcept { return kind[i] != kMissKind; }
+};
+
+template <class V>
+struct HitPacket {
+    V t;                     // closest accepted distance; ray.t_max where nothing was hit
+    V u, v;                  // surface parameters of the closest hit (0 where missed)
+    simd::index_t<V> prim;   // primitive index within its kind's table (0 where missed)
+    simd::index_t<V> kind;   // primitive kind id, kMissKind where missed
+};
+
+// A fresh hit packet for a ray packet: nothing hit yet, t = t_max.
+template <class V>
+inline HitPacket<V> no_hit(const RayPacket<V>& ray) noexcept {
+    return {ray.t_max, V(0), V(0), simd::index_of<V>(0), simd::index_of<V>(kMissKind)};
+}
+
+template <class V>
+inline simd::mask_t<V> hit_lanes(const HitPacket<V>& h) noexcept {
+    return simd::to_float_mask(h.kind != simd::index_of<V>(kMissKind));
+}
+
+// Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`.
+// Callers have already narrowed accept to t_min <= t <= hit.t.
+template <class V>
+inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
+                       const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
+    h.t = simd::select(accept, t, h.t);
+    h.u = simd::select(accept, u, h.u);
+    h.v = simd::select(accept, v, h.v);
+    h.prim = simd::select(accept, prim, h.prim);
+    h.kind = simd::select(accept, simd::index_of<V>(kind), h.kind);
+}
+
+template <class V>
+inline HitPacket<V> load_hits(const HitSoA& h, std::size_t i) noexcept {
+    return {simd::load<V>(&h.t[i]), simd::load<V>(&h.u[i]), simd::load<V>(&h.v[i]),
+            simd::load_index<V>(&h.prim[i]), simd::load_index<V>(&h.kind[i])};
+}
+template <class V>
+inline void store_hits(HitSoA& h, std::size_t i, const HitPacket<V>& p) noexcept {
+    simd::store<V>(&h.t[i], p.t);
+    simd::store<V>(&h.u[i], p.u);
+    simd::store<V>(&h.v[i], p.v);
+    simd::store_index<V>(&h.prim[i], p.prim);
+    simd::store_index<V>(&h.kind[i], p.kind);
+}
+
+}  // namespace lanecast

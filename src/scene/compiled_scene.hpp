@@ -1,0 +1,43 @@
+// src/scene/compiled_scene.hpp — what scene::compile produces and the renderer consumes.
+//
+// Plain SoA tables (one per primitive kind), materials, lights, the camera and the EffectSet.
+// Nothing here refers back to the scene description: the data flow runs one way
+// (DESIGN.md §2: Description -> compile -> CompiledScene -> render_tile -> framebuffer).
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/materials.hpp"
+#include "src/geometry/registry.hpp"
+#include "src/scene/effects.hpp"
+
+#include <string>
+#include <vector>
+
+namespace lanecast {
+
+// Pinhole camera, WORKLOADS.md's definition: eye, target, up, vertical field of view.
+struct CameraSpec {
+    Vec3<double> eye{0, 0, -5};
+    Vec3<double> target{0, 0, 0};
+    Vec3<double> up{0, 1, 0};
+    double fov_y_degrees = 45.0;
+};
+
+struct CompiledScene {
+    std::string name;           // the scene file's name
+    int width = 640, height = 480;
+    CameraSpec camera;
+    Vec3<float> background{0, 0, 0};
+    PrimitiveTables tables;     // one SoA table per registered kind
+    MaterialSoA materials;
+    std::vector<std::string> material_names;
+    LightTable lights;
+    EffectSet effects;
+    Bounds3f bounds;            // of the bounded primitives
+    // Shadow rays start at the hit point moved off the surface along the normal by
+    // shadow_offset * (max |p_i| + scale), a distance relative to the coordinates' magnitude
+    // (their rounding error), not a fixed epsilon; see src/render/spawn.hpp.
+    float shadow_offset = 1.0e-5f;
+};
+
+}  // namespace lanecast
