@@ -114,8 +114,23 @@ inline simd::mask_t<V> hit_lanes(const HitPacket<V>& h) noexcept {
     return simd::to_float_mask(h.kind != simd::index_of<V>(kMissKind));
 }
 
+// True where a candidate at distance t from primitive (kind, prim) beats the closest hit so far.
+// Hits are ordered totally by (t, kind, prim): at equal t the smaller (kind, prim) wins, and any
+// candidate beats "no hit" at t == t_max (the segment is inclusive). The closest hit is therefore
+// independent of the order primitives are visited in, so brute force, packet and single-ray BVH
+// traversal (and the scalar and SIMD backends) agree bit for bit even on exact ties (shared edges).
+// Candidates must already be tested against t_min. NaN t compares false: never closer.
+template <class V>
+inline simd::mask_t<V> closer_than(const HitPacket<V>& h, const V& t, const simd::index_t<V>& prim,
+                                   std::int32_t kind) noexcept {
+    using I = simd::index_t<V>;
+    const auto tie_wins = (h.kind == simd::index_of<V>(kMissKind)) || (I(kind) < h.kind) ||
+                          ((I(kind) == h.kind) && (prim < h.prim));
+    return (t < h.t) || ((t == h.t) && simd::to_float_mask(tie_wins));
+}
+
 // Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`.
-// Callers have already narrowed accept to t_min <= t <= hit.t.
+// Callers have already narrowed accept to t_min <= t and closer_than(...).
 template <class V>
 inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
                        const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {

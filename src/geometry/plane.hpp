@@ -21,7 +21,7 @@ template <class V>
 inline void intersect_plane(const RayPacket<V>& ray, const Vec3<V>& normal, const V& offset,
                             const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
     const V t = plane_distance(ray, normal, offset);
-    const simd::mask_t<V> accept = simd::is_finite(t) && (t >= ray.t_min) && (t <= hit.t);
+    const simd::mask_t<V> accept = simd::is_finite(t) && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
     record_hit(hit, accept, t, V(0), V(0), prim, kind);
 }
 

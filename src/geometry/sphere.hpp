@@ -46,7 +46,7 @@ inline void intersect_sphere(const RayPacket<V>& ray, const Vec3<V>& center, con
     const SolidInterval<V> s = sphere_roots(ray, center, radius);
     const simd::mask_t<V> near_ok = s.t_enter >= ray.t_min;
     const V t = simd::select(near_ok, s.t_enter, s.t_exit);
-    const simd::mask_t<V> accept = s.valid && (t >= ray.t_min) && (t <= hit.t);
+    const simd::mask_t<V> accept = s.valid && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
     record_hit(hit, accept, t, V(0), V(0), prim, kind);
 }
 
