@@ -8,6 +8,7 @@
 
 #include "src/geometry/plane.hpp"
 #include "src/geometry/sphere.hpp"
+#include "src/geometry/triangle.hpp"
 
 #include <cstdint>
 #include <tuple>
@@ -23,7 +24,7 @@ struct KindList {
 
 // Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
 // end so existing ids (and statistics) stay stable.
-using PrimitiveKinds = KindList<SphereKind, PlaneKind>;
+using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

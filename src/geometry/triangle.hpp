@@ -1,0 +1,235 @@
+// src/geometry/triangle.hpp — watertight ray/triangle intersection, written once over the lane type V.
+//
+// Follows Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1):65-82, 2013:
+//  * per ray (TrianglePrecalc): kz = the dominant axis of |dir|, kx = kz + 1, ky = kx + 1 (mod 3),
+//    kx and ky swapped when dir[kz] < 0 (keeps the winding), shear Sx = dx/dz, Sy = dy/dz, Sz = 1/dz
+//    in the permuted frame. Rays vary across lanes, so kz varies per lane: the permutation is a
+//    pair of selects per component, driven by masks computed once per packet (branch-free).
+//  * per triangle: vertices relative to the origin, permuted and sheared so the ray runs along +z
+//    from (0,0,0); 2-D edge functions U, V, W of the sheared vertices; inside when all three
+//    are >= 0 or all are <= 0 (inclusive, both windings); det = U + V + W; T = U Az + V Bz + W Cz;
+//    t = T / det, barycentrics u = V / det (weight of v1), v = W / det (weight of v2).
+//
+// Watertightness and the bitwise contract. The paper decides the sign of U = Cx By - Cy Bx by
+// comparing the two rounded products before subtracting, and falls back to double when a product
+// pair ties. A double fallback exists only in a scalar path; here every lane must run the same
+// exactly rounded operations so floatv lanes equal the float instantiation bit for bit. Instead the
+// edge functions use Kahan's fma difference of products (difference_of_products below), whose
+// relative error is at most 2 ulp (Jeannerod, Louvet & Muller, Math. Comp. 82, 2013). So, barring
+// underflow of a product below 2^-126 or overflow, the SIGN of each edge function is EXACT for the
+// sheared float vertices, and an edge function is 0 exactly when the ray passes exactly through
+// that edge's line. A vertex is sheared by the same operations in every triangle that shares it
+// (the transform depends only on the ray), so two triangles sharing an edge see exactly opposite
+// exact values: every ray through the edge is accepted by at least one of them (an edge ray, with
+// the inclusive test, by both) — no leaks at edges or vertices, and no fallback needed.
+//
+// Degenerate (zero-area) triangles, where the float cross product of the edges is the zero vector,
+// never hit: their normal is undefined. NaN or Inf in ray or triangle data never hits: every
+// acceptance test is written so that NaN compares false, and t and det must be finite.
+//
+// intersect_triangle_mt() is Möller & Trumbore, "Fast, Minimum Storage Ray-Triangle Intersection",
+// JGT 2(1), 1997, with the same signature: the faster-to-set-up, not watertight alternative for the
+// accuracy knob (tests show rays leaking through shared edges with it, and not with the kernel above).
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/rays.hpp"
+
+namespace lanecast {
+
+// a*b - c*d with Kahan's fma algorithm: w = c*d, e = w - c*d (exact, fma), f = round(a*b - w),
+// result round(f + e). Relative error <= 2 ulp, so the sign is exact (no underflow/overflow).
+template <class V>
+inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
+    const V w = c * d;
+    const V e = simd::fma(-c, d, w);
+    const V f = simd::fma(a, b, -w);
+    return f + e;
+}
+
+// Per-ray setup of the watertight test. Lane invariant: (x0, x1) select component kx as
+// x0 ? .x : (x1 ? .y : .z); the same for ky (y0, y1) and kz (z0, z1).
+template <class V>
+struct TrianglePrecalc {
+    simd::mask_t<V> x0, x1, y0, y1, z0, z1;
+    V sx, sy, sz;  // dir[kx]/dir[kz], dir[ky]/dir[kz], 1/dir[kz]
+};
+
+template <class V>
+inline V pick_axis(const Vec3<V>& a, const simd::mask_t<V>& is_x, const simd::mask_t<V>& is_y) noexcept {
+    return simd::select(is_x, a.x, simd::select(is_y, a.y, a.z));
+}
+
+template <class V>
+inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
+    const V ax = simd::abs(ray.dir.x), ay = simd::abs(ray.dir.y), az = simd::abs(ray.dir.z);
+    // kz: x if |dx| is the largest (ties prefer x, then y); NaN directions fall through to z.
+    const simd::mask_t<V> z0 = (ax >= ay) && (ax >= az);
+    const simd::mask_t<V> z1 = !z0 && (ay >= az);
+    const simd::mask_t<V> z2 = !(z0 || z1);
+    const V dz = pick_axis(ray.dir, z0, z1);
+    // Cyclic kx = kz + 1, ky = kz + 2; swapped where dir[kz] < 0 so the winding is preserved.
+    const simd::mask_t<V> flip = dz < V(0);
+    const simd::mask_t<V> next_x = z2, next_y = z0;          // kz + 1 is x (kz = z) or y (kz = x)
+    const simd::mask_t<V> after_x = z1, after_y = z2;        // kz + 2 is x (kz = y) or y (kz = z)
+    TrianglePrecalc<V> p;
+    p.x0 = (next_x && !flip) || (after_x && flip);
+    p.x1 = (next_y && !flip) || (after_y && flip);
+    p.y0 = (after_x && !flip) || (next_x && flip);
+    p.y1 = (after_y && !flip) || (next_y && flip);
+    p.z0 = z0;
+    p.z1 = z1;
+    p.sz = V(1) / dz;
+    p.sx = pick_axis(ray.dir, p.x0, p.x1) * p.sz;
+    p.sy = pick_axis(ray.dir, p.y0, p.y1) * p.sz;
+    return p;
+}
+
+// A vertex in the ray's sheared frame: the ray starts at (0,0,0) and runs along +z.
+template <class V>
+struct ShearedVertex {
+    V x, y, z_raw;  // z_raw = (vertex - org)[kz]; the sheared z is sz * z_raw (needed only on hits)
+};
+
+template <class V>
+inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& org, const Vec3<V>& vertex) noexcept {
+    const Vec3<V> a = vertex - org;
+    const V akz = pick_axis(a, p.z0, p.z1);
+    return {simd::fma(-p.sx, akz, pick_axis(a, p.x0, p.x1)), simd::fma(-p.sy, akz, pick_axis(a, p.y0, p.y1)), akz};
+}
+
+// Woop's test in the lanes of the packet: the candidate and its acceptance mask.
+template <class V>
+struct TriangleCandidate {
+    simd::mask_t<V> inside;  // ray passes through the (non-degenerate) triangle, t finite
+    V t, u, v;
+};
+
+template <class V>
+inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
+                                                 const Vec3<V>& v0, const Vec3<V>& v1,
+                                                 const Vec3<V>& v2) noexcept {
+    const ShearedVertex<V> a = shear_vertex(p, ray.org, v0);
+    const ShearedVertex<V> b = shear_vertex(p, ray.org, v1);
+    const ShearedVertex<V> c = shear_vertex(p, ray.org, v2);
+    const V eu = difference_of_products(c.x, b.y, c.y, b.x);
+    const V ev = difference_of_products(a.x, c.y, a.y, c.x);
+    const V ew = difference_of_products(b.x, a.y, b.y, a.x);
+    // Written positively so NaN edge values compare false and never pass.
+    const simd::mask_t<V> same_sign = ((eu >= V(0)) && (ev >= V(0)) && (ew >= V(0))) ||
+                                      ((eu <= V(0)) && (ev <= V(0)) && (ew <= V(0)));
+    TriangleCandidate<V> r{same_sign, V(0), V(0), V(0)};
+    if (simd::none(same_sign)) return r;  // the common miss path pays no division
+    const V det = eu + ev + ew;
+    const V tt = (eu * a.z_raw + ev * b.z_raw + ew * c.z_raw) * p.sz;
+    const V t = tt / det;
+    // Zero-area triangles (float cross product of the edges exactly 0) have no normal: no hit.
+    const Vec3<V> n = cross(v1 - v0, v2 - v0);
+    const simd::mask_t<V> has_area = (n.x != V(0)) || (n.y != V(0)) || (n.z != V(0));
+    r.inside = same_sign && has_area && (det != V(0)) && simd::is_finite(det) && simd::is_finite(t);
+    r.t = t;
+    r.u = ev / det;
+    r.v = ew / det;
+    return r;
+}
+
+// Closest hit with a precalc shared by many triangles (BVH leaves, brute-force loops).
+template <class V>
+inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+                               const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
+                               std::int32_t kind, HitPacket<V>& hit) noexcept {
+    const TriangleCandidate<V> c = watertight_candidate(p, ray, v0, v1, v2);
+    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && (c.t <= hit.t);
+    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
+}
+
+template <class V>
+inline void intersect_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
+                               const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
+    intersect_triangle(triangle_precalc(ray), ray, v0, v1, v2, prim, kind, hit);
+}
+
+template <class V>
+inline simd::mask_t<V> occluded_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+                                         const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
+    const TriangleCandidate<V> c = watertight_candidate(p, ray, v0, v1, v2);
+    return c.inside && (c.t >= ray.t_min) && (c.t <= ray.t_max);
+}
+
+template <class V>
+inline simd::mask_t<V> occluded_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
+                                         const Vec3<V>& v2) noexcept {
+    return occluded_triangle(triangle_precalc(ray), ray, v0, v1, v2);
+}
+
+// Möller-Trumbore: edges from v0, determinant of [-d, e1, e2] by scalar triple products, no epsilon
+// (det == 0 rejects parallel rays). Not watertight: each triangle rounds its shared edges in its
+// own frame. u, v as above (weights of v1 and v2).
+template <class V>
+inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
+                                  const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
+    const Vec3<V> e1 = v1 - v0;
+    const Vec3<V> e2 = v2 - v0;
+    const Vec3<V> pvec = cross(ray.dir, e2);
+    const V det = dot(e1, pvec);
+    const Vec3<V> tvec = ray.org - v0;
+    const V us = dot(tvec, pvec);
+    const Vec3<V> qvec = cross(tvec, e1);
+    const V vs = dot(ray.dir, qvec);
+    const V inv = V(1) / det;
+    const V u = us * inv;
+    const V v = vs * inv;
+    const V t = dot(e2, qvec) * inv;
+    const simd::mask_t<V> accept = (det != V(0)) && simd::is_finite(inv) && (u >= V(0)) && (v >= V(0)) &&
+                                   (u + v <= V(1)) && simd::is_finite(t) && (t >= ray.t_min) && (t <= hit.t);
+    record_hit(hit, accept, t, u, v, prim, kind);
+}
+
+// Unit geometric normal normalize(cross(v1 - v0, v2 - v0)) (the "outside" of TriangleSoA).
+template <class V>
+inline Vec3<V> triangle_normal(const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
+    return normalize(cross(v1 - v0, v2 - v0));
+}
+
+struct TriangleKind {
+    using Table = TriangleSoA;
+    static constexpr const char* name = "triangle";
+    static constexpr bool bounded = true;
+
+    // Vertex k (0, 1, 2) of triangle i, broadcast to every lane.
+    template <class V>
+    static Vec3<V> vertex(const Table& s, std::size_t i, int k) noexcept {
+        switch (k) {
+            case 0: return {column_at<V>(s.v0_x, i), column_at<V>(s.v0_y, i), column_at<V>(s.v0_z, i)};
+            case 1: return {column_at<V>(s.v1_x, i), column_at<V>(s.v1_y, i), column_at<V>(s.v1_z, i)};
+            default: return {column_at<V>(s.v2_x, i), column_at<V>(s.v2_y, i), column_at<V>(s.v2_z, i)};
+        }
+    }
+    template <class V>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        intersect_triangle(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2),
+                           simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+    }
+    template <class V>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return occluded_triangle(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2));
+    }
+    // Geometric normal of each lane's triangle (prim gathered; non-triangle lanes hold prim 0).
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V&, const V&) noexcept {
+        const auto g = [&](const AlignedVector<float>& c) { return simd::gather<V>(c.data(), prim); };
+        return triangle_normal(Vec3<V>{g(s.v0_x), g(s.v0_y), g(s.v0_z)}, Vec3<V>{g(s.v1_x), g(s.v1_y), g(s.v1_z)},
+                               Vec3<V>{g(s.v2_x), g(s.v2_y), g(s.v2_z)});
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
+        Bounds3f b;
+        b.extend(Vec3<float>{s.v0_x[i], s.v0_y[i], s.v0_z[i]});
+        b.extend(Vec3<float>{s.v1_x[i], s.v1_y[i], s.v1_z[i]});
+        b.extend(Vec3<float>{s.v2_x[i], s.v2_y[i], s.v2_z[i]});
+        return b;
+    }
+};
+
+}  // namespace lanecast
