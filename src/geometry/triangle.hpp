@@ -140,7 +140,7 @@ inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& 
                                const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
                                std::int32_t kind, HitPacket<V>& hit) noexcept {
     const TriangleCandidate<V> c = watertight_candidate(p, ray, v0, v1, v2);
-    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && (c.t <= hit.t);
+    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
     record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
@@ -182,7 +182,8 @@ inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, co
     const V v = vs * inv;
     const V t = dot(e2, qvec) * inv;
     const simd::mask_t<V> accept = (det != V(0)) && simd::is_finite(inv) && (u >= V(0)) && (v >= V(0)) &&
-                                   (u + v <= V(1)) && simd::is_finite(t) && (t >= ray.t_min) && (t <= hit.t);
+                                   (u + v <= V(1)) && simd::is_finite(t) && (t >= ray.t_min) &&
+                                   closer_than(hit, t, prim, kind);
     record_hit(hit, accept, t, u, v, prim, kind);
 }
 
