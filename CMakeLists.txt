@@ -50,6 +50,8 @@ target_link_libraries(lanecast_soa INTERFACE xsimd lanecast_options)
 # ---- src/: the library tools embed ----------------------------------------------------------
 set(LANECAST_SOURCES
   src/scene/effects.cpp
+  src/scene/load_scene.cpp
+  src/scene/compile.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 add_library(lanecast::lanecast ALIAS lanecast)

@@ -1,0 +1,15 @@
+// src/scene/compile.hpp — Description -> CompiledScene (DESIGN.md §2's second arrow).
+//
+// Fills one SoA table per primitive kind (through table_of<Kind>), the material and light
+// tables, the camera and image parameters, the bounds of the bounded primitives and the
+// EffectSet: the effects the renderer must simulate for this scene, and no others.
+#pragma once
+
+#include "src/scene/compiled_scene.hpp"
+#include "src/scene/description.hpp"
+
+namespace lanecast::scene {
+
+CompiledScene compile(const Description& description);
+
+}  // namespace lanecast::scene

@@ -1,0 +1,110 @@
+// src/scene/description.hpp — scene::Description: a validated scene file as plain structs.
+//
+// The first stage of the data flow (DESIGN.md §2): scene file -> Description -> compile ->
+// CompiledScene. Values are kept as written (double precision, directions not yet normalised,
+// materials by name and index) together with the SourceLocation of every object, light and
+// material, so later stages can still point at the file. load_scene() guarantees every
+// invariant stated in the comments below; docs/scene-format.md is the user-facing definition.
+//
+// Adding an object type: a struct here, an entry in Shape, a parser in load_scene.cpp's type
+// table and a case in compile.cpp (the std::visit there fails to compile until it is added).
+#pragma once
+
+#include "soa/vec3.hpp"
+#include "src/scene/scene_error.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace lanecast::scene {
+
+using Vec3d = Vec3<double>;
+
+inline constexpr int kFormatVersion = 1;   // the "lanecast" field this code reads
+inline constexpr int kMaxImageSize = 16384;
+
+struct ImageDesc {
+    int width = 640, height = 480;   // 1..kMaxImageSize
+};
+
+// Pinhole camera (WORKLOADS.md): eye != target, up not parallel to target - eye, 0 < fov < 180.
+struct CameraDesc {
+    Vec3d eye{0, 0, -5};
+    Vec3d target{0, 0, 0};
+    Vec3d up{0, 1, 0};
+    double fov_y_degrees = 45.0;     // vertical field of view
+    SourceLocation where;
+};
+
+// Phong material: colour components, ka, kd, ks and shininess all >= 0.
+struct MaterialDesc {
+    std::string name;
+    Vec3d color{1, 1, 1};            // diffuse and ambient colour
+    Vec3d specular_color{1, 1, 1};
+    double ka = 0.1, kd = 0.9, ks = 0.0, shininess = 32.0;
+    SourceLocation where;
+};
+
+enum class LightType { point, directional, spot, headlight };
+
+// One light; which fields are meaningful depends on type (see docs/scene-format.md).
+// direction is non-zero (not normalised); spot lights given a "target" have it resolved to
+// target - position here. 0 < cone_angle_degrees <= 90, falloff >= 0, intensity >= 0.
+struct LightDesc {
+    LightType type = LightType::point;
+    Vec3d position{0, 0, 0};         // point, spot
+    Vec3d direction{0, 0, 1};        // directional (the way light travels), spot
+    Vec3d color{1, 1, 1};
+    double intensity = 1.0;
+    double cone_angle_degrees = 90;  // spot, headlight: half-angle of the cone
+    double falloff = 0.0;            // spot, headlight: cos^falloff inside the cone
+    bool shadows = true;
+    SourceLocation where;
+};
+
+struct SphereDesc {
+    Vec3d center{0, 0, 0};
+    double radius = 1.0;             // > 0
+};
+struct PlaneDesc {
+    Vec3d point{0, 0, 0};
+    Vec3d normal{0, 1, 0};           // non-zero, not normalised
+};
+struct TriangleDesc {
+    std::array<Vec3d, 3> vertices;
+};
+// An inline indexed triangle mesh; every face index is in [0, vertices.size()).
+struct MeshDesc {
+    std::vector<Vec3d> vertices;
+    std::vector<std::array<std::int32_t, 3>> faces;
+};
+
+using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc>;
+
+struct ObjectDesc {
+    Shape shape;
+    std::string material_name;
+    std::int32_t material = 0;       // index into Description::materials
+    SourceLocation where;
+};
+
+struct RenderDesc {
+    double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset
+};
+
+struct Description {
+    std::string name;                // the file name given to load_scene / parse_scene
+    ImageDesc image;
+    CameraDesc camera;
+    Vec3d background{0, 0, 0};
+    Vec3d ambient{0, 0, 0};          // Ia
+    std::vector<MaterialDesc> materials;   // in file order; names unique
+    std::vector<LightDesc> lights;
+    std::vector<ObjectDesc> objects;
+    RenderDesc render;
+};
+
+}  // namespace lanecast::scene

@@ -1,0 +1,655 @@
+// src/scene/load_scene.cpp — JSON scene text -> validated scene::Description (format v1).
+//
+// Two passes over the text. JsonCpp's CharReader builds the value tree (comments allowed;
+// duplicate keys, trailing commas, single quotes and trailing garbage rejected). Its error text
+// "* Line L, Column C\n  MESSAGE" is turned into our one-line form. Then a recursive walk checks
+// the tree against the format: every object's keys against the list its parser accepts (typos
+// get a "did you mean" from the optimal-string-alignment edit distance, Damerau 1964 without
+// repeated transpositions), types, ranges, references. Every Json::Value knows its byte offset
+// (getOffsetStart); Source maps offsets to 1-based line and column (code points).
+//
+// Object and light types are tables of (type name, accepted keys, parser): adding a type is one
+// parser function and one table row here, plus its Description struct and its compile step.
+#include "src/scene/load_scene.hpp"
+
+#include <json/json.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace lanecast::scene {
+
+namespace {
+
+constexpr double kFloatMax = std::numeric_limits<float>::max();
+
+// ---- positions ------------------------------------------------------------------------------
+
+// The scene text with its line starts; maps byte offsets to (line, column). Lines end at "\n",
+// "\r\n" or "\r", as JsonCpp counts them, so its positions and ours agree.
+class Source {
+public:
+    Source(std::string_view text, const std::string& name) : text_(text), name_(name) {
+        line_starts_.push_back(0);
+        for (std::size_t i = 0; i < text_.size(); ++i) {
+            if (text_[i] == '\r' && i + 1 < text_.size() && text_[i + 1] == '\n') ++i;
+            if (text_[i] == '\n' || text_[i] == '\r') line_starts_.push_back(i + 1);
+        }
+    }
+
+    std::string_view text() const noexcept { return text_; }
+    const std::string& name() const noexcept { return name_; }
+
+    SourceLocation at(std::size_t offset, std::string path) const {
+        offset = std::min(offset, text_.size());
+        const auto next = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
+        const std::size_t line = static_cast<std::size_t>(next - line_starts_.begin());  // >= 1
+        const std::size_t start = line_starts_[line - 1];
+        int column = 1;
+        for (std::size_t i = start; i < offset; ++i)
+            if ((static_cast<unsigned char>(text_[i]) & 0xC0u) != 0x80u) ++column;  // skip UTF-8 continuations
+        return {static_cast<int>(line), column, std::move(path)};
+    }
+
+    // JsonCpp reports 1-based line and byte column; back to an offset.
+    std::size_t offset_of(int line, int byte_column) const {
+        if (line < 1) return 0;
+        const std::size_t l = std::min(static_cast<std::size_t>(line), line_starts_.size());
+        return line_starts_[l - 1] + static_cast<std::size_t>(std::max(byte_column, 1) - 1);
+    }
+
+private:
+    std::string_view text_;
+    std::string name_;
+    std::vector<std::size_t> line_starts_;
+};
+
+// ---- suggestions ----------------------------------------------------------------------------
+
+// Optimal string alignment distance (insert, delete, substitute, swap adjacent).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    }
+    return d[a.size()][b.size()];
+}
+
+// ", did you mean 'x'?" for the first closest candidate within distance 2 (and closer than
+// the word's own length, so "x" does not suggest "ka"), else "".
+template <class Candidates>
+std::string suggestion(std::string_view word, const Candidates& candidates) {
+    std::size_t best = 3;
+    std::string_view pick;
+    for (const auto& c : candidates) {
+        const std::string_view cv(c);
+        const std::size_t d = edit_distance(word, cv);
+        if (d < best && d < std::max(word.size(), cv.size())) best = d, pick = cv;
+    }
+    return pick.empty() ? std::string() : ", did you mean '" + std::string(pick) + "'?";
+}
+
+// ---- the value walker -----------------------------------------------------------------------
+
+const char* type_name(const Json::Value& v) {
+    switch (v.type()) {
+        case Json::nullValue: return "null";
+        case Json::intValue:
+        case Json::uintValue: return "an integer";
+        case Json::realValue: return "a number";
+        case Json::stringValue: return "a string";
+        case Json::booleanValue: return "a boolean";
+        case Json::arrayValue: return "an array";
+        case Json::objectValue: return "an object";
+    }
+    return "a value";
+}
+
+bool is_identifier(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+std::string member_path(const std::string& parent, std::string_view key) {
+    if (!is_identifier(key)) {
+        std::string escaped;
+        for (char c : key) escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        return parent + "[\"" + escaped + "\"]";
+    }
+    return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+// A value in the tree and its JSON path.
+struct Node {
+    const Json::Value* value;
+    std::string path;
+
+    const Json::Value& operator*() const noexcept { return *value; }
+    const Json::Value* operator->() const noexcept { return value; }
+};
+
+class Walker {
+public:
+    explicit Walker(const Source& src) : src_(src) {}
+
+    [[noreturn]] void fail_at(std::size_t offset, std::string path, const std::string& message) const {
+        throw SceneError(src_.name(), SceneErrorKind::invalid, src_.at(offset, std::move(path)), message);
+    }
+    [[noreturn]] void fail(const Node& n, const std::string& message) const {
+        fail_at(static_cast<std::size_t>(n->getOffsetStart()), n.path, message);
+    }
+
+    // The source text of a value (numbers are quoted as written: "got -1", not "got -1.000000").
+    std::string literal(const Node& n) const {
+        const auto start = static_cast<std::size_t>(n->getOffsetStart());
+        const auto limit = static_cast<std::size_t>(n->getOffsetLimit());
+        if (limit > start && limit <= src_.text().size()) return std::string(src_.text().substr(start, limit - start));
+        return n->toStyledString();
+    }
+
+    // Offset of the key whose value is `member`: the value's offset, back over white space and
+    // ':' to the key's closing quote, then to its opening quote. A comment between key and
+    // value makes this fall back to the value's own position.
+    std::size_t key_offset(const Json::Value& member) const {
+        const std::string_view t = src_.text();
+        const auto value_at = static_cast<std::size_t>(member.getOffsetStart());
+        std::size_t p = value_at;
+        const auto skip_space = [&] {
+            while (p > 0 && std::isspace(static_cast<unsigned char>(t[p - 1]))) --p;
+        };
+        skip_space();
+        if (p == 0 || t[p - 1] != ':') return value_at;
+        --p;
+        skip_space();
+        if (p < 2 || t[p - 1] != '"') return value_at;
+        for (std::size_t q = p - 1; q-- > 0;) {
+            if (t[q] != '"') continue;
+            std::size_t backslashes = 0;
+            while (q >= backslashes + 1 && t[q - backslashes - 1] == '\\') ++backslashes;
+            if (backslashes % 2 == 0) return q;
+        }
+        return value_at;
+    }
+
+    double number(const Node& n) const {
+        if (!n->isNumeric()) fail(n, "expected a number, got " + std::string(type_name(*n)));
+        const double v = n->asDouble();
+        if (!std::isfinite(v)) fail(n, "number is not finite: " + literal(n));
+        if (std::abs(v) > kFloatMax) fail(n, "number " + literal(n) + " is outside the 32-bit float range");
+        return v;
+    }
+    long long integer(const Node& n, long long lo, long long hi) const {
+        if (!n->isNumeric()) fail(n, "expected an integer, got " + std::string(type_name(*n)));
+        const double v = n->asDouble();
+        if (!std::isfinite(v) || std::floor(v) != v) fail(n, "expected an integer, got " + literal(n));
+        if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+            fail(n, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + literal(n));
+        return static_cast<long long>(v);
+    }
+    bool boolean(const Node& n) const {
+        if (!n->isBool()) fail(n, "expected true or false, got " + std::string(type_name(*n)));
+        return n->asBool();
+    }
+    std::string string(const Node& n) const {
+        if (!n->isString()) fail(n, "expected a string, got " + std::string(type_name(*n)));
+        return n->asString();
+    }
+    std::vector<Node> array(const Node& n) const {
+        if (!n->isArray()) fail(n, "expected an array, got " + std::string(type_name(*n)));
+        std::vector<Node> out;
+        out.reserve(n->size());
+        for (Json::ArrayIndex i = 0; i < n->size(); ++i)
+            out.push_back({&(*n)[i], n.path + "[" + std::to_string(i) + "]"});
+        return out;
+    }
+    Vec3d vec3(const Node& n) const {
+        if (!n->isArray() || n->size() != 3)
+            fail(n, "expected an array of 3 numbers [x, y, z], got " +
+                        (n->isArray() ? "an array of " + std::to_string(n->size()) : std::string(type_name(*n))));
+        const std::vector<Node> e = array(n);
+        return {number(e[0]), number(e[1]), number(e[2])};
+    }
+    Vec3d color(const Node& n) const {
+        if (!n->isArray() || n->size() != 3)
+            fail(n, "expected a colour [r, g, b], got " +
+                        (n->isArray() ? "an array of " + std::to_string(n->size()) : std::string(type_name(*n))));
+        const std::vector<Node> e = array(n);
+        for (const Node& c : e)
+            if (number(c) < 0) fail(c, "colour components must be >= 0, got " + literal(c));
+        return {number(e[0]), number(e[1]), number(e[2])};
+    }
+    Vec3d direction(const Node& n, const char* what) const {
+        const Vec3d d = vec3(n);
+        if (d.x == 0 && d.y == 0 && d.z == 0) fail(n, std::string(what) + " must not be the zero vector");
+        return d;
+    }
+    // A real number with a lower bound, inclusive or not.
+    double at_least(const Node& n, double lo, bool inclusive, const char* what) const {
+        const double v = number(n);
+        if (inclusive ? !(v >= lo) : !(v > lo))
+            fail(n, std::string(what) + " must be " + (inclusive ? ">= " : "> ") + shortest(lo) + ", got " + literal(n));
+        return v;
+    }
+    // lo < v < hi or lo < v <= hi.
+    double in_open_range(const Node& n, double lo, double hi, bool hi_inclusive, const char* what) const {
+        const double v = number(n);
+        if (!(v > lo && (hi_inclusive ? v <= hi : v < hi)))
+            fail(n, std::string(what) + " must be in (" + shortest(lo) + ", " + shortest(hi) + (hi_inclusive ? "]" : ")") +
+                        ", got " + literal(n));
+        return v;
+    }
+
+    static std::string shortest(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
+
+    const Source& source() const noexcept { return src_; }
+
+private:
+    const Source& src_;
+};
+
+// An object node whose keys have been checked against the keys its parser accepts.
+class Fields {
+public:
+    Fields(const Walker& w, const Node& node, std::initializer_list<std::string_view> accepted, const char* what)
+        : w_(w), node_(node) {
+        if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
+        check_keys(accepted);
+    }
+
+    const Walker& walker() const noexcept { return w_; }
+    const Node& node() const noexcept { return node_; }
+
+    bool has(std::string_view key) const { return node_->isMember(key.data(), key.data() + key.size()); }
+
+    std::optional<Node> find(std::string_view key) const {
+        const Json::Value* v = node_->find(key.data(), key.data() + key.size());
+        if (v == nullptr) return std::nullopt;
+        return Node{v, member_path(node_.path, key)};
+    }
+    Node get(std::string_view key) const {
+        if (auto n = find(key)) return *n;
+        w_.fail(node_, "missing required key '" + std::string(key) + "'");
+    }
+
+    double number_or(std::string_view key, double fallback) const {
+        auto n = find(key);
+        return n ? w_.number(*n) : fallback;
+    }
+    Vec3d vec3_or(std::string_view key, Vec3d fallback) const {
+        auto n = find(key);
+        return n ? w_.vec3(*n) : fallback;
+    }
+    Vec3d color_or(std::string_view key, Vec3d fallback) const {
+        auto n = find(key);
+        return n ? w_.color(*n) : fallback;
+    }
+
+    // Members in the order they appear in the file (JsonCpp keeps objects sorted by key).
+    std::vector<std::pair<std::string, Node>> members_in_file_order() const {
+        std::vector<std::pair<std::string, Node>> out;
+        for (auto it = node_->begin(); it != node_->end(); ++it)
+            out.push_back({it.name(), Node{&*it, member_path(node_.path, it.name())}});
+        std::sort(out.begin(), out.end(),
+                  [](const auto& a, const auto& b) { return a.second->getOffsetStart() < b.second->getOffsetStart(); });
+        return out;
+    }
+
+private:
+    void check_keys(std::initializer_list<std::string_view> accepted) const {
+        for (const auto& [key, member] : members_in_file_order()) {
+            if (std::find(accepted.begin(), accepted.end(), key) != accepted.end()) continue;
+            w_.fail_at(w_.key_offset(*member), member.path,
+                       "unknown key '" + key + "'" + suggestion(key, accepted));
+        }
+    }
+
+    const Walker& w_;
+    Node node_;
+};
+
+// ---- objects --------------------------------------------------------------------------------
+
+Shape parse_sphere(const Fields& f) {
+    const Walker& w = f.walker();
+    SphereDesc s;
+    s.center = w.vec3(f.get("center"));
+    s.radius = w.at_least(f.get("radius"), 0.0, false, "radius");
+    return s;
+}
+
+Shape parse_plane(const Fields& f) {
+    const Walker& w = f.walker();
+    PlaneDesc p;
+    p.point = w.vec3(f.get("point"));
+    p.normal = w.direction(f.get("normal"), "normal");
+    return p;
+}
+
+Shape parse_triangle(const Fields& f) {
+    const Walker& w = f.walker();
+    const Node list = f.get("vertices");
+    const std::vector<Node> v = w.array(list);
+    if (v.size() != 3) w.fail(list, "a triangle needs exactly 3 vertices, got " + std::to_string(v.size()));
+    return TriangleDesc{{w.vec3(v[0]), w.vec3(v[1]), w.vec3(v[2])}};
+}
+
+Shape parse_triangles(const Fields& f) {
+    const Walker& w = f.walker();
+    MeshDesc m;
+    for (const Node& v : w.array(f.get("vertices"))) m.vertices.push_back(w.vec3(v));
+    const auto limit = static_cast<long long>(m.vertices.size());
+    for (const Node& face : w.array(f.get("faces"))) {
+        const std::vector<Node> idx = w.array(face);
+        if (idx.size() != 3) w.fail(face, "a face needs exactly 3 vertex indices, got " + std::to_string(idx.size()));
+        std::array<std::int32_t, 3> tri{};
+        for (std::size_t k = 0; k < 3; ++k) {
+            const long long i = w.integer(idx[k], 0, std::numeric_limits<std::int32_t>::max());
+            if (i >= limit)
+                w.fail(idx[k], "face index " + std::to_string(i) + " is out of range: the mesh has " +
+                                   std::to_string(limit) + " vertices");
+            tri[k] = static_cast<std::int32_t>(i);
+        }
+        m.faces.push_back(tri);
+    }
+    return m;
+}
+
+struct ObjectType {
+    std::string_view name;
+    std::initializer_list<std::string_view> keys;  // every key the object accepts
+    Shape (*parse)(const Fields&);
+};
+
+const ObjectType kObjectTypes[] = {
+    {"sphere", {"type", "material", "center", "radius"}, parse_sphere},
+    {"plane", {"type", "material", "point", "normal"}, parse_plane},
+    {"triangle", {"type", "material", "vertices"}, parse_triangle},
+    {"triangles", {"type", "material", "vertices", "faces"}, parse_triangles},
+};
+
+// ---- lights ---------------------------------------------------------------------------------
+
+void parse_cone(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    if (auto n = f.find("cone_angle")) l.cone_angle_degrees = w.in_open_range(*n, 0.0, 90.0, true, "cone_angle");
+    if (auto n = f.find("falloff")) l.falloff = w.at_least(*n, 0.0, true, "falloff");
+}
+
+void parse_point(const Fields& f, LightDesc& l) { l.position = f.walker().vec3(f.get("position")); }
+
+void parse_directional(const Fields& f, LightDesc& l) {
+    l.direction = f.walker().direction(f.get("direction"), "direction");
+}
+
+void parse_spot(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    l.position = w.vec3(f.get("position"));
+    const auto direction = f.find("direction");
+    const auto target = f.find("target");
+    if (direction && target) w.fail(*target, "give either 'direction' or 'target', not both");
+    if (direction) {
+        l.direction = w.direction(*direction, "direction");
+    } else if (target) {
+        const Vec3d t = w.vec3(*target);
+        if (t.x == l.position.x && t.y == l.position.y && t.z == l.position.z)
+            w.fail(*target, "target must differ from position");
+        l.direction = t - l.position;
+    } else {
+        w.fail(f.node(), "missing required key 'direction' (or 'target')");
+    }
+    parse_cone(f, l);
+}
+
+void parse_headlight(const Fields& f, LightDesc& l) { parse_cone(f, l); }
+
+struct LightType {
+    std::string_view name;
+    scene::LightType type;
+    std::initializer_list<std::string_view> keys;
+    void (*parse)(const Fields&, LightDesc&);
+};
+
+const LightType kLightTypes[] = {
+    {"point", scene::LightType::point, {"type", "color", "intensity", "shadows", "position"}, parse_point},
+    {"directional", scene::LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
+     parse_directional},
+    {"spot", scene::LightType::spot,
+     {"type", "color", "intensity", "shadows", "position", "direction", "target", "cone_angle", "falloff"}, parse_spot},
+    {"headlight", scene::LightType::headlight, {"type", "color", "intensity", "shadows", "cone_angle", "falloff"},
+     parse_headlight},
+};
+
+// The "type" member of an object or light, matched against a table of type names.
+template <class Table>
+const auto& lookup_type(const Walker& w, const Node& node, const Table& table, const char* what) {
+    if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
+    const Json::Value* t = node->find("type", "type" + 4);
+    if (t == nullptr) w.fail(node, std::string("missing required key 'type' of the ") + what);
+    const Node type_node{t, member_path(node.path, "type")};
+    const std::string name = w.string(type_node);
+    std::vector<std::string_view> names;
+    for (const auto& row : table) {
+        if (row.name == name) return row;
+        names.push_back(row.name);
+    }
+    std::string known;
+    for (std::string_view n : names) known += (known.empty() ? "'" : ", '") + std::string(n) + "'";
+    w.fail(type_node, "unknown " + std::string(what) + " type '" + name + "'" + suggestion(name, names) +
+                          " (known: " + known + ")");
+}
+
+// ---- top level ------------------------------------------------------------------------------
+
+MaterialDesc parse_material(const Walker& w, const std::string& name, const Node& node) {
+    const Fields f(w, node, {"color", "specular_color", "ka", "kd", "ks", "shininess"}, "a material");
+    MaterialDesc m;
+    m.name = name;
+    m.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
+    m.color = w.color(f.get("color"));
+    m.specular_color = f.color_or("specular_color", m.specular_color);
+    if (auto n = f.find("ka")) m.ka = w.at_least(*n, 0.0, true, "ka");
+    if (auto n = f.find("kd")) m.kd = w.at_least(*n, 0.0, true, "kd");
+    if (auto n = f.find("ks")) m.ks = w.at_least(*n, 0.0, true, "ks");
+    if (auto n = f.find("shininess")) m.shininess = w.at_least(*n, 0.0, true, "shininess");
+    return m;
+}
+
+LightDesc parse_light(const Walker& w, const Node& node) {
+    const LightType& type = lookup_type(w, node, kLightTypes, "light");
+    const Fields f(w, node, type.keys, "a light");
+    LightDesc l;
+    l.type = type.type;
+    l.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
+    l.color = f.color_or("color", l.color);
+    if (auto n = f.find("intensity")) l.intensity = w.at_least(*n, 0.0, true, "intensity");
+    if (auto n = f.find("shadows")) l.shadows = w.boolean(*n);
+    type.parse(f, l);
+    return l;
+}
+
+ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<MaterialDesc>& materials) {
+    const ObjectType& type = lookup_type(w, node, kObjectTypes, "object");
+    const Fields f(w, node, type.keys, "an object");
+    ObjectDesc o;
+    o.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
+    const Node mat = f.get("material");
+    o.material_name = w.string(mat);
+    const auto it = std::find_if(materials.begin(), materials.end(),
+                                 [&](const MaterialDesc& m) { return m.name == o.material_name; });
+    if (it == materials.end()) {
+        std::vector<std::string> names;
+        for (const MaterialDesc& m : materials) names.push_back(m.name);
+        w.fail(mat, "unknown material '" + o.material_name + "'" + suggestion(o.material_name, names));
+    }
+    o.material = static_cast<std::int32_t>(it - materials.begin());
+    o.shape = type.parse(f);
+    return o;
+}
+
+CameraDesc parse_camera(const Walker& w, const Node& node) {
+    const Fields f(w, node, {"eye", "target", "up", "fov"}, "the camera");
+    CameraDesc c;
+    c.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
+    c.eye = w.vec3(f.get("eye"));
+    const Node target = f.get("target");
+    c.target = w.vec3(target);
+    if (auto n = f.find("up")) c.up = w.direction(*n, "up");
+    if (auto n = f.find("fov")) c.fov_y_degrees = w.in_open_range(*n, 0.0, 180.0, false, "fov");
+    // The basis of WORKLOADS.md: f = normalize(target - eye), r = normalize(cross(up, f)).
+    const Vec3d view = c.target - c.eye;
+    if (view.x == 0 && view.y == 0 && view.z == 0) w.fail(target, "camera target must differ from eye");
+    const Vec3d fw = normalize(view), up = normalize(c.up);
+    const Vec3d side = cross(up, fw);
+    // sin of the angle between up and the view direction; below 1e-6 the basis is meaningless.
+    if (!(length(side) > 1.0e-6))
+        w.fail(f.find("up") ? *f.find("up") : f.node(), "camera up is parallel to the view direction (target - eye)");
+    return c;
+}
+
+ImageDesc parse_image(const Walker& w, const Node& node) {
+    const Fields f(w, node, {"width", "height"}, "the image size");
+    ImageDesc im;
+    if (auto n = f.find("width")) im.width = static_cast<int>(w.integer(*n, 1, kMaxImageSize));
+    if (auto n = f.find("height")) im.height = static_cast<int>(w.integer(*n, 1, kMaxImageSize));
+    return im;
+}
+
+RenderDesc parse_render(const Walker& w, const Node& node) {
+    const Fields f(w, node, {"shadow_offset"}, "render settings");
+    RenderDesc r;
+    if (auto n = f.find("shadow_offset")) r.shadow_offset = w.at_least(*n, 0.0, true, "shadow_offset");
+    return r;
+}
+
+Description parse_root(const Walker& w, const Json::Value& root, const std::string& name) {
+    const Node top{&root, ""};
+    if (!root.isObject()) w.fail(top, std::string("a scene must be a JSON object, got ") + type_name(root));
+    // The version first: a file for another version may well use keys this one does not know.
+    const Json::Value* version = root.find("lanecast", "lanecast" + 8);
+    if (version == nullptr) w.fail(top, "missing required key 'lanecast' (the format version, 1)");
+    const Node vnode{version, "lanecast"};
+    if (!version->isNumeric() || version->asDouble() != kFormatVersion)
+        w.fail(vnode, "unsupported scene format version " + w.literal(vnode) + ": this lanecast reads version " +
+                          std::to_string(kFormatVersion));
+
+    const Fields f(w, top,
+                   {"lanecast", "image", "camera", "background", "ambient", "materials", "lights", "objects", "render"},
+                   "a scene");
+    Description d;
+    d.name = name;
+    if (auto n = f.find("image")) d.image = parse_image(w, *n);
+    d.camera = parse_camera(w, f.get("camera"));
+    d.background = f.color_or("background", d.background);
+    d.ambient = f.color_or("ambient", d.ambient);
+    if (auto n = f.find("materials")) {
+        if (!(*n)->isObject()) w.fail(*n, std::string("expected materials (an object of named materials), got ") + type_name(**n));
+        std::vector<std::pair<std::string, Node>> members;
+        for (auto it = (*n)->begin(); it != (*n)->end(); ++it)
+            members.push_back({it.name(), Node{&*it, member_path(n->path, it.name())}});
+        std::sort(members.begin(), members.end(),
+                  [](const auto& a, const auto& b) { return a.second->getOffsetStart() < b.second->getOffsetStart(); });
+        for (const auto& [mname, mnode] : members) {
+            if (mname.empty()) w.fail_at(w.key_offset(*mnode), mnode.path, "material names must not be empty");
+            d.materials.push_back(parse_material(w, mname, mnode));
+        }
+    }
+    if (auto n = f.find("lights"))
+        for (const Node& l : w.array(*n)) d.lights.push_back(parse_light(w, l));
+    if (auto n = f.find("objects"))
+        for (const Node& o : w.array(*n)) d.objects.push_back(parse_object(w, o, d.materials));
+    if (auto n = f.find("render")) d.render = parse_render(w, *n);
+    return d;
+}
+
+// JsonCpp's "* Line L, Column C\n  MESSAGE\n..." -> (line, column, message) of the first error.
+SceneError syntax_error(const Source& src, const std::string& errors) {
+    int line = 1, column = 1;
+    std::string message = "invalid JSON";
+    const std::size_t at = errors.find("* Line ");
+    if (at != std::string::npos && std::sscanf(errors.c_str() + at, "* Line %d, Column %d", &line, &column) == 2) {
+        const std::size_t nl = errors.find('\n', at);
+        if (nl != std::string::npos) {
+            std::size_t end = errors.find('\n', nl + 1);
+            std::string text = errors.substr(nl + 1, end == std::string::npos ? std::string::npos : end - nl - 1);
+            text.erase(0, text.find_first_not_of(' '));
+            while (!text.empty() && text.back() == '.') text.pop_back();
+            // JsonCpp refuses numbers outside the double range with "'1e999' is not a number".
+            if (text.size() > 2 && text.front() == '\'' && text.ends_with("' is not a number"))
+                text = "number " + text.substr(1, text.size() - 18) + " is not finite (outside the double range)";
+            message = "invalid JSON: " + text;
+        }
+    }
+    return SceneError(src.name(), SceneErrorKind::syntax, src.at(src.offset_of(line, column), ""), message);
+}
+
+}  // namespace
+
+Description parse_scene(std::string_view text, const std::string& name) {
+    // A UTF-8 byte order mark is not part of the JSON; dropped here so offsets stay file offsets
+    // of the rest (lines and columns are unaffected: the mark is on line 1 before column 1).
+    const std::string_view bom = "\xEF\xBB\xBF";
+    if (text.starts_with(bom)) text.remove_prefix(bom.size());
+    const Source src(text, name);
+
+    Json::CharReaderBuilder builder;
+    builder["collectComments"] = false;
+    builder["allowComments"] = true;
+    builder["allowTrailingCommas"] = false;
+    builder["strictRoot"] = true;
+    builder["allowDroppedNullPlaceholders"] = false;
+    builder["allowNumericKeys"] = false;
+    builder["allowSingleQuotes"] = false;
+    builder["failIfExtra"] = true;
+    builder["rejectDupKeys"] = true;
+    builder["allowSpecialFloats"] = false;
+    builder["skipBom"] = false;
+    builder["stackLimit"] = 64;
+    const std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+    Json::Value root;
+    std::string errors;
+    bool ok = false;
+    try {
+        ok = reader->parse(text.data(), text.data() + text.size(), &root, &errors);
+    } catch (const std::exception& e) {  // JsonCpp throws (without a position) past stackLimit
+        throw SceneError(name, SceneErrorKind::syntax, src.at(0, ""),
+                         std::string("invalid JSON: ") + e.what() + " (nested more than 64 deep)");
+    }
+    if (!ok) throw syntax_error(src, errors);
+    return parse_root(Walker(src), root, name);
+}
+
+Description load_scene(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw SceneError(path, SceneErrorKind::io, {}, "cannot open scene file: it is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path, SceneErrorKind::io, {}, std::string("cannot open scene file: ") + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw SceneError(path, SceneErrorKind::io, {}, std::string("cannot read scene file: ") + std::strerror(errno));
+    return parse_scene(text.str(), path);
+}
+
+}  // namespace lanecast::scene

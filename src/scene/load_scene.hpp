@@ -1,0 +1,24 @@
+// src/scene/load_scene.hpp — read and validate a scene file (format v1, docs/scene-format.md).
+//
+// JSON with comments, parsed by JsonCpp (chosen over RapidJSON because every Json::Value carries
+// its byte offset, so validation errors, not only syntax errors, name line and column; Debian's
+// nlohmann-json 3.11 has no per-value positions). Duplicate keys, trailing commas and trailing
+// garbage are rejected; every other check is ours. Any problem throws SceneError.
+#pragma once
+
+#include "src/scene/description.hpp"
+#include "src/scene/scene_error.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace lanecast::scene {
+
+// Read the file at `path` and parse it; `path` is the name used in messages and
+// Description::name. Throws SceneError (kind io when the file cannot be read).
+Description load_scene(const std::string& path);
+
+// Parse scene text; `name` stands for the file in messages and Description::name.
+Description parse_scene(std::string_view text, const std::string& name);
+
+}  // namespace lanecast::scene
