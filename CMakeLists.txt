@@ -52,6 +52,12 @@ set(LANECAST_SOURCES
   src/scene/effects.cpp
   src/scene/load_scene.cpp
   src/scene/compile.cpp
+  src/accel/acceleration.cpp
+  src/render/camera.cpp
+  src/render/trace.cpp
+  src/render/trace_workload.cpp
+  src/render/statistics.cpp
+  src/io/image_output.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 add_library(lanecast::lanecast ALIAS lanecast)

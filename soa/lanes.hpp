@@ -275,6 +275,17 @@ inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
     }
 }
 
+// Gather int32 base[index] per lane (material ids and other integer columns).
+template <class V>
+inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index) noexcept {
+    if constexpr (std::is_same_v<V, floatv>) {
+        return intv::gather(base, index);
+    } else {
+        static_assert(!is_simd_v<V>, "integer columns are gathered for float and floatv lanes");
+        return base[index];
+    }
+}
+
 // Index lanes paired with V: broadcast, load/store of int32 columns, and the lane sequence.
 template <class V>
 inline index_t<V> index_of(std::int32_t i) noexcept {

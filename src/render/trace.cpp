@@ -1,0 +1,39 @@
+// src/render/trace.cpp — the stream tracers, instantiated for the scalar and the SIMD backend.
+#include "src/render/trace.hpp"
+
+#include "src/accel/brute_force.hpp"
+
+namespace lanecast {
+
+template <class V>
+void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits) noexcept {
+    constexpr std::size_t w = simd::width_v<V>;
+    const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
+    for (std::size_t i = 0; i < n; i += w) {
+        const RayPacket<V> ray = load_rays<V>(rays, i);
+        HitPacket<V> hit = no_hit(ray);
+        closest_brute_force(scene.tables, ray, hit, kAllKinds);
+        store_hits<V>(hits, i, hit);
+    }
+}
+
+template <class V>
+void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded) noexcept {
+    constexpr std::size_t w = simd::width_v<V>;
+    const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
+    for (std::size_t i = 0; i < n; i += w) {
+        const RayPacket<V> ray = load_rays<V>(rays, i);
+        const simd::mask_t<V> active = active_lanes(ray);
+        const simd::mask_t<V> blocked =
+            simd::none(active) ? simd::mask_of<V>(false) : occluded_brute_force(scene.tables, ray, active, kAllKinds);
+        const unsigned bits = simd::bits(blocked);
+        for (std::size_t lane = 0; lane < w; ++lane) occluded[i + lane] = static_cast<std::int32_t>((bits >> lane) & 1u);
+    }
+}
+
+template void trace_closest<float>(const CompiledScene&, const RaySoA&, HitSoA&) noexcept;
+template void trace_closest<simd::floatv>(const CompiledScene&, const RaySoA&, HitSoA&) noexcept;
+template void trace_occluded<float>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&) noexcept;
+template void trace_occluded<simd::floatv>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&) noexcept;
+
+}  // namespace lanecast
