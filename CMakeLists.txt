@@ -58,6 +58,8 @@ set(LANECAST_SOURCES
   src/render/trace_workload.cpp
   src/render/statistics.cpp
   src/io/image_output.cpp
+  src/render/render_tile.cpp
+  src/render/render_image.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 add_library(lanecast::lanecast ALIAS lanecast)
@@ -67,6 +69,7 @@ target_link_libraries(lanecast
 
 # ---- the command-line renderer --------------------------------------------------------------
 set(LANECAST_CLI_SOURCES
+  src/cli/main.cpp
 )
 if(LANECAST_CLI_SOURCES)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})

@@ -1,0 +1,306 @@
+// src/cli/main.cpp — the `lanecast` command: render, info, trace.
+//
+// The edges of the program live here: argument parsing (CLI11), reading the scene, reporting
+// errors as one line with file, line and column and a non-zero exit status, timing each phase,
+// and writing the image and the statistics. Exit status: 0 success, 1 bad input or failed output,
+// 2 bad command line. Nothing is written unless everything before it succeeded; images and the
+// statistics JSON are written to a temporary file and renamed.
+#include "src/accel/acceleration.hpp"
+#include "src/io/image_output.hpp"
+#include "src/render/render_image.hpp"
+#include "src/render/statistics.hpp"
+#include "src/render/trace_workload.hpp"
+#include "src/scene/compile.hpp"
+#include "src/scene/load_scene.hpp"
+#include "src/version.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <unistd.h>
+
+namespace lc = lanecast;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct CommonOptions {
+    std::string scene;
+    std::string backend = "simd";
+    int threads = 0;
+    std::string stats_json;
+    bool stats = false;
+    bool quiet = false;
+};
+
+// Loaded and compiled scene, with the phase timings.
+struct Prepared {
+    lc::CompiledScene scene;
+    double load_seconds = 0, build_seconds = 0;
+};
+
+Prepared prepare(const std::string& path, int width, int height) {
+    Prepared p;
+    const auto t0 = Clock::now();
+    lc::scene::Description d = lc::scene::load_scene(path);
+    if (width > 0) d.image.width = width;
+    if (height > 0) d.image.height = height;
+    p.scene = lc::scene::compile(d);
+    p.load_seconds = seconds_since(t0);
+    const auto t1 = Clock::now();
+    lc::prepare_for_rendering(p.scene);
+    p.build_seconds = seconds_since(t1);
+    return p;
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+    const std::filesystem::path target(path);
+    const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            std::filesystem::remove(tmp, ec);
+            throw std::runtime_error(path + ": error: cannot write the statistics file");
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw std::runtime_error(path + ": error: cannot write the statistics file: " + ec.message());
+    }
+}
+
+// Refuse before any work if the statistics file cannot be created (directory missing).
+void check_writable_dir(const std::string& path, const char* what) {
+    if (path.empty()) return;
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir))
+        throw std::runtime_error(path + ": error: cannot write the " + std::string(what) + ": directory " + dir.string() +
+                                 " does not exist");
+}
+
+lc::Backend parse_backend(const std::string& b) { return b == "scalar" ? lc::Backend::scalar : lc::Backend::simd; }
+
+void fill_common(lc::RunStats& s, const lc::CompiledScene& scene, const CommonOptions& o, int threads) {
+    s.scene = o.scene;
+    s.backend = o.backend;
+    s.isa = o.backend == "simd" ? lc::simd::arch_name() : "scalar";
+    s.threads = threads;
+    s.width = scene.width;
+    s.height = scene.height;
+    s.samples_per_pixel = 1;
+    s.effects = scene.effects.names();
+    s.accel = lc::accel_stats(scene);
+}
+
+void report(const lc::RunStats& s, const CommonOptions& o) {
+    if (!o.stats_json.empty()) write_text_atomically(o.stats_json, lc::stats_to_json(s));
+    if (o.stats) std::cout << lc::stats_to_text(s);
+}
+
+// A progress bar on stderr, only when stderr is a terminal.
+struct Progress {
+    bool enabled;
+    std::mutex mutex;
+    int last = -1;
+    explicit Progress(bool on) : enabled(on && ::isatty(2)) {}
+    void update(std::size_t done, std::size_t total) {
+        if (!enabled) return;
+        const int pct = static_cast<int>(100 * done / total);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (pct == last) return;
+        last = pct;
+        const int bar = pct / 4;
+        std::fprintf(stderr, "\r  rendering [%.*s%*s] %3d%%", bar, "#########################", 25 - bar, "", pct);
+        if (done == total) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+    }
+};
+
+int run_render(const CommonOptions& o, std::string output, int width, int height) {
+    const auto t_start = Clock::now();
+    if (output.empty()) output = std::filesystem::path(o.scene).stem().string() + ".png";
+    if (!lc::image_format_supported(output))
+        throw std::runtime_error(output + ": error: unknown or unsupported image format (use .png, .exr, .tif, .jpg, ...)");
+    check_writable_dir(output, "image");
+    check_writable_dir(o.stats_json, "statistics file");
+
+    Prepared p = prepare(o.scene, width, height);
+    lc::Framebuffer fb;
+    lc::RenderOptions ro;
+    ro.backend = parse_backend(o.backend);
+    ro.threads = o.threads > 0 ? o.threads : lc::default_thread_count();
+    Progress progress(!o.quiet);
+    ro.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
+    const auto t_render = Clock::now();
+    const lc::RayCounts rays = lc::render_image(p.scene, ro, fb);
+    const double render_seconds = seconds_since(t_render);
+
+    const auto t_write = Clock::now();
+    lc::write_image(fb, output);
+    const double write_seconds = seconds_since(t_write);
+
+    lc::RunStats s;
+    fill_common(s, p.scene, o, ro.threads);
+    s.rays = rays;
+    for (std::size_t i = 0; i < fb.pixel_count(); ++i)
+        if (fb.hit[i]) {
+            ++s.primary_hits;
+            s.primary_sum_t += static_cast<double>(fb.depth[i]);
+        }
+    s.seconds = {p.load_seconds, p.build_seconds, render_seconds, write_seconds, seconds_since(t_start)};
+    s.mrays_per_second = render_seconds > 0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0;
+    s.output = output;
+    report(s, o);
+    if (!o.quiet && !o.stats)
+        std::fprintf(stderr, "lanecast: wrote %s (%d x %d) in %.3f s\n", output.c_str(), fb.width, fb.height,
+                     s.seconds.total);
+    return 0;
+}
+
+int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int width, int height) {
+    const auto t_start = Clock::now();
+    check_writable_dir(o.stats_json, "statistics file");
+    Prepared p = prepare(o.scene, width, height);
+    lc::TraceOptions to;
+    to.backend = parse_backend(o.backend);
+    to.rays = kind == "shadow" ? lc::TraceRays::shadow : lc::TraceRays::primary;
+    to.threads = o.threads > 0 ? o.threads : 1;
+    to.repeat = repeat;
+    const lc::TraceResult r = lc::trace_workload(p.scene, to);
+
+    lc::RunStats s;
+    s.mode = "trace";
+    fill_common(s, p.scene, o, to.threads);
+    s.ray_kind = kind;
+    s.repeat = repeat;
+    if (to.rays == lc::TraceRays::primary)
+        s.rays.primary = r.rays;
+    else
+        s.rays.shadow = r.rays;
+    s.primary_hits = r.hits;
+    s.primary_sum_t = r.sum_t;
+    s.sum_prim = r.sum_prim;
+    s.occluded = r.occluded;
+    s.repeat_seconds = r.seconds;
+    const double median = r.median_seconds();
+    s.seconds = {p.load_seconds, p.build_seconds, median, 0.0, seconds_since(t_start)};
+    s.mrays_per_second = median > 0 ? double(r.rays) / median * 1e-6 : 0.0;
+    report(s, o);
+    if (!o.quiet)
+        std::printf("%s %s rays: %llu rays, median %.4f s over %d, %.2f Mrays/s; hits %llu, sum t %.9f, sum prim %llu%s\n",
+                    o.scene.c_str(), kind.c_str(), static_cast<unsigned long long>(r.rays), median, repeat,
+                    s.mrays_per_second, static_cast<unsigned long long>(r.hits), r.sum_t,
+                    static_cast<unsigned long long>(r.sum_prim),
+                    to.rays == lc::TraceRays::shadow
+                        ? (", occluded " + std::to_string(r.occluded)).c_str()
+                        : "");
+    return 0;
+}
+
+int run_info(const std::string& path) {
+    lc::scene::Description d = lc::scene::load_scene(path);
+    lc::CompiledScene scene = lc::scene::compile(d);
+    std::printf("scene      %s\n", path.c_str());
+    std::printf("image      %d x %d\n", scene.width, scene.height);
+    std::printf("primitives\n");
+    std::size_t total = 0;
+    lc::for_each_kind(scene.tables, [&](auto kind, const auto& table) {
+        using Kind = decltype(kind);
+        std::printf("  %-16s %zu%s\n", Kind::name, table.count, Kind::bounded ? "" : " (unbounded)");
+        total += table.count;
+    });
+    std::printf("  %-16s %zu\n", "total", total);
+    std::map<lc::LightKind, int> lights;
+    int shadowing = 0;
+    for (const lc::Light& l : scene.lights.lights) {
+        ++lights[l.kind];
+        shadowing += l.casts_shadows ? 1 : 0;
+    }
+    static const char* kLightNames[] = {"point", "directional", "spot", "headlight"};
+    std::printf("lights     %zu (%d casting shadows)\n", scene.lights.lights.size(), shadowing);
+    for (const auto& [k, n] : lights) std::printf("  %-16s %d\n", kLightNames[static_cast<int>(k)], n);
+    std::printf("materials  %zu\n", scene.material_names.size());
+    std::printf("effects   ");
+    for (const auto& e : scene.effects.names()) std::printf(" %s", e.c_str());
+    if (scene.effects.names().empty()) std::printf(" (none)");
+    std::printf("\n");
+    if (!scene.bounds.empty())
+        std::printf("bounds     (%g, %g, %g) - (%g, %g, %g)\n", scene.bounds.lo.x, scene.bounds.lo.y, scene.bounds.lo.z,
+                    scene.bounds.hi.x, scene.bounds.hi.y, scene.bounds.hi.z);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (!lc::simd::cpu_supported()) {
+        std::fprintf(stderr, "lanecast: error: this CPU lacks AVX2 and FMA (x86-64-v3), which this build requires\n");
+        return 1;
+    }
+    CLI::App app{"lanecast: a data-oriented SIMD ray caster", "lanecast"};
+    app.set_version_flag("--version", std::string("lanecast ") + lc::kVersionString);
+    app.require_subcommand(1);
+
+    CommonOptions common;
+    std::string output, rays_kind = "primary";
+    int width = 0, height = 0, repeat = 5;
+    auto add_common = [&](CLI::App* sub, bool with_image_size) {
+        sub->add_option("scene", common.scene, "scene file (JSON, see docs/scene-format.md)")->required();
+        sub->add_option("--threads", common.threads, "threads to use (0: all hardware threads; trace: 1)")
+            ->check(CLI::Range(0, 1024));
+        sub->add_option("--backend", common.backend, "simd (8 lanes) or scalar (the same kernels on float)")
+            ->check(CLI::IsMember({"simd", "scalar"}));
+        sub->add_flag("--stats", common.stats, "print a summary of the statistics");
+        sub->add_option("--stats-json", common.stats_json, "write the statistics as JSON to FILE");
+        sub->add_flag("--quiet,-q", common.quiet, "print nothing but errors");
+        if (with_image_size) {
+            sub->add_option("--width", width, "image width in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
+            sub->add_option("--height", height, "image height in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
+        }
+    };
+    CLI::App* render = app.add_subcommand("render", "render a scene to an image");
+    add_common(render, true);
+    render->add_option("-o,--output", output, "output image; format by extension (png, exr, tif, jpg); default SCENE.png");
+
+    CLI::App* trace = app.add_subcommand("trace", "cast primary or shadow rays only and report throughput and checksums");
+    add_common(trace, true);
+    trace->add_option("--rays", rays_kind, "primary or shadow")->check(CLI::IsMember({"primary", "shadow"}));
+    trace->add_option("--repeat", repeat, "repetitions; the median is reported")->check(CLI::Range(1, 1000));
+
+    std::string info_scene;
+    CLI::App* info = app.add_subcommand("info", "count primitives and lights and list the effects a scene needs");
+    info->add_option("scene", info_scene, "scene file")->required();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    try {
+        if (*render) return run_render(common, output, width, height);
+        if (*trace) return run_trace(common, rays_kind, repeat, width, height);
+        if (*info) return run_info(info_scene);
+    } catch (const lc::scene::SceneError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lanecast: %s\n", e.what());
+        return 1;
+    }
+    return 2;
+}
