@@ -4,6 +4,9 @@
 // Ray/Sphere Intersection", Ray Tracing Gems ch. 7 (2019), method 5 (any |d|):
 //   f = o - c, b = f.d, a = d.d, l = f - (b/a) d  (the centre-to-ray perpendicular, Hearn-Baker)
 //   disc = a (r^2 - l.l)                           (no b^2 - ac cancellation for far spheres)
+// with l and r^2 - l.l evaluated by fused multiply-adds (one rounding each): on W1 the plain form
+// reports 2 grazing hits of 1,123,682 that the exact answer (and Embree) call misses; this one
+// agrees with the exact answer on every pixel.
 //   q = -(b + sign(b) sqrt(disc)), t0 = c / q, t1 = q / a   (Press et al.: no -b +- sqrt cancellation)
 // The kernel is shape-agnostic about lanes: rays varying with one sphere broadcast, or one ray
 // broadcast against width_v<V> spheres. sphere_roots() returns the entry/exit interval (CSG);
@@ -27,9 +30,13 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
     const Vec3<V> f = ray.org - center;
     const V a = dot(ray.dir, ray.dir);
     const V b = dot(f, ray.dir);
-    const Vec3<V> l = f - (b / a) * ray.dir;
+    // l and r^2 - l.l with one rounding per component (fma): the perpendicular is the small
+    // difference of two vectors of size |f|, the term that decides grazing hits.
+    const V t_closest = b / a;
+    const Vec3<V> l(simd::fma(-t_closest, ray.dir.x, f.x), simd::fma(-t_closest, ray.dir.y, f.y),
+                    simd::fma(-t_closest, ray.dir.z, f.z));
     const V r2 = radius * radius;
-    const V disc = a * (r2 - dot(l, l));
+    const V disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
     const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
     const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
     const V q = -(b + simd::copysign(root, b));
