@@ -53,6 +53,7 @@ set(LANECAST_SOURCES
   src/scene/load_scene.cpp
   src/scene/compile.cpp
   src/accel/acceleration.cpp
+  src/accel/bvh_build.cpp
   src/render/camera.cpp
   src/render/trace.cpp
   src/render/trace_workload.cpp
@@ -83,6 +84,7 @@ if(LANECAST_BUILD_TESTS)
   enable_testing()
   set(LANECAST_TEST_SOURCES
     tests/main.cpp
+    tests/test_bvh.cpp
     tests/test_sphere_smoke.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})

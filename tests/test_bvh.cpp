@@ -1,0 +1,274 @@
+// tests/test_bvh.cpp — the BVH against brute force, bit for bit, on seeded random scenes.
+//
+// For every ray of every scene, each traversal (scalar single ray, SIMD single ray, SIMD packet)
+// must return exactly the brute-force closest hit (t, u, v bits, kind, prim) and the same
+// occlusion answer. Ray sets include the hard cases of box culling: origins inside primitive
+// boxes, axis-parallel directions with +0 and -0 components, and rays lying in a primitive box's
+// face planes. The build must be identical at 1 and 2 threads.
+#include "src/accel/brute_force.hpp"
+#include "src/accel/bvh.hpp"
+#include "src/accel/traverse.hpp"
+
+#include <doctest/doctest.h>
+#include <tbb/task_arena.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+using namespace lanecast;
+
+namespace {
+
+struct SplitMix {
+    std::uint64_t s;
+    std::uint64_t next() noexcept {
+        std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    float uniform(float lo, float hi) noexcept {
+        return lo + (hi - lo) * static_cast<float>(next() >> 40) * 0x1p-24f;
+    }
+    Vec3<float> in_box(float lo, float hi) noexcept { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+    Vec3<float> direction() noexcept {
+        for (;;) {
+            const Vec3<float> d = in_box(-1, 1);
+            const float l = dot(d, d);
+            if (l > 0.01f && l <= 1.0f) return normalize(d);
+        }
+    }
+};
+
+enum class SceneKind { spheres, triangles, mixed };
+
+PrimitiveTables random_scene(SceneKind kind, std::uint64_t seed, std::size_t n) {
+    SplitMix rng{seed};
+    PrimitiveTables t;
+    auto& spheres = table_of<SphereKind>(t);
+    auto& tris = table_of<TriangleKind>(t);
+    const std::size_t ns = kind == SceneKind::triangles ? 0 : (kind == SceneKind::mixed ? n / 2 : n);
+    const std::size_t nt = n - ns;
+    spheres.resize(ns);
+    for (std::size_t i = 0; i < ns; ++i) spheres.set(i, rng.in_box(-10, 10), rng.uniform(0.05f, 1.5f), 0);
+    // Triangles: half a connected grid mesh (shared edges and vertices: exact ties), half random.
+    tris.resize(nt);
+    const std::size_t grid = nt / 2, side = 8;
+    for (std::size_t i = 0; i < grid; ++i) {
+        const std::size_t cell = i / 2, cx = cell % side, cz = (cell / side) % side, layer = cell / (side * side);
+        const float y = -5.0f + 3.0f * float(layer);
+        const Vec3<float> a{float(cx) - 4, y, float(cz) - 4}, b{float(cx) - 3, y, float(cz) - 4},
+            c{float(cx) - 4, y, float(cz) - 3}, d{float(cx) - 3, y, float(cz) - 3};
+        if (i % 2 == 0) tris.set(i, a, b, c, 0);
+        else tris.set(i, b, d, c, 0);
+    }
+    for (std::size_t i = grid; i < nt; ++i) {
+        const Vec3<float> p = rng.in_box(-10, 10);
+        tris.set(i, p, p + rng.in_box(-2, 2), p + rng.in_box(-2, 2), 0);
+    }
+    if (kind == SceneKind::mixed) {
+        auto& planes = table_of<PlaneKind>(t);
+        planes.resize(1);
+        planes.set(0, {0, 1, 0}, -9.0f, 0);
+    }
+    return t;
+}
+
+// Random rays plus the adversarial sets (see the file comment).
+RaySoA test_rays(const PrimitiveTables& t, const Bvh& bvh, std::uint64_t seed, std::size_t n_random) {
+    SplitMix rng{seed};
+    std::vector<std::pair<Vec3<float>, Vec3<float>>> rays;
+    for (std::size_t i = 0; i < n_random; ++i) rays.push_back({rng.in_box(-14, 14), rng.direction()});
+    // Axis-parallel rays, +0 and -0 in the other components.
+    for (std::size_t i = 0; i < n_random / 4; ++i) {
+        const int axis = int(rng.next() % 3);
+        const float s = (rng.next() & 1) ? 1.0f : -1.0f;
+        const float z0 = (rng.next() & 1) ? 0.0f : -0.0f, z1 = (rng.next() & 1) ? 0.0f : -0.0f;
+        const Vec3<float> d = axis == 0 ? Vec3<float>{s, z0, z1} : (axis == 1 ? Vec3<float>{z0, s, z1} : Vec3<float>{z0, z1, s});
+        rays.push_back({rng.in_box(-12, 12), d});
+    }
+    // Origins inside primitive boxes, and rays lying in their face planes (leaf boxes of the BVH).
+    std::vector<Bounds3f> boxes;
+    for_each_kind(t, [&](auto kind, const auto& table) {
+        if constexpr (decltype(kind)::bounded)
+            for (std::size_t i = 0; i < table.count; ++i) boxes.push_back(decltype(kind)::bounds(table, i));
+    });
+    for (const WideNode& node : bvh.nodes)
+        for (int j = 0; j < kBvhWidth; ++j)
+            if (node.child[j] != kEmptyChild)
+                boxes.push_back({{node.bounds[0][j], node.bounds[1][j], node.bounds[2][j]},
+                                 {node.bounds[3][j], node.bounds[4][j], node.bounds[5][j]}});
+    for (std::size_t i = 0; i < n_random && !boxes.empty(); ++i) {
+        const Bounds3f& b = boxes[rng.next() % boxes.size()];
+        const Vec3<float> inside{rng.uniform(b.lo.x, b.hi.x), rng.uniform(b.lo.y, b.hi.y), rng.uniform(b.lo.z, b.hi.z)};
+        rays.push_back({inside, rng.direction()});
+        // In the face plane x = lo.x (or hi), direction with a zero x component of either sign.
+        Vec3<float> d = rng.direction();
+        Vec3<float> o = inside;
+        const int axis = int(rng.next() % 3);
+        const bool hi = rng.next() & 1;
+        const float zero = (rng.next() & 1) ? 0.0f : -0.0f;
+        if (axis == 0) o.x = hi ? b.hi.x : b.lo.x, d.x = zero;
+        if (axis == 1) o.y = hi ? b.hi.y : b.lo.y, d.y = zero;
+        if (axis == 2) o.z = hi ? b.hi.z : b.lo.z, d.z = zero;
+        // Start outside the box, along the face, so the ray grazes it.
+        rays.push_back({o - d * 30.0f, d});
+        rays.push_back({o, d});
+    }
+    RaySoA r;
+    r.resize(rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const float t_min = (i % 5 == 0) ? 0.5f : 0.0f;
+        const float t_max = (i % 3 == 0) ? rng.uniform(1.0f, 20.0f) : std::numeric_limits<float>::infinity();
+        r.set(i, rays[i].first, rays[i].second, t_min, t_max);
+    }
+    return r;
+}
+
+std::uint32_t fbits(float x) { return std::bit_cast<std::uint32_t>(x); }
+
+void check_against_brute_force(const PrimitiveTables& t, const Bvh& bvh, const RaySoA& rays, std::uint64_t seed) {
+    using V = simd::floatv;
+    std::size_t mismatches = 0, hits = 0, occluded_count = 0;
+    for (std::size_t i = 0; i < rays.padded(); i += simd::kWidth) {
+        const RayPacket<V> ray = load_rays<V>(rays, i);
+        HitPacket<V> ref = no_hit(ray);
+        closest_brute_force(t, ray, ref, kAllKinds);
+        HitPacket<V> packet = no_hit(ray), single = no_hit(ray);
+        closest_brute_force(t, ray, packet, kUnboundedKinds);
+        closest_brute_force(t, ray, single, kUnboundedKinds);
+        intersect_bvh(bvh, t, ray, packet, Traversal::packet);
+        intersect_bvh(bvh, t, ray, single, Traversal::single);
+        const auto active = active_lanes(ray);
+        const unsigned occ_ref = simd::bits(occluded_brute_force(t, ray, active, kAllKinds));
+        const unsigned occ_packet = simd::bits(occluded_packet(bvh, t, ray, active) ||
+                                               occluded_brute_force(t, ray, active, kUnboundedKinds));
+        const unsigned occ_single = simd::bits(occluded_bvh(bvh, t, ray, active, Traversal::single) ||
+                                               occluded_brute_force(t, ray, active, kUnboundedKinds));
+        for (std::size_t lane = 0; lane < simd::kWidth && i + lane < rays.count; ++lane) {
+            const RayPacket<float> r = load_rays<float>(rays, i + lane);
+            HitPacket<float> scalar = no_hit(r);
+            closest_brute_force(t, r, scalar, kUnboundedKinds);
+            intersect_bvh(bvh, t, r, scalar, Traversal::single);
+            const bool occ_scalar =
+                occluded_bvh(bvh, t, r, active_lanes(r), Traversal::single) ||
+                occluded_brute_force(t, r, active_lanes(r), kUnboundedKinds);
+            const float rt = simd::get(ref.t, lane);
+            const std::int32_t rk = simd::get(ref.kind, lane), rp = simd::get(ref.prim, lane);
+            hits += rk != kMissKind;
+            occluded_count += (occ_ref >> lane) & 1u;
+            const auto same = [&](float tt, std::int32_t k, std::int32_t p, float u, float v) {
+                return fbits(tt) == fbits(rt) && k == rk && p == rp && fbits(u) == fbits(simd::get(ref.u, lane)) &&
+                       fbits(v) == fbits(simd::get(ref.v, lane));
+            };
+            const bool ok =
+                same(simd::get(packet.t, lane), simd::get(packet.kind, lane), simd::get(packet.prim, lane),
+                     simd::get(packet.u, lane), simd::get(packet.v, lane)) &&
+                same(simd::get(single.t, lane), simd::get(single.kind, lane), simd::get(single.prim, lane),
+                     simd::get(single.u, lane), simd::get(single.v, lane)) &&
+                same(scalar.t, scalar.kind, scalar.prim, scalar.u, scalar.v) &&
+                ((occ_packet >> lane) & 1u) == ((occ_ref >> lane) & 1u) &&
+                ((occ_single >> lane) & 1u) == ((occ_ref >> lane) & 1u) && occ_scalar == bool((occ_ref >> lane) & 1u);
+            if (!ok && mismatches++ < 5) {
+                INFO("seed " << seed << " ray " << i + lane << " org (" << r.org.x << ", " << r.org.y << ", " << r.org.z
+                             << ") dir (" << r.dir.x << ", " << r.dir.y << ", " << r.dir.z << ") brute t=" << rt
+                             << " kind=" << rk << " prim=" << rp << " packet t=" << simd::get(packet.t, lane) << "/"
+                             << simd::get(packet.prim, lane) << " single t=" << simd::get(single.t, lane) << "/"
+                             << simd::get(single.prim, lane) << " scalar t=" << scalar.t << "/" << scalar.prim
+                             << " occluded ref " << ((occ_ref >> lane) & 1u) << " packet " << ((occ_packet >> lane) & 1u)
+                             << " single " << ((occ_single >> lane) & 1u) << " scalar " << occ_scalar);
+                CHECK(ok);
+            }
+        }
+    }
+    INFO("seed " << seed << ": " << rays.count << " rays, " << hits << " hits, " << occluded_count << " occluded");
+    CHECK(mismatches == 0);
+    // The scenes are built so that the ray sets are not trivial.
+    CHECK(hits > rays.count / 10);
+    CHECK(occluded_count > rays.count / 10);
+}
+
+}  // namespace
+
+TEST_CASE("intersect_bvh: equals brute force on random sphere scenes") {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const PrimitiveTables t = random_scene(SceneKind::spheres, seed, 200 + 150 * seed);
+        const Bvh bvh = build_bvh(t);
+        check_against_brute_force(t, bvh, test_rays(t, bvh, seed * 7919, 1500), seed);
+    }
+}
+
+TEST_CASE("intersect_bvh: equals brute force on random triangle scenes") {
+    for (std::uint64_t seed : {11u, 12u, 13u}) {
+        const PrimitiveTables t = random_scene(SceneKind::triangles, seed, 300 + 100 * (seed - 10));
+        const Bvh bvh = build_bvh(t);
+        check_against_brute_force(t, bvh, test_rays(t, bvh, seed * 7919, 1500), seed);
+    }
+}
+
+TEST_CASE("intersect_bvh: equals brute force on mixed spheres, triangles and a plane") {
+    for (std::uint64_t seed : {21u, 22u}) {
+        const PrimitiveTables t = random_scene(SceneKind::mixed, seed, 400);
+        const Bvh bvh = build_bvh(t);
+        check_against_brute_force(t, bvh, test_rays(t, bvh, seed * 7919, 1500), seed);
+    }
+}
+
+TEST_CASE("intersect_bvh: tiny scenes (one primitive, one leaf, empty)") {
+    for (std::size_t n : {0u, 1u, 5u, 9u}) {
+        const std::uint64_t seed = 100 + n;
+        const PrimitiveTables t = random_scene(SceneKind::mixed, seed, n);
+        const Bvh bvh = build_bvh(t);
+        INFO("n = " << n << " seed " << seed);
+        CHECK(bvh.empty() == (n == 0));
+        CHECK(bvh.stats.primitives == n);
+        const RaySoA rays = test_rays(t, bvh, seed, 400);
+        using V = simd::floatv;
+        for (std::size_t i = 0; i < rays.padded(); i += simd::kWidth) {
+            const RayPacket<V> ray = load_rays<V>(rays, i);
+            HitPacket<V> ref = no_hit(ray), got = no_hit(ray);
+            closest_brute_force(t, ray, ref, kAllKinds);
+            closest_brute_force(t, ray, got, kUnboundedKinds);
+            intersect_bvh(bvh, t, ray, got, Traversal::single);
+            CHECK(simd::all(simd::to_float_mask(ref.prim == got.prim) && simd::to_float_mask(ref.kind == got.kind) &&
+                            (ref.t == got.t || (ref.t != ref.t))));
+        }
+    }
+}
+
+TEST_CASE("build_bvh: the same tree at 1 and 2 threads") {
+    const std::uint64_t seed = 77;
+    INFO("seed " << seed);
+    PrimitiveTables t = random_scene(SceneKind::mixed, seed, 80000);
+    Bvh one, two;
+    tbb::task_arena(1).execute([&] { one = build_bvh(t); });
+    tbb::task_arena(2).execute([&] { two = build_bvh(t); });
+    REQUIRE(one.nodes.size() == two.nodes.size());
+    REQUIRE(one.leaves.size() == two.leaves.size());
+    CHECK(std::memcmp(one.nodes.data(), two.nodes.data(), one.nodes.size() * sizeof(WideNode)) == 0);
+    CHECK(std::memcmp(one.leaves.data(), two.leaves.data(), one.leaves.size() * sizeof(BvhLeaf)) == 0);
+    const auto& a = std::get<kind_id<TriangleKind>>(one.tables).ids;
+    const auto& b = std::get<kind_id<TriangleKind>>(two.tables).ids;
+    CHECK(a == b);
+    CHECK(one.stats.primitives == 80000);  // the plane stays outside
+}
+
+TEST_CASE("build_bvh: every bounded primitive is in exactly one leaf") {
+    const PrimitiveTables t = random_scene(SceneKind::mixed, 5, 3000);
+    const Bvh bvh = build_bvh(t);
+    std::vector<int> seen_s(table_of<SphereKind>(t).count), seen_t(table_of<TriangleKind>(t).count);
+    for (const BvhLeaf& leaf : bvh.leaves) {
+        CHECK(leaf.count >= 1);
+        CHECK(leaf.count <= kMaxLeafSize);
+        auto& seen = leaf.kind == kind_id<SphereKind> ? seen_s : seen_t;
+        const auto& ids = leaf.kind == kind_id<SphereKind> ? std::get<kind_id<SphereKind>>(bvh.tables).ids
+                                                            : std::get<kind_id<TriangleKind>>(bvh.tables).ids;
+        for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) ++seen[static_cast<std::size_t>(ids[e])];
+    }
+    for (int s : seen_s) CHECK(s == 1);
+    for (int s : seen_t) CHECK(s == 1);
+    CHECK(bvh.stats.memory_bytes > 0);
+}
