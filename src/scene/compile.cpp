@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <tuple>
 #include <type_traits>
 
 namespace lanecast::scene {
@@ -28,14 +27,6 @@ Vec3d unit(const Vec3d& d) noexcept {
 }
 
 double cos_degrees(double degrees) noexcept { return std::cos(degrees * (std::numbers::pi / 180.0)); }
-
-// The table holding triangles, found by its type so this file does not depend on the name of
-// the kind that registers TriangleSoA.
-template <class Table, class Tuple>
-struct holds_table;
-template <class Table, class... Ts>
-struct holds_table<Table, std::tuple<Ts...>>
-    : std::bool_constant<(std::is_same_v<Table, Ts> + ... + 0) == 1> {};
 
 std::size_t triangle_count(const Description& d) {
     std::size_t n = 0;
@@ -109,9 +100,8 @@ void fill_primitives(const Description& d, CompiledScene& s) {
     PlaneSoA& plane_table = table_of<PlaneKind>(s.tables);
     sphere_table.resize(spheres);
     plane_table.resize(planes);
-    const std::size_t triangles = triangle_count(d);
-    constexpr bool kTrianglesRegistered = holds_table<TriangleSoA, PrimitiveTables>::value;
-    if constexpr (kTrianglesRegistered) std::get<TriangleSoA>(s.tables).resize(triangles);
+    TriangleSoA& triangle_table = table_of<TriangleKind>(s.tables);
+    triangle_table.resize(triangle_count(d));
 
     std::size_t next_sphere = 0, next_plane = 0, next_triangle = 0;
     for (const ObjectDesc& o : d.objects) {
@@ -125,20 +115,14 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                     // {p : n.p = offset} through the given point, offset computed in double.
                     const Vec3d n = unit(shape.normal);
                     plane_table.set(next_plane++, to_float(n), static_cast<float>(dot(n, shape.point)), mat);
-                } else if constexpr (kTrianglesRegistered) {
-                    TriangleSoA& tri = std::get<TriangleSoA>(s.tables);
-                    if constexpr (std::is_same_v<T, TriangleDesc>) {
-                        tri.set(next_triangle++, to_float(shape.vertices[0]), to_float(shape.vertices[1]),
-                                to_float(shape.vertices[2]), mat);
-                    } else {
-                        static_assert(std::is_same_v<T, MeshDesc>, "every Shape alternative needs a compile step");
-                        for (const auto& f : shape.faces)
-                            tri.set(next_triangle++, to_float(shape.vertices[f[0]]), to_float(shape.vertices[f[1]]),
-                                    to_float(shape.vertices[f[2]]), mat);
-                    }
+                } else if constexpr (std::is_same_v<T, TriangleDesc>) {
+                    triangle_table.set(next_triangle++, to_float(shape.vertices[0]), to_float(shape.vertices[1]),
+                                       to_float(shape.vertices[2]), mat);
                 } else {
-                    throw SceneError(d.name, SceneErrorKind::invalid, o.where,
-                                     "triangle objects are not supported by this build (no triangle kind registered)");
+                    static_assert(std::is_same_v<T, MeshDesc>, "every Shape alternative needs a compile step");
+                    for (const auto& f : shape.faces)  // indices validated by load_scene
+                        triangle_table.set(next_triangle++, to_float(shape.vertices[f[0]]),
+                                           to_float(shape.vertices[f[1]]), to_float(shape.vertices[f[2]]), mat);
                 }
             },
             o.shape);

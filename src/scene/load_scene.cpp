@@ -196,12 +196,12 @@ public:
         if (std::abs(v) > kFloatMax) fail(n, "number " + literal(n) + " is outside the 32-bit float range");
         return v;
     }
-    long long integer(const Node& n, long long lo, long long hi) const {
+    long long integer(const Node& n, long long lo, long long hi, const char* what) const {
         if (!n->isNumeric()) fail(n, "expected an integer, got " + std::string(type_name(*n)));
         const double v = n->asDouble();
         if (!std::isfinite(v) || std::floor(v) != v) fail(n, "expected an integer, got " + literal(n));
         if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-            fail(n, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + literal(n));
+            fail(n, std::string(what) + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " + literal(n));
         return static_cast<long long>(v);
     }
     bool boolean(const Node& n) const {
@@ -269,6 +269,16 @@ private:
     const Source& src_;
 };
 
+// An object's members in the order they appear in the file (JsonCpp keeps them sorted by key).
+std::vector<std::pair<std::string, Node>> members_in_file_order(const Node& object) {
+    std::vector<std::pair<std::string, Node>> out;
+    for (auto it = object->begin(); it != object->end(); ++it)
+        out.push_back({it.name(), Node{&*it, member_path(object.path, it.name())}});
+    std::sort(out.begin(), out.end(),
+              [](const auto& a, const auto& b) { return a.second->getOffsetStart() < b.second->getOffsetStart(); });
+    return out;
+}
+
 // An object node whose keys have been checked against the keys its parser accepts.
 class Fields {
 public:
@@ -306,22 +316,17 @@ public:
         return n ? w_.color(*n) : fallback;
     }
 
-    // Members in the order they appear in the file (JsonCpp keeps objects sorted by key).
-    std::vector<std::pair<std::string, Node>> members_in_file_order() const {
-        std::vector<std::pair<std::string, Node>> out;
-        for (auto it = node_->begin(); it != node_->end(); ++it)
-            out.push_back({it.name(), Node{&*it, member_path(node_.path, it.name())}});
-        std::sort(out.begin(), out.end(),
-                  [](const auto& a, const auto& b) { return a.second->getOffsetStart() < b.second->getOffsetStart(); });
-        return out;
-    }
-
 private:
     void check_keys(std::initializer_list<std::string_view> accepted) const {
-        for (const auto& [key, member] : members_in_file_order()) {
+        for (const auto& [key, member] : members_in_file_order(node_)) {
             if (std::find(accepted.begin(), accepted.end(), key) != accepted.end()) continue;
-            w_.fail_at(w_.key_offset(*member), member.path,
-                       "unknown key '" + key + "'" + suggestion(key, accepted));
+            std::string hint = suggestion(key, accepted);
+            if (hint.empty()) {
+                std::string list;
+                for (std::string_view a : accepted) list += (list.empty() ? "'" : ", '") + std::string(a) + "'";
+                hint = list.empty() ? std::string(" (no keys are accepted here)") : " (accepted: " + list + ")";
+            }
+            w_.fail_at(w_.key_offset(*member), member.path, "unknown key '" + key + "'" + hint);
         }
     }
 
@@ -365,7 +370,9 @@ Shape parse_triangles(const Fields& f) {
         if (idx.size() != 3) w.fail(face, "a face needs exactly 3 vertex indices, got " + std::to_string(idx.size()));
         std::array<std::int32_t, 3> tri{};
         for (std::size_t k = 0; k < 3; ++k) {
-            const long long i = w.integer(idx[k], 0, std::numeric_limits<std::int32_t>::max());
+            const long long i = w.integer(idx[k], std::numeric_limits<std::int32_t>::min(),
+                                          std::numeric_limits<std::int32_t>::max(), "a face index");
+            if (i < 0) w.fail(idx[k], "face indices must be >= 0, got " + std::to_string(i));
             if (i >= limit)
                 w.fail(idx[k], "face index " + std::to_string(i) + " is out of range: the mesh has " +
                                    std::to_string(limit) + " vertices");
@@ -446,7 +453,13 @@ template <class Table>
 const auto& lookup_type(const Walker& w, const Node& node, const Table& table, const char* what) {
     if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
     const Json::Value* t = node->find("type", "type" + 4);
-    if (t == nullptr) w.fail(node, std::string("missing required key 'type' of the ") + what);
+    if (t == nullptr) {
+        // A misspelt "type" is reported as such, not as a missing key.
+        for (const auto& [key, member] : members_in_file_order(node))
+            if (!suggestion(key, std::initializer_list<std::string_view>{"type"}).empty())
+                w.fail_at(w.key_offset(*member), member.path, "unknown key '" + key + "', did you mean 'type'?");
+        w.fail(node, std::string("missing required key 'type' of the ") + what);
+    }
     const Node type_node{t, member_path(node.path, "type")};
     const std::string name = w.string(type_node);
     std::vector<std::string_view> names;
@@ -531,8 +544,8 @@ CameraDesc parse_camera(const Walker& w, const Node& node) {
 ImageDesc parse_image(const Walker& w, const Node& node) {
     const Fields f(w, node, {"width", "height"}, "the image size");
     ImageDesc im;
-    if (auto n = f.find("width")) im.width = static_cast<int>(w.integer(*n, 1, kMaxImageSize));
-    if (auto n = f.find("height")) im.height = static_cast<int>(w.integer(*n, 1, kMaxImageSize));
+    if (auto n = f.find("width")) im.width = static_cast<int>(w.integer(*n, 1, kMaxImageSize, "width"));
+    if (auto n = f.find("height")) im.height = static_cast<int>(w.integer(*n, 1, kMaxImageSize, "height"));
     return im;
 }
 
@@ -550,7 +563,10 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
     const Json::Value* version = root.find("lanecast", "lanecast" + 8);
     if (version == nullptr) w.fail(top, "missing required key 'lanecast' (the format version, 1)");
     const Node vnode{version, "lanecast"};
-    if (!version->isNumeric() || version->asDouble() != kFormatVersion)
+    if (!version->isNumeric())
+        w.fail(vnode, "the format version must be the number " + std::to_string(kFormatVersion) + ", got " +
+                          type_name(*version));
+    if (version->asDouble() != kFormatVersion)
         w.fail(vnode, "unsupported scene format version " + w.literal(vnode) + ": this lanecast reads version " +
                           std::to_string(kFormatVersion));
 
@@ -565,12 +581,7 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
     d.ambient = f.color_or("ambient", d.ambient);
     if (auto n = f.find("materials")) {
         if (!(*n)->isObject()) w.fail(*n, std::string("expected materials (an object of named materials), got ") + type_name(**n));
-        std::vector<std::pair<std::string, Node>> members;
-        for (auto it = (*n)->begin(); it != (*n)->end(); ++it)
-            members.push_back({it.name(), Node{&*it, member_path(n->path, it.name())}});
-        std::sort(members.begin(), members.end(),
-                  [](const auto& a, const auto& b) { return a.second->getOffsetStart() < b.second->getOffsetStart(); });
-        for (const auto& [mname, mnode] : members) {
+        for (const auto& [mname, mnode] : members_in_file_order(*n)) {
             if (mname.empty()) w.fail_at(w.key_offset(*mnode), mnode.path, "material names must not be empty");
             d.materials.push_back(parse_material(w, mname, mnode));
         }
@@ -601,7 +612,16 @@ SceneError syntax_error(const Source& src, const std::string& errors) {
             message = "invalid JSON: " + text;
         }
     }
-    return SceneError(src.name(), SceneErrorKind::syntax, src.at(src.offset_of(line, column), ""), message);
+    const std::size_t offset = src.offset_of(line, column);
+    // Hints for the mistakes JsonCpp words generically, recognised by the text at the error.
+    const std::string_view rest = src.text().substr(std::min(offset, src.text().size()));
+    if (rest.starts_with("/*"))
+        message = "invalid JSON: unterminated /* comment";
+    else if (message.ends_with("value, object or array expected") && (rest.starts_with("]") || rest.starts_with("}")))
+        message += " (trailing commas are not allowed)";
+    else if (rest.starts_with("'"))
+        message += " (strings and keys take double quotes)";
+    return SceneError(src.name(), SceneErrorKind::syntax, src.at(offset, ""), message);
 }
 
 }  // namespace
