@@ -84,6 +84,7 @@ if(LANECAST_BUILD_TESTS)
   enable_testing()
   set(LANECAST_TEST_SOURCES
     tests/main.cpp
+    tests/test_quadric.cpp
     tests/test_scene.cpp
     tests/test_bvh.cpp
     tests/test_sphere_smoke.cpp

@@ -83,4 +83,84 @@ inline V column_lanes(const AlignedVector<float>& column, std::size_t i) noexcep
     return simd::load<V>(&column[i]);
 }
 
+// General quadric surface {w : Q(w - center) = 0}, with
+//   Q(p) = xx px^2 + yy py^2 + zz pz^2 + xy px py + xz px pz + yz py pz + x px + y py + z pz + k
+// (POV-Ray's A..J in this order). The coefficients are relative to `center` (a transformed
+// object's origin), so translating a quadric never touches them and the ray origin is moved to
+// the centre before Q is evaluated (no cancellation between large linear terms and k).
+// Q < 0 is the inside; the unit normal is grad Q / |grad Q|. Unclipped quadrics are unbounded.
+struct QuadricSoA {
+    AlignedVector<float> center_x, center_y, center_z;
+    AlignedVector<float> c_xx, c_yy, c_zz, c_xy, c_xz, c_yz, c_x, c_y, c_z, c_k;
+    AlignedVector<std::int32_t> material;
+    std::size_t count = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, center_x, center_y, center_z, c_xx, c_yy, c_zz, c_xy, c_xz, c_yz, c_x, c_y, c_z, c_k,
+                       material);
+    }
+    // coeffs: xx, yy, zz, xy, xz, yz, x, y, z, k.
+    void set(std::size_t i, const Vec3<float>& c, const float (&q)[10], std::int32_t mat) noexcept {
+        center_x[i] = c.x, center_y[i] = c.y, center_z[i] = c.z;
+        c_xx[i] = q[0], c_yy[i] = q[1], c_zz[i] = q[2], c_xy[i] = q[3], c_xz[i] = q[4];
+        c_yz[i] = q[5], c_x[i] = q[6], c_y[i] = q[7], c_z[i] = q[8], c_k[i] = q[9];
+        material[i] = mat;
+    }
+};
+
+// A quadric clipped by a (possibly transformed) box: only the surface points p with
+// |clip_r(p - center)| <= 1 for the three rows r remain, clip_r(v) = r.x v.x + r.y v.y + r.z v.z + r.w
+// (the box mapped to [-1, 1]^3). Bounded: `bound_*` is a world-space box around what remains.
+struct ClippedQuadricSoA : QuadricSoA {
+    AlignedVector<float> clip_0x, clip_0y, clip_0z, clip_0w;
+    AlignedVector<float> clip_1x, clip_1y, clip_1z, clip_1w;
+    AlignedVector<float> clip_2x, clip_2y, clip_2z, clip_2w;
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+
+    void resize(std::size_t n) {
+        QuadricSoA::resize(n);
+        resize_columns(n, clip_0x, clip_0y, clip_0z, clip_0w, clip_1x, clip_1y, clip_1z, clip_1w, clip_2x, clip_2y,
+                       clip_2z, clip_2w, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z);
+    }
+    // clip: three rows of (x, y, z, w); bounds lo, hi in world space.
+    void set_clip(std::size_t i, const float (&m)[12], const Vec3<float>& lo, const Vec3<float>& hi) noexcept {
+        clip_0x[i] = m[0], clip_0y[i] = m[1], clip_0z[i] = m[2], clip_0w[i] = m[3];
+        clip_1x[i] = m[4], clip_1y[i] = m[5], clip_1z[i] = m[6], clip_1w[i] = m[7];
+        clip_2x[i] = m[8], clip_2y[i] = m[9], clip_2z[i] = m[10], clip_2w[i] = m[11];
+        bound_lo_x[i] = lo.x, bound_lo_y[i] = lo.y, bound_lo_z[i] = lo.z;
+        bound_hi_x[i] = hi.x, bound_hi_y[i] = hi.y, bound_hi_z[i] = hi.z;
+    }
+};
+
+// Tori, each in its own frame: the object-space point is x = L (w - center), where L (rows l0, l1,
+// l2) is the world-to-object linear map with the major radius divided out, so every torus is the
+// unit-major-radius torus (sqrt(x^2 + z^2) - 1)^2 + y^2 = rho^2 about the y axis, rho = r / R.
+// A translated-only torus has L = I / R. `bound_*` is the world-space box of the torus.
+struct TorusSoA {
+    AlignedVector<float> center_x, center_y, center_z;
+    AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
+    AlignedVector<float> rho;
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+    AlignedVector<std::int32_t> material;
+    std::size_t count = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, rho, bound_lo_x,
+                       bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, material);
+    }
+    // l: rows of L (9 values); lo, hi: world bounds.
+    void set(std::size_t i, const Vec3<float>& c, const float (&l)[9], float rho_, const Vec3<float>& lo,
+             const Vec3<float>& hi, std::int32_t mat) noexcept {
+        center_x[i] = c.x, center_y[i] = c.y, center_z[i] = c.z;
+        l0x[i] = l[0], l0y[i] = l[1], l0z[i] = l[2], l1x[i] = l[3], l1y[i] = l[4], l1z[i] = l[5];
+        l2x[i] = l[6], l2y[i] = l[7], l2z[i] = l[8];
+        rho[i] = rho_;
+        bound_lo_x[i] = lo.x, bound_lo_y[i] = lo.y, bound_lo_z[i] = lo.z;
+        bound_hi_x[i] = hi.x, bound_hi_y[i] = hi.y, bound_hi_z[i] = hi.z;
+        material[i] = mat;
+    }
+};
+
 }  // namespace lanecast

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "src/geometry/plane.hpp"
+#include "src/geometry/quadric.hpp"
 #include "src/geometry/sphere.hpp"
 #include "src/geometry/triangle.hpp"
 
@@ -24,7 +25,7 @@ struct KindList {
 
 // Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
 // end so existing ids (and statistics) stay stable.
-using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind>;
+using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {
