@@ -87,7 +87,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_quadric.cpp
     tests/test_scene.cpp
     tests/test_bvh.cpp
-    tests/test_sphere_smoke.cpp
+    tests/test_sphere.cpp
+    tests/test_plane.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
