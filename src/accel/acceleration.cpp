@@ -1,13 +1,30 @@
-// src/accel/acceleration.cpp — the build phase. Until the BVH lands, every ray is tested against
-// every primitive (src/accel/brute_force.hpp) and there is nothing to build or report.
+// src/accel/acceleration.cpp — the build phase: the BVH over the scene's bounded primitives.
+//
+// prepare_for_rendering() builds the 8-wide BVH (src/accel/bvh.hpp) over every bounded kind of
+// the compiled scene's tables; unbounded kinds (planes) stay outside and the tracers test them by
+// brute force. The build runs on the caller's thread and in tbb tasks of the caller's arena.
 #include "src/accel/acceleration.hpp"
 
+#include "src/accel/bvh.hpp"
 #include "src/scene/compiled_scene.hpp"
 
 namespace lanecast {
 
-void prepare_for_rendering(CompiledScene&) {}
+void prepare_for_rendering(CompiledScene& scene) {
+    scene.bvh = std::make_shared<const Bvh>(build_bvh(scene.tables));
+}
 
-AccelStats accel_stats(const CompiledScene&) { return {}; }
+AccelStats accel_stats(const CompiledScene& scene) {
+    AccelStats s;
+    if (!scene.bvh) return s;
+    const BvhStats& b = scene.bvh->stats;
+    s.present = true;
+    s.build_seconds = b.build_seconds;
+    s.nodes = b.nodes;
+    s.leaves = b.leaves;
+    s.primitives = b.primitives;
+    s.memory_bytes = b.memory_bytes;
+    return s;
+}
 
 }  // namespace lanecast

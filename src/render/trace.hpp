@@ -7,23 +7,37 @@
 #pragma once
 
 #include "soa/rays.hpp"
+#include "src/accel/traverse.hpp"
 #include "src/scene/compiled_scene.hpp"
 
 #include <cstdint>
 
 namespace lanecast {
 
+//
+// With a BVH (scene.bvh, built by prepare_for_rendering), bounded kinds are found through it and
+// unbounded kinds (planes) by brute force; without one, everything by brute force. `mode` picks
+// the SIMD backend's BVH traversal (src/accel/traverse.hpp); the defaults were chosen by
+// measurement on WORKLOADS.md's W1-W4 (bench/bench_bvh.cpp): 8-ray packets for closest hits of
+// coherent rays, one ray against wide nodes for any-hit shadow rays. The scalar backend always
+// runs one ray at a time; every mode returns identical hits.
+inline constexpr Traversal kClosestTraversal = Traversal::packet;
+inline constexpr Traversal kOccludedTraversal = Traversal::single;
+
 template <class V>
-void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits) noexcept;
+void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits,
+                   Traversal mode = kClosestTraversal) noexcept;
 
 // occluded[i] = 1 where ray i is blocked in [t_min, t_max], else 0 (inactive rays: 0).
 template <class V>
-void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded) noexcept;
+void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded,
+                    Traversal mode = kOccludedTraversal) noexcept;
 
-extern template void trace_closest<float>(const CompiledScene&, const RaySoA&, HitSoA&) noexcept;
-extern template void trace_closest<simd::floatv>(const CompiledScene&, const RaySoA&, HitSoA&) noexcept;
-extern template void trace_occluded<float>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&) noexcept;
+extern template void trace_closest<float>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
+extern template void trace_closest<simd::floatv>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
+extern template void trace_occluded<float>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
+                                           Traversal) noexcept;
 extern template void trace_occluded<simd::floatv>(const CompiledScene&, const RaySoA&,
-                                                  AlignedVector<std::int32_t>&) noexcept;
+                                                  AlignedVector<std::int32_t>&, Traversal) noexcept;
 
 }  // namespace lanecast

@@ -10,10 +10,13 @@
 #include "src/geometry/registry.hpp"
 #include "src/scene/effects.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace lanecast {
+
+struct Bvh;  // src/accel/bvh.hpp
 
 // Pinhole camera, WORKLOADS.md's definition: eye, target, up, vertical field of view.
 struct CameraSpec {
@@ -38,6 +41,9 @@ struct CompiledScene {
     // shadow_offset * (max |p_i| + scale), a distance relative to the coordinates' magnitude
     // (their rounding error), not a fixed epsilon; see src/render/spawn.hpp.
     float shadow_offset = 1.0e-5f;
+    // The BVH over the bounded primitives, built by prepare_for_rendering() (src/accel/
+    // acceleration.hpp); null until then, and the tracers fall back to brute force.
+    std::shared_ptr<const Bvh> bvh;
 };
 
 }  // namespace lanecast
