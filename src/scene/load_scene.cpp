@@ -22,7 +22,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -192,6 +191,8 @@ public:
     double number(const Node& n) const {
         if (!n->isNumeric()) fail(n, "expected a number, got " + std::string(type_name(*n)));
         const double v = n->asDouble();
+        // JsonCpp already refuses NaN, Infinity and 1e999 (allowSpecialFloats is off); this keeps
+        // the guarantee independent of the reader's settings.
         if (!std::isfinite(v)) fail(n, "number is not finite: " + literal(n));
         if (std::abs(v) > kFloatMax) fail(n, "number " + literal(n) + " is outside the 32-bit float range");
         return v;
@@ -282,7 +283,7 @@ std::vector<std::pair<std::string, Node>> members_in_file_order(const Node& obje
 // An object node whose keys have been checked against the keys its parser accepts.
 class Fields {
 public:
-    Fields(const Walker& w, const Node& node, std::initializer_list<std::string_view> accepted, const char* what)
+    Fields(const Walker& w, const Node& node, const std::vector<std::string_view>& accepted, const char* what)
         : w_(w), node_(node) {
         if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
         check_keys(accepted);
@@ -290,8 +291,6 @@ public:
 
     const Walker& walker() const noexcept { return w_; }
     const Node& node() const noexcept { return node_; }
-
-    bool has(std::string_view key) const { return node_->isMember(key.data(), key.data() + key.size()); }
 
     std::optional<Node> find(std::string_view key) const {
         const Json::Value* v = node_->find(key.data(), key.data() + key.size());
@@ -303,21 +302,13 @@ public:
         w_.fail(node_, "missing required key '" + std::string(key) + "'");
     }
 
-    double number_or(std::string_view key, double fallback) const {
-        auto n = find(key);
-        return n ? w_.number(*n) : fallback;
-    }
-    Vec3d vec3_or(std::string_view key, Vec3d fallback) const {
-        auto n = find(key);
-        return n ? w_.vec3(*n) : fallback;
-    }
     Vec3d color_or(std::string_view key, Vec3d fallback) const {
         auto n = find(key);
         return n ? w_.color(*n) : fallback;
     }
 
 private:
-    void check_keys(std::initializer_list<std::string_view> accepted) const {
+    void check_keys(const std::vector<std::string_view>& accepted) const {
         for (const auto& [key, member] : members_in_file_order(node_)) {
             if (std::find(accepted.begin(), accepted.end(), key) != accepted.end()) continue;
             std::string hint = suggestion(key, accepted);
@@ -383,13 +374,13 @@ Shape parse_triangles(const Fields& f) {
     return m;
 }
 
-struct ObjectType {
-    std::string_view name;
-    std::initializer_list<std::string_view> keys;  // every key the object accepts
+struct ObjectParser {
+    std::string_view name;                // the "type" value
+    std::vector<std::string_view> keys;   // every key the object accepts
     Shape (*parse)(const Fields&);
 };
 
-const ObjectType kObjectTypes[] = {
+const ObjectParser kObjectTypes[] = {
     {"sphere", {"type", "material", "center", "radius"}, parse_sphere},
     {"plane", {"type", "material", "point", "normal"}, parse_plane},
     {"triangle", {"type", "material", "vertices"}, parse_triangle},
@@ -431,20 +422,20 @@ void parse_spot(const Fields& f, LightDesc& l) {
 
 void parse_headlight(const Fields& f, LightDesc& l) { parse_cone(f, l); }
 
-struct LightType {
-    std::string_view name;
-    scene::LightType type;
-    std::initializer_list<std::string_view> keys;
+struct LightParser {
+    std::string_view name;                // the "type" value
+    LightType type;
+    std::vector<std::string_view> keys;   // every key the light accepts
     void (*parse)(const Fields&, LightDesc&);
 };
 
-const LightType kLightTypes[] = {
-    {"point", scene::LightType::point, {"type", "color", "intensity", "shadows", "position"}, parse_point},
-    {"directional", scene::LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
+const LightParser kLightTypes[] = {
+    {"point", LightType::point, {"type", "color", "intensity", "shadows", "position"}, parse_point},
+    {"directional", LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
      parse_directional},
-    {"spot", scene::LightType::spot,
+    {"spot", LightType::spot,
      {"type", "color", "intensity", "shadows", "position", "direction", "target", "cone_angle", "falloff"}, parse_spot},
-    {"headlight", scene::LightType::headlight, {"type", "color", "intensity", "shadows", "cone_angle", "falloff"},
+    {"headlight", LightType::headlight, {"type", "color", "intensity", "shadows", "cone_angle", "falloff"},
      parse_headlight},
 };
 
@@ -456,7 +447,7 @@ const auto& lookup_type(const Walker& w, const Node& node, const Table& table, c
     if (t == nullptr) {
         // A misspelt "type" is reported as such, not as a missing key.
         for (const auto& [key, member] : members_in_file_order(node))
-            if (!suggestion(key, std::initializer_list<std::string_view>{"type"}).empty())
+            if (!suggestion(key, std::vector<std::string_view>{"type"}).empty())
                 w.fail_at(w.key_offset(*member), member.path, "unknown key '" + key + "', did you mean 'type'?");
         w.fail(node, std::string("missing required key 'type' of the ") + what);
     }
@@ -490,7 +481,7 @@ MaterialDesc parse_material(const Walker& w, const std::string& name, const Node
 }
 
 LightDesc parse_light(const Walker& w, const Node& node) {
-    const LightType& type = lookup_type(w, node, kLightTypes, "light");
+    const LightParser& type = lookup_type(w, node, kLightTypes, "light");
     const Fields f(w, node, type.keys, "a light");
     LightDesc l;
     l.type = type.type;
@@ -503,7 +494,7 @@ LightDesc parse_light(const Walker& w, const Node& node) {
 }
 
 ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<MaterialDesc>& materials) {
-    const ObjectType& type = lookup_type(w, node, kObjectTypes, "object");
+    const ObjectParser& type = lookup_type(w, node, kObjectTypes, "object");
     const Fields f(w, node, type.keys, "an object");
     ObjectDesc o;
     o.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
