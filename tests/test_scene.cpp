@@ -18,6 +18,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 using namespace lanecast;
@@ -389,4 +390,13 @@ TEST_CASE("load_scene: the examples of docs/scene-format.md and scenes/examples 
         ++files;
     }
     CHECK(files >= 1);
+}
+
+TEST_CASE("compile: a Description built in code with a dangling reference is refused") {
+    Description d = parse_scene(kFullScene, "full.json");
+    d.objects[0].material = 7;
+    CHECK_THROWS_AS(compile(d), std::out_of_range);
+    d = parse_scene(kFullScene, "full.json");
+    std::get<MeshDesc>(d.objects[3].shape).faces[0][1] = 4;
+    CHECK_THROWS_AS(compile(d), std::out_of_range);
 }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace lanecast::scene {
@@ -172,9 +174,27 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     return e;
 }
 
+// The invariants compile relies on, for Descriptions built in code rather than by load_scene
+// (generators, benchmarks): references must be in range. Values are not re-validated.
+void check_references(const Description& d) {
+    for (const ObjectDesc& o : d.objects) {
+        if (o.material < 0 || static_cast<std::size_t>(o.material) >= d.materials.size())
+            throw std::out_of_range("scene::compile: object " + o.where.path + " has material index " +
+                                    std::to_string(o.material) + " but the scene has " +
+                                    std::to_string(d.materials.size()) + " materials");
+        if (const auto* m = std::get_if<MeshDesc>(&o.shape))
+            for (const auto& f : m->faces)
+                for (std::int32_t i : f)
+                    if (i < 0 || static_cast<std::size_t>(i) >= m->vertices.size())
+                        throw std::out_of_range("scene::compile: face index " + std::to_string(i) +
+                                                " out of range in object " + o.where.path);
+    }
+}
+
 }  // namespace
 
 CompiledScene compile(const Description& d) {
+    check_references(d);
     CompiledScene s;
     s.name = d.name;
     s.width = d.image.width;

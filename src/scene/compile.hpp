@@ -10,6 +10,8 @@
 
 namespace lanecast::scene {
 
+// `description` is expected to satisfy the invariants load_scene guarantees (description.hpp);
+// for one built in code, out-of-range material or face indices throw std::out_of_range.
 CompiledScene compile(const Description& description);
 
 }  // namespace lanecast::scene
