@@ -1,0 +1,66 @@
+// bench/bench_frames.cpp — whole-frame throughput: W1's primary rays and the showcase render.
+//
+// Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
+// thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
+// WORKLOADS.md times them: fill the ray SoA per 8x8 tile, trace, store t/prim/normal), all rays
+// (primary + shadow) for the showcase render.
+#include "src/accel/acceleration.hpp"
+#include "src/render/render_image.hpp"
+#include "src/render/trace_workload.hpp"
+#include "src/scene/compile.hpp"
+#include "src/scene/load_scene.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+using namespace lanecast;
+
+namespace {
+
+CompiledScene load(const char* relative) {
+    CompiledScene s = scene::compile(scene::load_scene(std::string(LANECAST_SOURCE_DIR) + "/" + relative));
+    prepare_for_rendering(s);
+    return s;
+}
+
+template <Backend B>
+void BM_TraceW1Primary(benchmark::State& state) {
+    static const CompiledScene scene = load("scenes/bench/w1-sphere-grid.json");
+    TraceOptions o;
+    o.backend = B;
+    o.repeat = 1;
+    std::uint64_t rays = 0;
+    for (auto _ : state) {
+        const TraceResult r = trace_workload(scene, o);
+        benchmark::DoNotOptimize(r.sum_t);
+        rays += r.rays;
+        state.SetIterationTime(r.seconds.front());
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(rays));
+}
+
+template <Backend B>
+void BM_RenderShowcase(benchmark::State& state) {
+    static const CompiledScene scene = load("scenes/showcase.json");
+    RenderOptions o;
+    o.backend = B;
+    o.threads = 1;
+    Framebuffer fb;
+    std::uint64_t rays = 0;
+    for (auto _ : state) {
+        rays += render_image(scene, o, fb).total();
+        benchmark::DoNotOptimize(fb.rgb.data());
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(rays));
+}
+
+}  // namespace
+
+// W1: the timed region is the tracing itself (the rays' set-up is outside, as for Embree).
+BENCHMARK_TEMPLATE(BM_TraceW1Primary, Backend::scalar)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_TraceW1Primary, Backend::simd)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderShowcase, Backend::scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderShowcase, Backend::simd)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
