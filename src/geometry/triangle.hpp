@@ -36,6 +36,8 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 
+#include <limits>
+
 namespace lanecast {
 
 // a*b - c*d with Kahan's fma algorithm: w = c*d, e = w - c*d (exact, fma), f = round(a*b - w),
@@ -80,7 +82,11 @@ inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
     p.y1 = (after_y && !flip) || (next_y && flip);
     p.z0 = z0;
     p.z1 = z1;
-    p.sz = V(1) / dz;
+    // A non-finite direction component would give sz = 0 (1/Inf) and a bogus hit at t = 0:
+    // such rays get sz = NaN, so every t is NaN and nothing is accepted.
+    const simd::mask_t<V> finite_dir =
+        simd::is_finite(ray.dir.x) && simd::is_finite(ray.dir.y) && simd::is_finite(ray.dir.z);
+    p.sz = simd::select(finite_dir, V(1) / dz, V(std::numeric_limits<simd::scalar_t<V>>::quiet_NaN()));
     p.sx = pick_axis(ray.dir, p.x0, p.x1) * p.sz;
     p.sy = pick_axis(ray.dir, p.y0, p.y1) * p.sz;
     return p;
