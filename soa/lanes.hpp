@@ -266,9 +266,13 @@ inline void store_unaligned(scalar_t<V>* p, const V& v) noexcept {
 }
 
 // Gather base[index] per lane. Every lane's index must be valid (inactive lanes use 0).
+// (xsimd 8.1's batch::gather is a lane-by-lane loop on AVX2; the vpgatherdd/vgatherdps
+// instructions are used directly for the 8-lane types.)
 template <class V>
 inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
-    if constexpr (is_simd_v<V>) {
+    if constexpr (std::is_same_v<V, floatv>) {
+        return floatv(_mm256_i32gather_ps(base, index, 4));
+    } else if constexpr (is_simd_v<V>) {
         return V::gather(base, index);
     } else {
         return base[index];
@@ -279,7 +283,7 @@ inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
 template <class V>
 inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index) noexcept {
     if constexpr (std::is_same_v<V, floatv>) {
-        return intv::gather(base, index);
+        return intv(_mm256_i32gather_epi32(base, index, 4));
     } else {
         static_assert(!is_simd_v<V>, "integer columns are gathered for float and floatv lanes");
         return base[index];
