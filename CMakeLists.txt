@@ -85,6 +85,7 @@ if(LANECAST_BUILD_TESTS)
   set(LANECAST_TEST_SOURCES
     tests/main.cpp
     tests/test_quadric.cpp
+    tests/test_torus.cpp
     tests/test_scene.cpp
     tests/test_bvh.cpp
     tests/test_sphere.cpp

@@ -9,6 +9,7 @@
 #include "src/geometry/plane.hpp"
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/sphere.hpp"
+#include "src/geometry/torus.hpp"
 #include "src/geometry/triangle.hpp"
 
 #include <cstdint>
@@ -25,7 +26,7 @@ struct KindList {
 
 // Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
 // end so existing ids (and statistics) stay stable.
-using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind>;
+using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {
