@@ -33,6 +33,7 @@ set_property(TARGET OpenImageIO::OpenImageIO PROPERTY INTERFACE_INCLUDE_DIRECTOR
 find_package(jsoncpp REQUIRED CONFIG)
 find_package(TBB REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+find_package(assimp REQUIRED CONFIG)  # mesh import (src/io/mesh_import.cpp)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
 add_library(lanecast_options INTERFACE)
@@ -54,6 +55,7 @@ set(LANECAST_SOURCES
   src/scene/compile.cpp
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
+  src/io/mesh_import.cpp
   src/render/camera.cpp
   src/render/trace.cpp
   src/render/trace_workload.cpp
@@ -67,6 +69,20 @@ add_library(lanecast::lanecast ALIAS lanecast)
 target_link_libraries(lanecast
   PUBLIC lanecast::soa TBB::tbb
   PRIVATE OpenImageIO::OpenImageIO JsonCpp::JsonCpp)
+target_link_libraries(lanecast PRIVATE assimp::assimp)
+
+# ---- generated benchmark scenes (WORKLOADS.md W2, W3) into the build tree: scenes/bench/ ----
+add_executable(make_workloads scenes/generators/make_workloads.cpp scenes/generators/workload_geometry.cpp)
+target_link_libraries(make_workloads PRIVATE lanecast::soa)
+set(LANECAST_WORKLOAD_DIR ${PROJECT_BINARY_DIR}/scenes/bench)
+add_custom_command(
+  OUTPUT ${LANECAST_WORKLOAD_DIR}/w2-random-spheres-64k.json ${LANECAST_WORKLOAD_DIR}/w3-icosphere.ply
+         ${LANECAST_WORKLOAD_DIR}/w3-icosphere-1.3M.json
+  COMMAND make_workloads ${LANECAST_WORKLOAD_DIR}
+  DEPENDS make_workloads
+  COMMENT "Generating the W2 and W3 benchmark scenes")
+add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random-spheres-64k.json
+  ${LANECAST_WORKLOAD_DIR}/w3-icosphere.ply ${LANECAST_WORKLOAD_DIR}/w3-icosphere-1.3M.json)
 
 # ---- the command-line renderer --------------------------------------------------------------
 set(LANECAST_CLI_SOURCES

@@ -12,6 +12,8 @@
 // parser function and one table row here, plus its Description struct and its compile step.
 #include "src/scene/load_scene.hpp"
 
+#include "src/io/mesh_import.hpp"
+
 #include <json/json.h>
 
 #include <algorithm>
@@ -155,6 +157,9 @@ public:
     [[noreturn]] void fail(const Node& n, const std::string& message) const {
         fail_at(static_cast<std::size_t>(n->getOffsetStart()), n.path, message);
     }
+    // The scene file's name as given to load_scene / parse_scene (relative paths in the file
+    // are relative to its directory).
+    const std::string& source_name() const noexcept { return src_.name(); }
 
     // The source text of a value (numbers are quoted as written: "got -1", not "got -1.000000").
     std::string literal(const Node& n) const {
@@ -374,6 +379,29 @@ Shape parse_triangles(const Fields& f) {
     return m;
 }
 
+// {"type": "mesh", "file": "..."}: a triangle mesh file read with assimp (src/io/mesh_import.hpp),
+// the path relative to the scene file's directory. A missing or unreadable file is reported at
+// the "file" value.
+Shape parse_mesh(const Fields& f) {
+    const Walker& w = f.walker();
+    const Node file = f.get("file");
+    const std::string name = w.string(file);
+    if (name.empty()) w.fail(file, "the mesh file name is empty");
+    std::filesystem::path path(name);
+    if (path.is_relative()) path = std::filesystem::path(w.source_name()).parent_path() / path;
+    TriangleMesh mesh;
+    try {
+        mesh = import_mesh(path.string());
+    } catch (const MeshImportError& e) {
+        w.fail(file, "cannot load mesh '" + name + "': " + e.what());
+    }
+    MeshDesc m;
+    m.vertices.reserve(mesh.vertices.size());
+    for (const Vec3<float>& v : mesh.vertices) m.vertices.push_back({v.x, v.y, v.z});
+    m.faces = std::move(mesh.faces);
+    return m;
+}
+
 struct ObjectParser {
     std::string_view name;                // the "type" value
     std::vector<std::string_view> keys;   // every key the object accepts
@@ -385,6 +413,7 @@ const ObjectParser kObjectTypes[] = {
     {"plane", {"type", "material", "point", "normal"}, parse_plane},
     {"triangle", {"type", "material", "vertices"}, parse_triangle},
     {"triangles", {"type", "material", "vertices", "faces"}, parse_triangles},
+    {"mesh", {"type", "material", "file"}, parse_mesh},
 };
 
 // ---- lights ---------------------------------------------------------------------------------

@@ -1,0 +1,82 @@
+// src/io/mesh_import.cpp — assimp scene graph -> one world-space triangle list (see the header).
+#include "src/io/mesh_import.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <array>
+#include <filesystem>
+
+namespace lanecast {
+namespace {
+
+// Row-major 3x4 affine matrix in double (assimp's aiMatrix4x4 is row-major: a1..a4 is row 0).
+using Matrix = std::array<std::array<double, 4>, 3>;
+
+Matrix identity() {
+    return {{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+}
+
+Matrix to_matrix(const aiMatrix4x4& m) {
+    return {{{m.a1, m.a2, m.a3, m.a4}, {m.b1, m.b2, m.b3, m.b4}, {m.c1, m.c2, m.c3, m.c4}}};
+}
+
+// a x b for affine matrices (bottom row 0 0 0 1), sums left to right.
+Matrix multiply(const Matrix& a, const Matrix& b) {
+    Matrix r{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+            if (j == 3) s += a[i][3];
+            r[i][j] = s;
+        }
+    return r;
+}
+
+Vec3<float> transform(const Matrix& m, const aiVector3D& p) {
+    const double x = p.x, y = p.y, z = p.z;
+    return {static_cast<float>(m[0][0] * x + m[0][1] * y + m[0][2] * z + m[0][3]),
+            static_cast<float>(m[1][0] * x + m[1][1] * y + m[1][2] * z + m[1][3]),
+            static_cast<float>(m[2][0] * x + m[2][1] * y + m[2][2] * z + m[2][3])};
+}
+
+void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent, TriangleMesh& out) {
+    const Matrix world = multiply(parent, to_matrix(node.mTransformation));
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+        const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+        const auto base = static_cast<std::int32_t>(out.vertices.size());
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) out.vertices.push_back(transform(world, mesh.mVertices[v]));
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+            const aiFace& face = mesh.mFaces[f];
+            if (face.mNumIndices != 3) {
+                ++out.skipped_faces;
+                continue;
+            }
+            out.faces.push_back({base + static_cast<std::int32_t>(face.mIndices[0]),
+                                 base + static_cast<std::int32_t>(face.mIndices[1]),
+                                 base + static_cast<std::int32_t>(face.mIndices[2])});
+        }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], world, out);
+}
+
+}  // namespace
+
+TriangleMesh import_mesh(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError("no such mesh file");
+    Assimp::Importer importer;
+    // Only polygons are split into triangles (fans, in order); triangles pass unchanged, nothing is
+    // welded, sorted or removed, so primitive ids follow the file.
+    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+    if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+        throw MeshImportError(std::string("cannot read mesh: ") + importer.GetErrorString());
+    }
+    TriangleMesh mesh;
+    append_node(*scene, *scene->mRootNode, identity(), mesh);
+    if (mesh.faces.empty()) throw MeshImportError("the mesh file holds no triangles");
+    return mesh;
+}
+
+}  // namespace lanecast
