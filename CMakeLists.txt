@@ -107,6 +107,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_triangle.cpp
+    tests/test_phong.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
