@@ -108,6 +108,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_plane.cpp
     tests/test_triangle.cpp
     tests/test_phong.cpp
+    tests/test_lights.cpp
+    tests/test_lanes.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)

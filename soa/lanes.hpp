@@ -316,18 +316,22 @@ inline void store_index(std::int32_t* p, const index_t<V>& v) noexcept {
 // (0, 1, ..., width-1): lane numbers, for masks built from counts.
 template <class V>
 inline V lane_sequence() noexcept {
+    // xsimd 8.1 has no 8-value batch constructor on fma3<avx2>: load the lanes from memory.
     if constexpr (std::is_same_v<V, floatv>) {
-        return floatv(0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f);
+        alignas(32) static constexpr float kLanes[8] = {0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f};
+        return floatv::load_aligned(kLanes);
     } else if constexpr (std::is_same_v<V, doublev>) {
-        return doublev(0.0, 1.0, 2.0, 3.0);
+        alignas(32) static constexpr double kLanes[4] = {0.0, 1.0, 2.0, 3.0};
+        return doublev::load_aligned(kLanes);
     } else {
         return V(0);
     }
 }
 
-// Lane i of a value (tests, statistics and checksums only: one spill per call).
+// Lane i of a value (tests, statistics and checksums only: one spill per call). The deduced
+// return type keeps lane_traits out of overload resolution, so masks reach the overloads below.
 template <class V>
-inline scalar_t<V> get(const V& v, std::size_t i) noexcept {
+inline auto get(const V& v, std::size_t i) noexcept {
     if constexpr (is_simd_v<V>) {
         return v.get(i);
     } else {

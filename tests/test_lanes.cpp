@@ -1,0 +1,178 @@
+// tests/test_lanes.cpp — the lane vocabulary of soa/lanes.hpp: every operation a kernel relies on
+// gives the same bits in the scalar float instantiation and in each floatv lane (min/max with
+// NaN and signed zeros, select, fma's single rounding, sqrt, abs, copysign, is_finite), plus the
+// mask helpers (any/all/none/count/bits), gathers and index lanes, and the exact bit-level helpers
+// split_exponent / pow2_int / round_even.
+#include "soa/lanes.hpp"
+#include "tests/oracle.hpp"
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using namespace lanecast;
+using namespace lanecast::test;
+using simd::floatv;
+
+namespace {
+
+// Values where std::min/max, minps/maxps and naive code disagree.
+const std::vector<float>& edge_values() {
+    static const std::vector<float> v{0.0f, -0.0f, 1.0f, -1.0f, kInf, -kInf, kNaN, -kNaN,
+                                      std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::max()};
+    return v;
+}
+
+// Same bits, or both NaN. Which NaN an arithmetic operation returns when both operands are NaN
+// (x86 keeps the first operand's) is not part of the contract: the compiler may commute a + b and
+// a * b. Selects, min and max move operands and are compared strictly.
+bool same_value(float a, float b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); }
+
+// Applies a binary op to all pairs of values: lanes of a floatv against the float oracle.
+template <class Op>
+std::size_t count_binary_mismatches(const std::vector<float>& values, Op&& op, bool strict = false) {
+    std::size_t bad = 0;
+    for (const float a : values) {
+        alignas(32) std::array<float, simd::kWidth> bs{};
+        for (std::size_t start = 0; start < values.size(); start += simd::kWidth) {
+            for (std::size_t k = 0; k < simd::kWidth; ++k) bs[k] = values[(start + k) % values.size()];
+            const floatv r = op(floatv(a), floatv::load_aligned(bs.data()));
+            for (std::size_t k = 0; k < simd::kWidth; ++k) {
+                const float expect = op(a, bs[k]);
+                bad += strict ? !same_bits(r.get(k), expect) : !same_value(r.get(k), expect);
+            }
+        }
+    }
+    return bad;
+}
+
+}  // namespace
+
+TEST_CASE("simd::min/max: std semantics for NaN and signed zeros, equal in float and floatv") {
+    // std::min(a, b) = (b < a) ? b : a, std::max(a, b) = (a < b) ? b : a.
+    for (const float a : edge_values())
+        for (const float b : edge_values()) {
+            CHECK(same_bits(simd::min(a, b), std::min(a, b)));
+            CHECK(same_bits(simd::max(a, b), std::max(a, b)));
+        }
+    CHECK(count_binary_mismatches(edge_values(), [](const auto& a, const auto& b) { return simd::min(a, b); }, true) == 0);
+    CHECK(count_binary_mismatches(edge_values(), [](const auto& a, const auto& b) { return simd::max(a, b); }, true) == 0);
+    // The first operand wins ties and NaN in the second position.
+    CHECK(same_bits(simd::min(0.0f, -0.0f), 0.0f));
+    CHECK(same_bits(simd::min(-0.0f, 0.0f), -0.0f));
+    CHECK(simd::max(1.0f, kNaN) == 1.0f);
+    CHECK(std::isnan(simd::max(kNaN, 1.0f)));
+}
+
+TEST_CASE("simd::fma and friends: exactly rounded, equal in float and floatv") {
+    // fma rounds once: (1 + 2^-23)^2 - (1 + 2^-22) = 2^-46 exactly; a separate multiply gives 0.
+    const float a = 1.0f + 0x1p-23f, c = -(1.0f + 0x1p-22f);
+    CHECK(simd::fma(a, a, c) == 0x1p-46f);
+    CHECK(simd::fma(floatv(a), floatv(a), floatv(c)).get(3) == 0x1p-46f);
+    std::vector<float> values = edge_values();
+    Rng rng(51);
+    INFO("seed = 51");
+    for (int i = 0; i < 200; ++i) values.push_back(rng.uniform(-4.0f, 4.0f) * rng.decades(-10.0f, 10.0f));
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::fma(x, y, x); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return x / y; }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::sqrt(x * y); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::copysign(x, y); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::abs(x) - y; }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) {
+              return simd::select(simd::is_finite(x * y), x, y);
+          }, true) == 0);
+}
+
+TEST_CASE("simd::is_finite: false exactly for NaN and +-Inf") {
+    for (const float x : edge_values()) {
+        CHECK(simd::is_finite(x) == std::isfinite(x));
+        CHECK(simd::get(simd::is_finite(floatv(x)), 5) == std::isfinite(x));
+    }
+}
+
+TEST_CASE("simd::select, any/all/none, count, bits: per-lane masks") {
+    const floatv seq = simd::lane_sequence<floatv>();
+    const auto m = seq < floatv(3.0f);  // lanes 0, 1, 2
+    CHECK(simd::count(m) == 3);
+    CHECK(simd::bits(m) == 0b111u);
+    CHECK(simd::any(m));
+    CHECK(!simd::all(m));
+    CHECK(!simd::none(m));
+    CHECK(simd::none(seq < floatv(0.0f)));
+    CHECK(simd::all(seq < floatv(8.0f)));
+    const floatv s = simd::select(m, floatv(1.0f), floatv(-1.0f));
+    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(s.get(k) == (k < 3 ? 1.0f : -1.0f));
+    // Index lanes follow a float mask of the same width.
+    const simd::intv picked = simd::select(m, simd::index_of<floatv>(7), simd::index_of<floatv>(-1));
+    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(picked.get(k) == (k < 3 ? 7 : -1));
+    CHECK(simd::count(true) == 1);
+    CHECK(simd::bits(false) == 0u);
+    CHECK(simd::select(true, 2.0f, 3.0f) == 2.0f);
+    CHECK(simd::get(simd::mask_of<floatv>(true), 6));
+}
+
+TEST_CASE("simd::gather and index lanes: lane k reads base[index[k]]") {
+    AlignedVector<float> base(64);
+    for (std::size_t i = 0; i < base.size(); ++i) base[i] = static_cast<float>(i) * 0.5f - 3.0f;
+    alignas(32) const std::int32_t idx[simd::kWidth] = {63, 0, 5, 5, 17, 1, 40, 2};
+    const simd::intv iv = simd::load_index<floatv>(idx);
+    const floatv g = simd::gather<floatv>(base.data(), iv);
+    for (std::size_t k = 0; k < simd::kWidth; ++k) {
+        CHECK(same_bits(g.get(k), base[static_cast<std::size_t>(idx[k])]));
+        CHECK(same_bits(g.get(k), simd::gather<float>(base.data(), idx[k])));
+    }
+    alignas(32) std::int32_t back[simd::kWidth] = {};
+    simd::store_index<floatv>(back, iv);
+    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(back[k] == idx[k]);
+}
+
+TEST_CASE("simd::split_exponent / pow2_int / round_even: exact, equal in float and floatv") {
+    Rng rng(52);
+    INFO("seed = 52");
+    std::size_t bad = 0, bad_lanes = 0;
+    for (int i = 0; i < 20'000; ++i) {
+        // Normal positive floats over the whole exponent range.
+        const float x = std::ldexp(1.0f + rng.uniform(), static_cast<int>(rng.below(252)) - 126);
+        float m = 0;
+        const float e = simd::split_exponent(x, m);
+        bad += !(m >= 1.0f && m < 2.0f && e == std::floor(e) && m * simd::pow2_int(e) == x);
+        floatv mv;
+        const floatv ev = simd::split_exponent(floatv(x), mv);
+        bad_lanes += !(same_bits(mv.get(2), m) && same_bits(ev.get(2), e));
+        const floatv p = simd::pow2_int(ev);
+        bad_lanes += !same_bits(p.get(7), simd::pow2_int(e));
+    }
+    CHECK(bad == 0);
+    CHECK(bad_lanes == 0);
+    // The ends of the exponent range.
+    CHECK(simd::pow2_int(-126.0f) == std::numeric_limits<float>::min());
+    CHECK(simd::pow2_int(127.0f) == 0x1p127f);
+    CHECK(simd::pow2_int(0.0) == 1.0);
+    double md = 0;
+    CHECK(simd::split_exponent(0.75, md) == -1.0);
+    CHECK(md == 1.5);
+    // round_even: ties to even, signed zero kept, equal in both instantiations.
+    const std::vector<float> r{0.5f, 1.5f, 2.5f, -0.5f, -1.5f, -2.5f, 0.49999997f, -0.0f, 3.7f, -3.7f, 8388609.0f};
+    const float expect[] = {0.0f, 2.0f, 2.0f, -0.0f, -2.0f, -2.0f, 0.0f, -0.0f, 4.0f, -4.0f, 8388609.0f};
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        CHECK(same_bits(simd::round_even(r[i]), expect[i]));
+        CHECK(same_bits(simd::round_even(floatv(r[i])).get(1), expect[i]));
+    }
+}
+
+TEST_CASE("simd::load/store: aligned packets and scalars see the same column") {
+    AlignedVector<float> col(padded_size(13));
+    for (std::size_t i = 0; i < col.size(); ++i) col[i] = static_cast<float>(i * i);
+    const floatv v = simd::load<floatv>(&col[8]);
+    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(v.get(k) == simd::load<float>(&col[8 + k]));
+    AlignedVector<float> out(padded_size(13));
+    simd::store<floatv>(&out[8], v);
+    simd::store<float>(&out[0], 42.0f);
+    CHECK(out[0] == 42.0f);
+    CHECK(out[15] == col[15]);
+    CHECK(simd::get(simd::lane_sequence<simd::doublev>(), 3) == 3.0);
+    CHECK(simd::cpu_supported());
+}
