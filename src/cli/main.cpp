@@ -15,6 +15,7 @@
 #include "src/version.hpp"
 
 #include <CLI/CLI.hpp>
+#include <oneapi/tbb/global_control.h>
 
 #include <chrono>
 #include <cstdio>
@@ -39,7 +40,13 @@ struct CommonOptions {
     std::string stats_json;
     bool stats = false;
     bool quiet = false;
+    std::string accuracy;  // --accuracy SPEC (src/accuracy/policy.hpp); empty: the scene's setting
 };
+
+// --accuracy: a mode replaces the scene's setting, bare knob=value items apply on top of it.
+void apply_accuracy(lc::CompiledScene& scene, const std::string& spec) {
+    if (!spec.empty()) scene.accuracy = lc::parse_accuracy(spec, scene.accuracy);
+}
 
 // Loaded and compiled scene, with the phase timings.
 struct Prepared {
@@ -137,11 +144,15 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     check_writable_dir(output, "image");
     check_writable_dir(o.stats_json, "statistics file");
 
-    Prepared p = prepare(o.scene, width, height);
-    lc::Framebuffer fb;
     lc::RenderOptions ro;
     ro.backend = parse_backend(o.backend);
     ro.threads = o.threads > 0 ? o.threads : lc::default_thread_count();
+    // --threads bounds every thread of the process, not only the render's task arena.
+    const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
+                                                   static_cast<std::size_t>(ro.threads));
+    Prepared p = prepare(o.scene, width, height);
+    apply_accuracy(p.scene, o.accuracy);
+    lc::Framebuffer fb;
     Progress progress(!o.quiet);
     ro.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
     const auto t_render = Clock::now();
@@ -173,11 +184,14 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
 int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int width, int height) {
     const auto t_start = Clock::now();
     check_writable_dir(o.stats_json, "statistics file");
-    Prepared p = prepare(o.scene, width, height);
     lc::TraceOptions to;
     to.backend = parse_backend(o.backend);
     to.rays = kind == "shadow" ? lc::TraceRays::shadow : lc::TraceRays::primary;
     to.threads = o.threads > 0 ? o.threads : 1;
+    const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
+                                                   static_cast<std::size_t>(to.threads));
+    Prepared p = prepare(o.scene, width, height);
+    apply_accuracy(p.scene, o.accuracy);
     to.repeat = repeat;
     const lc::TraceResult r = lc::trace_workload(p.scene, to);
 
@@ -263,6 +277,16 @@ int main(int argc, char** argv) {
             ->check(CLI::Range(0, 1024));
         sub->add_option("--backend", common.backend, "simd (8 lanes) or scalar (the same kernels on float)")
             ->check(CLI::IsMember({"simd", "scalar"}));
+        sub->add_option("--accuracy", common.accuracy,
+                        "kernel variants: fast|default|robust[,knob=value...] (docs/accuracy/README.md)")
+            ->check([](const std::string& spec) {
+                try {
+                    lc::parse_accuracy(spec);
+                    return std::string();
+                } catch (const std::invalid_argument& e) {
+                    return std::string(e.what());
+                }
+            });
         sub->add_flag("--stats", common.stats, "print a summary of the statistics");
         sub->add_option("--stats-json", common.stats_json, "write the statistics as JSON to FILE");
         sub->add_flag("--quiet,-q", common.quiet, "print nothing but errors");
