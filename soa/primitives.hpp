@@ -109,27 +109,39 @@ struct QuadricSoA {
     }
 };
 
-// A quadric clipped by a (possibly transformed) box: only the surface points p with
-// |clip_r(p - center)| <= 1 for the three rows r remain, clip_r(v) = r.x v.x + r.y v.y + r.z v.z + r.w
-// (the box mapped to [-1, 1]^3). Bounded: `bound_*` is a world-space box around what remains.
-struct ClippedQuadricSoA : QuadricSoA {
-    AlignedVector<float> clip_0x, clip_0y, clip_0z, clip_0w;
-    AlignedVector<float> clip_1x, clip_1y, clip_1z, clip_1w;
-    AlignedVector<float> clip_2x, clip_2y, clip_2z, clip_2w;
+// A closed quadric (an ellipsoid, transformed spheres included): the whole surface is bounded,
+// `bound_*` is its world-space box.
+struct ClosedQuadricSoA : QuadricSoA {
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
 
     void resize(std::size_t n) {
         QuadricSoA::resize(n);
-        resize_columns(n, clip_0x, clip_0y, clip_0z, clip_0w, clip_1x, clip_1y, clip_1z, clip_1w, clip_2x, clip_2y,
-                       clip_2z, clip_2w, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z);
+        resize_columns(n, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z);
     }
-    // clip: three rows of (x, y, z, w); bounds lo, hi in world space.
-    void set_clip(std::size_t i, const float (&m)[12], const Vec3<float>& lo, const Vec3<float>& hi) noexcept {
+    void set_bounds(std::size_t i, const Vec3<float>& lo, const Vec3<float>& hi) noexcept {
+        bound_lo_x[i] = lo.x, bound_lo_y[i] = lo.y, bound_lo_z[i] = lo.z;
+        bound_hi_x[i] = hi.x, bound_hi_y[i] = hi.y, bound_hi_z[i] = hi.z;
+    }
+};
+
+// A quadric clipped by a (possibly transformed) box: only the surface points p with
+// |clip_r(p - center)| <= 1 for the three rows r remain, clip_r(v) = r.x v.x + r.y v.y + r.z v.z + r.w
+// (the box mapped to [-1, 1]^3). Bounded: `bound_*` is a world-space box around what remains.
+struct ClippedQuadricSoA : ClosedQuadricSoA {
+    AlignedVector<float> clip_0x, clip_0y, clip_0z, clip_0w;
+    AlignedVector<float> clip_1x, clip_1y, clip_1z, clip_1w;
+    AlignedVector<float> clip_2x, clip_2y, clip_2z, clip_2w;
+
+    void resize(std::size_t n) {
+        ClosedQuadricSoA::resize(n);
+        resize_columns(n, clip_0x, clip_0y, clip_0z, clip_0w, clip_1x, clip_1y, clip_1z, clip_1w, clip_2x, clip_2y,
+                       clip_2z, clip_2w);
+    }
+    // clip: three rows of (x, y, z, w).
+    void set_clip(std::size_t i, const float (&m)[12]) noexcept {
         clip_0x[i] = m[0], clip_0y[i] = m[1], clip_0z[i] = m[2], clip_0w[i] = m[3];
         clip_1x[i] = m[4], clip_1y[i] = m[5], clip_1z[i] = m[6], clip_1w[i] = m[7];
         clip_2x[i] = m[8], clip_2y[i] = m[9], clip_2z[i] = m[10], clip_2w[i] = m[11];
-        bound_lo_x[i] = lo.x, bound_lo_y[i] = lo.y, bound_lo_z[i] = lo.z;
-        bound_hi_x[i] = hi.x, bound_hi_y[i] = hi.y, bound_hi_z[i] = hi.z;
     }
 };
 

@@ -245,9 +245,10 @@ TEST_CASE("make_quadric: singular or non-finite transforms and bad input are rej
     CHECK_NOTHROW(named(QuadricShape::ellipsoid, {1, 1, 1}, Affine3::scale({1e-6, 1e-6, 1e-6})));
 }
 
-TEST_CASE("ClippedQuadricKind: ellipsoid bounds are tight and conservative") {
+TEST_CASE("ClosedQuadricKind: ellipsoid bounds are tight and conservative") {
     const QuadricPrimitive e = named(QuadricShape::ellipsoid, {2, 1, 0.5}, Affine3::translate({1, 2, 3}));
-    REQUIRE(e.clipped);
+    REQUIRE(e.closed);
+    REQUIRE_FALSE(e.clipped);
     CHECK(e.bounds.lo.x <= -1.0f);
     CHECK(e.bounds.lo.x >= -1.01f);
     CHECK(e.bounds.hi.z >= 3.5f);
@@ -263,16 +264,19 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
     std::uniform_real_distribution<float> u(-1, 1);
     const Affine3 m = then(Affine3::scale({1.5, 0.6, 1.1}), Affine3::rotate({0.3, 1, 0.2}, 25));
     QuadricSoA open;
+    ClosedQuadricSoA closed;
     ClippedQuadricSoA clipped;
     const QuadricShape shapes[] = {QuadricShape::ellipsoid, QuadricShape::cylinder, QuadricShape::cone,
                                    QuadricShape::paraboloid, QuadricShape::hyperbolic_paraboloid,
                                    QuadricShape::hyperboloid, QuadricShape::hyperboloid2};
     open.resize(6);
+    closed.resize(1);
     clipped.resize(7);
     std::size_t oi = 0, ci = 0;
     for (QuadricShape s : shapes) {
         const Affine3 mt = then(m, Affine3::translate({u(rng) * 2, u(rng) * 2, u(rng) * 2}));
         if (s != QuadricShape::ellipsoid) store_quadric(open, oi++, named(s, {0.8, 0.5, 1.1}, mt), 0);
+        else store_closed_quadric(closed, 0, named(s, {0.8, 0.5, 1.1}, mt), 0);
         store_clipped_quadric(clipped, ci++, named(s, {0.8, 0.5, 1.1}, mt, {true, {-1, -1, -1}, {1, 1, 1}}), 0);
     }
     const std::size_t n = 100003;
@@ -299,6 +303,8 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
             ClippedQuadricKind::intersect(clipped, k, 6, rp, hv);
             occ_v = occ_v || ClippedQuadricKind::occluded(clipped, k, rp);
         }
+        ClosedQuadricKind::intersect(closed, 0, 7, rp, hv);
+        occ_v = occ_v || ClosedQuadricKind::occluded(closed, 0, rp);
         const Vec3<simd::floatv> pv = point_at(rp.org, rp.dir, hv.t);
         const Vec3<simd::floatv> nv = QuadricKind::normal(open, hv.prim, pv, hv.u, hv.v);
         for (std::size_t l = 0; l < simd::kWidth && base + l < n; ++l) {
@@ -313,6 +319,8 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
                 ClippedQuadricKind::intersect(clipped, k, 6, rs, hs);
                 occ_s = occ_s || ClippedQuadricKind::occluded(clipped, k, rs);
             }
+            ClosedQuadricKind::intersect(closed, 0, 7, rs, hs);
+            occ_s = occ_s || ClosedQuadricKind::occluded(closed, 0, rs);
             const Vec3<float> ps = point_at(rs.org, rs.dir, hs.t);
             const Vec3<float> ns = QuadricKind::normal(open, hs.prim, ps, hs.u, hs.v);
             const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };

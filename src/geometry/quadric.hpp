@@ -22,10 +22,14 @@
 // only the linear part into the coefficients, then rescale so the largest |coefficient| is 1
 // (float range). A transformed sphere is built as the ellipsoid quadric this way.
 //
-// Kinds: QuadricKind ("quadric", unbounded, tested against every ray like planes) and
-// ClippedQuadricKind ("clipped_quadric", bounded, in the BVH): the surface clipped by a box given
-// in object space (transformed with the object). Named ellipsoids always go to the clipped kind,
-// with a clip box slightly larger than the ellipsoid, so they are bounded and sit in the BVH.
+// Kinds (bounded is a per-kind constant, so the three cases are three kinds over one kernel):
+//   QuadricKind ("quadric"): unbounded, tested against every ray like planes;
+//   ClosedQuadricKind ("closed_quadric"): ellipsoids (and transformed spheres), bounded by their
+//     analytic box, in the BVH, no clip test;
+//   ClippedQuadricKind ("clipped_quadric"): any quadric clipped by a box given in object space
+//     (transformed with the object), bounded by the clipped part, in the BVH.
+// The clip test maps f and d into the box's [-1, 1]^3 frame once per ray and primitive, then
+// each root costs 3 fma and 3 compares.
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -129,12 +133,23 @@ template <class V>
 struct ClipBox {
     V m[12];
 };
+// The ray in clip coordinates: u(t) = uf + t ud.
 template <class V>
-inline simd::mask_t<V> clip_contains(const ClipBox<V>& b, const Vec3<V>& p) noexcept {
-    const V u0 = b.m[0] * p.x + b.m[1] * p.y + b.m[2] * p.z + b.m[3];
-    const V u1 = b.m[4] * p.x + b.m[5] * p.y + b.m[6] * p.z + b.m[7];
-    const V u2 = b.m[8] * p.x + b.m[9] * p.y + b.m[10] * p.z + b.m[11];
-    return (simd::abs(u0) <= V(1.0f)) && (simd::abs(u1) <= V(1.0f)) && (simd::abs(u2) <= V(1.0f));
+struct ClipRay {
+    Vec3<V> uf, ud;
+};
+template <class V>
+inline ClipRay<V> clip_ray(const ClipBox<V>& b, const Vec3<V>& f, const Vec3<V>& d) noexcept {
+    return {{b.m[0] * f.x + b.m[1] * f.y + b.m[2] * f.z + b.m[3], b.m[4] * f.x + b.m[5] * f.y + b.m[6] * f.z + b.m[7],
+             b.m[8] * f.x + b.m[9] * f.y + b.m[10] * f.z + b.m[11]},
+            {b.m[0] * d.x + b.m[1] * d.y + b.m[2] * d.z, b.m[4] * d.x + b.m[5] * d.y + b.m[6] * d.z,
+             b.m[8] * d.x + b.m[9] * d.y + b.m[10] * d.z}};
+}
+template <class V>
+inline simd::mask_t<V> clip_contains(const ClipRay<V>& c, const V& t) noexcept {
+    const V one(1.0f);
+    return (simd::abs(simd::fma(t, c.ud.x, c.uf.x)) <= one) && (simd::abs(simd::fma(t, c.ud.y, c.uf.y)) <= one) &&
+           (simd::abs(simd::fma(t, c.ud.z, c.uf.z)) <= one);
 }
 template <class V>
 inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
@@ -155,8 +170,9 @@ inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<
     r.near_ok = r.near_ok && (r.t_near >= ray.t_min);
     r.far_ok = r.far_ok && (r.t_far >= ray.t_min);
     if constexpr (Clipped) {
-        r.near_ok = r.near_ok && clip_contains(*clip, point_at(f, ray.dir, r.t_near));
-        r.far_ok = r.far_ok && clip_contains(*clip, point_at(f, ray.dir, r.t_far));
+        const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
+        r.near_ok = r.near_ok && clip_contains(c, r.t_near);
+        r.far_ok = r.far_ok && clip_contains(c, r.t_far);
     }
     return r;
 }
@@ -224,6 +240,38 @@ struct QuadricKind {
     }
 };
 
+struct ClosedQuadricKind {
+    using Table = ClosedQuadricSoA;
+    static constexpr const char* name = "closed_quadric";
+    static constexpr bool bounded = true;
+
+    template <class V>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        QuadricKind::intersect(s, i, kind, ray, hit);
+    }
+    template <class V>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return QuadricKind::occluded(s, i, ray);
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,
+                          const V& v) noexcept {
+        return QuadricKind::normal<V>(s, prim, p, u, v);
+    }
+    // The entry/exit interval of the solid (CSG).
+    template <class V>
+    static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return quadric_interval(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i));
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
+        Bounds3f b;
+        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
+        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
+        return b;
+    }
+};
+
 struct ClippedQuadricKind {
     using Table = ClippedQuadricSoA;
     static constexpr const char* name = "clipped_quadric";
@@ -246,12 +294,7 @@ struct ClippedQuadricKind {
                           const V& v) noexcept {
         return QuadricKind::normal<V>(s, prim, p, u, v);
     }
-    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
-        Bounds3f b;
-        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
-        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
-        return b;
-    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return ClosedQuadricKind::bounds(s, i); }
 };
 
 // ---- construction (double, scene compile time) -------------------------------------------------
@@ -320,9 +363,10 @@ inline QuadricForm transform_quadric(const QuadricForm& q, const Affine3& inv) n
 struct QuadricPrimitive {
     Vec3<double> center{0, 0, 0};
     QuadricForm form{};
-    bool clipped = false;
+    bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
+    bool clipped = false;           // ClippedQuadricKind
     std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points
-    Bounds3f bounds;                // world bounds (clipped only)
+    Bounds3f bounds;                // world bounds (closed or clipped only)
 };
 
 // The optional object-space clip box.
@@ -362,18 +406,18 @@ inline QuadricPrimitive make_quadric(QuadricShape shape, const Vec3<double>& rad
     for (double c : out.form) biggest = std::max(biggest, std::fabs(c));
     for (double& c : out.form) c /= biggest;
 
-    // Ellipsoids are closed: clip them by a box 1% larger than themselves so they are bounded.
+    // Ellipsoids are closed: bounded by their own box (below) and never clip-tested.
     const bool ellipsoid = shape == QuadricShape::ellipsoid;
     if (ellipsoid && !clip.enabled) {
-        clip.enabled = true;
-        clip.lo = radii * -1.01;
-        clip.hi = radii * 1.01;
+        out.closed = true;
+        clip.lo = radii * -1.001;  // only for the bounds: 0.1% slack against rounding
+        clip.hi = radii * 1.001;
     }
-    if (!clip.enabled) return out;
-    if (!(clip.lo.x < clip.hi.x && clip.lo.y < clip.hi.y && clip.lo.z < clip.hi.z) ||
-        !std::isfinite(clip.lo.x + clip.lo.y + clip.lo.z + clip.hi.x + clip.hi.y + clip.hi.z))
+    if (!clip.enabled && !ellipsoid) return out;
+    if (clip.enabled && (!(clip.lo.x < clip.hi.x && clip.lo.y < clip.hi.y && clip.lo.z < clip.hi.z) ||
+                         !std::isfinite(clip.lo.x + clip.lo.y + clip.lo.z + clip.hi.x + clip.hi.y + clip.hi.z)))
         throw std::invalid_argument("clip box must be finite with lo < hi on every axis");
-    out.clipped = true;
+    out.clipped = clip.enabled;
     const Vec3<double> mid = (clip.lo + clip.hi) * 0.5, half = (clip.hi - clip.lo) * 0.5;
     const double mids[3] = {mid.x, mid.y, mid.z}, halves[3] = {half.x, half.y, half.z};
     for (int r = 0; r < 3; ++r) {
@@ -423,12 +467,17 @@ inline void store_quadric(QuadricSoA& t, std::size_t i, const QuadricPrimitive& 
     for (std::size_t k = 0; k < 10; ++k) f[k] = static_cast<float>(q.form[k]);
     t.set(i, Vec3<float>{float(q.center.x), float(q.center.y), float(q.center.z)}, f, material);
 }
+inline void store_closed_quadric(ClosedQuadricSoA& t, std::size_t i, const QuadricPrimitive& q,
+                                 std::int32_t material) noexcept {
+    store_quadric(t, i, q, material);
+    t.set_bounds(i, q.bounds.lo, q.bounds.hi);
+}
 inline void store_clipped_quadric(ClippedQuadricSoA& t, std::size_t i, const QuadricPrimitive& q,
                                   std::int32_t material) noexcept {
-    store_quadric(t, i, q, material);
+    store_closed_quadric(t, i, q, material);
     float m[12];
     for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip[k]);
-    t.set_clip(i, m, q.bounds.lo, q.bounds.hi);
+    t.set_clip(i, m);
 }
 
 }  // namespace lanecast

@@ -145,29 +145,40 @@ struct Quartic {
     V d2(const V& x) const noexcept { return (lit<V>(12) * x + lit<V>(6) * c3) * x + V(2) * c2; }
 };
 
-inline constexpr int kCriticalPointSteps = 8;
-inline constexpr int kRootSteps = 10;
+// Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant
+// start plus quadratic convergence reach float precision in a handful of steps (the T-Q2 far-torus
+// test fails with (5, 6) steps, passes with (6, 8)); the double instantiation, the tests' oracle,
+// runs more.
+template <class V>
+inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 11 : 6;
+template <class V>
+inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 12 : 8;
 
-// Safeguarded Newton on fn (returns value and derivative) over [l, r] where the sign of fn
-// changes (f_left, f_right: the end values): start at the secant point, take a Newton step when it
-// stays inside the current bracket, bisect otherwise; a fixed number of steps. Lanes without a
-// sign change return an unspecified point of [l, r] (callers mask them).
-template <int Steps, class V, class Fn>
-inline V bracketed_newton(V l, V r, const V& f_left, const V& f_right, Fn&& fn) noexcept {
-    const simd::mask_t<V> left_pos = f_left > V(0);
-    const V secant = l - f_left * (r - l) / (f_right - f_left);
-    V x = simd::select((secant >= l) && (secant <= r), secant, (l + r) * lit<V>(0.5));
-    for (int it = 0; it < Steps; ++it) {
-        V dfx;
-        const V fx = fn(x, dfx);
-        const simd::mask_t<V> same = (fx > V(0)) == left_pos;
-        l = simd::select(same, x, l);
-        r = simd::select(same, r, x);
-        const V xn = x - fx / dfx;
-        const simd::mask_t<V> inside = (xn >= l) && (xn <= r);  // NaN (dfx == 0) compares false
-        x = simd::select(inside, xn, (l + r) * lit<V>(0.5));
+// Safeguarded Newton on fn (returns value and derivative) over N independent brackets [l, r]
+// where the sign of fn changes (fl, fr: the end values), run in lockstep so their latency chains
+// overlap: start at the secant point, take a Newton step when it stays inside the current bracket,
+// bisect otherwise; a fixed number of steps. Lanes without a sign change return an unspecified
+// point of [l, r] (callers mask them).
+template <int Steps, int N, class V, class Fn>
+inline void bracketed_newton(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&fr)[N], V (&x)[N], Fn&& fn) noexcept {
+    simd::mask_t<V> left_pos[N];
+    for (int k = 0; k < N; ++k) {
+        left_pos[k] = fl[k] > V(0);
+        const V secant = l[k] - fl[k] * (r[k] - l[k]) / (fr[k] - fl[k]);
+        x[k] = simd::select((secant >= l[k]) && (secant <= r[k]), secant, (l[k] + r[k]) * lit<V>(0.5));
     }
-    return x;
+    for (int it = 0; it < Steps; ++it) {
+        for (int k = 0; k < N; ++k) {
+            V dfx;
+            const V fx = fn(x[k], dfx);
+            const simd::mask_t<V> same = (fx > V(0)) == left_pos[k];
+            l[k] = simd::select(same, x[k], l[k]);
+            r[k] = simd::select(same, r[k], x[k]);
+            const V xn = x[k] - fx / dfx;
+            const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (dfx == 0) is false
+            x[k] = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
+        }
+    }
 }
 
 // First root in [lo, hi] of a function with the sign of the monic quartic `f`; `sign_fn(x, d)`
@@ -191,13 +202,11 @@ inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const 
         return f.d1(x);
     };
     const V ends[4] = {lo, b1, b2, hi};
-    V w[3];
-    for (int k = 0; k < 3; ++k) {
-        const V fl = f.d1(ends[k]), fr = f.d1(ends[k + 1]);
-        const simd::mask_t<V> change = (fl > V(0)) != (fr > V(0));
-        const V c = bracketed_newton<kCriticalPointSteps>(ends[k], ends[k + 1], fl, fr, d1_fn);
-        w[k] = simd::select(change, c, ends[k]);
-    }
+    const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
+    V cl[3] = {lo, b1, b2}, cr[3] = {b1, b2, hi}, w[3];
+    const V fl[3] = {d1_ends[0], d1_ends[1], d1_ends[2]}, fr[3] = {d1_ends[1], d1_ends[2], d1_ends[3]};
+    bracketed_newton<kCriticalPointSteps<V>>(cl, cr, fl, fr, w, d1_fn);
+    for (int k = 0; k < 3; ++k) w[k] = simd::select((fl[k] > V(0)) != (fr[k] > V(0)), w[k], ends[k]);
     // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first
     // with a sign change (scan from the last so the first wins).
     const V pts[5] = {lo, w[0], w[1], w[2], hi};
@@ -216,7 +225,10 @@ inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const 
         gl = simd::select(change, g[k], gl);
         gr = simd::select(change, g[k + 1], gr);
     }
-    return {found, bracketed_newton<kRootSteps>(l, r, gl, gr, sign_fn)};
+    V bl[1] = {l}, br[1] = {r}, x[1];
+    const V gl1[1] = {gl}, gr1[1] = {gr};
+    bracketed_newton<kRootSteps<V>>(bl, br, gl1, gr1, x, sign_fn);
+    return {found, x[0]};
 }
 
 }  // namespace lanecast

@@ -26,7 +26,7 @@ struct KindList {
 
 // Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
 // end so existing ids (and statistics) stay stable.
-using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind>;
+using PrimitiveKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {
