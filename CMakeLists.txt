@@ -102,6 +102,7 @@ if(LANECAST_BUILD_TESTS)
     tests/main.cpp
     tests/test_quadric.cpp
     tests/test_torus.cpp
+    tests/test_transform.cpp
     tests/test_scene.cpp
     tests/test_bvh.cpp
     tests/test_sphere.cpp
