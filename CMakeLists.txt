@@ -123,6 +123,15 @@ endif()
 # ---- benchmarks -----------------------------------------------------------------------------
 if(LANECAST_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
+  # Embree side by side (bench/bench_embree.cpp), only where libembree-dev is installed.
+  find_package(embree 3 CONFIG QUIET)
+  if(embree_FOUND)
+    add_executable(bench_embree bench/bench_embree.cpp)
+    target_link_libraries(bench_embree PRIVATE lanecast::lanecast embree)
+    target_compile_definitions(bench_embree PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
+    add_dependencies(bench_embree workload_scenes)
+  endif()
   set(LANECAST_BENCH_KERNEL_SOURCES
   )
   if(LANECAST_BENCH_KERNEL_SOURCES)

@@ -108,9 +108,10 @@ struct Bvh {
 };
 
 struct BvhBuildOptions {
-    int bins = 32;
-    float traversal_cost = 1.0f;      // SAH cost of one wide-node visit, relative to ...
-    float intersection_cost = 1.0f;   // ... one leaf block test
+    int bins = 32;          // SAH bins per axis (2..32)
+    // Ranges of at most this many primitives (of one kind) become leaves; the SAH counts leaf
+    // cost in blocks of this size.
+    int max_leaf_size = 4;
 };
 
 // Builds the BVH over every bounded kind of `tables`. Runs on the calling thread and, for large

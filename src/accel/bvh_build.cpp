@@ -46,6 +46,12 @@ struct Range {
     bool one_kind() const noexcept { return kind_lo == kind_hi; }
 };
 
+// a := a u b for a non-empty b (Bounds3f::extend without its emptiness test: the binning loop).
+inline void grow(Bounds3f& a, const Bounds3f& b) noexcept {
+    a.lo = {std::min(a.lo.x, b.lo.x), std::min(a.lo.y, b.lo.y), std::min(a.lo.z, b.lo.z)};
+    a.hi = {std::max(a.hi.x, b.hi.x), std::max(a.hi.y, b.hi.y), std::max(a.hi.z, b.hi.z)};
+}
+
 float axis_of(const Vec3<float>& v, int a) noexcept { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
 
 Bounds3f padded_box(const Bounds3f& b) noexcept {
@@ -64,7 +70,7 @@ Range make_range(const std::vector<PrimRef>& refs, std::size_t begin, std::size_
         Bounds3f box, cbox;
         std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = std::numeric_limits<std::int32_t>::min();
         void add(const PrimRef& r) noexcept {
-            box.extend(r.box);
+            grow(box, r.box);
             cbox.extend(r.centroid);
             lo = std::min(lo, r.kind);
             hi = std::max(hi, r.kind);
@@ -116,77 +122,76 @@ struct Binner {
     }
 };
 
+// Per axis and bin: primitive bounds and count (exact to merge in any order).
+struct Bin {
+    Bounds3f box;
+    std::uint32_t count = 0;
+    void merge(const Bin& o) noexcept {
+        box.extend(o.box);
+        count += o.count;
+    }
+};
+
 struct Bins {
-    std::array<std::array<Bounds3f, kMaxBins>, 3> box;
-    std::array<std::array<std::uint32_t, kMaxBins>, 3> count{};
+    std::array<std::array<Bin, kMaxBins>, 3> bin;
     void add(const Binner& b, const PrimRef& r) noexcept {
         for (int a = 0; a < 3; ++a) {
-            const int k = b.bin(r.centroid, a);
-            box[a][k].extend(r.box);
-            ++count[a][k];
+            Bin& x = bin[a][b.bin(r.centroid, a)];
+            grow(x.box, r.box);
+            ++x.count;
         }
     }
     void merge(const Bins& o) noexcept {
         for (int a = 0; a < 3; ++a)
-            for (int k = 0; k < kMaxBins; ++k) {
-                box[a][k].extend(o.box[a][k]);
-                count[a][k] += o.count[a][k];
-            }
+            for (int k = 0; k < kMaxBins; ++k) bin[a][k].merge(o.bin[a][k]);
     }
-};
-
-struct Split {
-    int axis = -1;   // -1: no SAH split found (degenerate centroids): object median
-    int bin = 0;     // left side: bins [0, bin)
-    float cost = std::numeric_limits<float>::infinity();  // SAH cost, relative to the range's area
 };
 
 class Builder {
 public:
-    Builder(std::vector<PrimRef>& refs, const BvhBuildOptions& o) : refs_(refs), opt_(o) {}
+    Builder(std::vector<PrimRef>& refs, const BvhBuildOptions& o)
+        : refs_(refs), bins_(std::clamp(o.bins, 2, kMaxBins)),
+          leaf_size_(std::clamp(o.max_leaf_size, 1, kMaxLeafSize)) {}
 
+    // An inner node under construction: up to 8 child ranges, inner children built recursively
+    // (child[j] null: child j is a leaf).
     struct Node {
-        bool leaf = false;
-        Range range;  // leaves: their refs
         int count = 0;
         std::array<Range, kBvhWidth> child_range;
         std::array<std::unique_ptr<Node>, kBvhWidth> child;
     };
 
+    bool is_leaf(const Range& r) const noexcept {
+        if (r.size() <= 1) return true;
+        if (!r.one_kind() || r.size() > std::size_t(kMaxLeafSize)) return false;
+        // All centroids equal: no split separates them.
+        return r.size() <= std::size_t(leaf_size_) || r.cbox.extent().x + r.cbox.extent().y + r.cbox.extent().z == 0;
+    }
+
+    // r is not a leaf. Open children are split, largest surface area first, until there are 8.
     std::unique_ptr<Node> build(const Range& r, int depth) {
         auto node = std::make_unique<Node>();
-        node->range = r;
-        if (leaf_worthy(r, depth)) {
-            node->leaf = true;
-            return node;
-        }
-        // Open children are split, largest surface area first, until there are 8.
         std::array<Range, kBvhWidth> kids;
-        std::array<bool, kBvhWidth> closed{};
         int n = 1;
         kids[0] = r;
         while (n < kBvhWidth) {
             int best = -1;
             float best_area = -1.0f;
             for (int j = 0; j < n; ++j) {
-                if (closed[j] || kids[j].size() <= 1) continue;
+                if (is_leaf(kids[j])) continue;
                 const float area = kids[j].box.half_area();
                 if (area > best_area) best_area = area, best = j;
             }
             if (best < 0) break;
-            if (n > 1 && leaf_worthy(kids[best], depth + 1)) {
-                closed[best] = true;
-                continue;
-            }
             const auto [left, right] = split(kids[best], depth);
             kids[best] = left;
-            kids[n] = right;
-            closed[best] = closed[n] = false;
-            ++n;
+            kids[n++] = right;
         }
         node->count = n;
         for (int j = 0; j < n; ++j) node->child_range[j] = kids[j];
-        const auto make_child = [&](int j) { node->child[j] = build(kids[j], depth + 1); };
+        const auto make_child = [&](int j) {
+            if (!is_leaf(kids[j])) node->child[j] = build(kids[j], depth + 1);
+        };
         if (r.size() >= kParallelSubtrees) {
             tbb::parallel_for(0, n, make_child);
         } else {
@@ -196,69 +201,57 @@ public:
     }
 
 private:
-    float leaf_cost(std::size_t n) const noexcept { return opt_.intersection_cost * float(n); }
-
-    bool leaf_worthy(const Range& r, int depth) {
-        if (r.size() <= 1) return true;
-        if (r.size() > std::size_t(kMaxLeafSize) || !r.one_kind() || depth >= kMaxDepth) return false;
-        return leaf_cost(r.size()) <= opt_.traversal_cost + best_split(r).cost;
-    }
-
-    Split best_split(const Range& r) {
-        const int nb = std::clamp(opt_.bins, 2, kMaxBins);
-        const Binner binner(r, nb);
-        Bins bins;
-        if (r.size() < kParallelBinning) {
-            for (std::size_t i = r.begin; i < r.end; ++i) bins.add(binner, refs_[i]);
-        } else {
-            bins = tbb::parallel_reduce(
-                tbb::blocked_range<std::size_t>(r.begin, r.end, 4096), Bins{},
-                [&](const tbb::blocked_range<std::size_t>& br, Bins b) {
-                    for (std::size_t i = br.begin(); i < br.end(); ++i) b.add(binner, refs_[i]);
-                    return b;
-                },
-                [](Bins a, const Bins& b) {
-                    a.merge(b);
-                    return a;
-                });
-        }
-        Split best;
-        const float inv_area = r.box.half_area() > 0 ? 1.0f / r.box.half_area() : 0.0f;
-        for (int a = 0; a < 3; ++a) {
-            if (axis_of(binner.scale, a) == 0.0f) continue;
-            std::array<float, kMaxBins> right_cost{};
-            Bounds3f acc;
-            std::uint32_t cnt = 0;
-            for (int k = nb - 1; k > 0; --k) {
-                acc.extend(bins.box[a][k]);
-                cnt += bins.count[a][k];
-                right_cost[k] = acc.half_area() * float(cnt);
-            }
-            acc = Bounds3f{};
-            cnt = 0;
-            for (int k = 1; k < nb; ++k) {
-                acc.extend(bins.box[a][k - 1]);
-                cnt += bins.count[a][k - 1];
-                if (cnt == 0 || cnt == r.size()) continue;
-                const float cost = opt_.intersection_cost * (acc.half_area() * float(cnt) + right_cost[k]) * inv_area;
-                if (cost < best.cost) best = {a, k, cost};
-            }
-        }
-        if (best.axis < 0) best.cost = leaf_cost(r.size());
-        return best;
-    }
-
+    // Binned SAH split of r; falls back to separating kinds, then to the object median.
     std::pair<Range, Range> split(const Range& r, int depth) {
-        std::size_t mid;
-        const Split s = depth < kMaxDepth ? best_split(r) : Split{};
         const auto first = refs_.begin() + static_cast<std::ptrdiff_t>(r.begin);
         const auto last = refs_.begin() + static_cast<std::ptrdiff_t>(r.end);
-        if (s.axis >= 0) {
-            const Binner binner(r, std::clamp(opt_.bins, 2, kMaxBins));
-            mid = static_cast<std::size_t>(
-                std::partition(first, last, [&](const PrimRef& p) { return binner.bin(p.centroid, s.axis) < s.bin; }) -
-                refs_.begin());
-        } else if (!r.one_kind()) {
+        if (depth < kMaxDepth) {
+            const Binner binner(r, bins_);
+            Bins bins;
+            if (r.size() < kParallelBinning) {
+                for (std::size_t i = r.begin; i < r.end; ++i) bins.add(binner, refs_[i]);
+            } else {
+                bins = tbb::parallel_reduce(
+                    tbb::blocked_range<std::size_t>(r.begin, r.end, 4096), Bins{},
+                    [&](const tbb::blocked_range<std::size_t>& br, Bins b) {
+                        for (std::size_t i = br.begin(); i < br.end(); ++i) b.add(binner, refs_[i]);
+                        return b;
+                    },
+                    [](Bins a, const Bins& b) {
+                        a.merge(b);
+                        return a;
+                    });
+            }
+            int best_axis = -1, best_bin = 0;
+            float best_cost = std::numeric_limits<float>::infinity();
+            std::array<Bin, kMaxBins> right{};
+            for (int a = 0; a < 3; ++a) {
+                if (axis_of(binner.scale, a) == 0.0f) continue;
+                const auto& b = bins.bin[a];
+                Bin acc;
+                for (int k = bins_ - 1; k > 0; --k) {
+                    acc.merge(b[k]);
+                    right[k] = acc;
+                }
+                acc = Bin{};
+                for (int k = 1; k < bins_; ++k) {
+                    acc.merge(b[k - 1]);
+                    if (acc.count == 0 || right[k].count == 0) continue;
+                    const float cost = acc.box.half_area() * leaf_cost(acc.count) +
+                                       right[k].box.half_area() * leaf_cost(right[k].count);
+                    if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = k;
+                }
+            }
+            if (best_axis >= 0) {
+                const auto mid = static_cast<std::size_t>(
+                    std::partition(first, last,
+                                   [&](const PrimRef& p) { return binner.bin(p.centroid, best_axis) < best_bin; }) -
+                    refs_.begin());
+                return {make_range(refs_, r.begin, mid), make_range(refs_, mid, r.end)};
+            }
+        }
+        std::size_t mid;
+        if (!r.one_kind()) {
             // Same centroids, several kinds: separate the kinds (leaves hold one kind).
             mid = static_cast<std::size_t>(
                 std::partition(first, last, [&](const PrimRef& p) { return p.kind == r.kind_lo; }) - refs_.begin());
@@ -268,8 +261,14 @@ private:
         return {make_range(refs_, r.begin, mid), make_range(refs_, mid, r.end)};
     }
 
+    // SAH cost of a leaf of n primitives in units of leaf blocks of the leaf size.
+    float leaf_cost(std::uint32_t n) const noexcept {
+        return float((n + std::uint32_t(leaf_size_) - 1) / std::uint32_t(leaf_size_));
+    }
+
     std::vector<PrimRef>& refs_;
-    const BvhBuildOptions& opt_;
+    int bins_;
+    int leaf_size_;
 };
 
 struct Flattener {
@@ -292,10 +291,7 @@ struct Flattener {
         bvh.nodes.emplace_back();
         std::array<std::int32_t, kBvhWidth> child;
         child.fill(kEmptyChild);
-        for (int j = 0; j < n.count; ++j) {
-            const Builder::Node& c = *n.child[j];
-            child[j] = c.leaf ? leaf(c.range) : node(c);
-        }
+        for (int j = 0; j < n.count; ++j) child[j] = n.child[j] ? node(*n.child[j]) : leaf(n.child_range[j]);
         WideNode& w = bvh.nodes[static_cast<std::size_t>(index)];
         for (int j = 0; j < kBvhWidth; ++j) {
             const bool used = j < n.count;
@@ -341,15 +337,14 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         const Range all = make_range(refs, 0, refs.size());
         bvh.bounds = all.box;
         Builder builder(refs, options);
-        std::unique_ptr<Builder::Node> root = builder.build(all, 0);
-        if (root->leaf) {
-            // The root is always a wide node: one child, the leaf.
-            auto wrapper = std::make_unique<Builder::Node>();
-            wrapper->range = all;
-            wrapper->count = 1;
-            wrapper->child_range[0] = all;
-            wrapper->child[0] = std::move(root);
-            root = std::move(wrapper);
+        // The root is always a wide node (with a single leaf child for a one-leaf scene).
+        std::unique_ptr<Builder::Node> root;
+        if (builder.is_leaf(all)) {
+            root = std::make_unique<Builder::Node>();
+            root->count = 1;
+            root->child_range[0] = all;
+        } else {
+            root = builder.build(all, 0);
         }
         Flattener f{bvh, refs, ids};
         bvh.root = f.node(*root);

@@ -313,6 +313,10 @@ struct PacketBoxRay {
     Vec3<V> org, inv;
     V t_min;
     simd::mask_t<V> neg_x, neg_y, neg_z;
+    // Every lane's 1/dir has the same sign per axis (coherent packets): the near and far rows
+    // are then chosen once for the packet, as for a single ray, and no lane selects are needed.
+    bool uniform;
+    int near[3], far[3];
 };
 template <class V>
 inline PacketBoxRay<V> packet_box_ray(const RayPacket<V>& ray) noexcept {
@@ -323,6 +327,14 @@ inline PacketBoxRay<V> packet_box_ray(const RayPacket<V>& ray) noexcept {
     r.neg_x = r.inv.x < V(0);
     r.neg_y = r.inv.y < V(0);
     r.neg_z = r.inv.z < V(0);
+    constexpr unsigned all = (1u << simd::width_v<V>) - 1u;
+    const unsigned sx = simd::bits(r.neg_x), sy = simd::bits(r.neg_y), sz = simd::bits(r.neg_z);
+    r.uniform = (sx == 0 || sx == all) && (sy == 0 || sy == all) && (sz == 0 || sz == all);
+    const unsigned sign[3] = {sx, sy, sz};
+    for (int a = 0; a < 3; ++a) {
+        r.near[a] = sign[a] ? a + 3 : a;
+        r.far[a] = sign[a] ? a : a + 3;
+    }
     return r;
 }
 template <class V>
@@ -335,14 +347,32 @@ inline simd::mask_t<V> packet_child_hits(const WideNode& n, int j, const PacketB
         tf = simd::select(neg, t0, t1);
     };
     V nx, ny, nz, fx, fy, fz;
-    slab(0, r.org.x, r.inv.x, r.neg_x, nx, fx);
-    slab(1, r.org.y, r.inv.y, r.neg_y, ny, fy);
-    slab(2, r.org.z, r.inv.z, r.neg_z, nz, fz);
+    if (r.uniform) {
+        // The same values as the selects below would pick, without them.
+        const auto plane = [&](int row, const V& o, const V& inv) { return (V(n.bounds[row][j]) - o) * inv; };
+        nx = plane(r.near[0], r.org.x, r.inv.x), fx = plane(r.far[0], r.org.x, r.inv.x);
+        ny = plane(r.near[1], r.org.y, r.inv.y), fy = plane(r.far[1], r.org.y, r.inv.y);
+        nz = plane(r.near[2], r.org.z, r.inv.z), fz = plane(r.far[2], r.org.z, r.inv.z);
+    } else {
+        slab(0, r.org.x, r.inv.x, r.neg_x, nx, fx);
+        slab(1, r.org.y, r.inv.y, r.neg_y, ny, fy);
+        slab(2, r.org.z, r.inv.z, r.neg_z, nz, fz);
+    }
     const V tn = simd::max(simd::max(simd::max(r.t_min, nx), ny), nz);
     const V tf = simd::min(simd::min(simd::min(V(std::numeric_limits<float>::infinity()), fx), fy), fz) * V(kFarScale);
     t_near = tn;
     return (tn <= tf) && (tn <= t_limit);
 }
+
+// A packet stack entry: the child, its sort key (the entry distance of the first ray that hits
+// it) and every ray's entry distance (+inf where the ray misses): popped children are skipped
+// unless some ray enters them before its closest hit so far.
+template <class V>
+struct PacketEntry {
+    V t;
+    std::int32_t ref;
+    float key;
+};
 
 }  // namespace detail
 
@@ -354,37 +384,33 @@ inline void intersect_packet(const Bvh& bvh, const PrimitiveTables& tables, cons
     if (bvh.empty() || simd::none(active_lanes(ray))) return;
     const PacketBoxRay<V> br = packet_box_ray(ray);
     const Precalcs<V> pre = make_precalcs(ray);
-    StackEntry stack[kTraversalStack];
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    PacketEntry<V> stack[kTraversalStack];
     int sp = 0;
-    stack[sp++] = {bvh.root, -std::numeric_limits<float>::infinity()};
+    stack[sp++] = {V(-inf), bvh.root, -inf};
     while (sp > 0) {
-        const StackEntry top = stack[--sp];
-        if (simd::none(V(top.t) <= hit.t)) continue;
+        const PacketEntry<V> top = stack[--sp];
+        if (simd::none(top.t <= hit.t)) continue;
         std::int32_t ref = top.ref;
         while (ref >= 0) {
             const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
-            unsigned bits = 0;
-            float t_near[kBvhWidth];
+            // Hit children go onto the stack sorted by decreasing key; the nearest is popped at once.
+            const int base = sp;
             for (int j = 0; j < kBvhWidth && n.child[j] != kEmptyChild; ++j) {
                 V tn;
-                const unsigned m = simd::bits(packet_child_hits(n, j, br, hit.t, tn));
-                if (m == 0) continue;
-                bits |= 1u << j;
-                // The child's distance: the nearest entry among the rays that hit it (a child is
-                // skipped on pop only when it is beyond every ray's closest hit).
-                alignas(32) float tmp[kBvhWidth];
-                simd::store<V>(tmp, tn);
-                float t_min_hit = std::numeric_limits<float>::infinity();
-                for (unsigned b = m; b; b &= b - 1) t_min_hit = std::min(t_min_hit, tmp[std::countr_zero(b)]);
-                t_near[j] = t_min_hit;
+                const simd::mask_t<V> m = packet_child_hits(n, j, br, hit.t, tn);
+                const unsigned bits = simd::bits(m);
+                if (bits == 0) continue;
+                const PacketEntry<V> e{simd::select(m, tn, V(inf)), n.child[j],
+                                       simd::get(tn, static_cast<std::size_t>(std::countr_zero(bits)))};
+                int k = sp++;
+                while (k > base && stack[k - 1].key < e.key) {
+                    stack[k] = stack[k - 1];
+                    --k;
+                }
+                stack[k] = e;
             }
-            if (bits == 0) {
-                ref = kEmptyChild;
-            } else if ((bits & (bits - 1)) == 0) {
-                ref = n.child[std::countr_zero(bits)];
-            } else {
-                ref = push_children(n, bits, t_near, stack, sp);
-            }
+            ref = sp > base ? stack[--sp].ref : kEmptyChild;
         }
         if (!is_leaf_ref(ref)) continue;
         const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];

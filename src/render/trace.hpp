@@ -18,11 +18,12 @@ namespace lanecast {
 // With a BVH (scene.bvh, built by prepare_for_rendering), bounded kinds are found through it and
 // unbounded kinds (planes) by brute force; without one, everything by brute force. `mode` picks
 // the SIMD backend's BVH traversal (src/accel/traverse.hpp); the defaults were chosen by
-// measurement on WORKLOADS.md's W1-W4 (bench/bench_bvh.cpp): 8-ray packets for closest hits of
-// coherent rays, one ray against wide nodes for any-hit shadow rays. The scalar backend always
-// runs one ray at a time; every mode returns identical hits.
+// measurement on WORKLOADS.md's W1-W4 (bench/bench_embree.cpp, one thread): 8-ray packets, for
+// primary rays (W1 25.3 vs 6.4 Mrays/s single-ray, W4 16.6 vs 8.3) and for shadow rays of a tile
+// (W1 18.8 vs 4.7, W4 10.2 vs 4.4). The scalar backend always runs one ray at a time; every mode
+// returns identical hits.
 inline constexpr Traversal kClosestTraversal = Traversal::packet;
-inline constexpr Traversal kOccludedTraversal = Traversal::single;
+inline constexpr Traversal kOccludedTraversal = Traversal::packet;
 
 template <class V>
 void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits,

@@ -1,0 +1,473 @@
+// bench/bench_embree.cpp — lanecast and Intel Embree 3 side by side on WORKLOADS.md's W1-W4.
+//
+// For each workload: the same scene (loaded by lanecast, handed to Embree as one sphere-point or
+// triangle geometry), the same precomputed float primary rays, and the same shadow rays (made once
+// from lanecast's primary hits by WORKLOADS.md's formula). Each method traces the whole image on
+// this one thread; methods are interleaved round by round and each one's median is reported.
+// Timed region (WORKLOADS.md): filling the method's ray structures from the precomputed
+// directions, the trace call, and storing t, primID and Ng (primary) or the occlusion flag
+// (shadow) per pixel. Embree layouts: rtcIntersect1 / rtcOccluded1 per ray in scanline order;
+// rtcIntersect8 / rtcOccluded8 per 4x2 tile; rtcIntersectNp per 8x8 tile (coherent context).
+// lanecast: per 8x8 tile a RaySoA through trace_closest / trace_occluded with each traversal.
+//
+// Usage: bench_embree [--reps N] [--only W1,W3] [--threads-build N]
+// Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
+// lanecast-best / Embree-best per workload and ray kind.
+#include "src/accel/acceleration.hpp"
+#include "src/accel/bvh.hpp"
+#include "src/render/camera.hpp"
+#include "src/render/surface.hpp"
+#include "src/render/trace.hpp"
+#include "src/scene/compile.hpp"
+#include "src/scene/load_scene.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace lanecast;
+using Clock = std::chrono::steady_clock;
+
+struct Workload {
+    const char* id;
+    std::string path;
+};
+
+struct Image {
+    int width = 0, height = 0;
+    Vec3<float> org;
+    std::vector<float> dx, dy, dz;
+    std::size_t pixels() const { return dx.size(); }
+};
+
+struct PrimaryOut {
+    std::vector<float> t, nx, ny, nz;
+    std::vector<std::int32_t> prim;
+    explicit PrimaryOut(std::size_t n) : t(n), nx(n), ny(n), nz(n), prim(n) {}
+};
+
+struct ShadowIn {
+    std::vector<std::uint32_t> pixel_of;  // compacted: the hit pixels
+    std::vector<std::uint8_t> has;        // per pixel: 1 if a shadow ray starts there
+    std::vector<float> ox, oy, oz, dx, dy, dz, tmax;  // per pixel
+    float eps = 0;
+};
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+struct Checksum {
+    std::uint64_t hits = 0, occluded = 0;
+    double sum_t = 0;
+    std::uint64_t sum_prim = 0;
+};
+Checksum primary_checksum(const PrimaryOut& o) {
+    Checksum c;
+    for (std::size_t p = 0; p < o.t.size(); ++p) {
+        if (o.prim[p] < 0) continue;
+        ++c.hits;
+        c.sum_t += o.t[p];
+        c.sum_prim += static_cast<std::uint64_t>(o.prim[p]);
+    }
+    return c;
+}
+
+// ---- lanecast ----------------------------------------------------------------------------------
+
+double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut& out, Traversal mode) {
+    RaySoA rays;
+    HitSoA hits;
+    rays.resize(64);
+    hits.resize(64);
+    using V = simd::floatv;
+    const auto t0 = Clock::now();
+    for (int ty = 0; ty < img.height; ty += 8)
+        for (int tx = 0; tx < img.width; tx += 8) {
+            for (int k = 0; k < 64; ++k) {
+                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                rays.set(std::size_t(k), img.org, {img.dx[p], img.dy[p], img.dz[p]}, 0.0f, kInf);
+            }
+            trace_closest<V>(scene, rays, hits, mode);
+            for (int i = 0; i < 64; i += 8) {
+                const RayPacket<V> ray = load_rays<V>(rays, std::size_t(i));
+                const HitPacket<V> hit = load_hits<V>(hits, std::size_t(i));
+                const SurfacePacket<V> s = surface_at(scene.tables, ray, hit);
+                alignas(32) float nx[8], ny[8], nz[8];
+                simd::store<V>(nx, s.normal.x), simd::store<V>(ny, s.normal.y), simd::store<V>(nz, s.normal.z);
+                const std::size_t p = std::size_t(ty + i / 8) * std::size_t(img.width) + std::size_t(tx);
+                for (int l = 0; l < 8; ++l) {
+                    const bool hit_l = hits.kind[std::size_t(i + l)] != kMissKind;
+                    out.t[p + l] = hits.t[std::size_t(i + l)];
+                    out.prim[p + l] = hit_l ? hits.prim[std::size_t(i + l)] : -1;
+                    out.nx[p + l] = nx[l], out.ny[p + l] = ny[l], out.nz[p + l] = nz[l];
+                }
+            }
+        }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double lanecast_shadow(const CompiledScene& scene, const Image& img, const ShadowIn& sh, std::vector<std::uint8_t>& occ,
+                       Traversal mode) {
+    RaySoA rays;
+    AlignedVector<std::int32_t> flags(64);
+    std::size_t lane_pixel[64];
+    const auto t0 = Clock::now();
+    for (int ty = 0; ty < img.height; ty += 8)
+        for (int tx = 0; tx < img.width; tx += 8) {
+            std::size_t n = 0;
+            for (int k = 0; k < 64; ++k) {
+                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                if (sh.has[p]) lane_pixel[n++] = p;
+            }
+            if (n == 0) continue;
+            rays.resize(n);
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::size_t p = lane_pixel[k];
+                rays.set(k, {sh.ox[p], sh.oy[p], sh.oz[p]}, {sh.dx[p], sh.dy[p], sh.dz[p]}, sh.eps, sh.tmax[p]);
+            }
+            trace_occluded<simd::floatv>(scene, rays, flags, mode);
+            for (std::size_t k = 0; k < n; ++k) occ[lane_pixel[k]] = static_cast<std::uint8_t>(flags[k]);
+        }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ---- Embree ------------------------------------------------------------------------------------
+
+RTCScene embree_scene(RTCDevice device, const CompiledScene& scene) {
+    RTCScene s = rtcNewScene(device);
+    const SphereSoA& spheres = table_of<SphereKind>(scene.tables);
+    const TriangleSoA& tris = table_of<TriangleKind>(scene.tables);
+    if (spheres.count) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                              4 * sizeof(float), spheres.count));
+        for (std::size_t i = 0; i < spheres.count; ++i) {
+            v[4 * i] = spheres.center_x[i], v[4 * i + 1] = spheres.center_y[i], v[4 * i + 2] = spheres.center_z[i];
+            v[4 * i + 3] = spheres.radius[i];
+        }
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(s, g);
+        rtcReleaseGeometry(g);
+    }
+    if (tris.count) {
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                              3 * sizeof(float), 3 * tris.count));
+        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), tris.count));
+        for (std::size_t i = 0; i < tris.count; ++i) {
+            const float w[9] = {tris.v0_x[i], tris.v0_y[i], tris.v0_z[i], tris.v1_x[i], tris.v1_y[i],
+                                tris.v1_z[i], tris.v2_x[i], tris.v2_y[i], tris.v2_z[i]};
+            std::memcpy(v + 9 * i, w, sizeof w);
+            idx[3 * i] = unsigned(3 * i), idx[3 * i + 1] = unsigned(3 * i + 1), idx[3 * i + 2] = unsigned(3 * i + 2);
+        }
+        rtcCommitGeometry(g);
+        rtcAttachGeometry(s, g);
+        rtcReleaseGeometry(g);
+    }
+    return s;
+}
+
+void init_ray1(RTCRayHit& rh, const Vec3<float>& o, float dx, float dy, float dz) {
+    rh.ray.org_x = o.x, rh.ray.org_y = o.y, rh.ray.org_z = o.z;
+    rh.ray.dir_x = dx, rh.ray.dir_y = dy, rh.ray.dir_z = dz;
+    rh.ray.tnear = 0, rh.ray.tfar = kInf, rh.ray.mask = 0xFFFFFFFFu, rh.ray.time = 0, rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+double embree_i1(RTCScene s, const Image& img, PrimaryOut& out) {
+    RTCIntersectContext ctx;
+    const auto t0 = Clock::now();
+    for (std::size_t p = 0; p < img.pixels(); ++p) {
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh;
+        init_ray1(rh, img.org, img.dx[p], img.dy[p], img.dz[p]);
+        rtcIntersect1(s, &ctx, &rh);
+        const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        out.t[p] = rh.ray.tfar;
+        out.prim[p] = hit ? std::int32_t(rh.hit.primID) : -1;
+        out.nx[p] = rh.hit.Ng_x, out.ny[p] = rh.hit.Ng_y, out.nz[p] = rh.hit.Ng_z;
+    }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double embree_i8(RTCScene s, const Image& img, PrimaryOut& out) {
+    RTCIntersectContext ctx;
+    alignas(32) int valid[8];
+    std::fill(valid, valid + 8, -1);
+    const auto t0 = Clock::now();
+    for (int ty = 0; ty < img.height; ty += 2)
+        for (int tx = 0; tx < img.width; tx += 4) {
+            rtcInitIntersectContext(&ctx);
+            alignas(32) RTCRayHit8 rh;
+            std::size_t pix[8];
+            for (int k = 0; k < 8; ++k) {
+                const std::size_t p = std::size_t(ty + k / 4) * std::size_t(img.width) + std::size_t(tx + k % 4);
+                pix[k] = p;
+                rh.ray.org_x[k] = img.org.x, rh.ray.org_y[k] = img.org.y, rh.ray.org_z[k] = img.org.z;
+                rh.ray.dir_x[k] = img.dx[p], rh.ray.dir_y[k] = img.dy[p], rh.ray.dir_z[k] = img.dz[p];
+                rh.ray.tnear[k] = 0, rh.ray.tfar[k] = kInf, rh.ray.mask[k] = 0xFFFFFFFFu, rh.ray.time[k] = 0;
+                rh.ray.flags[k] = 0;
+                rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+                rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+            }
+            rtcIntersect8(valid, s, &ctx, &rh);
+            for (int k = 0; k < 8; ++k) {
+                const std::size_t p = pix[k];
+                const bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+                out.t[p] = rh.ray.tfar[k];
+                out.prim[p] = hit ? std::int32_t(rh.hit.primID[k]) : -1;
+                out.nx[p] = rh.hit.Ng_x[k], out.ny[p] = rh.hit.Ng_y[k], out.nz[p] = rh.hit.Ng_z[k];
+            }
+        }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// SoA columns for one 8x8 stream.
+struct Stream64 {
+    alignas(64) float ox[64], oy[64], oz[64], dx[64], dy[64], dz[64], tnear[64], tfar[64], time[64];
+    alignas(64) unsigned mask[64], id[64], flags[64];
+    alignas(64) float ngx[64], ngy[64], ngz[64], u[64], v[64];
+    alignas(64) unsigned prim[64], geom[64], inst[64];
+    RTCRayHitNp np() {
+        RTCRayHitNp r;
+        r.ray.org_x = ox, r.ray.org_y = oy, r.ray.org_z = oz, r.ray.dir_x = dx, r.ray.dir_y = dy, r.ray.dir_z = dz;
+        r.ray.tnear = tnear, r.ray.tfar = tfar, r.ray.time = time, r.ray.mask = mask, r.ray.id = id;
+        r.ray.flags = flags;
+        r.hit.Ng_x = ngx, r.hit.Ng_y = ngy, r.hit.Ng_z = ngz, r.hit.u = u, r.hit.v = v, r.hit.primID = prim;
+        r.hit.geomID = geom, r.hit.instID[0] = inst;
+        return r;
+    }
+};
+
+double embree_np(RTCScene s, const Image& img, PrimaryOut& out) {
+    RTCIntersectContext ctx;
+    Stream64 st;
+    RTCRayHitNp np = st.np();
+    const auto t0 = Clock::now();
+    for (int ty = 0; ty < img.height; ty += 8)
+        for (int tx = 0; tx < img.width; tx += 8) {
+            rtcInitIntersectContext(&ctx);
+            ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            for (int k = 0; k < 64; ++k) {
+                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                st.ox[k] = img.org.x, st.oy[k] = img.org.y, st.oz[k] = img.org.z;
+                st.dx[k] = img.dx[p], st.dy[k] = img.dy[p], st.dz[k] = img.dz[p];
+                st.tnear[k] = 0, st.tfar[k] = kInf, st.time[k] = 0, st.mask[k] = 0xFFFFFFFFu, st.id[k] = unsigned(k);
+                st.flags[k] = 0, st.geom[k] = RTC_INVALID_GEOMETRY_ID, st.inst[k] = RTC_INVALID_GEOMETRY_ID;
+            }
+            rtcIntersectNp(s, &ctx, &np, 64);
+            for (int k = 0; k < 64; ++k) {
+                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                const bool hit = st.geom[k] != RTC_INVALID_GEOMETRY_ID;
+                out.t[p] = st.tfar[k];
+                out.prim[p] = hit ? std::int32_t(st.prim[k]) : -1;
+                out.nx[p] = st.ngx[k], out.ny[p] = st.ngy[k], out.nz[p] = st.ngz[k];
+            }
+        }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double embree_o1(RTCScene s, const ShadowIn& sh, std::vector<std::uint8_t>& occ) {
+    RTCIntersectContext ctx;
+    const auto t0 = Clock::now();
+    for (const std::uint32_t p : sh.pixel_of) {
+        rtcInitIntersectContext(&ctx);
+        RTCRay r;
+        r.org_x = sh.ox[p], r.org_y = sh.oy[p], r.org_z = sh.oz[p];
+        r.dir_x = sh.dx[p], r.dir_y = sh.dy[p], r.dir_z = sh.dz[p];
+        r.tnear = sh.eps, r.tfar = sh.tmax[p], r.mask = 0xFFFFFFFFu, r.time = 0, r.flags = 0;
+        rtcOccluded1(s, &ctx, &r);
+        occ[p] = r.tfar < 0 ? 1 : 0;
+    }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double embree_o8(RTCScene s, const Image& img, const ShadowIn& sh, std::vector<std::uint8_t>& occ) {
+    RTCIntersectContext ctx;
+    const auto t0 = Clock::now();
+    for (int ty = 0; ty < img.height; ty += 2)
+        for (int tx = 0; tx < img.width; tx += 4) {
+            alignas(32) int valid[8];
+            alignas(32) RTCRay8 r;
+            std::size_t pix[8];
+            bool any = false;
+            for (int k = 0; k < 8; ++k) {
+                const std::size_t p = std::size_t(ty + k / 4) * std::size_t(img.width) + std::size_t(tx + k % 4);
+                pix[k] = p;
+                valid[k] = sh.has[p] ? -1 : 0;
+                any = any || sh.has[p];
+                r.org_x[k] = sh.ox[p], r.org_y[k] = sh.oy[p], r.org_z[k] = sh.oz[p];
+                r.dir_x[k] = sh.dx[p], r.dir_y[k] = sh.dy[p], r.dir_z[k] = sh.dz[p];
+                r.tnear[k] = sh.eps, r.tfar[k] = sh.tmax[p], r.mask[k] = 0xFFFFFFFFu, r.time[k] = 0, r.flags[k] = 0;
+            }
+            if (!any) continue;
+            rtcInitIntersectContext(&ctx);
+            rtcOccluded8(valid, s, &ctx, &r);
+            for (int k = 0; k < 8; ++k)
+                if (valid[k]) occ[pix[k]] = r.tfar[k] < 0 ? 1 : 0;
+        }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ---- driver ------------------------------------------------------------------------------------
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+struct Method {
+    const char* name;
+    bool lanecast;
+    bool shadow;
+    std::function<double()> run;
+    std::vector<double> seconds;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int reps = 5;
+    std::string only;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--only" && i + 1 < argc) only = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4]\n");
+            return 2;
+        }
+    }
+    const std::vector<Workload> workloads = {
+        {"W1", std::string(LANECAST_SOURCE_DIR) + "/scenes/bench/w1-sphere-grid.json"},
+        {"W2", std::string(LANECAST_WORKLOAD_DIR) + "/w2-random-spheres-64k.json"},
+        {"W3", std::string(LANECAST_WORKLOAD_DIR) + "/w3-icosphere-1.3M.json"},
+        {"W4", std::string(LANECAST_SOURCE_DIR) + "/scenes/bench/w4-2cylinder-engine.json"},
+    };
+    RTCDevice device = rtcNewDevice(nullptr);
+    struct Row {
+        std::string text;
+    };
+    std::vector<std::string> table;
+    for (const Workload& w : workloads) {
+        if (!only.empty() && only.find(w.id) == std::string::npos) continue;
+        CompiledScene scene = scene::compile(scene::load_scene(w.path));
+        prepare_for_rendering(scene);
+        const BvhStats& bs = scene.bvh->stats;
+        RTCScene es = embree_scene(device, scene);
+        const auto e0 = Clock::now();
+        rtcCommitScene(es);
+        const double embree_build = std::chrono::duration<double>(Clock::now() - e0).count();
+
+        Image img;
+        img.width = scene.width, img.height = scene.height;
+        const CameraBasis cam = make_camera(scene.camera, scene.width, scene.height);
+        img.org = camera_origin(cam);
+        const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+        img.dx.resize(n), img.dy.resize(n), img.dz.resize(n);
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) {
+                const Vec3<float> d = primary_direction(cam, x, y);
+                const std::size_t p = std::size_t(y) * std::size_t(img.width) + std::size_t(x);
+                img.dx[p] = d.x, img.dy[p] = d.y, img.dz[p] = d.z;
+            }
+        // Shadow rays from lanecast's primary hits, WORKLOADS.md's formula.
+        PrimaryOut base(n);
+        lanecast_primary(scene, img, base, Traversal::packet);
+        ShadowIn sh;
+        sh.eps = static_cast<float>(1e-4 * scene.bounds.diagonal());
+        sh.has.assign(n, 0);
+        for (auto* c : {&sh.ox, &sh.oy, &sh.oz, &sh.dx, &sh.dy, &sh.dz, &sh.tmax}) c->assign(n, 0.0f);
+        const Light* light = nullptr;
+        for (const Light& l : scene.lights.lights)
+            if (l.kind != LightKind::directional) {
+                light = &l;
+                break;
+            }
+        for (std::size_t p = 0; p < n && light; ++p) {
+            if (base.prim[p] < 0) continue;
+            const double t = base.t[p];
+            const float px = float(double(img.org.x) + t * double(img.dx[p]));
+            const float py = float(double(img.org.y) + t * double(img.dy[p]));
+            const float pz = float(double(img.org.z) + t * double(img.dz[p]));
+            const double lx = double(light->position.x) - px, ly = double(light->position.y) - py,
+                         lz = double(light->position.z) - pz;
+            const double dist = std::sqrt(lx * lx + ly * ly + lz * lz), inv = 1.0 / dist;
+            sh.has[p] = 1;
+            sh.pixel_of.push_back(std::uint32_t(p));
+            sh.ox[p] = px, sh.oy[p] = py, sh.oz[p] = pz;
+            sh.dx[p] = float(lx * inv), sh.dy[p] = float(ly * inv), sh.dz[p] = float(lz * inv);
+            sh.tmax[p] = float(dist);
+        }
+
+        std::vector<PrimaryOut> pout(5, PrimaryOut(n));
+        std::vector<std::vector<std::uint8_t>> sout(4, std::vector<std::uint8_t>(n, 0));
+        std::vector<Method> methods;
+        methods.push_back({"lanecast packet8", true, false,
+                           [&] { return lanecast_primary(scene, img, pout[0], Traversal::packet); }, {}});
+        methods.push_back({"lanecast single", true, false,
+                           [&] { return lanecast_primary(scene, img, pout[1], Traversal::single); }, {}});
+        methods.push_back({"rtcIntersect1", false, false, [&] { return embree_i1(es, img, pout[2]); }, {}});
+        methods.push_back({"rtcIntersect8 (4x2)", false, false, [&] { return embree_i8(es, img, pout[3]); }, {}});
+        methods.push_back({"rtcIntersectNp (8x8)", false, false, [&] { return embree_np(es, img, pout[4]); }, {}});
+        methods.push_back({"lanecast occluded single", true, true,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[0], Traversal::single); }, {}});
+        methods.push_back({"lanecast occluded packet8", true, true,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[1], Traversal::packet); }, {}});
+        methods.push_back({"rtcOccluded1", false, true, [&] { return embree_o1(es, sh, sout[2]); }, {}});
+        methods.push_back({"rtcOccluded8 (4x2)", false, true, [&] { return embree_o8(es, img, sh, sout[3]); }, {}});
+        for (int r = 0; r < reps; ++r)
+            for (Method& m : methods) m.seconds.push_back(m.run());
+
+        std::printf("%s %s: %zu primitives; build lanecast %.1f ms (%zu nodes, %zu leaves, %.1f MiB, %.1f B/prim), "
+                    "Embree %.1f ms\n",
+                    w.id, w.path.c_str(), bs.primitives, bs.build_seconds * 1e3, bs.nodes, bs.leaves,
+                    double(bs.memory_bytes) / (1 << 20), bs.bytes_per_primitive(), embree_build * 1e3);
+        for (int k = 0; k < 5; ++k) {
+            const Checksum c = primary_checksum(pout[std::size_t(k)]);
+            std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", methods[std::size_t(k)].name,
+                        static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
+        }
+        for (int k = 0; k < 4; ++k) {
+            std::uint64_t occ = 0;
+            for (std::uint8_t f : sout[std::size_t(k)]) occ += f;
+            std::printf("  %-26s shadow rays %zu occluded %llu\n", methods[std::size_t(5 + k)].name, sh.pixel_of.size(),
+                        static_cast<unsigned long long>(occ));
+        }
+        for (int shadow = 0; shadow < 2; ++shadow) {
+            const double rays = shadow ? double(sh.pixel_of.size()) : double(n);
+            double best_lc = 0, best_em = 0;
+            std::string best_lc_name, best_em_name;
+            for (const Method& m : methods) {
+                if (m.shadow != bool(shadow)) continue;
+                const double mrays = rays / median(m.seconds) / 1e6;
+                table.push_back(std::string(w.id) + " | " + (shadow ? "shadow " : "primary") + " | " + m.name + " | " +
+                                std::to_string(mrays).substr(0, std::to_string(mrays).find('.') + 3));
+                if (m.lanecast && mrays > best_lc) best_lc = mrays, best_lc_name = m.name;
+                if (!m.lanecast && mrays > best_em) best_em = mrays, best_em_name = m.name;
+            }
+            char buf[256];
+            std::snprintf(buf, sizeof buf, "%s | %s | ratio lanecast best (%s) / Embree best (%s) | %.2fx", w.id,
+                          shadow ? "shadow " : "primary", best_lc_name.c_str(), best_em_name.c_str(), best_lc / best_em);
+            table.push_back(buf);
+        }
+        rtcReleaseScene(es);
+    }
+    std::printf("\none thread, median of %d interleaved runs, Mrays/s (timed: fill rays + trace + store)\n", reps);
+    std::printf("workload | rays | method | Mrays/s\n--- | --- | --- | ---\n");
+    for (const std::string& line : table) std::printf("%s\n", line.c_str());
+    rtcReleaseDevice(device);
+    return 0;
+}
