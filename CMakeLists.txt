@@ -50,6 +50,7 @@ target_link_libraries(lanecast_soa INTERFACE xsimd lanecast_options)
 
 # ---- src/: the library tools embed ----------------------------------------------------------
 set(LANECAST_SOURCES
+  src/accuracy/config.cpp
   src/scene/effects.cpp
   src/scene/load_scene.cpp
   src/scene/compile.cpp

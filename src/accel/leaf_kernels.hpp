@@ -15,9 +15,12 @@
 // Uniform interface (Pre<V> is the kind's per-ray set-up, computed once per traversal):
 //   precalc<V>(ray); intersect / occluded (entry e broadcast); and, when kBlock,
 //   block_intersect / block_occluded (entries e .. e+width-1 as lanes).
+// Each kernel entry point takes the accuracy policy tag P last (src/accuracy/policy.hpp; default
+// DefaultAccuracy); the traversal picks P once per leaf with with_kernel_policy<Kind>.
 #pragma once
 
 #include "src/accel/bvh.hpp"
+#include "src/accuracy/dispatch.hpp"
 #include "src/geometry/registry.hpp"
 
 #include <cstdint>
@@ -70,15 +73,15 @@ struct LeafOps {
     static Pre<V> precalc(const RayPacket<V>&) noexcept {
         return {};
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const LeafTable<Kind>& leaf, const Table& scene, const Pre<V>&, std::int32_t e,
                           const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
-        Kind::intersect(scene, static_cast<std::size_t>(leaf.ids[e]), kind_id<Kind>, ray, hit);
+        kind_intersect<Kind, P>(scene, static_cast<std::size_t>(leaf.ids[e]), kind_id<Kind>, ray, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const LeafTable<Kind>& leaf, const Table& scene, const Pre<V>&, std::int32_t e,
                                     const RayPacket<V>& ray) noexcept {
-        return Kind::occluded(scene, static_cast<std::size_t>(leaf.ids[e]), ray);
+        return kind_occluded<Kind, P>(scene, static_cast<std::size_t>(leaf.ids[e]), ray);
     }
 };
 
@@ -103,33 +106,33 @@ struct LeafOps<SphereKind> {
     static Pre<V> precalc(const RayPacket<V>&) noexcept {
         return {};
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void block_intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_sphere(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
+        intersect_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
                          simd::load_unaligned<V>(&t.radius[e]), load_leaf_ids<V>(leaf.ids, e), kind_id<SphereKind>,
                          hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> block_occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_sphere(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
+        return occluded_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
                                simd::load_unaligned<V>(&t.radius[e]));
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                           const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_sphere(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]),
+        intersect_sphere<V, P>(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]),
                          simd::index_of<V>(leaf.ids[e]), kind_id<SphereKind>, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                                     const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_sphere(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]));
+        return occluded_sphere<V, P>(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]));
     }
 };
 
@@ -154,34 +157,34 @@ struct LeafOps<TriangleKind> {
     static Pre<V> precalc(const RayPacket<V>& ray) noexcept {
         return triangle_precalc(ray);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void block_intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_triangle(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
+        intersect_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
                            block_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e), load_leaf_ids<V>(leaf.ids, e),
                            kind_id<TriangleKind>, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> block_occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_triangle(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
+        return occluded_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
                                  block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e), block_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e));
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
                           const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_triangle(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), entry_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
+        intersect_triangle<V, P>(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), entry_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
                            entry_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e), simd::index_of<V>(leaf.ids[e]),
                            kind_id<TriangleKind>, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
                                     std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_triangle(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
+        return occluded_triangle<V, P>(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
                                  entry_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e), entry_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e));
     }
 };

@@ -22,6 +22,11 @@
 // slab. Empty child slots (lo = +inf, hi = -inf) always give t_near = +inf: never visited.
 // Culling is conservative, and hits are chosen by closer_than()'s total order, so the result is
 // exactly the brute-force closest hit whatever the visiting order.
+//
+// Accuracy (src/accuracy/policy.hpp): every traversal takes an accuracy tag `acc` last (default
+// DefaultAccuracy{}, i.e. today's kernels). A static tag fixes the kernels at compile time; a
+// RuntimeAccuracy picks each leaf's kernel instantiation from the config once per leaf
+// (with_kernel_policy), never per primitive. Box tests do not depend on it.
 #pragma once
 
 #include "src/accel/bvh.hpp"
@@ -159,20 +164,21 @@ inline bool precedes(float t, std::int32_t kind, std::int32_t prim, float bt, st
 }
 
 // Single ray against one leaf (closest hit).
-template <class L>
+template <class L, class Acc>
 inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
                          const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre,
-                         HitPacket<float>& hit) noexcept {
+                         HitPacket<float>& hit, const Acc& acc) noexcept {
     with_kind(leaf.kind, [&](auto kind) {
         using Kind = decltype(kind);
-        if constexpr (Kind::bounded) {
+        if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+            using P = decltype(policy);
             using Ops = LeafOps<Kind>;
             const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
             const auto& table = std::get<kind_id<Kind>>(tables);
             if constexpr (Ops::kBlock && simd::is_simd_v<L>) {
                 using I = simd::index_t<L>;
                 HitPacket<L> h{L(hit.t), L(hit.u), L(hit.v), I(hit.prim), I(hit.kind)};
-                Ops::block_intersect(lt, table, std::get<kind_id<Kind>>(pre), leaf.begin, lanes_ray, h);
+                Ops::template block_intersect<L, P>(lt, table, std::get<kind_id<Kind>>(pre), leaf.begin, lanes_ray, h);
                 const simd::mask_t<L> accepted =
                     simd::to_float_mask((h.prim != I(hit.prim)) || (h.kind != I(hit.kind))) &&
                     block_lanes<L>(leaf.count);
@@ -193,41 +199,46 @@ inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const Bv
             } else if constexpr (Ops::kBlock) {
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                    Ops::block_intersect(lt, table, p, e, ray, hit);
+                    Ops::template block_intersect<float, P>(lt, table, p, e, ray, hit);
                 }
             } else {
                 const auto p = Ops::precalc(ray);
-                for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) Ops::intersect(lt, table, p, e, ray, hit);
+                for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
+                    Ops::template intersect<float, P>(lt, table, p, e, ray, hit);
+                }
             }
-        }
+        });
     });
 }
 
-template <class L>
+template <class L, class Acc>
 inline bool leaf_occluded(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
-                          const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre) noexcept {
+                          const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre,
+                          const Acc& acc) noexcept {
     bool blocked = false;
     with_kind(leaf.kind, [&](auto kind) {
         using Kind = decltype(kind);
-        if constexpr (Kind::bounded) {
+        if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+            using P = decltype(policy);
             using Ops = LeafOps<Kind>;
             const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
             const auto& table = std::get<kind_id<Kind>>(tables);
             if constexpr (Ops::kBlock && simd::is_simd_v<L>) {
-                blocked = simd::any(Ops::block_occluded(lt, table, std::get<kind_id<Kind>>(pre), leaf.begin, lanes_ray) &&
+                blocked = simd::any(Ops::template block_occluded<L, P>(lt, table, std::get<kind_id<Kind>>(pre),
+                                                                        leaf.begin, lanes_ray) &&
                                     block_lanes<L>(leaf.count));
             } else if constexpr (Ops::kBlock) {
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count && !blocked; ++e) {
-                    blocked = Ops::block_occluded(lt, table, p, e, ray);
+                    blocked = Ops::template block_occluded<float, P>(lt, table, p, e, ray);
                 }
             } else {
                 const auto p = Ops::precalc(ray);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count && !blocked; ++e) {
-                    blocked = Ops::occluded(lt, table, p, e, ray);
+                    blocked = Ops::template occluded<float, P>(lt, table, p, e, ray);
                 }
             }
-        }
+        });
     });
     return blocked;
 }
@@ -236,9 +247,9 @@ inline bool leaf_occluded(const Bvh& bvh, const PrimitiveTables& tables, const B
 
 // Closest hit of one ray (narrowing `hit`, which may already hold a hit, e.g. from planes).
 // L = simd::floatv: SIMD node and leaf tests; L = float: the scalar backend.
-template <class L>
+template <class L, class Acc = DefaultAccuracy>
 inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray,
-                             HitPacket<float>& hit) noexcept {
+                             HitPacket<float>& hit, const Acc& acc = {}) noexcept {
     using namespace detail;
     if (bvh.empty() || !(ray.t_min <= ray.t_max)) return;
     const SingleBoxRay br = single_box_ray(ray);
@@ -262,7 +273,7 @@ inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, cons
         }
         if (is_leaf_ref(ref)) {
             leaf_closest<L>(bvh, tables, bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))], ray, lanes_ray, pre,
-                            hit);
+                            hit, acc);
         }
         ref = kEmptyChild;
         while (sp > 0) {
@@ -277,8 +288,9 @@ inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, cons
 }
 
 // Any hit of one ray in [t_min, t_max].
-template <class L>
-inline bool occluded_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray) noexcept {
+template <class L, class Acc = DefaultAccuracy>
+inline bool occluded_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray,
+                            const Acc& acc = {}) noexcept {
     using namespace detail;
     if (bvh.empty() || !(ray.t_min <= ray.t_max)) return false;
     const SingleBoxRay br = single_box_ray(ray);
@@ -291,7 +303,7 @@ inline bool occluded_single(const Bvh& bvh, const PrimitiveTables& tables, const
         const std::int32_t ref = stack[--sp];
         if (is_leaf_ref(ref)) {
             if (leaf_occluded<L>(bvh, tables, bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))], ray, lanes_ray,
-                                 pre)) {
+                                 pre, acc)) {
                 return true;
             }
             continue;
@@ -377,9 +389,9 @@ struct PacketEntry {
 }  // namespace detail
 
 // Closest hit of a packet of rays (lanes) traversed together.
-template <class V>
+template <class V, class Acc = DefaultAccuracy>
 inline void intersect_packet(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>& ray,
-                             HitPacket<V>& hit) noexcept {
+                             HitPacket<V>& hit, const Acc& acc = {}) noexcept {
     using namespace detail;
     if (bvh.empty() || simd::none(active_lanes(ray))) return;
     const PacketBoxRay<V> br = packet_box_ray(ray);
@@ -416,22 +428,23 @@ inline void intersect_packet(const Bvh& bvh, const PrimitiveTables& tables, cons
         const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];
         with_kind(leaf.kind, [&](auto kind) {
             using Kind = decltype(kind);
-            if constexpr (Kind::bounded) {
+            if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+                using P = decltype(policy);
                 const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
                 const auto& table = std::get<kind_id<Kind>>(tables);
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                    LeafOps<Kind>::intersect(lt, table, p, e, ray, hit);
+                    LeafOps<Kind>::template intersect<V, P>(lt, table, p, e, ray, hit);
                 }
-            }
+            });
         });
     }
 }
 
 // Any hit of a packet: the lanes (among `active`) blocked in [t_min, t_max].
-template <class V>
+template <class V, class Acc = DefaultAccuracy>
 inline simd::mask_t<V> occluded_packet(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>& ray,
-                                       simd::mask_t<V> active) noexcept {
+                                       simd::mask_t<V> active, const Acc& acc = {}) noexcept {
     using namespace detail;
     simd::mask_t<V> blocked = simd::mask_of<V>(false);
     if (bvh.empty() || simd::none(active)) return blocked;
@@ -448,14 +461,15 @@ inline simd::mask_t<V> occluded_packet(const Bvh& bvh, const PrimitiveTables& ta
             const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];
             with_kind(leaf.kind, [&](auto kind) {
                 using Kind = decltype(kind);
-                if constexpr (Kind::bounded) {
+                if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+                    using P = decltype(policy);
                     const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
                     const auto& table = std::get<kind_id<Kind>>(tables);
                     const auto& p = std::get<kind_id<Kind>>(pre);
                     for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                        blocked = blocked || (active && LeafOps<Kind>::occluded(lt, table, p, e, ray));
+                        blocked = blocked || (active && LeafOps<Kind>::template occluded<V, P>(lt, table, p, e, ray));
                     }
-                }
+                });
             });
             if (simd::all(blocked || !active)) return blocked;
             t_limit = simd::select(blocked, V(-std::numeric_limits<float>::infinity()), t_limit);
@@ -472,14 +486,14 @@ inline simd::mask_t<V> occluded_packet(const Bvh& bvh, const PrimitiveTables& ta
 
 // Closest hit of each lane of a packet (V = floatv: the chosen traversal; V = float: one ray,
 // scalar). `hit` may already hold hits (from unbounded kinds).
-template <class V>
+template <class V, class Acc = DefaultAccuracy>
 inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>& ray, HitPacket<V>& hit,
-                          Traversal mode) noexcept {
+                          Traversal mode, const Acc& acc = {}) noexcept {
     if constexpr (!simd::is_simd_v<V>) {
         (void)mode;
-        intersect_single<float>(bvh, tables, ray, hit);
+        intersect_single<float>(bvh, tables, ray, hit, acc);
     } else if (mode == Traversal::packet) {
-        intersect_packet(bvh, tables, ray, hit);
+        intersect_packet(bvh, tables, ray, hit, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
         alignas(32) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], ht[w], hu[w], hv[w];
@@ -492,7 +506,7 @@ inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const R
         for (std::size_t i = 0; i < w; ++i) {
             const RayPacket<float> r{{ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i]};
             HitPacket<float> h{ht[i], hu[i], hv[i], hp[i], hk[i]};
-            intersect_single<V>(bvh, tables, r, h);
+            intersect_single<V>(bvh, tables, r, h, acc);
             ht[i] = h.t, hu[i] = h.u, hv[i] = h.v, hp[i] = h.prim, hk[i] = h.kind;
         }
         hit = {simd::load<V>(ht), simd::load<V>(hu), simd::load<V>(hv), simd::load_index<V>(hp),
@@ -501,14 +515,14 @@ inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const R
 }
 
 // Blocked lanes among `active` (V = float: one ray, scalar).
-template <class V>
+template <class V, class Acc = DefaultAccuracy>
 inline simd::mask_t<V> occluded_bvh(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>& ray,
-                                    const simd::mask_t<V>& active, Traversal mode) noexcept {
+                                    const simd::mask_t<V>& active, Traversal mode, const Acc& acc = {}) noexcept {
     if constexpr (!simd::is_simd_v<V>) {
         (void)mode;
-        return active && occluded_single<float>(bvh, tables, ray);
+        return active && occluded_single<float>(bvh, tables, ray, acc);
     } else if (mode == Traversal::packet) {
-        return occluded_packet(bvh, tables, ray, active);
+        return occluded_packet(bvh, tables, ray, active, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
         alignas(32) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], out[w];
@@ -518,7 +532,7 @@ inline simd::mask_t<V> occluded_bvh(const Bvh& bvh, const PrimitiveTables& table
         const unsigned act = simd::bits(active);
         for (std::size_t i = 0; i < w; ++i) {
             const RayPacket<float> r{{ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i]};
-            out[i] = ((act >> i) & 1u) && occluded_single<V>(bvh, tables, r) ? 1.0f : 0.0f;
+            out[i] = ((act >> i) & 1u) && occluded_single<V>(bvh, tables, r, acc) ? 1.0f : 0.0f;
         }
         return simd::load<V>(out) != V(0);
     }

@@ -11,11 +11,22 @@
 // The kernel is shape-agnostic about lanes: rays varying with one sphere broadcast, or one ray
 // broadcast against width_v<V> spheres. sphere_roots() returns the entry/exit interval (CSG);
 // intersect_sphere() narrows a closest-hit packet; occluded_sphere() is the any-hit test.
+//
+// Accuracy variants (policy tag P, src/accuracy/policy.hpp; the default P is the form above):
+//   textbook     disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a (RTG ch. 7 method 0: fails for far
+//                tiny spheres and near roots of huge spheres, NUMERICS.md T-S1/T-S2);
+//   stable       the form above with plain multiply/subtract for l and r^2 - l.l;
+//   stable_fma   the form above (the default);
+//   compensated  stable_fma with c = f.f - r^2 by Ogita-Rump-Oishi Dot2 (error-free products by
+//                fma, sums by TwoSum): c keeps its relative accuracy when the origin is just above
+//                a huge sphere, so the near root c / q does too (NUMERICS.md T-S2 variant iii).
+// P::division picks exact quotients or a shared reciprocal of a (and of q) by estimate.
 #pragma once
 
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
+#include "src/accuracy/policy.hpp"
 
 namespace lanecast {
 
@@ -25,32 +36,91 @@ struct SolidInterval {
     V t_enter, t_exit;      // finite in valid lanes; unspecified (but not used) elsewhere
 };
 
+namespace detail {
+// (s, e) with s + e == a + b exactly (Knuth's TwoSum, 6 exactly rounded ops, no ordering needed).
 template <class V>
+inline void two_sum(const V& a, const V& b, V& s, V& e) noexcept {
+    s = a + b;
+    const V bb = s - a;
+    e = (a - (s - bb)) + (b - bb);
+}
+// f.f - r^2 as if computed in twice the working precision, then rounded (Ogita, Rump & Oishi,
+// "Accurate Sum and Dot Product", SIAM J. Sci. Comput. 26(6), 2005, Dot2).
+template <class V>
+inline V compensated_c(const Vec3<V>& f, const V& radius) noexcept {
+    V s = f.x * f.x;
+    V err = simd::fma(f.x, f.x, -s);
+    const auto add_product = [&](const V& a, const V& b) {
+        const V h = a * b;
+        const V q = simd::fma(a, b, -h);
+        V sum, e;
+        two_sum(s, h, sum, e);
+        s = sum;
+        err = err + (q + e);
+    };
+    add_product(f.y, f.y);
+    add_product(f.z, f.z);
+    add_product(-radius, radius);
+    return s + err;
+}
+}  // namespace detail
+
+template <class V, class P = DefaultAccuracy>
 inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& center, const V& radius) noexcept {
+    constexpr DivisionMethod kDiv = P::division;
     const Vec3<V> f = ray.org - center;
     const V a = dot(ray.dir, ray.dir);
     const V b = dot(f, ray.dir);
-    // l and r^2 - l.l with one rounding per component (fma): the perpendicular is the small
-    // difference of two vectors of size |f|, the term that decides grazing hits.
-    const V t_closest = b / a;
-    const Vec3<V> l(simd::fma(-t_closest, ray.dir.x, f.x), simd::fma(-t_closest, ray.dir.y, f.y),
-                    simd::fma(-t_closest, ray.dir.z, f.z));
     const V r2 = radius * radius;
-    const V disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
-    const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
-    const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
-    const V q = -(b + simd::copysign(root, b));
-    const V c = dot(f, f) - r2;
-    const V t0 = c / q;
-    const V t1 = q / a;
-    return {valid, simd::min(t0, t1), simd::max(t0, t1)};
+    if constexpr (P::sphere == SphereMethod::textbook) {
+        const V c = dot(f, f) - r2;
+        const V disc = b * b - a * c;
+        const simd::mask_t<V> valid = disc >= V(0);
+        const V root = simd::sqrt(simd::select(valid, disc, V(0)));
+        V t0, t1;
+        if constexpr (kDiv == DivisionMethod::exact) {
+            t0 = (-b - root) / a;
+            t1 = (-b + root) / a;
+        } else {
+            const V inv_a = reciprocal<kDiv>(a);
+            t0 = (-b - root) * inv_a;
+            t1 = (-b + root) * inv_a;
+        }
+        return {valid, simd::min(t0, t1), simd::max(t0, t1)};
+    } else {
+        const V inv_a = kDiv == DivisionMethod::exact ? V(0) : reciprocal<kDiv>(a);  // used when not exact
+        const V t_closest = kDiv == DivisionMethod::exact ? b / a : b * inv_a;
+        V disc;
+        if constexpr (P::sphere == SphereMethod::stable) {
+            const Vec3<V> l = f - ray.dir * t_closest;
+            disc = a * (r2 - dot(l, l));
+        } else {
+            // l and r^2 - l.l with one rounding per component (fma): the perpendicular is the small
+            // difference of two vectors of size |f|, the term that decides grazing hits.
+            const Vec3<V> l(simd::fma(-t_closest, ray.dir.x, f.x), simd::fma(-t_closest, ray.dir.y, f.y),
+                            simd::fma(-t_closest, ray.dir.z, f.z));
+            disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
+        }
+        const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
+        const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
+        const V q = -(b + simd::copysign(root, b));
+        V c;
+        if constexpr (P::sphere == SphereMethod::compensated) {
+            c = detail::compensated_c(f, radius);
+        } else {
+            c = dot(f, f) - r2;
+        }
+        const V t0 = quotient<kDiv>(c, q);
+        const V t1 = kDiv == DivisionMethod::exact ? q / a : q * inv_a;
+        return {valid, simd::min(t0, t1), simd::max(t0, t1)};
+    }
 }
 
 // Closest hit: narrows hit.t in the lanes where this sphere is nearer than anything so far.
-template <class V>
+template <class V, class P = DefaultAccuracy>
 inline void intersect_sphere(const RayPacket<V>& ray, const Vec3<V>& center, const V& radius,
                              const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
-    const SolidInterval<V> s = sphere_roots(ray, center, radius);
+    const SolidInterval<V> s = sphere_roots<V, P>(ray, center, radius);
     const simd::mask_t<V> near_ok = s.t_enter >= ray.t_min;
     const V t = simd::select(near_ok, s.t_enter, s.t_exit);
     const simd::mask_t<V> accept = s.valid && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
@@ -58,9 +128,9 @@ inline void intersect_sphere(const RayPacket<V>& ray, const Vec3<V>& center, con
 }
 
 // Any hit in [t_min, t_max].
-template <class V>
+template <class V, class P = DefaultAccuracy>
 inline simd::mask_t<V> occluded_sphere(const RayPacket<V>& ray, const Vec3<V>& center, const V& radius) noexcept {
-    const SolidInterval<V> s = sphere_roots(ray, center, radius);
+    const SolidInterval<V> s = sphere_roots<V, P>(ray, center, radius);
     const simd::mask_t<V> enter_in = (s.t_enter >= ray.t_min) && (s.t_enter <= ray.t_max);
     const simd::mask_t<V> exit_in = (s.t_exit >= ray.t_min) && (s.t_exit <= ray.t_max);
     return s.valid && (enter_in || exit_in);
@@ -77,21 +147,22 @@ struct SphereKind {
     using Table = SphereSoA;
     static constexpr const char* name = "sphere";
     static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobSphere | kKnobDivision;
 
     template <class V>
     static Vec3<V> center(const Table& s, std::size_t i) noexcept {
         return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
     }
     // Primitive i (uniform) against the packet's rays (varying).
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_sphere(ray, center<V>(s, i), column_at<V>(s.radius, i),
+        intersect_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i),
                          simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_sphere(ray, center<V>(s, i), column_at<V>(s.radius, i));
+        return occluded_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i));
     }
     // Unit geometric normal at the hit point p of each lane's primitive (prim gathered; lanes
     // not of this kind hold prim 0 and their result is discarded by the caller).

@@ -30,11 +30,16 @@
 // intersect_triangle_mt() is Möller & Trumbore, "Fast, Minimum Storage Ray-Triangle Intersection",
 // JGT 2(1), 1997, with the same signature: the faster-to-set-up, not watertight alternative for the
 // accuracy knob (tests show rays leaking through shared edges with it, and not with the kernel above).
+//
+// Accuracy variants (policy tag P, src/accuracy/policy.hpp, default = the watertight kernel with
+// exact divisions): P::triangle picks watertight or Möller-Trumbore (triangle_candidate), and
+// P::division exact quotients or one reciprocal of det (estimate + Newton, or the raw estimate).
 #pragma once
 
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
+#include "src/accuracy/policy.hpp"
 
 #include <limits>
 
@@ -112,7 +117,7 @@ struct TriangleCandidate {
     V t, u, v;
 };
 
-template <class V>
+template <class V, class P = DefaultAccuracy>
 inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
                                                  const Vec3<V>& v0, const Vec3<V>& v1,
                                                  const Vec3<V>& v2) noexcept {
@@ -129,52 +134,25 @@ inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, co
     if (simd::none(same_sign)) return r;  // the common miss path pays no division
     const V det = eu + ev + ew;
     const V tt = (eu * a.z_raw + ev * b.z_raw + ew * c.z_raw) * p.sz;
-    const V t = tt / det;
+    constexpr DivisionMethod kDiv = P::division;
+    const V inv_det = kDiv == DivisionMethod::exact ? V(0) : reciprocal<kDiv>(det);  // used when not exact
+    const V t = kDiv == DivisionMethod::exact ? tt / det : tt * inv_det;
     // Zero-area triangles (float cross product of the edges exactly 0) have no normal: no hit.
     const Vec3<V> n = cross(v1 - v0, v2 - v0);
     const simd::mask_t<V> has_area = (n.x != V(0)) || (n.y != V(0)) || (n.z != V(0));
     r.inside = same_sign && has_area && (det != V(0)) && simd::is_finite(det) && simd::is_finite(t);
     r.t = t;
-    r.u = ev / det;
-    r.v = ew / det;
+    r.u = kDiv == DivisionMethod::exact ? ev / det : ev * inv_det;
+    r.v = kDiv == DivisionMethod::exact ? ew / det : ew * inv_det;
     return r;
-}
-
-// Closest hit with a precalc shared by many triangles (BVH leaves, brute-force loops).
-template <class V>
-inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
-                               const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
-                               std::int32_t kind, HitPacket<V>& hit) noexcept {
-    const TriangleCandidate<V> c = watertight_candidate(p, ray, v0, v1, v2);
-    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
-}
-
-template <class V>
-inline void intersect_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
-                               const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
-    intersect_triangle(triangle_precalc(ray), ray, v0, v1, v2, prim, kind, hit);
-}
-
-template <class V>
-inline simd::mask_t<V> occluded_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
-                                         const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
-    const TriangleCandidate<V> c = watertight_candidate(p, ray, v0, v1, v2);
-    return c.inside && (c.t >= ray.t_min) && (c.t <= ray.t_max);
-}
-
-template <class V>
-inline simd::mask_t<V> occluded_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
-                                         const Vec3<V>& v2) noexcept {
-    return occluded_triangle(triangle_precalc(ray), ray, v0, v1, v2);
 }
 
 // Möller-Trumbore: edges from v0, determinant of [-d, e1, e2] by scalar triple products, no epsilon
 // (det == 0 rejects parallel rays). Not watertight: each triangle rounds its shared edges in its
 // own frame. u, v as above (weights of v1 and v2).
-template <class V>
-inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
-                                  const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
+template <class V, class P = DefaultAccuracy>
+inline TriangleCandidate<V> mt_candidate(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
+                                         const Vec3<V>& v2) noexcept {
     const Vec3<V> e1 = v1 - v0;
     const Vec3<V> e2 = v2 - v0;
     const Vec3<V> pvec = cross(ray.dir, e2);
@@ -183,14 +161,63 @@ inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, co
     const V us = dot(tvec, pvec);
     const Vec3<V> qvec = cross(tvec, e1);
     const V vs = dot(ray.dir, qvec);
-    const V inv = V(1) / det;
+    const V inv = reciprocal<P::division>(det);
     const V u = us * inv;
     const V v = vs * inv;
     const V t = dot(e2, qvec) * inv;
-    const simd::mask_t<V> accept = (det != V(0)) && simd::is_finite(inv) && (u >= V(0)) && (v >= V(0)) &&
-                                   (u + v <= V(1)) && simd::is_finite(t) && (t >= ray.t_min) &&
-                                   closer_than(hit, t, prim, kind);
-    record_hit(hit, accept, t, u, v, prim, kind);
+    const simd::mask_t<V> inside = (det != V(0)) && simd::is_finite(inv) && (u >= V(0)) && (v >= V(0)) &&
+                                   (u + v <= V(1)) && simd::is_finite(t);
+    return {inside, t, u, v};
+}
+
+// The candidate of the policy's triangle method (the watertight precalc is ignored by MT).
+template <class V, class P = DefaultAccuracy>
+inline TriangleCandidate<V> triangle_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
+                                               const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
+    if constexpr (P::triangle == TriangleMethod::moller_trumbore) {
+        (void)p;
+        return mt_candidate<V, P>(ray, v0, v1, v2);
+    } else {
+        return watertight_candidate<V, P>(p, ray, v0, v1, v2);
+    }
+}
+
+// Closest hit with a precalc shared by many triangles (BVH leaves, brute-force loops).
+template <class V, class P = DefaultAccuracy>
+inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+                               const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
+                               std::int32_t kind, HitPacket<V>& hit) noexcept {
+    const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
+    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
+    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
+}
+
+template <class V, class P = DefaultAccuracy>
+inline void intersect_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
+                               const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
+    intersect_triangle<V, P>(triangle_precalc(ray), ray, v0, v1, v2, prim, kind, hit);
+}
+
+template <class V, class P = DefaultAccuracy>
+inline simd::mask_t<V> occluded_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+                                         const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
+    const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
+    return c.inside && (c.t >= ray.t_min) && (c.t <= ray.t_max);
+}
+
+template <class V, class P = DefaultAccuracy>
+inline simd::mask_t<V> occluded_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
+                                         const Vec3<V>& v2) noexcept {
+    return occluded_triangle<V, P>(triangle_precalc(ray), ray, v0, v1, v2);
+}
+
+// Closest hit by Möller-Trumbore (mt_candidate above).
+template <class V, class P = DefaultAccuracy>
+inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
+                                  const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
+    const TriangleCandidate<V> c = mt_candidate<V, P>(ray, v0, v1, v2);
+    const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
+    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 // Unit geometric normal normalize(cross(v1 - v0, v2 - v0)) (the "outside" of TriangleSoA).
@@ -203,6 +230,7 @@ struct TriangleKind {
     using Table = TriangleSoA;
     static constexpr const char* name = "triangle";
     static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobTriangle | kKnobDivision;
 
     // Vertex k (0, 1, 2) of triangle i, broadcast to every lane.
     template <class V>
@@ -213,15 +241,15 @@ struct TriangleKind {
             default: return {column_at<V>(s.v2_x, i), column_at<V>(s.v2_y, i), column_at<V>(s.v2_z, i)};
         }
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_triangle(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2),
+        intersect_triangle<V, P>(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2),
                            simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_triangle(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2));
+        return occluded_triangle<V, P>(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2));
     }
     // Geometric normal of each lane's triangle (prim gathered; non-triangle lanes hold prim 0).
     template <class V>

@@ -89,7 +89,7 @@ void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer
                     const Vec3<V> nrm = load3<V>(s.nrm_x, s.nrm_y, s.nrm_z, i);
                     const LightSample<V> ls = sample_light(light, p);
                     const simd::mask_t<V> lit = hit_lanes(hit) && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
-                    const Vec3<V> org = offset_origin(p, nrm, ray.org, hit.t, rel);
+                    const Vec3<V> org = offset_origin(scene.accuracy.offset, p, nrm, ray.org, hit.t, rel);
                     const RayPacket<V> shadow{org, ls.dir, simd::select(lit, V(0), V(1)),
                                               simd::select(lit, ls.distance, V(0))};
                     simd::store<V>(&s.shadow_rays.org_x[i], shadow.org.x);

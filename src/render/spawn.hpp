@@ -10,6 +10,7 @@
 #pragma once
 
 #include "soa/vec3.hpp"
+#include "src/accuracy/policy.hpp"
 
 namespace lanecast {
 
@@ -18,6 +19,20 @@ inline Vec3<V> offset_origin(const Vec3<V>& p, const Vec3<V>& n, const Vec3<V>& 
                              const V& rel) noexcept {
     const V scale = max_abs_component(p) + max_abs_component(ray_org) + simd::abs(t);
     return p + n * (rel * scale);
+}
+
+// The shadow-ray origin of the accuracy knob `offset` (src/accuracy/policy.hpp): `relative` is
+// offset_origin() above; `fixed` moves p by the constant kFixedShadowEpsilon along n, the classic
+// scene-scale epsilon (POV-Ray's DEPTH_TOLERANCE), which re-hits its own surface once ulp(|p|)
+// exceeds it (acne at |p| ~ 1e3 and beyond) and skips real contact shadows of gaps below it
+// (tests/hard/test_hard_offset.cpp shows both). The branch is uniform: one per packet.
+inline constexpr float kFixedShadowEpsilon = 1.0e-4f;
+
+template <class V>
+inline Vec3<V> offset_origin(OffsetMethod method, const Vec3<V>& p, const Vec3<V>& n, const Vec3<V>& ray_org,
+                             const V& t, const V& rel) noexcept {
+    if (method == OffsetMethod::fixed) return p + n * V(kFixedShadowEpsilon);
+    return offset_origin(p, n, ray_org, t, rel);
 }
 
 }  // namespace lanecast

@@ -1,4 +1,9 @@
 // src/render/trace.cpp — the stream tracers, instantiated for the scalar and the SIMD backend.
+//
+// Accuracy dispatch (src/accuracy/policy.hpp): once per stream, on scene.accuracy. With every
+// kernel knob at its default the tracers run the DefaultAccuracy instantiation (the kernels fixed
+// at compile time, exactly as without knobs); otherwise the RuntimeAccuracy one, which picks each
+// kind's kernel instantiation once per BVH leaf or brute-force table.
 #include "src/render/trace.hpp"
 
 #include "src/accel/brute_force.hpp"
@@ -6,26 +11,29 @@
 
 namespace lanecast {
 
-template <class V>
-void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits, Traversal mode) noexcept {
+namespace {
+
+template <class V, class Acc>
+void closest_stream(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits, Traversal mode,
+                    const Acc& acc) noexcept {
     constexpr std::size_t w = simd::width_v<V>;
     const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
     for (std::size_t i = 0; i < n; i += w) {
         const RayPacket<V> ray = load_rays<V>(rays, i);
         HitPacket<V> hit = no_hit(ray);
         if (scene.bvh) {
-            closest_brute_force(scene.tables, ray, hit, kUnboundedKinds);
-            intersect_bvh(*scene.bvh, scene.tables, ray, hit, mode);
+            closest_brute_force(scene.tables, ray, hit, kUnboundedKinds, acc);
+            intersect_bvh(*scene.bvh, scene.tables, ray, hit, mode, acc);
         } else {
-            closest_brute_force(scene.tables, ray, hit, kAllKinds);
+            closest_brute_force(scene.tables, ray, hit, kAllKinds, acc);
         }
         store_hits<V>(hits, i, hit);
     }
 }
 
-template <class V>
-void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded,
-                    Traversal mode) noexcept {
+template <class V, class Acc>
+void occluded_stream(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded,
+                     Traversal mode, const Acc& acc) noexcept {
     constexpr std::size_t w = simd::width_v<V>;
     const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
     for (std::size_t i = 0; i < n; i += w) {
@@ -34,16 +42,35 @@ void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVecto
         simd::mask_t<V> blocked = simd::mask_of<V>(false);
         if (simd::any(active)) {
             if (scene.bvh) {
-                blocked = occluded_brute_force(scene.tables, ray, active, kUnboundedKinds);
+                blocked = occluded_brute_force(scene.tables, ray, active, kUnboundedKinds, acc);
                 const simd::mask_t<V> open = active && !blocked;
-                if (simd::any(open)) blocked = blocked || occluded_bvh(*scene.bvh, scene.tables, ray, open, mode);
+                if (simd::any(open)) blocked = blocked || occluded_bvh(*scene.bvh, scene.tables, ray, open, mode, acc);
             } else {
-                blocked = occluded_brute_force(scene.tables, ray, active, kAllKinds);
+                blocked = occluded_brute_force(scene.tables, ray, active, kAllKinds, acc);
             }
         }
         const unsigned bits = simd::bits(blocked);
         for (std::size_t lane = 0; lane < w; ++lane) occluded[i + lane] = static_cast<std::int32_t>((bits >> lane) & 1u);
     }
+}
+
+}  // namespace
+
+template <class V>
+void trace_closest(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits, Traversal mode) noexcept {
+    if (scene.accuracy.kernels_default())
+        closest_stream<V>(scene, rays, hits, mode, DefaultAccuracy{});
+    else
+        closest_stream<V>(scene, rays, hits, mode, RuntimeAccuracy{scene.accuracy});
+}
+
+template <class V>
+void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVector<std::int32_t>& occluded,
+                    Traversal mode) noexcept {
+    if (scene.accuracy.kernels_default())
+        occluded_stream<V>(scene, rays, occluded, mode, DefaultAccuracy{});
+    else
+        occluded_stream<V>(scene, rays, occluded, mode, RuntimeAccuracy{scene.accuracy});
 }
 
 template void trace_closest<float>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;

@@ -205,6 +205,7 @@ CompiledScene compile(const Description& d) {
     s.camera.fov_y_degrees = d.camera.fov_y_degrees;
     s.background = to_float(d.background);
     s.shadow_offset = static_cast<float>(d.render.shadow_offset);
+    s.accuracy = d.render.accuracy;
     fill_materials(d, s);
     fill_lights(d, s);
     fill_primitives(d, s);

@@ -7,6 +7,7 @@
 
 #include "soa/bounds.hpp"
 #include "soa/materials.hpp"
+#include "src/accuracy/policy.hpp"
 #include "src/geometry/registry.hpp"
 #include "src/scene/effects.hpp"
 
@@ -41,6 +42,9 @@ struct CompiledScene {
     // shadow_offset * (max |p_i| + scale), a distance relative to the coordinates' magnitude
     // (their rounding error), not a fixed epsilon; see src/render/spawn.hpp.
     float shadow_offset = 1.0e-5f;
+    // Which kernel variants the tracers run and how shadow rays are offset (src/accuracy/
+    // policy.hpp): the scene's "render": {"accuracy": ...}, or the command line's --accuracy.
+    AccuracyConfig accuracy;
     // The BVH over the bounded primitives, built by prepare_for_rendering() (src/accel/
     // acceleration.hpp); null until then, and the tracers fall back to brute force.
     std::shared_ptr<const Bvh> bvh;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "soa/vec3.hpp"
+#include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
 
 #include <array>
@@ -93,6 +94,7 @@ struct ObjectDesc {
 
 struct RenderDesc {
     double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset
+    AccuracyConfig accuracy;         // "accuracy": "MODE[,knob=value...]" (src/accuracy/policy.hpp)
 };
 
 struct Description {

@@ -570,9 +570,16 @@ ImageDesc parse_image(const Walker& w, const Node& node) {
 }
 
 RenderDesc parse_render(const Walker& w, const Node& node) {
-    const Fields f(w, node, {"shadow_offset"}, "render settings");
+    const Fields f(w, node, {"shadow_offset", "accuracy"}, "render settings");
     RenderDesc r;
     if (auto n = f.find("shadow_offset")) r.shadow_offset = w.at_least(*n, 0.0, true, "shadow_offset");
+    if (auto n = f.find("accuracy")) {
+        try {
+            r.accuracy = parse_accuracy(w.string(*n));
+        } catch (const std::invalid_argument& e) {
+            w.fail(*n, e.what());
+        }
+    }
     return r;
 }
 
