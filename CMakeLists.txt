@@ -106,6 +106,9 @@ if(LANECAST_BUILD_TESTS)
     tests/test_transform.cpp
     tests/test_scene.cpp
     tests/test_bvh.cpp
+    tests/test_mesh_import.cpp
+    tests/test_workloads.cpp
+    scenes/generators/workload_geometry.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_triangle.cpp
@@ -119,6 +122,9 @@ if(LANECAST_BUILD_TESTS)
     LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(doctest)
   doctest_discover_tests(lanecast_tests)
+  # W1-W4 checksum tests read the generated W2/W3 scenes.
+  target_compile_definitions(lanecast_tests PRIVATE LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
+  add_dependencies(lanecast_tests workload_scenes)
 endif()
 
 # ---- benchmarks -----------------------------------------------------------------------------
