@@ -127,6 +127,22 @@ if(LANECAST_BUILD_TESTS)
   add_dependencies(lanecast_tests workload_scenes)
 endif()
 
+# ---- hard-case accuracy suite (issue 5): ctest -L hard runs it alone --------------------------
+if(LANECAST_BUILD_TESTS)
+  set(LANECAST_HARD_TEST_SOURCES
+    tests/main.cpp
+    tests/hard/test_hard_sphere.cpp
+    tests/hard/test_hard_triangle.cpp
+    tests/hard/test_hard_offset.cpp
+    tests/hard/test_hard_nonfinite.cpp
+    tests/hard/test_determinism.cpp
+  )
+  add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
+  target_link_libraries(lanecast_hard_tests PRIVATE lanecast::lanecast doctest::doctest)
+  target_compile_definitions(lanecast_hard_tests PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  doctest_discover_tests(lanecast_hard_tests TEST_PREFIX "hard: " PROPERTIES LABELS hard)
+endif()
+
 # ---- benchmarks -----------------------------------------------------------------------------
 if(LANECAST_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)

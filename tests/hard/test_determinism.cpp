@@ -1,0 +1,106 @@
+// tests/hard/test_determinism.cpp — the default mode's promise for EVERY scene under scenes/: the
+// image is bit-identical with the scalar and the SIMD backend and at 1 and 2 threads. Scenes are
+// found by walking the directory (a new scene is covered without editing this file) and rendered
+// at a reduced resolution (at most 80 x 60) to keep the suite fast. The generated workload scenes
+// W2/W3 (64k spheres, 1.3M triangles) live in the build tree, not under scenes/, and are not
+// rendered here: building their BVHs alone would take longer than this whole suite; the same code
+// paths are exercised by W1 and the meshes below.
+//
+// Modes with hardware estimates (division=newton|estimate) differ between the backends by
+// design (simd::rcp_estimate is exact in the scalar instantiation): they are held to tolerances.
+#include "src/accel/acceleration.hpp"
+#include "src/render/render_image.hpp"
+#include "src/scene/compile.hpp"
+#include "src/scene/load_scene.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace lanecast;
+
+namespace {
+
+std::vector<std::string> all_scenes() {
+    std::vector<std::string> out;
+    const std::filesystem::path root = std::filesystem::path(LANECAST_SOURCE_DIR) / "scenes";
+    for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+        if (e.is_regular_file() && e.path().extension() == ".json") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+CompiledScene load_small(const std::string& path, const std::string& accuracy = "") {
+    scene::Description d = scene::load_scene(path);
+    const double aspect = static_cast<double>(d.image.height) / d.image.width;
+    d.image.width = std::min(d.image.width, 80);
+    d.image.height = std::max(1, std::min(60, static_cast<int>(std::lround(d.image.width * aspect))));
+    CompiledScene s = scene::compile(d);
+    if (!accuracy.empty()) s.accuracy = parse_accuracy(accuracy, s.accuracy);
+    prepare_for_rendering(s);
+    return s;
+}
+
+Framebuffer render(const CompiledScene& s, Backend backend, int threads) {
+    Framebuffer fb;
+    RenderOptions o;
+    o.backend = backend;
+    o.threads = threads;
+    render_image(s, o, fb);
+    return fb;
+}
+
+bool same_bits(const Framebuffer& a, const Framebuffer& b) {
+    return a.rgb.size() == b.rgb.size() && std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0 &&
+           a.depth.size() == b.depth.size() &&
+           std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 && a.hit == b.hit;
+}
+
+}  // namespace
+
+TEST_CASE("render_image: every scene under scenes/ is bit-identical scalar vs SIMD and at 1 vs 2 threads (default mode)") {
+    const std::vector<std::string> scenes = all_scenes();
+    REQUIRE(scenes.size() >= 4);
+    for (const std::string& path : scenes) {
+        INFO("scene ", path);
+        const CompiledScene s = load_small(path, "default");
+        const Framebuffer simd1 = render(s, Backend::simd, 1);
+        const Framebuffer simd2 = render(s, Backend::simd, 2);
+        const Framebuffer scalar1 = render(s, Backend::scalar, 1);
+        CHECK(same_bits(simd1, scalar1));
+        CHECK(same_bits(simd1, simd2));
+    }
+}
+
+TEST_CASE("render_image: estimate modes stay within tolerance of the default, scalar vs SIMD") {
+    const std::string path = std::string(LANECAST_SOURCE_DIR) + "/scenes/showcase.json";
+    const Framebuffer reference = render(load_small(path, "default"), Backend::simd, 1);
+    // estimate + Newton: ~full float precision, tight tolerance. The raw estimate moves hit points
+    // off the surface by ~4e-4 t, more than the shadow offset: some shadow rays re-hit their own
+    // surface in SIMD (acne) and not in scalar, hence the loose bound for those modes (the report,
+    // docs/accuracy/, measures the image error they cost).
+    const std::vector<std::pair<std::string, double>> modes{
+        {"default,division=newton", 2e-3}, {"default,division=estimate", 0.15}, {"fast", 0.15}};
+    for (const auto& [mode, tolerance] : modes) {
+        const CompiledScene s = load_small(path, mode);
+        const Framebuffer simd = render(s, Backend::simd, 1);
+        const Framebuffer scalar = render(s, Backend::scalar, 1);
+        // Determinism of the mode itself: threads never change an image.
+        CHECK(same_bits(simd, render(s, Backend::simd, 2)));
+        double se = 0;
+        std::size_t hit_diff = 0;
+        for (std::size_t i = 0; i < simd.rgb.size(); ++i) se += std::pow(double(simd.rgb[i]) - scalar.rgb[i], 2);
+        for (std::size_t i = 0; i < simd.hit.size(); ++i) hit_diff += simd.hit[i] != reference.hit[i];
+        const double rmse = std::sqrt(se / static_cast<double>(simd.rgb.size()));
+        INFO("mode ", mode, ": RMSE scalar vs SIMD ", rmse, ", primary hit/miss differences vs default ", hit_diff, " of ",
+             simd.hit.size());
+        CHECK(rmse <= tolerance);
+        CHECK(hit_diff <= simd.hit.size() / 100);
+    }
+}
