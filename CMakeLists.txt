@@ -156,6 +156,7 @@ if(LANECAST_BUILD_BENCH)
     add_dependencies(bench_embree workload_scenes)
   endif()
   set(LANECAST_BENCH_KERNEL_SOURCES
+    bench/bench_kernels.cpp
   )
   if(LANECAST_BENCH_KERNEL_SOURCES)
     add_executable(bench_kernels ${LANECAST_BENCH_KERNEL_SOURCES})

@@ -129,6 +129,32 @@ TEST_CASE("simd::gather and index lanes: lane k reads base[index[k]]") {
     for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(back[k] == idx[k]);
 }
 
+TEST_CASE("simd::TableGather and IndexSpill: equal to gather for every table size") {
+    // Table sizes on both sides of the vpermps paths (<= 8, <= 16) and the spill path (> 16).
+    Rng rng(53);
+    INFO("seed = 53");
+    for (const std::size_t count : {1u, 3u, 8u, 9u, 13u, 16u, 17u, 40u}) {
+        INFO("count = " << count);
+        AlignedVector<float> column(padded_size(count), -7.0f);
+        for (std::size_t i = 0; i < count; ++i) column[i] = rng.uniform(-1.0f, 1.0f) * rng.decades(-20.0f, 20.0f);
+        std::size_t bad = 0;
+        for (int trial = 0; trial < 200; ++trial) {
+            alignas(32) std::int32_t idx[simd::kWidth];
+            for (auto& i : idx) i = static_cast<std::int32_t>(rng.below(static_cast<std::uint32_t>(count)));
+            const simd::intv iv = simd::load_index<floatv>(idx);
+            const floatv t = simd::TableGather<floatv>(iv, count)(column.data());
+            const floatv g = simd::gather<floatv>(column.data(), iv);
+            const floatv s = simd::gather<floatv>(column.data(), simd::spill_index<floatv>(iv));
+            for (std::size_t k = 0; k < simd::kWidth; ++k) {
+                const float expect = simd::TableGather<float>(idx[k], count)(column.data());
+                bad += !same_bits(t.get(k), expect) || !same_bits(g.get(k), expect) || !same_bits(s.get(k), expect) ||
+                       !same_bits(expect, column[static_cast<std::size_t>(idx[k])]);
+            }
+        }
+        CHECK(bad == 0);
+    }
+}
+
 TEST_CASE("simd::split_exponent / pow2_int / round_even: exact, equal in float and floatv") {
     Rng rng(52);
     INFO("seed = 52");

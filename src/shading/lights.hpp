@@ -33,32 +33,38 @@ template <class V>
 inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcept {
     using S = simd::scalar_t<V>;
     const Vec3<V> color(V(S(light.color.x)), V(S(light.color.y)), V(S(light.color.z)));
-    const Vec3<float> axis_f = normalize(light.direction);
-    const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
-
+    // One named result (NRVO): with a braced return per kind GCC assembled the 7-register struct
+    // through the stack in 64-bit pieces, a third of BM_phong_one_light's SIMD time.
+    LightSample<V> s;
     if (light.kind == LightKind::directional) {
-        return {-axis, V(std::numeric_limits<S>::infinity()), color};
+        const Vec3<float> axis_f = normalize(light.direction);
+        s.dir = Vec3<V>(V(S(-axis_f.x)), V(S(-axis_f.y)), V(S(-axis_f.z)));
+        s.distance = V(std::numeric_limits<S>::infinity());
+        s.radiance = color;
+        return s;
     }
 
     const Vec3<V> pos(V(S(light.position.x)), V(S(light.position.y)), V(S(light.position.z)));
     const Vec3<V> to_light = pos - p;
-    const V dist = length(to_light);
-    const simd::mask_t<V> apart = dist > V(S(0));
+    s.distance = length(to_light);
+    const simd::mask_t<V> apart = s.distance > V(S(0));
     // Lanes at the light itself: inv = 0 gives dir (0,0,0) and, below, radiance 0.
-    const V inv = simd::select(apart, V(S(1)) / simd::select(apart, dist, V(S(1))), V(S(0)));
-    const Vec3<V> dir = to_light * inv;
-    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
+    const V inv = simd::select(apart, V(S(1)) / simd::select(apart, s.distance, V(S(1))), V(S(0)));
+    s.dir = to_light * inv;
 
-    if (light.kind == LightKind::point) {
-        return {dir, dist, lanecast::select(apart, color, zero)};
+    V factor = V(S(1));
+    if (light.kind != LightKind::point) {
+        // Spot and headlight: cos of the angle between the axis and the light-to-point direction.
+        const Vec3<float> axis_f = normalize(light.direction);
+        const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
+        const V cos_axis = -dot(s.dir, axis);
+        const simd::mask_t<V> in_cone = cos_axis >= V(S(light.cos_cone));
+        const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
+        factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));
     }
-
-    // Spot and headlight: cos of the angle between the axis and the light-to-point direction.
-    const V cos_axis = -dot(dir, axis);
-    const simd::mask_t<V> in_cone = apart && (cos_axis >= V(S(light.cos_cone)));
-    const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
-    const V factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));
-    return {dir, dist, color * factor};
+    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
+    s.radiance = lanecast::select(apart, color * factor, zero);
+    return s;
 }
 
 }  // namespace lanecast

@@ -30,9 +30,10 @@ struct MaterialPacket {
 template <class V>
 inline MaterialPacket<V> gather_material(const MaterialSoA& m, const simd::index_t<V>& index) noexcept {
     // float columns: gathered for float lanes (scalar or SIMD), widened for the double oracle.
-    const auto g = [&](const AlignedVector<float>& column) {
+    // One TableGather serves the ten columns (registers, not vgatherdps, for up to 16 materials).
+    const auto g = [&, table = simd::TableGather<V>(index, m.count)](const AlignedVector<float>& column) {
         if constexpr (std::is_same_v<simd::scalar_t<V>, float>) {
-            return simd::gather<V>(column.data(), index);
+            return table(column.data());
         } else {
             static_assert(!simd::is_simd_v<V>, "materials are gathered for float, floatv and double lanes");
             return V(column[static_cast<std::size_t>(index)]);
