@@ -4,12 +4,15 @@
 // naive T n is not.
 #include "src/geometry/torus.hpp"
 #include "src/geometry/transform.hpp"
+#include "src/scene/compile.hpp"
+#include "src/scene/load_scene.hpp"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 using namespace lanecast;
 
@@ -168,4 +171,86 @@ TEST_CASE("sphere_as_quadric: a transformed sphere is the ellipsoid through the 
     CHECK(is_similarity(then(Affine3::rotate({1, 2, 3}, 10), Affine3::scale({2, 2, 2})), s));
     CHECK(s == doctest::Approx(2.0));
     CHECK_FALSE(is_similarity(kSquash, s));
+}
+
+// ---- scene format: "quadric", "torus" and "transform" ------------------------------------------
+
+namespace {
+
+std::string scene_with_objects(const std::string& objects) {
+    return R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]},
+               "materials": {"m": {"color": [1, 1, 1]}}, "lights": [], "objects": )" +
+           objects + "}";
+}
+
+}  // namespace
+
+TEST_CASE("compile: quadrics, tori and transformed objects land in the right kinds") {
+    const scene::Description d = scene::parse_scene(scene_with_objects(R"([
+        {"type": "quadric", "shape": "ellipsoid", "radii": [1, 2, 3], "material": "m"},
+        {"type": "quadric", "shape": "cylinder", "radii": 1, "material": "m"},
+        {"type": "quadric", "shape": "cone", "radii": [1, 1, 1], "material": "m",
+         "clip": {"min": [-1, -1, -1], "max": [1, 1, 1]}},
+        {"type": "quadric", "shape": "raw", "coefficients": [1, 0, 1, 0, 0, 0, 0, -1, 0, 0], "material": "m"},
+        {"type": "torus", "major": 2, "minor": 0.5, "material": "m", "transform": [{"rotate": {"axis": [1, 0, 0], "angle": 90}}]},
+        {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"scale": 2}, {"translate": [1, 0, 0]}]},
+        {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"scale": [1, 2, 1]}]},
+        {"type": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "material": "m", "transform": [{"rotate": [0, 0, 90]}]},
+        {"type": "triangle", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "material": "m",
+         "transform": [{"matrix": [1, 0, 0, 5, 0, 1, 0, 0, 0, 0, 1, 0]}]}
+    ])"), "shapes.json");
+    const CompiledScene s = scene::compile(d);
+    CHECK(table_of<QuadricKind>(s.tables).count == 2);         // cylinder, raw paraboloid
+    CHECK(table_of<ClosedQuadricKind>(s.tables).count == 2);   // ellipsoid, the squashed sphere
+    CHECK(table_of<ClippedQuadricKind>(s.tables).count == 1);  // cone
+    CHECK(table_of<TorusKind>(s.tables).count == 1);
+    const SphereSoA& spheres = table_of<SphereKind>(s.tables);
+    REQUIRE(spheres.count == 1);  // a similarity keeps a sphere a sphere
+    CHECK(spheres.center_x[0] == doctest::Approx(1.0));
+    CHECK(spheres.radius[0] == doctest::Approx(2.0));
+    const PlaneSoA& planes = table_of<PlaneKind>(s.tables);
+    CHECK(planes.normal_x[0] == doctest::Approx(-1.0));  // +y rotated 90 degrees about z
+    CHECK(table_of<TriangleKind>(s.tables).v1_x[0] == doctest::Approx(6.0));
+    // The torus, rotated to the x-y plane, is hit along z through its tube at x = 2.
+    const TorusSoA& tori = table_of<TorusKind>(s.tables);
+    const RayPacket<float> ray{{2, 0, -5}, {0, 0, 1}, 0.0f, 1e30f};
+    HitPacket<float> h = no_hit(ray);
+    TorusKind::intersect(tori, 0, 5, ray, h);
+    CHECK(h.t == doctest::Approx(4.5).epsilon(1e-5));
+}
+
+TEST_CASE("load_scene: bad quadrics, tori and transforms fail with positioned messages") {
+    struct Bad {
+        const char* objects;
+        const char* message;
+    };
+    const Bad cases[] = {
+        {R"([{"type": "quadric", "shape": "elipsoid", "radii": 1, "material": "m"}])", "did you mean 'ellipsoid'"},
+        {R"([{"type": "quadric", "shape": "ellipsoid", "radii": [1, 0, 1], "material": "m"}])", "each radius must be > 0"},
+        {R"([{"type": "quadric", "shape": "raw", "coefficients": [0,0,0,0,0,0,0,0,0,0], "material": "m"}])",
+         "must not all be 0"},
+        {R"([{"type": "quadric", "shape": "raw", "coefficients": [1, 2], "material": "m"}])", "needs 10 coefficients"},
+        {R"([{"type": "quadric", "shape": "cone", "radii": 1, "clip": {"min": [0, 0, 0], "max": [1, 0, 1]}, "material": "m"}])",
+         "min < max"},
+        {R"([{"type": "torus", "major": 1, "minor": 1, "material": "m"}])", "spindle and horn tori are not supported"},
+        {R"([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"scale": [1, 0, 1]}]}])",
+         "is singular"},
+        {R"([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"shear": 1}]}])",
+         "unknown transform step 'shear'"},
+        {R"([{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m",
+              "transform": [{"matrix": [1, 2, 3, 0, 2, 4, 6, 0, 0, 0, 1, 0]}]}])", "is singular"},
+        {R"([{"type": "torus", "major": 1, "minor": 0.5, "material": "m", "transform": [{"translate": [1, 2, 3], "scale": 2}]}])",
+         "exactly one key"},
+    };
+    for (const Bad& b : cases) {
+        INFO(std::string(b.objects));
+        std::string message;
+        try {
+            (void)scene::parse_scene(scene_with_objects(b.objects), "bad.json");
+        } catch (const scene::SceneError& e) {
+            message = e.what();
+        }
+        CHECK(message.find(b.message) != std::string::npos);
+        CHECK(message.find("bad.json:") == 0);
+    }
 }

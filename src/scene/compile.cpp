@@ -7,6 +7,8 @@
 // pixel is left out, so the renderer never computes it.
 #include "src/scene/compile.hpp"
 
+#include "src/scene/compile_shapes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -95,7 +97,7 @@ void fill_lights(const Description& d, CompiledScene& s) {
 void fill_primitives(const Description& d, CompiledScene& s) {
     std::size_t spheres = 0, planes = 0;
     for (const ObjectDesc& o : d.objects) {
-        spheres += std::holds_alternative<SphereDesc>(o.shape);
+        spheres += std::holds_alternative<SphereDesc>(o.shape) && !sphere_is_quadric(o);
         planes += std::holds_alternative<PlaneDesc>(o.shape);
     }
     SphereSoA& sphere_table = table_of<SphereKind>(s.tables);
@@ -111,24 +113,33 @@ void fill_primitives(const Description& d, CompiledScene& s) {
         std::visit(
             [&](const auto& shape) {
                 using T = std::decay_t<decltype(shape)>;
+                // Transforms are applied here (placed_*: src/scene/compile_shapes.hpp).
                 if constexpr (std::is_same_v<T, SphereDesc>) {
-                    sphere_table.set(next_sphere++, to_float(shape.center), static_cast<float>(shape.radius), mat);
+                    if (sphere_is_quadric(o)) return;  // an ellipsoid: fill_quadrics_and_tori
+                    const SphereDesc sp = placed_sphere(o, shape);
+                    sphere_table.set(next_sphere++, to_float(sp.center), static_cast<float>(sp.radius), mat);
                 } else if constexpr (std::is_same_v<T, PlaneDesc>) {
                     // {p : n.p = offset} through the given point, offset computed in double.
-                    const Vec3d n = unit(shape.normal);
-                    plane_table.set(next_plane++, to_float(n), static_cast<float>(dot(n, shape.point)), mat);
+                    const PlaneDesc pl = placed_plane(o, shape);
+                    const Vec3d n = unit(pl.normal);
+                    plane_table.set(next_plane++, to_float(n), static_cast<float>(dot(n, pl.point)), mat);
                 } else if constexpr (std::is_same_v<T, TriangleDesc>) {
-                    triangle_table.set(next_triangle++, to_float(shape.vertices[0]), to_float(shape.vertices[1]),
-                                       to_float(shape.vertices[2]), mat);
-                } else {
-                    static_assert(std::is_same_v<T, MeshDesc>, "every Shape alternative needs a compile step");
+                    triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[0])),
+                                       to_float(placed_point(o, shape.vertices[1])),
+                                       to_float(placed_point(o, shape.vertices[2])), mat);
+                } else if constexpr (std::is_same_v<T, MeshDesc>) {
                     for (const auto& f : shape.faces)  // indices validated by load_scene
-                        triangle_table.set(next_triangle++, to_float(shape.vertices[f[0]]),
-                                           to_float(shape.vertices[f[1]]), to_float(shape.vertices[f[2]]), mat);
+                        triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[f[0]])),
+                                           to_float(placed_point(o, shape.vertices[f[1]])),
+                                           to_float(placed_point(o, shape.vertices[f[2]])), mat);
+                } else {
+                    static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc>,
+                                  "every Shape alternative needs a compile step");
                 }
             },
             o.shape);
     }
+    fill_quadrics_and_tori(d, s);
 }
 
 void fill_bounds(CompiledScene& s) {

@@ -10,9 +10,11 @@
 // table and a case in compile.cpp (the std::visit there fails to compile until it is added).
 #pragma once
 
+#include "soa/transform.hpp"
 #include "soa/vec3.hpp"
 #include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
+#include "src/geometry/quadric.hpp"
 
 #include <array>
 #include <cstdint>
@@ -83,10 +85,27 @@ struct MeshDesc {
     std::vector<std::array<std::int32_t, 3>> faces;
 };
 
-using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc>;
+// A quadric surface (src/geometry/quadric.hpp): a named shape with semi-axes `radii` (all > 0),
+// or shape raw with the 10 `coefficients` (xx, yy, zz, xy, xz, yz, x, y, z, k; not all 0).
+// clipped: only the part inside the object-space box clip_min < clip_max stays.
+struct QuadricDesc {
+    QuadricShape shape = QuadricShape::ellipsoid;
+    Vec3d radii{1, 1, 1};
+    std::array<double, 10> coefficients{};
+    bool clipped = false;
+    Vec3d clip_min{0, 0, 0}, clip_max{0, 0, 0};
+};
+// A torus about the object's y axis through its origin: 0 < minor < major.
+struct TorusDesc {
+    double major = 1.0, minor = 0.25;
+};
+
+using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc>;
 
 struct ObjectDesc {
     Shape shape;
+    Affine3 transform;               // object to world ("transform" steps composed in order); invertible
+    bool transformed = false;        // a "transform" key was given
     std::string material_name;
     std::int32_t material = 0;       // index into Description::materials
     SourceLocation where;

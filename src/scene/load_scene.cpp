@@ -402,6 +402,119 @@ Shape parse_mesh(const Fields& f) {
     return m;
 }
 
+// {"type": "quadric", "shape": NAME, "radii": [a, b, c] | r, "clip": {"min": [..], "max": [..]}}
+// or {"type": "quadric", "shape": "raw", "coefficients": [10 numbers]} (src/geometry/quadric.hpp).
+Shape parse_quadric(const Fields& f) {
+    const Walker& w = f.walker();
+    static const std::pair<std::string_view, QuadricShape> kShapes[] = {
+        {"ellipsoid", QuadricShape::ellipsoid},
+        {"cylinder", QuadricShape::cylinder},
+        {"cone", QuadricShape::cone},
+        {"paraboloid", QuadricShape::paraboloid},
+        {"hyperbolic_paraboloid", QuadricShape::hyperbolic_paraboloid},
+        {"hyperboloid", QuadricShape::hyperboloid},
+        {"hyperboloid2", QuadricShape::hyperboloid2},
+        {"raw", QuadricShape::raw},
+    };
+    QuadricDesc q;
+    const Node shape = f.get("shape");
+    const std::string name = w.string(shape);
+    const auto it = std::find_if(std::begin(kShapes), std::end(kShapes), [&](const auto& e) { return e.first == name; });
+    if (it == std::end(kShapes)) {
+        std::vector<std::string_view> names;
+        for (const auto& e : kShapes) names.push_back(e.first);
+        w.fail(shape, "unknown quadric shape '" + name + "'" + suggestion(name, names));
+    }
+    q.shape = it->second;
+    if (q.shape == QuadricShape::raw) {
+        if (auto r = f.find("radii")) w.fail(*r, "a raw quadric takes \"coefficients\", not \"radii\"");
+        const Node list = f.get("coefficients");
+        const std::vector<Node> c = w.array(list);
+        if (c.size() != 10) w.fail(list, "a raw quadric needs 10 coefficients [xx, yy, zz, xy, xz, yz, x, y, z, k], got " + std::to_string(c.size()));
+        bool all_zero = true;
+        for (std::size_t i = 0; i < 10; ++i) all_zero = (q.coefficients[i] = w.number(c[i])) == 0 && all_zero;
+        if (all_zero) w.fail(list, "quadric coefficients must not all be 0");
+    } else {
+        if (auto c = f.find("coefficients")) w.fail(*c, "only shape \"raw\" takes \"coefficients\"; named shapes take \"radii\"");
+        const Node r = f.get("radii");
+        if (r->isNumeric()) {
+            const double v = w.at_least(r, 0.0, false, "radius");
+            q.radii = {v, v, v};
+        } else {
+            q.radii = w.vec3(r);
+            for (const Node& e : w.array(r)) w.at_least(e, 0.0, false, "each radius");
+        }
+    }
+    if (auto clip = f.find("clip")) {
+        const Fields cf(w, *clip, {"min", "max"}, "a clip box");
+        q.clipped = true;
+        q.clip_min = w.vec3(cf.get("min"));
+        q.clip_max = w.vec3(cf.get("max"));
+        if (!(q.clip_min.x < q.clip_max.x && q.clip_min.y < q.clip_max.y && q.clip_min.z < q.clip_max.z))
+            w.fail(*clip, "clip box needs min < max on every axis");
+    }
+    return q;
+}
+
+// {"type": "torus", "major": R, "minor": r}: about the object's y axis, 0 < r < R.
+Shape parse_torus(const Fields& f) {
+    const Walker& w = f.walker();
+    TorusDesc t;
+    t.major = w.at_least(f.get("major"), 0.0, false, "major radius");
+    const Node minor = f.get("minor");
+    t.minor = w.at_least(minor, 0.0, false, "minor radius");
+    if (!(t.minor < t.major))
+        w.fail(minor, "minor radius must be smaller than the major radius (spindle and horn tori are not supported), got " +
+                          w.literal(minor));
+    return t;
+}
+
+// "transform": a list of steps applied in order, each an object with one key:
+// {"translate": [x, y, z]}, {"rotate": [degrees about x, y, z]} (x first, then y, then z),
+// {"rotate": {"axis": [x, y, z], "angle": degrees}}, {"scale": [sx, sy, sz]} or {"scale": s},
+// {"matrix": [12 numbers]} (3x4 row-major: rows of the linear part with the translation last).
+Affine3 parse_transform(const Walker& w, const Node& list) {
+    static const std::vector<std::string_view> kSteps = {"translate", "rotate", "scale", "matrix"};
+    Affine3 m = Affine3::identity();
+    for (const Node& step : w.array(list)) {
+        if (!step->isObject() || step->size() != 1)
+            w.fail(step, "a transform step is an object with exactly one key: translate, rotate, scale or matrix");
+        const auto members = members_in_file_order(step);
+        const auto& [key, v] = members.front();
+        Affine3 s;
+        if (key == "translate") {
+            s = Affine3::translate(w.vec3(v));
+        } else if (key == "rotate") {
+            if (v->isObject()) {
+                const Fields rf(w, v, {"axis", "angle"}, "a rotation");
+                const Vec3d axis = w.direction(rf.get("axis"), "rotation axis");
+                s = Affine3::rotate(axis, w.number(rf.get("angle")));
+            } else {
+                s = Affine3::rotate_xyz(w.vec3(v));
+            }
+        } else if (key == "scale") {
+            if (v->isNumeric()) {
+                const double k = w.number(v);
+                s = Affine3::scale({k, k, k});
+            } else {
+                s = Affine3::scale(w.vec3(v));
+            }
+        } else if (key == "matrix") {
+            const std::vector<Node> e = w.array(v);
+            if (e.size() != 12) w.fail(v, "a matrix step needs 12 numbers (3 rows of 4), got " + std::to_string(e.size()));
+            std::array<double, 12> a{};
+            for (std::size_t i = 0; i < 12; ++i) a[i] = w.number(e[i]);
+            s = Affine3::from_rows(a);
+        } else {
+            w.fail_at(w.key_offset(*v), v.path, "unknown transform step '" + key + "'" + suggestion(key, kSteps));
+        }
+        if (!s.invertible()) w.fail(v, "transform step '" + key + "' is singular (e.g. a zero scale)");
+        m = then(m, s);
+    }
+    if (!m.invertible()) w.fail(list, "the composed transform is singular or too ill-conditioned");
+    return m;
+}
+
 struct ObjectParser {
     std::string_view name;                // the "type" value
     std::vector<std::string_view> keys;   // every key the object accepts
@@ -409,11 +522,13 @@ struct ObjectParser {
 };
 
 const ObjectParser kObjectTypes[] = {
-    {"sphere", {"type", "material", "center", "radius"}, parse_sphere},
-    {"plane", {"type", "material", "point", "normal"}, parse_plane},
-    {"triangle", {"type", "material", "vertices"}, parse_triangle},
-    {"triangles", {"type", "material", "vertices", "faces"}, parse_triangles},
-    {"mesh", {"type", "material", "file"}, parse_mesh},
+    {"sphere", {"type", "material", "center", "radius", "transform"}, parse_sphere},
+    {"plane", {"type", "material", "point", "normal", "transform"}, parse_plane},
+    {"triangle", {"type", "material", "vertices", "transform"}, parse_triangle},
+    {"triangles", {"type", "material", "vertices", "faces", "transform"}, parse_triangles},
+    {"mesh", {"type", "material", "file", "transform"}, parse_mesh},
+    {"quadric", {"type", "material", "shape", "radii", "coefficients", "clip", "transform"}, parse_quadric},
+    {"torus", {"type", "material", "major", "minor", "transform"}, parse_torus},
 };
 
 // ---- lights ---------------------------------------------------------------------------------
@@ -538,6 +653,10 @@ ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<Mat
     }
     o.material = static_cast<std::int32_t>(it - materials.begin());
     o.shape = type.parse(f);
+    if (auto t = f.find("transform")) {
+        o.transform = parse_transform(w, *t);
+        o.transformed = true;
+    }
     return o;
 }
 

@@ -1,0 +1,81 @@
+// src/scene/compile_shapes.hpp — the compile step for quadrics, tori and object transforms.
+//
+// Used by compile.cpp's fill_primitives. Transforms are folded into each kind's SoA data
+// (src/geometry/transform.hpp says how per kind): spheres under a similarity (rotation, uniform
+// scale, translation) stay spheres, other transformed spheres become ellipsoid quadrics
+// (ClosedQuadricKind); planes get M p and (M^-1)^T n; triangle and mesh vertices get M v;
+// quadrics are transformed as 4x4 forms and sorted into the unbounded (QuadricKind), closed
+// (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind) kinds; tori keep their unit
+// frame (TorusKind). Construction errors the loader could not see become a SceneError at the object.
+#pragma once
+
+#include "src/geometry/registry.hpp"
+#include "src/geometry/transform.hpp"
+#include "src/scene/compiled_scene.hpp"
+#include "src/scene/description.hpp"
+#include "src/scene/scene_error.hpp"
+
+#include <stdexcept>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace lanecast::scene {
+
+// A sphere whose transform is not a similarity is compiled as an ellipsoid quadric.
+inline bool sphere_is_quadric(const ObjectDesc& o) noexcept {
+    double scale = 1;
+    return std::holds_alternative<SphereDesc>(o.shape) && o.transformed && !is_similarity(o.transform, scale);
+}
+inline SphereDesc placed_sphere(const ObjectDesc& o, const SphereDesc& s) noexcept {
+    if (!o.transformed) return s;
+    double scale = 1;
+    is_similarity(o.transform, scale);
+    return {o.transform.point(s.center), s.radius * scale};
+}
+inline PlaneDesc placed_plane(const ObjectDesc& o, const PlaneDesc& p) {
+    if (!o.transformed) return p;
+    const TransformedPlane t = transform_plane(p.point, p.normal, o.transform);
+    return {t.point, t.normal};
+}
+inline Vec3d placed_point(const ObjectDesc& o, const Vec3d& v) noexcept {
+    return o.transformed ? o.transform.point(v) : v;
+}
+
+// Fills the quadric and torus tables (including transformed spheres that became ellipsoids).
+inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
+    std::vector<std::pair<QuadricPrimitive, std::int32_t>> open, closed, clipped;
+    std::vector<std::pair<TorusPrimitive, std::int32_t>> tori;
+    for (const ObjectDesc& o : d.objects) {
+        try {
+            if (const auto* q = std::get_if<QuadricDesc>(&o.shape)) {
+                const QuadricClip clip{q->clipped, q->clip_min, q->clip_max};
+                QuadricPrimitive p = make_quadric(q->shape, q->radii, q->coefficients, o.transform, clip);
+                (p.clipped ? clipped : (p.closed ? closed : open)).push_back({std::move(p), o.material});
+            } else if (const auto* t = std::get_if<TorusDesc>(&o.shape)) {
+                tori.push_back({make_torus(t->major, t->minor, o.transform), o.material});
+            } else if (sphere_is_quadric(o)) {
+                const auto& sp = std::get<SphereDesc>(o.shape);
+                closed.push_back({sphere_as_quadric(sp.center, sp.radius, o.transform), o.material});
+            }
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+    }
+    QuadricSoA& open_table = table_of<QuadricKind>(s.tables);
+    ClosedQuadricSoA& closed_table = table_of<ClosedQuadricKind>(s.tables);
+    ClippedQuadricSoA& clipped_table = table_of<ClippedQuadricKind>(s.tables);
+    TorusSoA& torus_table = table_of<TorusKind>(s.tables);
+    open_table.resize(open.size());
+    closed_table.resize(closed.size());
+    clipped_table.resize(clipped.size());
+    torus_table.resize(tori.size());
+    for (std::size_t i = 0; i < open.size(); ++i) store_quadric(open_table, i, open[i].first, open[i].second);
+    for (std::size_t i = 0; i < closed.size(); ++i)
+        store_closed_quadric(closed_table, i, closed[i].first, closed[i].second);
+    for (std::size_t i = 0; i < clipped.size(); ++i)
+        store_clipped_quadric(clipped_table, i, clipped[i].first, clipped[i].second);
+    for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].first, tori[i].second);
+}
+
+}  // namespace lanecast::scene
