@@ -17,17 +17,22 @@ struct MaterialSoA {
     AlignedVector<float> color_r, color_g, color_b;   // diffuse and ambient colour
     AlignedVector<float> specular_r, specular_g, specular_b;  // specular colour (white by default)
     AlignedVector<float> ka, kd, ks, shininess;
+    // Issue 6 effects (0 = off): emitted colour (a surface seen lit by itself), Whitted
+    // reflectivity kr and transparency kt in [0, 1], index of refraction (> 0; 1 = none).
+    AlignedVector<float> emission_r, emission_g, emission_b;
+    AlignedVector<float> reflectivity, transparency, ior;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
         for (auto* c : {&color_r, &color_g, &color_b, &specular_r, &specular_g, &specular_b, &ka, &kd,
-                        &ks, &shininess})
+                        &ks, &shininess, &emission_r, &emission_g, &emission_b, &reflectivity, &transparency})
             c->assign(padded_size(n), 0.0f);
+        ior.assign(padded_size(n), 1.0f);
     }
 };
 
-enum class LightKind : std::int32_t { point = 0, directional = 1, spot = 2, headlight = 3 };
+enum class LightKind : std::int32_t { point = 0, directional = 1, spot = 2, headlight = 3, rect = 4, disc = 5 };
 
 // One light. Directional lights use `direction` (the way the light travels); point-like lights
 // use `position`; spots (and headlights, spots at the eye along the view) also use `direction`,
@@ -40,6 +45,24 @@ struct Light {
     float cos_cone = -1.0f;          // cos(cone half-angle); -1 = no cone
     float falloff = 0.0f;            // spot concentration exponent
     bool casts_shadows = true;
+    // Soft edge of a spot: the factor ramps linearly in cos from 0 at cos_cone to 1 at cos_inner
+    // (cos_inner >= cos_cone; equal = a hard edge, the default).
+    float cos_inner = -1.0f;
+    // Distance attenuation 1 / (c + l d + q d^2); `attenuated` is false for (1, 0, 0) and then
+    // the factor is never computed.
+    Vec3<float> attenuation{1, 0, 0};
+    bool attenuated = false;
+    // Area lights (rect, disc): the emitter is {position + a edge_u + b edge_v} with (a, b) in
+    // [-1, 1]^2 (rect: half-edge vectors) or in the unit disc (disc: edge_u, edge_v orthogonal,
+    // of length radius). `samples` points per shading point, each a point light of Im / samples.
+    // `visible`: primary and secondary rays see the emitter as a surface of colour `glow` (the
+    // light's colour without its intensity; glowing geometry that casts no shadow), also when
+    // the area light is simulated as its centre point.
+    Vec3<float> edge_u{0, 0, 0}, edge_v{0, 0, 0};
+    Vec3<float> glow{0, 0, 0};
+    LightKind shape = LightKind::point;  // rect or disc for a visible emitter, else point
+    int samples = 1;
+    bool visible = false;
 };
 
 struct LightTable {

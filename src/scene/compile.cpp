@@ -56,7 +56,48 @@ void fill_materials(const Description& d, CompiledScene& s) {
         t.kd[i] = static_cast<float>(m.kd);
         t.ks[i] = static_cast<float>(m.ks);
         t.shininess[i] = static_cast<float>(m.shininess);
+        t.emission_r[i] = static_cast<float>(m.emission.x);
+        t.emission_g[i] = static_cast<float>(m.emission.y);
+        t.emission_b[i] = static_cast<float>(m.emission.z);
+        t.reflectivity[i] = static_cast<float>(m.reflectivity);
+        t.transparency[i] = static_cast<float>(m.transparency);
+        t.ior[i] = static_cast<float>(m.ior);
         s.material_names.push_back(m.name);
+    }
+}
+
+// A spot's cone: cos of the half-angle, and of the half-angle less the soft edge.
+void fill_cone(const LightDesc& l, Light& out) {
+    out.cos_cone = static_cast<float>(cos_degrees(l.cone_angle_degrees));
+    out.cos_inner = static_cast<float>(cos_degrees(l.cone_angle_degrees - l.soft_edge_degrees));
+    out.falloff = static_cast<float>(l.falloff);
+}
+
+// Area lights: half-edge vectors of the rect, or an orthogonal radius-length pair spanning the
+// disc (perpendicular to its normal, built in double).
+void fill_area(const LightDesc& l, Light& out) {
+    out.kind = l.type == LightType::rect ? LightKind::rect : LightKind::disc;
+    out.shape = out.kind;
+    out.position = to_float(l.position);
+    out.samples = l.samples;
+    out.visible = l.visible;
+    out.glow = to_float(l.color);
+    if (l.type == LightType::rect) {
+        out.edge_u = to_float(l.edge_u * 0.5);
+        out.edge_v = to_float(l.edge_v * 0.5);
+        out.direction = to_float(unit(cross(l.edge_u, l.edge_v)));
+    } else {
+        const Vec3d n = unit(l.direction);
+        const Vec3d helper = std::abs(n.x) < 0.9 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0};
+        const Vec3d a = unit(cross(n, helper));
+        const Vec3d b = unit(cross(n, a));
+        out.edge_u = to_float(a * l.radius);
+        out.edge_v = to_float(b * l.radius);
+        out.direction = to_float(n);
+    }
+    if (l.sampling == AreaSampling::center) {  // the cheap approximation: a point at the centre
+        out.kind = LightKind::point;
+        out.samples = 1;
     }
 }
 
@@ -66,6 +107,8 @@ void fill_lights(const Description& d, CompiledScene& s) {
         Light out;
         out.color = to_float(l.color * l.intensity);
         out.casts_shadows = l.shadows;
+        out.attenuation = to_float(l.attenuation);
+        out.attenuated = !(l.attenuation.x == 1 && l.attenuation.y == 0 && l.attenuation.z == 0);
         switch (l.type) {
             case LightType::point:
                 out.kind = LightKind::point;
@@ -79,15 +122,17 @@ void fill_lights(const Description& d, CompiledScene& s) {
                 out.kind = LightKind::spot;
                 out.position = to_float(l.position);
                 out.direction = to_float(unit(l.direction));
-                out.cos_cone = static_cast<float>(cos_degrees(l.cone_angle_degrees));
-                out.falloff = static_cast<float>(l.falloff);
+                fill_cone(l, out);
                 break;
             case LightType::headlight:  // a spot at the eye, pointing along the view
                 out.kind = LightKind::headlight;
                 out.position = to_float(d.camera.eye);
                 out.direction = to_float(unit(d.camera.target - d.camera.eye));
-                out.cos_cone = static_cast<float>(cos_degrees(l.cone_angle_degrees));
-                out.falloff = static_cast<float>(l.falloff);
+                fill_cone(l, out);
+                break;
+            case LightType::rect:
+            case LightType::disc:
+                fill_area(l, out);
                 break;
         }
         s.lights.lights.push_back(out);
@@ -160,12 +205,16 @@ std::size_t primitive_count(const CompiledScene& s) {
 EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     std::vector<bool> used(d.materials.size(), false);
     for (const ObjectDesc& o : d.objects) used[static_cast<std::size_t>(o.material)] = true;
-    bool any_ka = false, any_kd = false, any_ks = false;
+    bool any_ka = false, any_kd = false, any_ks = false, any_emission = false, any_kr = false, any_kt = false;
     for (std::size_t i = 0; i < d.materials.size(); ++i) {
         if (!used[i]) continue;
-        any_ka = any_ka || d.materials[i].ka > 0;
-        any_kd = any_kd || d.materials[i].kd > 0;
-        any_ks = any_ks || d.materials[i].ks > 0;
+        const MaterialDesc& m = d.materials[i];
+        any_ka = any_ka || m.ka > 0;
+        any_kd = any_kd || m.kd > 0;
+        any_ks = any_ks || m.ks > 0;
+        any_emission = any_emission || m.emission.x > 0 || m.emission.y > 0 || m.emission.z > 0;
+        any_kr = any_kr || m.reflectivity > 0;
+        any_kt = any_kt || m.transparency > 0;
     }
     const bool lit = !d.lights.empty();
     const bool any_shadows = std::any_of(d.lights.begin(), d.lights.end(), [](const LightDesc& l) { return l.shadows; });
@@ -182,7 +231,56 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
         e.add(Effect::shadows);
     if (any_cone && (e.has(Effect::diffuse) || e.has(Effect::specular))) e.add(Effect::spot_cones);
     if (ambient_light && any_ka) e.add(Effect::ambient);
+    const bool lighting = e.has(Effect::diffuse) || e.has(Effect::specular);
+    if (lighting && std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) { return l.attenuated; }))
+        e.add(Effect::attenuation);
+    if (lighting && std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) {
+            return l.kind == LightKind::rect || l.kind == LightKind::disc;
+        }))
+        e.add(Effect::area_lights);
+    if (any_emission) e.add(Effect::emission);
+    if (std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) { return l.visible; }))
+        e.add(Effect::emitters);
+    if (any_kr && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::reflection);
+    if (any_kt && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::refraction);
+    if (d.render.samples_per_pixel > 1) e.add(Effect::supersampling);
+    if (d.render.samples_per_pixel > 1 && d.render.adaptive_threshold >= 0) e.add(Effect::adaptive_aa);
     return e;
+}
+
+// Effects switched off (render.disable_effects, or compiled out of this build) leave the
+// compiled data as if the scene did not use them, so every stage agrees: spots without cones
+// are point lights, area lights become their centre point (the cheap approximation), and the
+// material coefficients of a switched-off term are zero.
+void switch_off(EffectSet off, CompiledScene& s) {
+    for (Effect e : kAllEffects)
+        if (off.has(e)) s.effects.remove(e);
+    for (Light& l : s.lights.lights) {
+        if (off.has(Effect::spot_cones) && (l.kind == LightKind::spot || l.kind == LightKind::headlight)) {
+            l.kind = LightKind::point;
+            l.cos_cone = l.cos_inner = -1.0f;
+        }
+        if (off.has(Effect::area_lights) && (l.kind == LightKind::rect || l.kind == LightKind::disc)) {
+            l.kind = LightKind::point;
+            l.samples = 1;
+        }
+        if (off.has(Effect::attenuation)) l.attenuated = false;
+        if (off.has(Effect::emitters)) l.visible = false;
+        if (off.has(Effect::shadows)) l.casts_shadows = false;
+    }
+    MaterialSoA& m = s.materials;
+    const auto zero = [](AlignedVector<float>& column) { std::fill(column.begin(), column.end(), 0.0f); };
+    if (off.has(Effect::diffuse)) zero(m.kd);
+    if (off.has(Effect::specular)) zero(m.ks);
+    if (off.has(Effect::ambient)) zero(m.ka);
+    if (off.has(Effect::emission)) zero(m.emission_r), zero(m.emission_g), zero(m.emission_b);
+    if (off.has(Effect::reflection)) zero(m.reflectivity);
+    if (off.has(Effect::refraction)) zero(m.transparency);
+    if (off.has(Effect::supersampling)) s.samples_per_pixel = 1;
+    if (off.has(Effect::supersampling) || off.has(Effect::adaptive_aa)) {
+        s.adaptive_threshold = -1.0f;
+        s.effects.remove(Effect::adaptive_aa);
+    }
 }
 
 // The invariants compile relies on, for Descriptions built in code rather than by load_scene
@@ -217,11 +315,19 @@ CompiledScene compile(const Description& d) {
     s.background = to_float(d.background);
     s.shadow_offset = static_cast<float>(d.render.shadow_offset);
     s.accuracy = d.render.accuracy;
+    s.max_depth = d.render.max_depth;
+    s.samples_per_pixel = d.render.samples_per_pixel;
+    s.adaptive_threshold = static_cast<float>(d.render.adaptive_threshold);
     fill_materials(d, s);
     fill_lights(d, s);
     fill_primitives(d, s);
     fill_bounds(s);
     s.effects = plan_effects(d, s);
+    EffectSet off;
+    off.bits = ~kBuildEffectBits;
+    for (const std::string& name : d.render.disable_effects)
+        if (const auto e = effect_from_name(name)) off.add(*e);
+    switch_off(off, s);
     return s;
 }
 

@@ -42,6 +42,11 @@ struct CompiledScene {
     // shadow_offset * (max |p_i| + scale), a distance relative to the coordinates' magnitude
     // (their rounding error), not a fixed epsilon; see src/render/spawn.hpp.
     float shadow_offset = 1.0e-5f;
+    // Issue 6 render settings: reflection/refraction bounces, pixel samples (stratified jitter)
+    // and the adaptive threshold (>= 0: supersample only pixels whose neighbours differ more).
+    int max_depth = 5;
+    int samples_per_pixel = 1;
+    float adaptive_threshold = -1.0f;
     // Which kernel variants the tracers run and how shadow rays are offset (src/accuracy/
     // policy.hpp): the scene's "render": {"accuracy": ...}, or the command line's --accuracy.
     AccuracyConfig accuracy;

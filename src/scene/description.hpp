@@ -48,10 +48,18 @@ struct MaterialDesc {
     Vec3d color{1, 1, 1};            // diffuse and ambient colour
     Vec3d specular_color{1, 1, 1};
     double ka = 0.1, kd = 0.9, ks = 0.0, shininess = 32.0;
+    Vec3d emission{0, 0, 0};         // >= 0: light the surface emits (seen lit by itself)
+    double reflectivity = 0.0;       // 0..1: Whitted mirror coefficient kr
+    double transparency = 0.0;       // 0..1: Whitted transmission coefficient kt
+    double ior = 1.0;                // > 0: index of refraction (inside / outside)
     SourceLocation where;
 };
 
-enum class LightType { point, directional, spot, headlight };
+enum class LightType { point, directional, spot, headlight, rect, disc };
+
+// How an area light (rect, disc) is simulated: `samples` points (soft shadows), or the classic
+// cheap approximation, one point light at its centre (hard shadows, same total intensity).
+enum class AreaSampling { area, center };
 
 // One light; which fields are meaningful depends on type (see docs/scene-format.md).
 // direction is non-zero (not normalised); spot lights given a "target" have it resolved to
@@ -64,7 +72,14 @@ struct LightDesc {
     double intensity = 1.0;
     double cone_angle_degrees = 90;  // spot, headlight: half-angle of the cone
     double falloff = 0.0;            // spot, headlight: cos^falloff inside the cone
+    double soft_edge_degrees = 0.0;  // spot, headlight: 0 <= soft_edge <= cone_angle
     bool shadows = true;
+    Vec3d attenuation{1, 0, 0};      // all but directional: 1 / (c + l d + q d^2); >= 0, not all 0
+    Vec3d edge_u{0, 0, 0}, edge_v{0, 0, 0};  // rect: full edge vectors, non-zero, not parallel
+    double radius = 0.0;             // disc: > 0 (direction is its normal)
+    int samples = 16;                // rect, disc: 1..4096
+    AreaSampling sampling = AreaSampling::area;
+    bool visible = false;            // rect, disc: rays see the glowing emitter
     SourceLocation where;
 };
 
@@ -114,6 +129,10 @@ struct ObjectDesc {
 struct RenderDesc {
     double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset
     AccuracyConfig accuracy;         // "accuracy": "MODE[,knob=value...]" (src/accuracy/policy.hpp)
+    int max_depth = 5;               // 0..16: reflection/refraction bounces
+    int samples_per_pixel = 1;       // 1..256: stratified jittered samples per pixel
+    double adaptive_threshold = -1;  // >= 0: supersample only where neighbours differ; < 0 off
+    std::vector<std::string> disable_effects;  // effect names (src/scene/effects.hpp) switched off
 };
 
 struct Description {

@@ -1,12 +1,8 @@
-// src/scene/effects.cpp — names of the effects (the statistics JSON and `lanecast info`).
+// src/scene/effects.cpp — names of the effects (the statistics JSON, `lanecast info` and the
+// scene's render.disable_effects).
 #include "src/scene/effects.hpp"
 
 namespace lanecast {
-
-namespace {
-constexpr Effect kAllEffects[] = {Effect::shadows, Effect::spot_cones, Effect::specular, Effect::diffuse,
-                                  Effect::ambient};
-}
 
 const char* effect_name(Effect e) noexcept {
     switch (e) {
@@ -15,8 +11,22 @@ const char* effect_name(Effect e) noexcept {
         case Effect::specular: return "specular";
         case Effect::diffuse: return "diffuse";
         case Effect::ambient: return "ambient";
+        case Effect::attenuation: return "attenuation";
+        case Effect::area_lights: return "area_lights";
+        case Effect::emission: return "emission";
+        case Effect::emitters: return "emitters";
+        case Effect::reflection: return "reflection";
+        case Effect::refraction: return "refraction";
+        case Effect::supersampling: return "supersampling";
+        case Effect::adaptive_aa: return "adaptive_aa";
     }
     return "unknown";
+}
+
+std::optional<Effect> effect_from_name(std::string_view name) noexcept {
+    for (Effect e : kAllEffects)
+        if (name == effect_name(e)) return e;
+    return std::nullopt;
 }
 
 std::vector<std::string> EffectSet::names() const {

@@ -13,6 +13,7 @@
 #include "src/scene/load_scene.hpp"
 
 #include "src/io/mesh_import.hpp"
+#include "src/scene/effects.hpp"
 
 #include <json/json.h>
 
@@ -537,9 +538,66 @@ void parse_cone(const Fields& f, LightDesc& l) {
     const Walker& w = f.walker();
     if (auto n = f.find("cone_angle")) l.cone_angle_degrees = w.in_open_range(*n, 0.0, 90.0, true, "cone_angle");
     if (auto n = f.find("falloff")) l.falloff = w.at_least(*n, 0.0, true, "falloff");
+    if (auto n = f.find("soft_edge")) {
+        l.soft_edge_degrees = w.at_least(*n, 0.0, true, "soft_edge");
+        if (l.soft_edge_degrees > l.cone_angle_degrees)
+            w.fail(*n, "soft_edge must be <= cone_angle (" + Walker::shortest(l.cone_angle_degrees) + "), got " +
+                           w.literal(*n));
+    }
 }
 
-void parse_point(const Fields& f, LightDesc& l) { l.position = f.walker().vec3(f.get("position")); }
+// "attenuation": [c, l, q], the light falling off as 1 / (c + l d + q d^2).
+void parse_attenuation(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    const auto n = f.find("attenuation");
+    if (!n) return;
+    const Vec3d a = w.vec3(*n);
+    for (const Node& c : w.array(*n))
+        if (w.number(c) < 0) w.fail(c, "attenuation coefficients must be >= 0, got " + w.literal(c));
+    if (a.x == 0 && a.y == 0 && a.z == 0) w.fail(*n, "attenuation [c, l, q] must not be all zero");
+    l.attenuation = a;
+}
+
+void parse_point(const Fields& f, LightDesc& l) {
+    l.position = f.walker().vec3(f.get("position"));
+    parse_attenuation(f, l);
+}
+
+// The keys every area light (rect, disc) shares: samples, sampling, visible, attenuation.
+void parse_area(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    l.position = w.vec3(f.get("position"));
+    if (auto n = f.find("samples")) l.samples = static_cast<int>(w.integer(*n, 1, 4096, "samples"));
+    if (auto n = f.find("sampling")) {
+        const std::string s = w.string(*n);
+        if (s == "area")
+            l.sampling = AreaSampling::area;
+        else if (s == "center")
+            l.sampling = AreaSampling::center;
+        else
+            w.fail(*n, "sampling must be 'area' or 'center', got '" + s + "'" +
+                           suggestion(s, std::vector<std::string_view>{"area", "center"}));
+    }
+    if (auto n = f.find("visible")) l.visible = w.boolean(*n);
+    parse_attenuation(f, l);
+}
+
+void parse_rect(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    parse_area(f, l);
+    l.edge_u = w.direction(f.get("u"), "u");
+    const Node v = f.get("v");
+    l.edge_v = w.direction(v, "v");
+    const Vec3d n = cross(normalize(l.edge_u), normalize(l.edge_v));
+    if (!(length(n) > 1.0e-6)) w.fail(v, "the rect's edges u and v must not be parallel");
+}
+
+void parse_disc(const Fields& f, LightDesc& l) {
+    const Walker& w = f.walker();
+    parse_area(f, l);
+    l.direction = w.direction(f.get("normal"), "normal");
+    l.radius = w.at_least(f.get("radius"), 0.0, false, "radius");
+}
 
 void parse_directional(const Fields& f, LightDesc& l) {
     l.direction = f.walker().direction(f.get("direction"), "direction");
@@ -562,9 +620,13 @@ void parse_spot(const Fields& f, LightDesc& l) {
         w.fail(f.node(), "missing required key 'direction' (or 'target')");
     }
     parse_cone(f, l);
+    parse_attenuation(f, l);
 }
 
-void parse_headlight(const Fields& f, LightDesc& l) { parse_cone(f, l); }
+void parse_headlight(const Fields& f, LightDesc& l) {
+    parse_cone(f, l);
+    parse_attenuation(f, l);
+}
 
 struct LightParser {
     std::string_view name;                // the "type" value
@@ -574,13 +636,22 @@ struct LightParser {
 };
 
 const LightParser kLightTypes[] = {
-    {"point", LightType::point, {"type", "color", "intensity", "shadows", "position"}, parse_point},
+    {"point", LightType::point, {"type", "color", "intensity", "shadows", "position", "attenuation"}, parse_point},
     {"directional", LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
      parse_directional},
     {"spot", LightType::spot,
-     {"type", "color", "intensity", "shadows", "position", "direction", "target", "cone_angle", "falloff"}, parse_spot},
-    {"headlight", LightType::headlight, {"type", "color", "intensity", "shadows", "cone_angle", "falloff"},
-     parse_headlight},
+     {"type", "color", "intensity", "shadows", "position", "direction", "target", "cone_angle", "falloff",
+      "soft_edge", "attenuation"},
+     parse_spot},
+    {"headlight", LightType::headlight,
+     {"type", "color", "intensity", "shadows", "cone_angle", "falloff", "soft_edge", "attenuation"}, parse_headlight},
+    {"rect", LightType::rect,
+     {"type", "color", "intensity", "shadows", "position", "u", "v", "samples", "sampling", "visible", "attenuation"},
+     parse_rect},
+    {"disc", LightType::disc,
+     {"type", "color", "intensity", "shadows", "position", "normal", "radius", "samples", "sampling", "visible",
+      "attenuation"},
+     parse_disc},
 };
 
 // The "type" member of an object or light, matched against a table of type names.
@@ -611,7 +682,10 @@ const auto& lookup_type(const Walker& w, const Node& node, const Table& table, c
 // ---- top level ------------------------------------------------------------------------------
 
 MaterialDesc parse_material(const Walker& w, const std::string& name, const Node& node) {
-    const Fields f(w, node, {"color", "specular_color", "ka", "kd", "ks", "shininess"}, "a material");
+    const Fields f(w, node,
+                   {"color", "specular_color", "ka", "kd", "ks", "shininess", "emission", "reflectivity",
+                    "transparency", "ior"},
+                   "a material");
     MaterialDesc m;
     m.name = name;
     m.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
@@ -621,6 +695,16 @@ MaterialDesc parse_material(const Walker& w, const std::string& name, const Node
     if (auto n = f.find("kd")) m.kd = w.at_least(*n, 0.0, true, "kd");
     if (auto n = f.find("ks")) m.ks = w.at_least(*n, 0.0, true, "ks");
     if (auto n = f.find("shininess")) m.shininess = w.at_least(*n, 0.0, true, "shininess");
+    m.emission = f.color_or("emission", m.emission);
+    const auto unit_interval = [&](const char* key, double& out) {
+        if (auto n = f.find(key)) {
+            out = w.number(*n);
+            if (!(out >= 0 && out <= 1)) w.fail(*n, std::string(key) + " must be in [0, 1], got " + w.literal(*n));
+        }
+    };
+    unit_interval("reflectivity", m.reflectivity);
+    unit_interval("transparency", m.transparency);
+    if (auto n = f.find("ior")) m.ior = w.at_least(*n, 0.0, false, "ior");
     return m;
 }
 
@@ -689,7 +773,10 @@ ImageDesc parse_image(const Walker& w, const Node& node) {
 }
 
 RenderDesc parse_render(const Walker& w, const Node& node) {
-    const Fields f(w, node, {"shadow_offset", "accuracy"}, "render settings");
+    const Fields f(w, node,
+                   {"shadow_offset", "max_depth", "samples_per_pixel", "adaptive_threshold", "disable_effects",
+                    "accuracy"},
+                   "render settings");
     RenderDesc r;
     if (auto n = f.find("shadow_offset")) r.shadow_offset = w.at_least(*n, 0.0, true, "shadow_offset");
     if (auto n = f.find("accuracy")) {
@@ -697,6 +784,19 @@ RenderDesc parse_render(const Walker& w, const Node& node) {
             r.accuracy = parse_accuracy(w.string(*n));
         } catch (const std::invalid_argument& e) {
             w.fail(*n, e.what());
+        }
+    }
+    if (auto n = f.find("max_depth")) r.max_depth = static_cast<int>(w.integer(*n, 0, 16, "max_depth"));
+    if (auto n = f.find("samples_per_pixel"))
+        r.samples_per_pixel = static_cast<int>(w.integer(*n, 1, 256, "samples_per_pixel"));
+    if (auto n = f.find("adaptive_threshold")) r.adaptive_threshold = w.at_least(*n, 0.0, true, "adaptive_threshold");
+    if (auto n = f.find("disable_effects")) {
+        std::vector<std::string_view> known;
+        for (Effect e : kAllEffects) known.push_back(effect_name(e));
+        for (const Node& e : w.array(*n)) {
+            const std::string name = w.string(e);
+            if (!effect_from_name(name)) w.fail(e, "unknown effect '" + name + "'" + suggestion(name, known));
+            r.disable_effects.push_back(name);
         }
     }
     return r;
