@@ -101,6 +101,7 @@ if(LANECAST_BUILD_TESTS)
   enable_testing()
   set(LANECAST_TEST_SOURCES
     tests/main.cpp
+    tests/test_effects.cpp
     tests/test_quadric.cpp
     tests/test_torus.cpp
     tests/test_transform.cpp

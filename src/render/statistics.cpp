@@ -33,6 +33,9 @@ std::string stats_to_json(const RunStats& s) {
     Json::Value rays(Json::objectValue);
     rays["primary"] = u64(s.rays.primary);
     rays["shadow"] = u64(s.rays.shadow);
+    rays["area_shadow"] = u64(s.rays.area_shadow);
+    rays["reflection"] = u64(s.rays.reflection);
+    rays["refraction"] = u64(s.rays.refraction);
     rays["total"] = u64(s.rays.total());
     root["rays"] = rays;
     Json::Value checksum(Json::objectValue);
@@ -88,8 +91,10 @@ std::string stats_to_text(const RunStats& s) {
     for (const auto& e : s.effects) o << " " << e;
     if (s.effects.empty()) o << " (none)";
     o << "\n";
-    std::snprintf(line, sizeof line, "  rays       primary %llu, shadow %llu\n",
-                  static_cast<unsigned long long>(s.rays.primary), static_cast<unsigned long long>(s.rays.shadow));
+    std::snprintf(line, sizeof line, "  rays       primary %llu, shadow %llu, area shadow %llu, reflection %llu, refraction %llu\n",
+                  static_cast<unsigned long long>(s.rays.primary), static_cast<unsigned long long>(s.rays.shadow),
+                  static_cast<unsigned long long>(s.rays.area_shadow), static_cast<unsigned long long>(s.rays.reflection),
+                  static_cast<unsigned long long>(s.rays.refraction));
     o << line;
     std::snprintf(line, sizeof line, "  checksum   hits %llu, sum t %.9f\n", static_cast<unsigned long long>(s.primary_hits),
                   s.primary_sum_t);

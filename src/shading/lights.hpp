@@ -13,6 +13,14 @@
 // the light travels (for directional lights and the spot axis) and must be non-zero; it is
 // normalised here once, in float, then broadcast. LightKind::headlight is a spot at the eye along
 // the view direction (scene::compile fills it in) and is treated exactly like a spot.
+//
+// Issue 6 additions, each a uniform branch on the light (never taken for lights without them, so
+// those keep their exact bits): a spot's soft edge (smoothstep in cos between cos_cone and
+// cos_inner, multiplying the cos^falloff concentration), distance attenuation 1 / (c + l d + q d^2)
+// (OpenGL's fixed-function lights), and sample_area_light() for one point of a rect or disc
+// emitter, given per-lane offsets (a, b) of the sample in the emitter's frame: each of a light's
+// N samples is a point light of Im / N (POV-Ray's area_light), so N -> 1 at the centre is the
+// classic point-light approximation.
 #pragma once
 
 #include "soa/materials.hpp"
@@ -28,6 +36,21 @@ struct LightSample {
     V distance;        // to the light; +Inf for directional lights
     Vec3<V> radiance;  // Light::color times the spot factor (0 outside a spot's cone)
 };
+
+namespace detail {
+
+// 1 / (c + l d + q d^2) applied to the radiance (only for attenuated lights).
+template <class V>
+inline void attenuate(const Light& light, LightSample<V>& ls) noexcept {
+    using S = simd::scalar_t<V>;
+    if (!light.attenuated) return;
+    const V d = ls.distance;
+    const V denom = (V(S(light.attenuation.x)) + V(S(light.attenuation.y)) * d) + V(S(light.attenuation.z)) * (d * d);
+    const V f = V(S(1)) / denom;
+    ls.radiance = ls.radiance * f;
+}
+
+}  // namespace detail
 
 template <class V>
 inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcept {
@@ -61,10 +84,37 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
         const simd::mask_t<V> in_cone = cos_axis >= V(S(light.cos_cone));
         const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
         factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));
+        if (light.cos_inner > light.cos_cone) {  // soft edge: smoothstep from the cone to the inner cone
+            const V e0 = (cos_axis - V(S(light.cos_cone))) / V(S(light.cos_inner - light.cos_cone));
+            const V e = simd::min(simd::max(e0, V(S(0))), V(S(1)));
+            factor = factor * ((e * e) * (V(S(3)) - V(S(2)) * e));
+        }
     }
     const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     s.radiance = lanecast::select(apart, color * factor, zero);
+    detail::attenuate(light, s);
     return s;
+}
+
+// One sample point of an area light (rect or disc): position + a edge_u + b edge_v, with the
+// per-lane offsets (a, b) chosen by the caller (stratified, seeded per pixel), radiance Im / N.
+template <class V>
+inline LightSample<V> sample_area_light(const Light& light, const Vec3<V>& p, const V& a, const V& b) noexcept {
+    using S = simd::scalar_t<V>;
+    const float share = 1.0f / static_cast<float>(light.samples);
+    const Vec3<V> color(V(S(light.color.x * share)), V(S(light.color.y * share)), V(S(light.color.z * share)));
+    const Vec3<V> pos(V(S(light.position.x)), V(S(light.position.y)), V(S(light.position.z)));
+    const Vec3<V> eu(V(S(light.edge_u.x)), V(S(light.edge_u.y)), V(S(light.edge_u.z)));
+    const Vec3<V> ev(V(S(light.edge_v.x)), V(S(light.edge_v.y)), V(S(light.edge_v.z)));
+    const Vec3<V> q = (pos + eu * a) + ev * b;
+    const Vec3<V> to_light = q - p;
+    const V dist = length(to_light);
+    const simd::mask_t<V> apart = dist > V(S(0));
+    const V inv = simd::select(apart, V(S(1)) / simd::select(apart, dist, V(S(1))), V(S(0)));
+    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
+    LightSample<V> ls{to_light * inv, dist, lanecast::select(apart, color, zero)};
+    detail::attenuate(light, ls);
+    return ls;
 }
 
 }  // namespace lanecast

@@ -56,19 +56,24 @@ inline Vec3<V> phong_ambient(const Vec3<float>& ambient, const MaterialPacket<V>
 }
 
 // kd color max(N.L, 0) + ks specular max(R.V, 0)^q, and 0 where N.L <= 0.
-template <class V>
+// Specular = false leaves the highlight out (for scenes where every ks is 0: the same bits,
+// since the highlight would add +0, without the cost of power()).
+template <bool Specular = true, class V>
 inline Vec3<V> phong_light(const Vec3<V>& normal, const Vec3<V>& to_light, const Vec3<V>& to_viewer,
                            const MaterialPacket<V>& m) noexcept {
     using S = simd::scalar_t<V>;
     const V n_dot_l = dot(normal, to_light);
     const simd::mask_t<V> lit = n_dot_l > V(S(0));  // NaN compares false: unlit
+    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
+    if constexpr (!Specular) {
+        return lanecast::select(lit, m.color * (m.kd * n_dot_l), zero);
+    }
     const Vec3<V> reflected = (V(S(2)) * n_dot_l) * normal - to_light;
     // Clamped to power's domain [0, 1]; R.V may exceed 1 by rounding.
     const V r_dot_v = simd::min(simd::max(dot(reflected, to_viewer), V(S(0))), V(S(1)));
     const V highlight = m.ks * power(r_dot_v, m.shininess);
     const V diffuse = m.kd * n_dot_l;
     const Vec3<V> f = m.color * diffuse + m.specular * highlight;
-    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     return lanecast::select(lit, f, zero);
 }
 
