@@ -18,9 +18,9 @@
 //    (HPG 2022): the roots of f'' (a quadratic, closed form) split [lo, hi] into pieces where f' is
 //    monotone; a safeguarded Newton/bisection on f' in each piece finds f's critical points; those
 //    split [lo, hi] into pieces where f is monotone, so each holds at most one root, present
-//    exactly when the end values differ in sign. The first such piece is refined by safeguarded
-//    Newton on a caller-supplied function with the same sign as f (for the torus: a better
-//    conditioned distance-like function). No spurious roots: a root is reported only where the
+//    exactly when the end values differ in sign (tested with a caller-supplied function with the
+//    same sign as f; for the torus a better conditioned distance-like function). The first such
+//    piece is refined by safeguarded Newton on f, then polished by Newton on that function. No spurious roots: a root is reported only where the
 //    sign really changes; the cost is a fixed number of iterations for every lane.
 #pragma once
 
@@ -146,13 +146,15 @@ struct Quartic {
 };
 
 // Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant
-// start plus quadratic convergence reach float precision in a handful of steps (the T-Q2 far-torus
-// test fails with (5, 6) steps, passes with (6, 8)); the double instantiation, the tests' oracle,
-// runs more.
+// start plus quadratic convergence reach float precision in a handful of steps: 6 steps for the
+// critical points, 6 on the polynomial and 2 polish steps on the caller's function for the root
+// (the T-Q2 far-torus test fails with 5 polynomial steps or 1 polish step); the double instantiation,
+// the tests' oracle, runs more.
 template <class V>
 inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 11 : 6;
 template <class V>
-inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 12 : 8;
+inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 12 : 6;
+inline constexpr int kPolishSteps = 2;
 
 // Safeguarded Newton on fn (returns value and derivative) over N independent brackets [l, r]
 // where the sign of fn changes (fl, fr: the end values), run in lockstep so their latency chains
@@ -225,10 +227,24 @@ inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const 
         gl = simd::select(change, g[k], gl);
         gr = simd::select(change, g[k + 1], gr);
     }
+    // Refine: safeguarded Newton on the polynomial itself (Horner, no square root), then
+    // kPolishSteps plain Newton steps on sign_fn, the better conditioned function, kept only while
+    // they stay finite and inside the piece.
+    const auto f_fn = [&](const V& x, V& d) {
+        d = f.d1(x);
+        return f.value(x);
+    };
     V bl[1] = {l}, br[1] = {r}, x[1];
     const V gl1[1] = {gl}, gr1[1] = {gr};
-    bracketed_newton<kRootSteps<V>>(bl, br, gl1, gr1, x, sign_fn);
-    return {found, x[0]};
+    bracketed_newton<kRootSteps<V>>(bl, br, gl1, gr1, x, f_fn);
+    V root = x[0];
+    for (int it = 0; it < kPolishSteps; ++it) {
+        V d;
+        const V gx = sign_fn(root, d);
+        const V xn = root - gx / d;
+        root = simd::select(simd::is_finite(xn) && (xn >= l) && (xn <= r), xn, root);
+    }
+    return {found, root};
 }
 
 }  // namespace lanecast
