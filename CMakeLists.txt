@@ -147,6 +147,12 @@ endif()
 # ---- benchmarks -----------------------------------------------------------------------------
 if(LANECAST_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
+  # BVH build and traversal on W1-W4 (bench/bench_bvh.cpp).
+  add_executable(bench_bvh bench/bench_bvh.cpp)
+  target_link_libraries(bench_bvh PRIVATE lanecast::lanecast benchmark::benchmark)
+  target_compile_definitions(bench_bvh PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
+  add_dependencies(bench_bvh workload_scenes)
   # Embree side by side (bench/bench_embree.cpp), only where libembree-dev is installed.
   find_package(embree 3 CONFIG QUIET)
   if(embree_FOUND)

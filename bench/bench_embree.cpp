@@ -412,9 +412,11 @@ int main(int argc, char** argv) {
             sh.tmax[p] = float(dist);
         }
 
-        std::vector<PrimaryOut> pout(5, PrimaryOut(n));
-        std::vector<std::vector<std::uint8_t>> sout(4, std::vector<std::uint8_t>(n, 0));
+        std::vector<PrimaryOut> pout(6, PrimaryOut(n));
+        std::vector<std::vector<std::uint8_t>> sout(5, std::vector<std::uint8_t>(n, 0));
         std::vector<Method> methods;
+        methods.push_back({"lanecast tile 8x8", true, false,
+                           [&] { return lanecast_primary(scene, img, pout[5], Traversal::tile); }, {}});
         methods.push_back({"lanecast packet8", true, false,
                            [&] { return lanecast_primary(scene, img, pout[0], Traversal::packet); }, {}});
         methods.push_back({"lanecast single", true, false,
@@ -422,6 +424,8 @@ int main(int argc, char** argv) {
         methods.push_back({"rtcIntersect1", false, false, [&] { return embree_i1(es, img, pout[2]); }, {}});
         methods.push_back({"rtcIntersect8 (4x2)", false, false, [&] { return embree_i8(es, img, pout[3]); }, {}});
         methods.push_back({"rtcIntersectNp (8x8)", false, false, [&] { return embree_np(es, img, pout[4]); }, {}});
+        methods.push_back({"lanecast occluded tile 8x8", true, true,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[4], Traversal::tile); }, {}});
         methods.push_back({"lanecast occluded single", true, true,
                            [&] { return lanecast_shadow(scene, img, sh, sout[0], Traversal::single); }, {}});
         methods.push_back({"lanecast occluded packet8", true, true,
@@ -435,16 +439,20 @@ int main(int argc, char** argv) {
                     "Embree %.1f ms\n",
                     w.id, w.path.c_str(), bs.primitives, bs.build_seconds * 1e3, bs.nodes, bs.leaves,
                     double(bs.memory_bytes) / (1 << 20), bs.bytes_per_primitive(), embree_build * 1e3);
-        for (int k = 0; k < 5; ++k) {
-            const Checksum c = primary_checksum(pout[std::size_t(k)]);
-            std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", methods[std::size_t(k)].name,
-                        static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
-        }
-        for (int k = 0; k < 4; ++k) {
-            std::uint64_t occ = 0;
-            for (std::uint8_t f : sout[std::size_t(k)]) occ += f;
-            std::printf("  %-26s shadow rays %zu occluded %llu\n", methods[std::size_t(5 + k)].name, sh.pixel_of.size(),
-                        static_cast<unsigned long long>(occ));
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+            const Method& m = methods[k];
+            if (!m.shadow) {
+                const std::size_t out = k == 0 ? 5 : k - 1;
+                const Checksum c = primary_checksum(pout[out]);
+                std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", m.name,
+                            static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
+            } else {
+                const std::size_t out = k == 6 ? 4 : k - 7;
+                std::uint64_t occ = 0;
+                for (std::uint8_t flag : sout[out]) occ += flag;
+                std::printf("  %-26s shadow rays %zu occluded %llu\n", m.name, sh.pixel_of.size(),
+                            static_cast<unsigned long long>(occ));
+            }
         }
         for (int shadow = 0; shadow < 2; ++shadow) {
             const double rays = shadow ? double(sh.pixel_of.size()) : double(n);

@@ -8,6 +8,7 @@
 #include "src/accel/brute_force.hpp"
 #include "src/accel/bvh.hpp"
 #include "src/accel/traverse.hpp"
+#include "src/accel/traverse_tile.hpp"
 
 #include <doctest/doctest.h>
 #include <tbb/task_arena.h>
@@ -271,4 +272,80 @@ TEST_CASE("build_bvh: every bounded primitive is in exactly one leaf") {
     for (int s : seen_s) CHECK(s == 1);
     for (int s : seen_t) CHECK(s == 1);
     CHECK(bvh.stats.memory_bytes > 0);
+}
+
+namespace {
+
+// Coherent tiles: 64 rays from one origin (camera-like) or from 64 nearby points toward one
+// point (shadow-like), through an 8 x 8 grid of directions; some tiles straddle an axis so their
+// direction signs differ (the fallback path).
+void check_tiles(const PrimitiveTables& t, const Bvh& bvh, std::uint64_t seed, int tiles) {
+    using V = simd::floatv;
+    SplitMix rng{seed};
+    std::size_t mismatches = 0, hits = 0, blocked_count = 0;
+    for (int tile = 0; tile < tiles; ++tile) {
+        const bool shadow = tile % 2 == 1;
+        const Vec3<float> eye = rng.in_box(-14, 14);
+        const Vec3<float> target = rng.in_box(-8, 8);
+        const float spread = rng.uniform(0.001f, 0.3f);
+        RayPacket<V> ray[kTilePackets];
+        alignas(32) float ox[64], oy[64], oz[64], dx[64], dy[64], dz[64], tmin[64], tmax[64];
+        for (int k = 0; k < 64; ++k) {
+            const Vec3<float> aim{target.x + spread * float(k % 8 - 4), target.y + spread * float(k / 8 - 4), target.z};
+            Vec3<float> o = eye;
+            if (shadow) o = {aim.x + rng.uniform(-0.5f, 0.5f), aim.y + rng.uniform(-0.5f, 0.5f), aim.z};
+            const Vec3<float> to = shadow ? eye - o : aim - eye;
+            const Vec3<float> d = normalize(to);
+            ox[k] = o.x, oy[k] = o.y, oz[k] = o.z, dx[k] = d.x, dy[k] = d.y, dz[k] = d.z;
+            tmin[k] = shadow ? 1e-3f : 0.0f;
+            tmax[k] = shadow ? length(to) : std::numeric_limits<float>::infinity();
+            if (k == 13 && tile % 5 == 0) tmin[k] = 1.0f, tmax[k] = 0.0f;  // an inactive lane
+        }
+        HitPacket<V> got[kTilePackets];
+        simd::mask_t<V> active[kTilePackets], blocked[kTilePackets];
+        for (int p = 0; p < kTilePackets; ++p) {
+            const int b = 8 * p;
+            ray[p] = {{simd::load<V>(ox + b), simd::load<V>(oy + b), simd::load<V>(oz + b)},
+                      {simd::load<V>(dx + b), simd::load<V>(dy + b), simd::load<V>(dz + b)},
+                      simd::load<V>(tmin + b), simd::load<V>(tmax + b)};
+            got[p] = no_hit(ray[p]);
+            closest_brute_force(t, ray[p], got[p], kUnboundedKinds);
+            active[p] = active_lanes(ray[p]) && !occluded_brute_force(t, ray[p], active_lanes(ray[p]), kUnboundedKinds);
+        }
+        intersect_tile(bvh, t, ray, got, kTilePackets);
+        occluded_tile(bvh, t, ray, active, blocked, kTilePackets);
+        for (int p = 0; p < kTilePackets; ++p) {
+            HitPacket<V> ref = no_hit(ray[p]);
+            closest_brute_force(t, ray[p], ref, kAllKinds);
+            const auto act = active_lanes(ray[p]);
+            const unsigned occ_ref = simd::bits(occluded_brute_force(t, ray[p], act, kAllKinds));
+            const unsigned occ_got =
+                simd::bits(blocked[p] || occluded_brute_force(t, ray[p], act, kUnboundedKinds));
+            const bool same = simd::all(ref.t == got[p].t || ref.t != ref.t) &&
+                              simd::all(simd::to_float_mask(ref.prim == got[p].prim)) &&
+                              simd::all(simd::to_float_mask(ref.kind == got[p].kind)) && occ_ref == occ_got;
+            hits += static_cast<std::size_t>(simd::count(hit_lanes(ref)));
+            blocked_count += static_cast<std::size_t>(std::popcount(occ_ref));
+            if (!same && mismatches++ < 5) {
+                INFO("seed " << seed << " tile " << tile << " packet " << p << " occluded ref " << occ_ref << " got "
+                             << occ_got);
+                CHECK(same);
+            }
+        }
+    }
+    INFO("seed " << seed << ": " << tiles << " tiles, " << hits << " hits, " << blocked_count << " blocked");
+    CHECK(mismatches == 0);
+    CHECK(hits > std::size_t(tiles) * 4);
+    CHECK(blocked_count > std::size_t(tiles) * 2);
+}
+
+}  // namespace
+
+TEST_CASE("intersect_tile: equals brute force on coherent tiles (spheres, triangles, mixed)") {
+    for (std::uint64_t seed : {31u, 32u, 33u}) {
+        const auto kind = seed == 31 ? SceneKind::spheres : (seed == 32 ? SceneKind::triangles : SceneKind::mixed);
+        const PrimitiveTables t = random_scene(kind, seed, 600);
+        const Bvh bvh = build_bvh(t);
+        check_tiles(t, bvh, seed, 120);
+    }
 }

@@ -6,8 +6,11 @@
 // kind's kernel instantiation once per BVH leaf or brute-force table.
 #include "src/render/trace.hpp"
 
+#include <algorithm>
+
 #include "src/accel/brute_force.hpp"
 #include "src/accel/bvh.hpp"
+#include "src/accel/traverse_tile.hpp"
 
 namespace lanecast {
 
@@ -18,6 +21,24 @@ void closest_stream(const CompiledScene& scene, const RaySoA& rays, HitSoA& hits
                     const Acc& acc) noexcept {
     constexpr std::size_t w = simd::width_v<V>;
     const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
+    if constexpr (simd::is_simd_v<V>) {
+        if (mode == Traversal::tile && scene.bvh) {
+            // Groups of up to kTilePackets consecutive packets (one 8x8 tile of the renderer).
+            RayPacket<V> ray[kTilePackets];
+            HitPacket<V> hit[kTilePackets];
+            for (std::size_t i = 0; i < n; i += w * kTilePackets) {
+                const int count = static_cast<int>(std::min<std::size_t>(kTilePackets, (n - i) / w));
+                for (int p = 0; p < count; ++p) {
+                    ray[p] = load_rays<V>(rays, i + std::size_t(p) * w);
+                    hit[p] = no_hit(ray[p]);
+                    closest_brute_force(scene.tables, ray[p], hit[p], kUnboundedKinds, acc);
+                }
+                intersect_tile(*scene.bvh, scene.tables, ray, hit, count, acc);
+                for (int p = 0; p < count; ++p) store_hits<V>(hits, i + std::size_t(p) * w, hit[p]);
+            }
+            return;
+        }
+    }
     for (std::size_t i = 0; i < n; i += w) {
         const RayPacket<V> ray = load_rays<V>(rays, i);
         HitPacket<V> hit = no_hit(ray);
@@ -36,6 +57,31 @@ void occluded_stream(const CompiledScene& scene, const RaySoA& rays, AlignedVect
                      Traversal mode, const Acc& acc) noexcept {
     constexpr std::size_t w = simd::width_v<V>;
     const std::size_t n = simd::is_simd_v<V> ? rays.padded() : rays.count;
+    if constexpr (simd::is_simd_v<V>) {
+        if (mode == Traversal::tile && scene.bvh) {
+            RayPacket<V> ray[kTilePackets];
+            simd::mask_t<V> open[kTilePackets], blocked[kTilePackets], bvh_blocked[kTilePackets];
+            for (std::size_t i = 0; i < n; i += w * kTilePackets) {
+                const int count = static_cast<int>(std::min<std::size_t>(kTilePackets, (n - i) / w));
+                for (int p = 0; p < count; ++p) {
+                    ray[p] = load_rays<V>(rays, i + std::size_t(p) * w);
+                    const simd::mask_t<V> active = active_lanes(ray[p]);
+                    blocked[p] = simd::any(active)
+                                     ? occluded_brute_force(scene.tables, ray[p], active, kUnboundedKinds, acc)
+                                     : simd::mask_of<V>(false);
+                    open[p] = active && !blocked[p];
+                }
+                occluded_tile(*scene.bvh, scene.tables, ray, open, bvh_blocked, count, acc);
+                for (int p = 0; p < count; ++p) {
+                    const unsigned bits = simd::bits(blocked[p] || bvh_blocked[p]);
+                    for (std::size_t lane = 0; lane < w; ++lane) {
+                        occluded[i + std::size_t(p) * w + lane] = static_cast<std::int32_t>((bits >> lane) & 1u);
+                    }
+                }
+            }
+            return;
+        }
+    }
     for (std::size_t i = 0; i < n; i += w) {
         const RayPacket<V> ray = load_rays<V>(rays, i);
         const simd::mask_t<V> active = active_lanes(ray);

@@ -1,0 +1,315 @@
+// src/accel/traverse_tile.hpp — coherent tiles: up to 8 ray packets (64 rays) traversed together
+// behind one interval-arithmetic frustum test.
+//
+// Reshetov, Soupikov & Hurley, "Multi-Level Ray Tracing Algorithm" (SIGGRAPH 2005) and Wald et
+// al., "Ray Tracing Deformable Scenes using Dynamic Bounding Volume Hierarchies" (TOG 2007):
+// a tile of rays is bounded by intervals of its origins [o_lo, o_hi] and reciprocal directions
+// [i_lo, i_hi] per axis; for a box plane b the slab distance of every ray, (b - o) * i, lies in
+// the interval spanned by the four corner products, so ONE SIMD test of the node's 8 children
+// (children as lanes, as in single-ray traversal) culls a child for all 64 rays. Only children
+// that pass are tested per packet (8 rays as lanes, the child broadcast), which yields the mask of
+// packets that continue below it. Leaves test each primitive against each active packet.
+//
+// Exactness: rounding is monotonic, so the corner products of the rounded (b - o) bound every
+// ray's rounded slab distance, and the frustum passes whenever any ray's own test would (the far
+// bound gets the same kFarScale). The per-packet test is packet_child_hits, the hit order is
+// closer_than(): results are identical to intersect_packet / brute force. A tile is "coherent"
+// only when, over its active lanes, each axis's 1/dir has one sign and is finite, and origins are
+// finite; other tiles run intersect_packet / occluded_packet packet by packet.
+#pragma once
+
+#include "src/accel/traverse.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace lanecast {
+
+inline constexpr int kTilePackets = 8;
+
+namespace detail {
+
+// The tile's interval bounds, one scalar interval per axis (frustum) and the per-packet set-up.
+template <class V>
+struct TileFrustum {
+    bool coherent = false;
+    float o_lo[3], o_hi[3], i_lo[3], i_hi[3];
+    float t_min;  // smallest t_min of the active rays
+};
+
+template <class V>
+inline TileFrustum<V> tile_frustum(const RayPacket<V>* rays, const PacketBoxRay<V>* boxes, int count) noexcept {
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    TileFrustum<V> f;
+    V olo[3] = {V(inf), V(inf), V(inf)}, ohi[3] = {V(-inf), V(-inf), V(-inf)};
+    V ilo[3] = {V(inf), V(inf), V(inf)}, ihi[3] = {V(-inf), V(-inf), V(-inf)};
+    V tmin = V(inf);
+    bool any = false;
+    for (int p = 0; p < count; ++p) {
+        const simd::mask_t<V> act = active_lanes(rays[p]);
+        any = any || simd::any(act);
+        const V o[3] = {rays[p].org.x, rays[p].org.y, rays[p].org.z};
+        const V i[3] = {boxes[p].inv.x, boxes[p].inv.y, boxes[p].inv.z};
+        for (int a = 0; a < 3; ++a) {
+            olo[a] = simd::min(olo[a], simd::select(act, o[a], V(inf)));
+            ohi[a] = simd::max(ohi[a], simd::select(act, o[a], V(-inf)));
+            ilo[a] = simd::min(ilo[a], simd::select(act, i[a], V(inf)));
+            ihi[a] = simd::max(ihi[a], simd::select(act, i[a], V(-inf)));
+        }
+        tmin = simd::min(tmin, simd::select(act, rays[p].t_min, V(inf)));
+    }
+    if (!any) return f;
+    const auto hmin = [](const V& v) {
+        alignas(32) float t[simd::width_v<V>];
+        simd::store<V>(t, v);
+        float m = t[0];
+        for (std::size_t k = 1; k < simd::width_v<V>; ++k) m = std::min(m, t[k]);
+        return m;
+    };
+    const auto hmax = [](const V& v) {
+        alignas(32) float t[simd::width_v<V>];
+        simd::store<V>(t, v);
+        float m = t[0];
+        for (std::size_t k = 1; k < simd::width_v<V>; ++k) m = std::max(m, t[k]);
+        return m;
+    };
+    bool ok = true;
+    for (int a = 0; a < 3; ++a) {
+        f.o_lo[a] = hmin(olo[a]), f.o_hi[a] = hmax(ohi[a]);
+        f.i_lo[a] = hmin(ilo[a]), f.i_hi[a] = hmax(ihi[a]);
+        const bool same_sign = (f.i_lo[a] > 0) || (f.i_hi[a] < 0);
+        ok = ok && same_sign && std::isfinite(f.i_lo[a]) && std::isfinite(f.i_hi[a]) && std::isfinite(f.o_lo[a]) &&
+             std::isfinite(f.o_hi[a]);
+    }
+    f.t_min = hmin(tmin);
+    f.coherent = ok;
+    return f;
+}
+
+// Smallest and largest of the four corner products of [x0, x1] x [y0, y1].
+template <class L>
+inline void corner_products(const L& x0, const L& x1, const L& y0, const L& y1, L& lo, L& hi) noexcept {
+    const L a = x0 * y0, b = x0 * y1, c = x1 * y0, d = x1 * y1;
+    lo = simd::min(simd::min(a, b), simd::min(c, d));
+    hi = simd::max(simd::max(a, b), simd::max(c, d));
+}
+
+// Frustum test of the 8 children of n (lanes): bit j set when some ray of the tile may enter
+// child j before t_limit. t_near: the frustum's entry distance per child (a sort key).
+template <class V>
+inline unsigned frustum_hits(const WideNode& n, const TileFrustum<V>& f, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
+    using L = simd::floatv;
+    L tn = L(f.t_min), tf = L(std::numeric_limits<float>::infinity());
+    for (int a = 0; a < 3; ++a) {
+        const bool neg = f.i_hi[a] < 0;
+        const L near_b = simd::load<L>(n.bounds[neg ? a + 3 : a]);
+        const L far_b = simd::load<L>(n.bounds[neg ? a : a + 3]);
+        const L olo = L(f.o_lo[a]), ohi = L(f.o_hi[a]), ilo = L(f.i_lo[a]), ihi = L(f.i_hi[a]);
+        L nlo, nhi, flo, fhi;
+        corner_products(near_b - ohi, near_b - olo, ilo, ihi, nlo, nhi);
+        corner_products(far_b - ohi, far_b - olo, ilo, ihi, flo, fhi);
+        tn = simd::max(tn, nlo);
+        tf = simd::min(tf, fhi);
+    }
+    tf = tf * L(kFarScale);
+    simd::store<L>(t_near, tn);
+    // Empty slots (lo = +inf, hi = -inf) give +inf - o = +inf near distances: never set.
+    return simd::bits((tn <= tf) && (tn <= L(t_limit)));
+}
+
+template <class V>
+inline float max_lane(const V& v) noexcept {
+    alignas(32) float t[simd::width_v<V>];
+    simd::store<V>(t, v);
+    float m = t[0];
+    for (std::size_t k = 1; k < simd::width_v<V>; ++k) m = std::max(m, t[k]);
+    return m;
+}
+
+struct TileEntry {
+    std::int32_t ref;
+    unsigned packets;
+    float key;
+};
+
+}  // namespace detail
+
+// Closest hits of `count` (<= 8) packets of coherent rays, narrowing hits[0..count).
+template <class V, class Acc = DefaultAccuracy>
+inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>* rays, HitPacket<V>* hits,
+                           int count, const Acc& acc = {}) noexcept {
+    using namespace detail;
+    static_assert(simd::is_simd_v<V>, "tiles are packets of SIMD lanes");
+    if (bvh.empty() || count <= 0) return;
+    PacketBoxRay<V> boxes[kTilePackets];
+    for (int p = 0; p < count; ++p) boxes[p] = packet_box_ray(rays[p]);
+    const TileFrustum<V> f = tile_frustum(rays, boxes, count);
+    if (!f.coherent) {
+        for (int p = 0; p < count; ++p) intersect_packet(bvh, tables, rays[p], hits[p], acc);
+        return;
+    }
+    Precalcs<V> pre[kTilePackets];
+    unsigned live = 0;
+    float t_far[kTilePackets];  // largest closest-hit distance of each packet so far
+    for (int p = 0; p < count; ++p) {
+        pre[p] = make_precalcs(rays[p]);
+        if (simd::any(active_lanes(rays[p]))) live |= 1u << p;
+        t_far[p] = max_lane(simd::select(active_lanes(rays[p]), hits[p].t, V(-std::numeric_limits<float>::infinity())));
+    }
+    const auto limit = [&](unsigned packets) {
+        float m = -std::numeric_limits<float>::infinity();
+        for (unsigned b = packets; b; b &= b - 1) m = std::max(m, t_far[std::countr_zero(b)]);
+        return m;
+    };
+    TileEntry stack[kTraversalStack];
+    int sp = 0;
+    stack[sp++] = {bvh.root, live, -std::numeric_limits<float>::infinity()};
+    while (sp > 0) {
+        TileEntry top = stack[--sp];
+        // Packets whose every closest hit is already nearer than the child's frustum entry stop.
+        for (unsigned b = top.packets; b; b &= b - 1) {
+            const int p = std::countr_zero(b);
+            if (t_far[p] < top.key) top.packets &= ~(1u << p);
+        }
+        if (top.packets == 0) continue;
+        std::int32_t ref = top.ref;
+        unsigned packets = top.packets;
+        while (ref >= 0) {
+            const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
+            float t_near[kBvhWidth];
+            unsigned children = frustum_hits(n, f, limit(packets), t_near);
+            const int base = sp;
+            for (; children; children &= children - 1) {
+                const int j = std::countr_zero(children);
+                unsigned mask = 0;
+                for (unsigned b = packets; b; b &= b - 1) {
+                    const int p = std::countr_zero(b);
+                    V tn;
+                    if (simd::any(packet_child_hits(n, j, boxes[p], hits[p].t, tn))) mask |= 1u << p;
+                }
+                if (mask == 0) continue;
+                const TileEntry e{n.child[j], mask, t_near[j]};
+                int k = sp++;
+                while (k > base && stack[k - 1].key < e.key) {
+                    stack[k] = stack[k - 1];
+                    --k;
+                }
+                stack[k] = e;
+            }
+            if (sp > base) {
+                const TileEntry next = stack[--sp];
+                ref = next.ref;
+                packets = next.packets;
+            } else {
+                ref = kEmptyChild;
+            }
+        }
+        if (!is_leaf_ref(ref)) continue;
+        const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];
+        with_kind(leaf.kind, [&](auto kind) {
+            using Kind = decltype(kind);
+            if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+                using P = decltype(policy);
+                const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
+                const auto& table = std::get<kind_id<Kind>>(tables);
+                for (unsigned b = packets; b; b &= b - 1) {
+                    const int p = std::countr_zero(b);
+                    const auto& pk = std::get<kind_id<Kind>>(pre[p]);
+                    for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
+                        LeafOps<Kind>::template intersect<V, P>(lt, table, pk, e, rays[p], hits[p]);
+                    }
+                    t_far[p] = max_lane(
+                        simd::select(active_lanes(rays[p]), hits[p].t, V(-std::numeric_limits<float>::infinity())));
+                }
+            });
+        });
+    }
+}
+
+// Any hits of `count` (<= 8) packets: blocked[p] gets the lanes (among active[p]) blocked.
+template <class V, class Acc = DefaultAccuracy>
+inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<V>* rays,
+                          const simd::mask_t<V>* active, simd::mask_t<V>* blocked, int count,
+                          const Acc& acc = {}) noexcept {
+    using namespace detail;
+    static_assert(simd::is_simd_v<V>, "tiles are packets of SIMD lanes");
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    for (int p = 0; p < count; ++p) blocked[p] = simd::mask_of<V>(false);
+    if (bvh.empty() || count <= 0) return;
+    PacketBoxRay<V> boxes[kTilePackets];
+    RayPacket<V> masked[kTilePackets];
+    for (int p = 0; p < count; ++p) {
+        masked[p] = rays[p];
+        // Inactive lanes become empty segments so the frustum ignores them.
+        masked[p].t_min = simd::select(active[p], rays[p].t_min, V(1));
+        masked[p].t_max = simd::select(active[p], rays[p].t_max, V(0));
+        boxes[p] = packet_box_ray(masked[p]);
+    }
+    const TileFrustum<V> f = tile_frustum(masked, boxes, count);
+    if (!f.coherent) {
+        for (int p = 0; p < count; ++p) blocked[p] = occluded_packet(bvh, tables, rays[p], active[p], acc);
+        return;
+    }
+    Precalcs<V> pre[kTilePackets];
+    V t_limit[kTilePackets];
+    unsigned live = 0;
+    float t_far = -inf;
+    for (int p = 0; p < count; ++p) {
+        pre[p] = make_precalcs(rays[p]);
+        t_limit[p] = simd::select(active[p], rays[p].t_max, V(-inf));
+        if (simd::any(active[p])) live |= 1u << p;
+        t_far = std::max(t_far, max_lane(t_limit[p]));
+    }
+    struct Entry {
+        std::int32_t ref;
+        unsigned packets;
+    };
+    Entry stack[kTraversalStack];
+    int sp = 0;
+    stack[sp++] = {bvh.root, live};
+    while (sp > 0) {
+        const Entry top = stack[--sp];
+        const unsigned packets = top.packets & live;
+        if (packets == 0) continue;
+        if (is_leaf_ref(top.ref)) {
+            const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(top.ref))];
+            with_kind(leaf.kind, [&](auto kind) {
+                using Kind = decltype(kind);
+                if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
+                    using P = decltype(policy);
+                    const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
+                    const auto& table = std::get<kind_id<Kind>>(tables);
+                    for (unsigned b = packets; b; b &= b - 1) {
+                        const int p = std::countr_zero(b);
+                        const auto& pk = std::get<kind_id<Kind>>(pre[p]);
+                        for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
+                            blocked[p] = blocked[p] ||
+                                         (active[p] && LeafOps<Kind>::template occluded<V, P>(lt, table, pk, e, rays[p]));
+                        }
+                        if (simd::all(blocked[p] || !active[p])) live &= ~(1u << p);
+                        t_limit[p] = simd::select(blocked[p], V(-inf), t_limit[p]);
+                    }
+                });
+            });
+            if (live == 0) return;
+            continue;
+        }
+        const WideNode& n = bvh.nodes[static_cast<std::size_t>(top.ref)];
+        float t_near[kBvhWidth];
+        for (unsigned children = frustum_hits(n, f, t_far, t_near); children; children &= children - 1) {
+            const int j = std::countr_zero(children);
+            unsigned mask = 0;
+            for (unsigned b = packets; b; b &= b - 1) {
+                const int p = std::countr_zero(b);
+                V tn;
+                if (simd::any(packet_child_hits(n, j, boxes[p], t_limit[p], tn))) mask |= 1u << p;
+            }
+            if (mask) stack[sp++] = {n.child[j], mask};
+        }
+    }
+}
+
+}  // namespace lanecast
