@@ -46,6 +46,8 @@ inline constexpr int kTraversalStack = 1024;                  // >= 7 * kMaxDept
 enum class Traversal : std::uint8_t {
     packet,  // coherent rays: 8 rays per packet against each child box
     single,  // incoherent rays: one ray against the 8 children of a node
+    tile,    // coherent streams: up to 8 packets behind one frustum test (traverse_tile.hpp);
+             // a lone packet runs as `packet`
 };
 
 namespace detail {
@@ -492,7 +494,7 @@ inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const R
     if constexpr (!simd::is_simd_v<V>) {
         (void)mode;
         intersect_single<float>(bvh, tables, ray, hit, acc);
-    } else if (mode == Traversal::packet) {
+    } else if (mode != Traversal::single) {
         intersect_packet(bvh, tables, ray, hit, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
@@ -521,7 +523,7 @@ inline simd::mask_t<V> occluded_bvh(const Bvh& bvh, const PrimitiveTables& table
     if constexpr (!simd::is_simd_v<V>) {
         (void)mode;
         return active && occluded_single<float>(bvh, tables, ray, acc);
-    } else if (mode == Traversal::packet) {
+    } else if (mode != Traversal::single) {
         return occluded_packet(bvh, tables, ray, active, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
