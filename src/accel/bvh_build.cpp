@@ -26,6 +26,7 @@ namespace {
 constexpr int kMaxBins = 32;
 constexpr std::size_t kParallelBinning = 1u << 15;   // ranges this large bin in parallel
 constexpr std::size_t kParallelSubtrees = 1u << 12;  // ranges this large build children in parallel
+constexpr std::size_t kSampleTarget = 1u << 14;   // ranges above 2x this bin a sample of this size
 constexpr int kMaxDepth = 100;                       // deeper ranges split at the object median
 // Relative widening of primitive boxes: far above the few-ulp error of a kernel's hit point.
 constexpr float kBoxPad = 0x1p-20f;
@@ -208,13 +209,17 @@ private:
         if (depth < kMaxDepth) {
             const Binner binner(r, bins_);
             Bins bins;
+            // Large ranges choose their plane from every stride-th primitive (a fixed, input-order
+            // sample: still deterministic); the partition itself always sees every primitive.
+            const std::size_t stride = std::max<std::size_t>(1, r.size() / kSampleTarget);
             if (r.size() < kParallelBinning) {
-                for (std::size_t i = r.begin; i < r.end; ++i) bins.add(binner, refs_[i]);
+                for (std::size_t i = r.begin; i < r.end; i += stride) bins.add(binner, refs_[i]);
             } else {
+                const std::size_t samples = (r.size() + stride - 1) / stride;
                 bins = tbb::parallel_reduce(
-                    tbb::blocked_range<std::size_t>(r.begin, r.end, 4096), Bins{},
+                    tbb::blocked_range<std::size_t>(0, samples, 2048), Bins{},
                     [&](const tbb::blocked_range<std::size_t>& br, Bins b) {
-                        for (std::size_t i = br.begin(); i < br.end(); ++i) b.add(binner, refs_[i]);
+                        for (std::size_t i = br.begin(); i < br.end(); ++i) b.add(binner, refs_[r.begin + i * stride]);
                         return b;
                     },
                     [](Bins a, const Bins& b) {
@@ -346,6 +351,8 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         } else {
             root = builder.build(all, 0);
         }
+        bvh.nodes.reserve(refs.size() / 2 + 1);  // released below
+        bvh.leaves.reserve(refs.size());
         Flattener f{bvh, refs, ids};
         bvh.root = f.node(*root);
     }
@@ -359,6 +366,8 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
                                    leaf_table.table);
         }
     });
+    bvh.nodes.shrink_to_fit();
+    bvh.leaves.shrink_to_fit();
     bvh.stats.nodes = bvh.nodes.size();
     bvh.stats.leaves = bvh.leaves.size();
     std::size_t bytes = bvh.nodes.size() * sizeof(WideNode) + bvh.leaves.size() * sizeof(BvhLeaf);
