@@ -57,10 +57,17 @@ inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) 
 
 // Per-ray setup of the watertight test. Lane invariant: (x0, x1) select component kx as
 // x0 ? .x : (x1 ? .y : .z); the same for ky (y0, y1) and kz (z0, z1).
+//
+// When every lane has the same permutation (always for scalar lanes and for one ray broadcast
+// against a block of triangles in a BVH leaf, and for most packets of coherent rays), `perm`
+// names it (2 kz + flip, 0..5) and vertices are permuted by renaming components instead of
+// selects; -1 means the lanes differ. Both ways pick the same floats: the bits do not change.
 template <class V>
 struct TrianglePrecalc {
     simd::mask_t<V> x0, x1, y0, y1, z0, z1;
-    V sx, sy, sz;  // dir[kx]/dir[kz], dir[ky]/dir[kz], 1/dir[kz]
+    V sx, sy, sz;   // dir[kx]/dir[kz], dir[ky]/dir[kz], 1/dir[kz]
+    Vec3<V> org;    // the ray origin permuted: (org[kx], org[ky], org[kz])
+    int perm = -1;  // the permutation shared by all lanes, or -1
 };
 
 template <class V>
@@ -94,7 +101,25 @@ inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
     p.sz = simd::select(finite_dir, V(1) / dz, V(std::numeric_limits<simd::scalar_t<V>>::quiet_NaN()));
     p.sx = pick_axis(ray.dir, p.x0, p.x1) * p.sz;
     p.sy = pick_axis(ray.dir, p.y0, p.y1) * p.sz;
+    p.org = {pick_axis(ray.org, p.x0, p.x1), pick_axis(ray.org, p.y0, p.y1), pick_axis(ray.org, p.z0, p.z1)};
+    const int flip_all = simd::all(flip) ? 1 : simd::none(flip) ? 0 : -1;
+    const int kz_all = simd::all(z0) ? 0 : simd::all(z1) ? 1 : simd::all(z2) ? 2 : -1;
+    p.perm = (flip_all < 0 || kz_all < 0) ? -1 : 2 * kz_all + flip_all;
     return p;
+}
+
+// (v[kx], v[ky], v[kz]) for the precalc's permutation.
+template <class V>
+inline Vec3<V> permute_axes(const TrianglePrecalc<V>& p, const Vec3<V>& v) noexcept {
+    switch (p.perm) {
+        case 0: return {v.y, v.z, v.x};  // kz = x
+        case 1: return {v.z, v.y, v.x};  // kz = x, flipped
+        case 2: return {v.z, v.x, v.y};  // kz = y
+        case 3: return {v.x, v.z, v.y};  // kz = y, flipped
+        case 4: return {v.x, v.y, v.z};  // kz = z
+        case 5: return {v.y, v.x, v.z};  // kz = z, flipped
+        default: return {pick_axis(v, p.x0, p.x1), pick_axis(v, p.y0, p.y1), pick_axis(v, p.z0, p.z1)};
+    }
 }
 
 // A vertex in the ray's sheared frame: the ray starts at (0,0,0) and runs along +z.
@@ -103,11 +128,11 @@ struct ShearedVertex {
     V x, y, z_raw;  // z_raw = (vertex - org)[kz]; the sheared z is sz * z_raw (needed only on hits)
 };
 
+// Permuting commutes with the subtraction: (vertex - org)[k] = vertex[k] - org[k], bit for bit.
 template <class V>
-inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& org, const Vec3<V>& vertex) noexcept {
-    const Vec3<V> a = vertex - org;
-    const V akz = pick_axis(a, p.z0, p.z1);
-    return {simd::fma(-p.sx, akz, pick_axis(a, p.x0, p.x1)), simd::fma(-p.sy, akz, pick_axis(a, p.y0, p.y1)), akz};
+inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& vertex) noexcept {
+    const Vec3<V> a = permute_axes(p, vertex) - p.org;
+    return {simd::fma(-p.sx, a.z, a.x), simd::fma(-p.sy, a.z, a.y), a.z};
 }
 
 // Woop's test in the lanes of the packet: the candidate and its acceptance mask.
@@ -118,12 +143,12 @@ struct TriangleCandidate {
 };
 
 template <class V, class P = DefaultAccuracy>
-inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
+inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& /*ray: in p*/,
                                                  const Vec3<V>& v0, const Vec3<V>& v1,
                                                  const Vec3<V>& v2) noexcept {
-    const ShearedVertex<V> a = shear_vertex(p, ray.org, v0);
-    const ShearedVertex<V> b = shear_vertex(p, ray.org, v1);
-    const ShearedVertex<V> c = shear_vertex(p, ray.org, v2);
+    const ShearedVertex<V> a = shear_vertex(p, v0);
+    const ShearedVertex<V> b = shear_vertex(p, v1);
+    const ShearedVertex<V> c = shear_vertex(p, v2);
     const V eu = difference_of_products(c.x, b.y, c.y, b.x);
     const V ev = difference_of_products(a.x, c.y, a.y, c.x);
     const V ew = difference_of_products(b.x, a.y, b.y, a.x);
@@ -188,6 +213,7 @@ inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& 
                                const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
                                std::int32_t kind, HitPacket<V>& hit) noexcept {
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
+    if (simd::none(c.inside)) return;  // the common miss path skips the hit bookkeeping
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
     record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
@@ -216,6 +242,7 @@ template <class V, class P = DefaultAccuracy>
 inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
                                   const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
     const TriangleCandidate<V> c = mt_candidate<V, P>(ray, v0, v1, v2);
+    if (simd::none(c.inside)) return;
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
     record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
