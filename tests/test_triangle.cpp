@@ -194,6 +194,31 @@ TEST_CASE("intersect_triangle: SIMD equals scalar float bit for bit (uniform tri
     }
 }
 
+TEST_CASE("intersect_triangle: SIMD equals scalar float bit for bit (coherent packets)") {
+    // Rays from one eye region: packets share their permutation (TrianglePrecalc::perm), the
+    // renaming path, while the scalar oracle always renames; both must pick the same floats.
+    const std::uint64_t seed = 29;
+    INFO("seed = " << seed);
+    Rng rng(seed);
+    for (const Vec3<float> eye : {Vec3<float>{2.0f, 1.5f, -6.0f}, Vec3<float>{9.0f, 2.0f, 3.0f}, Vec3<float>{2.5f, -7.0f, 3.5f}}) {
+        RaySoA rays;
+        rays.resize(kRays);
+        for (std::size_t i = 0; i < kRays; ++i) {
+            const Vec3<float> target = triangle_target().center + rng.in_box(2.5f);
+            rays.set(i, eye + rng.in_box(0.01f), target - eye, 0.0f, kInf);
+        }
+        const HitSoA start = fresh_hits(rays);
+        std::size_t first = 0;
+        const HitSoA a = trace_mixed(rays, start, kWatertight);
+        const std::size_t diffs = count_bit_differences(a, trace_scalar(rays, start, kWatertight), &first);
+        std::size_t hits = 0;
+        for (std::size_t i = 0; i < a.count; ++i) hits += a.is_hit(i);
+        INFO("eye " << eye.x << " " << eye.y << " " << eye.z << ", first differing ray: " << first);
+        CHECK(diffs == 0);
+        CHECK(hits > kRays / 50);
+    }
+}
+
 TEST_CASE("intersect_triangle: SIMD equals scalar float bit for bit (a different triangle per lane)") {
     const std::uint64_t seed = 23;
     INFO("seed = " << seed);
