@@ -6,8 +6,10 @@
 //    grid) against a small set of 16 primitives, each primitive broadcast to the lanes (as a
 //    brute-force loop or a BVH leaf with rays varying does); items = rays. The watertight kernel
 //    computes its per-ray precalc once per packet and shares it over the 16 triangles.
-//  * phong: 4096 shading points with materials gathered from a table of 16 by per-point index,
-//    one point light (sample_light + phong_light + ambient); items = shading points.
+//  * phong: 4096 shading points with materials gathered by per-point index (every lane of a packet
+//    a different material) from a table of 16 (the register-permute path of simd::TableGather) or
+//    256 (the spilled-index path), one point light (sample_light + phong_light + ambient);
+//    items = shading points.
 //  * power: 4096 (x, q) pairs; items = powers.
 // Issue bars: SIMD >= 5x scalar for sphere and triangle, >= 4x for Phong with one light.
 // Run: bench_kernels --benchmark_min_time=0.2
@@ -159,7 +161,7 @@ struct ShadingData {
 };
 
 // Hit points on a sphere seen from (0, 0, -10), with normals, view directions and materials.
-ShadingData shading_data() {
+ShadingData shading_data(std::size_t materials) {
     ShadingData d;
     for (auto* c : {&d.px, &d.py, &d.pz, &d.nx, &d.ny, &d.nz, &d.vx, &d.vy, &d.vz}) c->assign(kRays, 0.0f);
     d.material.assign(kRays, 0);
@@ -172,10 +174,10 @@ ShadingData shading_data() {
         d.px[i] = p.x, d.py[i] = p.y, d.pz[i] = p.z;
         d.nx[i] = n.x, d.ny[i] = n.y, d.nz[i] = n.z;
         d.vx[i] = view.x, d.vy[i] = view.y, d.vz[i] = view.z;
-        d.material[i] = static_cast<std::int32_t>(i * 7 % kPrims);
+        d.material[i] = static_cast<std::int32_t>(i * 7 % materials);
     }
-    d.materials.resize(kPrims);
-    for (std::size_t m = 0; m < kPrims; ++m) {
+    d.materials.resize(materials);
+    for (std::size_t m = 0; m < materials; ++m) {
         d.materials.color_r[m] = rng.uniform(0, 1), d.materials.color_g[m] = rng.uniform(0, 1);
         d.materials.color_b[m] = rng.uniform(0, 1);
         d.materials.specular_r[m] = d.materials.specular_g[m] = d.materials.specular_b[m] = 1.0f;
@@ -192,7 +194,7 @@ simd::index_t<V> load_material_index(const std::vector<std::int32_t, AlignedAllo
 
 template <class V>
 void BM_phong_one_light(benchmark::State& state) {
-    const ShadingData d = shading_data();
+    const ShadingData d = shading_data(static_cast<std::size_t>(state.range(0)));
     Light light;
     light.kind = LightKind::point;
     light.position = {-5.0f, 8.0f, -10.0f};
@@ -242,8 +244,8 @@ BENCHMARK_TEMPLATE(BM_triangle_watertight, float);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_mt, float);
 BENCHMARK_TEMPLATE(BM_triangle_mt, lanecast::simd::floatv);
-BENCHMARK_TEMPLATE(BM_phong_one_light, float);
-BENCHMARK_TEMPLATE(BM_phong_one_light, lanecast::simd::floatv);
+BENCHMARK_TEMPLATE(BM_phong_one_light, float)->Arg(16)->Arg(256);
+BENCHMARK_TEMPLATE(BM_phong_one_light, lanecast::simd::floatv)->Arg(16)->Arg(256);
 BENCHMARK_TEMPLATE(BM_power, float);
 BENCHMARK_TEMPLATE(BM_power, lanecast::simd::floatv);
 
