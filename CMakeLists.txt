@@ -88,6 +88,7 @@ add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random
 # ---- the command-line renderer --------------------------------------------------------------
 set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
+  src/accuracy/report.cpp
 )
 if(LANECAST_CLI_SOURCES)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})

@@ -6,6 +6,7 @@
 // 2 bad command line. Nothing is written unless everything before it succeeded; images and the
 // statistics JSON are written to a temporary file and renamed.
 #include "src/accel/acceleration.hpp"
+#include "src/accuracy/report.hpp"
 #include "src/io/image_output.hpp"
 #include "src/render/render_image.hpp"
 #include "src/render/statistics.hpp"
@@ -308,6 +309,14 @@ int main(int argc, char** argv) {
     CLI::App* info = app.add_subcommand("info", "count primitives and lights and list the effects a scene needs");
     info->add_option("scene", info_scene, "scene file")->required();
 
+    lc::AccuracyReportOptions accuracy_report;
+    CLI::App* accuracy = app.add_subcommand(
+        "accuracy", "measure every accuracy variant (time, hit/miss disagreement, t and normal error, image RMSE)");
+    accuracy->add_option("-o,--output", accuracy_report.output_dir, "output directory (README.md, CSVs, PNG plots)")
+        ->required();
+    accuracy->add_option("--root", accuracy_report.source_dir, "source tree holding scenes/ (default: .)");
+    accuracy->add_flag("--quick", accuracy_report.quick, "fewer rays, repeats and pixels (a smoke test)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -319,6 +328,7 @@ int main(int argc, char** argv) {
         if (*render) return run_render(common, output, width, height);
         if (*trace) return run_trace(common, rays_kind, repeat, width, height);
         if (*info) return run_info(info_scene);
+        if (*accuracy) return lc::run_accuracy_report(accuracy_report);
     } catch (const lc::scene::SceneError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
