@@ -140,8 +140,9 @@ TEST_CASE("solve_quadratic_stable: near-parallel rays keep the near root, the te
         const double ref = rd.t_near > 0 ? rd.t_near : rd.t_far;
         const double got = rf.t_near > 0 ? rf.t_near : rf.t_far;
         CHECK(std::fabs(got - ref) <= 1e-5 * std::fabs(ref));
-        // Textbook: (-b + sqrt(b^2 - a c)) / a, in float.
-        const float textbook = (-ef.b + std::sqrt(ef.b * ef.b - ef.a * ef.c)) / ef.a;
+        // Textbook (the accuracy knob quadric=textbook): (-b + sqrt(b^2 - a c)) / a, in float.
+        const QuadraticRoots<float> tb = solve_quadratic<QuadricMethod::textbook>(ef);
+        const float textbook = tb.t_near > 0 ? tb.t_near : tb.t_far;
         if (!(std::fabs(double(textbook) - ref) <= 1e-5 * std::fabs(ref))) ++textbook_failures;
         if (ef.a / (ef.b * ef.b) < 1e-6f) CHECK_FALSE(std::fabs(double(textbook) - ref) <= 1e-3 * std::fabs(ref));
     }

@@ -15,6 +15,8 @@
 //   No branches: every case is a mask. NaN or Inf never becomes a hit (roots must be finite).
 //
 // Normal: grad Q at the hit point, normalised (outward: Q grows outside).
+// Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
+// (solve_quadratic_textbook), for every quadric kind (Kind::accuracy_knobs = kKnobQuadric).
 //
 // Construction (double, at scene compile time): a quadric is the symmetric 4x4 matrix S with
 // Q(x) = [x 1] S [x 1]^T. Under an affine object-to-world map w = M x, Q'(w) = Q(M^-1 w), so
@@ -113,6 +115,34 @@ inline QuadraticRoots<V> solve_quadratic_stable(const RayQuadratic<V>& e) noexce
     return {ok_c || ok_q, ok_c && ok_q, simd::min(tc, tq), simd::max(tc, tq)};
 }
 
+// The textbook form (the accuracy knob quadric=textbook, NUMERICS.md T-Q1's failing reference):
+// disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a, and the linear root -c / (2 b) where a == 0
+// (POV-Ray quadric.cpp's structure). Cancels catastrophically for the near root as a -> 0.
+template <class V>
+inline QuadraticRoots<V> solve_quadratic_textbook(const RayQuadratic<V>& e) noexcept {
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const V disc = e.b * e.b - e.a * e.c;
+    const simd::mask_t<V> real = disc >= V(0.0f);
+    const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+    const simd::mask_t<V> linear = e.a == V(0.0f);
+    const V t_lin = -e.c / (V(2.0f) * e.b);
+    const V t0 = simd::select(linear, t_lin, (-e.b - root) / e.a);
+    const V t1 = simd::select(linear, inf, (-e.b + root) / e.a);
+    const simd::mask_t<V> ok0 = real && simd::is_finite(t0);
+    const simd::mask_t<V> ok1 = real && simd::is_finite(t1);
+    const V a0 = simd::select(ok0, t0, inf), a1 = simd::select(ok1, t1, inf);
+    return {ok0 || ok1, ok0 && ok1, simd::min(a0, a1), simd::max(a0, a1)};
+}
+
+template <QuadricMethod M, class V>
+inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
+    if constexpr (M == QuadricMethod::textbook) {
+        return solve_quadratic_textbook(e);
+    } else {
+        return solve_quadratic_stable(e);
+    }
+}
+
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_at(const QuadricSoA& s, std::size_t i) noexcept {
     return {column_at<V>(s.c_xx, i), column_at<V>(s.c_yy, i), column_at<V>(s.c_zz, i), column_at<V>(s.c_xy, i),
@@ -162,11 +192,11 @@ inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcep
 // The candidate surface distances of one quadric for a packet: roots, each already tested
 // against t_min and (when Clipped) the clip box. Lane invariant: near_ok / far_ok as in
 // QuadraticRoots, narrowed.
-template <bool Clipped, class V>
+template <bool Clipped, class V, class P = DefaultAccuracy>
 inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                             const ClipBox<V>* clip) noexcept {
     const Vec3<V> f = ray.org - center;
-    QuadraticRoots<V> r = solve_quadratic_stable(quadric_ray_quadratic(q, f, ray.dir));
+    QuadraticRoots<V> r = solve_quadratic<P::quadric>(quadric_ray_quadratic(q, f, ray.dir));
     r.near_ok = r.near_ok && (r.t_near >= ray.t_min);
     r.far_ok = r.far_ok && (r.t_far >= ray.t_min);
     if constexpr (Clipped) {
@@ -177,20 +207,21 @@ inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<
     return r;
 }
 
-template <bool Clipped, class V>
+// P: the accuracy policy (src/accuracy/policy.hpp); P::quadric picks the quadratic solver.
+template <bool Clipped, class V, class P = DefaultAccuracy>
 inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                               const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,
                               HitPacket<V>& hit) noexcept {
-    const QuadraticRoots<V> r = quadric_candidates<Clipped>(ray, center, q, clip);
+    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
     const V t = simd::select(r.near_ok, r.t_near, r.t_far);
     const simd::mask_t<V> accept = (r.near_ok || r.far_ok) && closer_than(hit, t, prim, kind);
     record_hit(hit, accept, t, V(0.0f), V(0.0f), prim, kind);
 }
 
-template <bool Clipped, class V>
+template <bool Clipped, class V, class P = DefaultAccuracy>
 inline simd::mask_t<V> occluded_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                         const ClipBox<V>* clip) noexcept {
-    const QuadraticRoots<V> r = quadric_candidates<Clipped>(ray, center, q, clip);
+    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
     return (r.near_ok && (r.t_near <= ray.t_max)) || (r.far_ok && (r.t_far <= ray.t_max));
 }
 
@@ -216,21 +247,23 @@ struct QuadricKind {
     using Table = QuadricSoA;
     static constexpr const char* name = "quadric";
     static constexpr bool bounded = false;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
 
     template <class V>
     static Vec3<V> center(const QuadricSoA& s, std::size_t i) noexcept {
         return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
     }
-    template <class V>
-    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const QuadricSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_quadric<false>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i), static_cast<ClipBox<V>*>(nullptr),
-                                 simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+        intersect_quadric<false, V, P>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i),
+                                       static_cast<ClipBox<V>*>(nullptr),
+                                       simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
-    template <class V>
-    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_quadric<false>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i),
-                                       static_cast<ClipBox<V>*>(nullptr));
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const QuadricSoA& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return occluded_quadric<false, V, P>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i),
+                                             static_cast<ClipBox<V>*>(nullptr));
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
@@ -244,15 +277,16 @@ struct ClosedQuadricKind {
     using Table = ClosedQuadricSoA;
     static constexpr const char* name = "closed_quadric";
     static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
 
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        QuadricKind::intersect(s, i, kind, ray, hit);
+        QuadricKind::intersect<V, P>(s, i, kind, ray, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return QuadricKind::occluded(s, i, ray);
+        return QuadricKind::occluded<V, P>(s, i, ray);
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,
@@ -276,18 +310,19 @@ struct ClippedQuadricKind {
     using Table = ClippedQuadricSoA;
     static constexpr const char* name = "clipped_quadric";
     static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
 
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
         const ClipBox<V> clip = clip_box_at<V>(s, i);
-        intersect_quadric<true>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip,
-                                simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+        intersect_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip,
+                                      simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         const ClipBox<V> clip = clip_box_at<V>(s, i);
-        return occluded_quadric<true>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip);
+        return occluded_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip);
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,

@@ -34,6 +34,7 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
+#include "src/accuracy/policy.hpp"
 #include "src/geometry/quartic.hpp"
 
 #include <algorithm>
@@ -45,6 +46,9 @@ namespace lanecast {
 
 enum class QuarticSolver { isolate, ferrari };
 inline constexpr QuarticSolver kDefaultQuarticSolver = QuarticSolver::isolate;
+// The accuracy knob torus = isolate | ferrari (src/accuracy/policy.hpp) picks the solver.
+template <class P>
+inline constexpr QuarticSolver kSolverOf = P::torus == TorusMethod::ferrari ? QuarticSolver::ferrari : QuarticSolver::isolate;
 
 template <class V>
 struct TorusFrame {
@@ -190,15 +194,17 @@ struct TorusKind {
     using Table = TorusSoA;
     static constexpr const char* name = "torus";
     static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobTorus;
 
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_torus(ray, torus_frame_at<V>(s, i), simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+        intersect_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i), simd::index_of<V>(static_cast<std::int32_t>(i)),
+                                      kind, hit);
     }
-    template <class V>
+    template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_torus(ray, torus_frame_at<V>(s, i));
+        return occluded_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i));
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
