@@ -3,7 +3,7 @@
 // BM_closest / BM_occluded: the whole image's primary rays (closest hit) or shadow rays (any hit)
 // through trace_closest / trace_occluded in 8x8 tiles, templated over the lane type (float: the
 // scalar backend, simd::floatv: SIMD) and parameterised by workload (0..3 = W1..W4) and traversal
-// (0 packet, 1 single ray). Items/s = rays/s. BM_build: build_bvh on each workload's primitives
+// (0 tile, 1 packet, 2 single ray; the scalar backend always runs single rays). Items/s = rays/s. BM_build: build_bvh on each workload's primitives
 // (in the caller's TBB arena, i.e. all hardware threads). Scenes are loaded once per process.
 // The W2/W3 scene files are generated into the build tree (target workload_scenes).
 #include "src/accel/acceleration.hpp"
@@ -115,10 +115,14 @@ const Workload& workload(int id) {
     return w;
 }
 
+Traversal traversal_of(std::int64_t arg) {
+    return arg == 0 ? Traversal::tile : (arg == 1 ? Traversal::packet : Traversal::single);
+}
+
 template <class V>
 void BM_closest(benchmark::State& state) {
     const Workload& w = workload(static_cast<int>(state.range(0)));
-    const Traversal mode = state.range(1) == 0 ? Traversal::packet : Traversal::single;
+    const Traversal mode = traversal_of(state.range(1));
     RaySoA rays;
     HitSoA hits;
     for (auto _ : state) trace_primary_image<V>(w, mode, rays, hits, nullptr);
@@ -128,7 +132,7 @@ void BM_closest(benchmark::State& state) {
 template <class V>
 void BM_occluded(benchmark::State& state) {
     const Workload& w = workload(static_cast<int>(state.range(0)));
-    const Traversal mode = state.range(1) == 0 ? Traversal::packet : Traversal::single;
+    const Traversal mode = traversal_of(state.range(1));
     const int width = w.scene.width, height = w.scene.height;
     RaySoA rays;
     AlignedVector<std::int32_t> occ(64);
@@ -167,8 +171,8 @@ void BM_build(benchmark::State& state) {
 
 void workload_args(benchmark::internal::Benchmark* b) {
     for (int w = 0; w < 4; ++w)
-        for (int mode = 0; mode < 2; ++mode) b->Args({w, mode});
-    b->ArgNames({"workload", "single"})->Unit(benchmark::kMillisecond);
+        for (int mode = 0; mode < 3; ++mode) b->Args({w, mode});
+    b->ArgNames({"workload", "traversal"})->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

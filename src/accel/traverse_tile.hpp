@@ -151,11 +151,12 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
         for (int p = 0; p < count; ++p) intersect_packet(bvh, tables, rays[p], hits[p], acc);
         return;
     }
+    // Each packet's per-ray kernel set-up, made when the packet first reaches a leaf.
     Precalcs<V> pre[kTilePackets];
+    unsigned pre_ready = 0;
     unsigned live = 0;
     float t_far[kTilePackets];  // largest closest-hit distance of each packet so far
     for (int p = 0; p < count; ++p) {
-        pre[p] = make_precalcs(rays[p]);
         if (simd::any(active_lanes(rays[p]))) live |= 1u << p;
         t_far[p] = max_lane(simd::select(active_lanes(rays[p]), hits[p].t, V(-std::numeric_limits<float>::infinity())));
     }
@@ -208,6 +209,10 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
             }
         }
         if (!is_leaf_ref(ref)) continue;
+        for (unsigned b = packets & ~pre_ready; b; b &= b - 1) {
+            pre[std::countr_zero(b)] = make_precalcs(rays[std::countr_zero(b)]);
+        }
+        pre_ready |= packets;
         const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];
         with_kind(leaf.kind, [&](auto kind) {
             using Kind = decltype(kind);
@@ -253,12 +258,12 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
         for (int p = 0; p < count; ++p) blocked[p] = occluded_packet(bvh, tables, rays[p], active[p], acc);
         return;
     }
-    Precalcs<V> pre[kTilePackets];
+    Precalcs<V> pre[kTilePackets];  // made when a packet first reaches a leaf
+    unsigned pre_ready = 0;
     V t_limit[kTilePackets];
     unsigned live = 0;
     float t_far = -inf;
     for (int p = 0; p < count; ++p) {
-        pre[p] = make_precalcs(rays[p]);
         t_limit[p] = simd::select(active[p], rays[p].t_max, V(-inf));
         if (simd::any(active[p])) live |= 1u << p;
         t_far = std::max(t_far, max_lane(t_limit[p]));
@@ -275,6 +280,10 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
         const unsigned packets = top.packets & live;
         if (packets == 0) continue;
         if (is_leaf_ref(top.ref)) {
+            for (unsigned b = packets & ~pre_ready; b; b &= b - 1) {
+                pre[std::countr_zero(b)] = make_precalcs(rays[std::countr_zero(b)]);
+            }
+            pre_ready |= packets;
             const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(top.ref))];
             with_kind(leaf.kind, [&](auto kind) {
                 using Kind = decltype(kind);
