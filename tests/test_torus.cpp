@@ -361,3 +361,30 @@ TEST_CASE("make_torus: bad radii and singular transforms are rejected") {
     CHECK(t.bounds.hi.y >= 0.5f);
     CHECK(t.bounds.hi.y <= 0.5001f);
 }
+
+TEST_CASE_TEMPLATE("torus_first_interval: entry and exit of the first span of the solid", V, float, double, simd::floatv) {
+    using S = simd::scalar_t<V>;
+    const TorusSoA s = one_torus(2.0, 0.5, Affine3::translate({1, 2, 3}));
+    const auto span = [&](Vec3<float> o, Vec3<float> d, float t_min, float t_max) {
+        const RayPacket<V> ray{Vec3<V>(V(S(o.x)), V(S(o.y)), V(S(o.z))), Vec3<V>(V(S(d.x)), V(S(d.y)), V(S(d.z))),
+                               V(S(t_min)), V(S(t_max))};
+        return TorusKind::interval(s, 0, ray);
+    };
+    const double tol = std::is_same_v<S, double> ? 1e-9 : 1e-5;
+    const SolidInterval<V> a = span({-9, 2, 3}, {1, 0, 0}, 0, kInf);  // tube at x in [-2.5, -1.5] + 1
+    REQUIRE(simd::all(a.valid));
+    CHECK(std::fabs(double(simd::get(a.t_enter, 0)) - 7.5) <= tol * 8);
+    CHECK(std::fabs(double(simd::get(a.t_exit, 0)) - 8.5) <= tol * 8);
+    const SolidInterval<V> b = span({-9, 2, 3}, {1, 0, 0}, 8, kInf);  // starts inside the tube
+    REQUIRE(simd::all(b.valid));
+    CHECK(double(simd::get(b.t_enter, 0)) == 8.0);
+    CHECK(std::fabs(double(simd::get(b.t_exit, 0)) - 8.5) <= tol * 8);
+    const SolidInterval<V> c = span({-9, 2, 3}, {1, 0, 0}, 9, kInf);  // in the hole: the far tube
+    REQUIRE(simd::all(c.valid));
+    CHECK(std::fabs(double(simd::get(c.t_enter, 0)) - 11.5) <= tol * 12);
+    CHECK(std::fabs(double(simd::get(c.t_exit, 0)) - 12.5) <= tol * 12);
+    const SolidInterval<V> e = span({-9, 2, 3}, {1, 0, 0}, 0, 8.0f);  // ends inside
+    REQUIRE(simd::all(e.valid));
+    CHECK(double(simd::get(e.t_exit, 0)) == doctest::Approx(8.0));
+    CHECK_FALSE(simd::any(span({1, -10, 3}, {0, 1, 0}, 0, kInf).valid));  // the axis
+}

@@ -183,15 +183,17 @@ inline void bracketed_newton(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&f
     }
 }
 
-// First root in [lo, hi] of a function with the sign of the monic quartic `f`; `sign_fn(x, d)`
-// returns that function's value and sets d to its derivative. found: a root exists in [lo, hi].
-template <class V>
-struct FirstRoot {
-    simd::mask_t<V> found;
-    V x;
+// The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
+// `f`; `sign_fn(x, d)` returns that function's value and sets d to its derivative. found[j]: a
+// j-th root exists in [lo, hi]; the roots are ordered.
+template <class V, int N>
+struct FirstRoots {
+    simd::mask_t<V> found[N];
+    V x[N];
 };
-template <class V, class SignFn>
-inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+template <int N, class V, class SignFn>
+inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+    static_assert(N == 1 || N == 2, "one or two roots");
     // Roots of f'' = 12 x^2 + 6 c3 x + 2 c2: x^2 + (c3/2) x + c2/6.
     const RootPair<V> z = monic_quadratic(f.c3 * lit<V>(0.25), f.c2 * lit<V>(1.0 / 6.0));
     const V z0 = simd::select(z.real, simd::min(z.r0, z.r1), lo);
@@ -209,23 +211,34 @@ inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const 
     const V fl[3] = {d1_ends[0], d1_ends[1], d1_ends[2]}, fr[3] = {d1_ends[1], d1_ends[2], d1_ends[3]};
     bracketed_newton<kCriticalPointSteps<V>>(cl, cr, fl, fr, w, d1_fn);
     for (int k = 0; k < 3; ++k) w[k] = simd::select((fl[k] > V(0)) != (fr[k] > V(0)), w[k], ends[k]);
-    // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first
-    // with a sign change (scan from the last so the first wins).
+    // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
+    // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
     const V pts[5] = {lo, w[0], w[1], w[2], hi};
     V g[5];
     for (int k = 0; k < 5; ++k) {
         V d;
         g[k] = sign_fn(pts[k], d);
     }
-    simd::mask_t<V> found = simd::mask_of<V>(false);
-    V l = lo, r = lo, gl = V(1), gr = V(-1);
+    FirstRoots<V, N> out;
+    V l[N], r[N], gl[N], gr[N];
+    for (int j = 0; j < N; ++j) {
+        out.found[j] = simd::mask_of<V>(false);
+        l[j] = lo, r[j] = lo, gl[j] = V(1), gr[j] = V(-1);
+    }
     for (int k = 3; k >= 0; --k) {
         const simd::mask_t<V> change = (g[k] > V(0)) != (g[k + 1] > V(0));
-        found = found || change;
-        l = simd::select(change, pts[k], l);
-        r = simd::select(change, pts[k + 1], r);
-        gl = simd::select(change, g[k], gl);
-        gr = simd::select(change, g[k + 1], gr);
+        for (int j = N - 1; j > 0; --j) {
+            out.found[j] = (change && out.found[j - 1]) || (!change && out.found[j]);
+            l[j] = simd::select(change, l[j - 1], l[j]);
+            r[j] = simd::select(change, r[j - 1], r[j]);
+            gl[j] = simd::select(change, gl[j - 1], gl[j]);
+            gr[j] = simd::select(change, gr[j - 1], gr[j]);
+        }
+        out.found[0] = out.found[0] || change;
+        l[0] = simd::select(change, pts[k], l[0]);
+        r[0] = simd::select(change, pts[k + 1], r[0]);
+        gl[0] = simd::select(change, g[k], gl[0]);
+        gr[0] = simd::select(change, g[k + 1], gr[0]);
     }
     // Refine: safeguarded Newton on the polynomial itself (Horner, no square root), then
     // kPolishSteps plain Newton steps on sign_fn, the better conditioned function, kept only while
@@ -234,17 +247,29 @@ inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const 
         d = f.d1(x);
         return f.value(x);
     };
-    V bl[1] = {l}, br[1] = {r}, x[1];
-    const V gl1[1] = {gl}, gr1[1] = {gr};
-    bracketed_newton<kRootSteps<V>>(bl, br, gl1, gr1, x, f_fn);
-    V root = x[0];
+    V bl[N], br[N];
+    for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
+    bracketed_newton<kRootSteps<V>>(bl, br, gl, gr, out.x, f_fn);
     for (int it = 0; it < kPolishSteps; ++it) {
-        V d;
-        const V gx = sign_fn(root, d);
-        const V xn = root - gx / d;
-        root = simd::select(simd::is_finite(xn) && (xn >= l) && (xn <= r), xn, root);
+        for (int j = 0; j < N; ++j) {
+            V d;
+            const V gx = sign_fn(out.x[j], d);
+            const V xn = out.x[j] - gx / d;
+            out.x[j] = simd::select(simd::is_finite(xn) && (xn >= l[j]) && (xn <= r[j]), xn, out.x[j]);
+        }
     }
-    return {found, root};
+    return out;
+}
+
+template <class V>
+struct FirstRoot {
+    simd::mask_t<V> found;
+    V x;
+};
+template <class V, class SignFn>
+inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+    const FirstRoots<V, 1> r = first_roots_isolated<1>(f, lo, hi, sign_fn);
+    return {r.found[0], r.x[0]};
 }
 
 }  // namespace lanecast

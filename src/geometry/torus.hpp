@@ -36,6 +36,7 @@
 #include "soa/transform.hpp"
 #include "src/accuracy/policy.hpp"
 #include "src/geometry/quartic.hpp"
+#include "src/geometry/sphere.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,9 +81,20 @@ struct TorusHit {
     V t;
 };
 
+// Steps 1-3 for one packet: the bounded segment, the moved origin and the quartic. Lane
+// invariant: outside `live` every value is finite and unused.
+template <class V>
+struct TorusSetup {
+    simd::mask_t<V> live;
+    V lo, hi, shift, len, s_min, s_max, rho2;
+    Vec3<V> P, D;
+    Quartic<V> f;
+};
+
 // MoveOrigin = false is the naive variant kept for the tests (solve about the ray origin itself).
-template <QuarticSolver Solver, bool MoveOrigin = true, class V>
-inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+// Returns with live all false (and nothing else computed) when no lane meets the bound.
+template <bool MoveOrigin, class V>
+inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
@@ -106,36 +118,45 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
     const V ya = (-ys - o.y) / d.y, yb = (ys - o.y) / d.y;
     const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
     const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
-    V lo = simd::max(simd::max(simd::min(s0, s1), slab_lo), ray.t_min);
-    V hi = simd::min(simd::min(simd::max(s0, s1), slab_hi), t_max);
-    const simd::mask_t<V> live = in_sphere && (lo <= hi) && (ray.t_min <= t_max);  // NaN: false
-    if (simd::none(live)) return {live, t_max};
-    lo = simd::select(live, lo, V(0));
-    hi = simd::select(live, hi, V(0));
+    TorusSetup<V> u;
+    u.lo = simd::max(simd::max(simd::min(s0, s1), slab_lo), ray.t_min);
+    u.hi = simd::min(simd::min(simd::max(s0, s1), slab_hi), t_max);
+    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max);  // NaN: false
+    if (simd::none(u.live)) return u;
+    u.lo = simd::select(u.live, u.lo, V(0));
+    u.hi = simd::select(u.live, u.hi, V(0));
     // 2. Move the origin to the segment entry; unit direction there.
-    const V shift = MoveOrigin ? lo : V(0);
-    const Vec3<V> P{simd::fma(shift, d.x, o.x), simd::fma(shift, d.y, o.y), simd::fma(shift, d.z, o.z)};
-    const V len = simd::select(live, simd::sqrt(a), V(1));
-    const Vec3<V> D = d * (V(1) / len);
-    const V s_min = (lo - shift) * len;  // 0 when the origin moved
-    const V s_max = (hi - shift) * len;
+    u.shift = MoveOrigin ? u.lo : V(0);
+    u.P = {simd::fma(u.shift, d.x, o.x), simd::fma(u.shift, d.y, o.y), simd::fma(u.shift, d.z, o.z)};
+    u.len = simd::select(u.live, simd::sqrt(a), V(1));
+    u.D = d * (V(1) / u.len);
+    u.s_min = (u.lo - u.shift) * u.len;  // 0 when the origin moved
+    u.s_max = (u.hi - u.shift) * u.len;
     // 3. The quartic.
-    const V rho2 = rho * rho;
-    const V k1 = dot(P, P) - V(1) - rho2;
-    const V k2 = dot(P, D);
-    const Quartic<V> f{V(4) * k2, V(2) * (k1 + V(2) * (k2 * k2 + D.y * D.y)), V(4) * (k1 * k2 + V(2) * P.y * D.y),
-                       k1 * k1 + V(4) * (P.y * P.y - rho2)};
-    const auto g = [&](const V& s, V& dg) { return torus_g(P, D, rho2, s, dg); };
+    u.rho2 = rho * rho;
+    const V k1 = dot(u.P, u.P) - V(1) - u.rho2;
+    const V k2 = dot(u.P, u.D);
+    u.f = {V(4) * k2, V(2) * (k1 + V(2) * (k2 * k2 + u.D.y * u.D.y)), V(4) * (k1 * k2 + V(2) * u.P.y * u.D.y),
+           k1 * k1 + V(4) * (u.P.y * u.P.y - u.rho2)};
+    return u;
+}
+
+template <QuarticSolver Solver, bool MoveOrigin = true, class V>
+inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+    const TorusSetup<V> u = torus_setup<MoveOrigin>(ray, fr, t_max);
+    if (simd::none(u.live)) return {u.live, t_max};
+    const V inf = lit<V>(std::numeric_limits<double>::infinity());
+    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
     simd::mask_t<V> found;
     V s;
     if constexpr (Solver == QuarticSolver::isolate) {
-        const FirstRoot<V> r = first_root_isolated(f, s_min, s_max, g);
+        const FirstRoot<V> r = first_root_isolated(u.f, u.s_min, u.s_max, g);
         found = r.found;
         s = r.x;
     } else {
-        const QuarticRoots<V> r = solve_quartic_ferrari(f.c3, f.c2, f.c1, f.c0);
+        const QuarticRoots<V> r = solve_quartic_ferrari(u.f.c3, u.f.c2, u.f.c1, u.f.c0);
         // Residual band: |g| <= 2 rho * (1e-4 rho + 1e-6), a point within ~1e-4 r (+ 1e-6 R) of the tube.
-        const V tol = V(2) * rho * (lit<V>(1e-4) * rho + lit<V>(1e-6));
+        const V tol = V(2) * fr.rho * (lit<V>(1e-4) * fr.rho + lit<V>(1e-6));
         found = simd::mask_of<V>(false);
         s = inf;
         for (int k = 0; k < 4; ++k) {
@@ -147,14 +168,36 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
                 x = simd::select(simd::is_finite(xn), xn, x);
             }
             V dg;
-            const simd::mask_t<V> ok = r.real[k] && (x >= s_min) && (x <= s_max) && (simd::abs(g(x, dg)) <= tol);
+            const simd::mask_t<V> ok =
+                r.real[k] && (x >= u.s_min) && (x <= u.s_max) && (simd::abs(g(x, dg)) <= tol);
             s = simd::select(ok && (x < s), x, s);
             found = found || ok;
         }
     }
-    const V t = shift + s / len;
-    found = found && live && (t >= ray.t_min) && (t <= t_max) && simd::is_finite(t);
+    const V t = u.shift + s / u.len;
+    found = found && u.live && (t >= ray.t_min) && (t <= t_max) && simd::is_finite(t);
     return {found, t};
+}
+
+// The first span of the solid torus along the segment [t_min, t_max], for CSG: [t_enter, t_exit]
+// with t_enter = the segment start (t_min) when it starts inside the tube and t_exit = the segment's end
+// (bound exit or t_max) when it ends inside. A segment can cross the solid twice; later spans are
+// not reported (a CSG walker asks again from t_exit). Isolating solver only (two roots at once).
+template <class V>
+inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+    const TorusSetup<V> u = torus_setup<true>(ray, fr, ray.t_max);
+    if (simd::none(u.live)) return {u.live, ray.t_min, ray.t_min};
+    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
+    const FirstRoots<V, 2> r = first_roots_isolated<2>(u.f, u.s_min, u.s_max, g);
+    V dg;
+    const simd::mask_t<V> inside_start = !(g(u.s_min, dg) > V(0));
+    const V s_enter = simd::select(inside_start, u.s_min, r.x[0]);
+    const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (!inside_start && r.found[1]);
+    const V s_exit = simd::select(exit_found, simd::select(inside_start, r.x[0], r.x[1]), u.s_max);
+    const V t_enter = simd::select(inside_start, u.lo, u.shift + s_enter / u.len);
+    const V t_exit = u.shift + s_exit / u.len;
+    const simd::mask_t<V> valid = u.live && (inside_start || r.found[0]) && simd::is_finite(t_exit);
+    return {valid, simd::select(valid, t_enter, ray.t_min), simd::select(valid, t_exit, ray.t_min)};
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
@@ -205,6 +248,11 @@ struct TorusKind {
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         return occluded_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i));
+    }
+    // The first entry/exit span of the solid along the ray segment (CSG).
+    template <class V>
+    static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return torus_first_interval(ray, torus_frame_at<V>(s, i));
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
