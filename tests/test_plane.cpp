@@ -171,7 +171,7 @@ std::size_t hits_with_nonfinite(std::uint64_t seed, Pick&& pick) {
 
 // Known kernel defect (reported): an infinite direction component makes n.d infinite and
 // t = (offset - n.o) / (n.d) = +-0, which plane.hpp accepts when t_min <= 0.
-TEST_CASE("intersect_plane: an infinite ray direction never hits" * doctest::may_fail()) {
+TEST_CASE("intersect_plane: an infinite ray direction never hits") {
     const std::uint64_t seed = 18;
     INFO("seed = " << seed);
     CHECK(hits_with_nonfinite(seed, [](Rng& rng) { return 3 + rng.below(3); }) == 0);

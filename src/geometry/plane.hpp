@@ -2,7 +2,8 @@
 //
 // Plane {p : n.p = offset} with unit n. t = (offset - n.o) / (n.d). Rays parallel to the plane
 // (n.d = 0) give +-Inf or NaN for t, which the inclusive range test rejects (NaN compares false,
-// Inf exceeds any finite t_max; an infinite t_max is excluded explicitly). Planes are unbounded:
+// Inf exceeds any finite t_max; an infinite t_max is excluded explicitly), and so is every ray
+// whose direction is not finite. Planes are unbounded:
 // they stay outside the BVH and are tested against every ray.
 #pragma once
 
@@ -10,11 +11,18 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 
+#include <limits>
+
 namespace lanecast {
 
+// NaN where n.d is not finite (an infinite or NaN direction): such a ray never hits, although
+// (offset - n.o) / Inf would be a plausible-looking +-0.
 template <class V>
 inline V plane_distance(const RayPacket<V>& ray, const Vec3<V>& normal, const V& offset) noexcept {
-    return (offset - dot(normal, ray.org)) / dot(normal, ray.dir);
+    using S = simd::scalar_t<V>;
+    const V denom = dot(normal, ray.dir);
+    const V t = (offset - dot(normal, ray.org)) / denom;
+    return simd::select(simd::is_finite(denom), t, V(std::numeric_limits<S>::quiet_NaN()));
 }
 
 template <class V>
