@@ -138,6 +138,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_offset.cpp
     tests/hard/test_hard_nonfinite.cpp
     tests/hard/test_determinism.cpp
+    tests/hard/test_hard_quadric_torus.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
   target_link_libraries(lanecast_hard_tests PRIVATE lanecast::lanecast doctest::doctest)
