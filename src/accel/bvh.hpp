@@ -110,8 +110,10 @@ struct Bvh {
 struct BvhBuildOptions {
     int bins = 32;          // SAH bins per axis (2..32)
     // Ranges of at most this many primitives (of one kind) become leaves; the SAH counts leaf
-    // cost in blocks of this size.
-    int max_leaf_size = 4;
+    // cost in blocks of this size. Measured (bench_bvh, tile traversal, Mrays/s CPU time) on
+    // W4 primary / shadow / build ms: 2 -> 49.9 / 18.4 / 81, 3 -> 48.0 / 17.6 / 69,
+    // 4 -> 45.4 / 16.4, 8 -> 38.1 / 12.8; W3 primary about equal for 2..4.
+    int max_leaf_size = 3;
 };
 
 // Builds the BVH over every bounded kind of `tables`. Runs on the calling thread and, for large
