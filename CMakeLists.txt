@@ -63,6 +63,9 @@ set(LANECAST_SOURCES
   src/render/statistics.cpp
   src/io/image_output.cpp
   src/render/render_tile.cpp
+  src/render/render_tile_local.cpp
+  src/render/render_tile_extras_simd.cpp
+  src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
@@ -70,6 +73,14 @@ add_library(lanecast::lanecast ALIAS lanecast)
 target_link_libraries(lanecast
   PUBLIC lanecast::soa TBB::tbb
   PRIVATE OpenImageIO::OpenImageIO JsonCpp::JsonCpp)
+# Effects compiled in (src/scene/effects.hpp): "all", or "local" (Phong, shadows, spot cones
+# only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
+# reference for measuring that an effect a scene does not use costs nothing.
+set(LANECAST_EFFECTS "all" CACHE STRING "Effects compiled in: all or local")
+set_property(CACHE LANECAST_EFFECTS PROPERTY STRINGS all local)
+if(LANECAST_EFFECTS STREQUAL "local")
+  target_compile_definitions(lanecast PUBLIC LANECAST_EFFECTS_LOCAL=1)
+endif()
 target_link_libraries(lanecast PRIVATE assimp::assimp)
 
 # ---- generated benchmark scenes (WORKLOADS.md W2, W3) into the build tree: scenes/bench/ ----

@@ -25,7 +25,7 @@ struct KnobNames<TriangleMethod> {
 template <>
 struct KnobNames<DivisionMethod> {
     static constexpr const char* knob = "division";
-    static constexpr std::array<const char*, 3> values{"exact", "newton", "estimate"};
+    static constexpr std::array<const char*, 4> values{"exact", "newton", "estimate", "reciprocal"};
 };
 template <>
 struct KnobNames<OffsetMethod> {

@@ -22,8 +22,10 @@
 //             huge spheres seen from just above the surface, NUMERICS.md T-S2)
 //   triangle  moller_trumbore | watertight (Woop, Benthin & Wald 2013: the default)
 //   division  exact (the default) | newton (hardware reciprocal estimate + one Newton step, Embree's
-//             rcp) | estimate (the raw ~12-bit estimate). Applies to the primitive kernels'
-//             divisions (sphere, triangle); BVH slab tests keep the exact per-ray reciprocal.
+//             rcp) | estimate (the raw ~12-bit estimate) | reciprocal (one exactly rounded 1/x
+//             shared by the quotients, then multiplies: <= 1.5 ulp per quotient, bitwise scalar ==
+//             SIMD). Applies to the primitive kernels' divisions (sphere, triangle); BVH slab tests
+//             keep the exact per-ray reciprocal.
 //             The scalar instantiation emulates no hardware table (simd::rcp_estimate is exact
 //             there), so modes with newton/estimate are NOT bitwise scalar == SIMD: they are
 //             tested with tolerances.
@@ -47,7 +49,7 @@ namespace lanecast {
 
 enum class SphereMethod : std::uint8_t { textbook, stable, stable_fma, compensated };
 enum class TriangleMethod : std::uint8_t { moller_trumbore, watertight };
-enum class DivisionMethod : std::uint8_t { exact, newton, estimate };
+enum class DivisionMethod : std::uint8_t { exact, newton, estimate, reciprocal };
 enum class OffsetMethod : std::uint8_t { fixed, relative };
 enum class QuadricMethod : std::uint8_t { textbook, stable };
 enum class TorusMethod : std::uint8_t { isolate, ferrari };
@@ -60,7 +62,7 @@ inline constexpr int kKnobValues<SphereMethod> = 4;
 template <>
 inline constexpr int kKnobValues<TriangleMethod> = 2;
 template <>
-inline constexpr int kKnobValues<DivisionMethod> = 3;
+inline constexpr int kKnobValues<DivisionMethod> = 4;
 template <>
 inline constexpr int kKnobValues<OffsetMethod> = 2;
 template <>
@@ -104,7 +106,9 @@ struct AccuracyConfig {
                torus == DefaultAccuracy::torus;
     }
     // True when some kernel uses a hardware estimate (results then differ scalar vs SIMD).
-    bool uses_estimates() const noexcept { return division != DivisionMethod::exact; }
+    bool uses_estimates() const noexcept {
+        return division == DivisionMethod::newton || division == DivisionMethod::estimate;
+    }
     friend bool operator==(const AccuracyConfig&, const AccuracyConfig&) = default;
 };
 
@@ -134,12 +138,12 @@ const char* knob_value_name(TorusMethod m) noexcept;
 
 // ---- division variants (used by the kernels) -------------------------------------------------
 
-// 1 / b: exact; estimate + one Newton-Raphson step r' = r + r (1 - b r) (two fma, ~full float
+// 1 / b: exact (exact and reciprocal); estimate + one Newton-Raphson step r' = r + r (1 - b r) (two fma, ~full float
 // precision; b = 0 or +-inf give NaN instead of +-inf / 0, which every kernel rejects as a miss);
 // or the raw estimate (relative error <= 1.5 * 2^-12 on AVX).
 template <DivisionMethod D, class V>
 inline V reciprocal(const V& b) noexcept {
-    if constexpr (D == DivisionMethod::exact) {
+    if constexpr (D == DivisionMethod::exact || D == DivisionMethod::reciprocal) {
         return V(1) / b;
     } else if constexpr (D == DivisionMethod::newton) {
         const V r = simd::rcp_estimate(b);

@@ -619,6 +619,8 @@ void kernel_rows(bool quick, std::vector<Row>& rows) {
         LC_SPHERE("compensated (robust)", "float x8", F, false, SphereP<SphereMethod::compensated>);
         LC_SPHERE("stable_fma + division=newton", "float x8", F, false, SphereP<SphereMethod::stable_fma, DivisionMethod::newton>);
         LC_SPHERE("stable_fma + division=estimate", "float x8", F, false, SphereP<SphereMethod::stable_fma, DivisionMethod::estimate>);
+        LC_SPHERE("stable_fma + division=reciprocal", "float x8", F, false,
+                  SphereP<SphereMethod::stable_fma, DivisionMethod::reciprocal>);
         LC_SPHERE("textbook + division=estimate (fast)", "float x8", F, false, SphereP<SphereMethod::textbook, DivisionMethod::estimate>);
         LC_SPHERE("stable_fma (default)", "double x4", Dv, true, SphereP<SphereMethod::stable_fma>);
         LC_SPHERE("textbook", "double x4", Dv, true, SphereP<SphereMethod::textbook>);
@@ -649,6 +651,8 @@ void kernel_rows(bool quick, std::vector<Row>& rows) {
         LC_TRI("moller_trumbore + division=estimate (fast)", "float x8", F, false, TriangleP<TriangleMethod::moller_trumbore, DivisionMethod::estimate>);
         LC_TRI("watertight + division=newton", "float x8", F, false, TriangleP<TriangleMethod::watertight, DivisionMethod::newton>);
         LC_TRI("watertight + division=estimate", "float x8", F, false, TriangleP<TriangleMethod::watertight, DivisionMethod::estimate>);
+        LC_TRI("watertight + division=reciprocal", "float x8", F, false,
+               TriangleP<TriangleMethod::watertight, DivisionMethod::reciprocal>);
         LC_TRI("watertight (default)", "double x4", Dv, true, TriangleP<TriangleMethod::watertight>);
         LC_TRI("watertight (default)", "scalar float", float, false, TriangleP<TriangleMethod::watertight>);
         LC_TRI("watertight (default)", "scalar double", double, true, TriangleP<TriangleMethod::watertight>);
@@ -667,6 +671,8 @@ void kernel_rows(bool quick, std::vector<Row>& rows) {
                             run_mesh<F, TriangleP<TriangleMethod::watertight, DivisionMethod::newton>>(mesh, mesh_repeats)));
     rows.push_back(mesh_row("watertight + division=estimate", "float x8", mesh,
                             run_mesh<F, TriangleP<TriangleMethod::watertight, DivisionMethod::estimate>>(mesh, mesh_repeats)));
+    rows.push_back(mesh_row("watertight + division=reciprocal", "float x8", mesh,
+                            run_mesh<F, TriangleP<TriangleMethod::watertight, DivisionMethod::reciprocal>>(mesh, mesh_repeats)));
     rows.push_back(mesh_row("watertight (default)", "double x4", mesh,
                             run_mesh<simd::doublev, TriangleP<TriangleMethod::watertight>>(mesh, mesh_repeats)));
 }
@@ -979,7 +985,7 @@ void image_rows(const std::string& source_dir, bool quick, std::vector<ImageRow>
     }
     const std::vector<std::string> modes{"robust", "default", "fast", "default,sphere=textbook", "default,sphere=stable",
                                          "default,triangle=moller_trumbore", "default,division=newton",
-                                         "default,division=estimate", "default,offset=fixed", "default,quadric=textbook",
+                                         "default,division=estimate", "default,division=reciprocal", "default,offset=fixed", "default,quadric=textbook",
                                          "default,torus=ferrari"};
     const int max_width = quick ? 96 : 320;
     const int min_repeats = quick ? 1 : 5;
@@ -1153,8 +1159,8 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
        << "| sphere | stable_fma, textbook, stable, compensated | discriminant (b^2 - ac vs Hearn-Baker perpendicular, "
           "plain or fma) and near root (citardauq; compensated c = f.f - r^2) |\n"
        << "| triangle | watertight, moller_trumbore | Woop-Benthin-Wald sheared edge functions vs Moller-Trumbore |\n"
-       << "| division | exact, newton, estimate | kernels' divisions: exact, rcp estimate + 1 Newton step, raw rcp "
-          "estimate (estimates: not bitwise scalar == SIMD) |\n"
+       << "| division | exact, newton, estimate, reciprocal | kernels' divisions: exact, rcp estimate + 1 Newton "
+          "step, raw rcp estimate (estimates: not bitwise scalar == SIMD), one exact 1/x times each numerator |\n"
        << "| offset | relative, fixed | shadow-ray origin: scale-relative offset vs fixed 1e-4 |\n"
        << "| quadric | stable, textbook | quadric root formula (wired in by the quadric kernel's own policy "
           "parameter) |\n"
