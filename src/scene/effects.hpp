@@ -66,6 +66,9 @@ struct EffectSet {
     std::vector<std::string> names() const;
 };
 
+// Whether this build has the code of effect e (constant: dead branches fold away).
+constexpr bool effect_built(Effect e) noexcept { return (kBuildEffectBits & static_cast<std::uint32_t>(e)) != 0; }
+
 const char* effect_name(Effect e) noexcept;
 // The effect of a name as effect_name() spells it; nullopt for an unknown name.
 std::optional<Effect> effect_from_name(std::string_view name) noexcept;

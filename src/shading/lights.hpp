@@ -24,6 +24,7 @@
 #pragma once
 
 #include "soa/materials.hpp"
+#include "src/scene/effects.hpp"
 #include "src/shading/power.hpp"
 
 #include <limits>
@@ -39,10 +40,12 @@ struct LightSample {
 
 namespace detail {
 
-// 1 / (c + l d + q d^2) applied to the radiance (only for attenuated lights).
-template <class V>
+// 1 / (c + l d + q d^2) applied to the radiance (only for attenuated lights; never with
+// Attenuation = false, the instantiation for scenes without attenuation).
+template <bool Attenuation, class V>
 inline void attenuate(const Light& light, LightSample<V>& ls) noexcept {
     using S = simd::scalar_t<V>;
+    if constexpr (!Attenuation || !effect_built(Effect::attenuation)) return;
     if (!light.attenuated) return;
     const V d = ls.distance;
     const V denom = (V(S(light.attenuation.x)) + V(S(light.attenuation.y)) * d) + V(S(light.attenuation.z)) * (d * d);
@@ -52,7 +55,8 @@ inline void attenuate(const Light& light, LightSample<V>& ls) noexcept {
 
 }  // namespace detail
 
-template <class V>
+// Attenuation = false compiles distance attenuation out (callers whose plan has none).
+template <class V, bool Attenuation = true>
 inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcept {
     using S = simd::scalar_t<V>;
     const Vec3<V> color(V(S(light.color.x)), V(S(light.color.y)), V(S(light.color.z)));
@@ -92,7 +96,7 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
     }
     const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     s.radiance = lanecast::select(apart, color * factor, zero);
-    detail::attenuate(light, s);
+    detail::attenuate<Attenuation>(light, s);
     return s;
 }
 
@@ -113,7 +117,7 @@ inline LightSample<V> sample_area_light(const Light& light, const Vec3<V>& p, co
     const V inv = simd::select(apart, V(S(1)) / simd::select(apart, dist, V(S(1))), V(S(0)));
     const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     LightSample<V> ls{to_light * inv, dist, lanecast::select(apart, color, zero)};
-    detail::attenuate(light, ls);
+    detail::attenuate<true>(light, ls);
     return ls;
 }
 

@@ -1,0 +1,653 @@
+// src/render/integrator.hpp — the tile integrator, a template over the lane type V and the
+// effect features F (src/render/integrator_features.hpp); included only by the TUs that
+// instantiate it.
+//
+// Specialisation (measured with bench/compiled_out.sh and bench/effect_costs.sh): the
+// expensive effects are template features — specular (power() per lane and light), area_lights
+// (N shadow-ray passes per light, hashed sample offsets) and secondary rays (a second
+// generation of streams, surface facing, Snell). The cheap ones (attenuation, emission, visible
+// emitters, anti-aliasing) are uniform branches inside instantiations with kExtras, and folded
+// away entirely without it: leaving them as runtime branches in every instantiation measured
+// 3-4% slower on a local-only scene than a build with them compiled out; with kExtras and one
+// TU per instantiation group the local code is the same machine code in both builds.
+// Spot soft edges are a uniform branch per light (part of spot_cones, a local effect).
+//
+// Whitted ray tracing (Whitted 1980; see src/shading/secondary.hpp) over streams: a generation
+// of rays is traced and shaded as SoA packets; every lane with reflectivity or transparency adds
+// a child ray to the next stream (compacted, so packets of the next generation are full), which
+// carries the accumulator slot of its pixel sample and its throughput (w kr or w kt). Radiance
+// I = (1 - kt) local + kr R + kt T is thus summed per slot, generation by generation, in ray
+// order: the same order in both backends. Shadow rays ignore transparency (opaque shadows).
+//
+// Anti-aliasing: samples_per_pixel stratified jittered camera rays per pixel (a grid of
+// ceil(sqrt(n)) columns, one jittered sample per cell), averaged; or, adaptively (POV-Ray's +A),
+// one centre ray per pixel of the tile and its one-pixel border first, then the stratified
+// samples only for pixels whose colour differs from a 4-neighbour by more than the threshold in
+// some channel (their colour is the mean of those samples). The border's centre rays are
+// recomputed by each tile, so the decision depends on the pixel alone, not on the tiling.
+//
+// Random numbers: lowbias32 (C. Wellons, "Prospecting for Hash Functions", 2018), an integer
+// hash; the top 24 bits of a hash give an exact float in [0, 1). Keys: pixel index and sample
+// number for camera rays, chained per bounce and branch, then (light, light sample).
+#pragma once
+
+#include "src/render/integrator_features.hpp"
+
+#include "src/render/camera.hpp"
+#include "src/render/spawn.hpp"
+#include "src/render/surface.hpp"
+#include "src/render/trace.hpp"
+#include "src/shading/lights.hpp"
+#include "src/shading/phong.hpp"
+#include "src/shading/secondary.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace lanecast::integrator {
+
+inline std::uint32_t mix32(std::uint32_t x) noexcept {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+inline std::uint32_t hash2(std::uint32_t a, std::uint32_t b) noexcept { return mix32(a ^ mix32(b + 0x9e3779b9u)); }
+// The top 24 bits as a float in [0, 1): exact (an integer < 2^24 times a power of two).
+inline float unit_float(std::uint32_t h) noexcept { return static_cast<float>(h >> 8) * 0x1p-24f; }
+
+// Sample k of n in a stratified grid of ceil(sqrt(n)) columns, jittered by (u, v): a point of
+// [0, 1)^2 (computed in double, rounded once).
+inline void stratified(int k, int n, float u, float v, double& x, double& y) noexcept {
+    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+    const int rows = (n + cols - 1) / cols;
+    x = (static_cast<double>(k % cols) + u) / cols;
+    y = (static_cast<double>(k / cols) + v) / rows;
+}
+
+// The camera ray through (px + ox, py + oy), ox, oy in [0, 1): camera.hpp's formula with the
+// pixel centre's 0.5 replaced by the jitter (in double, rounded to float once).
+inline Vec3<float> jittered_direction(const CameraBasis& cam, int px, int py, double ox, double oy) noexcept {
+    const double aspect = static_cast<double>(cam.width) / static_cast<double>(cam.height);
+    const double sx = (2.0 * (px + ox) / cam.width - 1.0) * cam.tan_half_fov * aspect;
+    const double sy = (1.0 - 2.0 * (py + oy) / cam.height) * cam.tan_half_fov;
+    const Vec3<double> d = (cam.forward + cam.right * sx) + cam.up * sy;
+    const Vec3<double> u = d * (1.0 / std::sqrt(dot(d, d)));
+    return {static_cast<float>(u.x), static_cast<float>(u.y), static_cast<float>(u.z)};
+}
+
+template <class... Columns>
+void size_columns(std::size_t n, Columns&... c) {
+    (c.resize(n), ...);
+}
+
+template <class V>
+Vec3<V> load3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
+              std::size_t i) noexcept {
+    return {simd::load<V>(&x[i]), simd::load<V>(&y[i]), simd::load<V>(&z[i])};
+}
+template <class V>
+void store3(AlignedVector<float>& x, AlignedVector<float>& y, AlignedVector<float>& z, std::size_t i,
+            const Vec3<V>& v) noexcept {
+    simd::store<V>(&x[i], v.x);
+    simd::store<V>(&y[i], v.y);
+    simd::store<V>(&z[i], v.z);
+}
+
+// Lanes the light sends something to (outside a spot's cone it sends nothing: no shadow ray).
+template <class V>
+simd::mask_t<V> reaches(const LightSample<V>& ls) noexcept {
+    return (ls.radiance.x > V(0)) || (ls.radiance.y > V(0)) || (ls.radiance.z > V(0));
+}
+
+// Zero where not finite: NaN or Inf never reach the image.
+template <class V>
+V finite_or_zero(const V& x) noexcept {
+    return simd::select(simd::is_finite(x), x, V(0));
+}
+
+// Distance along the ray to a visible emitter (rect or disc of a light), +Inf where missed.
+// The emitter {position + a u + b v}: t from the plane, (a, b) from cross products with
+// n = u x v (exact for any parallelogram, orthogonality not needed).
+template <class V>
+V emitter_distance(const Light& light, const RayPacket<V>& ray) noexcept {
+    const Vec3<float> nf = cross(light.edge_u, light.edge_v);
+    const float inv_nn = 1.0f / dot(nf, nf);
+    const Vec3<V> n(V(nf.x), V(nf.y), V(nf.z));
+    const Vec3<V> pos(V(light.position.x), V(light.position.y), V(light.position.z));
+    const Vec3<V> eu(V(light.edge_u.x), V(light.edge_u.y), V(light.edge_u.z));
+    const Vec3<V> ev(V(light.edge_v.x), V(light.edge_v.y), V(light.edge_v.z));
+    const V denom = dot(ray.dir, n);
+    const simd::mask_t<V> crosses = denom != V(0);
+    const V t = dot(pos - ray.org, n) / simd::select(crosses, denom, V(1));
+    const Vec3<V> rel = point_at(ray.org, ray.dir, t) - pos;
+    const V a = dot(cross(rel, ev), n) * V(inv_nn);
+    const V b = dot(cross(eu, rel), n) * V(inv_nn);
+    const simd::mask_t<V> inside = light.shape == LightKind::disc
+                                       ? (a * a + b * b <= V(1))
+                                       : (simd::abs(a) <= V(1)) && (simd::abs(b) <= V(1));
+    const simd::mask_t<V> valid = crosses && inside && (t >= ray.t_min) && (t <= ray.t_max);
+    return simd::select(valid, t, V(std::numeric_limits<float>::infinity()));
+}
+
+// Shrink a stream filled with m rays (its columns were sized for more, all inactive beyond m).
+inline void shrink_stream(RayStream& st, std::size_t m) {
+    const std::size_t p = padded_size(m);
+    st.rays.count = m;
+    size_columns(p, st.rays.org_x, st.rays.org_y, st.rays.org_z, st.rays.dir_x, st.rays.dir_y, st.rays.dir_z,
+                 st.rays.t_min, st.rays.t_max, st.slot, st.key, st.weight_r, st.weight_g, st.weight_b);
+}
+
+// Size a stream for up to n rays, every ray inactive, unit weights, slot 0.
+inline void reset_stream(RayStream& st, std::size_t n) {
+    st.rays.resize(n);
+    const std::size_t p = padded_size(n);
+    st.slot.assign(p, 0);
+    st.key.assign(p, 0);
+    st.weight_r.assign(p, 1.0f);
+    st.weight_g.assign(p, 1.0f);
+    st.weight_b.assign(p, 1.0f);
+}
+
+template <class V, unsigned F>
+class TileIntegrator {
+    static constexpr std::size_t w = simd::width_v<V>;
+    static constexpr bool kWithSpecular = (F & kSpecular) != 0;
+    static constexpr bool kWithArea = (F & kArea) != 0;
+    static constexpr bool kWithSecondary = (F & kSecondary) != 0;
+    static constexpr bool kWithExtras = (F & kExtras) != 0;
+
+public:
+    TileIntegrator(const CompiledScene& scene, TileScratch& s, RayCounts& counts)
+        : sc_(scene), s_(s), counts_(counts) {}
+
+    // Traces and shades stream 0 and (with secondary rays) its descendants; the radiance of
+    // every ray, times its weight, lands in acc[slot]. Slots of camera rays must be distinct.
+    void shade_all(std::size_t slots) {
+        size_columns(padded_size(slots), s_.acc_r, s_.acc_g, s_.acc_b);
+        // Generation 0 stays in streams[0] (its hits give the primary checksum); later ones
+        // alternate between streams[1] and streams[2].
+        int cur = 0;
+        for (int depth = 0;; ++depth) {
+            RayStream& st = s_.streams[cur];
+            const int nxt = cur == 1 ? 2 : 1;
+            RayStream& next = s_.streams[nxt];
+            const bool more = kWithSecondary && depth < sc_.max_depth;
+            const bool spawned = shade_stream(st, depth, more ? &next : nullptr);
+            if (!spawned || next.rays.count == 0) break;
+            cur = nxt;
+        }
+    }
+
+private:
+    // The plan's effects, restricted to this build's (a constant false folds the branch away).
+    bool on(Effect e) const noexcept {
+        const bool built = kWithExtras ? effect_built(e) : (kLocalEffectBits & static_cast<std::uint32_t>(e)) != 0;
+        return built && sc_.effects.has(e);
+    }
+
+    // One generation. Returns true if it wrote a next stream.
+    bool shade_stream(RayStream& st, int depth, RayStream* next) {
+        RaySoA& rays = st.rays;
+        HitSoA& hits = st.hits;
+        const std::size_t n = rays.count;
+        const std::size_t np = simd::is_simd_v<V> ? rays.padded() : n;
+        hits.resize(n);
+        trace_closest<V>(sc_, rays, hits);
+
+        const std::size_t padded = rays.padded();
+        size_columns(padded, s_.pos_x, s_.pos_y, s_.pos_z, s_.nrm_x, s_.nrm_y, s_.nrm_z, s_.color_r, s_.color_g,
+                     s_.color_b, s_.material, s_.glow);
+        // Emitters in front of the closest surface: the lane becomes a miss that sees the glow
+        // (color_* holds the emitter's colour there, see the contribution pass).
+        const bool emitters = on(Effect::emitters);
+        const bool any_ambient = on(Effect::ambient);
+        const bool any_emission = on(Effect::emission);
+        bool any_hit = false;
+        for (std::size_t i = 0; i < np; i += w) {
+            const RayPacket<V> ray = load_rays<V>(rays, i);
+            HitPacket<V> hit = load_hits<V>(hits, i);
+            Vec3<V> glow(V(0), V(0), V(0));
+            simd::mask_t<V> on_emitter = simd::mask_of<V>(false);
+            if (emitters) {
+                V nearest = simd::select(hit_lanes(hit), hit.t, V(std::numeric_limits<float>::infinity()));
+                for (const Light& light : sc_.lights.lights) {
+                    if (!light.visible) continue;
+                    const V t = emitter_distance(light, ray);
+                    const simd::mask_t<V> closer = t < nearest;
+                    nearest = simd::select(closer, t, nearest);
+                    on_emitter = on_emitter || closer;
+                    glow = select(closer, Vec3<V>(V(light.glow.x), V(light.glow.y), V(light.glow.z)), glow);
+                }
+                if (simd::any(on_emitter)) {
+                    hit.kind = simd::select(on_emitter, simd::index_of<V>(kMissKind), hit.kind);
+                    hit.prim = simd::select(on_emitter, simd::index_of<V>(0), hit.prim);
+                    store_hits<V>(hits, i, hit);
+                }
+            }
+            const SurfacePacket<V> surf = surface_at(sc_.tables, ray, hit);
+            store3(s_.pos_x, s_.pos_y, s_.pos_z, i, surf.position);
+            store3(s_.nrm_x, s_.nrm_y, s_.nrm_z, i, surf.normal);
+            simd::store_index<V>(&s_.material[i], surf.material);
+            Vec3<V> color(V(0), V(0), V(0));
+            if (any_ambient || any_emission) {
+                const MaterialPacket<V> mat = gather_material<V>(sc_.materials, surf.material);
+                if (any_ambient) color = phong_ambient(sc_.lights.ambient, mat);
+                if (any_emission) {
+                    const MaterialSoA& m = sc_.materials;
+                    color = color + Vec3<V>(simd::gather<V>(m.emission_r.data(), surf.material),
+                                            simd::gather<V>(m.emission_g.data(), surf.material),
+                                            simd::gather<V>(m.emission_b.data(), surf.material));
+                }
+            }
+            if (emitters) {
+                color = select(on_emitter, glow, color);
+                simd::store_index<V>(&s_.glow[i], simd::select(on_emitter, simd::index_of<V>(1), simd::index_of<V>(0)));
+            }
+            store3(s_.color_r, s_.color_g, s_.color_b, i, color);
+            any_hit = any_hit || simd::any(hit_lanes(hit));
+        }
+
+        const bool lighting = on(Effect::diffuse) || on(Effect::specular);
+        if (any_hit && lighting) {
+            for (std::size_t li = 0; li < sc_.lights.lights.size(); ++li) {
+                const Light& light = sc_.lights.lights[li];
+                const bool area = light.kind == LightKind::rect || light.kind == LightKind::disc;
+                if constexpr (kWithArea) {
+                    if (area) {
+                        for (int k = 0; k < light.samples; ++k) {
+                            area_offsets(st, light, static_cast<std::uint32_t>(li), k, depth);
+                            add_light(st, light, counts_.area_shadow, [&](std::size_t i, const Vec3<V>& p) {
+                                return sample_area_light(light, p, simd::load<V>(&s_.offset_a[i]),
+                                                         simd::load<V>(&s_.offset_b[i]));
+                            });
+                        }
+                        continue;
+                    }
+                }
+                if (area) continue;  // not reached: compile turns area lights into points without the effect
+                add_light(st, light, counts_.shadow,
+                          [&](std::size_t, const Vec3<V>& p) { return sample_light<V, kWithExtras>(light, p); });
+            }
+        }
+
+        contribute(st, depth);
+        if constexpr (kWithSecondary) {
+            if (next != nullptr && any_hit) {
+                spawn(st, *next);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // Offsets (a, b) of sample k of an area light for every ray of the stream: stratified over
+    // the light's samples, jittered by the hash of (ray key, depth, light, k).
+    void area_offsets(const RayStream& st, const Light& light, std::uint32_t li, int k, int depth) {
+        const std::size_t padded = st.rays.padded();
+        s_.offset_a.assign(padded, 0.0f);
+        s_.offset_b.assign(padded, 0.0f);
+        const std::uint32_t salt = mix32((li << 20) ^ (static_cast<std::uint32_t>(depth) << 16) ^ static_cast<std::uint32_t>(k));
+        for (std::size_t i = 0; i < st.rays.count; ++i) {
+            const std::uint32_t h = hash2(st.key[i], salt);
+            double x, y;
+            stratified(k, light.samples, unit_float(h), unit_float(mix32(h)), x, y);
+            double a = 2.0 * x - 1.0, b = 2.0 * y - 1.0;
+            if (light.kind == LightKind::disc) {  // Shirley & Chiu's concentric square-to-disc map
+                double r = 0, phi = 0;
+                if (a * a > b * b) {
+                    r = a;
+                    phi = (std::numbers::pi / 4) * (b / a);
+                } else if (b != 0) {
+                    r = b;
+                    phi = std::numbers::pi / 2 - (std::numbers::pi / 4) * (a / b);
+                }
+                a = r * std::cos(phi);
+                b = r * std::sin(phi);
+            }
+            s_.offset_a[i] = static_cast<float>(a);
+            s_.offset_b[i] = static_cast<float>(b);
+        }
+    }
+
+    // One light (or one sample point of an area light): shadow rays for the lanes it reaches,
+    // then the Phong term where unoccluded. `sample(i, p)` gives the LightSample of packet i.
+    template <class Sampler>
+    void add_light(const RayStream& st, const Light& light, std::uint64_t& shadow_count, const Sampler& sample) {
+        const RaySoA& rays = st.rays;
+        const HitSoA& hits = st.hits;
+        const std::size_t n = rays.count;
+        const std::size_t np = simd::is_simd_v<V> ? rays.padded() : n;
+        const std::size_t padded = rays.padded();
+        const V rel(sc_.shadow_offset);
+        const bool shadows = light.casts_shadows && on(Effect::shadows);
+        if (shadows) {
+            s_.shadow_rays.resize(n);
+            std::uint64_t active = 0;
+            for (std::size_t i = 0; i < np; i += w) {
+                const RayPacket<V> ray = load_rays<V>(rays, i);
+                const HitPacket<V> hit = load_hits<V>(hits, i);
+                const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
+                const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
+                const LightSample<V> ls = sample(i, p);
+                const simd::mask_t<V> lit = hit_lanes(hit) && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
+                const Vec3<V> org = offset_origin(sc_.accuracy.offset, p, nrm, ray.org, hit.t, rel);
+                const RayPacket<V> shadow{org, ls.dir, simd::select(lit, V(0), V(1)),
+                                          simd::select(lit, ls.distance, V(0))};
+                simd::store<V>(&s_.shadow_rays.org_x[i], shadow.org.x);
+                simd::store<V>(&s_.shadow_rays.org_y[i], shadow.org.y);
+                simd::store<V>(&s_.shadow_rays.org_z[i], shadow.org.z);
+                simd::store<V>(&s_.shadow_rays.dir_x[i], shadow.dir.x);
+                simd::store<V>(&s_.shadow_rays.dir_y[i], shadow.dir.y);
+                simd::store<V>(&s_.shadow_rays.dir_z[i], shadow.dir.z);
+                simd::store<V>(&s_.shadow_rays.t_min[i], shadow.t_min);
+                simd::store<V>(&s_.shadow_rays.t_max[i], shadow.t_max);
+                active += static_cast<std::uint64_t>(simd::count(lit));
+            }
+            shadow_count += active;
+            s_.occluded.assign(padded, 0);
+            if (active > 0) trace_occluded<V>(sc_, s_.shadow_rays, s_.occluded);
+        }
+        for (std::size_t i = 0; i < np; i += w) {
+            const RayPacket<V> ray = load_rays<V>(rays, i);
+            const HitPacket<V> hit = load_hits<V>(hits, i);
+            const simd::mask_t<V> hit_mask = hit_lanes(hit);
+            if (simd::none(hit_mask)) continue;
+            const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
+            const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
+            const LightSample<V> ls = sample(i, p);
+            simd::mask_t<V> lit = hit_mask && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
+            if (shadows) lit = lit && !simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) != simd::index_of<V>(0));
+            if (simd::none(lit)) continue;
+            const MaterialPacket<V> mat = gather_material<V>(sc_.materials, simd::load_index<V>(&s_.material[i]));
+            const Vec3<V> to_eye = -ray.dir;
+            const Vec3<V> f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), ls.radiance);
+            const Vec3<V> c = load3<V>(s_.color_r, s_.color_g, s_.color_b, i);
+            store3(s_.color_r, s_.color_g, s_.color_b, i, select(lit, c + f, c));
+        }
+    }
+
+    // Each ray's radiance (local shading where it hit, background or emitter glow where not),
+    // times its weight, into acc[slot]: stored for camera rays (distinct slots), added after.
+    void contribute(RayStream& st, int depth) {
+        const std::size_t n = st.rays.count;
+        const Vec3<V> background(V(sc_.background.x), V(sc_.background.y), V(sc_.background.z));
+        const bool transparency = kWithSecondary && on(Effect::refraction);
+        const bool emitters = on(Effect::emitters);
+        for (std::size_t i = 0; i < n; i += w) {
+            const HitPacket<V> hit = load_hits<V>(st.hits, i);
+            const simd::mask_t<V> hit_mask = hit_lanes(hit);
+            Vec3<V> local = load3<V>(s_.color_r, s_.color_g, s_.color_b, i);
+            if (transparency) {
+                const V kt = simd::gather<V>(sc_.materials.transparency.data(), simd::load_index<V>(&s_.material[i]));
+                local = local * (V(1) - kt);
+            }
+            Vec3<V> miss = background;
+            if (emitters) {  // an emitter lane is a miss whose colour slot holds the glow
+                const simd::mask_t<V> glowing =
+                    simd::to_float_mask(simd::load_index<V>(&s_.glow[i]) != simd::index_of<V>(0));
+                miss = select(glowing, load3<V>(s_.color_r, s_.color_g, s_.color_b, i), background);
+            }
+            Vec3<V> c = select(hit_mask, local, miss);
+            c = Vec3<V>(finite_or_zero(c.x), finite_or_zero(c.y), finite_or_zero(c.z));
+            if (depth > 0)
+                c = mul(c, load3<V>(st.weight_r, st.weight_g, st.weight_b, i));
+            store3(s_.color_r, s_.color_g, s_.color_b, i, c);
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto slot = static_cast<std::size_t>(st.slot[k]);
+            if (depth == 0) {
+                s_.acc_r[slot] = s_.color_r[k];
+                s_.acc_g[slot] = s_.color_g[k];
+                s_.acc_b[slot] = s_.color_b[k];
+            } else {
+                s_.acc_r[slot] += s_.color_r[k];
+                s_.acc_g[slot] += s_.color_g[k];
+                s_.acc_b[slot] += s_.color_b[k];
+            }
+        }
+    }
+
+    // The next generation: a reflection ray for every hit lane with kr > 0, a refraction ray
+    // (or, past the critical angle, a totally reflected one) for every lane with kt > 0,
+    // compacted into `next` in ray order. Packets where no lane needs one are skipped.
+    void spawn(const RayStream& st, RayStream& next) {
+        const std::size_t n = st.rays.count;
+        const std::size_t np = simd::is_simd_v<V> ? st.rays.padded() : n;
+        reset_stream(next, 2 * n);
+        std::size_t m = 0;
+        const V rel(sc_.shadow_offset);
+        const MaterialSoA& mats = sc_.materials;
+        const bool reflection = on(Effect::reflection);
+        const bool refraction = on(Effect::refraction);
+        alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], wr[w], wg[w], wb[w];
+        alignas(64) float tx[w], ty[w], tz[w], ex[w], ey[w], ez[w], vr[w], vg[w], vb[w];
+        for (std::size_t i = 0; i < np; i += w) {
+            const RayPacket<V> ray = load_rays<V>(st.rays, i);
+            const HitPacket<V> hit = load_hits<V>(st.hits, i);
+            const simd::mask_t<V> hit_mask = hit_lanes(hit);
+            if (simd::none(hit_mask)) continue;
+            const simd::index_t<V> mat = simd::load_index<V>(&s_.material[i]);
+            const V kr = reflection ? simd::gather<V>(mats.reflectivity.data(), mat) : V(0);
+            const V kt = refraction ? simd::gather<V>(mats.transparency.data(), mat) : V(0);
+            const simd::mask_t<V> mirror = hit_mask && (kr > V(0));
+            const simd::mask_t<V> glass = hit_mask && (kt > V(0));
+            if (simd::none(mirror || glass)) continue;
+            const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
+            const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
+            const Vec3<V> weight = load3<V>(st.weight_r, st.weight_g, st.weight_b, i);
+            const unsigned mirror_bits = simd::bits(mirror);
+            if (mirror_bits != 0) {
+                const Vec3<V> org = offset_origin(p, nrm, ray.org, hit.t, rel);
+                const Vec3<V> dir = reflect(ray.dir, nrm);
+                const Vec3<V> wt = weight * kr;
+                simd::store<V>(ox, org.x), simd::store<V>(oy, org.y), simd::store<V>(oz, org.z);
+                simd::store<V>(dx, dir.x), simd::store<V>(dy, dir.y), simd::store<V>(dz, dir.z);
+                simd::store<V>(wr, wt.x), simd::store<V>(wg, wt.y), simd::store<V>(wb, wt.z);
+            }
+            const unsigned glass_bits = simd::bits(glass);
+            if (glass_bits != 0) {
+                const V ior = simd::gather<V>(mats.ior.data(), mat);
+                const simd::mask_t<V> entering = front_facing(sc_.tables, ray, hit, p);
+                const V eta = simd::select(entering, V(1) / ior, ior);
+                const Refraction<V> r = refract(ray.dir, nrm, eta);
+                // The refracted ray starts on the far side; a totally reflected one on this side.
+                const Vec3<V> side = select(r.total, nrm, -nrm);
+                const Vec3<V> org = offset_origin(p, side, ray.org, hit.t, rel);
+                const Vec3<V> wt = weight * kt;
+                simd::store<V>(tx, org.x), simd::store<V>(ty, org.y), simd::store<V>(tz, org.z);
+                simd::store<V>(ex, r.dir.x), simd::store<V>(ey, r.dir.y), simd::store<V>(ez, r.dir.z);
+                simd::store<V>(vr, wt.x), simd::store<V>(vg, wt.y), simd::store<V>(vb, wt.z);
+            }
+            const float inf = std::numeric_limits<float>::infinity();
+            for (std::size_t lane = 0; lane < w && i + lane < n; ++lane) {
+                const std::size_t k = i + lane;
+                if ((mirror_bits >> lane) & 1u) {
+                    next.rays.set(m, {ox[lane], oy[lane], oz[lane]}, {dx[lane], dy[lane], dz[lane]}, 0.0f, inf);
+                    next.slot[m] = st.slot[k];
+                    next.key[m] = hash2(st.key[k], 1u);
+                    next.weight_r[m] = wr[lane], next.weight_g[m] = wg[lane], next.weight_b[m] = wb[lane];
+                    ++m;
+                    ++counts_.reflection;
+                }
+                if ((glass_bits >> lane) & 1u) {
+                    next.rays.set(m, {tx[lane], ty[lane], tz[lane]}, {ex[lane], ey[lane], ez[lane]}, 0.0f, inf);
+                    next.slot[m] = st.slot[k];
+                    next.key[m] = hash2(st.key[k], 2u);
+                    next.weight_r[m] = vr[lane], next.weight_g[m] = vg[lane], next.weight_b[m] = vb[lane];
+                    ++m;
+                    ++counts_.refraction;
+                }
+            }
+        }
+        shrink_stream(next, m);
+    }
+
+    const CompiledScene& sc_;
+    TileScratch& s_;
+    RayCounts& counts_;
+};
+
+// Camera rays of the pixels of a rectangle (centres, exactly camera.hpp's rays), slot = index.
+inline void centre_stream(const CameraBasis& cam, const CompiledScene& scene, int x0, int y0, int width, int height,
+                   RayStream& st) {
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    reset_stream(st, n);
+    generate_primary_rays(cam, x0, y0, width, height, st.rays);
+    for (std::size_t k = 0; k < n; ++k) {
+        const int x = x0 + static_cast<int>(k % static_cast<std::size_t>(width));
+        const int y = y0 + static_cast<int>(k / static_cast<std::size_t>(width));
+        st.slot[k] = static_cast<std::int32_t>(k);
+        st.key[k] = hash2(static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
+                              static_cast<std::uint32_t>(x),
+                          0xffffffffu);
+    }
+}
+
+// spp stratified jittered camera rays for each listed pixel, sample-major within a pixel:
+// ray j * spp + k is sample k of pixel j, slot = ray index.
+template <class PixelOf>
+void jittered_stream(const CameraBasis& cam, const CompiledScene& scene, std::size_t pixels, const PixelOf& pixel_of,
+                     RayStream& st) {
+    const int spp = scene.samples_per_pixel;
+    const std::size_t n = pixels * static_cast<std::size_t>(spp);
+    reset_stream(st, n);
+    const Vec3<float> org = camera_origin(cam);
+    std::size_t r = 0;
+    for (std::size_t j = 0; j < pixels; ++j) {
+        int x = 0, y = 0;
+        pixel_of(j, x, y);
+        const std::uint32_t pixel = static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
+                                    static_cast<std::uint32_t>(x);
+        for (int k = 0; k < spp; ++k, ++r) {
+            const std::uint32_t h = hash2(pixel, static_cast<std::uint32_t>(k));
+            double ox, oy;
+            stratified(k, spp, unit_float(mix32(h ^ 0x68e31da4u)), unit_float(mix32(h ^ 0xb5297a4du)), ox, oy);
+            st.rays.set(r, org, jittered_direction(cam, x, y, ox, oy), 0.0f, std::numeric_limits<float>::infinity());
+            st.slot[r] = static_cast<std::int32_t>(r);
+            st.key[r] = h;
+        }
+    }
+}
+
+template <class V, unsigned F>
+void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer& fb, TileScratch& s,
+                       RayCounts& counts) {
+    const CameraBasis cam = make_camera(scene.camera, scene.width, scene.height);
+    TileIntegrator<V, F> integrator(scene, s, counts);
+    const std::size_t npix = static_cast<std::size_t>(tile.width) * static_cast<std::size_t>(tile.height);
+    const int spp = scene.samples_per_pixel;
+    const auto pixel_index = [&](int x, int y) {
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width) + static_cast<std::size_t>(x);
+    };
+    const auto write = [&](int x, int y, float r, float g, float b) {
+        const std::size_t pixel = pixel_index(x, y);
+        fb.rgb[3 * pixel + 0] = finite_or_zero(r);
+        fb.rgb[3 * pixel + 1] = finite_or_zero(g);
+        fb.rgb[3 * pixel + 2] = finite_or_zero(b);
+    };
+    // Primary hit data (the statistics' checksum) from stream 0 ray `k` at pixel (x, y).
+    const auto record_primary = [&](int x, int y, const RayStream& st, std::size_t k) {
+        const std::size_t pixel = pixel_index(x, y);
+        const bool hit = st.hits.is_hit(k);
+        fb.hit[pixel] = hit ? 1 : 0;
+        fb.depth[pixel] = hit ? st.hits.t[k] : 0.0f;
+    };
+
+    constexpr bool kWithExtras = (F & kExtras) != 0;
+    if (!(kWithExtras && effect_built(Effect::supersampling) && scene.effects.has(Effect::supersampling))) {
+        centre_stream(cam, scene, tile.x0, tile.y0, tile.width, tile.height, s.streams[0]);
+        counts.primary += npix;
+        integrator.shade_all(npix);
+        for (std::size_t k = 0; k < npix; ++k) {
+            const int x = tile.x0 + static_cast<int>(k % static_cast<std::size_t>(tile.width));
+            const int y = tile.y0 + static_cast<int>(k / static_cast<std::size_t>(tile.width));
+            write(x, y, s.acc_r[k], s.acc_g[k], s.acc_b[k]);
+            record_primary(x, y, s.streams[0], k);
+        }
+        return;
+    }
+
+    const auto tile_pixel = [&](std::size_t j, int& x, int& y) {
+        x = tile.x0 + static_cast<int>(j % static_cast<std::size_t>(tile.width));
+        y = tile.y0 + static_cast<int>(j / static_cast<std::size_t>(tile.width));
+    };
+    const auto average = [&](std::size_t first, float& r, float& g, float& b) {
+        r = g = b = 0.0f;
+        for (int k = 0; k < spp; ++k) {
+            r += s.acc_r[first + static_cast<std::size_t>(k)];
+            g += s.acc_g[first + static_cast<std::size_t>(k)];
+            b += s.acc_b[first + static_cast<std::size_t>(k)];
+        }
+        const float count = static_cast<float>(spp);
+        r /= count, g /= count, b /= count;
+    };
+
+    if (!(kWithExtras && effect_built(Effect::adaptive_aa) && scene.effects.has(Effect::adaptive_aa))) {
+        jittered_stream(cam, scene, npix, tile_pixel, s.streams[0]);
+        counts.primary += npix * static_cast<std::size_t>(spp);
+        integrator.shade_all(npix * static_cast<std::size_t>(spp));
+        for (std::size_t j = 0; j < npix; ++j) {
+            int x, y;
+            tile_pixel(j, x, y);
+            float r, g, b;
+            average(j * static_cast<std::size_t>(spp), r, g, b);
+            write(x, y, r, g, b);
+            record_primary(x, y, s.streams[0], j * static_cast<std::size_t>(spp));  // sample 0
+        }
+        return;
+    }
+
+    // Adaptive: centre rays over the tile and its border (clipped to the image).
+    const int bx0 = std::max(tile.x0 - 1, 0), by0 = std::max(tile.y0 - 1, 0);
+    const int bx1 = std::min(tile.x0 + tile.width + 1, scene.width), by1 = std::min(tile.y0 + tile.height + 1, scene.height);
+    const int bw = bx1 - bx0, bh = by1 - by0;
+    const std::size_t nb = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
+    centre_stream(cam, scene, bx0, by0, bw, bh, s.streams[0]);
+    counts.primary += nb;
+    const auto border_index = [&](int x, int y) {
+        return static_cast<std::size_t>(y - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x - bx0);
+    };
+    integrator.shade_all(nb);
+    for (int y = tile.y0; y < tile.y0 + tile.height; ++y)
+        for (int x = tile.x0; x < tile.x0 + tile.width; ++x) record_primary(x, y, s.streams[0], border_index(x, y));
+    s.center_r.assign(s.acc_r.begin(), s.acc_r.begin() + static_cast<std::ptrdiff_t>(nb));
+    s.center_g.assign(s.acc_g.begin(), s.acc_g.begin() + static_cast<std::ptrdiff_t>(nb));
+    s.center_b.assign(s.acc_b.begin(), s.acc_b.begin() + static_cast<std::ptrdiff_t>(nb));
+    const float threshold = scene.adaptive_threshold;
+    const auto differs = [&](std::size_t a, std::size_t b) {
+        return std::fabs(s.center_r[a] - s.center_r[b]) > threshold || std::fabs(s.center_g[a] - s.center_g[b]) > threshold ||
+               std::fabs(s.center_b[a] - s.center_b[b]) > threshold;
+    };
+    s.refine.clear();
+    for (int y = tile.y0; y < tile.y0 + tile.height; ++y)
+        for (int x = tile.x0; x < tile.x0 + tile.width; ++x) {
+            const std::size_t c = border_index(x, y);
+            const bool edge = (x > bx0 && differs(c, border_index(x - 1, y))) ||
+                              (x + 1 < bx1 && differs(c, border_index(x + 1, y))) ||
+                              (y > by0 && differs(c, border_index(x, y - 1))) ||
+                              (y + 1 < by1 && differs(c, border_index(x, y + 1)));
+            if (edge)
+                s.refine.push_back((y - tile.y0) * tile.width + (x - tile.x0));
+            else
+                write(x, y, s.center_r[c], s.center_g[c], s.center_b[c]);
+        }
+    if (s.refine.empty()) return;
+    const std::size_t nr = s.refine.size();
+    jittered_stream(cam, scene, nr, [&](std::size_t j, int& x, int& y) { tile_pixel(static_cast<std::size_t>(s.refine[j]), x, y); },
+                    s.streams[0]);
+    counts.primary += nr * static_cast<std::size_t>(spp);
+    integrator.shade_all(nr * static_cast<std::size_t>(spp));
+    for (std::size_t j = 0; j < nr; ++j) {
+        int x, y;
+        tile_pixel(static_cast<std::size_t>(s.refine[j]), x, y);
+        float r, g, b;
+        average(j * static_cast<std::size_t>(spp), r, g, b);
+        write(x, y, r, g, b);
+    }
+}
+
+}  // namespace lanecast::integrator

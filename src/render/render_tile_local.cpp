@@ -1,0 +1,14 @@
+// src/render/render_tile_local.cpp — the integrator's local instantiations (Phong, shadows,
+// spot cones; with and without specular), for both backends: the same TU in the full and the
+// -DLANECAST_EFFECTS=local build (see integrator_features.hpp).
+#include "src/render/integrator.hpp"
+
+namespace lanecast::integrator {
+
+template void render_tile_lanes<simd::floatv, 0>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
+template void render_tile_lanes<simd::floatv, kSpecular>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&,
+                                                         RayCounts&);
+template void render_tile_lanes<float, 0>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
+
+}  // namespace lanecast::integrator
