@@ -78,6 +78,23 @@ TEST_CASE("render_image: every scene under scenes/ is bit-identical scalar vs SI
     }
 }
 
+TEST_CASE("render_image: non-default modes without estimates are bit-identical scalar vs SIMD too") {
+    // division=reciprocal (one exact 1/x, then multiplies), robust and Moller-Trumbore run only
+    // exactly rounded operations and report hits only inside their primitives' (padded) boxes: the
+    // bitwise promise holds for them as for the default. sphere=textbook does not keep it on
+    // scenes/hard/far-and-grazing.json: its discriminant error (~3u (D/r)^2 r^2 at D/r = 3e3) puts
+    // phantom hits outside the sphere's bounding box, and whether a traversal tests that sphere for
+    // such a ray differs between the scalar (single-ray) and the SIMD (packet) traversal, so a few
+    // pixels differ. That is the textbook kernel's defect, not the traversal's (measured: 2 pixels).
+    for (const char* scene : {"/scenes/showcase.json", "/scenes/hard/far-and-grazing.json"}) {
+        for (const char* mode : {"default,division=reciprocal", "robust", "default,triangle=moller_trumbore"}) {
+            INFO("scene ", std::string(scene), ", mode ", std::string(mode));
+            const CompiledScene s = load_small(std::string(LANECAST_SOURCE_DIR) + scene, mode);
+            CHECK(same_bits(render(s, Backend::simd, 1), render(s, Backend::scalar, 1)));
+        }
+    }
+}
+
 TEST_CASE("render_image: estimate modes stay within tolerance of the default, scalar vs SIMD") {
     const std::string path = std::string(LANECAST_SOURCE_DIR) + "/scenes/showcase.json";
     const Framebuffer reference = render(load_small(path, "default"), Backend::simd, 1);
@@ -98,7 +115,7 @@ TEST_CASE("render_image: estimate modes stay within tolerance of the default, sc
         for (std::size_t i = 0; i < simd.rgb.size(); ++i) se += std::pow(double(simd.rgb[i]) - scalar.rgb[i], 2);
         for (std::size_t i = 0; i < simd.hit.size(); ++i) hit_diff += simd.hit[i] != reference.hit[i];
         const double rmse = std::sqrt(se / static_cast<double>(simd.rgb.size()));
-        INFO("mode ", mode, ": RMSE scalar vs SIMD ", rmse, ", primary hit/miss differences vs default ", hit_diff, " of ",
+        INFO("mode ", std::string(mode), ": RMSE scalar vs SIMD ", rmse, ", primary hit/miss differences vs default ", hit_diff, " of ",
              simd.hit.size());
         CHECK(rmse <= tolerance);
         CHECK(hit_diff <= simd.hit.size() / 100);

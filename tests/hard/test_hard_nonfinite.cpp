@@ -149,7 +149,7 @@ TEST_CASE("render_image: NaN and Inf in primitive data never reach a pixel, in t
         int non_finite = 0;
         for (const float x : fb.rgb) non_finite += !std::isfinite(x);
         for (const float x : fb.depth) non_finite += !std::isfinite(x);
-        INFO("mode ", mode, ": non-finite channel values ", non_finite);
+        INFO("mode ", std::string(mode), ": non-finite channel values ", non_finite);
         CHECK(non_finite == 0);
     }
 }
