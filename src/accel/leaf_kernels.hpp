@@ -29,7 +29,7 @@ namespace lanecast {
 
 // Original primitive indices of the block starting at leaf entry e (V = floatv), or of entry e.
 template <class V>
-inline simd::index_t<V> load_leaf_ids(const AlignedVector<std::int32_t>& ids, std::int32_t e) noexcept {
+[[gnu::always_inline]] inline simd::index_t<V> load_leaf_ids(const AlignedVector<std::int32_t>& ids, std::int32_t e) noexcept {
     if constexpr (simd::is_simd_v<V>) {
         return simd::index_t<V>::load_unaligned(&ids[e]);
     } else {
@@ -40,19 +40,19 @@ inline simd::index_t<V> load_leaf_ids(const AlignedVector<std::int32_t>& ids, st
 // Entries [0, count) of a block as a lane mask (lane numbers from a constant column).
 alignas(64) inline constexpr float kLaneNumbers[kMaxLeafSize] = {0, 1, 2, 3, 4, 5, 6, 7};
 template <class V>
-inline simd::mask_t<V> block_lanes(int count) noexcept {
+[[gnu::always_inline]] inline simd::mask_t<V> block_lanes(int count) noexcept {
     static_assert(simd::width_v<V> <= std::size_t(kMaxLeafSize));
     return simd::load<V>(kLaneNumbers) < V(static_cast<float>(count));
 }
 
 // Consecutive entries e.. of three columns as lanes, or entry e broadcast.
 template <class V>
-inline Vec3<V> block_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
+[[gnu::always_inline]] inline Vec3<V> block_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
                           std::int32_t e) noexcept {
     return {simd::load_unaligned<V>(&x[e]), simd::load_unaligned<V>(&y[e]), simd::load_unaligned<V>(&z[e])};
 }
 template <class V>
-inline Vec3<V> entry_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
+[[gnu::always_inline]] inline Vec3<V> entry_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
                           std::int32_t e) noexcept {
     return {V(x[e]), V(y[e]), V(z[e])};
 }
@@ -103,11 +103,11 @@ struct LeafOps<SphereKind> {
     }
     static std::size_t bytes(const Table& t) noexcept { return t.center_x.size() * 5 * sizeof(float); }
     template <class V>
-    static Pre<V> precalc(const RayPacket<V>&) noexcept {
+    [[gnu::always_inline]] static Pre<V> precalc(const RayPacket<V>&) noexcept {
         return {};
     }
     template <class V, class P = DefaultAccuracy>
-    static void block_intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
+    [[gnu::always_inline]] static void block_intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
         intersect_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
@@ -115,21 +115,21 @@ struct LeafOps<SphereKind> {
                          hit);
     }
     template <class V, class P = DefaultAccuracy>
-    static simd::mask_t<V> block_occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&,
+    [[gnu::always_inline]] static simd::mask_t<V> block_occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
         return occluded_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
                                simd::load_unaligned<V>(&t.radius[e]));
     }
     template <class V, class P = DefaultAccuracy>
-    static void intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
+    [[gnu::always_inline]] static void intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                           const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
         intersect_sphere<V, P>(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]),
                          simd::index_of<V>(leaf.ids[e]), kind_id<SphereKind>, hit);
     }
     template <class V, class P = DefaultAccuracy>
-    static simd::mask_t<V> occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
+    [[gnu::always_inline]] static simd::mask_t<V> occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                                     const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
         return occluded_sphere<V, P>(ray, entry_vec3<V>(t.center_x, t.center_y, t.center_z, e), V(t.radius[e]));
@@ -154,11 +154,11 @@ struct LeafOps<TriangleKind> {
     }
     static std::size_t bytes(const Table& t) noexcept { return t.v0_x.size() * 10 * sizeof(float); }
     template <class V>
-    static Pre<V> precalc(const RayPacket<V>& ray) noexcept {
+    [[gnu::always_inline]] static Pre<V> precalc(const RayPacket<V>& ray) noexcept {
         return triangle_precalc(ray);
     }
     template <class V, class P = DefaultAccuracy>
-    static void block_intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
+    [[gnu::always_inline]] static void block_intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
         intersect_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
@@ -166,14 +166,14 @@ struct LeafOps<TriangleKind> {
                            kind_id<TriangleKind>, hit);
     }
     template <class V, class P = DefaultAccuracy>
-    static simd::mask_t<V> block_occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
+    [[gnu::always_inline]] static simd::mask_t<V> block_occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
         return occluded_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
                                  block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e), block_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e));
     }
     template <class V, class P = DefaultAccuracy>
-    static void intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
+    [[gnu::always_inline]] static void intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
                           const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
         intersect_triangle<V, P>(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), entry_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
@@ -181,7 +181,7 @@ struct LeafOps<TriangleKind> {
                            kind_id<TriangleKind>, hit);
     }
     template <class V, class P = DefaultAccuracy>
-    static simd::mask_t<V> occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
+    [[gnu::always_inline]] static simd::mask_t<V> occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
                                     std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
         return occluded_triangle<V, P>(pre, ray, entry_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),

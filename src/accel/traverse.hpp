@@ -76,7 +76,7 @@ inline Precalcs<V> make_precalcs(const RayPacket<V>& ray) noexcept {
 
 // Reciprocal direction per lane (1/0 = +-inf on purpose, see the header comment).
 template <class V>
-inline Vec3<V> inverse_direction(const Vec3<V>& d) noexcept {
+[[gnu::always_inline]] inline Vec3<V> inverse_direction(const Vec3<V>& d) noexcept {
     return {V(1) / d.x, V(1) / d.y, V(1) / d.z};
 }
 
@@ -86,7 +86,7 @@ struct SingleBoxRay {
     float t_min;
     int near[3], far[3];
 };
-inline SingleBoxRay single_box_ray(const RayPacket<float>& ray) noexcept {
+[[gnu::always_inline]] inline SingleBoxRay single_box_ray(const RayPacket<float>& ray) noexcept {
     SingleBoxRay r;
     r.org = ray.org;
     r.inv = inverse_direction(ray.dir);
@@ -102,7 +102,7 @@ inline SingleBoxRay single_box_ray(const RayPacket<float>& ray) noexcept {
 // Slab test of child boxes starting at column j: all 8 (L = floatv, j = 0) or child j (L = float).
 // Returns the hit mask (t_near <= t_far and t_near <= t_limit) and t_near.
 template <class L>
-inline simd::mask_t<L> child_hits(const WideNode& n, int j, const SingleBoxRay& r, float t_limit, L& t_near) noexcept {
+[[gnu::always_inline]] inline simd::mask_t<L> child_hits(const WideNode& n, int j, const SingleBoxRay& r, float t_limit, L& t_near) noexcept {
     const auto row = [&](int a) { return simd::load_unaligned<L>(&n.bounds[a][j]); };
     const L nx = (row(r.near[0]) - L(r.org.x)) * L(r.inv.x);
     const L ny = (row(r.near[1]) - L(r.org.y)) * L(r.inv.y);
@@ -118,7 +118,7 @@ inline simd::mask_t<L> child_hits(const WideNode& n, int j, const SingleBoxRay& 
 
 // Hit mask bits and near distances of the 8 children of n for one ray.
 template <class L>
-inline unsigned node_hits(const WideNode& n, const SingleBoxRay& r, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
+[[gnu::always_inline]] inline unsigned node_hits(const WideNode& n, const SingleBoxRay& r, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
     if constexpr (simd::is_simd_v<L>) {
         L tn;
         const unsigned bits = simd::bits(child_hits<L>(n, 0, r, t_limit, tn));
@@ -142,7 +142,7 @@ struct StackEntry {
 };
 
 // Pushes the children in `bits` onto the stack, farthest deepest, and pops the nearest.
-inline std::int32_t push_children(const WideNode& n, unsigned bits, const float (&t_near)[kBvhWidth],
+[[gnu::always_inline]] inline std::int32_t push_children(const WideNode& n, unsigned bits, const float (&t_near)[kBvhWidth],
                                   StackEntry* stack, int& sp) noexcept {
     const int base = sp;
     while (bits) {
@@ -160,14 +160,14 @@ inline std::int32_t push_children(const WideNode& n, unsigned bits, const float 
 }
 
 // True where (t, kind, prim) precedes (bt, bkind, bprim) in closer_than()'s order (both hits).
-inline bool precedes(float t, std::int32_t kind, std::int32_t prim, float bt, std::int32_t bkind,
+[[gnu::always_inline]] inline bool precedes(float t, std::int32_t kind, std::int32_t prim, float bt, std::int32_t bkind,
                      std::int32_t bprim) noexcept {
     return t < bt || (t == bt && (kind < bkind || (kind == bkind && prim < bprim)));
 }
 
 // Single ray against one leaf (closest hit).
 template <class L, class Acc>
-inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
+[[gnu::always_inline]] inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
                          const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre,
                          HitPacket<float>& hit, const Acc& acc) noexcept {
     with_kind(leaf.kind, [&](auto kind) {
@@ -214,7 +214,7 @@ inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const Bv
 }
 
 template <class L, class Acc>
-inline bool leaf_occluded(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
+[[gnu::always_inline]] inline bool leaf_occluded(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
                           const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre,
                           const Acc& acc) noexcept {
     bool blocked = false;
@@ -333,7 +333,7 @@ struct PacketBoxRay {
     int near[3], far[3];
 };
 template <class V>
-inline PacketBoxRay<V> packet_box_ray(const RayPacket<V>& ray) noexcept {
+[[gnu::always_inline]] inline PacketBoxRay<V> packet_box_ray(const RayPacket<V>& ray) noexcept {
     PacketBoxRay<V> r;
     r.org = ray.org;
     r.inv = inverse_direction(ray.dir);
@@ -352,7 +352,7 @@ inline PacketBoxRay<V> packet_box_ray(const RayPacket<V>& ray) noexcept {
     return r;
 }
 template <class V>
-inline simd::mask_t<V> packet_child_hits(const WideNode& n, int j, const PacketBoxRay<V>& r, const V& t_limit,
+[[gnu::always_inline]] inline simd::mask_t<V> packet_child_hits(const WideNode& n, int j, const PacketBoxRay<V>& r, const V& t_limit,
                                          V& t_near) noexcept {
     const auto slab = [&](int a, const V& o, const V& inv, const simd::mask_t<V>& neg, V& tn, V& tf) {
         const V t0 = (V(n.bounds[a][j]) - o) * inv;

@@ -91,7 +91,7 @@ inline TileFrustum<V> tile_frustum(const RayPacket<V>* rays, const PacketBoxRay<
 
 // Smallest and largest of the four corner products of [x0, x1] x [y0, y1].
 template <class L>
-inline void corner_products(const L& x0, const L& x1, const L& y0, const L& y1, L& lo, L& hi) noexcept {
+[[gnu::always_inline]] inline void corner_products(const L& x0, const L& x1, const L& y0, const L& y1, L& lo, L& hi) noexcept {
     const L a = x0 * y0, b = x0 * y1, c = x1 * y0, d = x1 * y1;
     lo = simd::min(simd::min(a, b), simd::min(c, d));
     hi = simd::max(simd::max(a, b), simd::max(c, d));
@@ -100,7 +100,7 @@ inline void corner_products(const L& x0, const L& x1, const L& y0, const L& y1, 
 // Frustum test of the 8 children of n (lanes): bit j set when some ray of the tile may enter
 // child j before t_limit. t_near: the frustum's entry distance per child (a sort key).
 template <class V>
-inline unsigned frustum_hits(const WideNode& n, const TileFrustum<V>& f, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
+[[gnu::always_inline]] inline unsigned frustum_hits(const WideNode& n, const TileFrustum<V>& f, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
     using L = simd::floatv;
     L tn = L(f.t_min), tf = L(std::numeric_limits<float>::infinity());
     for (int a = 0; a < 3; ++a) {
@@ -121,7 +121,7 @@ inline unsigned frustum_hits(const WideNode& n, const TileFrustum<V>& f, float t
 }
 
 template <class V>
-inline float max_lane(const V& v) noexcept {
+[[gnu::always_inline]] inline float max_lane(const V& v) noexcept {
     alignas(32) float t[simd::width_v<V>];
     simd::store<V>(t, v);
     float m = t[0];

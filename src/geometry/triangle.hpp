@@ -48,7 +48,7 @@ namespace lanecast {
 // a*b - c*d with Kahan's fma algorithm: w = c*d, e = w - c*d (exact, fma), f = round(a*b - w),
 // result round(f + e). Relative error <= 2 ulp, so the sign is exact (no underflow/overflow).
 template <class V>
-inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
+[[gnu::always_inline]] inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
     const V w = c * d;
     const V e = simd::fma(-c, d, w);
     const V f = simd::fma(a, b, -w);
@@ -71,12 +71,12 @@ struct TrianglePrecalc {
 };
 
 template <class V>
-inline V pick_axis(const Vec3<V>& a, const simd::mask_t<V>& is_x, const simd::mask_t<V>& is_y) noexcept {
+[[gnu::always_inline]] inline V pick_axis(const Vec3<V>& a, const simd::mask_t<V>& is_x, const simd::mask_t<V>& is_y) noexcept {
     return simd::select(is_x, a.x, simd::select(is_y, a.y, a.z));
 }
 
 template <class V>
-inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
+[[gnu::always_inline]] inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
     const V ax = simd::abs(ray.dir.x), ay = simd::abs(ray.dir.y), az = simd::abs(ray.dir.z);
     // kz: x if |dx| is the largest (ties prefer x, then y); NaN directions fall through to z.
     const simd::mask_t<V> z0 = (ax >= ay) && (ax >= az);
@@ -110,7 +110,7 @@ inline TrianglePrecalc<V> triangle_precalc(const RayPacket<V>& ray) noexcept {
 
 // (v[kx], v[ky], v[kz]) for the precalc's permutation.
 template <class V>
-inline Vec3<V> permute_axes(const TrianglePrecalc<V>& p, const Vec3<V>& v) noexcept {
+[[gnu::always_inline]] inline Vec3<V> permute_axes(const TrianglePrecalc<V>& p, const Vec3<V>& v) noexcept {
     switch (p.perm) {
         case 0: return {v.y, v.z, v.x};  // kz = x
         case 1: return {v.z, v.y, v.x};  // kz = x, flipped
@@ -130,7 +130,7 @@ struct ShearedVertex {
 
 // Permuting commutes with the subtraction: (vertex - org)[k] = vertex[k] - org[k], bit for bit.
 template <class V>
-inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& vertex) noexcept {
+[[gnu::always_inline]] inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& vertex) noexcept {
     const Vec3<V> a = permute_axes(p, vertex) - p.org;
     return {simd::fma(-p.sx, a.z, a.x), simd::fma(-p.sy, a.z, a.y), a.z};
 }
@@ -143,7 +143,7 @@ struct TriangleCandidate {
 };
 
 template <class V, class P = DefaultAccuracy>
-inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& /*ray: in p*/,
+[[gnu::always_inline]] inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& /*ray: in p*/,
                                                  const Vec3<V>& v0, const Vec3<V>& v1,
                                                  const Vec3<V>& v2) noexcept {
     const ShearedVertex<V> a = shear_vertex(p, v0);
@@ -176,7 +176,7 @@ inline TriangleCandidate<V> watertight_candidate(const TrianglePrecalc<V>& p, co
 // (det == 0 rejects parallel rays). Not watertight: each triangle rounds its shared edges in its
 // own frame. u, v as above (weights of v1 and v2).
 template <class V, class P = DefaultAccuracy>
-inline TriangleCandidate<V> mt_candidate(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
+[[gnu::always_inline]] inline TriangleCandidate<V> mt_candidate(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
                                          const Vec3<V>& v2) noexcept {
     const Vec3<V> e1 = v1 - v0;
     const Vec3<V> e2 = v2 - v0;
@@ -197,7 +197,7 @@ inline TriangleCandidate<V> mt_candidate(const RayPacket<V>& ray, const Vec3<V>&
 
 // The candidate of the policy's triangle method (the watertight precalc is ignored by MT).
 template <class V, class P = DefaultAccuracy>
-inline TriangleCandidate<V> triangle_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
+[[gnu::always_inline]] inline TriangleCandidate<V> triangle_candidate(const TrianglePrecalc<V>& p, const RayPacket<V>& ray,
                                                const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
     if constexpr (P::triangle == TriangleMethod::moller_trumbore) {
         (void)p;
@@ -209,7 +209,7 @@ inline TriangleCandidate<V> triangle_candidate(const TrianglePrecalc<V>& p, cons
 
 // Closest hit with a precalc shared by many triangles (BVH leaves, brute-force loops).
 template <class V, class P = DefaultAccuracy>
-inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+[[gnu::always_inline]] inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
                                const Vec3<V>& v1, const Vec3<V>& v2, const simd::index_t<V>& prim,
                                std::int32_t kind, HitPacket<V>& hit) noexcept {
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
@@ -219,20 +219,20 @@ inline void intersect_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& 
 }
 
 template <class V, class P = DefaultAccuracy>
-inline void intersect_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
+[[gnu::always_inline]] inline void intersect_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1, const Vec3<V>& v2,
                                const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
     intersect_triangle<V, P>(triangle_precalc(ray), ray, v0, v1, v2, prim, kind, hit);
 }
 
 template <class V, class P = DefaultAccuracy>
-inline simd::mask_t<V> occluded_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
+[[gnu::always_inline]] inline simd::mask_t<V> occluded_triangle(const TrianglePrecalc<V>& p, const RayPacket<V>& ray, const Vec3<V>& v0,
                                          const Vec3<V>& v1, const Vec3<V>& v2) noexcept {
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
     return c.inside && (c.t >= ray.t_min) && (c.t <= ray.t_max);
 }
 
 template <class V, class P = DefaultAccuracy>
-inline simd::mask_t<V> occluded_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
+[[gnu::always_inline]] inline simd::mask_t<V> occluded_triangle(const RayPacket<V>& ray, const Vec3<V>& v0, const Vec3<V>& v1,
                                          const Vec3<V>& v2) noexcept {
     return occluded_triangle<V, P>(triangle_precalc(ray), ray, v0, v1, v2);
 }
