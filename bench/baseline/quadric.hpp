@@ -1,0 +1,518 @@
+// src/geometry/quadric.hpp — ray/general-quadric intersection, written once over the lane type V,
+// and the compile-time construction of quadrics (named surfaces, transforms, clip boxes).
+//
+// Kernel (rays varying, one quadric broadcast; or one ray against width_v<V> quadrics):
+//   f = o - center (coefficients are stored relative to the centre: no cancellation between big
+//   linear terms and the constant), and along the ray Q(f + t d) = a t^2 + 2 b t + c with
+//     a = d^T S d, b = grad Q(f) . d / 2, c = Q(f).
+//   disc = b^2 - a c with Kahan's fma difference of products (pbrt-v4 DifferenceOfProducts; relative
+//   error <= 2 ulp, Jeannerod, Louvet & Muller 2013), then Citardauq / Press et al.:
+//     q = -(b + sign(b) sqrt(disc)), t = c / q and t = q / a.
+//   c / q tends to the linear root -c / (2 b) as a -> 0 (rays parallel to a cylinder or
+//   paraboloid axis, or to a cone or hyperboloid asymptote) where the textbook (-b + sqrt)/a
+//   cancels catastrophically (NUMERICS.md §4.1, test T-Q1); a == 0 exactly takes the linear path
+//   (q / a is dropped), and a double root (disc == 0) returns the same t twice.
+//   No branches: every case is a mask. NaN or Inf never becomes a hit (roots must be finite).
+//
+// Normal: grad Q at the hit point, normalised (outward: Q grows outside).
+// Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
+// (solve_quadratic_textbook), for every quadric kind (Kind::accuracy_knobs = kKnobQuadric).
+//
+// Construction (double, at scene compile time): a quadric is the symmetric 4x4 matrix S with
+// Q(x) = [x 1] S [x 1]^T. Under an affine object-to-world map w = M x, Q'(w) = Q(M^-1 w), so
+// S' = M^-T S M^-1 (transform_quadric). We keep M's translation as the quadric's `center` and fold
+// only the linear part into the coefficients, then rescale so the largest |coefficient| is 1
+// (float range). A transformed sphere is built as the ellipsoid quadric this way.
+//
+// Kinds (bounded is a per-kind constant, so the three cases are three kinds over one kernel):
+//   QuadricKind ("quadric"): unbounded, tested against every ray like planes;
+//   ClosedQuadricKind ("closed_quadric"): ellipsoids (and transformed spheres), bounded by their
+//     analytic box, in the BVH, no clip test;
+//   ClippedQuadricKind ("clipped_quadric"): any quadric clipped by a box given in object space
+//     (transformed with the object), bounded by the clipped part, in the BVH.
+// The clip test maps f and d into the box's [-1, 1]^3 frame once per ray and primitive, then
+// each root costs 3 fma and 3 compares.
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/rays.hpp"
+#include "soa/transform.hpp"
+#include "src/geometry/sphere.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace lanecast::baseline {
+
+// ---- kernels ----------------------------------------------------------------------------------
+
+template <class V>
+struct QuadricCoeffs {
+    V xx, yy, zz, xy, xz, yz, x, y, z, k;
+};
+
+// a*b - c*d, Kahan's fma algorithm (one extra fma: relative error <= 2 ulp).
+template <class V>
+inline V quadric_difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
+    const V w = c * d;
+    const V e = simd::fma(-c, d, w);
+    const V f = simd::fma(a, b, -w);
+    return f + e;
+}
+
+template <class V>
+inline Vec3<V> quadric_gradient(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
+    return {V(2.0f) * q.xx * p.x + q.xy * p.y + q.xz * p.z + q.x,
+            V(2.0f) * q.yy * p.y + q.xy * p.x + q.yz * p.z + q.y,
+            V(2.0f) * q.zz * p.z + q.xz * p.x + q.yz * p.y + q.z};
+}
+
+template <class V>
+inline V quadric_value(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
+    return p.x * (q.xx * p.x + q.xy * p.y + q.xz * p.z + q.x) + p.y * (q.yy * p.y + q.yz * p.z + q.y) +
+           p.z * (q.zz * p.z + q.z) + q.k;
+}
+
+// The ray's quadratic a t^2 + 2 b t + c (b is the half coefficient), f = o - center.
+template <class V>
+struct RayQuadratic {
+    V a, b, c;
+};
+template <class V>
+inline RayQuadratic<V> quadric_ray_quadratic(const QuadricCoeffs<V>& q, const Vec3<V>& f, const Vec3<V>& d) noexcept {
+    const V a = d.x * (q.xx * d.x + q.xy * d.y + q.xz * d.z) + d.y * (q.yy * d.y + q.yz * d.z) + q.zz * d.z * d.z;
+    const V b = V(0.5f) * dot(quadric_gradient(q, f), d);
+    return {a, b, quadric_value(q, f)};
+}
+
+// Real roots of a t^2 + 2 b t + c = 0, ordered. Lane invariants: near_ok implies t_near finite;
+// far_ok implies near_ok and t_far finite with t_near <= t_far. Where only one root exists (a == 0,
+// the linear case) it is t_near and far_ok is false.
+template <class V>
+struct QuadraticRoots {
+    simd::mask_t<V> near_ok, far_ok;
+    V t_near, t_far;
+};
+
+template <class V>
+inline QuadraticRoots<V> solve_quadratic_stable(const RayQuadratic<V>& e) noexcept {
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
+    const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
+    const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+    const V q = -(e.b + simd::copysign(root, e.b));
+    const V t_c = e.c / q;  // -> -c / (2 b) as a -> 0
+    const V t_q = simd::select(e.a == V(0.0f), inf, q / e.a);  // a == 0: linear, one root
+    const simd::mask_t<V> ok_c = real && simd::is_finite(t_c);
+    const simd::mask_t<V> ok_q = real && simd::is_finite(t_q);
+    const V tc = simd::select(ok_c, t_c, inf);
+    const V tq = simd::select(ok_q, t_q, inf);
+    return {ok_c || ok_q, ok_c && ok_q, simd::min(tc, tq), simd::max(tc, tq)};
+}
+
+// The textbook form (the accuracy knob quadric=textbook, NUMERICS.md T-Q1's failing reference):
+// disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a, and the linear root -c / (2 b) where a == 0
+// (POV-Ray quadric.cpp's structure). Cancels catastrophically for the near root as a -> 0.
+template <class V>
+inline QuadraticRoots<V> solve_quadratic_textbook(const RayQuadratic<V>& e) noexcept {
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const V disc = e.b * e.b - e.a * e.c;
+    const simd::mask_t<V> real = disc >= V(0.0f);
+    const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+    const simd::mask_t<V> linear = e.a == V(0.0f);
+    const V t_lin = -e.c / (V(2.0f) * e.b);
+    const V t0 = simd::select(linear, t_lin, (-e.b - root) / e.a);
+    const V t1 = simd::select(linear, inf, (-e.b + root) / e.a);
+    const simd::mask_t<V> ok0 = real && simd::is_finite(t0);
+    const simd::mask_t<V> ok1 = real && simd::is_finite(t1);
+    const V a0 = simd::select(ok0, t0, inf), a1 = simd::select(ok1, t1, inf);
+    return {ok0 || ok1, ok0 && ok1, simd::min(a0, a1), simd::max(a0, a1)};
+}
+
+template <QuadricMethod M, class V>
+inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
+    if constexpr (M == QuadricMethod::textbook) {
+        return solve_quadratic_textbook(e);
+    } else {
+        return solve_quadratic_stable(e);
+    }
+}
+
+template <class V>
+inline QuadricCoeffs<V> quadric_coeffs_at(const QuadricSoA& s, std::size_t i) noexcept {
+    return {column_at<V>(s.c_xx, i), column_at<V>(s.c_yy, i), column_at<V>(s.c_zz, i), column_at<V>(s.c_xy, i),
+            column_at<V>(s.c_xz, i), column_at<V>(s.c_yz, i), column_at<V>(s.c_x, i),  column_at<V>(s.c_y, i),
+            column_at<V>(s.c_z, i),  column_at<V>(s.c_k, i)};
+}
+template <class V>
+inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
+    using simd::gather;
+    return {gather<V>(s.c_xx.data(), i), gather<V>(s.c_yy.data(), i), gather<V>(s.c_zz.data(), i),
+            gather<V>(s.c_xy.data(), i), gather<V>(s.c_xz.data(), i), gather<V>(s.c_yz.data(), i),
+            gather<V>(s.c_x.data(), i),  gather<V>(s.c_y.data(), i),  gather<V>(s.c_z.data(), i),
+            gather<V>(s.c_k.data(), i)};
+}
+
+// Three clip rows (x, y, z, w): a local point p is kept when |r . p + w| <= 1 for every row.
+template <class V>
+struct ClipBox {
+    V m[12];
+};
+// The ray in clip coordinates: u(t) = uf + t ud.
+template <class V>
+struct ClipRay {
+    Vec3<V> uf, ud;
+};
+template <class V>
+inline ClipRay<V> clip_ray(const ClipBox<V>& b, const Vec3<V>& f, const Vec3<V>& d) noexcept {
+    return {{b.m[0] * f.x + b.m[1] * f.y + b.m[2] * f.z + b.m[3], b.m[4] * f.x + b.m[5] * f.y + b.m[6] * f.z + b.m[7],
+             b.m[8] * f.x + b.m[9] * f.y + b.m[10] * f.z + b.m[11]},
+            {b.m[0] * d.x + b.m[1] * d.y + b.m[2] * d.z, b.m[4] * d.x + b.m[5] * d.y + b.m[6] * d.z,
+             b.m[8] * d.x + b.m[9] * d.y + b.m[10] * d.z}};
+}
+template <class V>
+inline simd::mask_t<V> clip_contains(const ClipRay<V>& c, const V& t) noexcept {
+    const V one(1.0f);
+    return (simd::abs(simd::fma(t, c.ud.x, c.uf.x)) <= one) && (simd::abs(simd::fma(t, c.ud.y, c.uf.y)) <= one) &&
+           (simd::abs(simd::fma(t, c.ud.z, c.uf.z)) <= one);
+}
+template <class V>
+inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
+    return {{column_at<V>(s.clip_0x, i), column_at<V>(s.clip_0y, i), column_at<V>(s.clip_0z, i),
+             column_at<V>(s.clip_0w, i), column_at<V>(s.clip_1x, i), column_at<V>(s.clip_1y, i),
+             column_at<V>(s.clip_1z, i), column_at<V>(s.clip_1w, i), column_at<V>(s.clip_2x, i),
+             column_at<V>(s.clip_2y, i), column_at<V>(s.clip_2z, i), column_at<V>(s.clip_2w, i)}};
+}
+
+// The candidate surface distances of one quadric for a packet: roots, each already tested
+// against t_min and (when Clipped) the clip box. Lane invariant: near_ok / far_ok as in
+// QuadraticRoots, narrowed.
+template <bool Clipped, class V, class P = DefaultAccuracy>
+inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
+                                            const ClipBox<V>* clip) noexcept {
+    const Vec3<V> f = ray.org - center;
+    QuadraticRoots<V> r = solve_quadratic<P::quadric>(quadric_ray_quadratic(q, f, ray.dir));
+    r.near_ok = r.near_ok && (r.t_near >= ray.t_min);
+    r.far_ok = r.far_ok && (r.t_far >= ray.t_min);
+    if constexpr (Clipped) {
+        const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
+        r.near_ok = r.near_ok && clip_contains(c, r.t_near);
+        r.far_ok = r.far_ok && clip_contains(c, r.t_far);
+    }
+    return r;
+}
+
+// P: the accuracy policy (src/accuracy/policy.hpp); P::quadric picks the quadratic solver.
+template <bool Clipped, class V, class P = DefaultAccuracy>
+inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
+                              const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,
+                              HitPacket<V>& hit) noexcept {
+    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
+    const V t = simd::select(r.near_ok, r.t_near, r.t_far);
+    const simd::mask_t<V> accept = (r.near_ok || r.far_ok) && closer_than(hit, t, prim, kind);
+    record_hit(hit, accept, t, V(0.0f), V(0.0f), prim, kind);
+}
+
+template <bool Clipped, class V, class P = DefaultAccuracy>
+inline simd::mask_t<V> occluded_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
+                                        const ClipBox<V>* clip) noexcept {
+    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
+    return (r.near_ok && (r.t_near <= ray.t_max)) || (r.far_ok && (r.t_far <= ray.t_max));
+}
+
+// The solid {Q <= 0} along the whole line, for CSG, where it is one bounded interval: that is when
+// a > 0 (the inside lies between the roots, e.g. every line through an ellipsoid). Where a <= 0
+// the inside along the line is unbounded (two half-lines or one) and valid is false. The clip
+// box is not applied (a clipped surface is open: it does not bound a solid).
+template <class V>
+inline SolidInterval<V> quadric_interval(const RayPacket<V>& ray, const Vec3<V>& center,
+                                         const QuadricCoeffs<V>& q) noexcept {
+    const RayQuadratic<V> e = quadric_ray_quadratic(q, ray.org - center, ray.dir);
+    const QuadraticRoots<V> r = solve_quadratic_stable(e);
+    return {r.far_ok && (e.a > V(0.0f)), r.t_near, r.t_far};
+}
+
+// Outward unit normal at local point p (= world point - center).
+template <class V>
+inline Vec3<V> quadric_normal(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
+    return normalize(quadric_gradient(q, p));
+}
+
+struct QuadricKind {
+    using Table = QuadricSoA;
+    static constexpr const char* name = "quadric";
+    static constexpr bool bounded = false;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
+
+    template <class V>
+    static Vec3<V> center(const QuadricSoA& s, std::size_t i) noexcept {
+        return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
+    }
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const QuadricSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        intersect_quadric<false, V, P>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i),
+                                       static_cast<ClipBox<V>*>(nullptr),
+                                       simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+    }
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const QuadricSoA& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return occluded_quadric<false, V, P>(ray, center<V>(s, i), quadric_coeffs_at<V>(s, i),
+                                             static_cast<ClipBox<V>*>(nullptr));
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
+        const Vec3<V> c{simd::gather<V>(s.center_x.data(), prim), simd::gather<V>(s.center_y.data(), prim),
+                        simd::gather<V>(s.center_z.data(), prim)};
+        return quadric_normal(quadric_coeffs_gather<V>(s, prim), p - c);
+    }
+};
+
+struct ClosedQuadricKind {
+    using Table = ClosedQuadricSoA;
+    static constexpr const char* name = "closed_quadric";
+    static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
+
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        QuadricKind::intersect<V, P>(s, i, kind, ray, hit);
+    }
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return QuadricKind::occluded<V, P>(s, i, ray);
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,
+                          const V& v) noexcept {
+        return QuadricKind::normal<V>(s, prim, p, u, v);
+    }
+    // The entry/exit interval of the solid (CSG).
+    template <class V>
+    static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return quadric_interval(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i));
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
+        Bounds3f b;
+        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
+        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
+        return b;
+    }
+};
+
+struct ClippedQuadricKind {
+    using Table = ClippedQuadricSoA;
+    static constexpr const char* name = "clipped_quadric";
+    static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobQuadric;
+
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        const ClipBox<V> clip = clip_box_at<V>(s, i);
+        intersect_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip,
+                                      simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+    }
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        const ClipBox<V> clip = clip_box_at<V>(s, i);
+        return occluded_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip);
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,
+                          const V& v) noexcept {
+        return QuadricKind::normal<V>(s, prim, p, u, v);
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return ClosedQuadricKind::bounds(s, i); }
+};
+
+// ---- construction (double, scene compile time) -------------------------------------------------
+
+// Coefficients in SoA order: xx, yy, zz, xy, xz, yz, x, y, z, k.
+using QuadricForm = std::array<double, 10>;
+
+enum class QuadricShape {
+    ellipsoid,              // x^2/a^2 + y^2/b^2 + z^2/c^2 = 1
+    cylinder,               // x^2/a^2 + z^2/c^2 = 1                 (axis y, b unused)
+    cone,                   // x^2/a^2 + z^2/c^2 = y^2/b^2           (axis y, apex at 0)
+    paraboloid,             // x^2/a^2 + z^2/c^2 = y/b               (elliptic, opens to +y)
+    hyperbolic_paraboloid,  // x^2/a^2 - z^2/c^2 = y/b               (saddle)
+    hyperboloid,            // x^2/a^2 + z^2/c^2 - y^2/b^2 = 1       (one sheet, axis y)
+    hyperboloid2,           // y^2/b^2 - x^2/a^2 - z^2/c^2 = 1       (two sheets, axis y)
+    raw,                    // the 10 coefficients as given
+};
+
+// Named surface with semi-axes (a, b, c) = radii, inside negative.
+inline QuadricForm quadric_form(QuadricShape shape, const Vec3<double>& radii) noexcept {
+    const double ia = 1.0 / (radii.x * radii.x), ib = 1.0 / (radii.y * radii.y), ic = 1.0 / (radii.z * radii.z);
+    switch (shape) {
+        case QuadricShape::ellipsoid: return {ia, ib, ic, 0, 0, 0, 0, 0, 0, -1};
+        case QuadricShape::cylinder: return {ia, 0, ic, 0, 0, 0, 0, 0, 0, -1};
+        case QuadricShape::cone: return {ia, -ib, ic, 0, 0, 0, 0, 0, 0, 0};
+        case QuadricShape::paraboloid: return {ia, 0, ic, 0, 0, 0, 0, -1.0 / radii.y, 0, 0};
+        case QuadricShape::hyperbolic_paraboloid: return {ia, 0, -ic, 0, 0, 0, 0, -1.0 / radii.y, 0, 0};
+        case QuadricShape::hyperboloid: return {ia, -ib, ic, 0, 0, 0, 0, 0, 0, -1};
+        case QuadricShape::hyperboloid2: return {ia, -ib, ic, 0, 0, 0, 0, 0, 0, 1};
+        case QuadricShape::raw: break;
+    }
+    return {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+}
+
+using Matrix4 = std::array<std::array<double, 4>, 4>;
+
+inline Matrix4 quadric_matrix(const QuadricForm& q) noexcept {
+    return {{{q[0], q[3] / 2, q[4] / 2, q[6] / 2},
+             {q[3] / 2, q[1], q[5] / 2, q[7] / 2},
+             {q[4] / 2, q[5] / 2, q[2], q[8] / 2},
+             {q[6] / 2, q[7] / 2, q[8] / 2, q[9]}}};
+}
+inline QuadricForm quadric_from_matrix(const Matrix4& s) noexcept {
+    return {s[0][0], s[1][1], s[2][2], s[0][1] + s[1][0], s[0][2] + s[2][0], s[1][2] + s[2][1],
+            s[0][3] + s[3][0], s[1][3] + s[3][1], s[2][3] + s[3][2], s[3][3]};
+}
+
+// Q'(w) = Q(inv(w)): S' = A^T S A with A the homogeneous matrix of `inv` (the world-to-object map).
+inline QuadricForm transform_quadric(const QuadricForm& q, const Affine3& inv) noexcept {
+    const Matrix4 s = quadric_matrix(q);
+    Matrix4 a{};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) a[r][c] = inv.m[r][c];
+    a[3] = {0, 0, 0, 1};
+    Matrix4 sa{}, out{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) sa[i][j] += s[i][k] * a[k][j];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            for (int k = 0; k < 4; ++k) out[i][j] += a[k][i] * sa[k][j];
+    return quadric_from_matrix(out);
+}
+
+// A quadric ready for a QuadricSoA / ClippedQuadricSoA row.
+struct QuadricPrimitive {
+    Vec3<double> center{0, 0, 0};
+    QuadricForm form{};
+    bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
+    bool clipped = false;           // ClippedQuadricKind
+    std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points
+    Bounds3f bounds;                // world bounds (closed or clipped only)
+};
+
+// The optional object-space clip box.
+struct QuadricClip {
+    bool enabled = false;
+    Vec3<double> lo{0, 0, 0}, hi{0, 0, 0};
+};
+
+// Builds a quadric from its object-space form and object-to-world transform. Throws
+// std::invalid_argument (the scene compiler adds file and line) on a singular or non-finite
+// transform, non-finite or all-zero coefficients, a bad clip box, or radii <= 0 for a named shape.
+inline QuadricPrimitive make_quadric(QuadricShape shape, const Vec3<double>& radii, const QuadricForm& raw,
+                                     const Affine3& object_to_world, QuadricClip clip = {}) {
+    if (!object_to_world.invertible())
+        throw std::invalid_argument("transform is singular or not finite");
+    QuadricForm form = raw;
+    if (shape != QuadricShape::raw) {
+        if (!(radii.x > 0 && radii.y > 0 && radii.z > 0) || !std::isfinite(radii.x) || !std::isfinite(radii.y) ||
+            !std::isfinite(radii.z))
+            throw std::invalid_argument("quadric radii must be finite and > 0");
+        form = quadric_form(shape, radii);
+    }
+    double biggest = 0;
+    for (double c : form) {
+        if (!std::isfinite(c)) throw std::invalid_argument("quadric coefficients must be finite");
+        biggest = std::max(biggest, std::fabs(c));
+    }
+    if (biggest == 0) throw std::invalid_argument("quadric coefficients are all zero");
+
+    QuadricPrimitive out;
+    out.center = object_to_world.translation();
+    Affine3 linear = object_to_world;
+    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
+    const Affine3 inv_linear = linear.inverse();
+    out.form = transform_quadric(form, inv_linear);
+    biggest = 0;
+    for (double c : out.form) biggest = std::max(biggest, std::fabs(c));
+    for (double& c : out.form) c /= biggest;
+
+    // Ellipsoids are closed: bounded by their own box (below) and never clip-tested.
+    const bool ellipsoid = shape == QuadricShape::ellipsoid;
+    if (ellipsoid && !clip.enabled) {
+        out.closed = true;
+        clip.lo = radii * -1.001;  // only for the bounds: 0.1% slack against rounding
+        clip.hi = radii * 1.001;
+    }
+    if (!clip.enabled && !ellipsoid) return out;
+    if (clip.enabled && (!(clip.lo.x < clip.hi.x && clip.lo.y < clip.hi.y && clip.lo.z < clip.hi.z) ||
+                         !std::isfinite(clip.lo.x + clip.lo.y + clip.lo.z + clip.hi.x + clip.hi.y + clip.hi.z)))
+        throw std::invalid_argument("clip box must be finite with lo < hi on every axis");
+    out.clipped = clip.enabled;
+    const Vec3<double> mid = (clip.lo + clip.hi) * 0.5, half = (clip.hi - clip.lo) * 0.5;
+    const double mids[3] = {mid.x, mid.y, mid.z}, halves[3] = {half.x, half.y, half.z};
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) out.clip[static_cast<std::size_t>(4 * r + c)] = inv_linear.m[r][c] / halves[r];
+        out.clip[static_cast<std::size_t>(4 * r + 3)] = -mids[r] / halves[r];
+    }
+    // World bounds: the transformed clip box's corners, intersected with the ellipsoid's own box.
+    Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    Vec3<double> hi = lo * -1.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3<double> p{(corner & 1) ? clip.hi.x : clip.lo.x, (corner & 2) ? clip.hi.y : clip.lo.y,
+                             (corner & 4) ? clip.hi.z : clip.lo.z};
+        const Vec3<double> w = linear.point(p);
+        lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+        hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+    if (ellipsoid) {
+        // Half extent along world axis i of L * (ellipsoid with radii r): |row_i(L) * r|.
+        for (int i = 0; i < 3; ++i) {
+            const double h = std::sqrt(std::pow(linear.m[i][0] * radii.x, 2) + std::pow(linear.m[i][1] * radii.y, 2) +
+                                       std::pow(linear.m[i][2] * radii.z, 2)) *
+                             1.001;
+            double& l = i == 0 ? lo.x : (i == 1 ? lo.y : lo.z);
+            double& u = i == 0 ? hi.x : (i == 1 ? hi.y : hi.z);
+            l = std::max(l, -h);
+            u = std::min(u, h);
+        }
+    }
+    // Round outwards to float (a conservative box).
+    const auto down = [](double v) {
+        const float f = static_cast<float>(v);
+        return double(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    };
+    const auto up = [](double v) {
+        const float f = static_cast<float>(v);
+        return double(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    };
+    const Vec3<double> c = out.center;
+    out.bounds.extend(Vec3<float>{down(c.x + lo.x), down(c.y + lo.y), down(c.z + lo.z)});
+    out.bounds.extend(Vec3<float>{up(c.x + hi.x), up(c.y + hi.y), up(c.z + hi.z)});
+    return out;
+}
+
+inline void store_quadric(QuadricSoA& t, std::size_t i, const QuadricPrimitive& q, std::int32_t material) noexcept {
+    float f[10];
+    for (std::size_t k = 0; k < 10; ++k) f[k] = static_cast<float>(q.form[k]);
+    t.set(i, Vec3<float>{float(q.center.x), float(q.center.y), float(q.center.z)}, f, material);
+}
+inline void store_closed_quadric(ClosedQuadricSoA& t, std::size_t i, const QuadricPrimitive& q,
+                                 std::int32_t material) noexcept {
+    store_quadric(t, i, q, material);
+    t.set_bounds(i, q.bounds.lo, q.bounds.hi);
+}
+inline void store_clipped_quadric(ClippedQuadricSoA& t, std::size_t i, const QuadricPrimitive& q,
+                                  std::int32_t material) noexcept {
+    store_closed_quadric(t, i, q, material);
+    float m[12];
+    for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip[k]);
+    t.set_clip(i, m);
+}
+
+}  // namespace lanecast

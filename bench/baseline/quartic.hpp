@@ -1,0 +1,275 @@
+// src/geometry/quartic.hpp — quartic root solvers over the lane type V (float, double, floatv).
+//
+// Two solvers for a monic quartic x^4 + c3 x^3 + c2 x^2 + c1 x + c0, both branch-free (every lane
+// runs the same instruction path and the same fixed iteration counts, so SIMD lanes equal the
+// scalar instantiation bit for bit; only exactly rounded operations are used, so even the cube
+// root is computed here from + - * / and exponent moves rather than with std::cbrt):
+//
+//  * solve_quartic_ferrari: the closed form. Depress (x = y - c3/4), solve Ferrari's resolvent
+//    cubic for its largest real root m (Cardano with exact_cbrt when it has one real root;
+//    Newton from the upper root bound 2 sqrt(-P/3) when it has three, then 2 Newton polish steps),
+//    and split into two quadratics solved by Citardauq. All four roots are returned with their
+//    "real" masks. As NUMERICS.md §4.2 says, this loses digits near double roots, with
+//    coefficient spread and when the depressed cubic term is noise (q ~ 0 on a torus's axis,
+//    where spurious real roots appear); callers polish and verify the roots.
+//
+//  * first_root_isolated: the robust iterative solver. Root isolation by derivatives, as in
+//    C. Yuksel, "High-Performance Polynomial Root Finding for Graphics", Proc. ACM CGIT 5(3), 2022
+//    (HPG 2022): the roots of f'' (a quadratic, closed form) split [lo, hi] into pieces where f' is
+//    monotone; a safeguarded Newton/bisection on f' in each piece finds f's critical points; those
+//    split [lo, hi] into pieces where f is monotone, so each holds at most one root, present
+//    exactly when the end values differ in sign (tested with a caller-supplied function with the
+//    same sign as f; for the torus a better conditioned distance-like function). The first such
+//    piece is refined by safeguarded Newton on f, then polished by Newton on that function. No spurious roots: a root is reported only where the
+//    sign really changes; the cost is a fixed number of iterations for every lane.
+#pragma once
+
+#include "soa/lanes.hpp"
+
+#include <limits>
+
+namespace lanecast::baseline {
+
+template <class V>
+inline V lit(double x) noexcept {
+    return V(static_cast<simd::scalar_t<V>>(x));
+}
+
+// Cube root with only exactly rounded operations: x = m 2^e, e = 3k + j, cbrt = cbrt(m 2^j) 2^k,
+// cbrt on [1, 8) by a linear start and 4 Halley steps (cubic convergence: 1e-1 -> 1e-3 -> 1e-9 ->
+// full precision). Zero, subnormal (returned as 0) and non-finite inputs pass through.
+template <class V>
+inline V exact_cbrt(const V& x) noexcept {
+    const V ax = simd::abs(x);
+    const simd::mask_t<V> normal =
+        (ax >= lit<V>(std::numeric_limits<simd::scalar_t<V>>::min())) && simd::is_finite(ax);
+    const V safe = simd::select(normal, ax, V(1));
+    V m;
+    const V e = simd::split_exponent(safe, m);
+    const V k = simd::round_even((e - V(1)) / V(3));  // floor(e / 3) for integral e
+    const V j = e - V(3) * k;                           // 0, 1 or 2
+    const V mj = m * simd::pow2_int(j);                 // [1, 8)
+    V y = lit<V>(0.75) + lit<V>(0.16) * mj;
+    for (int it = 0; it < 4; ++it) {
+        const V y3 = y * y * y;
+        y = y * (y3 + V(2) * mj) / (V(2) * y3 + mj);
+    }
+    const V r = simd::copysign(y * simd::pow2_int(k), x);
+    return simd::select(normal, r, simd::select(simd::is_finite(ax), V(0) * x, x));
+}
+
+// y^2 + 2 b y + c = 0 (monic, half linear coefficient) by Citardauq. real: both roots exist.
+template <class V>
+struct RootPair {
+    simd::mask_t<V> real;
+    V r0, r1;
+};
+template <class V>
+inline RootPair<V> monic_quadratic(const V& b, const V& c) noexcept {
+    const V disc = b * b - c;
+    const simd::mask_t<V> real = disc >= V(0);
+    const V root = simd::sqrt(simd::select(real, disc, V(0)));
+    const V q = -(b + simd::copysign(root, b));
+    const V r_c = c / q;
+    return {real, q, simd::select(q == V(0), q, r_c)};  // q == 0: b == c == 0, double root 0
+}
+
+template <class V>
+struct QuarticRoots {
+    simd::mask_t<V> real[4];
+    V x[4];
+};
+
+inline constexpr int kResolventNewtonSteps = 8;
+
+template <class V>
+inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& c1, const V& c0) noexcept {
+    // Depressed quartic y^4 + p y^2 + q y + r, x = y - bq.
+    const V bq = c3 * lit<V>(0.25);
+    const V bq2 = bq * bq;
+    const V p = c2 - lit<V>(6) * bq2;
+    const V q = c1 - V(2) * c2 * bq + lit<V>(8) * bq2 * bq;
+    const V r = c0 - c1 * bq + c2 * bq2 - V(3) * bq2 * bq2;
+    // Resolvent m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0; depressed by m = z - p/3.
+    const V a2 = p, a1 = p * p * lit<V>(0.25) - r, a0 = -(q * q) * lit<V>(0.125);
+    const V third = lit<V>(1.0 / 3.0);
+    const V P = a1 - a2 * a2 * third;
+    const V Q = lit<V>(2.0 / 27.0) * a2 * a2 * a2 - a2 * a1 * third + a0;
+    const V disc = Q * Q * lit<V>(0.25) + P * P * P * lit<V>(1.0 / 27.0);
+    const simd::mask_t<V> one_real = disc > V(0);
+    // One real root: Cardano, stable sign choice.
+    const V u = -simd::copysign(exact_cbrt(simd::abs(Q) * lit<V>(0.5) + simd::sqrt(simd::select(one_real, disc, V(0)))), Q);
+    const V z_cardano = u + simd::select(u == V(0), V(0), -P / (V(3) * u));
+    // Three real roots (P < 0): Newton from the bound 2 sqrt(-P/3), monotone from the right.
+    V z = V(2) * simd::sqrt(simd::max(-P * third, V(0)));
+    for (int it = 0; it < kResolventNewtonSteps; ++it) {
+        const V fz = (z * z + P) * z + Q;
+        const V dz = V(3) * z * z + P;
+        z = simd::select(dz > V(0), z - fz / dz, z);
+    }
+    V m = simd::select(one_real, z_cardano, z) - a2 * third;
+    for (int it = 0; it < 2; ++it) {  // polish on the resolvent itself
+        const V fm = ((m + a2) * m + a1) * m + a0;
+        const V dm = (V(3) * m + V(2) * a2) * m + a1;
+        m = simd::select(dm != V(0), m - fm / dm, m);
+    }
+    m = simd::max(m, V(0));
+    const simd::mask_t<V> ferrari = m > V(0);
+    const V s = simd::sqrt(m * V(2));
+    const V half_q_over_s = simd::select(ferrari, q / (V(2) * simd::select(ferrari, s, V(1))), V(0));
+    // y^2 -+ s y + (p/2 + m +- q/(2s)) = 0
+    const RootPair<V> r1 = monic_quadratic(-s * lit<V>(0.5), p * lit<V>(0.5) + m + half_q_over_s);
+    const RootPair<V> r2 = monic_quadratic(s * lit<V>(0.5), p * lit<V>(0.5) + m - half_q_over_s);
+    // Biquadratic (m == 0, q == 0): y^2 = w with w^2 + p w + r = 0.
+    const RootPair<V> w = monic_quadratic(p * lit<V>(0.5), r);
+    const simd::mask_t<V> w0 = w.real && (w.r0 >= V(0)), w1 = w.real && (w.r1 >= V(0));
+    const V sw0 = simd::sqrt(simd::select(w0, w.r0, V(0))), sw1 = simd::sqrt(simd::select(w1, w.r1, V(0)));
+    QuarticRoots<V> out;
+    out.real[0] = (ferrari && r1.real) || (!ferrari && w0);
+    out.real[1] = out.real[0];
+    out.real[2] = (ferrari && r2.real) || (!ferrari && w1);
+    out.real[3] = out.real[2];
+    out.x[0] = simd::select(ferrari, r1.r0, sw0) - bq;
+    out.x[1] = simd::select(ferrari, r1.r1, -sw0) - bq;
+    out.x[2] = simd::select(ferrari, r2.r0, sw1) - bq;
+    out.x[3] = simd::select(ferrari, r2.r1, -sw1) - bq;
+    return out;
+}
+
+// Monic quartic and its derivatives by Horner.
+template <class V>
+struct Quartic {
+    V c3, c2, c1, c0;
+    V value(const V& x) const noexcept { return (((x + c3) * x + c2) * x + c1) * x + c0; }
+    V d1(const V& x) const noexcept { return ((V(4) * x + V(3) * c3) * x + V(2) * c2) * x + c1; }
+    V d2(const V& x) const noexcept { return (lit<V>(12) * x + lit<V>(6) * c3) * x + V(2) * c2; }
+};
+
+// Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant
+// start plus quadratic convergence reach float precision in a handful of steps: 6 steps for the
+// critical points, 6 on the polynomial and 2 polish steps on the caller's function for the root
+// (the T-Q2 far-torus test fails with 5 polynomial steps or 1 polish step); the double instantiation,
+// the tests' oracle, runs more.
+template <class V>
+inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 11 : 6;
+template <class V>
+inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 12 : 6;
+inline constexpr int kPolishSteps = 2;
+
+// Safeguarded Newton on fn (returns value and derivative) over N independent brackets [l, r]
+// where the sign of fn changes (fl, fr: the end values), run in lockstep so their latency chains
+// overlap: start at the secant point, take a Newton step when it stays inside the current bracket,
+// bisect otherwise; a fixed number of steps. Lanes without a sign change return an unspecified
+// point of [l, r] (callers mask them).
+template <int Steps, int N, class V, class Fn>
+inline void bracketed_newton(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&fr)[N], V (&x)[N], Fn&& fn) noexcept {
+    simd::mask_t<V> left_pos[N];
+    for (int k = 0; k < N; ++k) {
+        left_pos[k] = fl[k] > V(0);
+        const V secant = l[k] - fl[k] * (r[k] - l[k]) / (fr[k] - fl[k]);
+        x[k] = simd::select((secant >= l[k]) && (secant <= r[k]), secant, (l[k] + r[k]) * lit<V>(0.5));
+    }
+    for (int it = 0; it < Steps; ++it) {
+        for (int k = 0; k < N; ++k) {
+            V dfx;
+            const V fx = fn(x[k], dfx);
+            const simd::mask_t<V> same = (fx > V(0)) == left_pos[k];
+            l[k] = simd::select(same, x[k], l[k]);
+            r[k] = simd::select(same, r[k], x[k]);
+            const V xn = x[k] - fx / dfx;
+            const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (dfx == 0) is false
+            x[k] = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
+        }
+    }
+}
+
+// The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
+// `f`; `sign_fn(x, d)` returns that function's value and sets d to its derivative. found[j]: a
+// j-th root exists in [lo, hi]; the roots are ordered.
+template <class V, int N>
+struct FirstRoots {
+    simd::mask_t<V> found[N];
+    V x[N];
+};
+template <int N, class V, class SignFn>
+inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+    static_assert(N == 1 || N == 2, "one or two roots");
+    // Roots of f'' = 12 x^2 + 6 c3 x + 2 c2: x^2 + (c3/2) x + c2/6.
+    const RootPair<V> z = monic_quadratic(f.c3 * lit<V>(0.25), f.c2 * lit<V>(1.0 / 6.0));
+    const V z0 = simd::select(z.real, simd::min(z.r0, z.r1), lo);
+    const V z1 = simd::select(z.real, simd::max(z.r0, z.r1), lo);
+    const V b1 = simd::min(simd::max(z0, lo), hi);
+    const V b2 = simd::min(simd::max(z1, lo), hi);
+    // Critical points of f, one per piece where f' is monotone (or the piece's left end).
+    const auto d1_fn = [&](const V& x, V& d) {
+        d = f.d2(x);
+        return f.d1(x);
+    };
+    const V ends[4] = {lo, b1, b2, hi};
+    const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
+    V cl[3] = {lo, b1, b2}, cr[3] = {b1, b2, hi}, w[3];
+    const V fl[3] = {d1_ends[0], d1_ends[1], d1_ends[2]}, fr[3] = {d1_ends[1], d1_ends[2], d1_ends[3]};
+    bracketed_newton<kCriticalPointSteps<V>>(cl, cr, fl, fr, w, d1_fn);
+    for (int k = 0; k < 3; ++k) w[k] = simd::select((fl[k] > V(0)) != (fr[k] > V(0)), w[k], ends[k]);
+    // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
+    // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
+    const V pts[5] = {lo, w[0], w[1], w[2], hi};
+    V g[5];
+    for (int k = 0; k < 5; ++k) {
+        V d;
+        g[k] = sign_fn(pts[k], d);
+    }
+    FirstRoots<V, N> out;
+    V l[N], r[N], gl[N], gr[N];
+    for (int j = 0; j < N; ++j) {
+        out.found[j] = simd::mask_of<V>(false);
+        l[j] = lo, r[j] = lo, gl[j] = V(1), gr[j] = V(-1);
+    }
+    for (int k = 3; k >= 0; --k) {
+        const simd::mask_t<V> change = (g[k] > V(0)) != (g[k + 1] > V(0));
+        for (int j = N - 1; j > 0; --j) {
+            out.found[j] = (change && out.found[j - 1]) || (!change && out.found[j]);
+            l[j] = simd::select(change, l[j - 1], l[j]);
+            r[j] = simd::select(change, r[j - 1], r[j]);
+            gl[j] = simd::select(change, gl[j - 1], gl[j]);
+            gr[j] = simd::select(change, gr[j - 1], gr[j]);
+        }
+        out.found[0] = out.found[0] || change;
+        l[0] = simd::select(change, pts[k], l[0]);
+        r[0] = simd::select(change, pts[k + 1], r[0]);
+        gl[0] = simd::select(change, g[k], gl[0]);
+        gr[0] = simd::select(change, g[k + 1], gr[0]);
+    }
+    // Refine: safeguarded Newton on the polynomial itself (Horner, no square root), then
+    // kPolishSteps plain Newton steps on sign_fn, the better conditioned function, kept only while
+    // they stay finite and inside the piece.
+    const auto f_fn = [&](const V& x, V& d) {
+        d = f.d1(x);
+        return f.value(x);
+    };
+    V bl[N], br[N];
+    for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
+    bracketed_newton<kRootSteps<V>>(bl, br, gl, gr, out.x, f_fn);
+    for (int it = 0; it < kPolishSteps; ++it) {
+        for (int j = 0; j < N; ++j) {
+            V d;
+            const V gx = sign_fn(out.x[j], d);
+            const V xn = out.x[j] - gx / d;
+            out.x[j] = simd::select(simd::is_finite(xn) && (xn >= l[j]) && (xn <= r[j]), xn, out.x[j]);
+        }
+    }
+    return out;
+}
+
+template <class V>
+struct FirstRoot {
+    simd::mask_t<V> found;
+    V x;
+};
+template <class V, class SignFn>
+inline FirstRoot<V> first_root_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+    const FirstRoots<V, 1> r = first_roots_isolated<1>(f, lo, hi, sign_fn);
+    return {r.found[0], r.x[0]};
+}
+
+}  // namespace lanecast

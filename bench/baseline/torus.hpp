@@ -1,0 +1,325 @@
+// src/geometry/torus.hpp — ray/torus intersection over the lane type V, and torus construction.
+//
+// Each torus lives in its own unit frame (TorusSoA): x = L (w - center), where the torus is
+// (sqrt(x^2 + z^2) - 1)^2 + y^2 = rho^2 (major radius 1, axis y, rho = r/R < 1). Any affine
+// transform (and the 1/R rescale, NUMERICS.md §4.2 "rescale t by R") is folded into L at compile
+// time; the ray direction is not normalised, so t is the caller's ray parameter throughout.
+// Rays are varying and the torus uniform (or one ray against width_v<V> tori).
+//
+// The kernel follows POV-Ray's torus.cpp structure (bound, then move the origin close, then
+// solve) with lanecast's own choices:
+//  1. Bounding-volume rejection: the ray's segment inside the bounding sphere |x| <= 1 + rho
+//     (Ray Tracing Gems ch. 7 form, fma perpendicular) and the slab |y| <= rho, both padded by
+//     16 ulp of the origin's magnitude so rounding never rejects a real hit. Lanes outside are
+//     dead; if every lane is dead the kernel returns (the only early-out).
+//  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
+//     rounding per component (fma): after the move |P| <= 1 + rho, so the quartic's coefficients
+//     are O(1) however far the torus is (the D/R = 1e4 case of T-Q2), and the direction is
+//     normalised there (s = |d| (t - t_entry)).
+//  3. The quartic in s (POV-Ray's coefficients with R = 1):
+//       k1 = P.P - 1 - rho^2, k2 = P.D,  s^4 + 4 k2 s^3 + 2 (k1 + 2 (k2^2 + Dy^2)) s^2
+//       + 4 (k1 k2 + 2 Py Dy) s + k1^2 + 4 (Py^2 - rho^2) = 0,
+//     solved on [0, s_max] by one of two solvers (QuarticSolver):
+//       * isolate (default): derivative root isolation + safeguarded Newton (quartic.hpp). Sign
+//         tests and Newton steps use g(x) = (sqrt(x^2 + z^2) - 1)^2 + y^2 - rho^2, which has the
+//         sign of the quartic (the quartic is g times (sqrt(x^2+z^2) + 1)^2 + y^2 - rho^2 > 0)
+//         but no cancellation for thin tubes (g ~ 2 rho * distance, not R^2 r^2 out of R^4).
+//       * ferrari: the closed form, each real root polished by 2 Newton steps on g and kept only
+//         if inside [0, s_max] with a small residual |g| (rejects the spurious roots near the
+//         axis). Faster; fails some hard cases (tests document which).
+//  Normal: grad g at the hit (no cancellation), mapped to world space by L^T ((T^-1)^T rule).
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/rays.hpp"
+#include "soa/transform.hpp"
+#include "src/accuracy/policy.hpp"
+#include "bench/baseline/quartic.hpp"
+#include "src/geometry/sphere.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace lanecast::baseline {
+
+enum class QuarticSolver { isolate, ferrari };
+inline constexpr QuarticSolver kDefaultQuarticSolver = QuarticSolver::isolate;
+// The accuracy knob torus = isolate | ferrari (src/accuracy/policy.hpp) picks the solver.
+template <class P>
+inline constexpr QuarticSolver kSolverOf = P::torus == TorusMethod::ferrari ? QuarticSolver::ferrari : QuarticSolver::isolate;
+
+template <class V>
+struct TorusFrame {
+    Vec3<V> center;
+    Vec3<V> l0, l1, l2;  // rows of the world-to-unit-frame linear map
+    V rho;
+};
+
+template <class V>
+inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
+    return {dot(f.l0, v), dot(f.l1, v), dot(f.l2, v)};
+}
+
+// g and its derivative along the unit direction D at x = P + s D.
+template <class V>
+inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, V& dg) noexcept {
+    const Vec3<V> x{simd::fma(s, D.x, P.x), simd::fma(s, D.y, P.y), simd::fma(s, D.z, P.z)};
+    const V q = simd::sqrt(x.x * x.x + x.z * x.z);
+    const V qm = q - V(1);
+    const V radial = x.x * D.x + x.z * D.z;
+    dg = V(2) * (simd::select(q > V(0), qm * radial / q, V(0)) + x.y * D.y);
+    return qm * qm + x.y * x.y - rho2;
+}
+
+// The first surface distance t in [t_min, t_max] (found lanes), for any accepted ray range.
+template <class V>
+struct TorusHit {
+    simd::mask_t<V> found;
+    V t;
+};
+
+// Steps 1-3 for one packet: the bounded segment, the moved origin and the quartic. Lane
+// invariant: outside `live` every value is finite and unused.
+template <class V>
+struct TorusSetup {
+    simd::mask_t<V> live;
+    V lo, hi, shift, len, s_min, s_max, rho2;
+    Vec3<V> P, D;
+    Quartic<V> f;
+};
+
+// MoveOrigin = false is the naive variant kept for the tests (solve about the ray origin itself).
+// Returns with live all false (and nothing else computed) when no lane meets the bound.
+template <bool MoveOrigin, class V>
+inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+    const V inf = lit<V>(std::numeric_limits<double>::infinity());
+    const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
+    const Vec3<V> d = apply_rows(fr, ray.dir);
+    const V rho = fr.rho;
+    const V pad = lit<V>(1e-6) * (max_abs_component(o) + V(2));
+    // 1. Bounding sphere (radius 1 + rho, padded) and slab |y| <= rho (padded).
+    const V rb = V(1) + rho + pad;
+    const V a = dot(d, d);
+    const V b = dot(o, d);
+    const V tc = b / a;
+    const Vec3<V> l{simd::fma(-tc, d.x, o.x), simd::fma(-tc, d.y, o.y), simd::fma(-tc, d.z, o.z)};
+    const V disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
+    const simd::mask_t<V> in_sphere = disc >= V(0);
+    const V root = simd::sqrt(simd::select(in_sphere, disc, V(0)));
+    const V qs = -(b + simd::copysign(root, b));
+    const V cs = dot(o, o) - rb * rb;
+    const V s0 = cs / qs, s1 = qs / a;
+    const V ys = rho + pad;
+    const simd::mask_t<V> flat = d.y == V(0);
+    const simd::mask_t<V> in_slab = simd::abs(o.y) <= ys;
+    const V ya = (-ys - o.y) / d.y, yb = (ys - o.y) / d.y;
+    const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
+    const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
+    TorusSetup<V> u;
+    u.lo = simd::max(simd::max(simd::min(s0, s1), slab_lo), ray.t_min);
+    u.hi = simd::min(simd::min(simd::max(s0, s1), slab_hi), t_max);
+    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max);  // NaN: false
+    if (simd::none(u.live)) return u;
+    u.lo = simd::select(u.live, u.lo, V(0));
+    u.hi = simd::select(u.live, u.hi, V(0));
+    // 2. Move the origin to the segment entry; unit direction there.
+    u.shift = MoveOrigin ? u.lo : V(0);
+    u.P = {simd::fma(u.shift, d.x, o.x), simd::fma(u.shift, d.y, o.y), simd::fma(u.shift, d.z, o.z)};
+    u.len = simd::select(u.live, simd::sqrt(a), V(1));
+    u.D = d * (V(1) / u.len);
+    u.s_min = (u.lo - u.shift) * u.len;  // 0 when the origin moved
+    u.s_max = (u.hi - u.shift) * u.len;
+    // 3. The quartic.
+    u.rho2 = rho * rho;
+    const V k1 = dot(u.P, u.P) - V(1) - u.rho2;
+    const V k2 = dot(u.P, u.D);
+    u.f = {V(4) * k2, V(2) * (k1 + V(2) * (k2 * k2 + u.D.y * u.D.y)), V(4) * (k1 * k2 + V(2) * u.P.y * u.D.y),
+           k1 * k1 + V(4) * (u.P.y * u.P.y - u.rho2)};
+    return u;
+}
+
+template <QuarticSolver Solver, bool MoveOrigin = true, class V>
+inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+    const TorusSetup<V> u = torus_setup<MoveOrigin>(ray, fr, t_max);
+    if (simd::none(u.live)) return {u.live, t_max};
+    const V inf = lit<V>(std::numeric_limits<double>::infinity());
+    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
+    simd::mask_t<V> found;
+    V s;
+    if constexpr (Solver == QuarticSolver::isolate) {
+        const FirstRoot<V> r = first_root_isolated(u.f, u.s_min, u.s_max, g);
+        found = r.found;
+        s = r.x;
+    } else {
+        const QuarticRoots<V> r = solve_quartic_ferrari(u.f.c3, u.f.c2, u.f.c1, u.f.c0);
+        // Residual band: |g| <= 2 rho * (1e-4 rho + 1e-6), a point within ~1e-4 r (+ 1e-6 R) of the tube.
+        const V tol = V(2) * fr.rho * (lit<V>(1e-4) * fr.rho + lit<V>(1e-6));
+        found = simd::mask_of<V>(false);
+        s = inf;
+        for (int k = 0; k < 4; ++k) {
+            V x = r.x[k];
+            for (int it = 0; it < 2; ++it) {
+                V dg;
+                const V gx = g(x, dg);
+                const V xn = x - gx / dg;
+                x = simd::select(simd::is_finite(xn), xn, x);
+            }
+            V dg;
+            const simd::mask_t<V> ok =
+                r.real[k] && (x >= u.s_min) && (x <= u.s_max) && (simd::abs(g(x, dg)) <= tol);
+            s = simd::select(ok && (x < s), x, s);
+            found = found || ok;
+        }
+    }
+    const V t = u.shift + s / u.len;
+    found = found && u.live && (t >= ray.t_min) && (t <= t_max) && simd::is_finite(t);
+    return {found, t};
+}
+
+// The first span of the solid torus along the segment [t_min, t_max], for CSG: [t_enter, t_exit]
+// with t_enter = the segment start (t_min) when it starts inside the tube and t_exit = the segment's end
+// (bound exit or t_max) when it ends inside. A segment can cross the solid twice; later spans are
+// not reported (a CSG walker asks again from t_exit). Isolating solver only (two roots at once).
+template <class V>
+inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+    const TorusSetup<V> u = torus_setup<true>(ray, fr, ray.t_max);
+    if (simd::none(u.live)) return {u.live, ray.t_min, ray.t_min};
+    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
+    const FirstRoots<V, 2> r = first_roots_isolated<2>(u.f, u.s_min, u.s_max, g);
+    V dg;
+    const simd::mask_t<V> inside_start = !(g(u.s_min, dg) > V(0));
+    const V s_enter = simd::select(inside_start, u.s_min, r.x[0]);
+    const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (!inside_start && r.found[1]);
+    const V s_exit = simd::select(exit_found, simd::select(inside_start, r.x[0], r.x[1]), u.s_max);
+    const V t_enter = simd::select(inside_start, u.lo, u.shift + s_enter / u.len);
+    const V t_exit = u.shift + s_exit / u.len;
+    const simd::mask_t<V> valid = u.live && (inside_start || r.found[0]) && simd::is_finite(t_exit);
+    return {valid, simd::select(valid, t_enter, ray.t_min), simd::select(valid, t_exit, ray.t_min)};
+}
+
+template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
+inline void intersect_torus(const RayPacket<V>& ray, const TorusFrame<V>& fr, const simd::index_t<V>& prim,
+                            std::int32_t kind, HitPacket<V>& hit) noexcept {
+    const TorusHit<V> h = torus_first_hit<Solver>(ray, fr, hit.t);
+    const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
+    record_hit(hit, accept, h.t, V(0), V(0), prim, kind);
+}
+
+template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
+inline simd::mask_t<V> occluded_torus(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+    return torus_first_hit<Solver>(ray, fr, ray.t_max).found;
+}
+
+// Unit world-space normal at world point p: L^T grad g(L (p - center)).
+template <class V>
+inline Vec3<V> torus_normal(const TorusFrame<V>& fr, const Vec3<V>& p) noexcept {
+    const Vec3<V> x = apply_rows(fr, p - fr.center);
+    const V q = simd::sqrt(x.x * x.x + x.z * x.z);
+    const V k = simd::select(q > V(0), (q - V(1)) / q, V(0));
+    const Vec3<V> n{k * x.x, x.y, k * x.z};
+    const Vec3<V> w = fr.l0 * n.x + fr.l1 * n.y + fr.l2 * n.z;
+    return normalize(w);
+}
+
+template <class V>
+inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
+    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
+            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
+            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
+            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
+            column_at<V>(s.rho, i)};
+}
+
+struct TorusKind {
+    using Table = TorusSoA;
+    static constexpr const char* name = "torus";
+    static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = kKnobTorus;
+
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        intersect_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i), simd::index_of<V>(static_cast<std::int32_t>(i)),
+                                      kind, hit);
+    }
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return occluded_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i));
+    }
+    // The first entry/exit span of the solid along the ray segment (CSG).
+    template <class V>
+    static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return torus_first_interval(ray, torus_frame_at<V>(s, i));
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
+        using simd::gather;
+        const TorusFrame<V> fr{{gather<V>(s.center_x.data(), prim), gather<V>(s.center_y.data(), prim),
+                                gather<V>(s.center_z.data(), prim)},
+                               {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
+                               {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
+                               {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
+                               gather<V>(s.rho.data(), prim)};
+        return torus_normal(fr, p);
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
+        Bounds3f b;
+        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
+        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
+        return b;
+    }
+};
+
+// ---- construction (double, scene compile time) -------------------------------------------------
+
+struct TorusPrimitive {
+    Vec3<double> center{0, 0, 0};
+    Affine3 to_unit;  // world-to-unit-frame linear map (translation unused)
+    double rho = 0;
+    Bounds3f bounds;
+};
+
+// A torus of major radius R and minor radius r about the object's y axis, placed by
+// object_to_world. Throws std::invalid_argument on a singular or non-finite transform, or unless
+// 0 < r < R (spindle and horn tori, r >= R, are not supported).
+inline TorusPrimitive make_torus(double major, double minor, const Affine3& object_to_world) {
+    if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
+    if (!(std::isfinite(major) && std::isfinite(minor) && minor > 0 && major > minor))
+        throw std::invalid_argument("torus radii must be finite with 0 < minor < major");
+    TorusPrimitive t;
+    t.center = object_to_world.translation();
+    Affine3 linear = object_to_world;
+    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
+    t.to_unit = then(linear.inverse(), Affine3::scale({1 / major, 1 / major, 1 / major}));
+    t.rho = minor / major;
+    const double e = major + minor;
+    Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    Vec3<double> hi = lo * -1.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3<double> p{(corner & 1) ? e : -e, (corner & 2) ? minor : -minor, (corner & 4) ? e : -e};
+        const Vec3<double> w = linear.point(p);
+        lo = {std::min(lo.x, w.x), std::min(lo.y, w.y), std::min(lo.z, w.z)};
+        hi = {std::max(hi.x, w.x), std::max(hi.y, w.y), std::max(hi.z, w.z)};
+    }
+    const double pad = 1e-6 * e;
+    const auto down = [](double v) { return std::nextafter(static_cast<float>(v), -std::numeric_limits<float>::infinity()); };
+    const auto up = [](double v) { return std::nextafter(static_cast<float>(v), std::numeric_limits<float>::infinity()); };
+    const Vec3<double> c = t.center;
+    t.bounds.extend(Vec3<float>{down(c.x + lo.x - pad), down(c.y + lo.y - pad), down(c.z + lo.z - pad)});
+    t.bounds.extend(Vec3<float>{up(c.x + hi.x + pad), up(c.y + hi.y + pad), up(c.z + hi.z + pad)});
+    return t;
+}
+
+inline void store_torus(TorusSoA& s, std::size_t i, const TorusPrimitive& t, std::int32_t material) noexcept {
+    float l[9];
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) l[3 * r + c] = static_cast<float>(t.to_unit.m[r][c]);
+    s.set(i, Vec3<float>{float(t.center.x), float(t.center.y), float(t.center.z)}, l, float(t.rho), t.bounds.lo,
+          t.bounds.hi, material);
+}
+
+}  // namespace lanecast

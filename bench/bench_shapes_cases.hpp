@@ -1,0 +1,103 @@
+// bench/bench_shapes_cases.hpp — the bench_shapes cases, written once and included by two
+// translation units with a different kernel namespace K (`namespace K = lanecast;` for the current
+// kernels, `namespace K = lanecast::baseline;` for the frozen pre-optimisation copies in
+// bench/baseline/), so before/after are two entries of one binary measured in one run.
+// No include guard on purpose: each including TU defines its own K first.
+#include "bench/bench_shapes_common.hpp"
+
+#include <string>
+
+namespace {
+
+using lanecast::Affine3;
+using lanecast::HitPacket;
+using lanecast::RayPacket;
+using lanecast::RaySoA;
+using lanecast::Vec3;
+using lanecast::bench_shapes::kCopies;
+using lanecast::bench_shapes::RaySet;
+using lanecast::bench_shapes::run_rays;
+using lanecast::bench_shapes::shape_rays;
+namespace simd = lanecast::simd;
+
+// Ellipsoid (a closed quadric, as POV-Ray's quadric_ellipsoid micro-benchmark).
+template <class V, RaySet S>
+void shapes_ellipsoid(benchmark::State& state) {
+    lanecast::ClosedQuadricSoA table;
+    table.resize(kCopies);
+    for (std::size_t k = 0; k < kCopies; ++k)
+        K::store_closed_quadric(
+            table, k, K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity()), 0);
+    const RaySoA rays = shape_rays(S, {0, 0, -5}, {-1.001f, -0.801f, -0.901f}, {1.001f, 0.801f, 0.901f}, 1);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::ClosedQuadricKind::intersect(table, k, 4, ray, hit);
+    });
+}
+
+// A clipped quadric: a cylinder cut to a box (the clip test on both roots).
+template <class V, RaySet S>
+void shapes_clipped(benchmark::State& state) {
+    lanecast::ClippedQuadricSoA table;
+    table.resize(kCopies);
+    const K::QuadricPrimitive q = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
+                                                  Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, q, 0);
+    const RaySoA rays = shape_rays(S, {0, 0, -5}, q.bounds.lo, q.bounds.hi, 4);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::ClippedQuadricKind::intersect(table, k, 5, ray, hit);
+    });
+}
+
+// An unclipped general quadric (a rotated hyperboloid of one sheet: all ten coefficients live).
+// Unbounded: tested against every ray, so the window is a fixed 3 x 3 square around it.
+template <class V, RaySet S>
+void shapes_general(benchmark::State& state) {
+    lanecast::QuadricSoA table;
+    table.resize(kCopies);
+    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
+    for (std::size_t k = 0; k < kCopies; ++k)
+        K::store_quadric(table, k, K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m), 0);
+    const RaySoA rays = shape_rays(S, {0, 0, -5}, {-1.5f, -1.5f, 0}, {1.5f, 1.5f, 0}, 2);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::QuadricKind::intersect(table, k, 3, ray, hit);
+    });
+}
+
+// Torus R = 1, r = 0.25 seen from above at an angle, rays aimed into its bounding box.
+template <class V, RaySet S, K::QuarticSolver Solver>
+void shapes_torus(benchmark::State& state) {
+    lanecast::TorusSoA table;
+    table.resize(kCopies);
+    const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::identity());
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, t, 0);
+    const RaySoA rays = shape_rays(S, {0, 3, -4}, t.bounds.lo, t.bounds.hi, 3);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::intersect_torus<Solver>(ray, K::torus_frame_at<V>(table, k),
+                                            simd::index_of<V>(static_cast<std::int32_t>(k)), 5, hit);
+    });
+}
+
+template <RaySet S>
+void register_set(const std::string& tag, const std::string& set) {
+    const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
+        benchmark::RegisterBenchmark((name + "/" + set + "/" + tag).c_str(), fn);
+    };
+    reg("ellipsoid/float", shapes_ellipsoid<float, S>);
+    reg("ellipsoid/floatv", shapes_ellipsoid<simd::floatv, S>);
+    reg("general/float", shapes_general<float, S>);
+    reg("general/floatv", shapes_general<simd::floatv, S>);
+    reg("clipped/float", shapes_clipped<float, S>);
+    reg("clipped/floatv", shapes_clipped<simd::floatv, S>);
+    reg("torus_isolate/float", shapes_torus<float, S, K::QuarticSolver::isolate>);
+    reg("torus_isolate/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate>);
+    reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari>);
+    reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari>);
+}
+
+int register_shapes(const std::string& tag) {
+    register_set<RaySet::scattered>(tag, "scattered");
+    register_set<RaySet::image>(tag, "image");
+    return 0;
+}
+
+}  // namespace
