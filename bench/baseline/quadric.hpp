@@ -1,3 +1,7 @@
+// bench/baseline/quadric.hpp — FROZEN copy of src/geometry/quadric.hpp at commit b7b9c3a in namespace
+// lanecast::baseline, only for bench_shapes' side-by-side "before" entries; never used by the
+// library. The original header comment follows.
+//
 // src/geometry/quadric.hpp — ray/general-quadric intersection, written once over the lane type V,
 // and the compile-time construction of quadrics (named surfaces, transforms, clip boxes).
 //

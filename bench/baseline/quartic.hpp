@@ -1,3 +1,7 @@
+// bench/baseline/quartic.hpp — FROZEN copy of src/geometry/quartic.hpp at commit b7b9c3a in namespace
+// lanecast::baseline, only for bench_shapes' side-by-side "before" entries; never used by the
+// library. The original header comment follows.
+//
 // src/geometry/quartic.hpp — quartic root solvers over the lane type V (float, double, floatv).
 //
 // Two solvers for a monic quartic x^4 + c3 x^3 + c2 x^2 + c1 x + c0, both branch-free (every lane

@@ -1,3 +1,7 @@
+// bench/baseline/torus.hpp — FROZEN copy of src/geometry/torus.hpp at commit b7b9c3a in namespace
+// lanecast::baseline, only for bench_shapes' side-by-side "before" entries; never used by the
+// library. The original header comment follows.
+//
 // src/geometry/torus.hpp — ray/torus intersection over the lane type V, and torus construction.
 //
 // Each torus lives in its own unit frame (TorusSoA): x = L (w - center), where the torus is
