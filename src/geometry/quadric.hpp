@@ -13,6 +13,9 @@
 //   cancels catastrophically (NUMERICS.md §4.1, test T-Q1); a == 0 exactly takes the linear path
 //   (q / a is dropped), and a double root (disc == 0) returns the same t twice.
 //   No branches: every case is a mask. NaN or Inf never becomes a hit (roots must be finite).
+//   Cost: a, b and c are nested Horner forms in fma (one rounding per coefficient, about half
+//   the operations of multiply-then-add); the intersect/occluded kernels test each root against
+//   t_min (and the clip box) on its own and keep the smaller accepted one, without ordering them.
 //
 // Normal: grad Q at the hit point, normalised (outward: Q grows outside).
 // Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
@@ -67,15 +70,18 @@ inline V quadric_difference_of_products(const V& a, const V& b, const V& c, cons
 
 template <class V>
 inline Vec3<V> quadric_gradient(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
-    return {V(2.0f) * q.xx * p.x + q.xy * p.y + q.xz * p.z + q.x,
-            V(2.0f) * q.yy * p.y + q.xy * p.x + q.yz * p.z + q.y,
-            V(2.0f) * q.zz * p.z + q.xz * p.x + q.yz * p.y + q.z};
+    return {simd::fma(V(2.0f) * q.xx, p.x, simd::fma(q.xy, p.y, simd::fma(q.xz, p.z, q.x))),
+            simd::fma(V(2.0f) * q.yy, p.y, simd::fma(q.xy, p.x, simd::fma(q.yz, p.z, q.y))),
+            simd::fma(V(2.0f) * q.zz, p.z, simd::fma(q.xz, p.x, simd::fma(q.yz, p.y, q.z)))};
 }
 
+// Q(p) by nested Horner in fma (one rounding per coefficient).
 template <class V>
 inline V quadric_value(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
-    return p.x * (q.xx * p.x + q.xy * p.y + q.xz * p.z + q.x) + p.y * (q.yy * p.y + q.yz * p.z + q.y) +
-           p.z * (q.zz * p.z + q.z) + q.k;
+    const V hx = simd::fma(q.xx, p.x, simd::fma(q.xy, p.y, simd::fma(q.xz, p.z, q.x)));
+    const V hy = simd::fma(q.yy, p.y, simd::fma(q.yz, p.z, q.y));
+    const V hz = simd::fma(q.zz, p.z, q.z);
+    return simd::fma(p.x, hx, simd::fma(p.y, hy, simd::fma(p.z, hz, q.k)));
 }
 
 // The ray's quadratic a t^2 + 2 b t + c (b is the half coefficient), f = o - center.
@@ -85,8 +91,11 @@ struct RayQuadratic {
 };
 template <class V>
 inline RayQuadratic<V> quadric_ray_quadratic(const QuadricCoeffs<V>& q, const Vec3<V>& f, const Vec3<V>& d) noexcept {
-    const V a = d.x * (q.xx * d.x + q.xy * d.y + q.xz * d.z) + d.y * (q.yy * d.y + q.yz * d.z) + q.zz * d.z * d.z;
-    const V b = V(0.5f) * dot(quadric_gradient(q, f), d);
+    const V ax = simd::fma(q.xx, d.x, simd::fma(q.xy, d.y, q.xz * d.z));
+    const V ay = simd::fma(q.yy, d.y, q.yz * d.z);
+    const V a = simd::fma(d.x, ax, simd::fma(d.y, ay, q.zz * d.z * d.z));
+    const Vec3<V> g = quadric_gradient(q, f);
+    const V b = V(0.5f) * simd::fma(g.x, d.x, simd::fma(g.y, d.y, g.z * d.z));
     return {a, b, quadric_value(q, f)};
 }
 
@@ -99,27 +108,32 @@ struct QuadraticRoots {
     V t_near, t_far;
 };
 
+// The two roots of a quadratic, unordered. Lane invariant: okN implies tN finite (and a real
+// discriminant); where only one root exists (a == 0) ok1 is false.
 template <class V>
-inline QuadraticRoots<V> solve_quadratic_stable(const RayQuadratic<V>& e) noexcept {
-    const V inf = V(std::numeric_limits<float>::infinity());
+struct RootCandidates {
+    simd::mask_t<V> ok0, ok1;
+    V t0, t1;
+};
+
+// Stable form: t0 = c / q, t1 = q / a. Where a == 0 exactly, q / a is +-Inf or NaN, so ok1 is false
+// and only the linear root c / q -> -c / (2 b) remains (no separate test needed).
+template <class V>
+inline RootCandidates<V> quadratic_candidates_stable(const RayQuadratic<V>& e) noexcept {
     const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
     const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
     const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
     const V q = -(e.b + simd::copysign(root, e.b));
-    const V t_c = e.c / q;  // -> -c / (2 b) as a -> 0
-    const V t_q = simd::select(e.a == V(0.0f), inf, q / e.a);  // a == 0: linear, one root
-    const simd::mask_t<V> ok_c = real && simd::is_finite(t_c);
-    const simd::mask_t<V> ok_q = real && simd::is_finite(t_q);
-    const V tc = simd::select(ok_c, t_c, inf);
-    const V tq = simd::select(ok_q, t_q, inf);
-    return {ok_c || ok_q, ok_c && ok_q, simd::min(tc, tq), simd::max(tc, tq)};
+    const V t_c = e.c / q;
+    const V t_q = q / e.a;
+    return {real && simd::is_finite(t_c), real && simd::is_finite(t_q), t_c, t_q};
 }
 
 // The textbook form (the accuracy knob quadric=textbook, NUMERICS.md T-Q1's failing reference):
 // disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a, and the linear root -c / (2 b) where a == 0
 // (POV-Ray quadric.cpp's structure). Cancels catastrophically for the near root as a -> 0.
 template <class V>
-inline QuadraticRoots<V> solve_quadratic_textbook(const RayQuadratic<V>& e) noexcept {
+inline RootCandidates<V> quadratic_candidates_textbook(const RayQuadratic<V>& e) noexcept {
     const V inf = V(std::numeric_limits<float>::infinity());
     const V disc = e.b * e.b - e.a * e.c;
     const simd::mask_t<V> real = disc >= V(0.0f);
@@ -128,19 +142,36 @@ inline QuadraticRoots<V> solve_quadratic_textbook(const RayQuadratic<V>& e) noex
     const V t_lin = -e.c / (V(2.0f) * e.b);
     const V t0 = simd::select(linear, t_lin, (-e.b - root) / e.a);
     const V t1 = simd::select(linear, inf, (-e.b + root) / e.a);
-    const simd::mask_t<V> ok0 = real && simd::is_finite(t0);
-    const simd::mask_t<V> ok1 = real && simd::is_finite(t1);
-    const V a0 = simd::select(ok0, t0, inf), a1 = simd::select(ok1, t1, inf);
-    return {ok0 || ok1, ok0 && ok1, simd::min(a0, a1), simd::max(a0, a1)};
+    return {real && simd::is_finite(t0), real && simd::is_finite(t1), t0, t1};
 }
 
 template <QuadricMethod M, class V>
-inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
+inline RootCandidates<V> quadratic_candidates(const RayQuadratic<V>& e) noexcept {
     if constexpr (M == QuadricMethod::textbook) {
-        return solve_quadratic_textbook(e);
+        return quadratic_candidates_textbook(e);
     } else {
-        return solve_quadratic_stable(e);
+        return quadratic_candidates_stable(e);
     }
+}
+
+template <class V>
+inline QuadraticRoots<V> order_roots(const RootCandidates<V>& r) noexcept {
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const V a0 = simd::select(r.ok0, r.t0, inf), a1 = simd::select(r.ok1, r.t1, inf);
+    return {r.ok0 || r.ok1, r.ok0 && r.ok1, simd::min(a0, a1), simd::max(a0, a1)};
+}
+
+template <class V>
+inline QuadraticRoots<V> solve_quadratic_stable(const RayQuadratic<V>& e) noexcept {
+    return order_roots(quadratic_candidates_stable(e));
+}
+template <class V>
+inline QuadraticRoots<V> solve_quadratic_textbook(const RayQuadratic<V>& e) noexcept {
+    return order_roots(quadratic_candidates_textbook(e));
+}
+template <QuadricMethod M, class V>
+inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
+    return order_roots(quadratic_candidates<M>(e));
 }
 
 template <class V>
@@ -189,9 +220,32 @@ inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcep
              column_at<V>(s.clip_2y, i), column_at<V>(s.clip_2z, i), column_at<V>(s.clip_2w, i)}};
 }
 
-// The candidate surface distances of one quadric for a packet: roots, each already tested
-// against t_min and (when Clipped) the clip box. Lane invariant: near_ok / far_ok as in
-// QuadraticRoots, narrowed.
+// The first surface distance of one quadric at or after t_min (and, when Clipped, inside the clip
+// box): each root is tested on its own, then the smaller accepted one is kept (the same answer as
+// ordering the roots first, with fewer operations). Lane invariant: found implies t finite.
+template <class V>
+struct QuadricFirst {
+    simd::mask_t<V> found;
+    V t;
+};
+template <bool Clipped, class V, class P = DefaultAccuracy>
+inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
+                                          const ClipBox<V>* clip) noexcept {
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const Vec3<V> f = ray.org - center;
+    const RootCandidates<V> r = quadratic_candidates<P::quadric>(quadric_ray_quadratic(q, f, ray.dir));
+    simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min);
+    simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min);
+    if constexpr (Clipped) {
+        const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
+        ok0 = ok0 && clip_contains(c, r.t0);
+        ok1 = ok1 && clip_contains(c, r.t1);
+    }
+    return {ok0 || ok1, simd::min(simd::select(ok0, r.t0, inf), simd::select(ok1, r.t1, inf))};
+}
+
+// Both candidate distances, ordered, each narrowed to t >= t_min (and the clip box): near_ok / far_ok
+// say which of t_near / t_far is usable (the kernel-level accuracy report reads these).
 template <bool Clipped, class V, class P = DefaultAccuracy>
 inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                             const ClipBox<V>* clip) noexcept {
@@ -212,17 +266,16 @@ template <bool Clipped, class V, class P = DefaultAccuracy>
 inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                               const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,
                               HitPacket<V>& hit) noexcept {
-    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
-    const V t = simd::select(r.near_ok, r.t_near, r.t_far);
-    const simd::mask_t<V> accept = (r.near_ok || r.far_ok) && closer_than(hit, t, prim, kind);
-    record_hit(hit, accept, t, V(0.0f), V(0.0f), prim, kind);
+    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P>(ray, center, q, clip);
+    const simd::mask_t<V> accept = r.found && closer_than(hit, r.t, prim, kind);
+    record_hit(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
 }
 
 template <bool Clipped, class V, class P = DefaultAccuracy>
 inline simd::mask_t<V> occluded_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                         const ClipBox<V>* clip) noexcept {
-    const QuadraticRoots<V> r = quadric_candidates<Clipped, V, P>(ray, center, q, clip);
-    return (r.near_ok && (r.t_near <= ray.t_max)) || (r.far_ok && (r.t_far <= ray.t_max));
+    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P>(ray, center, q, clip);
+    return r.found && (r.t <= ray.t_max);
 }
 
 // The solid {Q <= 0} along the whole line, for CSG, where it is one bounded interval: that is when
