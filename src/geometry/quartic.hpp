@@ -136,13 +136,18 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     return out;
 }
 
-// Monic quartic and its derivatives by Horner.
+// Monic quartic and its derivatives by Horner in fma (one rounding per step, and half the latency
+// of multiply-then-add: the Newton chains below are latency-bound).
 template <class V>
 struct Quartic {
     V c3, c2, c1, c0;
-    V value(const V& x) const noexcept { return (((x + c3) * x + c2) * x + c1) * x + c0; }
-    V d1(const V& x) const noexcept { return ((V(4) * x + V(3) * c3) * x + V(2) * c2) * x + c1; }
-    V d2(const V& x) const noexcept { return (lit<V>(12) * x + lit<V>(6) * c3) * x + V(2) * c2; }
+    V value(const V& x) const noexcept {
+        return simd::fma(simd::fma(simd::fma(x + c3, x, c2), x, c1), x, c0);
+    }
+    V d1(const V& x) const noexcept {
+        return simd::fma(simd::fma(simd::fma(V(4), x, V(3) * c3), x, V(2) * c2), x, c1);
+    }
+    V d2(const V& x) const noexcept { return simd::fma(simd::fma(lit<V>(12), x, lit<V>(6) * c3), x, V(2) * c2); }
 };
 
 // Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant

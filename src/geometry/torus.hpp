@@ -67,11 +67,11 @@ inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
 template <class V>
 inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, V& dg) noexcept {
     const Vec3<V> x{simd::fma(s, D.x, P.x), simd::fma(s, D.y, P.y), simd::fma(s, D.z, P.z)};
-    const V q = simd::sqrt(x.x * x.x + x.z * x.z);
+    const V q = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
     const V qm = q - V(1);
-    const V radial = x.x * D.x + x.z * D.z;
-    dg = V(2) * (simd::select(q > V(0), qm * radial / q, V(0)) + x.y * D.y);
-    return qm * qm + x.y * x.y - rho2;
+    const V radial = simd::fma(x.x, D.x, x.z * D.z);
+    dg = V(2) * simd::fma(x.y, D.y, simd::select(q > V(0), qm * radial / q, V(0)));
+    return simd::fma(qm, qm, simd::fma(x.y, x.y, -rho2));
 }
 
 // The first surface distance t in [t_min, t_max] (found lanes), for any accepted ray range.
