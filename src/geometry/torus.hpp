@@ -86,7 +86,7 @@ struct TorusHit {
 template <class V>
 struct TorusSetup {
     simd::mask_t<V> live;
-    V lo, hi, shift, len, s_min, s_max, rho2;
+    V lo, hi, shift, len, s_min, s_max, s_end, rho2;
     Vec3<V> P, D;
     Quartic<V> f;
 };
@@ -120,11 +120,13 @@ inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& f
     const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
     TorusSetup<V> u;
     u.lo = simd::max(simd::max(simd::min(s0, s1), slab_lo), ray.t_min);
-    u.hi = simd::min(simd::min(simd::max(s0, s1), slab_hi), t_max);
+    const V exit = simd::min(simd::max(s0, s1), slab_hi);  // the bound's exit, whatever t_max is
+    u.hi = simd::min(exit, t_max);
     u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max);  // NaN: false
     if (simd::none(u.live)) return u;
     u.lo = simd::select(u.live, u.lo, V(0));
     u.hi = simd::select(u.live, u.hi, V(0));
+    const V end = simd::select(u.live, exit, V(0));
     // 2. Move the origin to the segment entry; unit direction there.
     u.shift = MoveOrigin ? u.lo : V(0);
     u.P = {simd::fma(u.shift, d.x, o.x), simd::fma(u.shift, d.y, o.y), simd::fma(u.shift, d.z, o.z)};
@@ -132,6 +134,7 @@ inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& f
     u.D = d * (V(1) / u.len);
     u.s_min = (u.lo - u.shift) * u.len;  // 0 when the origin moved
     u.s_max = (u.hi - u.shift) * u.len;
+    u.s_end = (end - u.shift) * u.len;  // >= s_max
     // 3. The quartic.
     u.rho2 = rho * rho;
     const V k1 = dot(u.P, u.P) - V(1) - u.rho2;
@@ -143,6 +146,10 @@ inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& f
 
 template <QuarticSolver Solver, bool MoveOrigin = true, class V>
 inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+    // The roots are searched on the whole bounded segment [s_min, s_end], not cut at t_max, and
+    // t_max is applied to the result: the same first root, but the solver's long dependency chain
+    // no longer waits for the previous primitive's hit.t (closest-hit loops overlap consecutive
+    // primitives). t_max still gates the early-out (a branch, not a data dependency).
     const TorusSetup<V> u = torus_setup<MoveOrigin>(ray, fr, t_max);
     if (simd::none(u.live)) return {u.live, t_max};
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
@@ -150,7 +157,7 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
     simd::mask_t<V> found;
     V s;
     if constexpr (Solver == QuarticSolver::isolate) {
-        const FirstRoot<V> r = first_root_isolated(u.f, u.s_min, u.s_max, g);
+        const FirstRoot<V> r = first_root_isolated(u.f, u.s_min, u.s_end, g);
         found = r.found;
         s = r.x;
     } else {
@@ -169,7 +176,7 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
             }
             V dg;
             const simd::mask_t<V> ok =
-                r.real[k] && (x >= u.s_min) && (x <= u.s_max) && (simd::abs(g(x, dg)) <= tol);
+                r.real[k] && (x >= u.s_min) && (x <= u.s_end) && (simd::abs(g(x, dg)) <= tol);
             s = simd::select(ok && (x < s), x, s);
             found = found || ok;
         }
