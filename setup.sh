@@ -20,6 +20,7 @@ packages=(
   libbenchmark-dev                 # bench/
   libembree-dev                    # bench/: the comparison peer (optional for the build)
   gnuplot-nox                      # the accuracy report's plot
+  python3                          # bench/effect_costs.sh writes scene variants
 )
 missing=()
 for p in "${packages[@]}"; do
