@@ -108,8 +108,9 @@ void fill_common(lc::RunStats& s, const lc::CompiledScene& scene, const CommonOp
     s.threads = threads;
     s.width = scene.width;
     s.height = scene.height;
-    s.samples_per_pixel = 1;
+    s.samples_per_pixel = scene.samples_per_pixel;
     s.effects = scene.effects.names();
+    s.accuracy = lc::accuracy_mode_name(scene.accuracy);
     s.accel = lc::accel_stats(scene);
 }
 

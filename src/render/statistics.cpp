@@ -23,6 +23,7 @@ std::string stats_to_json(const RunStats& s) {
     root["scene"] = s.scene;
     root["backend"] = s.backend;
     root["isa"] = s.isa;
+    root["accuracy"] = s.accuracy;
     root["threads"] = s.threads;
     root["width"] = s.width;
     root["height"] = s.height;
@@ -87,6 +88,7 @@ std::string stats_to_text(const RunStats& s) {
     std::snprintf(line, sizeof line, "  image      %d x %d, %d spp, backend %s (%s), %d thread%s\n", s.width, s.height,
                   s.samples_per_pixel, s.backend.c_str(), s.isa.c_str(), s.threads, s.threads == 1 ? "" : "s");
     o << line;
+    o << "  accuracy   " << s.accuracy << "\n";
     o << "  effects   ";
     for (const auto& e : s.effects) o << " " << e;
     if (s.effects.empty()) o << " (none)";

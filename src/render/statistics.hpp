@@ -41,6 +41,7 @@ struct RunStats {
     std::string scene;
     std::string backend;           // "simd" or "scalar"
     std::string isa;               // the SIMD architecture name
+    std::string accuracy = "default";  // the accuracy mode and knob overrides in force
     int threads = 1;
     int width = 0, height = 0;
     int samples_per_pixel = 1;
