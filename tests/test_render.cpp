@@ -5,6 +5,7 @@
 #include "src/accel/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
+#include "tests/render_fixture.hpp"
 
 #include <doctest/doctest.h>
 
@@ -13,6 +14,7 @@
 #include <string>
 
 using namespace lanecast;
+using testing::same_bits;
 
 namespace {
 
@@ -25,19 +27,6 @@ CompiledScene load_compiled(const std::string& relative, int width = 0, int heig
     return s;
 }
 
-Framebuffer render(const CompiledScene& s, Backend backend, int threads) {
-    Framebuffer fb;
-    RenderOptions o;
-    o.backend = backend;
-    o.threads = threads;
-    render_image(s, o, fb);
-    return fb;
-}
-
-bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
 std::size_t count_different(const std::vector<float>& a, const std::vector<float>& b) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
@@ -48,8 +37,8 @@ std::size_t count_different(const std::vector<float>& a, const std::vector<float
 
 TEST_CASE("render_image: the showcase is bit-identical with the scalar and the SIMD backend") {
     const CompiledScene s = load_compiled("scenes/showcase.json");
-    const Framebuffer simd_fb = render(s, Backend::simd, 2);
-    const Framebuffer scalar_fb = render(s, Backend::scalar, 2);
+    const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
+    const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 2);
     INFO("differing channel values: ", count_different(simd_fb.rgb, scalar_fb.rgb));
     CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
     CHECK(same_bits(simd_fb.depth, scalar_fb.depth));
@@ -58,23 +47,23 @@ TEST_CASE("render_image: the showcase is bit-identical with the scalar and the S
 
 TEST_CASE("render_image: the showcase is bit-identical at 1 and 2 threads") {
     const CompiledScene s = load_compiled("scenes/showcase.json");
-    const Framebuffer one = render(s, Backend::simd, 1);
-    const Framebuffer two = render(s, Backend::simd, 2);
+    const Framebuffer one = testing::render_frame(s, Backend::simd, 1);
+    const Framebuffer two = testing::render_frame(s, Backend::simd, 2);
     CHECK(same_bits(one.rgb, two.rgb));
     CHECK(same_bits(one.depth, two.depth));
 }
 
 TEST_CASE("render_image: odd image sizes (partial tiles and packets) match between backends") {
     const CompiledScene s = load_compiled("scenes/showcase.json", 61, 37);
-    const Framebuffer simd_fb = render(s, Backend::simd, 2);
-    const Framebuffer scalar_fb = render(s, Backend::scalar, 1);
+    const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
+    const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 1);
     CHECK(simd_fb.width == 61);
     CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
 }
 
 TEST_CASE("render_image: every pixel of the showcase is finite and non-negative, and shading is not flat") {
     const CompiledScene s = load_compiled("scenes/showcase.json", 240, 135);
-    const Framebuffer fb = render(s, Backend::simd, 2);
+    const Framebuffer fb = testing::render_frame(s, Backend::simd, 2);
     float lo = 1e30f, hi = -1e30f;
     for (float v : fb.rgb) {
         REQUIRE(std::isfinite(v));

@@ -12,6 +12,7 @@
 #include "src/render/render_image.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
+#include "tests/render_fixture.hpp"
 
 #include <doctest/doctest.h>
 
@@ -24,6 +25,7 @@
 #include <vector>
 
 using namespace lanecast;
+using testing::same_image_bits;
 
 namespace {
 
@@ -47,21 +49,6 @@ CompiledScene load_small(const std::string& path, const std::string& accuracy = 
     return s;
 }
 
-Framebuffer render(const CompiledScene& s, Backend backend, int threads) {
-    Framebuffer fb;
-    RenderOptions o;
-    o.backend = backend;
-    o.threads = threads;
-    render_image(s, o, fb);
-    return fb;
-}
-
-bool same_bits(const Framebuffer& a, const Framebuffer& b) {
-    return a.rgb.size() == b.rgb.size() && std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0 &&
-           a.depth.size() == b.depth.size() &&
-           std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0 && a.hit == b.hit;
-}
-
 }  // namespace
 
 TEST_CASE("render_image: every scene under scenes/ is bit-identical scalar vs SIMD and at 1 vs 2 threads (default mode)") {
@@ -70,11 +57,11 @@ TEST_CASE("render_image: every scene under scenes/ is bit-identical scalar vs SI
     for (const std::string& path : scenes) {
         INFO("scene ", path);
         const CompiledScene s = load_small(path, "default");
-        const Framebuffer simd1 = render(s, Backend::simd, 1);
-        const Framebuffer simd2 = render(s, Backend::simd, 2);
-        const Framebuffer scalar1 = render(s, Backend::scalar, 1);
-        CHECK(same_bits(simd1, scalar1));
-        CHECK(same_bits(simd1, simd2));
+        const Framebuffer simd1 = testing::render_frame(s, Backend::simd, 1);
+        const Framebuffer simd2 = testing::render_frame(s, Backend::simd, 2);
+        const Framebuffer scalar1 = testing::render_frame(s, Backend::scalar, 1);
+        CHECK(same_image_bits(simd1, scalar1));
+        CHECK(same_image_bits(simd1, simd2));
     }
 }
 
@@ -90,14 +77,14 @@ TEST_CASE("render_image: non-default modes without estimates are bit-identical s
         for (const char* mode : {"default,division=reciprocal", "robust", "default,triangle=moller_trumbore"}) {
             INFO("scene ", std::string(scene), ", mode ", std::string(mode));
             const CompiledScene s = load_small(std::string(LANECAST_SOURCE_DIR) + scene, mode);
-            CHECK(same_bits(render(s, Backend::simd, 1), render(s, Backend::scalar, 1)));
+            CHECK(same_image_bits(testing::render_frame(s, Backend::simd, 1), testing::render_frame(s, Backend::scalar, 1)));
         }
     }
 }
 
 TEST_CASE("render_image: estimate modes stay within tolerance of the default, scalar vs SIMD") {
     const std::string path = std::string(LANECAST_SOURCE_DIR) + "/scenes/showcase.json";
-    const Framebuffer reference = render(load_small(path, "default"), Backend::simd, 1);
+    const Framebuffer reference = testing::render_frame(load_small(path, "default"), Backend::simd, 1);
     // estimate + Newton: ~full float precision, tight tolerance. The raw estimate moves hit points
     // off the surface by ~4e-4 t, more than the shadow offset: some shadow rays re-hit their own
     // surface in SIMD (acne) and not in scalar, hence the loose bound for those modes (the report,
@@ -106,10 +93,10 @@ TEST_CASE("render_image: estimate modes stay within tolerance of the default, sc
         {"default,division=newton", 2e-3}, {"default,division=estimate", 0.15}, {"fast", 0.15}};
     for (const auto& [mode, tolerance] : modes) {
         const CompiledScene s = load_small(path, mode);
-        const Framebuffer simd = render(s, Backend::simd, 1);
-        const Framebuffer scalar = render(s, Backend::scalar, 1);
+        const Framebuffer simd = testing::render_frame(s, Backend::simd, 1);
+        const Framebuffer scalar = testing::render_frame(s, Backend::scalar, 1);
         // Determinism of the mode itself: threads never change an image.
-        CHECK(same_bits(simd, render(s, Backend::simd, 2)));
+        CHECK(same_image_bits(simd, testing::render_frame(s, Backend::simd, 2)));
         double se = 0;
         std::size_t hit_diff = 0;
         for (std::size_t i = 0; i < simd.rgb.size(); ++i) se += std::pow(double(simd.rgb[i]) - scalar.rgb[i], 2);

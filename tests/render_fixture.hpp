@@ -1,0 +1,29 @@
+// tests/render_fixture.hpp — rendering whole frames in tests and comparing them bit for bit.
+#pragma once
+
+#include "src/render/render_image.hpp"
+
+#include <cstring>
+#include <vector>
+
+namespace lanecast::testing {
+
+inline Framebuffer render_frame(const CompiledScene& s, Backend backend, int threads) {
+    Framebuffer fb;
+    RenderOptions o;
+    o.backend = backend;
+    o.threads = threads;
+    render_image(s, o, fb);
+    return fb;
+}
+
+inline bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// Colour, primary depth and hit flags all identical to the bit.
+inline bool same_image_bits(const Framebuffer& a, const Framebuffer& b) {
+    return same_bits(a.rgb, b.rgb) && same_bits(a.depth, b.depth) && a.hit == b.hit;
+}
+
+}  // namespace lanecast::testing
