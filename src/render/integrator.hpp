@@ -492,18 +492,27 @@ private:
 };
 
 // Camera rays of the pixels of a rectangle (centres, exactly camera.hpp's rays), slot = index.
-inline void centre_stream(const CameraBasis& cam, const CompiledScene& scene, int x0, int y0, int width, int height,
+// Keys and unit weights only with Extras (nothing else reads them).
+template <bool Extras>
+void centre_stream(const CameraBasis& cam, const CompiledScene& scene, int x0, int y0, int width, int height,
                    RayStream& st) {
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    reset_stream(st, n);
     generate_primary_rays(cam, x0, y0, width, height, st.rays);
-    for (std::size_t k = 0; k < n; ++k) {
-        const int x = x0 + static_cast<int>(k % static_cast<std::size_t>(width));
-        const int y = y0 + static_cast<int>(k / static_cast<std::size_t>(width));
-        st.slot[k] = static_cast<std::int32_t>(k);
-        st.key[k] = hash2(static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
-                              static_cast<std::uint32_t>(x),
-                          0xffffffffu);
+    const std::size_t p = st.rays.padded();
+    st.slot.resize(p);
+    for (std::size_t k = 0; k < n; ++k) st.slot[k] = static_cast<std::int32_t>(k);
+    if constexpr (Extras) {
+        st.key.assign(p, 0);
+        st.weight_r.assign(p, 1.0f);
+        st.weight_g.assign(p, 1.0f);
+        st.weight_b.assign(p, 1.0f);
+        for (std::size_t k = 0; k < n; ++k) {
+            const int x = x0 + static_cast<int>(k % static_cast<std::size_t>(width));
+            const int y = y0 + static_cast<int>(k / static_cast<std::size_t>(width));
+            st.key[k] = hash2(static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
+                                  static_cast<std::uint32_t>(x),
+                              0xffffffffu);
+        }
     }
 }
 
@@ -559,7 +568,7 @@ void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer
 
     constexpr bool kWithExtras = (F & kExtras) != 0;
     if (!(kWithExtras && effect_built(Effect::supersampling) && scene.effects.has(Effect::supersampling))) {
-        centre_stream(cam, scene, tile.x0, tile.y0, tile.width, tile.height, s.streams[0]);
+        centre_stream<kWithExtras>(cam, scene, tile.x0, tile.y0, tile.width, tile.height, s.streams[0]);
         counts.primary += npix;
         integrator.shade_all(npix);
         for (std::size_t k = 0; k < npix; ++k) {
@@ -606,7 +615,7 @@ void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer
     const int bx1 = std::min(tile.x0 + tile.width + 1, scene.width), by1 = std::min(tile.y0 + tile.height + 1, scene.height);
     const int bw = bx1 - bx0, bh = by1 - by0;
     const std::size_t nb = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
-    centre_stream(cam, scene, bx0, by0, bw, bh, s.streams[0]);
+    centre_stream<kWithExtras>(cam, scene, bx0, by0, bw, bh, s.streams[0]);
     counts.primary += nb;
     const auto border_index = [&](int x, int y) {
         return static_cast<std::size_t>(y - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x - bx0);
