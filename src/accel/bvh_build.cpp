@@ -26,7 +26,8 @@ namespace {
 constexpr int kMaxBins = 32;
 constexpr std::size_t kParallelBinning = 1u << 15;   // ranges this large bin in parallel
 constexpr std::size_t kParallelSubtrees = 1u << 12;  // ranges this large build children in parallel
-constexpr std::size_t kSampleTarget = 1u << 14;   // ranges above 2x this bin a sample of this size
+// Ranges above 2x this bin a sample of this size (the partition still sees every primitive).
+constexpr std::size_t kSampleTarget = 1u << 10;
 constexpr int kMaxDepth = 100;                       // deeper ranges split at the object median
 // Relative widening of primitive boxes: far above the few-ulp error of a kernel's hit point.
 constexpr float kBoxPad = 0x1p-20f;
@@ -276,6 +277,18 @@ private:
     int leaf_size_;
 };
 
+// Inner nodes and leaves of the tree under n (n included): the flat arrays' exact sizes.
+void count_nodes(const Builder::Node& n, std::size_t& nodes, std::size_t& leaves) noexcept {
+    ++nodes;
+    for (int j = 0; j < n.count; ++j) {
+        if (n.child[j]) {
+            count_nodes(*n.child[j], nodes, leaves);
+        } else {
+            ++leaves;
+        }
+    }
+}
+
 struct Flattener {
     Bvh& bvh;
     const std::vector<PrimRef>& refs;
@@ -325,6 +338,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         if constexpr (decltype(kind)::bounded) total += table.count;
     });
     refs.reserve(total);
+    std::array<std::size_t, PrimitiveKinds::size> per_kind{};
     for_each_kind(tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
         if constexpr (Kind::bounded) {
@@ -333,6 +347,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
                 if (b.empty()) continue;  // NaN or inverted bounds: the primitive can never be hit
                 const Bounds3f p = padded_box(b);
                 refs.push_back({p, p.centroid(), kind_id<Kind>, static_cast<std::int32_t>(i)});
+                ++per_kind[kind_id<Kind>];
             }
         }
     });
@@ -351,8 +366,15 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         } else {
             root = builder.build(all, 0);
         }
-        bvh.nodes.reserve(refs.size() / 2 + 1);  // released below
-        bvh.leaves.reserve(refs.size());
+        // Exact sizes up front: no reallocation (copy and fresh pages) while flattening.
+        std::size_t nodes = 0, leaves = 0;
+        count_nodes(*root, nodes, leaves);
+        bvh.nodes.reserve(nodes);
+        bvh.leaves.reserve(leaves);
+        for_each_kind(tables, [&](auto kind, const auto&) {
+            using Kind = decltype(kind);
+            if constexpr (Kind::bounded) ids[static_cast<std::size_t>(kind_id<Kind>)].reserve(per_kind[kind_id<Kind>] + kMaxLeafSize);
+        });
         Flattener f{bvh, refs, ids};
         bvh.root = f.node(*root);
     }
