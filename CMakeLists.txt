@@ -113,15 +113,16 @@ if(LANECAST_BUILD_TESTS)
   enable_testing()
   set(LANECAST_TEST_SOURCES
     tests/main.cpp
+    tests/test_render.cpp
     tests/test_effects.cpp
     tests/test_quadric.cpp
     tests/test_torus.cpp
     tests/test_transform.cpp
-    tests/test_scene.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
     scenes/generators/workload_geometry.cpp
+    tests/test_scene.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_triangle.cpp
@@ -138,6 +139,10 @@ if(LANECAST_BUILD_TESTS)
   # W1-W4 checksum tests read the generated W2/W3 scenes.
   target_compile_definitions(lanecast_tests PRIVATE LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
   add_dependencies(lanecast_tests workload_scenes)
+  if(TARGET lanecast_cli)
+    add_test(NAME cli.errors_outputs_and_statistics
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
+  endif()
 endif()
 
 # ---- hard-case accuracy suite (issue 5): ctest -L hard runs it alone --------------------------
@@ -175,6 +180,9 @@ if(LANECAST_BUILD_BENCH)
       LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
     add_dependencies(bench_embree workload_scenes)
   endif()
+  add_executable(bench_frames bench/bench_frames.cpp)
+  target_link_libraries(bench_frames PRIVATE lanecast::lanecast benchmark::benchmark)
+  target_compile_definitions(bench_frames PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(LANECAST_BENCH_KERNEL_SOURCES
     bench/bench_kernels.cpp
   )
