@@ -191,6 +191,6 @@ if(LANECAST_BUILD_BENCH)
     target_link_libraries(bench_kernels PRIVATE lanecast::lanecast benchmark::benchmark)
   endif()
   # bench_shapes: quadric and torus kernels, scalar vs SIMD, each quartic solver (own main).
-  add_executable(bench_shapes bench/bench_quadric.cpp bench/bench_shapes_baseline.cpp)
+  add_executable(bench_shapes bench/bench_quadric.cpp)
   target_link_libraries(bench_shapes PRIVATE lanecast::lanecast benchmark::benchmark)
 endif()

@@ -5,8 +5,9 @@
 //
 // Set-up mirrors POV-Ray's: rays aimed into the object's bounding box (bench_shapes_common.hpp:
 // a scattered set and a camera-image set, hit_rate counter), K copies of the object, every ray
-// against every copy (no BVH), closest-hit bookkeeping included. Entries tagged "now" run the
-// kernels of src/geometry/; bench_shapes_baseline.cpp adds the frozen "before" kernels.
+// against every copy (no BVH), closest-hit bookkeeping included. Entries are tagged "now"; to
+// compare with an older kernel, build this file at that commit into the same run's binary list
+// (the kernels are included through the namespace alias K of bench_shapes_cases.hpp).
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 

@@ -1,8 +1,7 @@
-// bench/bench_shapes_cases.hpp — the bench_shapes cases, written once and included by two
-// translation units with a different kernel namespace K (`namespace K = lanecast;` for the current
-// kernels, `namespace K = lanecast::baseline;` for the frozen pre-optimisation copies in
-// bench/baseline/), so before/after are two entries of one binary measured in one run.
-// No include guard on purpose: each including TU defines its own K first.
+// bench/bench_shapes_cases.hpp — the bench_shapes cases, written once over a kernel namespace K
+// that the including translation unit defines (`namespace K = lanecast;`), so another set of
+// kernels (an older copy under test, say) can be registered beside them in one binary and
+// measured in the same run. No include guard on purpose: each including TU defines its own K.
 #include "bench/bench_shapes_common.hpp"
 
 #include <string>

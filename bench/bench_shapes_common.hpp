@@ -1,6 +1,5 @@
-// bench/bench_shapes_common.hpp — ray sets and the timing loop shared by the bench_shapes
-// translation units (bench_quadric.cpp: the current kernels; bench_shapes_baseline.cpp: the frozen
-// pre-optimisation kernels, so before/after run side by side in one binary on a shared machine).
+// bench/bench_shapes_common.hpp — ray sets and the timing loop of the bench_shapes cases
+// (bench_shapes_cases.hpp, included by bench_quadric.cpp).
 //
 // Two ray sets per object, both aimed only where a BVH would send rays (the object's bounding box),
 // as POV-Ray's micro-benchmarks do (reference/POVRAY.md §4: ellipsoid 55%, torus 45% hits):
