@@ -271,6 +271,27 @@ inline std::size_t count_contract_violations(const RaySoA& rays, const HitSoA& s
 }
 
 // Per-ray columns of a primitive table filled with random data, one primitive per ray (lanes vary).
+// Number of rays of a hit table that hit something.
+inline std::size_t count_hits(const HitSoA& h) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < h.count; ++i) n += h.is_hit(i);
+    return n;
+}
+
+// Replace one component of each ray's origin or direction (index chosen by pick(rng), 0..5 =
+// org x, y, z, dir x, y, z) with a random non-finite value.
+template <class Pick>
+inline void poison_one_component(RaySoA& rays, Rng& rng, Pick&& pick) {
+    for (std::size_t i = 0; i < rays.count; ++i) {
+        float* comps[] = {&rays.org_x[i], &rays.org_y[i], &rays.org_z[i], &rays.dir_x[i], &rays.dir_y[i], &rays.dir_z[i]};
+        const float value = nonfinite_specials()[rng.below(4)];
+        *comps[pick(rng)] = value;
+    }
+}
+inline void poison_one_component(RaySoA& rays, Rng& rng) {
+    poison_one_component(rays, rng, [](Rng& r) { return r.below(6); });
+}
+
 inline AlignedVector<float> column(std::size_t n, float value = 0.0f) { return AlignedVector<float>(padded_size(n), value); }
 
 }  // namespace lanecast::test

@@ -158,19 +158,12 @@ template <class Pick>
 std::size_t hits_with_nonfinite(std::uint64_t seed, Pick&& pick) {
     Rng rng(seed);
     RaySoA rays = make_rays(kRays, seed, plane_target(), RayMix::random_only);
-    for (std::size_t i = 0; i < rays.count; ++i) {
-        float* comps[] = {&rays.org_x[i], &rays.org_y[i], &rays.org_z[i], &rays.dir_x[i], &rays.dir_y[i], &rays.dir_z[i]};
-        const float value = nonfinite_specials()[rng.below(4)];
-        *comps[pick(rng)] = value;
-    }
-    const HitSoA out = trace_mixed(rays, fresh_hits(rays), kUniformPlane);
-    std::size_t hits = 0;
-    for (std::size_t i = 0; i < out.count; ++i) hits += out.is_hit(i);
-    return hits;
+    poison_one_component(rays, rng, pick);
+    return count_hits(trace_mixed(rays, fresh_hits(rays), kUniformPlane));
 }
 
-// Known kernel defect (reported): an infinite direction component makes n.d infinite and
-// t = (offset - n.o) / (n.d) = +-0, which plane.hpp accepts when t_min <= 0.
+// Regression: an infinite direction component makes n.d infinite and (offset - n.o) / (n.d)
+// a plausible +-0, which plane.hpp once accepted as a hit when t_min <= 0.
 TEST_CASE("intersect_plane: an infinite ray direction never hits") {
     const std::uint64_t seed = 18;
     INFO("seed = " << seed);
@@ -188,10 +181,7 @@ TEST_CASE("intersect_plane: non-finite ray origin or plane data never hits") {
         float* comps[] = {&rays.org_x[i], &rays.org_y[i], &rays.org_z[i], &rays.dir_x[i], &rays.dir_y[i], &rays.dir_z[i]};
         *comps[rng.below(6)] = rng.coin() ? kNaN : -kNaN;
     }
-    const HitSoA out = trace_mixed(rays, fresh_hits(rays), kUniformPlane);
-    std::size_t hits = 0;
-    for (std::size_t i = 0; i < out.count; ++i) hits += out.is_hit(i);
-    CHECK(hits == 0);
+    CHECK(count_hits(trace_mixed(rays, fresh_hits(rays), kUniformPlane)) == 0);
     const RaySoA good = make_rays(kRays / 10, seed + 1, plane_target(), RayMix::random_only);
     for (const float bad : nonfinite_specials()) {
         for (int field = 0; field < 4; ++field) {
@@ -202,11 +192,8 @@ TEST_CASE("intersect_plane: non-finite ray origin or plane data never hits") {
                 using V = std::decay_t<decltype(hit.t)>;
                 intersect_plane(ray, Vec3<V>(n), V(d), simd::index_of<V>(0), kKind, hit);
             };
-            const HitSoA o = trace_mixed(good, fresh_hits(good), kernel);
-            std::size_t count = 0;
-            for (std::size_t i = 0; i < o.count; ++i) count += o.is_hit(i);
             INFO("field " << field << " = " << bad);
-            CHECK(count == 0);
+            CHECK(count_hits(trace_mixed(good, fresh_hits(good), kernel)) == 0);
         }
     }
 }

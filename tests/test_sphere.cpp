@@ -172,14 +172,8 @@ TEST_CASE("intersect_sphere: non-finite ray or sphere data never hits") {
     INFO("seed = " << seed);
     Rng rng(seed);
     RaySoA rays = make_rays(kRays, seed, sphere_target(), RayMix::random_only);
-    for (std::size_t i = 0; i < rays.count; ++i) {
-        float* comps[] = {&rays.org_x[i], &rays.org_y[i], &rays.org_z[i], &rays.dir_x[i], &rays.dir_y[i], &rays.dir_z[i]};
-        *comps[rng.below(6)] = nonfinite_specials()[rng.below(4)];
-    }
-    const HitSoA out = trace_mixed(rays, fresh_hits(rays), kUniformSphere);
-    std::size_t hits = 0;
-    for (std::size_t i = 0; i < out.count; ++i) hits += out.is_hit(i);
-    CHECK(hits == 0);
+    poison_one_component(rays, rng);
+    CHECK(count_hits(trace_mixed(rays, fresh_hits(rays), kUniformSphere)) == 0);
     // A sphere with a non-finite centre or radius, against ordinary rays.
     const RaySoA good = make_rays(kRays / 10, seed + 1, sphere_target(), RayMix::random_only);
     for (const float bad : nonfinite_specials()) {
@@ -191,11 +185,8 @@ TEST_CASE("intersect_sphere: non-finite ray or sphere data never hits") {
                 using V = std::decay_t<decltype(hit.t)>;
                 intersect_sphere(ray, Vec3<V>(c), V(r), simd::index_of<V>(0), kKind, hit);
             };
-            const HitSoA o = trace_mixed(good, fresh_hits(good), kernel);
-            std::size_t n = 0;
-            for (std::size_t i = 0; i < o.count; ++i) n += o.is_hit(i);
             INFO("field " << field << " = " << bad);
-            CHECK(n == 0);
+            CHECK(count_hits(trace_mixed(good, fresh_hits(good), kernel)) == 0);
         }
     }
 }

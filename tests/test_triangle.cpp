@@ -297,10 +297,7 @@ TEST_CASE("intersect_triangle: non-finite ray or triangle data never hits") {
     INFO("seed = " << seed);
     Rng rng(seed);
     RaySoA rays = make_rays(kRays, seed, triangle_target(), RayMix::random_only);
-    for (std::size_t i = 0; i < rays.count; ++i) {
-        float* comps[] = {&rays.org_x[i], &rays.org_y[i], &rays.org_z[i], &rays.dir_x[i], &rays.dir_y[i], &rays.dir_z[i]};
-        *comps[rng.below(6)] = nonfinite_specials()[rng.below(4)];
-    }
+    poison_one_component(rays, rng);
     for (const auto& kernel : {+[](const RayPacket<simd::floatv>& r, HitPacket<simd::floatv>& h) { kWatertight(r, h, 0); },
                                +[](const RayPacket<simd::floatv>& r, HitPacket<simd::floatv>& h) { kMollerTrumbore(r, h, 0); }}) {
         std::size_t hits = 0;
@@ -323,11 +320,8 @@ TEST_CASE("intersect_triangle: non-finite ray or triangle data never hits") {
                 intersect_triangle(ray, Vec3<V>(v[0]), Vec3<V>(v[1]), Vec3<V>(v[2]), simd::index_of<V>(0), kKind, hit);
                 intersect_triangle_mt(ray, Vec3<V>(v[0]), Vec3<V>(v[1]), Vec3<V>(v[2]), simd::index_of<V>(0), kKind, hit);
             };
-            const HitSoA o = trace_mixed(good, fresh_hits(good), kernel);
-            std::size_t count = 0;
-            for (std::size_t i = 0; i < o.count; ++i) count += o.is_hit(i);
             INFO("field " << field << " = " << bad);
-            CHECK(count == 0);
+            CHECK(count_hits(trace_mixed(good, fresh_hits(good), kernel)) == 0);
         }
     }
 }
