@@ -3,58 +3,191 @@
 // Algorithm: Wald 2007 binned SAH (bins on the centroid bounds of each range, all three axes in
 // one pass, prefix/suffix sweep), a node's binary splits collapsed into up to 8 children by always
 // splitting the open child of largest surface area (Embree's BVH8 builder). Leaves: at most
-// kMaxLeafSize primitives of one kind. Determinism: bins are exact (float min/max, integer
-// counts) whatever order a parallel reduction combines them in; partitions and the final
-// depth-first flattening are serial; so the tree is a function of the input alone.
+// max_leaf_size primitives of one kind. Ranges above 2048 primitives choose their plane from a
+// fixed-stride sample of 1024..2047 primitives; the partition always sees every primitive.
+//
+// Data layout (the costs are memory passes and page faults, not arithmetic):
+//  * PrimRef: 32 bytes, one floatv: lo.x lo.y lo.z kind | -hi.x -hi.y -hi.z index. A box union is
+//    one simd::min over the 8 lanes (the kind/index lanes of an accumulated box are ignored); the
+//    centroid is kept doubled, c2 = lo + hi (exact: 2c), so binning needs no 0.5 multiply.
+//  * Partitions are in place and accumulate both children's boxes, centroid bounds and kinds on
+//    the way, so no pass over a range recomputes them.
+//  * Ranges of >= kParallelSubtrees primitives become "top" nodes whose children build in
+//    parallel tbb tasks; smaller inner children are built serially into a "fragment" (nodes and
+//    leaves in depth-first order, local indices) in thread-local arena chunks. Assembly numbers
+//    top nodes and fragments depth first, then copies the fragments into the flat arrays in
+//    parallel, adding their offsets: the result is the depth-first layout of a serial build.
+//  * Large buffers ask for transparent huge pages before their first touch (page faults cost
+//    ~10 us per 4 KiB page on this VM).
+// Determinism: bins hold exact min/max and integer counts; partitions are serial and follow
+// std::partition's swap sequence; the sample and every split depend only on the input order; the
+// assembly is a fixed depth-first numbering. So the tree is a function of the input alone, at any
+// thread count.
 #include "src/accel/bvh.hpp"
 
 #include "src/accel/leaf_kernels.hpp"
 
+#include <sys/mman.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 namespace lanecast {
 namespace {
 
+using simd::floatv;
+
 constexpr int kMaxBins = 32;
-constexpr std::size_t kParallelBinning = 1u << 15;   // ranges this large bin in parallel
+constexpr std::size_t kParallelReduce = 1u << 15;    // ranges this large are bounded in parallel
 constexpr std::size_t kParallelSubtrees = 1u << 12;  // ranges this large build children in parallel
 // Ranges above 2x this bin a sample of this size (the partition still sees every primitive).
 constexpr std::size_t kSampleTarget = 1u << 10;
-constexpr int kMaxDepth = 100;                       // deeper ranges split at the object median
+constexpr int kMaxDepth = 100;  // deeper ranges split at the object median
 // Relative widening of primitive boxes: far above the few-ulp error of a kernel's hit point.
 constexpr float kBoxPad = 0x1p-20f;
+constexpr float kInf = std::numeric_limits<float>::infinity();
 
-struct PrimRef {
-    Bounds3f box;
-    Vec3<float> centroid;
-    std::int32_t kind;
-    std::int32_t index;
-};
+// ---- memory -------------------------------------------------------------------------------------
 
-// A contiguous range of refs with its primitive and centroid bounds and the kinds it holds.
-struct Range {
-    std::size_t begin = 0, end = 0;
-    Bounds3f box, cbox;
-    std::int32_t kind_lo = 0, kind_hi = 0;
-    std::size_t size() const noexcept { return end - begin; }
-    bool one_kind() const noexcept { return kind_lo == kind_hi; }
-};
+constexpr std::size_t kHugePage = std::size_t(1) << 21;
 
-// a := a u b for a non-empty b (Bounds3f::extend without its emptiness test: the binning loop).
-inline void grow(Bounds3f& a, const Bounds3f& b) noexcept {
-    a.lo = {std::min(a.lo.x, b.lo.x), std::min(a.lo.y, b.lo.y), std::min(a.lo.z, b.lo.z)};
-    a.hi = {std::max(a.hi.x, b.hi.x), std::max(a.hi.y, b.hi.y), std::max(a.hi.z, b.hi.z)};
+// Advise transparent huge pages for the whole 2 MiB pages inside [p, p + bytes) (a hint).
+void advise_huge(void* p, std::size_t bytes) noexcept {
+    const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) & ~(kHugePage - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHugePage - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
-float axis_of(const Vec3<float>& v, int a) noexcept { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
+// An uninitialised buffer of trivially copyable T; from 2 MiB up, 2 MiB aligned and advised for
+// huge pages.
+template <class T>
+class HugeBuffer {
+public:
+    HugeBuffer() = default;
+    explicit HugeBuffer(std::size_t n) : size_(n) {
+        const std::size_t bytes = std::max<std::size_t>(n, 1) * sizeof(T);
+        const std::size_t align = bytes >= kHugePage ? kHugePage : 64;
+        const std::size_t rounded = (bytes + align - 1) / align * align;
+        data_.reset(static_cast<T*>(std::aligned_alloc(align, rounded)));
+        if (!data_) throw std::bad_alloc();
+        if (align == kHugePage) advise_huge(data_.get(), rounded);
+    }
+    T* data() const noexcept { return data_.get(); }
+    std::size_t size() const noexcept { return size_; }
+    T& operator[](std::size_t i) const noexcept { return data_.get()[i]; }
+
+private:
+    struct Free {
+        void operator()(T* p) const noexcept { std::free(p); }
+    };
+    std::unique_ptr<T, Free> data_;
+    std::size_t size_ = 0;
+};
+
+// Reserve exactly n elements of a vector, advised for huge pages before anything touches them.
+template <class Vector>
+void reserve_advised(Vector& v, std::size_t n) {
+    v.reserve(n);
+    advise_huge(v.data(), n * sizeof(typename Vector::value_type));
+}
+
+// ---- primitive references and ranges -------------------------------------------------------------
+
+struct alignas(32) PrimRef {
+    float v[8];  // lo.x lo.y lo.z kind | -hi.x -hi.y -hi.z index (kind, index: int32 bits)
+    floatv box() const noexcept { return simd::load<floatv>(v); }
+    float c2(int a) const noexcept { return v[a] - v[a + 4]; }  // 2 x centroid = lo + hi
+    std::int32_t kind() const noexcept { return std::bit_cast<std::int32_t>(v[3]); }
+    std::int32_t index() const noexcept { return std::bit_cast<std::int32_t>(v[7]); }
+};
+static_assert(sizeof(PrimRef) == 32);
+
+// Half the surface area of a [lo, -hi] box (non-empty).
+float half_area(const floatv& b) noexcept {
+    alignas(32) float t[8];
+    simd::store(t, b);
+    const float ex = -t[4] - t[0], ey = -t[5] - t[1], ez = -t[6] - t[2];
+    return ex * ey + ey * ez + ez * ex;
+}
+
+// Box, doubled-centroid bounds and kinds of a set of refs (exact in any merge order).
+struct Acc {
+    floatv box = floatv(kInf);
+    std::array<float, 3> clo{kInf, kInf, kInf}, chi{-kInf, -kInf, -kInf};
+    std::int32_t kind_lo = std::numeric_limits<std::int32_t>::max();
+    std::int32_t kind_hi = std::numeric_limits<std::int32_t>::min();
+
+    void add(const PrimRef& r) noexcept {
+        box = simd::min(box, r.box());
+        for (int a = 0; a < 3; ++a) {
+            const float c = r.c2(a);
+            clo[a] = std::min(clo[a], c);
+            chi[a] = std::max(chi[a], c);
+        }
+        kind_lo = std::min(kind_lo, r.kind());
+        kind_hi = std::max(kind_hi, r.kind());
+    }
+    void merge(const Acc& o) noexcept {
+        box = simd::min(box, o.box);
+        for (int a = 0; a < 3; ++a) {
+            clo[a] = std::min(clo[a], o.clo[a]);
+            chi[a] = std::max(chi[a], o.chi[a]);
+        }
+        kind_lo = std::min(kind_lo, o.kind_lo);
+        kind_hi = std::max(kind_hi, o.kind_hi);
+    }
+};
+
+// A contiguous range of refs with its bounds.
+struct Range {
+    std::size_t begin = 0, end = 0;
+    Acc acc;
+    std::size_t size() const noexcept { return end - begin; }
+    bool one_kind() const noexcept { return acc.kind_lo == acc.kind_hi; }
+    bool flat_centroids() const noexcept {
+        return acc.chi[0] - acc.clo[0] + (acc.chi[1] - acc.clo[1]) + (acc.chi[2] - acc.clo[2]) == 0;
+    }
+};
+
+Range make_range(const PrimRef* refs, std::size_t begin, std::size_t end) {
+    Range r;
+    r.begin = begin;
+    r.end = end;
+    if (end - begin < kParallelReduce) {
+        for (std::size_t i = begin; i < end; ++i) r.acc.add(refs[i]);
+    } else {
+        r.acc = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(begin, end, 4096), Acc{},
+            [&](const tbb::blocked_range<std::size_t>& br, Acc a) {
+                for (std::size_t i = br.begin(); i < br.end(); ++i) a.add(refs[i]);
+                return a;
+            },
+            [](Acc a, const Acc& b) {
+                a.merge(b);
+                return a;
+            });
+    }
+    return r;
+}
+
+Bounds3f to_bounds(const floatv& b) noexcept {
+    alignas(32) float t[8];
+    simd::store(t, b);
+    Bounds3f r;
+    r.lo = {t[0], t[1], t[2]};
+    r.hi = {-t[4], -t[5], -t[6]};
+    return r;
+}
 
 Bounds3f padded_box(const Bounds3f& b) noexcept {
     const float m = std::max({std::fabs(b.lo.x), std::fabs(b.lo.y), std::fabs(b.lo.z), std::fabs(b.hi.x),
@@ -66,114 +199,178 @@ Bounds3f padded_box(const Bounds3f& b) noexcept {
     return r;
 }
 
-// Bounds of refs[begin, end): serial below kParallelBinning, else an exact parallel reduction.
-Range make_range(const std::vector<PrimRef>& refs, std::size_t begin, std::size_t end) {
-    struct Acc {
-        Bounds3f box, cbox;
-        std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = std::numeric_limits<std::int32_t>::min();
-        void add(const PrimRef& r) noexcept {
-            grow(box, r.box);
-            cbox.extend(r.centroid);
-            lo = std::min(lo, r.kind);
-            hi = std::max(hi, r.kind);
-        }
-        void merge(const Acc& o) noexcept {
-            box.extend(o.box);
-            cbox.extend(o.cbox);
-            lo = std::min(lo, o.lo);
-            hi = std::max(hi, o.hi);
-        }
-    };
-    Acc acc;
-    if (end - begin < kParallelBinning) {
-        for (std::size_t i = begin; i < end; ++i) acc.add(refs[i]);
-    } else {
-        acc = tbb::parallel_reduce(
-            tbb::blocked_range<std::size_t>(begin, end, 4096), Acc{},
-            [&](const tbb::blocked_range<std::size_t>& r, Acc a) {
-                for (std::size_t i = r.begin(); i < r.end(); ++i) a.add(refs[i]);
-                return a;
-            },
-            [](Acc a, const Acc& b) {
-                a.merge(b);
-                return a;
-            });
-    }
-    Range r;
-    r.begin = begin;
-    r.end = end;
-    r.box = acc.box;
-    r.cbox = acc.cbox;
-    r.kind_lo = acc.lo;
-    r.kind_hi = acc.hi;
-    return r;
-}
+// ---- binning -------------------------------------------------------------------------------------
 
 struct Binner {
     int bins;
-    Vec3<float> lo, scale;  // bin = floor((c - lo) * scale), clamped
+    std::array<float, 3> lo, scale;  // bin = floor((c2 - lo) * scale), clamped; scale 0: flat axis
 
-    Binner(const Range& r, int n) : bins(n), lo(r.cbox.lo) {
-        const Vec3<float> e = r.cbox.extent();
-        const auto s = [&](float x) { return x > 0 ? float(n) * 0.99999f / x : 0.0f; };
-        scale = {s(e.x), s(e.y), s(e.z)};
-    }
-    int bin(const Vec3<float>& c, int a) const noexcept {
-        const int b = static_cast<int>((axis_of(c, a) - axis_of(lo, a)) * axis_of(scale, a));
-        return std::clamp(b, 0, bins - 1);
-    }
-};
-
-// Per axis and bin: primitive bounds and count (exact to merge in any order).
-struct Bin {
-    Bounds3f box;
-    std::uint32_t count = 0;
-    void merge(const Bin& o) noexcept {
-        box.extend(o.box);
-        count += o.count;
-    }
-};
-
-struct Bins {
-    std::array<std::array<Bin, kMaxBins>, 3> bin;
-    void add(const Binner& b, const PrimRef& r) noexcept {
+    Binner(const Range& r, int n) : bins(n), lo(r.acc.clo) {
         for (int a = 0; a < 3; ++a) {
-            Bin& x = bin[a][b.bin(r.centroid, a)];
-            grow(x.box, r.box);
-            ++x.count;
+            const float e = r.acc.chi[a] - r.acc.clo[a];
+            const float s = e > 0 ? float(n) * 0.99999f / e : 0.0f;
+            scale[a] = std::isfinite(s) ? s : 0.0f;
         }
     }
-    void merge(const Bins& o) noexcept {
-        for (int a = 0; a < 3; ++a)
-            for (int k = 0; k < kMaxBins; ++k) bin[a][k].merge(o.bin[a][k]);
+    int bin(float c2, int a) const noexcept {
+        return static_cast<int>(std::min((c2 - lo[a]) * scale[a], float(bins - 1)));
     }
 };
+
+// Per axis and bin: the union of the refs' boxes and their count.
+struct Bins {
+    std::array<std::array<floatv, kMaxBins>, 3> box;
+    std::array<std::array<std::uint32_t, kMaxBins>, 3> count;
+
+    explicit Bins(int n) noexcept {
+        for (int a = 0; a < 3; ++a)
+            for (int k = 0; k < n; ++k) box[a][k] = floatv(kInf), count[a][k] = 0;
+    }
+    void add(const Binner& b, const PrimRef& r) noexcept {
+        const floatv v = r.box();
+        for (int a = 0; a < 3; ++a) {
+            const int k = b.bin(r.c2(a), a);
+            box[a][k] = simd::min(box[a][k], v);
+            ++count[a][k];
+        }
+    }
+};
+
+// ---- output fragments ----------------------------------------------------------------------------
+
+// Thread-local bump allocation in huge-page chunks (fragments need no per-node allocation).
+template <class T>
+class Arena {
+public:
+    // Room for at least n elements; commit() afterwards with the number used.
+    T* reserve(std::size_t n) {
+        if (chunks_.empty() || used_ + n > chunks_.back().size()) {
+            chunks_.emplace_back(std::max(4 * n, kMinChunk));
+            used_ = 0;
+        }
+        return chunks_.back().data() + used_;
+    }
+    void commit(std::size_t n) noexcept { used_ += n; }
+
+private:
+    static constexpr std::size_t kMinChunk = 4096 / sizeof(T);
+    std::vector<HugeBuffer<T>> chunks_;
+    std::size_t used_ = 0;
+};
+
+// A serially built subtree: nodes in depth-first order with local child indices (inner >= 0,
+// leaves leaf_ref_of(local leaf)); leaves with begin = the global position of their first ref.
+struct Fragment {
+    const WideNode* nodes = nullptr;
+    const BvhLeaf* leaves = nullptr;
+    std::int32_t node_count = 0, leaf_count = 0;
+    std::int32_t node_base = 0, leaf_base = 0;  // set by the assembly
+};
+
+// An inner node of the parallel top of the tree.
+struct TopNode {
+    int count = 0;
+    std::array<Range, kBvhWidth> range;
+    std::array<std::unique_ptr<TopNode>, kBvhWidth> top;  // inner child of >= kParallelSubtrees refs
+    std::array<Fragment, kBvhWidth> frag;                 // other inner child (frag.nodes != nullptr)
+    std::array<std::int32_t, kBvhWidth> ref{};            // final child references (assembly)
+    std::int32_t index = 0;
+};
+
+void write_node(WideNode& w, const std::array<Range, kBvhWidth>& kids, int n,
+                const std::array<std::int32_t, kBvhWidth>& child) noexcept {
+    w = WideNode{};  // zero padding: equal trees compare equal byte for byte
+    for (int j = 0; j < kBvhWidth; ++j) {
+        const bool used = j < n;
+        const Bounds3f b = used ? to_bounds(kids[j].acc.box) : Bounds3f{};
+        w.bounds[0][j] = b.lo.x;
+        w.bounds[1][j] = b.lo.y;
+        w.bounds[2][j] = b.lo.z;
+        w.bounds[3][j] = b.hi.x;
+        w.bounds[4][j] = b.hi.y;
+        w.bounds[5][j] = b.hi.z;
+        w.child[j] = used ? child[j] : kEmptyChild;
+    }
+}
+
+// ---- the builder ---------------------------------------------------------------------------------
 
 class Builder {
 public:
-    Builder(std::vector<PrimRef>& refs, const BvhBuildOptions& o)
+    Builder(PrimRef* refs, const BvhBuildOptions& o)
         : refs_(refs), bins_(std::clamp(o.bins, 2, kMaxBins)),
           leaf_size_(std::clamp(o.max_leaf_size, 1, kMaxLeafSize)) {}
-
-    // An inner node under construction: up to 8 child ranges, inner children built recursively
-    // (child[j] null: child j is a leaf).
-    struct Node {
-        int count = 0;
-        std::array<Range, kBvhWidth> child_range;
-        std::array<std::unique_ptr<Node>, kBvhWidth> child;
-    };
 
     bool is_leaf(const Range& r) const noexcept {
         if (r.size() <= 1) return true;
         if (!r.one_kind() || r.size() > std::size_t(kMaxLeafSize)) return false;
         // All centroids equal: no split separates them.
-        return r.size() <= std::size_t(leaf_size_) || r.cbox.extent().x + r.cbox.extent().y + r.cbox.extent().z == 0;
+        return r.size() <= std::size_t(leaf_size_) || r.flat_centroids();
     }
 
-    // r is not a leaf. Open children are split, largest surface area first, until there are 8.
-    std::unique_ptr<Node> build(const Range& r, int depth) {
-        auto node = std::make_unique<Node>();
+    // The root: a top node, or a fragment for small inputs (its node 0 may have one leaf child).
+    std::unique_ptr<TopNode> build_top(const Range& r, int depth) {
+        auto node = std::make_unique<TopNode>();
+        node->count = open_children(r, depth, node->range);
+        tbb::parallel_for(0, node->count, [&](int j) {
+            const Range& k = node->range[j];
+            if (is_leaf(k)) return;
+            if (k.size() >= kParallelSubtrees) {
+                node->top[j] = build_top(k, depth + 1);
+            } else {
+                node->frag[j] = build_fragment(k, depth + 1);
+            }
+        });
+        return node;
+    }
+
+    Fragment build_fragment(const Range& r, int depth) {
+        auto& arena = arenas_.local();
+        // A subtree over m refs has at most max(1, m - 1) inner nodes and m leaves.
+        Out out{arena.nodes.reserve(std::max<std::size_t>(1, r.size() - 1)), arena.leaves.reserve(r.size())};
+        build_serial(r, depth, out);
+        arena.nodes.commit(std::size_t(out.node_count));
+        arena.leaves.commit(std::size_t(out.leaf_count));
+        Fragment f;
+        f.nodes = out.nodes;
+        f.leaves = out.leaves;
+        f.node_count = out.node_count;
+        f.leaf_count = out.leaf_count;
+        return f;
+    }
+
+private:
+    struct Out {
+        WideNode* nodes;
+        BvhLeaf* leaves;
+        std::int32_t node_count = 0, leaf_count = 0;
+    };
+    struct Arenas {
+        Arena<WideNode> nodes;
+        Arena<BvhLeaf> leaves;
+    };
+
+    std::int32_t build_serial(const Range& r, int depth, Out& out) {
+        const std::int32_t index = out.node_count++;
         std::array<Range, kBvhWidth> kids;
+        const int n = open_children(r, depth, kids);
+        std::array<std::int32_t, kBvhWidth> child;
+        for (int j = 0; j < n; ++j) {
+            if (is_leaf(kids[j])) {
+                out.leaves[out.leaf_count] = {static_cast<std::int32_t>(kids[j].begin),
+                                              static_cast<std::int16_t>(refs_[kids[j].begin].kind()),
+                                              static_cast<std::int16_t>(kids[j].size())};
+                child[j] = leaf_ref_of(out.leaf_count++);
+            } else {
+                child[j] = build_serial(kids[j], depth + 1, out);
+            }
+        }
+        write_node(out.nodes[index], kids, n, child);
+        return index;
+    }
+
+    // r's children: open ones split, largest surface area first, until there are 8.
+    int open_children(const Range& r, int depth, std::array<Range, kBvhWidth>& kids) {
         int n = 1;
         kids[0] = r;
         while (n < kBvhWidth) {
@@ -181,90 +378,101 @@ public:
             float best_area = -1.0f;
             for (int j = 0; j < n; ++j) {
                 if (is_leaf(kids[j])) continue;
-                const float area = kids[j].box.half_area();
+                const float area = half_area(kids[j].acc.box);
                 if (area > best_area) best_area = area, best = j;
             }
             if (best < 0) break;
-            const auto [left, right] = split(kids[best], depth);
-            kids[best] = left;
-            kids[n++] = right;
+            const Range parent = kids[best];
+            split(parent, depth, kids[best], kids[n++]);
         }
-        node->count = n;
-        for (int j = 0; j < n; ++j) node->child_range[j] = kids[j];
-        const auto make_child = [&](int j) {
-            if (!is_leaf(kids[j])) node->child[j] = build(kids[j], depth + 1);
-        };
-        if (r.size() >= kParallelSubtrees) {
-            tbb::parallel_for(0, n, make_child);
-        } else {
-            for (int j = 0; j < n; ++j) make_child(j);
-        }
-        return node;
+        return n;
     }
 
-private:
     // Binned SAH split of r; falls back to separating kinds, then to the object median.
-    std::pair<Range, Range> split(const Range& r, int depth) {
-        const auto first = refs_.begin() + static_cast<std::ptrdiff_t>(r.begin);
-        const auto last = refs_.begin() + static_cast<std::ptrdiff_t>(r.end);
+    void split(const Range& r, int depth, Range& left, Range& right) {
         if (depth < kMaxDepth) {
             const Binner binner(r, bins_);
-            Bins bins;
+            Bins bins(bins_);
             // Large ranges choose their plane from every stride-th primitive (a fixed, input-order
             // sample: still deterministic); the partition itself always sees every primitive.
             const std::size_t stride = std::max<std::size_t>(1, r.size() / kSampleTarget);
-            if (r.size() < kParallelBinning) {
-                for (std::size_t i = r.begin; i < r.end; i += stride) bins.add(binner, refs_[i]);
-            } else {
-                const std::size_t samples = (r.size() + stride - 1) / stride;
-                bins = tbb::parallel_reduce(
-                    tbb::blocked_range<std::size_t>(0, samples, 2048), Bins{},
-                    [&](const tbb::blocked_range<std::size_t>& br, Bins b) {
-                        for (std::size_t i = br.begin(); i < br.end(); ++i) b.add(binner, refs_[r.begin + i * stride]);
-                        return b;
-                    },
-                    [](Bins a, const Bins& b) {
-                        a.merge(b);
-                        return a;
-                    });
-            }
+            for (std::size_t i = r.begin; i < r.end; i += stride) bins.add(binner, refs_[i]);
             int best_axis = -1, best_bin = 0;
-            float best_cost = std::numeric_limits<float>::infinity();
-            std::array<Bin, kMaxBins> right{};
+            float best_cost = kInf;
+            std::array<float, kMaxBins> right_area;
+            std::array<std::uint32_t, kMaxBins> right_count;
             for (int a = 0; a < 3; ++a) {
-                if (axis_of(binner.scale, a) == 0.0f) continue;
-                const auto& b = bins.bin[a];
-                Bin acc;
+                if (binner.scale[a] == 0.0f) continue;
+                floatv acc(kInf);
+                std::uint32_t count = 0;
                 for (int k = bins_ - 1; k > 0; --k) {
-                    acc.merge(b[k]);
-                    right[k] = acc;
+                    acc = simd::min(acc, bins.box[a][k]);
+                    count += bins.count[a][k];
+                    right_count[k] = count;
+                    right_area[k] = count ? half_area(acc) : 0.0f;
                 }
-                acc = Bin{};
+                acc = floatv(kInf);
+                count = 0;
                 for (int k = 1; k < bins_; ++k) {
-                    acc.merge(b[k - 1]);
-                    if (acc.count == 0 || right[k].count == 0) continue;
-                    const float cost = acc.box.half_area() * leaf_cost(acc.count) +
-                                       right[k].box.half_area() * leaf_cost(right[k].count);
+                    acc = simd::min(acc, bins.box[a][k - 1]);
+                    count += bins.count[a][k - 1];
+                    if (count == 0 || right_count[k] == 0) continue;
+                    const float cost = half_area(acc) * leaf_cost(count) + right_area[k] * leaf_cost(right_count[k]);
                     if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = k;
                 }
             }
             if (best_axis >= 0) {
-                const auto mid = static_cast<std::size_t>(
-                    std::partition(first, last,
-                                   [&](const PrimRef& p) { return binner.bin(p.centroid, best_axis) < best_bin; }) -
-                    refs_.begin());
-                return {make_range(refs_, r.begin, mid), make_range(refs_, mid, r.end)};
+                partition(r, [&](const PrimRef& p) { return binner.bin(p.c2(best_axis), best_axis) < best_bin; },
+                          left, right);
+                return;
             }
         }
         std::size_t mid;
         if (!r.one_kind()) {
             // Same centroids, several kinds: separate the kinds (leaves hold one kind).
-            mid = static_cast<std::size_t>(
-                std::partition(first, last, [&](const PrimRef& p) { return p.kind == r.kind_lo; }) - refs_.begin());
+            mid = static_cast<std::size_t>(std::partition(refs_ + r.begin, refs_ + r.end,
+                                                          [&](const PrimRef& p) { return p.kind() == r.acc.kind_lo; }) -
+                                           refs_);
         } else {
             mid = r.begin + r.size() / 2;
         }
-        return {make_range(refs_, r.begin, mid), make_range(refs_, mid, r.end)};
+        left = make_range(refs_, r.begin, mid);
+        right = make_range(refs_, mid, r.end);
+    }
+
+    // In-place partition of r by pred with std::partition's swap sequence (so the order, and with
+    // it every later sample, is that of std::partition), bounding both sides on the way.
+    template <class Pred>
+    void partition(const Range& r, Pred pred, Range& left, Range& right) noexcept {
+        Acc lacc, racc;
+        PrimRef* f = refs_ + r.begin;
+        PrimRef* l = refs_ + r.end;
+        for (;;) {
+            for (;;) {
+                if (f == l) goto done;
+                if (!pred(*f)) break;
+                lacc.add(*f);
+                ++f;
+            }
+            --l;  // *f belongs right
+            for (;;) {
+                if (f == l) {
+                    racc.add(*f);
+                    goto done;
+                }
+                if (pred(*l)) break;
+                racc.add(*l);
+                --l;
+            }
+            std::swap(*f, *l);
+            lacc.add(*f);
+            racc.add(*l);
+            ++f;
+        }
+    done:
+        const auto mid = static_cast<std::size_t>(f - refs_);
+        left.begin = r.begin, left.end = mid, left.acc = lacc;
+        right.begin = mid, right.end = r.end, right.acc = racc;
     }
 
     // SAH cost of a leaf of n primitives in units of leaf blocks of the leaf size.
@@ -272,58 +480,46 @@ private:
         return float((n + std::uint32_t(leaf_size_) - 1) / std::uint32_t(leaf_size_));
     }
 
-    std::vector<PrimRef>& refs_;
+    PrimRef* refs_;
     int bins_;
     int leaf_size_;
+    tbb::enumerable_thread_specific<Arenas> arenas_;
 };
 
-// Inner nodes and leaves of the tree under n (n included): the flat arrays' exact sizes.
-void count_nodes(const Builder::Node& n, std::size_t& nodes, std::size_t& leaves) noexcept {
-    ++nodes;
-    for (int j = 0; j < n.count; ++j) {
-        if (n.child[j]) {
-            count_nodes(*n.child[j], nodes, leaves);
-        } else {
-            ++leaves;
+// ---- assembly ------------------------------------------------------------------------------------
+
+// Depth-first numbering of the top nodes, their leaf children and the fragments' blocks; collects
+// the fragments and the top-level leaves (as refs ranges) in that order.
+struct Numbering {
+    std::int32_t nodes = 0;
+    std::vector<TopNode*> tops;
+    std::vector<Fragment*> frags;
+    std::vector<BvhLeaf> top_leaves;  // begin = global ref position
+    std::vector<std::int32_t> top_leaf_index;
+
+    void number(TopNode& t, std::int32_t& leaves, const PrimRef* refs) {
+        t.index = nodes++;
+        tops.push_back(&t);
+        for (int j = 0; j < t.count; ++j) {
+            if (t.top[j]) {
+                number(*t.top[j], leaves, refs);
+                t.ref[j] = t.top[j]->index;
+            } else if (t.frag[j].nodes) {
+                Fragment& f = t.frag[j];
+                f.node_base = nodes;
+                f.leaf_base = leaves;
+                nodes += f.node_count;
+                leaves += f.leaf_count;
+                frags.push_back(&f);
+                t.ref[j] = f.node_base;
+            } else {
+                const Range& r = t.range[j];
+                top_leaves.push_back({static_cast<std::int32_t>(r.begin), static_cast<std::int16_t>(refs[r.begin].kind()),
+                                      static_cast<std::int16_t>(r.size())});
+                top_leaf_index.push_back(leaves);
+                t.ref[j] = leaf_ref_of(leaves++);
+            }
         }
-    }
-}
-
-struct Flattener {
-    Bvh& bvh;
-    const std::vector<PrimRef>& refs;
-    std::array<AlignedVector<std::int32_t>, PrimitiveKinds::size>& ids;
-
-    std::int32_t leaf(const Range& r) {
-        const std::int32_t kind = refs[r.begin].kind;
-        auto& column = ids[static_cast<std::size_t>(kind)];
-        const auto begin = static_cast<std::int32_t>(column.size());
-        for (std::size_t i = r.begin; i < r.end; ++i) column.push_back(refs[i].index);
-        bvh.leaves.push_back({begin, static_cast<std::int16_t>(kind), static_cast<std::int16_t>(r.size())});
-        return leaf_ref_of(static_cast<std::int32_t>(bvh.leaves.size() - 1));
-    }
-
-    // Depth-first, parent before children; child boxes in the parent.
-    std::int32_t node(const Builder::Node& n) {
-        const auto index = static_cast<std::int32_t>(bvh.nodes.size());
-        bvh.nodes.emplace_back();
-        std::array<std::int32_t, kBvhWidth> child;
-        child.fill(kEmptyChild);
-        for (int j = 0; j < n.count; ++j) child[j] = n.child[j] ? node(*n.child[j]) : leaf(n.child_range[j]);
-        WideNode& w = bvh.nodes[static_cast<std::size_t>(index)];
-        for (int j = 0; j < kBvhWidth; ++j) {
-            const bool used = j < n.count;
-            const Bounds3f& b = n.child_range[j].box;
-            constexpr float inf = std::numeric_limits<float>::infinity();
-            w.bounds[0][j] = used ? b.lo.x : inf;
-            w.bounds[1][j] = used ? b.lo.y : inf;
-            w.bounds[2][j] = used ? b.lo.z : inf;
-            w.bounds[3][j] = used ? b.hi.x : -inf;
-            w.bounds[4][j] = used ? b.hi.y : -inf;
-            w.bounds[5][j] = used ? b.hi.z : -inf;
-            w.child[j] = child[j];
-        }
-        return index;
     }
 };
 
@@ -332,64 +528,122 @@ struct Flattener {
 Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     Bvh bvh;
-    std::vector<PrimRef> refs;
     std::size_t total = 0;
     for_each_kind(tables, [&](auto kind, const auto& table) {
         if constexpr (decltype(kind)::bounded) total += table.count;
     });
-    refs.reserve(total);
-    std::array<std::size_t, PrimitiveKinds::size> per_kind{};
+    HugeBuffer<PrimRef> refs(total);
+    // References in kind order, then table order; primitives with NaN or inverted bounds can
+    // never be hit and are dropped (marked with kind -1, then squeezed out in order).
+    std::atomic<bool> dropped{false};
+    std::size_t offset = 0;
     for_each_kind(tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
         if constexpr (Kind::bounded) {
-            for (std::size_t i = 0; i < table.count; ++i) {
-                const Bounds3f b = Kind::bounds(table, i);
-                if (b.empty()) continue;  // NaN or inverted bounds: the primitive can never be hit
-                const Bounds3f p = padded_box(b);
-                refs.push_back({p, p.centroid(), kind_id<Kind>, static_cast<std::int32_t>(i)});
-                ++per_kind[kind_id<Kind>];
-            }
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, table.count, 4096),
+                              [&, offset](const tbb::blocked_range<std::size_t>& br) {
+                                  for (std::size_t i = br.begin(); i < br.end(); ++i) {
+                                      const Bounds3f b = Kind::bounds(table, i);
+                                      PrimRef& r = refs[offset + i];
+                                      const Bounds3f p = b.empty() ? Bounds3f{} : padded_box(b);
+                                      if (b.empty()) dropped.store(true, std::memory_order_relaxed);
+                                      r.v[0] = p.lo.x, r.v[1] = p.lo.y, r.v[2] = p.lo.z;
+                                      r.v[4] = -p.hi.x, r.v[5] = -p.hi.y, r.v[6] = -p.hi.z;
+                                      r.v[3] = std::bit_cast<float>(b.empty() ? std::int32_t{-1} : kind_id<Kind>);
+                                      r.v[7] = std::bit_cast<float>(static_cast<std::int32_t>(i));
+                                  }
+                              });
+            offset += table.count;
         }
     });
-    bvh.stats.primitives = refs.size();
-    std::array<AlignedVector<std::int32_t>, PrimitiveKinds::size> ids;
-    if (!refs.empty()) {
-        const Range all = make_range(refs, 0, refs.size());
-        bvh.bounds = all.box;
-        Builder builder(refs, options);
+    std::size_t n = total;
+    if (dropped.load()) n = static_cast<std::size_t>(std::remove_if(refs.data(), refs.data() + total,
+                                                                     [](const PrimRef& r) { return r.kind() < 0; }) -
+                                                      refs.data());
+    bvh.stats.primitives = n;
+    std::array<std::size_t, PrimitiveKinds::size> per_kind{};
+    if (n > 0) {
+        const Range all = make_range(refs.data(), 0, n);
+        bvh.bounds = to_bounds(all.acc.box);
+        Builder builder(refs.data(), options);
         // The root is always a wide node (with a single leaf child for a one-leaf scene).
-        std::unique_ptr<Builder::Node> root;
-        if (builder.is_leaf(all)) {
-            root = std::make_unique<Builder::Node>();
-            root->count = 1;
-            root->child_range[0] = all;
+        std::unique_ptr<TopNode> top;
+        Fragment root_frag;
+        if (n >= kParallelSubtrees && !builder.is_leaf(all)) {
+            top = builder.build_top(all, 0);
         } else {
-            root = builder.build(all, 0);
+            root_frag = builder.build_fragment(all, 0);
         }
-        // Exact sizes up front: no reallocation (copy and fresh pages) while flattening.
-        std::size_t nodes = 0, leaves = 0;
-        count_nodes(*root, nodes, leaves);
-        bvh.nodes.reserve(nodes);
-        bvh.leaves.reserve(leaves);
-        for_each_kind(tables, [&](auto kind, const auto&) {
-            using Kind = decltype(kind);
-            if constexpr (Kind::bounded) ids[static_cast<std::size_t>(kind_id<Kind>)].reserve(per_kind[kind_id<Kind>] + kMaxLeafSize);
+        Numbering num;
+        std::int32_t leaf_total = 0;
+        if (top) {
+            num.number(*top, leaf_total, refs.data());
+        } else {
+            num.frags.push_back(&root_frag);
+            num.nodes = root_frag.node_count;
+            leaf_total = root_frag.leaf_count;
+        }
+        reserve_advised(bvh.nodes, std::size_t(num.nodes));
+        bvh.nodes.resize(std::size_t(num.nodes));
+        reserve_advised(bvh.leaves, std::size_t(leaf_total));
+        bvh.leaves.resize(std::size_t(leaf_total));
+        for (const TopNode* t : num.tops) {
+            write_node(bvh.nodes[std::size_t(t->index)], t->range, t->count, t->ref);
+        }
+        for (std::size_t k = 0; k < num.top_leaves.size(); ++k)
+            bvh.leaves[std::size_t(num.top_leaf_index[k])] = num.top_leaves[k];
+        tbb::parallel_for(std::size_t(0), num.frags.size(), [&](std::size_t k) {
+            const Fragment& f = *num.frags[k];
+            WideNode* dst = bvh.nodes.data() + f.node_base;
+            for (std::int32_t i = 0; i < f.node_count; ++i) {
+                dst[i] = f.nodes[i];
+                for (int j = 0; j < kBvhWidth; ++j) {
+                    const std::int32_t c = dst[i].child[j];
+                    if (c >= 0) dst[i].child[j] = c + f.node_base;
+                    else if (is_leaf_ref(c)) dst[i].child[j] = leaf_ref_of(leaf_index_of(c) + f.leaf_base);
+                }
+            }
+            std::copy(f.leaves, f.leaves + f.leaf_count, bvh.leaves.data() + f.leaf_base);
         });
-        Flattener f{bvh, refs, ids};
-        bvh.root = f.node(*root);
+        // Leaf tables in depth-first leaf order: each leaf's entries start where the previous
+        // leaf of its kind ended. `source` keeps each leaf's first ref position for the copy.
+        std::vector<std::int32_t> source(bvh.leaves.size());
+        for (std::size_t k = 0; k < bvh.leaves.size(); ++k) {
+            BvhLeaf& leaf = bvh.leaves[k];
+            source[k] = leaf.begin;
+            auto& next = per_kind[static_cast<std::size_t>(leaf.kind)];
+            leaf.begin = static_cast<std::int32_t>(next);
+            next += std::size_t(leaf.count);
+        }
+        std::array<std::int32_t*, PrimitiveKinds::size> column{};
+        for_each_kind(bvh.tables, [&](auto kind, auto& leaf_table) {
+            using Kind = decltype(kind);
+            const std::size_t c = per_kind[kind_id<Kind>];
+            if (c == 0) return;
+            reserve_advised(leaf_table.ids, c + kMaxLeafSize);
+            leaf_table.ids.resize(c + kMaxLeafSize, 0);  // spare entries for block loads
+            column[kind_id<Kind>] = leaf_table.ids.data();
+        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bvh.leaves.size(), 1024),
+                          [&](const tbb::blocked_range<std::size_t>& br) {
+                              for (std::size_t k = br.begin(); k < br.end(); ++k) {
+                                  const BvhLeaf& leaf = bvh.leaves[k];
+                                  std::int32_t* dst = column[static_cast<std::size_t>(leaf.kind)] + leaf.begin;
+                                  const PrimRef* src = refs.data() + source[k];
+                                  for (int e = 0; e < leaf.count; ++e) dst[e] = src[e].index();
+                              }
+                          });
+        bvh.root = 0;
     }
     for_each_kind(bvh.tables, [&](auto kind, auto& leaf_table) {
         using Kind = decltype(kind);
-        leaf_table.ids = std::move(ids[static_cast<std::size_t>(kind_id<Kind>)]);
-        leaf_table.count = leaf_table.ids.size();
-        leaf_table.ids.resize(leaf_table.count + kMaxLeafSize, 0);  // spare entries for block loads
+        leaf_table.count = per_kind[kind_id<Kind>];
+        if (leaf_table.ids.empty()) leaf_table.ids.assign(kMaxLeafSize, 0);
         if constexpr (Kind::bounded) {
             LeafOps<Kind>::reorder(std::get<kind_id<Kind>>(tables), leaf_table.ids, leaf_table.count,
                                    leaf_table.table);
         }
     });
-    bvh.nodes.shrink_to_fit();
-    bvh.leaves.shrink_to_fit();
     bvh.stats.nodes = bvh.nodes.size();
     bvh.stats.leaves = bvh.leaves.size();
     std::size_t bytes = bvh.nodes.size() * sizeof(WideNode) + bvh.leaves.size() * sizeof(BvhLeaf);
