@@ -119,8 +119,8 @@ TEST_CASE("solve_quartic_ferrari and first_root_isolated: roots of (x-1)(x-2)(x-
     std::sort(found, found + 4);
     for (int k = 0; k < 4; ++k) CHECK(found[k] == doctest::Approx(k + 1).epsilon(1e-9));
     const Quartic<double> f{-10.0, 35.0, -50.0, 24.0};
-    const auto sign_fn = [&](double x, double& d) {
-        d = f.d1(x);
+    const auto sign_fn = [&](double x, double& step) {
+        step = f.value(x) / f.d1(x);
         return f.value(x);
     };
     const FirstRoot<double> a = first_root_isolated(f, 0.0, 10.0, sign_fn);

@@ -16,12 +16,14 @@
 //  * first_root_isolated: the robust iterative solver. Root isolation by derivatives, as in
 //    C. Yuksel, "High-Performance Polynomial Root Finding for Graphics", Proc. ACM CGIT 5(3), 2022
 //    (HPG 2022): the roots of f'' (a quadratic, closed form) split [lo, hi] into pieces where f' is
-//    monotone; a safeguarded Newton/bisection on f' in each piece finds f's critical points; those
-//    split [lo, hi] into pieces where f is monotone, so each holds at most one root, present
-//    exactly when the end values differ in sign (tested with a caller-supplied function with the
-//    same sign as f; for the torus a better conditioned distance-like function). The first such
-//    piece is refined by safeguarded Newton on f, then polished by Newton on that function. No spurious roots: a root is reported only where the
-//    sign really changes; the cost is a fixed number of iterations for every lane.
+//    monotone; a safeguarded Halley/bisection iteration on f' in each piece finds f's critical
+//    points (pieces where no lane's f' changes sign are skipped); those split [lo, hi] into pieces
+//    where f is monotone, so each holds at most one root, present exactly when the end values
+//    differ in sign (tested with a caller-supplied function with the same sign as f; for the torus
+//    a better conditioned distance-like function). The first such piece is refined by safeguarded
+//    Halley on f, then polished by Newton on that function. No spurious roots: a root is reported
+//    only where the sign really changes; the cost is a fixed number of iterations for every lane
+//    (Halley rather than Newton: cubic convergence for the same one division per step).
 #pragma once
 
 #include "soa/lanes.hpp"
@@ -151,23 +153,25 @@ struct Quartic {
 };
 
 // Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant
-// start plus quadratic convergence reach float precision in a handful of steps: 6 steps for the
-// critical points, 6 on the polynomial and 2 polish steps on the caller's function for the root
-// (the T-Q2 far-torus test fails with 5 polynomial steps or 1 polish step); the double instantiation,
-// the tests' oracle, runs more.
+// start plus Halley's cubic convergence reach float precision in a few steps. The critical points
+// only have to split the roots (an error e in a critical point moves f there by O(e^2)); the root
+// itself gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the
+// caller's function (the T-Q2 far-torus test fails with 2 critical-point or 2 root steps, or no
+// polish step); the double instantiation, the tests' oracle, runs more.
 template <class V>
-inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 11 : 6;
+inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
 template <class V>
-inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 12 : 6;
+inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
 inline constexpr int kPolishSteps = 2;
 
-// Safeguarded Newton on fn (returns value and derivative) over N independent brackets [l, r]
-// where the sign of fn changes (fl, fr: the end values), run in lockstep so their latency chains
-// overlap: start at the secant point, take a Newton step when it stays inside the current bracket,
-// bisect otherwise; a fixed number of steps. Lanes without a sign change return an unspecified
-// point of [l, r] (callers mask them).
+// Safeguarded Halley on fn (returns F, sets F' and F'') over N independent brackets [l, r] where
+// the sign of F changes (fl, fr: the end values), run in lockstep so their latency chains overlap:
+// start at the secant point, take the Halley step x - 2 F F' / (2 F'^2 - F F'') when it stays
+// inside the current bracket, bisect otherwise; a fixed number of steps. One division per step,
+// as Newton, but cubic convergence (F'' of a polynomial is two more fma off the chain). Lanes
+// without a sign change return an unspecified point of [l, r] (callers mask them).
 template <int Steps, int N, class V, class Fn>
-inline void bracketed_newton(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&fr)[N], V (&x)[N], Fn&& fn) noexcept {
+inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&fr)[N], V (&x)[N], Fn&& fn) noexcept {
     simd::mask_t<V> left_pos[N];
     for (int k = 0; k < N; ++k) {
         left_pos[k] = fl[k] > V(0);
@@ -176,21 +180,23 @@ inline void bracketed_newton(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&f
     }
     for (int it = 0; it < Steps; ++it) {
         for (int k = 0; k < N; ++k) {
-            V dfx;
-            const V fx = fn(x[k], dfx);
+            V d1, d2;
+            const V fx = fn(x[k], d1, d2);
             const simd::mask_t<V> same = (fx > V(0)) == left_pos[k];
             l[k] = simd::select(same, x[k], l[k]);
             r[k] = simd::select(same, r[k], x[k]);
-            const V xn = x[k] - fx / dfx;
-            const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (dfx == 0) is false
+            const V two_d1 = d1 + d1;
+            const V xn = x[k] - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
+            const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (0 / 0) is false
             x[k] = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
         }
     }
 }
 
 // The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
-// `f`; `sign_fn(x, d)` returns that function's value and sets d to its derivative. found[j]: a
-// j-th root exists in [lo, hi]; the roots are ordered.
+// `f`; `sign_fn(x, step)` returns that function's value and sets step to its Newton step, value /
+// derivative (callers fold the two divisions of a quotient derivative into one). found[j]: a j-th
+// root exists in [lo, hi]; the roots are ordered.
 template <class V, int N>
 struct FirstRoots {
     simd::mask_t<V> found[N];
@@ -206,23 +212,33 @@ inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, c
     const V b1 = simd::min(simd::max(z0, lo), hi);
     const V b2 = simd::min(simd::max(z1, lo), hi);
     // Critical points of f, one per piece where f' is monotone (or the piece's left end).
-    const auto d1_fn = [&](const V& x, V& d) {
+    const auto d1_fn = [&](const V& x, V& d, V& dd) {
         d = f.d2(x);
+        dd = simd::fma(lit<V>(24), x, lit<V>(6) * f.c3);
         return f.d1(x);
     };
     const V ends[4] = {lo, b1, b2, hi};
     const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
-    V cl[3] = {lo, b1, b2}, cr[3] = {b1, b2, hi}, w[3];
-    const V fl[3] = {d1_ends[0], d1_ends[1], d1_ends[2]}, fr[3] = {d1_ends[1], d1_ends[2], d1_ends[3]};
-    bracketed_newton<kCriticalPointSteps<V>>(cl, cr, fl, fr, w, d1_fn);
-    for (int k = 0; k < 3; ++k) w[k] = simd::select((fl[k] > V(0)) != (fr[k] > V(0)), w[k], ends[k]);
+    // A piece whose f' has no sign change in any lane is skipped (its point is the piece's left
+    // end in every lane, whether refined or not, so skipping changes no lane's bits). The pieces
+    // run one after another; they are independent, so out-of-order execution overlaps them.
+    V w[3];
+    for (int k = 0; k < 3; ++k) {
+        const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
+        w[k] = ends[k];
+        if (simd::none(change)) continue;
+        V cl[1] = {ends[k]}, cr[1] = {ends[k + 1]}, x[1];
+        const V fl[1] = {d1_ends[k]}, fr[1] = {d1_ends[k + 1]};
+        bracketed_halley<kCriticalPointSteps<V>>(cl, cr, fl, fr, x, d1_fn);
+        w[k] = simd::select(change, x[0], ends[k]);
+    }
     // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
     // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
     const V pts[5] = {lo, w[0], w[1], w[2], hi};
     V g[5];
     for (int k = 0; k < 5; ++k) {
-        V d;
-        g[k] = sign_fn(pts[k], d);
+        V step;
+        g[k] = sign_fn(pts[k], step);
     }
     FirstRoots<V, N> out;
     V l[N], r[N], gl[N], gr[N];
@@ -245,21 +261,27 @@ inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, c
         gl[0] = simd::select(change, g[k], gl[0]);
         gr[0] = simd::select(change, g[k + 1], gr[0]);
     }
-    // Refine: safeguarded Newton on the polynomial itself (Horner, no square root), then
+    // No lane with a root: nothing to refine (out.x is unspecified where found is false).
+    if (simd::none(out.found[0])) {
+        for (int j = 0; j < N; ++j) out.x[j] = lo;
+        return out;
+    }
+    // Refine: safeguarded Halley on the polynomial itself (Horner, no square root), then
     // kPolishSteps plain Newton steps on sign_fn, the better conditioned function, kept only while
     // they stay finite and inside the piece.
-    const auto f_fn = [&](const V& x, V& d) {
+    const auto f_fn = [&](const V& x, V& d, V& dd) {
         d = f.d1(x);
+        dd = f.d2(x);
         return f.value(x);
     };
     V bl[N], br[N];
     for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
-    bracketed_newton<kRootSteps<V>>(bl, br, gl, gr, out.x, f_fn);
+    bracketed_halley<kRootSteps<V>>(bl, br, gl, gr, out.x, f_fn);
     for (int it = 0; it < kPolishSteps; ++it) {
         for (int j = 0; j < N; ++j) {
-            V d;
-            const V gx = sign_fn(out.x[j], d);
-            const V xn = out.x[j] - gx / d;
+            V step;
+            sign_fn(out.x[j], step);
+            const V xn = out.x[j] - step;
             out.x[j] = simd::select(simd::is_finite(xn) && (xn >= l[j]) && (xn <= r[j]), xn, out.x[j]);
         }
     }

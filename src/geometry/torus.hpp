@@ -20,8 +20,8 @@
 //       k1 = P.P - 1 - rho^2, k2 = P.D,  s^4 + 4 k2 s^3 + 2 (k1 + 2 (k2^2 + Dy^2)) s^2
 //       + 4 (k1 k2 + 2 Py Dy) s + k1^2 + 4 (Py^2 - rho^2) = 0,
 //     solved on [0, s_max] by one of two solvers (QuarticSolver):
-//       * isolate (default): derivative root isolation + safeguarded Newton (quartic.hpp). Sign
-//         tests and Newton steps use g(x) = (sqrt(x^2 + z^2) - 1)^2 + y^2 - rho^2, which has the
+//       * isolate (default): derivative root isolation + safeguarded Halley (quartic.hpp). Sign
+//         tests and the Newton polish use g(x) = (sqrt(x^2 + z^2) - 1)^2 + y^2 - rho^2, which has the
 //         sign of the quartic (the quartic is g times (sqrt(x^2+z^2) + 1)^2 + y^2 - rho^2 > 0)
 //         but no cancellation for thin tubes (g ~ 2 rho * distance, not R^2 r^2 out of R^4).
 //       * ferrari: the closed form, each real root polished by 2 Newton steps on g and kept only
@@ -63,15 +63,18 @@ inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
     return {dot(f.l0, v), dot(f.l1, v), dot(f.l2, v)};
 }
 
-// g and its derivative along the unit direction D at x = P + s D.
+// g at x = P + s D, and its Newton step along the unit direction D, step = g / g' with
+// g' = 2 (y Dy + (q - 1) radial / q), written as g q / (2 (q y Dy + (q - 1) radial)): one division
+// instead of two. On the axis (q = 0) the step is 0 / 0 (NaN): callers keep only finite steps.
 template <class V>
-inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, V& dg) noexcept {
+inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, V& step) noexcept {
     const Vec3<V> x{simd::fma(s, D.x, P.x), simd::fma(s, D.y, P.y), simd::fma(s, D.z, P.z)};
     const V q = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
     const V qm = q - V(1);
     const V radial = simd::fma(x.x, D.x, x.z * D.z);
-    dg = V(2) * simd::fma(x.y, D.y, simd::select(q > V(0), qm * radial / q, V(0)));
-    return simd::fma(qm, qm, simd::fma(x.y, x.y, -rho2));
+    const V g = simd::fma(qm, qm, simd::fma(x.y, x.y, -rho2));
+    step = (g * q) / (V(2) * simd::fma(q * x.y, D.y, qm * radial));
+    return g;
 }
 
 // The first surface distance t in [t_min, t_max] (found lanes), for any accepted ray range.
@@ -153,7 +156,7 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
     const TorusSetup<V> u = torus_setup<MoveOrigin>(ray, fr, t_max);
     if (simd::none(u.live)) return {u.live, t_max};
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
-    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
+    const auto g = [&](const V& s, V& step) { return torus_g(u.P, u.D, u.rho2, s, step); };
     simd::mask_t<V> found;
     V s;
     if constexpr (Solver == QuarticSolver::isolate) {
@@ -169,14 +172,14 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
         for (int k = 0; k < 4; ++k) {
             V x = r.x[k];
             for (int it = 0; it < 2; ++it) {
-                V dg;
-                const V gx = g(x, dg);
-                const V xn = x - gx / dg;
+                V step;
+                g(x, step);
+                const V xn = x - step;
                 x = simd::select(simd::is_finite(xn), xn, x);
             }
-            V dg;
+            V step;
             const simd::mask_t<V> ok =
-                r.real[k] && (x >= u.s_min) && (x <= u.s_end) && (simd::abs(g(x, dg)) <= tol);
+                r.real[k] && (x >= u.s_min) && (x <= u.s_end) && (simd::abs(g(x, step)) <= tol);
             s = simd::select(ok && (x < s), x, s);
             found = found || ok;
         }
@@ -194,10 +197,10 @@ template <class V>
 inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
     const TorusSetup<V> u = torus_setup<true>(ray, fr, ray.t_max);
     if (simd::none(u.live)) return {u.live, ray.t_min, ray.t_min};
-    const auto g = [&](const V& s, V& dg) { return torus_g(u.P, u.D, u.rho2, s, dg); };
+    const auto g = [&](const V& s, V& step) { return torus_g(u.P, u.D, u.rho2, s, step); };
     const FirstRoots<V, 2> r = first_roots_isolated<2>(u.f, u.s_min, u.s_max, g);
-    V dg;
-    const simd::mask_t<V> inside_start = !(g(u.s_min, dg) > V(0));
+    V step;
+    const simd::mask_t<V> inside_start = !(g(u.s_min, step) > V(0));
     const V s_enter = simd::select(inside_start, u.s_min, r.x[0]);
     const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (!inside_start && r.found[1]);
     const V s_exit = simd::select(exit_found, simd::select(inside_start, r.x[0], r.x[1]), u.s_max);
