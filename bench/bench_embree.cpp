@@ -7,8 +7,10 @@
 // Timed region (WORKLOADS.md): filling the method's ray structures from the precomputed
 // directions, the trace call, and storing t, primID and Ng (primary) or the occlusion flag
 // (shadow) per pixel. Embree layouts: rtcIntersect1 / rtcOccluded1 per ray in scanline order;
-// rtcIntersect8 / rtcOccluded8 per 4x2 tile; rtcIntersectNp per 8x8 tile (coherent context).
-// lanecast: per 8x8 tile a RaySoA through trace_closest / trace_occluded with each traversal.
+// rtcIntersect8 / rtcOccluded8 per 4x2 tile; rtcIntersectNp per 8x8 tile (coherent context), its
+// 64 rays given both as 8 rows and as 8 blocks of 4x2 (the stream packs consecutive rays).
+// lanecast: per 8x8 tile a RaySoA in packet order (src/render/tile_order.hpp: 4x2 blocks)
+// through trace_closest / trace_occluded with each traversal.
 //
 // Usage: bench_embree [--reps N] [--only W1,W3] [--threads-build N]
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
@@ -17,6 +19,7 @@
 #include "src/accel/bvh.hpp"
 #include "src/render/camera.hpp"
 #include "src/render/surface.hpp"
+#include "src/render/tile_order.hpp"
 #include "src/render/trace.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
@@ -81,6 +84,21 @@ Checksum primary_checksum(const PrimaryOut& o) {
     return c;
 }
 
+// Pixel offsets of the 64 lanes of an 8x8 tile: lanecast's packet order (src/render/tile_order.hpp,
+// 8 packets of 4x2) or plain rows (8 packets of 8x1).
+struct TileLanes {
+    int x[64], y[64];
+    explicit TileLanes(bool blocks) {
+        int k = 0;
+        if (blocks) {
+            for_each_tile_pixel(8, 8, [&](int dx, int dy) { x[k] = dx, y[k] = dy, ++k; });
+        } else {
+            for (; k < 64; ++k) x[k] = k % 8, y[k] = k / 8;
+        }
+    }
+};
+const TileLanes kBlockLanes(true), kRowLanes(false);
+
 // ---- lanecast ----------------------------------------------------------------------------------
 
 double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut& out, Traversal mode) {
@@ -93,7 +111,7 @@ double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut
     for (int ty = 0; ty < img.height; ty += 8)
         for (int tx = 0; tx < img.width; tx += 8) {
             for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                const std::size_t p = std::size_t(ty + kBlockLanes.y[k]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[k]);
                 rays.set(std::size_t(k), img.org, {img.dx[p], img.dy[p], img.dz[p]}, 0.0f, kInf);
             }
             trace_closest<V>(scene, rays, hits, mode);
@@ -103,12 +121,13 @@ double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut
                 const SurfacePacket<V> s = surface_at(scene.tables, ray, hit);
                 alignas(32) float nx[8], ny[8], nz[8];
                 simd::store<V>(nx, s.normal.x), simd::store<V>(ny, s.normal.y), simd::store<V>(nz, s.normal.z);
-                const std::size_t p = std::size_t(ty + i / 8) * std::size_t(img.width) + std::size_t(tx);
                 for (int l = 0; l < 8; ++l) {
-                    const bool hit_l = hits.kind[std::size_t(i + l)] != kMissKind;
-                    out.t[p + l] = hits.t[std::size_t(i + l)];
-                    out.prim[p + l] = hit_l ? hits.prim[std::size_t(i + l)] : -1;
-                    out.nx[p + l] = nx[l], out.ny[p + l] = ny[l], out.nz[p + l] = nz[l];
+                    const int k = i + l;
+                    const std::size_t p = std::size_t(ty + kBlockLanes.y[k]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[k]);
+                    const bool hit_l = hits.kind[std::size_t(k)] != kMissKind;
+                    out.t[p] = hits.t[std::size_t(k)];
+                    out.prim[p] = hit_l ? hits.prim[std::size_t(k)] : -1;
+                    out.nx[p] = nx[l], out.ny[p] = ny[l], out.nz[p] = nz[l];
                 }
             }
         }
@@ -125,7 +144,7 @@ double lanecast_shadow(const CompiledScene& scene, const Image& img, const Shado
         for (int tx = 0; tx < img.width; tx += 8) {
             std::size_t n = 0;
             for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                const std::size_t p = std::size_t(ty + kBlockLanes.y[k]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[k]);
                 if (sh.has[p]) lane_pixel[n++] = p;
             }
             if (n == 0) continue;
@@ -250,7 +269,7 @@ struct Stream64 {
     }
 };
 
-double embree_np(RTCScene s, const Image& img, PrimaryOut& out) {
+double embree_np(RTCScene s, const Image& img, PrimaryOut& out, const TileLanes& lanes) {
     RTCIntersectContext ctx;
     Stream64 st;
     RTCRayHitNp np = st.np();
@@ -260,7 +279,7 @@ double embree_np(RTCScene s, const Image& img, PrimaryOut& out) {
             rtcInitIntersectContext(&ctx);
             ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
             for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                const std::size_t p = std::size_t(ty + lanes.y[k]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k]);
                 st.ox[k] = img.org.x, st.oy[k] = img.org.y, st.oz[k] = img.org.z;
                 st.dx[k] = img.dx[p], st.dy[k] = img.dy[p], st.dz[k] = img.dz[p];
                 st.tnear[k] = 0, st.tfar[k] = kInf, st.time[k] = 0, st.mask[k] = 0xFFFFFFFFu, st.id[k] = unsigned(k);
@@ -268,7 +287,7 @@ double embree_np(RTCScene s, const Image& img, PrimaryOut& out) {
             }
             rtcIntersectNp(s, &ctx, &np, 64);
             for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + k / 8) * std::size_t(img.width) + std::size_t(tx + k % 8);
+                const std::size_t p = std::size_t(ty + lanes.y[k]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k]);
                 const bool hit = st.geom[k] != RTC_INVALID_GEOMETRY_ID;
                 out.t[p] = st.tfar[k];
                 out.prim[p] = hit ? std::int32_t(st.prim[k]) : -1;
@@ -332,6 +351,7 @@ struct Method {
     const char* name;
     bool lanecast;
     bool shadow;
+    int out;  // index into the primary (pout) or shadow (sout) results
     std::function<double()> run;
     std::vector<double> seconds;
 };
@@ -412,26 +432,29 @@ int main(int argc, char** argv) {
             sh.tmax[p] = float(dist);
         }
 
-        std::vector<PrimaryOut> pout(6, PrimaryOut(n));
+        std::vector<PrimaryOut> pout(7, PrimaryOut(n));
         std::vector<std::vector<std::uint8_t>> sout(5, std::vector<std::uint8_t>(n, 0));
         std::vector<Method> methods;
-        methods.push_back({"lanecast tile 8x8", true, false,
-                           [&] { return lanecast_primary(scene, img, pout[5], Traversal::tile); }, {}});
-        methods.push_back({"lanecast packet8", true, false,
-                           [&] { return lanecast_primary(scene, img, pout[0], Traversal::packet); }, {}});
-        methods.push_back({"lanecast single", true, false,
-                           [&] { return lanecast_primary(scene, img, pout[1], Traversal::single); }, {}});
-        methods.push_back({"rtcIntersect1", false, false, [&] { return embree_i1(es, img, pout[2]); }, {}});
-        methods.push_back({"rtcIntersect8 (4x2)", false, false, [&] { return embree_i8(es, img, pout[3]); }, {}});
-        methods.push_back({"rtcIntersectNp (8x8)", false, false, [&] { return embree_np(es, img, pout[4]); }, {}});
-        methods.push_back({"lanecast occluded tile 8x8", true, true,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[4], Traversal::tile); }, {}});
-        methods.push_back({"lanecast occluded single", true, true,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[0], Traversal::single); }, {}});
-        methods.push_back({"lanecast occluded packet8", true, true,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[1], Traversal::packet); }, {}});
-        methods.push_back({"rtcOccluded1", false, true, [&] { return embree_o1(es, sh, sout[2]); }, {}});
-        methods.push_back({"rtcOccluded8 (4x2)", false, true, [&] { return embree_o8(es, img, sh, sout[3]); }, {}});
+        methods.push_back({"lanecast tile 8x8", true, false, 0,
+                           [&] { return lanecast_primary(scene, img, pout[0], Traversal::tile); }, {}});
+        methods.push_back({"lanecast packet8", true, false, 1,
+                           [&] { return lanecast_primary(scene, img, pout[1], Traversal::packet); }, {}});
+        methods.push_back({"lanecast single", true, false, 2,
+                           [&] { return lanecast_primary(scene, img, pout[2], Traversal::single); }, {}});
+        methods.push_back({"rtcIntersect1", false, false, 3, [&] { return embree_i1(es, img, pout[3]); }, {}});
+        methods.push_back({"rtcIntersect8 (4x2)", false, false, 4, [&] { return embree_i8(es, img, pout[4]); }, {}});
+        methods.push_back({"rtcIntersectNp (8x8 rows)", false, false, 5,
+                           [&] { return embree_np(es, img, pout[5], kRowLanes); }, {}});
+        methods.push_back({"rtcIntersectNp (8x8 4x2)", false, false, 6,
+                           [&] { return embree_np(es, img, pout[6], kBlockLanes); }, {}});
+        methods.push_back({"lanecast occluded tile 8x8", true, true, 0,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[0], Traversal::tile); }, {}});
+        methods.push_back({"lanecast occluded single", true, true, 1,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[1], Traversal::single); }, {}});
+        methods.push_back({"lanecast occluded packet8", true, true, 2,
+                           [&] { return lanecast_shadow(scene, img, sh, sout[2], Traversal::packet); }, {}});
+        methods.push_back({"rtcOccluded1", false, true, 3, [&] { return embree_o1(es, sh, sout[3]); }, {}});
+        methods.push_back({"rtcOccluded8 (4x2)", false, true, 4, [&] { return embree_o8(es, img, sh, sout[4]); }, {}});
         for (int r = 0; r < reps; ++r)
             for (Method& m : methods) m.seconds.push_back(m.run());
 
@@ -442,14 +465,12 @@ int main(int argc, char** argv) {
         for (std::size_t k = 0; k < methods.size(); ++k) {
             const Method& m = methods[k];
             if (!m.shadow) {
-                const std::size_t out = k == 0 ? 5 : k - 1;
-                const Checksum c = primary_checksum(pout[out]);
+                const Checksum c = primary_checksum(pout[std::size_t(m.out)]);
                 std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", m.name,
                             static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
             } else {
-                const std::size_t out = k == 6 ? 4 : k - 7;
                 std::uint64_t occ = 0;
-                for (std::uint8_t flag : sout[out]) occ += flag;
+                for (std::uint8_t flag : sout[std::size_t(m.out)]) occ += flag;
                 std::printf("  %-26s shadow rays %zu occluded %llu\n", m.name, sh.pixel_of.size(),
                             static_cast<unsigned long long>(occ));
             }

@@ -480,7 +480,8 @@ inline simd::mask_t<V> occluded_packet(const Bvh& bvh, const PrimitiveTables& ta
         const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
         for (int j = 0; j < kBvhWidth && n.child[j] != kEmptyChild; ++j) {
             V tn;
-            if (simd::any(packet_child_hits(n, j, br, t_limit, tn))) stack[sp++] = n.child[j];
+            stack[sp] = n.child[j];  // pushed only if hit, without a branch on the outcome
+            sp += int(simd::any(packet_child_hits(n, j, br, t_limit, tn)));
         }
     }
     return blocked;

@@ -3,6 +3,7 @@
 
 #include "src/render/camera.hpp"
 #include "src/render/surface.hpp"
+#include "src/render/tile_order.hpp"
 #include "src/render/trace.hpp"
 
 #include <oneapi/tbb/blocked_range.h>
@@ -62,12 +63,12 @@ void primary_tile(const CompiledScene& scene, const PixelRays& pr, const Tile& t
     s.hits.resize(n);
     s.pixel.resize(n);
     std::size_t k = 0;
-    for (int y = tile.y0; y < tile.y0 + tile.height; ++y)
-        for (int x = tile.x0; x < tile.x0 + tile.width; ++x, ++k) {
-            const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(pr.width) + static_cast<std::size_t>(x);
-            s.pixel[k] = p;
-            s.rays.set(k, pr.org, {pr.dir_x[p], pr.dir_y[p], pr.dir_z[p]}, 0.0f, std::numeric_limits<float>::infinity());
-        }
+    for_each_tile_pixel(tile.width, tile.height, [&](int dx, int dy) {
+        const std::size_t p = static_cast<std::size_t>(tile.y0 + dy) * static_cast<std::size_t>(pr.width) +
+                              static_cast<std::size_t>(tile.x0 + dx);
+        s.pixel[k] = p;
+        s.rays.set(k++, pr.org, {pr.dir_x[p], pr.dir_y[p], pr.dir_z[p]}, 0.0f, std::numeric_limits<float>::infinity());
+    });
     trace_closest<V>(scene, s.rays, s.hits);
     constexpr std::size_t w = simd::width_v<V>;
     const std::size_t np = simd::is_simd_v<V> ? s.rays.padded() : n;
@@ -96,11 +97,11 @@ void shadow_tile(const CompiledScene& scene, const PixelRays& pr, const PixelHit
                  float eps, const Tile& tile, Scratch& s, PixelHits& out) {
     std::size_t n = 0;
     s.pixel.clear();
-    for (int y = tile.y0; y < tile.y0 + tile.height; ++y)
-        for (int x = tile.x0; x < tile.x0 + tile.width; ++x) {
-            const std::size_t p = static_cast<std::size_t>(y) * static_cast<std::size_t>(pr.width) + static_cast<std::size_t>(x);
-            if (prim_hits.kind[p] != kMissKind) s.pixel.push_back(p);
-        }
+    for_each_tile_pixel(tile.width, tile.height, [&](int dx, int dy) {
+        const std::size_t p = static_cast<std::size_t>(tile.y0 + dy) * static_cast<std::size_t>(pr.width) +
+                              static_cast<std::size_t>(tile.x0 + dx);
+        if (prim_hits.kind[p] != kMissKind) s.pixel.push_back(p);
+    });
     n = s.pixel.size();
     if (n == 0) return;
     s.rays.resize(n);
