@@ -127,7 +127,7 @@ struct Acc {
     std::int32_t kind_lo = std::numeric_limits<std::int32_t>::max();
     std::int32_t kind_hi = std::numeric_limits<std::int32_t>::min();
 
-    void add(const PrimRef& r) noexcept {
+    [[gnu::always_inline]] void add(const PrimRef& r) noexcept {
         box = simd::min(box, r.box());
         for (int a = 0; a < 3; ++a) {
             const float c = r.c2(a);
@@ -217,21 +217,23 @@ struct Binner {
     }
 };
 
-// Per axis and bin: the union of the refs' boxes and their count.
+// Per axis and bin: the union of the refs' boxes, their count, and a mask of the non-empty bins.
 struct Bins {
     std::array<std::array<floatv, kMaxBins>, 3> box;
     std::array<std::array<std::uint32_t, kMaxBins>, 3> count;
+    std::array<std::uint32_t, 3> used{};
 
     explicit Bins(int n) noexcept {
         for (int a = 0; a < 3; ++a)
             for (int k = 0; k < n; ++k) box[a][k] = floatv(kInf), count[a][k] = 0;
     }
-    void add(const Binner& b, const PrimRef& r) noexcept {
+    [[gnu::always_inline]] void add(const Binner& b, const PrimRef& r) noexcept {
         const floatv v = r.box();
         for (int a = 0; a < 3; ++a) {
             const int k = b.bin(r.c2(a), a);
             box[a][k] = simd::min(box[a][k], v);
             ++count[a][k];
+            used[a] |= 1u << k;
         }
     }
 };
@@ -299,7 +301,10 @@ class Builder {
 public:
     Builder(PrimRef* refs, const BvhBuildOptions& o)
         : refs_(refs), bins_(std::clamp(o.bins, 2, kMaxBins)),
-          leaf_size_(std::clamp(o.max_leaf_size, 1, kMaxLeafSize)) {}
+          leaf_size_(std::clamp(o.max_leaf_size, 1, kMaxLeafSize)) {
+        for (std::uint32_t k = 0; k < kCostTable; ++k)
+            cost_[k] = float((k + std::uint32_t(leaf_size_) - 1) / std::uint32_t(leaf_size_));
+    }
 
     bool is_leaf(const Range& r) const noexcept {
         if (r.size() <= 1) return true;
@@ -399,26 +404,31 @@ private:
             for (std::size_t i = r.begin; i < r.end; i += stride) bins.add(binner, refs_[i]);
             int best_axis = -1, best_bin = 0;
             float best_cost = kInf;
+            // Only planes just right of a non-empty bin are evaluated: every plane up to the next
+            // non-empty bin makes the same partition at the same cost, and the first one wins ties.
+            std::array<int, kMaxBins> used;
             std::array<float, kMaxBins> right_area;
             std::array<std::uint32_t, kMaxBins> right_count;
             for (int a = 0; a < 3; ++a) {
                 if (binner.scale[a] == 0.0f) continue;
+                int m = 0;
+                for (std::uint32_t bits = bins.used[a]; bits != 0; bits &= bits - 1) used[m++] = std::countr_zero(bits);
                 floatv acc(kInf);
                 std::uint32_t count = 0;
-                for (int k = bins_ - 1; k > 0; --k) {
-                    acc = simd::min(acc, bins.box[a][k]);
-                    count += bins.count[a][k];
-                    right_count[k] = count;
-                    right_area[k] = count ? half_area(acc) : 0.0f;
+                for (int i = m - 1; i > 0; --i) {
+                    acc = simd::min(acc, bins.box[a][used[i]]);
+                    count += bins.count[a][used[i]];
+                    right_count[i] = count;
+                    right_area[i] = half_area(acc);
                 }
                 acc = floatv(kInf);
                 count = 0;
-                for (int k = 1; k < bins_; ++k) {
-                    acc = simd::min(acc, bins.box[a][k - 1]);
-                    count += bins.count[a][k - 1];
-                    if (count == 0 || right_count[k] == 0) continue;
-                    const float cost = half_area(acc) * leaf_cost(count) + right_area[k] * leaf_cost(right_count[k]);
-                    if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = k;
+                for (int i = 0; i + 1 < m; ++i) {
+                    acc = simd::min(acc, bins.box[a][used[i]]);
+                    count += bins.count[a][used[i]];
+                    const float cost =
+                        half_area(acc) * leaf_cost(count) + right_area[i + 1] * leaf_cost(right_count[i + 1]);
+                    if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = used[i] + 1;
                 }
             }
             if (best_axis >= 0) {
@@ -475,14 +485,17 @@ private:
         right.begin = mid, right.end = r.end, right.acc = racc;
     }
 
-    // SAH cost of a leaf of n primitives in units of leaf blocks of the leaf size.
+    // SAH cost of a leaf of n primitives in units of leaf blocks of the leaf size (a table: the
+    // sweep would otherwise divide twice per plane).
     float leaf_cost(std::uint32_t n) const noexcept {
-        return float((n + std::uint32_t(leaf_size_) - 1) / std::uint32_t(leaf_size_));
+        return n < kCostTable ? cost_[n] : float((n + std::uint32_t(leaf_size_) - 1) / std::uint32_t(leaf_size_));
     }
+    static constexpr std::uint32_t kCostTable = 4 * kSampleTarget;
 
     PrimRef* refs_;
     int bins_;
     int leaf_size_;
+    std::array<float, kCostTable> cost_;
     tbb::enumerable_thread_specific<Arenas> arenas_;
 };
 
@@ -574,7 +587,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         } else {
             root_frag = builder.build_fragment(all, 0);
         }
-        Numbering num;
+       Numbering num;
         std::int32_t leaf_total = 0;
         if (top) {
             num.number(*top, leaf_total, refs.data());
@@ -644,7 +657,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
                                    leaf_table.table);
         }
     });
-    bvh.stats.nodes = bvh.nodes.size();
+   bvh.stats.nodes = bvh.nodes.size();
     bvh.stats.leaves = bvh.leaves.size();
     std::size_t bytes = bvh.nodes.size() * sizeof(WideNode) + bvh.leaves.size() * sizeof(BvhLeaf);
     for_each_kind(bvh.tables, [&](auto kind, const auto& leaf_table) {
