@@ -15,7 +15,8 @@
 //   No branches: every case is a mask. NaN or Inf never becomes a hit (roots must be finite).
 //   Cost: a, b and c are nested Horner forms in fma (one rounding per coefficient, about half
 //   the operations of multiply-then-add); the intersect/occluded kernels test each root against
-//   t_min (and the clip box) on its own and keep the smaller accepted one, without ordering them.
+//   t_min (and the clip box) on its own and keep the smaller accepted one, without ordering them,
+//   and skip the far root q / a in packets where every lane's near root c / q is known to be first.
 //
 // Normal: grad Q at the hit point, normalised (outward: Q grows outside).
 // Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
@@ -201,10 +202,11 @@ struct ClipRay {
 };
 template <class V>
 inline ClipRay<V> clip_ray(const ClipBox<V>& b, const Vec3<V>& f, const Vec3<V>& d) noexcept {
-    return {{b.m[0] * f.x + b.m[1] * f.y + b.m[2] * f.z + b.m[3], b.m[4] * f.x + b.m[5] * f.y + b.m[6] * f.z + b.m[7],
-             b.m[8] * f.x + b.m[9] * f.y + b.m[10] * f.z + b.m[11]},
-            {b.m[0] * d.x + b.m[1] * d.y + b.m[2] * d.z, b.m[4] * d.x + b.m[5] * d.y + b.m[6] * d.z,
-             b.m[8] * d.x + b.m[9] * d.y + b.m[10] * d.z}};
+    return {{simd::fma(b.m[0], f.x, simd::fma(b.m[1], f.y, simd::fma(b.m[2], f.z, b.m[3]))),
+             simd::fma(b.m[4], f.x, simd::fma(b.m[5], f.y, simd::fma(b.m[6], f.z, b.m[7]))),
+             simd::fma(b.m[8], f.x, simd::fma(b.m[9], f.y, simd::fma(b.m[10], f.z, b.m[11])))},
+            {simd::fma(b.m[0], d.x, simd::fma(b.m[1], d.y, b.m[2] * d.z)), simd::fma(b.m[4], d.x, simd::fma(b.m[5], d.y, b.m[6] * d.z)),
+             simd::fma(b.m[8], d.x, simd::fma(b.m[9], d.y, b.m[10] * d.z))}};
 }
 template <class V>
 inline simd::mask_t<V> clip_contains(const ClipRay<V>& c, const V& t) noexcept {
@@ -223,6 +225,10 @@ inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcep
 // The first surface distance of one quadric at or after t_min (and, when Clipped, inside the clip
 // box): each root is tested on its own, then the smaller accepted one is kept (the same answer as
 // ordering the roots first, with fewer operations). Lane invariant: found implies t finite.
+// Stable solver: where t0 = c / q is accepted and q a > 0, t0 is the first root (c / q <= q / a
+// because a c <= b^2 <= q^2), and it is returned without looking at t1; t1 = q / a (a division
+// and the second clip test) is computed only when some lane needs it (a packet-level skip: every
+// lane's result is the same whether t1 was computed or not).
 template <class V>
 struct QuadricFirst {
     simd::mask_t<V> found;
@@ -233,15 +239,37 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
                                           const ClipBox<V>* clip) noexcept {
     const V inf = V(std::numeric_limits<float>::infinity());
     const Vec3<V> f = ray.org - center;
-    const RootCandidates<V> r = quadratic_candidates<P::quadric>(quadric_ray_quadratic(q, f, ray.dir));
-    simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min);
-    simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min);
-    if constexpr (Clipped) {
-        const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
-        ok0 = ok0 && clip_contains(c, r.t0);
-        ok1 = ok1 && clip_contains(c, r.t1);
+    const RayQuadratic<V> e = quadric_ray_quadratic(q, f, ray.dir);
+    if constexpr (P::quadric == QuadricMethod::stable) {
+        const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
+        const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
+        const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+        const V qh = -(e.b + simd::copysign(root, e.b));
+        const V t0 = e.c / qh;
+        simd::mask_t<V> ok0 = real && simd::is_finite(t0) && (t0 >= ray.t_min);
+        ClipRay<V> c;
+        if constexpr (Clipped) {
+            c = clip_ray(*clip, f, ray.dir);
+            ok0 = ok0 && clip_contains(c, t0);
+        }
+        const simd::mask_t<V> first0 = ok0 && (qh * e.a > V(0.0f));
+        const V t_first0 = simd::select(ok0, t0, inf);
+        if ((simd::bits(real) & ~simd::bits(first0)) == 0u) return {ok0, t_first0};  // no lane needs t1
+        const V t1 = qh / e.a;  // +-Inf or NaN where a == 0: the linear case keeps t0 only
+        simd::mask_t<V> ok1 = real && simd::is_finite(t1) && (t1 >= ray.t_min);
+        if constexpr (Clipped) ok1 = ok1 && clip_contains(c, t1);
+        return {ok0 || ok1, simd::select(first0, t0, simd::min(t_first0, simd::select(ok1, t1, inf)))};
+    } else {
+        const RootCandidates<V> r = quadratic_candidates<P::quadric>(e);
+        simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min);
+        simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min);
+        if constexpr (Clipped) {
+            const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
+            ok0 = ok0 && clip_contains(c, r.t0);
+            ok1 = ok1 && clip_contains(c, r.t1);
+        }
+        return {ok0 || ok1, simd::min(simd::select(ok0, r.t0, inf), simd::select(ok1, r.t1, inf))};
     }
-    return {ok0 || ok1, simd::min(simd::select(ok0, r.t0, inf), simd::select(ok1, r.t1, inf))};
 }
 
 // Both candidate distances, ordered, each narrowed to t >= t_min (and the clip box): near_ok / far_ok
