@@ -474,9 +474,11 @@ private:
                 racc.add(*l);
                 --l;
             }
-            std::swap(*f, *l);
-            lacc.add(*f);
-            racc.add(*l);
+            lacc.add(*l);
+            racc.add(*f);
+            const floatv a = f->box(), b = l->box();  // whole-register swap (no partial stores)
+            simd::store(f->v, b);
+            simd::store(l->v, a);
             ++f;
         }
     done:
@@ -587,7 +589,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         } else {
             root_frag = builder.build_fragment(all, 0);
         }
-       Numbering num;
+        Numbering num;
         std::int32_t leaf_total = 0;
         if (top) {
             num.number(*top, leaf_total, refs.data());
@@ -657,7 +659,7 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
                                    leaf_table.table);
         }
     });
-   bvh.stats.nodes = bvh.nodes.size();
+    bvh.stats.nodes = bvh.nodes.size();
     bvh.stats.leaves = bvh.leaves.size();
     std::size_t bytes = bvh.nodes.size() * sizeof(WideNode) + bvh.leaves.size() * sizeof(BvhLeaf);
     for_each_kind(bvh.tables, [&](auto kind, const auto& leaf_table) {
