@@ -17,7 +17,8 @@ inline Framebuffer render_frame(const CompiledScene& s, Backend backend, int thr
     return fb;
 }
 
-inline bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+template <class A, class B>  // any two contiguous float buffers (framebuffer channels, vectors)
+inline bool same_bits(const A& a, const B& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 

@@ -50,11 +50,13 @@ Rendered render(const CompiledScene& s, Backend backend = Backend::simd, int thr
     return r;
 }
 
-bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+template <class A, class B>
+bool same_bits(const A& a, const B& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-double rmse(const std::vector<float>& a, const std::vector<float>& b) {
+template <class A, class B>
+double rmse(const A& a, const B& b) {
     double sum = 0;
     for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - double(b[i])) * (double(a[i]) - double(b[i]));
     return std::sqrt(sum / double(a.size()));
@@ -184,7 +186,7 @@ TEST_CASE("render_image: area-light soft shadows converge to the many-sample ref
         for (scene::LightDesc& l : d.lights) l.samples = n;
         return render(prepared(d)).fb.rgb;
     };
-    const std::vector<float> reference = with_samples(256);
+    const auto reference = with_samples(256);
     double previous = 1e30;
     for (int n : {1, 4, 16, 64}) {
         const double e = rmse(with_samples(n), reference);

@@ -27,7 +27,8 @@ CompiledScene load_compiled(const std::string& relative, int width = 0, int heig
     return s;
 }
 
-std::size_t count_different(const std::vector<float>& a, const std::vector<float>& b) {
+template <class A, class B>
+std::size_t count_different(const A& a, const B& b) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
     return n;

@@ -11,42 +11,81 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace lanecast {
 
 // Large buffers are first touched by the page-fault handler, which on virtual machines costs
-// ~10 us per 4 KiB page: a 1080p framebuffer (36 MB) took ~90 ms to zero, all on one thread
-// before the tiles start. Asking for transparent huge pages (2 MiB) first cuts that ~10x. The
-// advice is only a hint: where it is refused the buffer is an ordinary one.
+// ~10 us per 4 KiB page: value-initialising a 1080p framebuffer (46 MB) took ~90 ms on ONE
+// thread before the tiles start (~21 ms with transparent huge pages, still a tenth of a W3
+// render, and serial). So the buffers are allocated without initialisation
+// (UninitializedAllocator) and with the huge-page hint, and render_image() has every tile clear
+// its own pixels first: the pages are first touched by the tiles, in parallel, and no pixel is
+// ever read before a tile has written it. The advice is only a hint: where it is refused the
+// buffer is an ordinary one.
 template <class T>
-void resize_advised(std::vector<T>& v, std::size_t n, const T& value) {
-    if (v.size() == n) {
-        std::fill(v.begin(), v.end(), value);
-        return;
+struct UninitializedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() noexcept = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;  // default-initialisation: no store for scalars
     }
-    std::vector<T>().swap(v);
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+template <class T>
+using PixelBuffer = std::vector<T, UninitializedAllocator<T>>;
+
+// n elements of unspecified value, in memory advised for huge pages.
+template <class T>
+void allocate_advised(PixelBuffer<T>& v, std::size_t n) {
+    if (v.size() == n) return;
+    PixelBuffer<T>().swap(v);
     v.reserve(n);
     constexpr std::uintptr_t kPage = 4096;
     const auto begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kPage - 1) & ~(kPage - 1);
     const auto end = reinterpret_cast<std::uintptr_t>(v.data() + n) & ~(kPage - 1);
     if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-    v.assign(n, value);
+    v.resize(n);
 }
 
 struct Framebuffer {
     int width = 0, height = 0;
-    std::vector<float> rgb;          // 3 floats per pixel
-    std::vector<float> depth;        // primary hit distance, 0 where missed
-    std::vector<std::uint8_t> hit;   // 1 where the primary ray hit
+    PixelBuffer<float> rgb;          // 3 floats per pixel
+    PixelBuffer<float> depth;        // primary hit distance, 0 where missed
+    PixelBuffer<std::uint8_t> hit;   // 1 where the primary ray hit
 
+    // Sizes the buffers for w x h pixels; their contents are unspecified until clear_rect() or a
+    // tile writes them (render_image() does both for every pixel).
     void resize(int w, int h) {
         width = w;
         height = h;
         const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-        resize_advised(rgb, 3 * n, 0.0f);
-        resize_advised(depth, n, 0.0f);
-        resize_advised(hit, n, std::uint8_t{0});
+        allocate_advised(rgb, 3 * n);
+        allocate_advised(depth, n);
+        allocate_advised(hit, n);
+    }
+    // Zeroes the pixels of the rectangle [x0, x0 + w) x [y0, y0 + h).
+    void clear_rect(int x0, int y0, int w, int h) noexcept {
+        for (int y = y0; y < y0 + h; ++y) {
+            const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x0);
+            const std::size_t n = static_cast<std::size_t>(w);
+            std::fill_n(rgb.begin() + static_cast<std::ptrdiff_t>(3 * row), 3 * n, 0.0f);
+            std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(row), n, 0.0f);
+            std::fill_n(hit.begin() + static_cast<std::ptrdiff_t>(row), n, std::uint8_t{0});
+        }
     }
     std::size_t pixel_count() const noexcept { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
 };

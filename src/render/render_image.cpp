@@ -31,6 +31,8 @@ RayCounts render_image(const CompiledScene& scene, const RenderOptions& options,
                                   [&](const oneapi::tbb::blocked_range<std::size_t>& r) {
                                       TileScratch& s = scratch.local();
                                       for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                                          // First touch of the tile's framebuffer pages, on this thread.
+                                          fb.clear_rect(tiles[t].x0, tiles[t].y0, tiles[t].width, tiles[t].height);
                                           render_tile(scene, options.backend, tiles[t], fb, s, per_tile[t]);
                                           const std::size_t d = done.fetch_add(1) + 1;
                                           if (options.progress) options.progress(d, tiles.size());
