@@ -228,6 +228,24 @@ inline float round_even(float x) noexcept { return std::nearbyint(x); }
 inline double round_even(double x) noexcept { return std::nearbyint(x); }
 inline floatv round_even(const floatv& x) noexcept { return xsimd::nearbyint(x); }
 
+// Horizontal minimum / maximum of the lanes (std::min / std::max semantics are not needed:
+// callers pass finite values or +-inf; a NaN lane gives an unspecified lane's value). Scalars
+// return themselves. Three shuffle + min/max steps instead of a store and a scalar loop.
+inline float reduce_min(float x) noexcept { return x; }
+inline float reduce_max(float x) noexcept { return x; }
+inline float reduce_min(const floatv& v) noexcept {
+    __m256 m = _mm256_min_ps(v, _mm256_permute2f128_ps(v, v, 1));
+    m = _mm256_min_ps(m, _mm256_shuffle_ps(m, m, 0x4e));
+    m = _mm256_min_ps(m, _mm256_shuffle_ps(m, m, 0xb1));
+    return _mm256_cvtss_f32(m);
+}
+inline float reduce_max(const floatv& v) noexcept {
+    __m256 m = _mm256_max_ps(v, _mm256_permute2f128_ps(v, v, 1));
+    m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, 0x4e));
+    m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, 0xb1));
+    return _mm256_cvtss_f32(m);
+}
+
 // ---- loads, stores, gathers ------------------------------------------------------------------
 // Columns are 64-byte aligned and padded to kWidth (soa/aligned.hpp), so packet loads are
 // aligned; a scalar "load" is one element.
