@@ -104,11 +104,22 @@ void reserve_advised(Vector& v, std::size_t n) {
 // ---- primitive references and ranges -------------------------------------------------------------
 
 struct alignas(32) PrimRef {
-    float v[8];  // lo.x lo.y lo.z kind | -hi.x -hi.y -hi.z index (kind, index: int32 bits)
+    float v[8];  // lo.x lo.y lo.z kind | -hi.x -hi.y -hi.z index (kind, index: tag())
     floatv box() const noexcept { return simd::load<floatv>(v); }
     float c2(int a) const noexcept { return v[a] - v[a + 4]; }  // 2 x centroid = lo + hi
-    std::int32_t kind() const noexcept { return std::bit_cast<std::int32_t>(v[3]); }
-    std::int32_t index() const noexcept { return std::bit_cast<std::int32_t>(v[7]); }
+    // lo + hi | -(lo + hi) in lanes 0-2 | 4-6 (lanes 3, 7 meaningless): the doubled centroid in
+    // the [lo, -hi] layout of a box, so centroid bounds are one simd::min too. The halves are
+    // exchanged with a TableGather (one vpermps of the loaded ref).
+    floatv c2_box() const noexcept {
+        alignas(32) static constexpr std::int32_t kSwap[8] = {4, 5, 6, 7, 0, 1, 2, 3};
+        return box() - simd::TableGather<floatv>(simd::load_index<floatv>(kSwap), 8)(v);
+    }
+    std::int32_t kind() const noexcept { return std::bit_cast<std::int32_t>(v[3]) - kTagBias; }
+    std::int32_t index() const noexcept { return std::bit_cast<std::int32_t>(v[7]) - kTagBias; }
+    // kind and index are stored biased by the bits of 1.0f: normal floats, so the lanes the box
+    // arithmetic drags along never hold denormals (which cost microcode assists on x86).
+    static constexpr std::int32_t kTagBias = 0x3f800000;
+    static float tag(std::int32_t x) noexcept { return std::bit_cast<float>(x + kTagBias); }
 };
 static_assert(sizeof(PrimRef) == 32);
 
@@ -120,29 +131,22 @@ float half_area(const floatv& b) noexcept {
     return ex * ey + ey * ez + ez * ex;
 }
 
-// Box, doubled-centroid bounds and kinds of a set of refs (exact in any merge order).
+// Box, doubled-centroid bounds (both [lo, -hi]) and kinds of a set of refs (exact in any merge
+// order).
 struct Acc {
-    floatv box = floatv(kInf);
-    std::array<float, 3> clo{kInf, kInf, kInf}, chi{-kInf, -kInf, -kInf};
+    floatv box = floatv(kInf), cbox = floatv(kInf);
     std::int32_t kind_lo = std::numeric_limits<std::int32_t>::max();
     std::int32_t kind_hi = std::numeric_limits<std::int32_t>::min();
 
     [[gnu::always_inline]] void add(const PrimRef& r) noexcept {
         box = simd::min(box, r.box());
-        for (int a = 0; a < 3; ++a) {
-            const float c = r.c2(a);
-            clo[a] = std::min(clo[a], c);
-            chi[a] = std::max(chi[a], c);
-        }
+        cbox = simd::min(cbox, r.c2_box());
         kind_lo = std::min(kind_lo, r.kind());
         kind_hi = std::max(kind_hi, r.kind());
     }
     void merge(const Acc& o) noexcept {
         box = simd::min(box, o.box);
-        for (int a = 0; a < 3; ++a) {
-            clo[a] = std::min(clo[a], o.clo[a]);
-            chi[a] = std::max(chi[a], o.chi[a]);
-        }
+        cbox = simd::min(cbox, o.cbox);
         kind_lo = std::min(kind_lo, o.kind_lo);
         kind_hi = std::max(kind_hi, o.kind_hi);
     }
@@ -154,8 +158,16 @@ struct Range {
     Acc acc;
     std::size_t size() const noexcept { return end - begin; }
     bool one_kind() const noexcept { return acc.kind_lo == acc.kind_hi; }
+    // Doubled-centroid bounds: lo (lanes 0-2) and extent (lanes 4-6).
+    void centroid_bounds(std::array<float, 3>& lo, std::array<float, 3>& extent) const noexcept {
+        alignas(32) float t[8];
+        simd::store(t, acc.cbox);
+        for (int a = 0; a < 3; ++a) lo[a] = t[a], extent[a] = -t[a + 4] - t[a];
+    }
     bool flat_centroids() const noexcept {
-        return acc.chi[0] - acc.clo[0] + (acc.chi[1] - acc.clo[1]) + (acc.chi[2] - acc.clo[2]) == 0;
+        std::array<float, 3> lo, e;
+        centroid_bounds(lo, e);
+        return e[0] + e[1] + e[2] == 0;
     }
 };
 
@@ -204,13 +216,19 @@ Bounds3f padded_box(const Bounds3f& b) noexcept {
 struct Binner {
     int bins;
     std::array<float, 3> lo, scale;  // bin = floor((c2 - lo) * scale), clamped; scale 0: flat axis
+    floatv lo8, scale8;              // the same in lanes 0-2
 
-    Binner(const Range& r, int n) : bins(n), lo(r.acc.clo) {
+    Binner(const Range& r, int n) : bins(n) {
+        std::array<float, 3> e;
+        r.centroid_bounds(lo, e);
+        alignas(32) float l[8] = {}, sc[8] = {};
         for (int a = 0; a < 3; ++a) {
-            const float e = r.acc.chi[a] - r.acc.clo[a];
-            const float s = e > 0 ? float(n) * 0.99999f / e : 0.0f;
+            const float s = e[a] > 0 ? float(n) * 0.99999f / e[a] : 0.0f;
             scale[a] = std::isfinite(s) ? s : 0.0f;
+            l[a] = lo[a], sc[a] = scale[a];
         }
+        lo8 = simd::load<floatv>(l);
+        scale8 = simd::load<floatv>(sc);
     }
     int bin(float c2, int a) const noexcept {
         return static_cast<int>(std::min((c2 - lo[a]) * scale[a], float(bins - 1)));
@@ -227,10 +245,13 @@ struct Bins {
         for (int a = 0; a < 3; ++a)
             for (int k = 0; k < n; ++k) box[a][k] = floatv(kInf), count[a][k] = 0;
     }
+    // Lane a of the bin computation is Binner::bin(r.c2(a), a) exactly (same operations).
     [[gnu::always_inline]] void add(const Binner& b, const PrimRef& r) noexcept {
         const floatv v = r.box();
+        alignas(32) float t[8];
+        simd::store(t, simd::min((r.c2_box() - b.lo8) * b.scale8, floatv(float(b.bins - 1))));
         for (int a = 0; a < 3; ++a) {
-            const int k = b.bin(r.c2(a), a);
+            const int k = static_cast<int>(t[a]);
             box[a][k] = simd::min(box[a][k], v);
             ++count[a][k];
             used[a] |= 1u << k;
@@ -564,8 +585,8 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
                                       if (b.empty()) dropped.store(true, std::memory_order_relaxed);
                                       r.v[0] = p.lo.x, r.v[1] = p.lo.y, r.v[2] = p.lo.z;
                                       r.v[4] = -p.hi.x, r.v[5] = -p.hi.y, r.v[6] = -p.hi.z;
-                                      r.v[3] = std::bit_cast<float>(b.empty() ? std::int32_t{-1} : kind_id<Kind>);
-                                      r.v[7] = std::bit_cast<float>(static_cast<std::int32_t>(i));
+                                      r.v[3] = PrimRef::tag(b.empty() ? std::int32_t{-1} : kind_id<Kind>);
+                                      r.v[7] = PrimRef::tag(static_cast<std::int32_t>(i));
                                   }
                               });
             offset += table.count;
