@@ -138,31 +138,32 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     return out;
 }
 
-// Monic quartic and its derivatives by Horner in fma (one rounding per step, and half the latency
-// of multiply-then-add: the Newton chains below are latency-bound).
+// Monic quartic and its derivatives in fma, split Estrin-style around x^2 (value: x^2 (x^2 + c3 x
+// + c2) + (c1 x + c0)), so the halves evaluate in parallel: the Halley chains below are latency-
+// bound, and this is 3 fma levels deep instead of Horner's 4 (one rounding per fma).
 template <class V>
 struct Quartic {
     V c3, c2, c1, c0;
     V value(const V& x) const noexcept {
-        return simd::fma(simd::fma(simd::fma(x + c3, x, c2), x, c1), x, c0);
+        return simd::fma(x * x, simd::fma(x + c3, x, c2), simd::fma(c1, x, c0));
     }
     V d1(const V& x) const noexcept {
-        return simd::fma(simd::fma(simd::fma(V(4), x, V(3) * c3), x, V(2) * c2), x, c1);
+        return simd::fma(x * x, simd::fma(V(4), x, V(3) * c3), simd::fma(V(2) * c2, x, c1));
     }
     V d2(const V& x) const noexcept { return simd::fma(simd::fma(lit<V>(12), x, lit<V>(6) * c3), x, V(2) * c2); }
 };
 
-// Fixed iteration counts (every lane runs them all). Float needs fewer than double: the secant
-// start plus Halley's cubic convergence reach float precision in a few steps. The critical points
-// only have to split the roots (an error e in a critical point moves f there by O(e^2)); the root
-// itself gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the
-// caller's function (the T-Q2 far-torus test fails with 2 critical-point or 2 root steps, or no
-// polish step); the double instantiation, the tests' oracle, runs more.
+// Fixed iteration counts (every lane runs them all, except the early exit of critical_point).
+// Float needs fewer than double: the secant start plus Halley's cubic convergence reach float
+// precision in a few steps. The critical points only have to split the roots; the root itself
+// gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the caller's
+// function (the T-Q2 far-torus test fails with 2 critical-point steps, with 3 root steps and one
+// polish step, or with no polish step); the double instantiation, the tests' oracle, runs more.
 template <class V>
 inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
 template <class V>
-inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
-inline constexpr int kPolishSteps = 2;
+inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 4;
+inline constexpr int kPolishSteps = 1;
 
 // Safeguarded Halley on fn (returns F, sets F' and F'') over N independent brackets [l, r] where
 // the sign of F changes (fl, fr: the end values), run in lockstep so their latency chains overlap:
@@ -193,6 +194,41 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&f
     }
 }
 
+// A critical point of f in one piece [l, r] where f' changes sign (fl, fr: f' at the ends), by
+// the safeguarded Halley iteration of bracketed_halley on f'. Where f' goes from - to + (a
+// minimum of f), any point x of the piece with sign_fn(x) < 0 separates the roots as well as the
+// minimum itself does (the pieces on either side of x still hold at most one root each, present
+// exactly when their end signs differ: on a piece that is decreasing then increasing, ends of
+// opposite sign bracket one root and two negative ends none), so the first iterate (secant start
+// included) where sign_fn < 0 is taken. The search stops once every lane of `change` has one:
+// later iterates would not change those lanes, and the other lanes' results are not used.
+template <int Steps, class V, class D1Fn, class SignFn>
+inline V critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V>& change, D1Fn&& d1_fn,
+                        SignFn&& sign_fn) noexcept {
+    const simd::mask_t<V> left_pos = fl > V(0);
+    const simd::mask_t<V> minimum = change && (fr > V(0));
+    const V secant = l - fl * (r - l) / (fr - fl);
+    V x = simd::select((secant >= l) && (secant <= r), secant, (l + r) * lit<V>(0.5));
+    V w = x;
+    simd::mask_t<V> taken = simd::mask_of<V>(false);
+    for (int it = 0;; ++it) {
+        V step;
+        const simd::mask_t<V> negative = minimum && (sign_fn(x, step) < V(0));
+        w = simd::select(taken, w, x);
+        taken = taken || negative;
+        if (it == Steps || (simd::bits(change) & ~simd::bits(taken)) == 0u) break;
+        V d1, d2;
+        const V fx = d1_fn(x, d1, d2);
+        const simd::mask_t<V> same = (fx > V(0)) == left_pos;
+        l = simd::select(same, x, l);
+        r = simd::select(same, r, x);
+        const V two_d1 = d1 + d1;
+        const V xn = x - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
+        x = simd::select((xn >= l) && (xn <= r), xn, (l + r) * lit<V>(0.5));
+    }
+    return w;
+}
+
 // The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
 // `f`; `sign_fn(x, step)` returns that function's value and sets step to its Newton step, value /
 // derivative (callers fold the two divisions of a quotient derivative into one). found[j]: a j-th
@@ -203,12 +239,17 @@ struct FirstRoots {
     V x[N];
 };
 template <int N, class V, class SignFn>
-inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
+[[gnu::always_inline]] inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
     static_assert(N == 1 || N == 2, "one or two roots");
-    // Roots of f'' = 12 x^2 + 6 c3 x + 2 c2: x^2 + (c3/2) x + c2/6.
-    const RootPair<V> z = monic_quadratic(f.c3 * lit<V>(0.25), f.c2 * lit<V>(1.0 / 6.0));
-    const V z0 = simd::select(z.real, simd::min(z.r0, z.r1), lo);
-    const V z1 = simd::select(z.real, simd::max(z.r0, z.r1), lo);
+    // Roots of f'' = 12 x^2 + 6 c3 x + 2 c2, i.e. x^2 + (c3/2) x + c2/6: mid -+ h, mid = -c3/4.
+    // Textbook form on purpose: they only bound the pieces where f' is monotone, and an error
+    // there moves f' by O(error^2) (f' is flat at its extrema), so no division is spent on them.
+    const V mid = f.c3 * lit<V>(-0.25);
+    const V hd = simd::fma(mid, mid, f.c2 * lit<V>(-1.0 / 6.0));
+    const simd::mask_t<V> z_real = hd >= V(0);
+    const V h = simd::sqrt(simd::select(z_real, hd, V(0)));
+    const V z0 = simd::select(z_real, mid - h, lo);
+    const V z1 = simd::select(z_real, mid + h, lo);
     const V b1 = simd::min(simd::max(z0, lo), hi);
     const V b2 = simd::min(simd::max(z1, lo), hi);
     // Critical points of f, one per piece where f' is monotone (or the piece's left end).
@@ -227,10 +268,9 @@ inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, c
         const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
         w[k] = ends[k];
         if (simd::none(change)) continue;
-        V cl[1] = {ends[k]}, cr[1] = {ends[k + 1]}, x[1];
-        const V fl[1] = {d1_ends[k]}, fr[1] = {d1_ends[k + 1]};
-        bracketed_halley<kCriticalPointSteps<V>>(cl, cr, fl, fr, x, d1_fn);
-        w[k] = simd::select(change, x[0], ends[k]);
+        const V x = critical_point<kCriticalPointSteps<V>>(ends[k], ends[k + 1], d1_ends[k], d1_ends[k + 1], change,
+                                                           d1_fn, sign_fn);
+        w[k] = simd::select(change, x, ends[k]);
     }
     // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
     // with a sign change (scan from the last; each change pushes the earlier picks down a slot).

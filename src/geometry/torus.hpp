@@ -58,9 +58,14 @@ struct TorusFrame {
     V rho;
 };
 
+// L v, each row a dot product in fma (two roundings instead of five).
+template <class V>
+inline V dot_fma(const Vec3<V>& a, const Vec3<V>& b) noexcept {
+    return simd::fma(a.x, b.x, simd::fma(a.y, b.y, a.z * b.z));
+}
 template <class V>
 inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
-    return {dot(f.l0, v), dot(f.l1, v), dot(f.l2, v)};
+    return {dot_fma(f.l0, v), dot_fma(f.l1, v), dot_fma(f.l2, v)};
 }
 
 // g at x = P + s D, and its Newton step along the unit direction D, step = g / g' with
@@ -97,7 +102,7 @@ struct TorusSetup {
 // MoveOrigin = false is the naive variant kept for the tests (solve about the ray origin itself).
 // Returns with live all false (and nothing else computed) when no lane meets the bound.
 template <bool MoveOrigin, class V>
-inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+[[gnu::always_inline]] inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
@@ -105,20 +110,22 @@ inline TorusSetup<V> torus_setup(const RayPacket<V>& ray, const TorusFrame<V>& f
     const V pad = lit<V>(1e-6) * (max_abs_component(o) + V(2));
     // 1. Bounding sphere (radius 1 + rho, padded) and slab |y| <= rho (padded).
     const V rb = V(1) + rho + pad;
-    const V a = dot(d, d);
-    const V b = dot(o, d);
-    const V tc = b / a;
+    const V a = dot_fma(d, d);
+    const V b = dot_fma(o, d);
+    const V inv_a = V(1) / a;
+    const V tc = b * inv_a;
     const Vec3<V> l{simd::fma(-tc, d.x, o.x), simd::fma(-tc, d.y, o.y), simd::fma(-tc, d.z, o.z)};
     const V disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
     const simd::mask_t<V> in_sphere = disc >= V(0);
     const V root = simd::sqrt(simd::select(in_sphere, disc, V(0)));
     const V qs = -(b + simd::copysign(root, b));
-    const V cs = dot(o, o) - rb * rb;
-    const V s0 = cs / qs, s1 = qs / a;
+    const V cs = simd::fma(-rb, rb, dot_fma(o, o));
+    const V s0 = cs / qs, s1 = qs * inv_a;
     const V ys = rho + pad;
     const simd::mask_t<V> flat = d.y == V(0);
     const simd::mask_t<V> in_slab = simd::abs(o.y) <= ys;
-    const V ya = (-ys - o.y) / d.y, yb = (ys - o.y) / d.y;
+    const V inv_dy = V(1) / d.y;  // +-Inf where flat (those lanes take the `flat` selects)
+    const V ya = (-ys - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
     const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
     const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
     TorusSetup<V> u;
