@@ -65,12 +65,12 @@ struct precalc_tuple;
 template <class V, class... Kinds>
 struct precalc_tuple<V, KindList<Kinds...>> {
     using type = std::tuple<typename LeafOps<Kinds>::template Pre<V>...>;
-    static type make(const RayPacket<V>& ray) noexcept { return {LeafOps<Kinds>::precalc(ray)...}; }
+    [[gnu::always_inline]] static type make(const RayPacket<V>& ray) noexcept { return {LeafOps<Kinds>::precalc(ray)...}; }
 };
 template <class V>
 using Precalcs = typename precalc_tuple<V, PrimitiveKinds>::type;
 template <class V>
-inline Precalcs<V> make_precalcs(const RayPacket<V>& ray) noexcept {
+[[gnu::always_inline]] inline Precalcs<V> make_precalcs(const RayPacket<V>& ray) noexcept {
     return precalc_tuple<V, PrimitiveKinds>::make(ray);
 }
 

@@ -29,6 +29,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
+#include <type_traits>
 
 namespace lanecast {
 
@@ -131,6 +133,32 @@ inline bool tile_misses_root(const Bvh& bvh, const TileFrustum<V>& f) noexcept {
     return frustum_hits(bvh.nodes[static_cast<std::size_t>(bvh.root)], f, std::numeric_limits<float>::infinity(), t_near) == 0;
 }
 
+// The packets' kernel set-ups (Precalcs: the triangle's shear and axis masks, ~400 bytes per
+// packet), each constructed in place when its packet first reaches a leaf. Raw storage because
+// value-initialising eight of them (3 KiB of stores) on every tile cost more than the whole
+// traversal of a tile that misses the model.
+template <class V>
+struct LazyPrecalcs {
+    static_assert(std::is_trivially_destructible_v<Precalcs<V>>);
+    struct alignas(Precalcs<V>) Slot {
+        unsigned char bytes[sizeof(Precalcs<V>)];
+    };
+    Slot slot[kTilePackets];
+    unsigned ready = 0;  // packets whose slot holds a constructed set-up
+
+    [[gnu::always_inline]] void prepare(unsigned packets, const RayPacket<V>* rays) noexcept {
+        for (unsigned b = packets & ~ready; b; b &= b - 1) {
+            const int p = std::countr_zero(b);
+            ::new (static_cast<void*>(slot[p].bytes)) Precalcs<V>(make_precalcs(rays[p]));
+        }
+        ready |= packets;
+    }
+    // Only for p in a prepared packet set.
+    const Precalcs<V>& operator[](int p) const noexcept {
+        return *std::launder(reinterpret_cast<const Precalcs<V>*>(slot[p].bytes));
+    }
+};
+
 struct TileEntry {
     std::int32_t ref;
     unsigned packets;
@@ -154,9 +182,7 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
     if (tile_misses_root(bvh, f)) return;
     PacketBoxRay<V> boxes[kTilePackets];
     for (int p = 0; p < count; ++p) boxes[p] = packet_box_ray(rays[p]);
-    // Each packet's per-ray kernel set-up, made when the packet first reaches a leaf.
-    Precalcs<V> pre[kTilePackets];
-    unsigned pre_ready = 0;
+    LazyPrecalcs<V> pre;  // each packet's kernel set-up, made when the packet first reaches a leaf
     unsigned live = 0;
     alignas(32) float t_far[kTilePackets] = {};  // largest closest-hit distance of each packet so far
     for (int p = 0; p < count; ++p) {
@@ -212,10 +238,7 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
             }
         }
         if (!is_leaf_ref(ref)) continue;
-        for (unsigned b = packets & ~pre_ready; b; b &= b - 1) {
-            pre[std::countr_zero(b)] = make_precalcs(rays[std::countr_zero(b)]);
-        }
-        pre_ready |= packets;
+        pre.prepare(packets, rays);
         const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))];
         with_kind(leaf.kind, [&](auto kind) {
             using Kind = decltype(kind);
@@ -262,8 +285,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
     }
     if (tile_misses_root(bvh, f)) return;
     for (int p = 0; p < count; ++p) boxes[p] = packet_box_ray(masked[p]);
-    Precalcs<V> pre[kTilePackets];  // made when a packet first reaches a leaf
-    unsigned pre_ready = 0;
+    LazyPrecalcs<V> pre;  // made when a packet first reaches a leaf
     V t_limit[kTilePackets];
     unsigned live = 0;
     float t_far = -inf;
@@ -284,10 +306,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
         const unsigned packets = top.packets & live;
         if (packets == 0) continue;
         if (is_leaf_ref(top.ref)) {
-            for (unsigned b = packets & ~pre_ready; b; b &= b - 1) {
-                pre[std::countr_zero(b)] = make_precalcs(rays[std::countr_zero(b)]);
-            }
-            pre_ready |= packets;
+            pre.prepare(packets, rays);
             const BvhLeaf& leaf = bvh.leaves[static_cast<std::size_t>(leaf_index_of(top.ref))];
             with_kind(leaf.kind, [&](auto kind) {
                 using Kind = decltype(kind);
