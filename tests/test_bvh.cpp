@@ -257,6 +257,68 @@ TEST_CASE("build_bvh: the same tree at 1 and 2 threads") {
     CHECK(one.stats.primitives == 80000);  // the plane stays outside
 }
 
+// Degenerate inputs exercise the builder's fallbacks: all-NaN triangles (empty bounds: dropped),
+// thousands of coincident triangles (no SAH plane separates equal centroids: object-median
+// splits), and spheres sharing those centroids (several kinds: separated by kind first).
+TEST_CASE("build_bvh: degenerate inputs give a valid tree, the same at 1 and 2 threads") {
+    const std::uint64_t seed = 31;
+    INFO("seed " << seed);
+    const PrimitiveTables base = random_scene(SceneKind::mixed, seed, 12000);
+    const auto& bs = table_of<SphereKind>(base);
+    const auto& bt = table_of<TriangleKind>(base);
+    constexpr std::size_t kCoincidentTris = 3000, kCoincidentSpheres = 400, kNanTris = 150;
+    PrimitiveTables t;
+    auto& spheres = table_of<SphereKind>(t);
+    auto& tris = table_of<TriangleKind>(t);
+    spheres.resize(bs.count + kCoincidentSpheres);
+    tris.resize(bt.count + kCoincidentTris + kNanTris);
+    for (std::size_t i = 0; i < bs.count; ++i)
+        spheres.set(i, {bs.center_x[i], bs.center_y[i], bs.center_z[i]}, bs.radius[i], 0);
+    for (std::size_t i = 0; i < bt.count; ++i)
+        tris.set(i, {bt.v0_x[i], bt.v0_y[i], bt.v0_z[i]}, {bt.v1_x[i], bt.v1_y[i], bt.v1_z[i]},
+                 {bt.v2_x[i], bt.v2_y[i], bt.v2_z[i]}, 0);
+    const Vec3<float> c{1.5f, 2.0f, -0.5f};
+    for (std::size_t i = 0; i < kCoincidentSpheres; ++i) spheres.set(bs.count + i, c, 0.75f, 0);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 0; i < kCoincidentTris + kNanTris; ++i) {
+        const bool bad = i % 21 == 20 && i / 21 < kNanTris;
+        const std::size_t k = bt.count + i;
+        if (bad) tris.set(k, {nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan}, 0);
+        else tris.set(k, c + Vec3<float>{-1, -1, 0}, c + Vec3<float>{1, -1, 0}, c + Vec3<float>{0, 1, 0}, 0);
+    }
+    Bvh one, two;
+    tbb::task_arena(1).execute([&] { one = build_bvh(t); });
+    tbb::task_arena(2).execute([&] { two = build_bvh(t); });
+    CHECK(one.stats.primitives == spheres.count + tris.count - kNanTris);
+    REQUIRE(one.nodes.size() == two.nodes.size());
+    REQUIRE(one.leaves.size() == two.leaves.size());
+    CHECK(std::memcmp(one.nodes.data(), two.nodes.data(), one.nodes.size() * sizeof(WideNode)) == 0);
+    CHECK(std::memcmp(one.leaves.data(), two.leaves.data(), one.leaves.size() * sizeof(BvhLeaf)) == 0);
+    CHECK(std::get<kind_id<TriangleKind>>(one.tables).ids == std::get<kind_id<TriangleKind>>(two.tables).ids);
+    CHECK(std::get<kind_id<SphereKind>>(one.tables).ids == std::get<kind_id<SphereKind>>(two.tables).ids);
+    // Every primitive with finite bounds in exactly one leaf of at most kMaxLeafSize entries.
+    std::vector<int> seen_s(spheres.count), seen_t(tris.count);
+    for (const BvhLeaf& leaf : one.leaves) {
+        CHECK(leaf.count >= 1);
+        CHECK(leaf.count <= kMaxLeafSize);
+        const bool sphere = leaf.kind == kind_id<SphereKind>;
+        const auto& ids = sphere ? std::get<kind_id<SphereKind>>(one.tables).ids : std::get<kind_id<TriangleKind>>(one.tables).ids;
+        for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) ++(sphere ? seen_s : seen_t)[static_cast<std::size_t>(ids[e])];
+    }
+    std::size_t missing = 0, repeated = 0;
+    for (int x : seen_s) missing += x == 0, repeated += x > 1;
+    for (std::size_t i = 0; i < tris.count; ++i) {
+        const bool bad = i >= bt.count && (i - bt.count) % 21 == 20 && (i - bt.count) / 21 < kNanTris;
+        if (bad) CHECK(seen_t[i] == 0);
+        else missing += seen_t[i] == 0, repeated += seen_t[i] > 1;
+    }
+    CHECK(missing == 0);
+    CHECK(repeated == 0);
+    // Rays aimed from the random primitives' boxes (an empty box would give NaN origins) and
+    // the tree's boxes.
+    check_against_brute_force(t, one, test_rays(base, one, seed * 7919, 1200), seed);
+}
+
 TEST_CASE("build_bvh: every bounded primitive is in exactly one leaf") {
     const PrimitiveTables t = random_scene(SceneKind::mixed, 5, 3000);
     const Bvh bvh = build_bvh(t);
