@@ -350,7 +350,10 @@ public:
         return node;
     }
 
+    // Between reserve and commit the thread must not run another task of this build: a fragment
+    // (< kParallelSubtrees refs, so below every parallel threshold) never enters tbb.
     Fragment build_fragment(const Range& r, int depth) {
+        static_assert(kParallelSubtrees <= kParallelReduce);
         auto& arena = arenas_.local();
         // A subtree over m refs has at most max(1, m - 1) inner nodes and m leaves.
         Out out{arena.nodes.reserve(std::max<std::size_t>(1, r.size() - 1)), arena.leaves.reserve(r.size())};
