@@ -337,3 +337,50 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
     CHECK(mismatches == 0);
     CHECK(hits > n / 10);  // the sample really exercises hits
 }
+
+// quadric_first_root skips the far root q / a in packets where no lane needs it; a lane's answer
+// must not depend on whether its packet took that path. Lanes 0-6 see the near root first (rays
+// from outside); lane 7 starts inside the ellipsoid (packet A: the far root is needed) or outside
+// too (packet B: no lane needs it). Every lane equals the scalar kernel bit for bit in both.
+TEST_CASE("quadric_first_root: a lane's bits do not depend on whether its packet computes the far root") {
+    QuadricSoA table;
+    table.resize(1);
+    store_quadric(table, 0, named(QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, Affine3::translate({0.1, 0.2, 0.3})), 0);
+    const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
+    for (const bool clipped : {false, true}) {
+        INFO("clipped " << clipped);
+        ClippedQuadricSoA ctable;
+        ctable.resize(1);
+        store_clipped_quadric(ctable, 0,
+                              named(QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, Affine3::translate({0.1, 0.2, 0.3}),
+                                    {true, {-0.95, -0.95, -0.95}, {0.95, 0.95, 0.95}}),
+                              0);
+        for (const bool inside_lane : {true, false}) {
+            INFO("lane 7 inside: " << inside_lane);
+            RaySoA rays;
+            rays.resize(8);
+            for (int i = 0; i < 7; ++i) rays.set(i, {0.1f * float(i) - 0.3f, 0.05f * float(i), -5}, {0, 0, 1}, 0.0f, kInf);
+            rays.set(7, inside_lane ? Vec3<float>{0.1f, 0.2f, 0.3f} : Vec3<float>{0.2f, 0.1f, -5}, {0, 0, 1}, 0.0f, kInf);
+            const auto first = [&](const auto& ray) {
+                using V = std::decay_t<decltype(ray.t_min)>;
+                if (clipped) {
+                    const ClipBox<V> box = clip_box_at<V>(ctable, 0);
+                    return quadric_first_root<true, V>(ray, QuadricKind::center<V>(ctable, 0),
+                                                       quadric_coeffs_at<V>(ctable, 0), &box);
+                }
+                return quadric_first_root<false, V>(ray, QuadricKind::center<V>(table, 0), quadric_coeffs_at<V>(table, 0),
+                                                    static_cast<const ClipBox<V>*>(nullptr));
+            };
+            const QuadricFirst<simd::floatv> v = first(load_rays<simd::floatv>(rays, 0));
+            int hits = 0;
+            for (int i = 0; i < 8; ++i) {
+                const QuadricFirst<float> s = first(load_rays<float>(rays, std::size_t(i)));
+                INFO("lane " << i);
+                REQUIRE(((simd::bits(v.found) >> i) & 1u) == (s.found ? 1u : 0u));
+                if (s.found) CHECK(bits(simd::get(v.t, std::size_t(i))) == bits(s.t));
+                hits += s.found ? 1 : 0;
+            }
+            CHECK(hits == 8);
+        }
+    }
+}

@@ -388,3 +388,31 @@ TEST_CASE_TEMPLATE("torus_first_interval: entry and exit of the first span of th
     CHECK(double(simd::get(e.t_exit, 0)) == doctest::Approx(8.0));
     CHECK_FALSE(simd::any(span({1, -10, 3}, {0, 1, 0}, 0, kInf).valid));  // the axis
 }
+
+// The critical-point search stops once every lane with a minimum in the piece has an iterate
+// inside the tube; a lane's answer must not depend on whether its packet stopped early. Lanes 0-6
+// cross the tube solidly; lane 7 passes just above it (its search runs every step: packet A) or
+// crosses solidly too (packet B). Every lane equals the scalar kernel bit for bit in both.
+TEST_CASE("torus_first_hit: a lane's bits do not depend on whether its packet's critical-point search stops early") {
+    const TorusSoA s = one_torus(1.0, 0.25, Affine3::identity());
+    const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
+    for (const bool grazing_lane : {true, false}) {
+        INFO("lane 7 passes above the tube: " << grazing_lane);
+        RaySoA rays;
+        rays.resize(8);
+        for (int i = 0; i < 7; ++i) rays.set(i, {-3, 0.03f * float(i) - 0.09f, 0.02f * float(i)}, {1, 0, 0.01f}, 0.0f, kInf);
+        rays.set(7, {-3, grazing_lane ? 0.2502f : 0.1f, 0}, {1, 0, 0}, 0.0f, kInf);
+        const TorusHit<simd::floatv> v = torus_first_hit<QuarticSolver::isolate>(
+            load_rays<simd::floatv>(rays, 0), torus_frame_at<simd::floatv>(s, 0), simd::floatv(kInf));
+        int hits = 0;
+        for (int i = 0; i < 8; ++i) {
+            const TorusHit<float> h =
+                torus_first_hit<QuarticSolver::isolate>(load_rays<float>(rays, std::size_t(i)), torus_frame_at<float>(s, 0), kInf);
+            INFO("lane " << i);
+            REQUIRE(((simd::bits(v.found) >> i) & 1u) == (h.found ? 1u : 0u));
+            if (h.found) CHECK(bits(simd::get(v.t, std::size_t(i))) == bits(h.t));
+            hits += h.found ? 1 : 0;
+        }
+        CHECK(hits == (grazing_lane ? 7 : 8));
+    }
+}

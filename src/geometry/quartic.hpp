@@ -22,8 +22,9 @@
 //    differ in sign (tested with a caller-supplied function with the same sign as f; for the torus
 //    a better conditioned distance-like function). The first such piece is refined by safeguarded
 //    Halley on f, then polished by Newton on that function. No spurious roots: a root is reported
-//    only where the sign really changes; the cost is a fixed number of iterations for every lane
-//    (Halley rather than Newton: cubic convergence for the same one division per step).
+//    only where the sign really changes; the cost is at most a fixed number of iterations for
+//    every lane (Halley rather than Newton: cubic convergence for the same one division per step;
+//    the critical-point search of a minimum may stop early, see critical_point).
 #pragma once
 
 #include "soa/lanes.hpp"
@@ -157,8 +158,9 @@ struct Quartic {
 // Float needs fewer than double: the secant start plus Halley's cubic convergence reach float
 // precision in a few steps. The critical points only have to split the roots; the root itself
 // gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the caller's
-// function (the T-Q2 far-torus test fails with 2 critical-point steps, with 3 root steps and one
-// polish step, or with no polish step); the double instantiation, the tests' oracle, runs more.
+// function (the T-Q2 far-torus test fails with 1 critical-point step, with 3 root steps and one
+// polish step, or with no polish step; it passes with 2 critical-point steps, 3 keep a margin);
+// the double instantiation, the tests' oracle, runs more.
 template <class V>
 inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
 template <class V>
@@ -306,7 +308,7 @@ template <int N, class V, class SignFn>
         for (int j = 0; j < N; ++j) out.x[j] = lo;
         return out;
     }
-    // Refine: safeguarded Halley on the polynomial itself (Horner, no square root), then
+    // Refine: safeguarded Halley on the polynomial itself (no square root), then
     // kPolishSteps plain Newton steps on sign_fn, the better conditioned function, kept only while
     // they stay finite and inside the piece.
     const auto f_fn = [&](const V& x, V& d, V& dd) {

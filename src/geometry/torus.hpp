@@ -11,7 +11,8 @@
 //  1. Bounding-volume rejection: the ray's segment inside the bounding sphere |x| <= 1 + rho
 //     (Ray Tracing Gems ch. 7 form, fma perpendicular) and the slab |y| <= rho, both padded by
 //     16 ulp of the origin's magnitude so rounding never rejects a real hit. Lanes outside are
-//     dead; if every lane is dead the kernel returns (the only early-out).
+//     dead; if every lane is dead the kernel returns (the solver has its own packet-level skips,
+//     quartic.hpp).
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
 //     rounding per component (fma): after the move |P| <= 1 + rho, so the quartic's coefficients
 //     are O(1) however far the torus is (the D/R = 1e4 case of T-Q2), and the direction is
@@ -21,12 +22,13 @@
 //       + 4 (k1 k2 + 2 Py Dy) s + k1^2 + 4 (Py^2 - rho^2) = 0,
 //     solved on [0, s_max] by one of two solvers (QuarticSolver):
 //       * isolate (default): derivative root isolation + safeguarded Halley (quartic.hpp). Sign
-//         tests and the Newton polish use g(x) = (sqrt(x^2 + z^2) - 1)^2 + y^2 - rho^2, which has the
-//         sign of the quartic (the quartic is g times (sqrt(x^2+z^2) + 1)^2 + y^2 - rho^2 > 0)
+//         tests and the Newton polish use g(x) = (sqrt(x^2 + z^2) - 1)^2 + y^2 - rho^2, which has
+//         the sign of the quartic (the quartic is g times (sqrt(x^2+z^2) + 1)^2 + y^2 - rho^2 > 0)
 //         but no cancellation for thin tubes (g ~ 2 rho * distance, not R^2 r^2 out of R^4).
 //       * ferrari: the closed form, each real root polished by 2 Newton steps on g and kept only
 //         if inside [0, s_max] with a small residual |g| (rejects the spurious roots near the
-//         axis). Faster; fails some hard cases (tests document which).
+//         axis). Fails some hard cases (tests document which); no longer the faster one either
+//         (bench_shapes: the isolating solver skips work per packet, this one cannot).
 //  Normal: grad g at the hit (no cancellation), mapped to world space by L^T ((T^-1)^T rule).
 #pragma once
 
@@ -58,11 +60,12 @@ struct TorusFrame {
     V rho;
 };
 
-// L v, each row a dot product in fma (two roundings instead of five).
+// a . b in fma (three roundings instead of five).
 template <class V>
 inline V dot_fma(const Vec3<V>& a, const Vec3<V>& b) noexcept {
     return simd::fma(a.x, b.x, simd::fma(a.y, b.y, a.z * b.z));
 }
+// L v, one dot_fma per row.
 template <class V>
 inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
     return {dot_fma(f.l0, v), dot_fma(f.l1, v), dot_fma(f.l2, v)};
