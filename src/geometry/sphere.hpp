@@ -76,6 +76,7 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
         const V c = dot(f, f) - r2;
         const V disc = b * b - a * c;
         const simd::mask_t<V> valid = disc >= V(0);
+        if (simd::none(valid)) return {valid, V(0), V(0)};
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));
         V t0, t1;
         if constexpr (kDiv == DivisionMethod::exact) {
@@ -102,6 +103,9 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
             disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
         }
         const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
+        // A packet that misses (the common case for the spheres of a leaf its box test let
+        // through) skips the square root and two divisions; the interval is unused then.
+        if (simd::none(valid)) return {valid, V(0), V(0)};
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
         const V q = -(b + simd::copysign(root, b));
         V c;
