@@ -12,6 +12,8 @@
 //    centroid is kept doubled, c2 = lo + hi (exact: 2c), so binning needs no 0.5 multiply.
 //  * Partitions are in place and accumulate both children's boxes, centroid bounds and kinds on
 //    the way, so no pass over a range recomputes them.
+//  * The SAH sweep visits only the planes just right of non-empty bins (at most the range size
+//    per axis), with leaf costs from a table: small ranges no longer pay for 3 x 31 planes.
 //  * Ranges of >= kParallelSubtrees primitives become "top" nodes whose children build in
 //    parallel tbb tasks; smaller inner children are built serially into a "fragment" (nodes and
 //    leaves in depth-first order, local indices) in thread-local arena chunks. Assembly numbers
@@ -39,8 +41,12 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <memory>
+#include <new>
+#include <vector>
 
 namespace lanecast {
 namespace {
