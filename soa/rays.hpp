@@ -124,9 +124,14 @@ template <class V>
 inline simd::mask_t<V> closer_than(const HitPacket<V>& h, const V& t, const simd::index_t<V>& prim,
                                    std::int32_t kind) noexcept {
     using I = simd::index_t<V>;
+    const simd::mask_t<V> nearer = t < h.t;
+    const simd::mask_t<V> tie = t == h.t;
+    // Exact ties (shared edges, coincident primitives) are rare: the integer tie-break runs only
+    // when some lane has one (same result, a third of the work in the common case).
+    if (simd::none(tie)) return nearer;
     const auto tie_wins = (h.kind == simd::index_of<V>(kMissKind)) || (I(kind) < h.kind) ||
                           ((I(kind) == h.kind) && (prim < h.prim));
-    return (t < h.t) || ((t == h.t) && simd::to_float_mask(tie_wins));
+    return nearer || (tie && simd::to_float_mask(tie_wins));
 }
 
 // Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`.

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 using namespace lanecast;
@@ -237,6 +238,62 @@ TEST_CASE("intersect_bvh: tiny scenes (one primitive, one leaf, empty)") {
             CHECK(simd::all(simd::to_float_mask(ref.prim == got.prim) && simd::to_float_mask(ref.kind == got.kind) &&
                             (ref.t == got.t || (ref.t != ref.t))));
         }
+    }
+}
+
+TEST_CASE("intersect_bvh: rays with NaN or Inf in origin or direction hit nothing in any traversal") {
+    // NaN slab distances drop out of the traversal's max/min, which would open every child slot,
+    // the empty ones included (a NaN origin once crashed single-ray any-hit traversal).
+    const PrimitiveTables t = random_scene(SceneKind::mixed, 31, 400);
+    const Bvh bvh = build_bvh(t);
+    constexpr float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float bad[] = {nan, inf, -inf};
+    RaySoA rays;
+    rays.resize(8 * 6 * 3);
+    std::size_t k = 0;
+    for (float b : bad)
+        for (int component = 0; component < 6; ++component)
+            for (int variant = 0; variant < 8; ++variant, ++k) {
+                float v[6] = {0.5f * float(variant) - 2.0f, 0.25f, -12.0f, 0.01f * float(variant), 0.02f, 1.0f};
+                v[component] = b;
+                rays.set(k, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, 0.0f, inf);
+            }
+    using V = simd::floatv;
+    for (std::size_t i = 0; i < rays.padded(); i += simd::kWidth) {
+        const RayPacket<V> ray = load_rays<V>(rays, i);
+        const simd::mask_t<V> active = active_lanes(ray);
+        HitPacket<V> ref = no_hit(ray);
+        closest_brute_force(t, ray, ref, kAllKinds);
+        CHECK(simd::none(hit_lanes(ref)));
+        CHECK(simd::none(occluded_brute_force(t, ray, active, kAllKinds)));
+        for (Traversal mode : {Traversal::packet, Traversal::single}) {
+            HitPacket<V> got = no_hit(ray);
+            intersect_bvh(bvh, t, ray, got, mode);
+            CHECK(simd::none(hit_lanes(got)));
+            CHECK(simd::none(occluded_bvh(bvh, t, ray, active, mode)));
+        }
+        for (std::size_t lane = 0; lane < simd::kWidth; ++lane) {
+            const RayPacket<float> r = load_rays<float>(rays, i + lane);
+            HitPacket<float> scalar = no_hit(r);
+            intersect_bvh(bvh, t, r, scalar, Traversal::single);
+            CHECK(scalar.kind == kMissKind);
+            CHECK(!occluded_bvh(bvh, t, r, active_lanes(r), Traversal::single));
+        }
+    }
+    // Tiles of such rays (non-coherent: they fall back to packets) as well.
+    RayPacket<V> tile[kTilePackets];
+    HitPacket<V> hits[kTilePackets];
+    simd::mask_t<V> active[kTilePackets], blocked[kTilePackets];
+    for (int p = 0; p < kTilePackets; ++p) {
+        tile[p] = load_rays<V>(rays, std::size_t(p) * simd::kWidth);
+        hits[p] = no_hit(tile[p]);
+        active[p] = active_lanes(tile[p]);
+    }
+    intersect_tile(bvh, t, tile, hits, kTilePackets);
+    occluded_tile(bvh, t, tile, active, blocked, kTilePackets);
+    for (int p = 0; p < kTilePackets; ++p) {
+        CHECK(simd::none(hit_lanes(hits[p])));
+        CHECK(simd::none(blocked[p]));
     }
 }
 

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -245,6 +246,15 @@ template <class L, class Acc>
     return blocked;
 }
 
+// True when the ray's origin and direction are finite. Other rays hit no bounded primitive (every
+// kernel's contract: NaN or Inf in a ray never hits), and their NaN slab distances would drop out
+// of the max/min accumulators and open every child slot, the empty ones included: single-ray
+// traversal returns before touching the tree.
+[[gnu::always_inline]] inline bool finite_ray(const RayPacket<float>& ray) noexcept {
+    return std::isfinite(ray.org.x) && std::isfinite(ray.org.y) && std::isfinite(ray.org.z) &&
+           std::isfinite(ray.dir.x) && std::isfinite(ray.dir.y) && std::isfinite(ray.dir.z);
+}
+
 }  // namespace detail
 
 // Closest hit of one ray (narrowing `hit`, which may already hold a hit, e.g. from planes).
@@ -253,7 +263,7 @@ template <class L, class Acc = DefaultAccuracy>
 inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray,
                              HitPacket<float>& hit, const Acc& acc = {}) noexcept {
     using namespace detail;
-    if (bvh.empty() || !(ray.t_min <= ray.t_max)) return;
+    if (bvh.empty() || !(ray.t_min <= ray.t_max) || !finite_ray(ray)) return;
     const SingleBoxRay br = single_box_ray(ray);
     const RayPacket<L> lanes_ray = broadcast_ray<L>(ray);
     const Precalcs<L> pre = make_precalcs(lanes_ray);
@@ -294,7 +304,7 @@ template <class L, class Acc = DefaultAccuracy>
 inline bool occluded_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray,
                             const Acc& acc = {}) noexcept {
     using namespace detail;
-    if (bvh.empty() || !(ray.t_min <= ray.t_max)) return false;
+    if (bvh.empty() || !(ray.t_min <= ray.t_max) || !finite_ray(ray)) return false;
     const SingleBoxRay br = single_box_ray(ray);
     const RayPacket<L> lanes_ray = broadcast_ray<L>(ray);
     const Precalcs<L> pre = make_precalcs(lanes_ray);
