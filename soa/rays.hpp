@@ -126,9 +126,12 @@ inline simd::mask_t<V> closer_than(const HitPacket<V>& h, const V& t, const simd
     using I = simd::index_t<V>;
     const simd::mask_t<V> nearer = t < h.t;
     const simd::mask_t<V> tie = t == h.t;
-    // Exact ties (shared edges, coincident primitives) are rare: the integer tie-break runs only
-    // when some lane has one (same result, a third of the work in the common case).
-    if (simd::none(tie)) return nearer;
+    // Exact ties (shared edges, coincident primitives) are rare: in packets the integer tie-break
+    // runs only when some lane has one (same result, a third of the work in the common case).
+    // Scalar lanes get the same effect from the short-circuit && below without a branch here.
+    if constexpr (simd::is_simd_v<V>) {
+        if (simd::none(tie)) return nearer;
+    }
     const auto tie_wins = (h.kind == simd::index_of<V>(kMissKind)) || (I(kind) < h.kind) ||
                           ((I(kind) == h.kind) && (prim < h.prim));
     return nearer || (tie && simd::to_float_mask(tie_wins));
