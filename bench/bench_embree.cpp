@@ -10,7 +10,9 @@
 // rtcIntersect8 / rtcOccluded8 per 4x2 tile; rtcIntersectNp per 8x8 tile (coherent context), its
 // 64 rays given both as 8 rows and as 8 blocks of 4x2 (the stream packs consecutive rays).
 // lanecast: per 8x8 tile a RaySoA in packet order (src/render/tile_order.hpp: 4x2 blocks)
-// through trace_closest / trace_occluded with each traversal.
+// through trace_closest / trace_occluded with each traversal. lanecast's primary loop and
+// Embree's stream loop move data the same way: every field of every ray is written per tile,
+// directions and results are copied as runs of consecutive pixels (8 per row or 4 per block).
 //
 // Usage: bench_embree [--reps N] [--only W1,W3] [--threads-build N]
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
@@ -86,9 +88,11 @@ Checksum primary_checksum(const PrimaryOut& o) {
 
 // Pixel offsets of the 64 lanes of an 8x8 tile: lanecast's packet order (src/render/tile_order.hpp,
 // 8 packets of 4x2) or plain rows (8 packets of 8x1).
+// (Packet k / 8 starts at lane k with the block's top-left pixel: lanes 0-3 one row, 4-7 the next.)
 struct TileLanes {
     int x[64], y[64];
-    explicit TileLanes(bool blocks) {
+    int run;  // lanes k .. k + run - 1 (k a multiple of run) are consecutive pixels of one row
+    explicit TileLanes(bool blocks) : run(blocks ? 4 : 8) {
         int k = 0;
         if (blocks) {
             for_each_tile_pixel(8, 8, [&](int dx, int dy) { x[k] = dx, y[k] = dy, ++k; });
@@ -102,6 +106,7 @@ const TileLanes kBlockLanes(true), kRowLanes(false);
 // ---- lanecast ----------------------------------------------------------------------------------
 
 double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut& out, Traversal mode) {
+    static_assert(kPacketBlockWidth == 4 && kPacketBlockHeight == 2 && simd::kWidth == 8);
     RaySoA rays;
     HitSoA hits;
     rays.resize(64);
@@ -110,25 +115,43 @@ double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut
     const auto t0 = Clock::now();
     for (int ty = 0; ty < img.height; ty += 8)
         for (int tx = 0; tx < img.width; tx += 8) {
-            for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + kBlockLanes.y[k]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[k]);
-                rays.set(std::size_t(k), img.org, {img.dx[p], img.dy[p], img.dz[p]}, 0.0f, kInf);
+            // Every field of every ray, as Embree's fill does; directions as two runs of 4 pixels per
+            // 4x2 packet (see the result stores below).
+            for (int i = 0; i < 64; i += 8) {
+                const std::size_t p0 = std::size_t(ty + kBlockLanes.y[i]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[i]);
+                const std::size_t p1 = p0 + std::size_t(img.width);
+                const auto get = [&](float* column, const std::vector<float>& d) {
+                    std::memcpy(column + i, d.data() + p0, 4 * sizeof(float));
+                    std::memcpy(column + i + 4, d.data() + p1, 4 * sizeof(float));
+                };
+                get(rays.dir_x.data(), img.dx), get(rays.dir_y.data(), img.dy), get(rays.dir_z.data(), img.dz);
+                for (int k = i; k < i + 8; ++k) {
+                    rays.org_x[std::size_t(k)] = img.org.x, rays.org_y[std::size_t(k)] = img.org.y;
+                    rays.org_z[std::size_t(k)] = img.org.z, rays.t_min[std::size_t(k)] = 0.0f, rays.t_max[std::size_t(k)] = kInf;
+                }
             }
             trace_closest<V>(scene, rays, hits, mode);
+            // Packet i is a 4x2 block: lanes 0-3 are 4 consecutive pixels of one row, lanes 4-7
+            // of the next, so each result column is stored as two runs of 4 floats.
             for (int i = 0; i < 64; i += 8) {
-                const RayPacket<V> ray = load_rays<V>(rays, std::size_t(i));
                 const HitPacket<V> hit = load_hits<V>(hits, std::size_t(i));
-                const SurfacePacket<V> s = surface_at(scene.tables, ray, hit);
-                alignas(32) float nx[8], ny[8], nz[8];
-                simd::store<V>(nx, s.normal.x), simd::store<V>(ny, s.normal.y), simd::store<V>(nz, s.normal.z);
-                for (int l = 0; l < 8; ++l) {
-                    const int k = i + l;
-                    const std::size_t p = std::size_t(ty + kBlockLanes.y[k]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[k]);
-                    const bool hit_l = hits.kind[std::size_t(k)] != kMissKind;
-                    out.t[p] = hits.t[std::size_t(k)];
-                    out.prim[p] = hit_l ? hits.prim[std::size_t(k)] : -1;
-                    out.nx[p] = nx[l], out.ny[p] = ny[l], out.nz[p] = nz[l];
+                const simd::mask_t<V> hit_mask = hit_lanes(hit);
+                alignas(32) float t[8], nx[8] = {}, ny[8] = {}, nz[8] = {};
+                alignas(32) std::int32_t prim[8];
+                simd::store<V>(t, hit.t);
+                simd::store_index<V>(prim, simd::select(hit_mask, hit.prim, simd::index_of<V>(-1)));
+                if (simd::any(hit_mask)) {  // normals only for packets with a hit
+                    const SurfacePacket<V> s = surface_at(scene.tables, load_rays<V>(rays, std::size_t(i)), hit);
+                    simd::store<V>(nx, s.normal.x), simd::store<V>(ny, s.normal.y), simd::store<V>(nz, s.normal.z);
                 }
+                const std::size_t p0 = std::size_t(ty + kBlockLanes.y[i]) * std::size_t(img.width) + std::size_t(tx + kBlockLanes.x[i]);
+                const std::size_t p1 = p0 + std::size_t(img.width);
+                const auto put = [&](auto* column, const auto* lanes) {
+                    std::memcpy(column + p0, lanes, 4 * sizeof(*lanes));
+                    std::memcpy(column + p1, lanes + 4, 4 * sizeof(*lanes));
+                };
+                put(out.t.data(), t), put(out.prim.data(), prim);
+                put(out.nx.data(), nx), put(out.ny.data(), ny), put(out.nz.data(), nz);
             }
         }
     return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -278,20 +301,29 @@ double embree_np(RTCScene s, const Image& img, PrimaryOut& out, const TileLanes&
         for (int tx = 0; tx < img.width; tx += 8) {
             rtcInitIntersectContext(&ctx);
             ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+            // The same data movement as lanecast_primary: every field of every ray, directions and
+            // results copied as runs of consecutive pixels (8 per row, or 4 per 4x2 block).
+            const int run = lanes.run;
+            for (int k0 = 0; k0 < 64; k0 += run) {
+                const std::size_t p = std::size_t(ty + lanes.y[k0]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k0]);
+                std::memcpy(st.dx + k0, img.dx.data() + p, std::size_t(run) * sizeof(float));
+                std::memcpy(st.dy + k0, img.dy.data() + p, std::size_t(run) * sizeof(float));
+                std::memcpy(st.dz + k0, img.dz.data() + p, std::size_t(run) * sizeof(float));
+            }
             for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + lanes.y[k]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k]);
                 st.ox[k] = img.org.x, st.oy[k] = img.org.y, st.oz[k] = img.org.z;
-                st.dx[k] = img.dx[p], st.dy[k] = img.dy[p], st.dz[k] = img.dz[p];
                 st.tnear[k] = 0, st.tfar[k] = kInf, st.time[k] = 0, st.mask[k] = 0xFFFFFFFFu, st.id[k] = unsigned(k);
                 st.flags[k] = 0, st.geom[k] = RTC_INVALID_GEOMETRY_ID, st.inst[k] = RTC_INVALID_GEOMETRY_ID;
             }
             rtcIntersectNp(s, &ctx, &np, 64);
-            for (int k = 0; k < 64; ++k) {
-                const std::size_t p = std::size_t(ty + lanes.y[k]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k]);
-                const bool hit = st.geom[k] != RTC_INVALID_GEOMETRY_ID;
-                out.t[p] = st.tfar[k];
-                out.prim[p] = hit ? std::int32_t(st.prim[k]) : -1;
-                out.nx[p] = st.ngx[k], out.ny[p] = st.ngy[k], out.nz[p] = st.ngz[k];
+            for (int k0 = 0; k0 < 64; k0 += run) {
+                const std::size_t p = std::size_t(ty + lanes.y[k0]) * std::size_t(img.width) + std::size_t(tx + lanes.x[k0]);
+                std::memcpy(out.t.data() + p, st.tfar + k0, std::size_t(run) * sizeof(float));
+                for (int k = k0; k < k0 + run; ++k)
+                    out.prim[p + std::size_t(k - k0)] = st.geom[k] != RTC_INVALID_GEOMETRY_ID ? std::int32_t(st.prim[k]) : -1;
+                std::memcpy(out.nx.data() + p, st.ngx + k0, std::size_t(run) * sizeof(float));
+                std::memcpy(out.ny.data() + p, st.ngy + k0, std::size_t(run) * sizeof(float));
+                std::memcpy(out.nz.data() + p, st.ngz + k0, std::size_t(run) * sizeof(float));
             }
         }
     return std::chrono::duration<double>(Clock::now() - t0).count();
