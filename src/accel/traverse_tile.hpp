@@ -124,8 +124,9 @@ template <class V>
     return simd::reduce_max(v);
 }
 
-// True when no ray of the tile can enter the root's children: most tiles of an image that sees
-// the model small (72 % of W3's, 83 % of W4's) end here, before any per-packet set-up.
+// True when no ray of the tile can enter the root's children: the tiles of an image that see
+// only background (72 % of W3's rays and 83 % of W4's miss the model) end here, before any
+// per-packet set-up.
 template <class V>
 inline bool tile_misses_root(const Bvh& bvh, const TileFrustum<V>& f) noexcept {
     if (bvh.root < 0) return false;  // a leaf root: its box is not stored, the packets test it
