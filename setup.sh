@@ -19,6 +19,7 @@ packages=(
   doctest-dev                      # tests
   libbenchmark-dev                 # bench/
   libembree-dev                    # bench/: the comparison peer (optional for the build)
+  povray                           # bench/povray_side_by_side.sh: the POV-Ray peer (bench only)
   gnuplot-nox                      # the accuracy report's plot
   python3                          # bench/effect_costs.sh writes scene variants
 )

@@ -8,14 +8,168 @@
 // against every copy (no BVH), closest-hit bookkeeping included. Entries are tagged "now"; to
 // compare with an older kernel, build this file at that commit into the same run's binary list
 // (the kernels are included through the namespace alias K of bench_shapes_cases.hpp).
+//
+// `bench_shapes --write-pov DIR` runs no benchmark: it writes POV-Ray 3.7 scenes of the image set
+// instead (DIR/<shape>_K1.pov and DIR/<shape>_K<N>.pov, §4's method: N coincident copies, no light,
+// ambient-only finish) and prints one line per shape, "<shape> <N> <benchmark prefix>", for
+// bench/povray_side_by_side.sh. The camera is image_window's (the same rays: POV's pixel (i, j)
+// of a 64 x 64 render is lanecast's image-set ray, up to order), and each object is written from
+// the primitive lanecast builds (transformed coefficients, clip rows, torus frame), not from its
+// parameters, so POV traces the kernels' geometry. The parameters below repeat the cases' in
+// bench_shapes_cases.hpp; the side-by-side script compares both hit rates to catch a drift.
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
 namespace K = lanecast;
 #include "bench/bench_shapes_cases.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
 namespace {
+
 const int kRegistered = register_shapes("now");
+
+constexpr int kPovQuadricCopies = 33;
+constexpr int kPovTorusCopies = 17;
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+std::string vec(const Vec3<double>& v) { return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">"; }
+Vec3<double> to_double(const Vec3<float>& v) { return {v.x, v.y, v.z}; }
+
+// POV's `matrix <...>` of an Affine3 (POV multiplies row vectors: its row i is our column i).
+std::string pov_matrix(const Affine3& a) {
+    std::string s = "matrix <";
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) s += num(a.m[r][c]) + (c == 3 && r == 2 ? ">" : ", ");
+    return s;
+}
+bool is_diagonal(const Affine3& a) {
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            if (r != c && a.m[r][c] != 0) return false;
+    return true;
+}
+std::string translated(const Vec3<double>& c) {
+    return c.x == 0 && c.y == 0 && c.z == 0 ? "" : " translate " + vec(c);
 }
 
-BENCHMARK_MAIN();
+// The quadric lanecast stores: world-space coefficients about `center`, clip rows mapping local
+// points (world - center) into the clip box's [-1, 1]^3 frame.
+std::string pov_quadric(const K::QuadricPrimitive& q) {
+    const auto& f = q.form;
+    std::string s = "quadric { <" + num(f[0]) + ", " + num(f[1]) + ", " + num(f[2]) + ">, <" + num(f[3]) + ", " +
+                    num(f[4]) + ", " + num(f[5]) + ">, <" + num(f[6]) + ", " + num(f[7]) + ", " + num(f[8]) +
+                    ">, " + num(f[9]);
+    if (q.clipped) {
+        const Affine3 box_to_local = Affine3::from_rows(q.clip).inverse();
+        if (is_diagonal(box_to_local))
+            s += " clipped_by { box { " + vec(box_to_local.point({-1, -1, -1})) + ", " +
+                 vec(box_to_local.point({1, 1, 1})) + " } }";
+        else
+            s += " clipped_by { box { <-1, -1, -1>, <1, 1, 1> " + pov_matrix(box_to_local) + " } }";
+    }
+    return s + translated(q.center);
+}
+
+// The torus lanecast stores: x = to_unit (world - center) lies on the unit torus with tube rho.
+std::string pov_torus(const K::TorusPrimitive& t) {
+    const Affine3& l = t.to_unit;
+    if (is_diagonal(l) && l.m[0][0] == l.m[1][1] && l.m[1][1] == l.m[2][2] && l.m[0][0] > 0)
+        return "torus { " + num(1 / l.m[0][0]) + ", " + num(t.rho / l.m[0][0]) + translated(t.center);
+    return "torus { 1, " + num(t.rho) + " " + pov_matrix(l.inverse()) + translated(t.center);
+}
+
+struct PovCase {
+    std::string shape, bench_prefix;
+    int copies;
+    Vec3<float> eye, lo, hi;  // shape_rays' image-set arguments
+    std::string object;       // POV object, its closing brace left off (the texture goes there)
+};
+
+// The image-set geometry of each bench_shapes_cases.hpp case (keep in step with it).
+std::vector<PovCase> pov_cases() {
+    std::vector<PovCase> cases;
+    const K::QuadricPrimitive ellipsoid =
+        K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity());
+    cases.push_back({"ellipsoid", "ellipsoid", kPovQuadricCopies, {0, 0, -5}, {-1.001f, -0.801f, -0.901f},
+                     {1.001f, 0.801f, 0.901f}, pov_quadric(ellipsoid)});
+    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
+    const K::QuadricPrimitive general = K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m);
+    cases.push_back({"general", "general", kPovQuadricCopies, {0, 0, -5}, {-1.5f, -1.5f, 0}, {1.5f, 1.5f, 0},
+                     pov_quadric(general)});
+    const K::QuadricPrimitive clipped = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
+                                                        Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
+    cases.push_back({"clipped", "clipped", kPovQuadricCopies, {0, 0, -5}, clipped.bounds.lo, clipped.bounds.hi,
+                     pov_quadric(clipped)});
+    const K::TorusPrimitive torus = K::make_torus(1.0, 0.25, Affine3::identity());
+    cases.push_back({"torus", "torus_isolate", kPovTorusCopies, {0, 3, -4}, torus.bounds.lo, torus.bounds.hi,
+                     pov_torus(torus)});
+    return cases;
+}
+
+void write_pov_scene(const std::filesystem::path& file, const PovCase& c, int copies) {
+    const lanecast::bench_shapes::ImageWindow cam = lanecast::bench_shapes::image_window(c.eye, c.lo, c.hi);
+    const Vec3<double> w = to_double(cam.w), u = to_double(cam.u), v = to_double(cam.v);
+    const double umin = cam.umin, umax = cam.umax, vmin = cam.vmin, vmax = cam.vmax;
+    std::ofstream out(file);
+    out << "// " << file.filename().string() << " — written by `bench_shapes --write-pov`: bench_shapes' \""
+        << c.shape << "\" image set\n"
+        << "// (bench_shapes_common.hpp image_window), K = " << copies
+        << " coincident copies, reference/POVRAY.md §4's method\n"
+        << "// (no light, ambient-only finish). Render: povray +I" << file.filename().string()
+        << " -F -D +W512 +H512 -A -MB +WT1\n"
+        << "#version 3.7;\n"
+        << "global_settings { assumed_gamma 1 }\n"
+        << "camera { perspective location " << vec(to_double(cam.eye))
+        << "\n  direction " << vec(w + u * ((umin + umax) / 2) + v * ((vmin + vmax) / 2))
+        << "\n  right " << vec(u * (umax - umin)) << "\n  up " << vec(v * (vmax - vmin)) << " }\n"
+        << "#declare Shape = " << c.object << "\n  texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } } }\n"
+        << "#declare I = 0;\n"
+        << "#while (I < " << copies << ") object { Shape } #declare I = I + 1; #end\n";
+    if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+int write_pov_scenes(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir);
+    for (const PovCase& c : pov_cases()) {
+        write_pov_scene(dir / (c.shape + "_K1.pov"), c, 1);
+        write_pov_scene(dir / (c.shape + "_K" + std::to_string(c.copies) + ".pov"), c, c.copies);
+        std::cout << c.shape << ' ' << c.copies << ' ' << c.bench_prefix << '\n';
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::string_view(argv[i]) != "--write-pov") continue;
+        if (i + 1 >= argc) {
+            std::cerr << "usage: bench_shapes --write-pov DIR\n";
+            return 2;
+        }
+        try {
+            return write_pov_scenes(argv[i + 1]);
+        } catch (const std::exception& e) {
+            std::cerr << "bench_shapes --write-pov: " << e.what() << '\n';
+            return 1;
+        }
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

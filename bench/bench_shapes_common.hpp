@@ -7,7 +7,8 @@
 //              every packet mixes hits and misses, so no all-miss early-out ever helps);
 //   image:     a pinhole camera's 64 x 64 pixel grid over the box's projected rectangle, each
 //              packet a 4 x 2 pixel tile (what a rendered image sends: coherent packets, some all
-//              miss near the silhouette corners).
+//              miss near the silhouette corners). Its camera (image_window) is also the one the
+//              POV-Ray scenes of `bench_shapes --write-pov` use (bench/povray_side_by_side.sh).
 // items/s = ray-primitive tests per second; the hit_rate counter is the fraction of rays that hit.
 #pragma once
 
@@ -26,6 +27,34 @@ inline constexpr std::size_t kCopies = 16;
 
 enum class RaySet { scattered, image };
 
+// The image set's pinhole camera: looking from eye at the box centre (w), u and v spanning the
+// image plane at distance 1, and the window [umin, umax] x [vmin, vmax] on it that the box
+// corners project to. Shared by shape_rays and the POV-Ray scene writer (bench_quadric.cpp
+// --write-pov), so both trace the same rays.
+struct ImageWindow {
+    Vec3<float> eye, w, u, v;
+    float umin = 1e30f, umax = -1e30f, vmin = 1e30f, vmax = -1e30f;
+};
+inline constexpr int kImageSide = 64;  // the image set is kImageSide x kImageSide pixels = kRays
+
+inline ImageWindow image_window(const Vec3<float>& eye, const Vec3<float>& lo, const Vec3<float>& hi) {
+    ImageWindow c;
+    c.eye = eye;
+    const Vec3<float> mid = (lo + hi) * 0.5f;
+    c.w = normalize(mid - eye);
+    const Vec3<float> up0 = std::abs(c.w.y) > 0.9f ? Vec3<float>{1, 0, 0} : Vec3<float>{0, 1, 0};
+    c.u = normalize(cross(up0, c.w));
+    c.v = cross(c.w, c.u);
+    for (int k = 0; k < 8; ++k) {
+        const Vec3<float> p{(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z};
+        const Vec3<float> e = p - eye;
+        const float depth = dot(e, c.w);
+        c.umin = std::min(c.umin, dot(e, c.u) / depth), c.umax = std::max(c.umax, dot(e, c.u) / depth);
+        c.vmin = std::min(c.vmin, dot(e, c.v) / depth), c.vmax = std::max(c.vmax, dot(e, c.v) / depth);
+    }
+    return c;
+}
+
 inline RaySoA shape_rays(RaySet set, const Vec3<float>& eye, const Vec3<float>& lo, const Vec3<float>& hi,
                          std::uint32_t seed) {
     RaySoA r;
@@ -40,29 +69,17 @@ inline RaySoA shape_rays(RaySet set, const Vec3<float>& eye, const Vec3<float>& 
         }
         return r;
     }
-    // Camera looking at the box centre; the window is the box corners' projected rectangle.
-    const Vec3<float> mid = (lo + hi) * 0.5f;
-    const Vec3<float> w = normalize(mid - eye);
-    const Vec3<float> up0 = std::abs(w.y) > 0.9f ? Vec3<float>{1, 0, 0} : Vec3<float>{0, 1, 0};
-    const Vec3<float> u = normalize(cross(up0, w));
-    const Vec3<float> v = cross(w, u);
-    float umin = 1e30f, umax = -1e30f, vmin = 1e30f, vmax = -1e30f;
-    for (int c = 0; c < 8; ++c) {
-        const Vec3<float> p{(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z};
-        const Vec3<float> e = p - eye;
-        const float depth = dot(e, w);
-        umin = std::min(umin, dot(e, u) / depth), umax = std::max(umax, dot(e, u) / depth);
-        vmin = std::min(vmin, dot(e, v) / depth), vmax = std::max(vmax, dot(e, v) / depth);
-    }
-    constexpr int kSide = 64;
+    const ImageWindow cam = image_window(eye, lo, hi);
+    constexpr int kSide = kImageSide;
+    static_assert(std::size_t{kSide} * kSide == kRays);
     std::size_t i = 0;
     for (int ty = 0; ty < kSide; ty += 2)
         for (int tx = 0; tx < kSide; tx += 4)
             for (int py = 0; py < 2; ++py)
                 for (int px = 0; px < 4; ++px, ++i) {
-                    const float su = umin + (umax - umin) * (float(tx + px) + 0.5f) / kSide;
-                    const float sv = vmin + (vmax - vmin) * (float(ty + py) + 0.5f) / kSide;
-                    r.set(i, eye, normalize(w + u * su + v * sv), 0.0f, 1e30f);
+                    const float su = cam.umin + (cam.umax - cam.umin) * (float(tx + px) + 0.5f) / kSide;
+                    const float sv = cam.vmin + (cam.vmax - cam.vmin) * (float(ty + py) + 0.5f) / kSide;
+                    r.set(i, eye, normalize(cam.w + cam.u * su + cam.v * sv), 0.0f, 1e30f);
                 }
     return r;
 }

@@ -1,0 +1,137 @@
+#!/usr/bin/env bash
+# bench/povray_side_by_side.sh — lanecast's quadric/torus kernels against POV-Ray 3.7 in ONE run
+# on this machine (its speed varies ~1.3x between days, so figures from another day don't compare).
+#
+# Usage: bench/povray_side_by_side.sh [BUILD_DIR] [ROUNDS]   (defaults: build, 3; BUILD_DIR relative
+#        to the repository root)
+#   Needs BUILD_DIR/bench_shapes (ninja -C BUILD_DIR bench_shapes), povray (Debian package
+#   `povray`, listed in setup.sh) and python3. Takes about 30 s per round.
+#
+# Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
+# bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N coincident
+# copies (N = 33 quadrics, 17 torus), no light, ambient-only finish. Each round, per shape, runs
+# POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one thread) and
+# then bench_shapes' float and floatv image entries (3 repetitions), interleaved so both see the
+# same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
+# CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,
+# the median over all repetitions of all rounds. The hit rates are the check that both trace the
+# same thing: POV's is counted on a 64 x 64 render of the K = 1 scene (lanecast's exact ray set),
+# lanecast's is bench_shapes' hit_rate counter; a gap over 1 point is flagged under the table.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir="${1:-build}"
+rounds="${2:-3}"
+bench="$build_dir/bench_shapes"
+
+fail() { echo "povray_side_by_side: $*" >&2; exit 1; }
+command -v povray >/dev/null || fail "povray not found: apt-get install povray (setup.sh lists it)"
+command -v python3 >/dev/null || fail "python3 not found"
+[ -x "$bench" ] || fail "$bench not found: build it with ninja -C $build_dir bench_shapes"
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || fail "ROUNDS must be a positive integer, got '$rounds'"
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+"$bench" --write-pov "$tmp" >"$tmp/manifest" || fail "$bench --write-pov failed (an older build? rebuild bench_shapes)"
+
+# povray SCENE LOG [options...]: one render, its log kept; fails loudly if POV does.
+povray_run() {
+    local scene="$1" log="$2"
+    shift 2
+    povray +I"$scene" -D -A -MB +WT1 "$@" >"$log" 2>&1 || { tail -20 "$log" >&2; fail "povray failed on $scene"; }
+}
+# The trace CPU-seconds of a POV log ("Trace Time: ... using 1 thread(s) with X CPU-seconds total").
+trace_cpu() {
+    grep -A1 'Trace Time' "$1" | sed -n 's/.*with \([0-9.]*\) CPU-seconds total.*/\1/p'
+}
+
+while read -r shape copies prefix; do
+    povray_run "$tmp/${shape}_K1.pov" "$tmp/${shape}_hit.log" +W64 +H64 +FP +O"$tmp/${shape}_hit.ppm"
+done <"$tmp/manifest"
+
+for ((r = 1; r <= rounds; ++r)); do
+    echo "round $r/$rounds" >&2
+    while read -r shape copies prefix; do
+        for k in 1 "$copies"; do
+            log="$tmp/${shape}_K${k}_r${r}.log"
+            povray_run "$tmp/${shape}_K${k}.pov" "$log" -F +W512 +H512
+            cpu="$(trace_cpu "$log")"
+            [ -n "$cpu" ] || fail "no trace CPU time in $log"
+            echo "$cpu" >>"$tmp/${shape}_K${k}.cpu"
+        done
+        "$bench" --benchmark_filter="^${prefix}/(float|floatv)/image/now\$" --benchmark_repetitions=3 \
+            --benchmark_format=json >"$tmp/${shape}_r${r}.json" 2>/dev/null || fail "$bench failed for $shape"
+    done <"$tmp/manifest"
+done
+
+python3 - "$tmp" "$rounds" <<'EOF'
+import json, os, re, statistics, sys
+
+tmp, rounds = sys.argv[1], int(sys.argv[2])
+rays = 512 * 512
+
+def ppm_hit_fraction(path):
+    # Binary PPM (P6) with POV's comment lines; a hit pixel is any non-black one (background black).
+    data = open(path, "rb").read()
+    tokens, i = [], 0
+    while len(tokens) < 4:
+        while data[i:i + 1].isspace():
+            i += 1
+        if data[i:i + 1] == b"#":
+            i = data.index(b"\n", i)
+            continue
+        j = i
+        while not data[j:j + 1].isspace():
+            j += 1
+        tokens.append(data[i:j])
+        i = j
+    w, h, step = int(tokens[1]), int(tokens[2]), 3 * (2 if int(tokens[3]) > 255 else 1)
+    px = data[i + 1:]
+    return sum(1 for k in range(0, w * h * step, step) if any(px[k:k + step])) / (w * h)
+
+def pov_tests(log, copies):
+    # POV's primitive counter (Quadric / Torus) per ray-object pair: < 1 where its bbox check rejected.
+    for line in open(log, errors="replace"):
+        m = re.match(r"(Quadric|Torus)\s+(\d+)\s+(\d+)", line)
+        if m:
+            return int(m.group(2)) / (rays * copies)
+    return float("nan")
+
+rows, notes, tests = [], [], []
+for line in open(os.path.join(tmp, "manifest")):
+    shape, copies, prefix = line.split()
+    copies = int(copies)
+    cpu1 = min(float(x) for x in open(os.path.join(tmp, f"{shape}_K1.cpu")))
+    cpun = min(float(x) for x in open(os.path.join(tmp, f"{shape}_K{copies}.cpu")))
+    pov_ns = (cpun - cpu1) * 1e9 / (rays * (copies - 1))
+    pov_hit = ppm_hit_fraction(os.path.join(tmp, f"{shape}_hit.ppm"))
+    runs = {"float": [], "floatv": []}
+    hit = float("nan")
+    for r in range(1, rounds + 1):
+        for b in json.load(open(os.path.join(tmp, f"{shape}_r{r}.json")))["benchmarks"]:
+            if b.get("run_type", "iteration") != "iteration":
+                continue
+            kind = b["name"].split("/")[1]
+            runs[kind].append(b["items_per_second"])
+            hit = b["hit_rate"]
+    simd_ns = 1e9 / statistics.median(runs["floatv"])
+    scalar_ns = 1e9 / statistics.median(runs["float"])
+    rows.append(f"| {shape} | {pov_ns:.1f} | {100 * pov_hit:.2f} | {simd_ns:.2f} | {scalar_ns:.2f} | "
+                f"{100 * hit:.2f} | {pov_ns / simd_ns:.1f}x |")
+    if abs(pov_hit - hit) > 0.01:
+        notes.append(f"WARNING: {shape}: POV hits {100 * pov_hit:.2f}% vs lanecast {100 * hit:.2f}%: the scenes "
+                     "no longer trace the same geometry (bench_quadric.cpp pov_cases vs bench_shapes_cases.hpp)")
+    log = os.path.join(tmp, f"{shape}_K{copies}_r1.log")
+    tests.append(f"{shape} {pov_tests(log, copies):.2f}")
+
+print("| shape | POV-Ray ns/pair | POV hit % | lanecast SIMD ns/test | lanecast scalar ns/test | lanecast hit % "
+      "| POV/lanecast (SIMD) |")
+print("|---|---|---|---|---|---|---|")
+print("\n".join(rows))
+print()
+print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N = 33 quadrics, "
+      f"17 torus), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, 4096 rays x 16 copies.")
+print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted tests per ray-object pair: "
+      + ", ".join(tests) + ".")
+for n in notes:
+    print(n)
+EOF
