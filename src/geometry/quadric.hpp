@@ -243,10 +243,20 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
     if constexpr (P::quadric == QuadricMethod::stable) {
         const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
         const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
-        const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
-        const V qh = -(e.b + simd::copysign(root, e.b));
-        const V t0 = e.c / qh;
-        simd::mask_t<V> ok0 = real && simd::is_finite(t0) && (t0 >= ray.t_min);
+        // Packets let disc < 0 lanes take sqrt's NaN: t0 is then NaN and fails the finite test,
+        // so neither the select nor `real` is needed there. Scalar code keeps both: `real &&`
+        // short-circuits the division of a miss. Both give the same ok0 and t0 in every lane.
+        simd::mask_t<V> ok0;
+        V qh, t0;
+        if constexpr (simd::is_simd_v<V>) {
+            qh = -(e.b + simd::copysign(simd::sqrt(disc), e.b));
+            t0 = e.c / qh;
+            ok0 = simd::is_finite(t0) && (t0 >= ray.t_min);
+        } else {
+            qh = -(e.b + simd::copysign(simd::sqrt(simd::select(real, disc, V(0.0f))), e.b));
+            t0 = e.c / qh;
+            ok0 = real && simd::is_finite(t0) && (t0 >= ray.t_min);
+        }
         ClipRay<V> c;
         if constexpr (Clipped) {
             c = clip_ray(*clip, f, ray.dir);
