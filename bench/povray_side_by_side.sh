@@ -116,7 +116,7 @@ for line in open(os.path.join(tmp, "manifest")):
     simd_ns = 1e9 / statistics.median(runs["floatv"])
     scalar_ns = 1e9 / statistics.median(runs["float"])
     rows.append(f"| {shape} | {pov_ns:.1f} | {100 * pov_hit:.2f} | {simd_ns:.2f} | {scalar_ns:.2f} | "
-                f"{100 * hit:.2f} | {pov_ns / simd_ns:.1f}x |")
+                f"{100 * hit:.2f} | {scalar_ns / simd_ns:.1f}x | {pov_ns / simd_ns:.1f}x |")
     if abs(pov_hit - hit) > 0.01:
         notes.append(f"WARNING: {shape}: POV hits {100 * pov_hit:.2f}% vs lanecast {100 * hit:.2f}%: the scenes "
                      "no longer trace the same geometry (bench_quadric.cpp pov_cases vs bench_shapes_cases.hpp)")
@@ -124,8 +124,8 @@ for line in open(os.path.join(tmp, "manifest")):
     tests.append(f"{shape} {pov_tests(log, copies):.2f}")
 
 print("| shape | POV-Ray ns/pair | POV hit % | lanecast SIMD ns/test | lanecast scalar ns/test | lanecast hit % "
-      "| POV/lanecast (SIMD) |")
-print("|---|---|---|---|---|---|---|")
+      "| SIMD / scalar | POV/lanecast (SIMD) |")
+print("|---|---|---|---|---|---|---|---|")
 print("\n".join(rows))
 print()
 print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N = 33 quadrics, "
