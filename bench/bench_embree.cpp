@@ -14,7 +14,10 @@
 // Embree's stream loop move data the same way: every field of every ray is written per tile,
 // directions and results are copied as runs of consecutive pixels (8 per row or 4 per block).
 //
-// Usage: bench_embree [--reps N] [--only W1,W3] [--threads-build N]
+// Usage: bench_embree [--reps N] [--only W1,W3] [--embree-config "isa=avx2"]
+//   --embree-config: Embree's device configuration string (rtcNewDevice); "isa=avx2" restricts
+//   Embree to the instruction set lanecast's default build uses (on an AVX-512 machine Embree
+//   otherwise picks its AVX-512 kernels). The default is Embree's own choice.
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
 // lanecast-best / Embree-best per workload and ray kind.
 #include "src/accel/acceleration.hpp"
@@ -392,13 +395,14 @@ struct Method {
 
 int main(int argc, char** argv) {
     int reps = 5;
-    std::string only;
+    std::string only, embree_config;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
         else if (a == "--only" && i + 1 < argc) only = argv[++i];
+        else if (a == "--embree-config" && i + 1 < argc) embree_config = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4]\n");
+            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4] [--embree-config STR]\n");
             return 2;
         }
     }
@@ -408,7 +412,11 @@ int main(int argc, char** argv) {
         {"W3", std::string(LANECAST_WORKLOAD_DIR) + "/w3-icosphere-1.3M.json"},
         {"W4", std::string(LANECAST_SOURCE_DIR) + "/scenes/bench/w4-2cylinder-engine.json"},
     };
-    RTCDevice device = rtcNewDevice(nullptr);
+    RTCDevice device = rtcNewDevice(embree_config.empty() ? nullptr : embree_config.c_str());
+    if (device == nullptr) {
+        std::fprintf(stderr, "bench_embree: Embree rejected the device configuration \"%s\"\n", embree_config.c_str());
+        return 2;
+    }
     struct Row {
         std::string text;
     };
