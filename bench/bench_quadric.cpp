@@ -15,8 +15,9 @@
 // bench/povray_side_by_side.sh. The camera is image_window's (the same rays: POV's pixel (i, j)
 // of a 64 x 64 render is lanecast's image-set ray, up to order), and each object is written from
 // the primitive lanecast builds (transformed coefficients, clip rows, torus frame), not from its
-// parameters, so POV traces the kernels' geometry. The parameters below repeat the cases' in
-// bench_shapes_cases.hpp; the side-by-side script compares both hit rates to catch a drift.
+// parameters, so POV traces the kernels' geometry; the cases come from bench_shapes_cases.hpp's
+// *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
+// rates as the check that POV's reading of that geometry matches.
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
@@ -45,7 +46,17 @@ std::string num(double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
-std::string vec(const Vec3<double>& v) { return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">"; }
+// Appended piece by piece: `"<" + std::string` trips GCC 12's -Wrestrict false positive (PR 105329).
+std::string vec(const Vec3<double>& v) {
+    std::string s = "<";
+    s += num(v.x);
+    s += ", ";
+    s += num(v.y);
+    s += ", ";
+    s += num(v.z);
+    s += ">";
+    return s;
+}
 Vec3<double> to_double(const Vec3<float>& v) { return {v.x, v.y, v.z}; }
 
 // POV's `matrix <...>` of an Affine3 (POV multiplies row vectors: its row i is our column i).
@@ -98,24 +109,17 @@ struct PovCase {
     std::string object;       // POV object, its closing brace left off (the texture goes there)
 };
 
-// The image-set geometry of each bench_shapes_cases.hpp case (keep in step with it).
+// The image-set cases of bench_shapes_cases.hpp (the same primitives and framing).
 std::vector<PovCase> pov_cases() {
     std::vector<PovCase> cases;
-    const K::QuadricPrimitive ellipsoid =
-        K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity());
-    cases.push_back({"ellipsoid", "ellipsoid", kPovQuadricCopies, {0, 0, -5}, {-1.001f, -0.801f, -0.901f},
-                     {1.001f, 0.801f, 0.901f}, pov_quadric(ellipsoid)});
-    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
-    const K::QuadricPrimitive general = K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m);
-    cases.push_back({"general", "general", kPovQuadricCopies, {0, 0, -5}, {-1.5f, -1.5f, 0}, {1.5f, 1.5f, 0},
-                     pov_quadric(general)});
-    const K::QuadricPrimitive clipped = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
-                                                        Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
-    cases.push_back({"clipped", "clipped", kPovQuadricCopies, {0, 0, -5}, clipped.bounds.lo, clipped.bounds.hi,
-                     pov_quadric(clipped)});
-    const K::TorusPrimitive torus = K::make_torus(1.0, 0.25, Affine3::identity());
-    cases.push_back({"torus", "torus_isolate", kPovTorusCopies, {0, 3, -4}, torus.bounds.lo, torus.bounds.hi,
-                     pov_torus(torus)});
+    const auto quadric = [&](const char* shape, const ShapeCase<K::QuadricPrimitive>& c) {
+        cases.push_back({shape, shape, kPovQuadricCopies, c.eye, c.lo, c.hi, pov_quadric(c.prim)});
+    };
+    quadric("ellipsoid", ellipsoid_case());
+    quadric("general", general_case());
+    quadric("clipped", clipped_case());
+    const ShapeCase<K::TorusPrimitive> t = torus_case();
+    cases.push_back({"torus", "torus_isolate", kPovTorusCopies, t.eye, t.lo, t.hi, pov_torus(t.prim)});
     return cases;
 }
 

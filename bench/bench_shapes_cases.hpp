@@ -19,60 +19,84 @@ using lanecast::bench_shapes::run_rays;
 using lanecast::bench_shapes::shape_rays;
 namespace simd = lanecast::simd;
 
+// Each case's object and image-set framing, defined once: the benchmarks below and the POV-Ray
+// scene writer (bench_quadric.cpp --write-pov) both build from these.
+template <class Primitive>
+struct ShapeCase {
+    Primitive prim;
+    Vec3<float> eye, lo, hi;  // shape_rays' eye and the box the rays are aimed into
+};
+
 // Ellipsoid (a closed quadric, as POV-Ray's quadric_ellipsoid micro-benchmark).
+inline ShapeCase<K::QuadricPrimitive> ellipsoid_case() {
+    return {K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity()),
+            {0, 0, -5}, {-1.001f, -0.801f, -0.901f}, {1.001f, 0.801f, 0.901f}};
+}
+// A clipped quadric: a cylinder cut to a box (the clip test on both roots).
+inline ShapeCase<K::QuadricPrimitive> clipped_case() {
+    const K::QuadricPrimitive q = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
+                                                  Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
+    return {q, {0, 0, -5}, q.bounds.lo, q.bounds.hi};
+}
+// An unclipped general quadric (a rotated hyperboloid of one sheet: all ten coefficients live).
+// Unbounded: tested against every ray, so the window is a fixed 3 x 3 square around it.
+inline ShapeCase<K::QuadricPrimitive> general_case() {
+    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
+    return {K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m), {0, 0, -5}, {-1.5f, -1.5f, 0},
+            {1.5f, 1.5f, 0}};
+}
+// Torus R = 1, r = 0.25 seen from above at an angle, rays aimed into its bounding box.
+inline ShapeCase<K::TorusPrimitive> torus_case() {
+    const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::identity());
+    return {t, {0, 3, -4}, t.bounds.lo, t.bounds.hi};
+}
+
 template <class V, RaySet S>
 void shapes_ellipsoid(benchmark::State& state) {
+    const auto c = ellipsoid_case();
     lanecast::ClosedQuadricSoA table;
     table.resize(kCopies);
-    for (std::size_t k = 0; k < kCopies; ++k)
-        K::store_closed_quadric(
-            table, k, K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity()), 0);
-    const RaySoA rays = shape_rays(S, {0, 0, -5}, {-1.001f, -0.801f, -0.901f}, {1.001f, 0.801f, 0.901f}, 1);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_closed_quadric(table, k, c.prim, 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 1);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::ClosedQuadricKind::intersect(table, k, 4, ray, hit);
     });
 }
 
-// A clipped quadric: a cylinder cut to a box (the clip test on both roots).
 template <class V, RaySet S>
 void shapes_clipped(benchmark::State& state) {
+    const auto c = clipped_case();
     lanecast::ClippedQuadricSoA table;
     table.resize(kCopies);
-    const K::QuadricPrimitive q = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
-                                                  Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, q, 0);
-    const RaySoA rays = shape_rays(S, {0, 0, -5}, q.bounds.lo, q.bounds.hi, 4);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, c.prim, 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 4);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::ClippedQuadricKind::intersect(table, k, 5, ray, hit);
     });
 }
 
-// An unclipped general quadric (a rotated hyperboloid of one sheet: all ten coefficients live).
-// Unbounded: tested against every ray, so the window is a fixed 3 x 3 square around it.
 template <class V, RaySet S>
 void shapes_general(benchmark::State& state) {
+    const auto c = general_case();
     lanecast::QuadricSoA table;
     table.resize(kCopies);
-    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
-    for (std::size_t k = 0; k < kCopies; ++k)
-        K::store_quadric(table, k, K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m), 0);
-    const RaySoA rays = shape_rays(S, {0, 0, -5}, {-1.5f, -1.5f, 0}, {1.5f, 1.5f, 0}, 2);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_quadric(table, k, c.prim, 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 2);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::QuadricKind::intersect(table, k, 3, ray, hit);
     });
 }
 
-// Torus R = 1, r = 0.25 seen from above at an angle, rays aimed into its bounding box.
 template <class V, RaySet S, K::QuarticSolver Solver>
 void shapes_torus(benchmark::State& state) {
+    const auto c = torus_case();
     lanecast::TorusSoA table;
     table.resize(kCopies);
-    const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::identity());
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, t, 0);
-    const RaySoA rays = shape_rays(S, {0, 3, -4}, t.bounds.lo, t.bounds.hi, 3);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, c.prim, 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 3);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::intersect_torus<Solver>(ray, K::torus_frame_at<V>(table, k),
-                                            simd::index_of<V>(static_cast<std::int32_t>(k)), 5, hit);
+                                   simd::index_of<V>(static_cast<std::int32_t>(k)), 5, hit);
     });
 }
 
