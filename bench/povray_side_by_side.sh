@@ -71,6 +71,8 @@ rays = 512 * 512
 
 def ppm_hit_fraction(path):
     # Binary PPM (P6) with POV's comment lines; a hit pixel is any non-black one (background black).
+    # Counted from the image, not POV's "Succeeded" counter: for a clipped_by object that counts
+    # the quadric's hits before the clip (76 % vs the visible 54 % for the clipped cylinder).
     data = open(path, "rb").read()
     tokens, i = [], 0
     while len(tokens) < 4:
