@@ -98,10 +98,11 @@ def pov_tests(log, copies):
             return int(m.group(2)) / (rays * copies)
     return float("nan")
 
-rows, notes, tests = [], [], []
+rows, notes, tests, counts = [], [], [], []
 for line in open(os.path.join(tmp, "manifest")):
     shape, copies, prefix = line.split()
     copies = int(copies)
+    counts.append(f"{shape} {copies}")
     cpu1 = min(float(x) for x in open(os.path.join(tmp, f"{shape}_K1.cpu")))
     cpun = min(float(x) for x in open(os.path.join(tmp, f"{shape}_K{copies}.cpu")))
     pov_ns = (cpun - cpu1) * 1e9 / (rays * (copies - 1))
@@ -130,8 +131,9 @@ print("| shape | POV-Ray ns/pair | POV hit % | lanecast SIMD ns/test | lanecast 
 print("|---|---|---|---|---|---|---|---|")
 print("\n".join(rows))
 print()
-print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N = 33 quadrics, "
-      f"17 torus), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, 4096 rays x 16 copies.")
+print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N: "
+      + ", ".join(counts) + f"), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, "
+      "4096 rays x 16 copies.")
 print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted tests per ray-object pair: "
       + ", ".join(tests) + ".")
 for n in notes:

@@ -243,18 +243,18 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
     if constexpr (P::quadric == QuadricMethod::stable) {
         const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
         const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
-        // Packets let disc < 0 lanes take sqrt's NaN: t0 is then NaN and fails the finite test,
-        // so neither the select nor `real` is needed there. Scalar code keeps both: `real &&`
-        // short-circuits the division of a miss. Both give the same ok0 and t0 in every lane.
+        // Packets let disc < 0 lanes take sqrt's NaN: t0 is then NaN there and fails the finite
+        // test, so packets need neither the select nor `real`. Scalar code keeps both (a negative
+        // sqrt would take libm's errno path, and `real &&` short-circuits a miss's division). ok0
+        // is the same either way, and so is t0 wherever ok0 holds: the results are identical.
+        V radicand = disc;
+        if constexpr (!simd::is_simd_v<V>) radicand = simd::select(real, disc, V(0.0f));
+        const V qh = -(e.b + simd::copysign(simd::sqrt(radicand), e.b));
+        const V t0 = e.c / qh;
         simd::mask_t<V> ok0;
-        V qh, t0;
         if constexpr (simd::is_simd_v<V>) {
-            qh = -(e.b + simd::copysign(simd::sqrt(disc), e.b));
-            t0 = e.c / qh;
             ok0 = simd::is_finite(t0) && (t0 >= ray.t_min);
         } else {
-            qh = -(e.b + simd::copysign(simd::sqrt(simd::select(real, disc, V(0.0f))), e.b));
-            t0 = e.c / qh;
             ok0 = real && simd::is_finite(t0) && (t0 >= ray.t_min);
         }
         ClipRay<V> c;
