@@ -153,22 +153,24 @@ struct TorusSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
     AlignedVector<float> rho;
+    AlignedVector<float> bound_y_scale;  // sqrt((1 + rho) / rho): the bounding ellipsoid's y stretch
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> material;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
-        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, rho, bound_lo_x,
-                       bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, material);
+        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, rho, bound_y_scale,
+                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, material);
     }
     // l: rows of L (9 values); lo, hi: world bounds.
-    void set(std::size_t i, const Vec3<float>& c, const float (&l)[9], float rho_, const Vec3<float>& lo,
-             const Vec3<float>& hi, std::int32_t mat) noexcept {
+    void set(std::size_t i, const Vec3<float>& c, const float (&l)[9], float rho_, float y_scale,
+             const Vec3<float>& lo, const Vec3<float>& hi, std::int32_t mat) noexcept {
         center_x[i] = c.x, center_y[i] = c.y, center_z[i] = c.z;
         l0x[i] = l[0], l0y[i] = l[1], l0z[i] = l[2], l1x[i] = l[3], l1y[i] = l[4], l1z[i] = l[5];
         l2x[i] = l[6], l2y[i] = l[7], l2z[i] = l[8];
         rho[i] = rho_;
+        bound_y_scale[i] = y_scale;
         bound_lo_x[i] = lo.x, bound_lo_y[i] = lo.y, bound_lo_z[i] = lo.z;
         bound_hi_x[i] = hi.x, bound_hi_y[i] = hi.y, bound_hi_z[i] = hi.z;
         material[i] = mat;

@@ -903,7 +903,8 @@ KernelResult run_torus(const TorusSet& s, int repeats) {
                            {V(1.0f), V(0.0f), V(0.0f)},
                            {V(0.0f), V(1.0f), V(0.0f)},
                            {V(0.0f), V(0.0f), V(1.0f)},
-                           V(static_cast<float>(s.rho))};
+                           V(static_cast<float>(s.rho)),
+                           V(static_cast<float>(torus_bound_y_scale(static_cast<float>(s.rho))))};
     double best = std::numeric_limits<double>::infinity();
     volatile float sink = 0;
     for (int rep = 0; rep < repeats; ++rep) {

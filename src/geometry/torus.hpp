@@ -8,13 +8,21 @@
 //
 // The kernel follows POV-Ray's torus.cpp structure (bound, then move the origin close, then
 // solve) with lanecast's own choices:
-//  1. Bounding-volume rejection: the ray's segment inside the bounding sphere |x| <= 1 + rho
-//     (Ray Tracing Gems ch. 7 form, fma perpendicular) and the slab |y| <= rho, both padded by
-//     16 ulp of the origin's magnitude so rounding never rejects a real hit. Lanes outside are
-//     dead; if every lane is dead the kernel returns (the solver has its own packet-level skips,
-//     quartic.hpp).
+//  1. Bounding-volume rejection: the ray's segment inside the bounding ellipsoid
+//     x^2 + z^2 + k^2 y^2 <= (1 + rho)^2 with k^2 = (1 + rho) / rho (Ray Tracing Gems ch. 7 sphere
+//     form on the y-stretched ray, fma perpendicular) and the slab |y| <= rho, both padded by
+//     about 16 ulp of the stretched origin's magnitude so rounding never rejects a real hit.
+//     That ellipsoid is the tightest one about the torus's equator: at tube angle theta its slack
+//     is rho (1 - cos theta)^2 >= 0, and it is tighter than the sphere |x| <= 1 + rho away from the
+//     equator (a y semi-axis of sqrt(rho (1 + rho)), not 1 + rho). A segment that then lies
+//     entirely in the hole, sqrt(x^2 + z^2) < 1 - rho at both ends (x^2 + z^2 is convex along a
+//     line, so at every point between), cannot reach the tube either. Lanes outside are dead; if
+//     every lane is dead the kernel returns (the solver has its own packet-level skips,
+//     quartic.hpp). On bench_shapes' image set the ellipsoid and the hole take a fifth of the
+//     packets that passed the sphere and slab, all of them packets without a hit.
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
-//     rounding per component (fma): after the move |P| <= 1 + rho, so the quartic's coefficients
+//     rounding per component (fma): after the move |P| <= 1 + rho (the ellipsoid lies in that
+//     sphere), so the quartic's coefficients
 //     are O(1) however far the torus is (the D/R = 1e4 case of T-Q2), and the direction is
 //     normalised there (s = |d| (t - t_entry)).
 //  3. The quartic in s (POV-Ray's coefficients with R = 1):
@@ -58,7 +66,11 @@ struct TorusFrame {
     Vec3<V> center;
     Vec3<V> l0, l1, l2;  // rows of the world-to-unit-frame linear map
     V rho;
+    V bound_y_scale;  // k = sqrt((1 + rho) / rho), the bounding ellipsoid's y stretch (step 1)
 };
+
+// k of step 1, at scene compile time.
+inline double torus_bound_y_scale(double rho) noexcept { return std::sqrt((1 + rho) / rho); }
 
 // a . b in fma (three roundings instead of five).
 template <class V>
@@ -97,7 +109,7 @@ struct TorusHit {
 template <class V>
 struct TorusSetup {
     simd::mask_t<V> live;
-    V lo, hi, shift, len, s_min, s_max, s_end, rho2;
+    V lo, hi, shift, len, inv_len, s_min, s_max, s_end, rho2;
     Vec3<V> P, D;
     Quartic<V> f;
 };
@@ -110,20 +122,24 @@ template <bool MoveOrigin, class V>
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
     const V rho = fr.rho;
-    const V pad = lit<V>(1e-6) * (max_abs_component(o) + V(2));
-    // 1. Bounding sphere (radius 1 + rho, padded) and slab |y| <= rho (padded).
+    // 1. Bounding ellipsoid: the sphere test on the ray stretched by k in y (t is unchanged).
+    const Vec3<V> oe{o.x, o.y * fr.bound_y_scale, o.z};
+    const Vec3<V> de{d.x, d.y * fr.bound_y_scale, d.z};
+    const V pad = lit<V>(1e-6) * (max_abs_component(oe) + V(2));
     const V rb = V(1) + rho + pad;
-    const V a = dot_fma(d, d);
-    const V b = dot_fma(o, d);
-    const V inv_a = V(1) / a;
-    const V tc = b * inv_a;
-    const Vec3<V> l{simd::fma(-tc, d.x, o.x), simd::fma(-tc, d.y, o.y), simd::fma(-tc, d.z, o.z)};
-    const V disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
-    const simd::mask_t<V> in_sphere = disc >= V(0);
-    const V root = simd::sqrt(simd::select(in_sphere, disc, V(0)));
-    const V qs = -(b + simd::copysign(root, b));
-    const V cs = simd::fma(-rb, rb, dot_fma(o, o));
-    const V s0 = cs / qs, s1 = qs * inv_a;
+    const V ae = dot_fma(de, de);
+    const V be = dot_fma(oe, de);
+    const V inv_a = V(1) / ae;
+    const V tc = be * inv_a;
+    // Entry and exit tc -+ h from the perpendicular l (no cancellation in h^2, RTG ch. 7); the
+    // subtraction tc - h loses nothing either: both are accurate, and an error of an ulp of tc
+    // only moves the entry along the ray (the origin move below uses the same value).
+    const Vec3<V> l{simd::fma(-tc, de.x, oe.x), simd::fma(-tc, de.y, oe.y), simd::fma(-tc, de.z, oe.z)};
+    const V h2 = inv_a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
+    const simd::mask_t<V> in_sphere = h2 >= V(0);
+    const V h = simd::sqrt(simd::select(in_sphere, h2, V(0)));
+    const V s0 = -(tc + h), s1 = h - tc;
+    // ... and the slab |y| <= rho (padded).
     const V ys = rho + pad;
     const simd::mask_t<V> flat = d.y == V(0);
     const simd::mask_t<V> in_slab = simd::abs(o.y) <= ys;
@@ -132,10 +148,17 @@ template <bool MoveOrigin, class V>
     const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
     const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
     TorusSetup<V> u;
-    u.lo = simd::max(simd::max(simd::min(s0, s1), slab_lo), ray.t_min);
-    const V exit = simd::min(simd::max(s0, s1), slab_hi);  // the bound's exit, whatever t_max is
+    u.lo = simd::max(simd::max(s0, slab_lo), ray.t_min);
+    const V exit = simd::min(s1, slab_hi);  // the bound's exit, whatever t_max is
     u.hi = simd::min(exit, t_max);
-    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max);  // NaN: false
+    // ... and the hole: both ends of [lo, exit] inside the cylinder of radius 1 - rho - pad.
+    const V hole = V(1) - rho - pad;
+    const V xl = simd::fma(u.lo, d.x, o.x), zl = simd::fma(u.lo, d.z, o.z);
+    const V xe = simd::fma(exit, d.x, o.x), ze = simd::fma(exit, d.z, o.z);
+    const V hole2 = hole * hole;
+    const simd::mask_t<V> in_hole = (hole > V(0)) && (simd::fma(xl, xl, zl * zl) < hole2) &&
+                                    (simd::fma(xe, xe, ze * ze) < hole2);
+    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max) && !in_hole;  // NaN: false
     if (simd::none(u.live)) return u;
     u.lo = simd::select(u.live, u.lo, V(0));
     u.hi = simd::select(u.live, u.hi, V(0));
@@ -143,8 +166,9 @@ template <bool MoveOrigin, class V>
     // 2. Move the origin to the segment entry; unit direction there.
     u.shift = MoveOrigin ? u.lo : V(0);
     u.P = {simd::fma(u.shift, d.x, o.x), simd::fma(u.shift, d.y, o.y), simd::fma(u.shift, d.z, o.z)};
-    u.len = simd::select(u.live, simd::sqrt(a), V(1));
-    u.D = d * (V(1) / u.len);
+    u.len = simd::select(u.live, simd::sqrt(dot_fma(d, d)), V(1));
+    u.inv_len = V(1) / u.len;
+    u.D = d * u.inv_len;
     u.s_min = (u.lo - u.shift) * u.len;  // 0 when the origin moved
     u.s_max = (u.hi - u.shift) * u.len;
     u.s_end = (end - u.shift) * u.len;  // >= s_max
@@ -194,7 +218,7 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
             found = found || ok;
         }
     }
-    const V t = u.shift + s / u.len;
+    const V t = u.shift + s * u.inv_len;
     found = found && u.live && (t >= ray.t_min) && (t <= t_max) && simd::is_finite(t);
     return {found, t};
 }
@@ -214,8 +238,8 @@ inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const Toru
     const V s_enter = simd::select(inside_start, u.s_min, r.x[0]);
     const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (!inside_start && r.found[1]);
     const V s_exit = simd::select(exit_found, simd::select(inside_start, r.x[0], r.x[1]), u.s_max);
-    const V t_enter = simd::select(inside_start, u.lo, u.shift + s_enter / u.len);
-    const V t_exit = u.shift + s_exit / u.len;
+    const V t_enter = simd::select(inside_start, u.lo, u.shift + s_enter * u.inv_len);
+    const V t_exit = u.shift + s_exit * u.inv_len;
     const simd::mask_t<V> valid = u.live && (inside_start || r.found[0]) && simd::is_finite(t_exit);
     return {valid, simd::select(valid, t_enter, ray.t_min), simd::select(valid, t_exit, ray.t_min)};
 }
@@ -250,7 +274,7 @@ inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
             {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
             {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
             {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            column_at<V>(s.rho, i)};
+            column_at<V>(s.rho, i), column_at<V>(s.bound_y_scale, i)};
 }
 
 struct TorusKind {
@@ -282,7 +306,7 @@ struct TorusKind {
                                {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
                                {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
                                {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
-                               gather<V>(s.rho.data(), prim)};
+                               gather<V>(s.rho.data(), prim), gather<V>(s.bound_y_scale.data(), prim)};
         return torus_normal(fr, p);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
@@ -338,8 +362,8 @@ inline void store_torus(TorusSoA& s, std::size_t i, const TorusPrimitive& t, std
     float l[9];
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) l[3 * r + c] = static_cast<float>(t.to_unit.m[r][c]);
-    s.set(i, Vec3<float>{float(t.center.x), float(t.center.y), float(t.center.z)}, l, float(t.rho), t.bounds.lo,
-          t.bounds.hi, material);
+    s.set(i, Vec3<float>{float(t.center.x), float(t.center.y), float(t.center.z)}, l, float(t.rho),
+          float(torus_bound_y_scale(t.rho)), t.bounds.lo, t.bounds.hi, material);
 }
 
 }  // namespace lanecast
