@@ -204,19 +204,27 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&f
 // opposite sign bracket one root and two negative ends none), so the first iterate (secant start
 // included) where sign_fn < 0 is taken. The search stops once every lane of `change` has one:
 // later iterates would not change those lanes, and the other lanes' results are not used.
+// Returns the point and sign_fn's value there (computed by the search anyway: the caller's sign
+// test of the point then costs nothing more on the latency chain).
+template <class V>
+struct CriticalPoint {
+    V x, sign;
+};
 template <int Steps, class V, class D1Fn, class SignFn>
-inline V critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V>& change, D1Fn&& d1_fn,
-                        SignFn&& sign_fn) noexcept {
+inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V>& change, D1Fn&& d1_fn,
+                                       SignFn&& sign_fn) noexcept {
     const simd::mask_t<V> left_pos = fl > V(0);
     const simd::mask_t<V> minimum = change && (fr > V(0));
     const V secant = l - fl * (r - l) / (fr - fl);
     V x = simd::select((secant >= l) && (secant <= r), secant, (l + r) * lit<V>(0.5));
-    V w = x;
+    V w = x, gw = x;
     simd::mask_t<V> taken = simd::mask_of<V>(false);
     for (int it = 0;; ++it) {
         V step;
-        const simd::mask_t<V> negative = minimum && (sign_fn(x, step) < V(0));
+        const V gx = sign_fn(x, step);
+        const simd::mask_t<V> negative = minimum && (gx < V(0));
         w = simd::select(taken, w, x);
+        gw = simd::select(taken, gw, gx);
         taken = taken || negative;
         if (it == Steps || (simd::bits(change) & ~simd::bits(taken)) == 0u) break;
         V d1, d2;
@@ -228,7 +236,7 @@ inline V critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V
         const V xn = x - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
         x = simd::select((xn >= l) && (xn <= r), xn, (l + r) * lit<V>(0.5));
     }
-    return w;
+    return {w, gw};
 }
 
 // The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
@@ -265,23 +273,25 @@ template <int N, class V, class SignFn>
     // A piece whose f' has no sign change in any lane is skipped (its point is the piece's left
     // end in every lane, whether refined or not, so skipping changes no lane's bits). The pieces
     // run one after another; they are independent, so out-of-order execution overlaps them.
+    // g: sign_fn at lo, the three points and hi, i.e. at ends[k] for a skipped piece k (those
+    // values and hi's do not wait for the searches) and from the search otherwise.
+    V g[5], step;
+    for (int k = 0; k < 3; ++k) g[k + 1] = sign_fn(ends[k], step);  // w[k] where piece k is skipped
+    g[0] = g[1];                                                    // lo = ends[0]
+    g[4] = sign_fn(hi, step);
     V w[3];
     for (int k = 0; k < 3; ++k) {
         const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
         w[k] = ends[k];
         if (simd::none(change)) continue;
-        const V x = critical_point<kCriticalPointSteps<V>>(ends[k], ends[k + 1], d1_ends[k], d1_ends[k + 1], change,
-                                                           d1_fn, sign_fn);
-        w[k] = simd::select(change, x, ends[k]);
+        const CriticalPoint<V> c = critical_point<kCriticalPointSteps<V>>(ends[k], ends[k + 1], d1_ends[k],
+                                                                          d1_ends[k + 1], change, d1_fn, sign_fn);
+        w[k] = simd::select(change, c.x, ends[k]);
+        g[k + 1] = simd::select(change, c.sign, g[k + 1]);
     }
     // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
     // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
     const V pts[5] = {lo, w[0], w[1], w[2], hi};
-    V g[5];
-    for (int k = 0; k < 5; ++k) {
-        V step;
-        g[k] = sign_fn(pts[k], step);
-    }
     FirstRoots<V, N> out;
     V l[N], r[N], gl[N], gr[N];
     for (int j = 0; j < N; ++j) {
