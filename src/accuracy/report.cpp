@@ -813,7 +813,8 @@ struct TorusSet {
 };
 
 std::vector<TorusSet> torus_sets(std::size_t n) {
-    std::vector<TorusSet> sets{{"uniform", 0.25}, {"grazing", 0.25}, {"far", 0.25}, {"thin tube", 1e-3}};
+    std::vector<TorusSet> sets{{"uniform", 0.25, {}, 0}, {"grazing", 0.25, {}, 0}, {"far", 0.25, {}, 0},
+                               {"thin tube", 1e-3, {}, 0}};
     Rng rng(0x70f);
     for (std::size_t i = 0; i < n; ++i) {
         for (TorusSet& s : sets) {

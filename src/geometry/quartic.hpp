@@ -275,10 +275,13 @@ template <int N, class V, class SignFn>
     // run one after another; they are independent, so out-of-order execution overlaps them.
     // g: sign_fn at lo, the three points and hi, i.e. at ends[k] for a skipped piece k (those
     // values and hi's do not wait for the searches) and from the search otherwise.
-    V g[5], step;
-    for (int k = 0; k < 3; ++k) g[k + 1] = sign_fn(ends[k], step);  // w[k] where piece k is skipped
-    g[0] = g[1];                                                    // lo = ends[0]
-    g[4] = sign_fn(hi, step);
+    V g[5];
+    {
+        V step;
+        for (int k = 0; k < 3; ++k) g[k + 1] = sign_fn(ends[k], step);  // w[k] where piece k is skipped
+        g[0] = g[1];                                                    // lo = ends[0]
+        g[4] = sign_fn(hi, step);
+    }
     V w[3];
     for (int k = 0; k < 3; ++k) {
         const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
