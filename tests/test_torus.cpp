@@ -1,7 +1,8 @@
 // tests/test_torus.cpp — ray/torus kernel: known answers (both solvers, every lane type), bitwise
 // SIMD == scalar, and the hard cases of NUMERICS.md T-Q2 against the double oracle (the same
 // kernel with the isolating solver instantiated on double, fed the same float inputs): the axis
-// ray, grazing the tube, tori far away (with and without the origin move), thin tubes.
+// ray, grazing the tube, tori far away (with and without the origin move), thin tubes; and the
+// bound (ellipsoid, slab, hole) against an oracle that knows nothing of the quartic.
 #include "src/geometry/torus.hpp"
 
 #include <doctest/doctest.h>
@@ -347,6 +348,120 @@ TEST_CASE("torus_first_hit: thin tubes down to r/R = 1e-3 are hit (T-Q2 d)") {
         const double ferrari = thin_tube_hit_rate<QuarticSolver::ferrari>(r, 20000);
         MESSAGE("Ferrari thin-tube hit rate at r/R = " << r << ": " << ferrari);
         CHECK(ferrari < 0.9999);
+    }
+}
+
+// (e) The bound (ellipsoid, slab, hole) never rejects a ray the tube reaches, and the solver
+// finds no hit where the tube is clearly missed. Oracle independent of the quartic: the distance
+// from the ray to the core circle, minimised in double by dense sampling of the ray inside the
+// sphere |x| <= 1 + 2 rho and golden-section refinement around every sampled local minimum (in
+// the unit frame read back from the float SoA, so it sees the torus the kernel sees). Rays are
+// aimed at the surface from all sides, along the outer equator (where the ellipsoid touches the
+// torus, so only its slack rho (1 - cos theta)^2 and the pad keep it conservative) and through
+// the hole near its rim.
+double ray_circle_distance(const Vec3<double>& o, const Vec3<double>& d) {
+    const auto dist = [&](double s) {
+        const Vec3<double> p = o + d * s;
+        const double q = std::sqrt(p.x * p.x + p.z * p.z) - 1;
+        return std::sqrt(q * q + p.y * p.y);
+    };
+    // The ray's parameter range inside the sphere of radius 1 + 2 rho (rho < 1: radius 3 covers it).
+    const double a = dot(d, d), b = dot(o, d), c = dot(o, o) - 9;
+    const double disc = b * b - a * c;
+    if (disc <= 0) return 1e30;
+    const double s0 = std::max(0.0, (-b - std::sqrt(disc)) / a), s1 = (-b + std::sqrt(disc)) / a;
+    if (s1 <= s0) return 1e30;
+    constexpr int kSamples = 20000;
+    const double h = (s1 - s0) / kSamples;
+    double best = std::min(dist(s0), dist(s1));
+    double prev = dist(s0), cur = dist(s0 + h);
+    for (int i = 1; i < kSamples; ++i) {
+        const double next = dist(s0 + (i + 1) * h);
+        if (cur <= prev && cur <= next) {
+            double lo = s0 + (i - 1) * h, hi = s0 + (i + 1) * h;
+            const double g = 0.5 * (std::sqrt(5.0) - 1);
+            for (int it = 0; it < 60; ++it) {
+                const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+                if (dist(m1) < dist(m2)) hi = m2; else lo = m1;
+            }
+            best = std::min(best, dist(0.5 * (lo + hi)));
+        }
+        prev = cur, cur = next;
+    }
+    return best;
+}
+
+TEST_CASE("torus_first_hit: the bound never rejects a ray the tube reaches (distance-to-circle oracle)") {
+    struct Case {
+        double major, minor;
+        Affine3 m;
+    };
+    const Case cases[] = {{1.0, 0.25, Affine3::identity()},
+                          {2.0, 1.2, then(Affine3::rotate({1, 0, 1}, 35), Affine3::translate({0.5, -1, 2}))},
+                          {1.5, 0.15, then(Affine3::scale({1, 2.5, 0.6}), Affine3::rotate({0, 1, 1}, 70))},
+                          {1.0, 1e-2, Affine3::rotate({1, 0, 0}, 10)},
+                          {1.0, 1e-3, Affine3::identity()}};
+    std::mt19937 rng(20261217);
+    std::uniform_real_distribution<double> u(0, 1);
+    const double two_pi = 2 * 3.141592653589793;
+    for (const Case& cs : cases) {
+        const TorusPrimitive prim = make_torus(cs.major, cs.minor, cs.m);
+        TorusSoA s;
+        s.resize(1);
+        store_torus(s, 0, prim, 0);
+        const double rho = s.rho[0];
+        // The float frame the kernel reads, in double: x = L (w - c).
+        const Vec3<double> c{s.center_x[0], s.center_y[0], s.center_z[0]};
+        const Vec3<double> l0{s.l0x[0], s.l0y[0], s.l0z[0]}, l1{s.l1x[0], s.l1y[0], s.l1z[0]},
+            l2{s.l2x[0], s.l2y[0], s.l2z[0]};
+        const auto to_unit = [&](const Vec3<double>& v) { return Vec3<double>{dot(l0, v), dot(l1, v), dot(l2, v)}; };
+        // Unit-frame rays to world rays: w = c + M_lin (R x).
+        Affine3 lin = cs.m;
+        lin.m[0][3] = lin.m[1][3] = lin.m[2][3] = 0;
+        int missed = 0, spurious = 0, clear_hits = 0, clear_misses = 0;
+        for (int i = 0; i < 1500; ++i) {
+            Vec3<double> target, from;
+            const double phi = two_pi * u(rng), cp = std::cos(phi), sp = std::sin(phi);
+            const double delta = 0.4 * (2 * u(rng) - 1);  // aim offset, relative to the tube radius
+            if (i % 3 == 0) {
+                // At the surface from any side.
+                const double th = two_pi * u(rng);
+                const double rr = rho * (1 + delta);
+                target = {cp * (1 + rr * std::cos(th)), rr * std::sin(th), sp * (1 + rr * std::cos(th))};
+                const double a = two_pi * u(rng), e = std::acos(2 * u(rng) - 1);
+                from = target + Vec3<double>{std::sin(e) * std::cos(a), std::cos(e), std::sin(e) * std::sin(a)} * 4.0;
+            } else if (i % 3 == 1) {
+                // Along the outer equator: horizontal, tangent to the circle of radius 1 + rho (1 + delta).
+                const double rr = 1 + rho * (1 + delta);
+                target = {cp * rr, rho * 0.3 * (2 * u(rng) - 1), sp * rr};
+                from = target + Vec3<double>{-sp, 0.02 * (2 * u(rng) - 1), cp} * 4.0;
+            } else {
+                // Through the hole, steeply, near its rim.
+                const double rr = 1 - rho * (1 + delta);
+                target = {cp * rr, 0, sp * rr};
+                const double tilt = 0.6 * (2 * u(rng) - 1);
+                from = target + Vec3<double>{tilt * cp, 1, tilt * sp} * 3.0;
+            }
+            const Vec3<double> wo = c + lin.vector(from * cs.major), wd = lin.vector((target - from) * cs.major);
+            const Vec3<float> o{float(wo.x), float(wo.y), float(wo.z)}, d{float(wd.x), float(wd.y), float(wd.z)};
+            const Vec3<double> uo = to_unit(Vec3<double>{o.x, o.y, o.z} - c), ud = to_unit(Vec3<double>{d.x, d.y, d.z});
+            const double m = ray_circle_distance(uo, ud);
+            const double band = 5e-3 * rho + 1e-6;
+            const bool hit = probe<float>(s, o, d).hit;
+            if (m < rho - band) {
+                ++clear_hits;
+                missed += hit ? 0 : 1;
+            } else if (m > rho + band) {
+                ++clear_misses;
+                spurious += hit ? 1 : 0;
+            }
+        }
+        INFO("R " << cs.major << " r " << cs.minor << ": " << clear_hits << " clear hits, " << clear_misses
+                  << " clear misses");
+        CHECK(clear_hits > 300);
+        CHECK(clear_misses > 300);
+        CHECK(missed == 0);
+        CHECK(spurious == 0);
     }
 }
 
