@@ -351,6 +351,44 @@ TEST_CASE("torus_first_hit: thin tubes down to r/R = 1e-3 are hit (T-Q2 d)") {
     }
 }
 
+// (f) Generic rays, not only the hard ones: origins 2 to 6 radii away in every direction, aimed
+// into the bounding box. The float root must match the double oracle's to 1e-3 relative on every
+// hit and to 1e-5 on all but near-grazing ones (at most 1 in 1000; the median error is ~2e-8).
+// Before the iteration started at the steepest point of the bracket, 0.2 % of these hits were off
+// by more than 1e-3, up to 19 %: brackets whose ends both sit near critical points, where the
+// secant start is flat and the Halley steps creep.
+TEST_CASE("torus_first_hit: generic rays match the double oracle (steepest-point start)") {
+    const TorusSoA s = one_torus(1.0, 0.25, Affine3::identity());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    int hits = 0, mismatched = 0, far_off = 0, loose = 0;
+    double worst = 0;
+    for (int i = 0; i < 40000; ++i) {
+        const double a = 2 * 3.141592653589793 * u(rng), e = std::acos(2 * u(rng) - 1), r = 2 + 4 * u(rng);
+        const Vec3<double> o{r * std::sin(e) * std::cos(a), r * std::cos(e), r * std::sin(e) * std::sin(a)};
+        const Vec3<double> p{-1.3 + 2.6 * u(rng), -0.3 + 0.6 * u(rng), -1.3 + 2.6 * u(rng)};
+        const Vec3<double> d = normalize(p - o);
+        const Vec3<float> of{float(o.x), float(o.y), float(o.z)}, df{float(d.x), float(d.y), float(d.z)};
+        const Probe got = probe<float>(s, of, df);
+        const Probe ref = probe<double>(s, of, df);
+        if (got.hit != ref.hit) {
+            ++mismatched;
+            continue;
+        }
+        if (!ref.hit) continue;
+        ++hits;
+        const double rel = std::fabs(got.t - ref.t) / ref.t;
+        worst = std::max(worst, rel);
+        far_off += rel > 1e-3 ? 1 : 0;
+        loose += rel > 1e-5 ? 1 : 0;
+    }
+    INFO(hits << " hits, worst relative t error " << worst);
+    CHECK(hits > 20000);
+    CHECK(mismatched == 0);
+    CHECK(far_off == 0);
+    CHECK(loose <= hits / 1000);
+}
+
 // (e) The bound (ellipsoid, slab, hole) never rejects a ray the tube reaches, and the solver
 // finds no hit where the tube is clearly missed. Oracle independent of the quartic: the distance
 // from the ray to the core circle, minimised in double by dense sampling of the ray inside the

@@ -155,31 +155,48 @@ struct Quartic {
 };
 
 // Fixed iteration counts (every lane runs them all, except the early exit of critical_point).
-// Float needs fewer than double: the secant start plus Halley's cubic convergence reach float
+// Float needs fewer than double: a steep start plus Halley's cubic convergence reach float
 // precision in a few steps. The critical points only have to split the roots; the root itself
 // gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the caller's
-// function (the T-Q2 far-torus test fails with 1 critical-point step, with 3 root steps and one
-// polish step, or with no polish step; it passes with 2 critical-point steps, 3 keep a margin);
-// the double instantiation, the tests' oracle, runs more.
+// function. What sets the counts (test_torus.cpp and the accuracy report): with 3
+// critical-point steps a ray entering the tube 2e-6 r deep (the report's grazing set) is missed,
+// 4 find it; with 3 root steps the generic-ray test fails (errors above 1e-5 on more than 1 hit
+// in 1000), and the T-Q2 far-torus test fails with no polish step. The double instantiation, the
+// tests' oracle, runs more.
 template <class V>
-inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 3;
+inline constexpr int kCriticalPointSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 4;
 template <class V>
 inline constexpr int kRootSteps = sizeof(simd::scalar_t<V>) == 8 ? 8 : 4;
 inline constexpr int kPolishSteps = 1;
 
 // Safeguarded Halley on fn (returns F, sets F' and F'') over N independent brackets [l, r] where
-// the sign of F changes (fl, fr: the end values), run in lockstep so their latency chains overlap:
-// start at the secant point, take the Halley step x - 2 F F' / (2 F'^2 - F F'') when it stays
-// inside the current bracket, bisect otherwise; a fixed number of steps. One division per step,
-// as Newton, but cubic convergence (F'' of a polynomial is two more fma off the chain). Lanes
-// without a sign change return an unspecified point of [l, r] (callers mask them).
+// the sign of F changes (fl: F's value at l), run in lockstep so their latency chains overlap:
+// start at the steepest point of the bracket, take the Halley step x - 2 F F' / (2 F'^2 - F F'')
+// when it stays inside the current bracket, bisect otherwise; a fixed number of steps. One
+// division per step, as Newton, but cubic convergence (F'' of a polynomial is two more fma off
+// the chain). Lanes without a sign change return an unspecified point of [l, r] (callers mask
+// them). F is monotone on the bracket, so |F'| is largest at an end or at an inflection point of
+// F (z0, z1: F'' = 0) inside it; those are the candidates. The secant point, the start before,
+// fails where both ends sit near critical points (F flat there: a bracket between a maximum and
+// a minimum): it lands in a flat part and the steps creep (0.2 % of generic torus hits were off
+// by more than 1e-3 after 4 steps; test_torus.cpp, "generic rays").
 template <int Steps, int N, class V, class Fn>
-inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V (&fr)[N], V (&x)[N], Fn&& fn) noexcept {
+inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1, V (&x)[N],
+                             Fn&& fn) noexcept {
     simd::mask_t<V> left_pos[N];
     for (int k = 0; k < N; ++k) {
         left_pos[k] = fl[k] > V(0);
-        const V secant = l[k] - fl[k] * (r[k] - l[k]) / (fr[k] - fl[k]);
-        x[k] = simd::select((secant >= l[k]) && (secant <= r[k]), secant, (l[k] + r[k]) * lit<V>(0.5));
+        // Start at the steepest of l, r and the inflection points inside [l, r].
+        const V cand[4] = {l[k], r[k], simd::min(simd::max(z0, l[k]), r[k]), simd::min(simd::max(z1, l[k]), r[k])};
+        V best = cand[0], slope = V(-1);
+        for (int c = 0; c < 4; ++c) {
+            V d1, d2;
+            fn(cand[c], d1, d2);
+            const simd::mask_t<V> steeper = simd::abs(d1) > slope;
+            best = simd::select(steeper, cand[c], best);
+            slope = simd::select(steeper, simd::abs(d1), slope);
+        }
+        x[k] = best;
     }
     for (int it = 0; it < Steps; ++it) {
         for (int k = 0; k < N; ++k) {
@@ -296,10 +313,10 @@ template <int N, class V, class SignFn>
     // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
     const V pts[5] = {lo, w[0], w[1], w[2], hi};
     FirstRoots<V, N> out;
-    V l[N], r[N], gl[N], gr[N];
+    V l[N], r[N], gl[N];
     for (int j = 0; j < N; ++j) {
         out.found[j] = simd::mask_of<V>(false);
-        l[j] = lo, r[j] = lo, gl[j] = V(1), gr[j] = V(-1);
+        l[j] = lo, r[j] = lo, gl[j] = V(1);
     }
     for (int k = 3; k >= 0; --k) {
         const simd::mask_t<V> change = (g[k] > V(0)) != (g[k + 1] > V(0));
@@ -308,13 +325,11 @@ template <int N, class V, class SignFn>
             l[j] = simd::select(change, l[j - 1], l[j]);
             r[j] = simd::select(change, r[j - 1], r[j]);
             gl[j] = simd::select(change, gl[j - 1], gl[j]);
-            gr[j] = simd::select(change, gr[j - 1], gr[j]);
         }
         out.found[0] = out.found[0] || change;
         l[0] = simd::select(change, pts[k], l[0]);
         r[0] = simd::select(change, pts[k + 1], r[0]);
         gl[0] = simd::select(change, g[k], gl[0]);
-        gr[0] = simd::select(change, g[k + 1], gr[0]);
     }
     // No lane with a root: nothing to refine (out.x is unspecified where found is false).
     if (simd::none(out.found[0])) {
@@ -331,7 +346,7 @@ template <int N, class V, class SignFn>
     };
     V bl[N], br[N];
     for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
-    bracketed_halley<kRootSteps<V>>(bl, br, gl, gr, out.x, f_fn);
+    bracketed_halley<kRootSteps<V>>(bl, br, gl, z0, z1, out.x, f_fn);
     for (int it = 0; it < kPolishSteps; ++it) {
         for (int j = 0; j < N; ++j) {
             V step;
