@@ -22,9 +22,8 @@
 //     packets that passed the sphere and slab, all of them packets without a hit.
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
 //     rounding per component (fma): after the move |P| <= 1 + rho (the ellipsoid lies in that
-//     sphere), so the quartic's coefficients
-//     are O(1) however far the torus is (the D/R = 1e4 case of T-Q2), and the direction is
-//     normalised there (s = |d| (t - t_entry)).
+//     sphere), so the quartic's coefficients are O(1) however far the torus is (the D/R = 1e4
+//     case of T-Q2), and the direction is normalised there (s = |d| (t - t_entry)).
 //  3. The quartic in s (POV-Ray's coefficients with R = 1):
 //       k1 = P.P - 1 - rho^2, k2 = P.D,  s^4 + 4 k2 s^3 + 2 (k1 + 2 (k2^2 + Dy^2)) s^2
 //       + 4 (k1 k2 + 2 Py Dy) s + k1^2 + 4 (Py^2 - rho^2) = 0,
