@@ -7,6 +7,9 @@
 #    stderr, and leave no image, no statistics file and no temporary file behind.
 # 2. Bad command lines exit with status 2; bad output paths exit 1 with nothing written.
 # 3. A good render writes the image and a statistics JSON with every documented field.
+# 4. `lanecast accuracy --quick` writes the report, and every kernel's default variant meets its
+#    accuracy bar there (no hit/miss disagreement over 1e-5 outside the stated bands; the timing
+#    bar is not checked: timings on a shared machine are noise at this size).
 set -u
 bin="$1"
 src="$2"
@@ -78,6 +81,17 @@ done
 [ -z "$(ls -A "$work/out" | grep tmp)" ] && pass || fail "temporary files left: $(ls -A "$work/out")"
 "$bin" info "$good" >"$work/info.txt" && grep -q "sphere" "$work/info.txt" && grep -q "effects" "$work/info.txt" && pass \
     || fail "info failed: $(cat "$work/info.txt")"
+
+# ---- 4. the accuracy report ------------------------------------------------------------------
+if "$bin" accuracy --quick -o "$work/accuracy" >"$work/accuracy.log" 2>&1; then pass; else fail "accuracy --quick failed: $(cat "$work/accuracy.log")"; fi
+for f in README.md kernels.csv images.csv; do
+    [ -s "$work/accuracy/$f" ] && pass || fail "accuracy report lacks $f"
+done
+bars="$(grep -c 'worst disagreement rate .* <= 1e-5: \*\*met\*\*' "$work/accuracy/README.md")"
+[ "$bars" -ge 4 ] && pass || fail "accuracy report: $bars kernels meet the disagreement bar, expected 4"
+if grep -q '> 1e-5: \*\*not met\*\*' "$work/accuracy/README.md"; then
+    fail "accuracy report: $(grep '> 1e-5: \*\*not met\*\*' "$work/accuracy/README.md")"
+else pass; fi
 
 echo "$checks passed, $failures failed"
 [ "$failures" -eq 0 ]
