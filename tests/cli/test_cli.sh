@@ -83,7 +83,8 @@ done
     || fail "info failed: $(cat "$work/info.txt")"
 
 # ---- 4. the accuracy report ------------------------------------------------------------------
-if "$bin" accuracy --quick -o "$work/accuracy" >"$work/accuracy.log" 2>&1; then pass; else fail "accuracy --quick failed: $(cat "$work/accuracy.log")"; fi
+# (run from the source tree: the report's image rows read scenes/ relative to it)
+if (cd "$src" && "$bin" accuracy --quick -o "$work/accuracy") >"$work/accuracy.log" 2>&1; then pass; else fail "accuracy --quick failed: $(cat "$work/accuracy.log")"; fi
 for f in README.md kernels.csv images.csv; do
     [ -s "$work/accuracy/$f" ] && pass || fail "accuracy report lacks $f"
 done
