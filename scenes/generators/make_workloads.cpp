@@ -25,7 +25,17 @@ std::string num(float x) {
     std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(x));
     return buf;
 }
-std::string vec(const Vec3<float>& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+// Appended piece by piece: GCC 12's -Wrestrict misfires on a chain of string + temporaries.
+std::string vec(const Vec3<float>& v) {
+    std::string s = "[";
+    s += num(v.x);
+    s += ", ";
+    s += num(v.y);
+    s += ", ";
+    s += num(v.z);
+    s += "]";
+    return s;
+}
 
 void write_or_throw(const std::filesystem::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
