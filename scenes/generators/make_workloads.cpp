@@ -25,7 +25,8 @@ std::string num(float x) {
     std::snprintf(buf, sizeof buf, "%.17g", static_cast<double>(x));
     return buf;
 }
-// Appended piece by piece: GCC 12's -Wrestrict misfires on a chain of string + temporaries.
+// Appended piece by piece: GCC 12's -Wrestrict misfires on a chain of string + temporaries
+// (PR 105329; bench/bench_quadric.cpp's POV writer does the same with < > brackets).
 std::string vec(const Vec3<float>& v) {
     std::string s = "[";
     s += num(v.x);

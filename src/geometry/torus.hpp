@@ -19,7 +19,8 @@
 //     line, so at every point between), cannot reach the tube either. Lanes outside are dead; if
 //     every lane is dead the kernel returns (the solver has its own packet-level skips,
 //     quartic.hpp). On bench_shapes' image set the ellipsoid and the hole take a fifth of the
-//     packets that passed the sphere and slab, all of them packets without a hit.
+//     packets that passed the sphere and slab (358 -> 288 of 512, counted once by calling
+//     torus_setup on that set), all of them packets without a hit.
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
 //     rounding per component (fma): after the move |P| <= 1 + rho (the ellipsoid lies in that
 //     sphere), so the quartic's coefficients are O(1) however far the torus is (the D/R = 1e4
