@@ -10,7 +10,8 @@
 // (the kernels are included through the namespace alias K of bench_shapes_cases.hpp).
 //
 // `bench_shapes --write-pov DIR` runs no benchmark: it writes POV-Ray 3.7 scenes of the image set
-// instead (DIR/<shape>_K1.pov and DIR/<shape>_K<N>.pov, §4's method: N coincident copies, no light,
+// instead (DIR/<shape>_K1.pov and DIR/<shape>_K<N>.pov, §4's method with N copies staggered as
+// the benchmarks' (copy_shift; copies 16 and later repeat the first 16's shifts), no light,
 // ambient-only finish) and prints one line per shape, "<shape> <N> <benchmark prefix>", for
 // bench/povray_side_by_side.sh. The camera is image_window's (the same rays: POV's pixel (i, j)
 // of a 64 x 64 render is lanecast's image-set ray, up to order), and each object is written from
@@ -107,19 +108,27 @@ struct PovCase {
     int copies;
     Vec3<float> eye, lo, hi;  // shape_rays' image-set arguments
     std::string object;       // POV object, its closing brace left off (the texture goes there)
+    std::vector<Vec3<double>> shifts;  // copy k's staggered shift (bench_shapes_cases.hpp copy_shift)
 };
 
 // The image-set cases of bench_shapes_cases.hpp (the same primitives and framing).
 std::vector<PovCase> pov_cases() {
     std::vector<PovCase> cases;
+    const auto shifts = [](const auto& c, int copies) {
+        std::vector<Vec3<double>> v;
+        for (int k = 0; k < copies; ++k) v.push_back(copy_shift(c, static_cast<std::size_t>(k)));
+        return v;
+    };
     const auto quadric = [&](const char* shape, const ShapeCase<K::QuadricPrimitive>& c) {
-        cases.push_back({shape, shape, kPovQuadricCopies, c.eye, c.lo, c.hi, pov_quadric(c.prim)});
+        cases.push_back({shape, shape, kPovQuadricCopies, c.eye, c.lo, c.hi, pov_quadric(c.prim),
+                         shifts(c, kPovQuadricCopies)});
     };
     quadric("ellipsoid", ellipsoid_case());
     quadric("general", general_case());
     quadric("clipped", clipped_case());
     const ShapeCase<K::TorusPrimitive> t = torus_case();
-    cases.push_back({"torus", "torus_isolate", kPovTorusCopies, t.eye, t.lo, t.hi, pov_torus(t.prim)});
+    cases.push_back({"torus", "torus_isolate", kPovTorusCopies, t.eye, t.lo, t.hi, pov_torus(t.prim),
+                     shifts(t, kPovTorusCopies)});
     return cases;
 }
 
@@ -131,7 +140,7 @@ void write_pov_scene(const std::filesystem::path& file, const PovCase& c, int co
     out << "// " << file.filename().string() << " — written by `bench_shapes --write-pov`: bench_shapes' \""
         << c.shape << "\" image set\n"
         << "// (bench_shapes_common.hpp image_window), K = " << copies
-        << " coincident copies, reference/POVRAY.md §4's method\n"
+        << " copies staggered as bench_shapes' (copy_shift), reference/POVRAY.md §4's method\n"
         << "// (no light, ambient-only finish). Render: povray +I" << file.filename().string()
         << " -F -D +W512 +H512 -A -MB +WT1\n"
         << "#version 3.7;\n"
@@ -139,9 +148,8 @@ void write_pov_scene(const std::filesystem::path& file, const PovCase& c, int co
         << "camera { perspective location " << vec(to_double(cam.eye))
         << "\n  direction " << vec(w + u * ((umin + umax) / 2) + v * ((vmin + vmax) / 2))
         << "\n  right " << vec(u * (umax - umin)) << "\n  up " << vec(v * (vmax - vmin)) << " }\n"
-        << "#declare Shape = " << c.object << "\n  texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } } }\n"
-        << "#declare I = 0;\n"
-        << "#while (I < " << copies << ") object { Shape } #declare I = I + 1; #end\n";
+        << "#declare Shape = " << c.object << "\n  texture { pigment { rgb 1 } finish { ambient 1 diffuse 0 } } }\n";
+    for (int k = 0; k < copies; ++k) out << "object { Shape translate " << vec(c.shifts[static_cast<std::size_t>(k)]) << " }\n";
     if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 

@@ -28,71 +28,100 @@ struct ShapeCase {
 };
 
 // Ellipsoid (a closed quadric, as POV-Ray's quadric_ellipsoid micro-benchmark).
-inline ShapeCase<K::QuadricPrimitive> ellipsoid_case() {
-    return {K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::identity()),
+inline ShapeCase<K::QuadricPrimitive> ellipsoid_case(const Vec3<double>& shift = {}) {
+    return {K::make_quadric(K::QuadricShape::ellipsoid, {1.0, 0.8, 0.9}, {}, Affine3::translate(shift)),
             {0, 0, -5}, {-1.001f, -0.801f, -0.901f}, {1.001f, 0.801f, 0.901f}};
 }
 // A clipped quadric: a cylinder cut to a box (the clip test on both roots).
-inline ShapeCase<K::QuadricPrimitive> clipped_case() {
-    const K::QuadricPrimitive q = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
-                                                  Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
-    return {q, {0, 0, -5}, q.bounds.lo, q.bounds.hi};
+inline ShapeCase<K::QuadricPrimitive> clipped_case(const Vec3<double>& shift = {}) {
+    const K::QuadricPrimitive q0 = K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
+                                                   Affine3::rotate({1, 0, 0}, 20), {true, {-1, -1, -1}, {1, 1, 1}});
+    const K::QuadricPrimitive q =
+        K::make_quadric(K::QuadricShape::cylinder, {1.0, 1.0, 1.0}, {},
+                        then(Affine3::rotate({1, 0, 0}, 20), Affine3::translate(shift)), {true, {-1, -1, -1}, {1, 1, 1}});
+    return {q, {0, 0, -5}, q0.bounds.lo, q0.bounds.hi};
 }
 // An unclipped general quadric (a rotated hyperboloid of one sheet: all ten coefficients live).
 // Unbounded: tested against every ray, so the window is a fixed 3 x 3 square around it.
-inline ShapeCase<K::QuadricPrimitive> general_case() {
-    const Affine3 m = then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3}));
+inline ShapeCase<K::QuadricPrimitive> general_case(const Vec3<double>& shift = {}) {
+    const Affine3 m = then(then(Affine3::rotate({1, 1, 0}, 30), Affine3::translate({0.1, 0.2, 0.3})),
+                           Affine3::translate(shift));
     return {K::make_quadric(K::QuadricShape::hyperboloid, {0.5, 0.7, 0.6}, {}, m), {0, 0, -5}, {-1.5f, -1.5f, 0},
             {1.5f, 1.5f, 0}};
 }
 // Torus R = 1, r = 0.25 seen from above at an angle, rays aimed into its bounding box.
-inline ShapeCase<K::TorusPrimitive> torus_case() {
-    const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::identity());
-    return {t, {0, 3, -4}, t.bounds.lo, t.bounds.hi};
+inline ShapeCase<K::TorusPrimitive> torus_case(const Vec3<double>& shift = {}) {
+    const K::TorusPrimitive t0 = K::make_torus(1.0, 0.25, Affine3::identity());
+    const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::translate(shift));
+    return {t, {0, 3, -4}, t0.bounds.lo, t0.bounds.hi};
 }
 
-template <class V, RaySet S>
+// The copies every ray is tested against. Staggered (the default): copy k is the case's object
+// moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
+// give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
+// hit at 5 of its 16 tests (ranks 8, 15, 6, 13, 4, ...: new minima at k = 0, 2, 4, 6, 8), as
+// closest-hit tests of distinct primitives do. Coincident: every copy the same object, so every
+// test after a ray's first hit is an exact tie and runs closer_than's integer tie-break, the rare
+// path of real scenes (coincident surfaces, shared edges); kept as the `_coincident` entries, the
+// configuration of every figure before 2026-12-17's third session. The hit rates of the two agree
+// to the hundredth (the rays are framed on the unshifted object).
+enum class Copies { staggered, coincident };
+inline constexpr double kCopyStep = 1e-4;
+inline int copy_rank(std::size_t k) noexcept { return static_cast<int>((7 * k + 8) % 16); }
+template <class Case>
+Vec3<double> copy_shift(const Case& c, std::size_t k) {
+    const Vec3<float> view = normalize((c.lo + c.hi) * 0.5f - c.eye);
+    const double step = kCopyStep * copy_rank(k);
+    return {view.x * step, view.y * step, view.z * step};
+}
+// The case's copy k, built by `make(shift)` (one of the *_case functions).
+template <class Make>
+auto case_copy(Make&& make, std::size_t k, Copies copies) {
+    return copies == Copies::coincident ? make(Vec3<double>{}) : make(copy_shift(make(Vec3<double>{}), k));
+}
+
+template <class V, RaySet S, Copies C>
 void shapes_ellipsoid(benchmark::State& state) {
     const auto c = ellipsoid_case();
     lanecast::ClosedQuadricSoA table;
     table.resize(kCopies);
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_closed_quadric(table, k, c.prim, 0);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_closed_quadric(table, k, case_copy(ellipsoid_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 1);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::ClosedQuadricKind::intersect(table, k, 4, ray, hit);
     });
 }
 
-template <class V, RaySet S>
+template <class V, RaySet S, Copies C>
 void shapes_clipped(benchmark::State& state) {
     const auto c = clipped_case();
     lanecast::ClippedQuadricSoA table;
     table.resize(kCopies);
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, c.prim, 0);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, case_copy(clipped_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 4);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::ClippedQuadricKind::intersect(table, k, 5, ray, hit);
     });
 }
 
-template <class V, RaySet S>
+template <class V, RaySet S, Copies C>
 void shapes_general(benchmark::State& state) {
     const auto c = general_case();
     lanecast::QuadricSoA table;
     table.resize(kCopies);
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_quadric(table, k, c.prim, 0);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_quadric(table, k, case_copy(general_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 2);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::QuadricKind::intersect(table, k, 3, ray, hit);
     });
 }
 
-template <class V, RaySet S, K::QuarticSolver Solver>
+template <class V, RaySet S, K::QuarticSolver Solver, Copies C>
 void shapes_torus(benchmark::State& state) {
     const auto c = torus_case();
     lanecast::TorusSoA table;
     table.resize(kCopies);
-    for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, c.prim, 0);
+    for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, case_copy(torus_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 3);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
         K::intersect_torus<Solver>(ray, K::torus_frame_at<V>(table, k),
@@ -100,26 +129,28 @@ void shapes_torus(benchmark::State& state) {
     });
 }
 
-template <RaySet S>
-void register_set(const std::string& tag, const std::string& set) {
+template <RaySet S, Copies C>
+void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
         benchmark::RegisterBenchmark((name + "/" + set + "/" + tag).c_str(), fn);
     };
-    reg("ellipsoid/float", shapes_ellipsoid<float, S>);
-    reg("ellipsoid/floatv", shapes_ellipsoid<simd::floatv, S>);
-    reg("general/float", shapes_general<float, S>);
-    reg("general/floatv", shapes_general<simd::floatv, S>);
-    reg("clipped/float", shapes_clipped<float, S>);
-    reg("clipped/floatv", shapes_clipped<simd::floatv, S>);
-    reg("torus_isolate/float", shapes_torus<float, S, K::QuarticSolver::isolate>);
-    reg("torus_isolate/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate>);
-    reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari>);
-    reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari>);
+    reg("ellipsoid" + suffix + "/float", shapes_ellipsoid<float, S, C>);
+    reg("ellipsoid" + suffix + "/floatv", shapes_ellipsoid<simd::floatv, S, C>);
+    reg("general" + suffix + "/float", shapes_general<float, S, C>);
+    reg("general" + suffix + "/floatv", shapes_general<simd::floatv, S, C>);
+    reg("clipped" + suffix + "/float", shapes_clipped<float, S, C>);
+    reg("clipped" + suffix + "/floatv", shapes_clipped<simd::floatv, S, C>);
+    reg("torus_isolate" + suffix + "/float", shapes_torus<float, S, K::QuarticSolver::isolate, C>);
+    reg("torus_isolate" + suffix + "/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate, C>);
+    if (C == Copies::coincident) return;
+    reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
+    reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);
 }
 
 int register_shapes(const std::string& tag) {
-    register_set<RaySet::scattered>(tag, "scattered");
-    register_set<RaySet::image>(tag, "image");
+    register_set<RaySet::scattered, Copies::staggered>(tag, "scattered", "");
+    register_set<RaySet::image, Copies::staggered>(tag, "image", "");
+    register_set<RaySet::image, Copies::coincident>(tag, "image", "_coincident");
     return 0;
 }
 

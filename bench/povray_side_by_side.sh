@@ -8,7 +8,7 @@
 #   `povray`, listed in setup.sh) and python3. Takes about 30 s per round.
 #
 # Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
-# bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N coincident
+# bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
 # copies (N = 33 quadrics, 17 torus), no light, ambient-only finish. Each round, per shape, runs
 # POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one thread) and
 # then bench_shapes' float and floatv image entries (3 repetitions), interleaved so both see the
