@@ -177,4 +177,31 @@ struct TorusSoA {
     }
 };
 
+// Planar polygons (src/geometry/polygon.hpp), any number of closed loops filled by the even-odd
+// rule: the plane n.p = offset, an in-plane frame (origin, unit axes u and v) that gives every
+// point of the plane 2-D coordinates, the loops' 2-D bounding rectangle in that frame, world
+// bounds, and the range [edge_begin, edge_begin + edge_count) of the edge columns. The edge
+// columns (edge_total entries) hold each edge in that frame as (x0, y0, y1, slope = (x1 - x0) /
+// (y1 - y0), 0 where y0 == y1), what the crossing test reads.
+struct PolygonSoA {
+    AlignedVector<float> normal_x, normal_y, normal_z, offset;
+    AlignedVector<float> origin_x, origin_y, origin_z, u_x, u_y, u_z, v_x, v_y, v_z;
+    AlignedVector<float> rect_lo_a, rect_lo_b, rect_hi_a, rect_hi_b;
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+    AlignedVector<std::int32_t> edge_begin, edge_count, material;
+    AlignedVector<float> edge_x0, edge_y0, edge_y1, edge_slope;
+    std::size_t count = 0, edge_total = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, normal_x, normal_y, normal_z, offset, origin_x, origin_y, origin_z, u_x, u_y, u_z, v_x, v_y,
+                       v_z, rect_lo_a, rect_lo_b, rect_hi_a, rect_hi_b, bound_lo_x, bound_lo_y, bound_lo_z,
+                       bound_hi_x, bound_hi_y, bound_hi_z, edge_begin, edge_count, material);
+    }
+    void resize_edges(std::size_t n) {
+        edge_total = n;
+        resize_columns(n, edge_x0, edge_y0, edge_y1, edge_slope);
+    }
+};
+
 }  // namespace lanecast

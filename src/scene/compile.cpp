@@ -178,13 +178,15 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                                            to_float(placed_point(o, shape.vertices[f[1]])),
                                            to_float(placed_point(o, shape.vertices[f[2]])), mat);
                 } else {
-                    static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc>,
+                    static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
+                                      std::is_same_v<T, PolygonDesc>,
                                   "every Shape alternative needs a compile step");
                 }
             },
             o.shape);
     }
     fill_quadrics_and_tori(d, s);
+    fill_polygons(d, s);
 }
 
 void fill_bounds(CompiledScene& s) {

@@ -6,7 +6,8 @@
 // (ClosedQuadricKind); planes get M p and (M^-1)^T n; triangle and mesh vertices get M v;
 // quadrics are transformed as 4x4 forms and sorted into the unbounded (QuadricKind), closed
 // (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind) kinds; tori keep their unit
-// frame (TorusKind). Construction errors the loader could not see become a SceneError at the object.
+// frame (TorusKind); polygons get M v for their vertices (PolygonKind). Construction errors the
+// loader could not see become a SceneError at the object.
 #pragma once
 
 #include "src/geometry/registry.hpp"
@@ -76,6 +77,23 @@ inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
     for (std::size_t i = 0; i < clipped.size(); ++i)
         store_clipped_quadric(clipped_table, i, clipped[i].first, clipped[i].second);
     for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].first, tori[i].second);
+}
+
+// Fills the polygon table (vertices placed by the object transform).
+inline void fill_polygons(const Description& d, CompiledScene& s) {
+    std::vector<PolygonPrimitive> polygons;
+    std::vector<std::int32_t> materials;
+    for (const ObjectDesc& o : d.objects) {
+        const auto* p = std::get_if<PolygonDesc>(&o.shape);
+        if (!p) continue;
+        try {
+            polygons.push_back(make_polygon(p->loops, o.transform));
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+        materials.push_back(o.material);
+    }
+    table_of<PolygonKind>(s.tables) = polygon_table(polygons, materials);
 }
 
 }  // namespace lanecast::scene

@@ -14,6 +14,7 @@
 #include "soa/vec3.hpp"
 #include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
+#include "src/geometry/polygon.hpp"
 #include "src/geometry/quadric.hpp"
 
 #include <array>
@@ -115,7 +116,13 @@ struct TorusDesc {
     double major = 1.0, minor = 0.25;
 };
 
-using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc>;
+// A planar polygon (src/geometry/polygon.hpp): closed loops of coplanar vertices (each at least
+// 3), filled by the even-odd rule; the first loop sets the plane and the front.
+struct PolygonDesc {
+    std::vector<std::vector<Vec3d>> loops;
+};
+
+using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc>;
 
 struct ObjectDesc {
     Shape shape;

@@ -470,6 +470,35 @@ Shape parse_torus(const Fields& f) {
     return t;
 }
 
+// {"type": "polygon", "vertices": [[x, y, z], ...]} (one loop) or {"type": "polygon", "loops":
+// [[[x, y, z], ...], ...]}: a planar polygon filled by the even-odd rule (a loop inside another
+// is a hole). Checked here, in object space (make_polygon: at least 3 vertices per loop, a first
+// loop with area, coplanar vertices), so an error points at the loop or vertex; an invertible
+// transform keeps all three.
+Shape parse_polygon(const Fields& f) {
+    const Walker& w = f.walker();
+    const auto loops_node = f.find("loops");
+    if (loops_node && f.find("vertices")) w.fail(*loops_node, "a polygon takes \"vertices\" (one loop) or \"loops\", not both");
+    const Node where = loops_node ? *loops_node : f.get("vertices");
+    std::vector<Node> loop_nodes = loops_node ? w.array(where) : std::vector<Node>{where};
+    if (loop_nodes.empty()) w.fail(where, "a polygon needs at least one loop");
+    PolygonDesc p;
+    std::vector<std::vector<Node>> vertex_nodes;
+    for (const Node& loop : loop_nodes) {
+        vertex_nodes.push_back(w.array(loop));
+        p.loops.emplace_back();
+        for (const Node& v : vertex_nodes.back()) p.loops.back().push_back(w.vec3(v));
+    }
+    try {
+        make_polygon(p.loops, Affine3::identity());
+    } catch (const PolygonError& e) {
+        const Node& loop = loop_nodes[e.loop < loop_nodes.size() ? e.loop : 0];
+        const std::vector<Node>& vs = vertex_nodes[e.loop < vertex_nodes.size() ? e.loop : 0];
+        w.fail(e.vertex < vs.size() ? vs[e.vertex] : loop, e.what());
+    }
+    return p;
+}
+
 // "transform": a list of steps applied in order, each an object with one key:
 // {"translate": [x, y, z]}, {"rotate": [degrees about x, y, z]} (x first, then y, then z),
 // {"rotate": {"axis": [x, y, z], "angle": degrees}}, {"scale": [sx, sy, sz]} or {"scale": s},
@@ -530,6 +559,7 @@ const ObjectParser kObjectTypes[] = {
     {"mesh", {"type", "material", "file", "transform"}, parse_mesh},
     {"quadric", {"type", "material", "shape", "radii", "coefficients", "clip", "transform"}, parse_quadric},
     {"torus", {"type", "material", "major", "minor", "transform"}, parse_torus},
+    {"polygon", {"type", "material", "vertices", "loops", "transform"}, parse_polygon},
 };
 
 // ---- lights ---------------------------------------------------------------------------------
