@@ -2,9 +2,10 @@
 //
 // Each benchmark is a BENCHMARK_TEMPLATE over float (the scalar fallback) and simd::floatv, run on
 // the same SoA data, so the ratio of their items/s is the SIMD speed-up of the kernel itself:
-//  * sphere, plane, triangle (watertight, Möller-Trumbore): 4096 coherent rays (a 64 x 64 pinhole
-//    grid) against a small set of 16 primitives, each primitive broadcast to the lanes (as a
-//    brute-force loop or a BVH leaf with rays varying does); items = rays. The watertight kernel
+//  * sphere, plane, polygon (16 concave 10-edge stars), triangle (watertight, Möller-Trumbore):
+//    4096 coherent rays (a 64 x 64 pinhole grid) against a small set of 16 primitives, each
+//    primitive broadcast to the lanes (as a brute-force loop or a BVH leaf with rays varying
+//    does); items = rays. The watertight kernel
 //    computes its per-ray precalc once per packet and shares it over the 16 triangles.
 //  * phong: 4096 shading points with materials gathered by per-point index (every lane of a packet
 //    a different material) from a table of 16 (the register-permute path of simd::TableGather) or
@@ -104,6 +105,33 @@ void BM_plane(benchmark::State& state) {
     }
     run_rays<V>(state, rays, [&](const RayPacket<V>& r, HitPacket<V>& h) {
         for (std::size_t p = 0; p < kPrims; ++p) PlaneKind::intersect(planes, p, kind_id<PlaneKind>, r, h);
+    });
+}
+
+// 16 polygons: concave 5-pointed stars (10 edges each, outer radius 0.9, inner 0.38) on a 4 x 4
+// grid over [-4, 4]^2, each tilted a little, at z = 2 (as the spheres' grid).
+PolygonSoA bench_polygons() {
+    Rng rng{11};
+    std::vector<PolygonPrimitive> stars;
+    for (std::size_t i = 0; i < kPrims; ++i) {
+        std::vector<Vec3<double>> loop;
+        for (int k = 0; k < 10; ++k) {
+            const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 0.9 : 0.38;
+            loop.push_back({r * std::cos(a), r * std::sin(a), 0});
+        }
+        const Affine3 m = then(Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0}, rng.uniform(5, 25)),
+                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
+        stars.push_back(make_polygon({loop}, m));
+    }
+    return polygon_table(stars, std::vector<std::int32_t>(kPrims, 0));
+}
+
+template <class V>
+void BM_polygon(benchmark::State& state) {
+    const RaySoA rays = coherent_rays();
+    const PolygonSoA s = bench_polygons();
+    run_rays<V>(state, rays, [&](const RayPacket<V>& r, HitPacket<V>& h) {
+        for (std::size_t p = 0; p < kPrims; ++p) PolygonKind::intersect(s, p, kind_id<PolygonKind>, r, h);
     });
 }
 
@@ -240,6 +268,8 @@ BENCHMARK_TEMPLATE(BM_sphere, float);
 BENCHMARK_TEMPLATE(BM_sphere, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_plane, float);
 BENCHMARK_TEMPLATE(BM_plane, lanecast::simd::floatv);
+BENCHMARK_TEMPLATE(BM_polygon, float);
+BENCHMARK_TEMPLATE(BM_polygon, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, float);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_mt, float);

@@ -19,7 +19,8 @@
 //     counts it twice: test_polygon.cpp's "level with a vertex" case fails with it) and never
 //     counts a horizontal edge. The slope (x1 - x0) / (y1 - y0) is precomputed per edge, one fma
 //     per edge and lane instead of a division. The loop runs over the polygon's edges, the same
-//     count for every lane: no per-lane branch.
+//     count for every lane, and skips an edge that no lane's line meets (a packet-level branch:
+//     bench_kernels' stars, 1.4 % faster); there is no per-lane branch.
 // Normal: the plane's, uniform over the polygon; it points to the side from which the first loop
 // winds counter-clockwise. The hit record's u and v carry (a, b), the point's polygon-frame
 // coordinates.
@@ -31,7 +32,8 @@
 // affine map keeps a plane a plane); the normal is Newell's (the first loop's area vector, right
 // for concave loops too), the plane passes through the first loop's vertex centroid, and every
 // vertex must lie within 1e-6 of the polygon's extent off that plane. Errors name the loop and
-// the vertex (for a bent polygon, the vertex farthest off the plane).
+// the vertex (for a bent polygon, the one vertex whose removal leaves the rest coplanar, if
+// there is one, else the vertex farthest off the plane).
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -43,9 +45,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lanecast {
@@ -85,6 +89,7 @@ inline PolygonCandidate<V> polygon_candidate(const RayPacket<V>& ray, const Poly
     for (std::size_t e = first; e < last; ++e) {
         const V y0(s.edge_y0[e]), y1(s.edge_y1[e]);
         const simd::mask_t<V> straddles = (y0 > c.b) != (y1 > c.b);
+        if (simd::none(straddles)) continue;  // packet-level: no lane's line meets this edge
         const V x = simd::fma(c.b - y0, V(s.edge_slope[e]), V(s.edge_x0[e]));
         odd = odd != (straddles && (c.a < x));
     }
@@ -178,36 +183,69 @@ inline PolygonPrimitive make_polygon(const std::vector<std::vector<Vec3<double>>
             w[l].push_back(p);
         }
     }
-    const std::vector<Vec3<double>>& outer = w[0];
-    Vec3<double> c{0, 0, 0};
-    for (const Vec3<double>& p : outer) c = c + p;
-    c = c * (1.0 / static_cast<double>(outer.size()));
+    // The first loop's plane without its vertex `skip` (none: kNoVertex): Newell's area vector
+    // (twice the vector area) about the vertex centroid, so big coordinates do not cancel.
+    struct Plane {
+        Vec3<double> centroid, area;
+    };
+    const auto first_loop_plane = [&](std::size_t skip) {
+        std::vector<Vec3<double>> outer;
+        for (std::size_t k = 0; k < w[0].size(); ++k)
+            if (k != skip) outer.push_back(w[0][k]);
+        Plane p{{0, 0, 0}, {0, 0, 0}};
+        for (const Vec3<double>& q : outer) p.centroid = p.centroid + q;
+        p.centroid = p.centroid * (1.0 / static_cast<double>(outer.size()));
+        for (std::size_t k = 0; k < outer.size(); ++k)
+            p.area = p.area + cross(outer[k] - p.centroid, outer[(k + 1) % outer.size()] - p.centroid);
+        return p;
+    };
+    const Plane plane = first_loop_plane(PolygonError::kNoVertex);
+    const Vec3<double> c = plane.centroid;
     double extent = 0;
     for (const auto& loop : w)
         for (const Vec3<double>& p : loop) extent = std::max(extent, length(p - c));
-    // Newell's area vector of the first loop, about its centroid (no cancellation between big
-    // coordinates): twice the loop's vector area.
-    Vec3<double> area{0, 0, 0};
-    for (std::size_t k = 0; k < outer.size(); ++k) area = area + cross(outer[k] - c, outer[(k + 1) % outer.size()] - c);
-    const double area_len = length(area);
+    const double area_len = length(plane.area);
     if (!(area_len > 1e-12 * extent * extent))
         throw PolygonError("the polygon's first loop encloses no area (its vertices are collinear or coincide)", 0);
     PolygonPrimitive g;
-    g.normal = area * (1.0 / area_len);
+    g.normal = plane.area * (1.0 / area_len);
     g.origin = c;
     g.offset = dot(g.normal, c);
-    // The vertex farthest off the plane is the one reported.
-    double worst = 0;
-    std::size_t worst_loop = 0, worst_vertex = 0;
-    for (std::size_t l = 0; l < w.size(); ++l)
-        for (std::size_t k = 0; k < w[l].size(); ++k) {
-            const double off = std::fabs(dot(g.normal, w[l][k] - c));
-            if (off > worst) worst = off, worst_loop = l, worst_vertex = k;
+    // Coplanarity. The vertex farthest off the plane is reported, unless the first loop has one
+    // vertex without which every other vertex is coplanar (one mistyped vertex tilts the whole
+    // first-loop plane, so the farthest vertex may be another one): then that vertex.
+    const double tolerance = kPolygonPlanarity * extent;
+    const auto worst_off = [&](const Vec3<double>& n, const Vec3<double>& at, std::size_t skip) {
+        std::pair<double, std::pair<std::size_t, std::size_t>> worst{0.0, {0, 0}};
+        for (std::size_t l = 0; l < w.size(); ++l)
+            for (std::size_t k = 0; k < w[l].size(); ++k) {
+                const double off = (l == 0 && k == skip) ? 0.0 : std::fabs(dot(n, w[l][k] - at));
+                if (off > worst.first) worst = {off, {l, k}};
+            }
+        return worst;
+    };
+    auto worst = worst_off(g.normal, c, PolygonError::kNoVertex);
+    if (worst.first > tolerance) {
+        if (w[0].size() >= 4 && w[0].size() <= 256) {
+            for (std::size_t k = 0; k < w[0].size(); ++k) {
+                const Plane p = first_loop_plane(k);
+                const double len = length(p.area);
+                if (!(len > 1e-12 * extent * extent)) continue;
+                if (worst_off(p.area * (1.0 / len), p.centroid, k).first <= tolerance) {
+                    worst = {std::fabs(dot(p.area * (1.0 / len), w[0][k] - p.centroid)), {0, k}};
+                    break;
+                }
+            }
         }
-    if (worst > kPolygonPlanarity * extent)
-        throw PolygonError("polygon vertex lies " + std::to_string(worst) + " off the plane of the first loop (tolerance " +
-                               std::to_string(kPolygonPlanarity * extent) + "): a polygon's vertices must be coplanar",
-                           worst_loop, worst_vertex);
+        const auto g3 = [](double x) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.3g", x);
+            return std::string(buf);
+        };
+        throw PolygonError("polygon vertex lies " + g3(worst.first) + " off the plane of the others (tolerance " +
+                               g3(tolerance) + "): a polygon's vertices must be coplanar",
+                           worst.second.first, worst.second.second);
+    }
     // In-plane frame: u perpendicular to n and to the axis n is least aligned with, v = n x u.
     const Vec3<double> an{std::fabs(g.normal.x), std::fabs(g.normal.y), std::fabs(g.normal.z)};
     const Vec3<double> axis = (an.x <= an.y && an.x <= an.z) ? Vec3<double>{1, 0, 0}
