@@ -1,5 +1,5 @@
-// bench/bench_quadric.cpp — the bench_shapes program: quadric and torus kernels, scalar float vs
-// 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
+// bench/bench_quadric.cpp — the bench_shapes program: quadric, torus and polygon kernels, scalar
+// float vs 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
 // 1e9 / (items/s) is the ns per test to compare with POV-Ray's micro-benchmarks
 // (reference/POVRAY.md §4: quadric ~19 ns, torus ~84 ns per ray-object pair, one thread).
 //
@@ -19,6 +19,7 @@
 // parameters, so POV traces the kernels' geometry; the cases come from bench_shapes_cases.hpp's
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
+#include "src/geometry/polygon.hpp"
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
@@ -103,6 +104,22 @@ std::string pov_torus(const K::TorusPrimitive& t) {
     return "torus { 1, " + num(t.rho) + " " + pov_matrix(l.inverse()) + translated(t.center);
 }
 
+// The polygon lanecast stores: each loop's vertices rebuilt from the edge starts in the polygon's
+// frame (origin + x0 u + y0 v, the float-rounded values the kernel compares), each loop closed by
+// repeating its first vertex (POV's convention for several loops in one polygon).
+std::string pov_polygon(const K::PolygonPrimitive& p) {
+    std::vector<Vec3<double>> points;
+    std::size_t e = 0;
+    for (const std::size_t n : p.loop_sizes) {
+        const std::size_t first = e;
+        for (std::size_t k = 0; k < n; ++k, ++e) points.push_back(p.origin + p.u * p.edges[e].x0 + p.v * p.edges[e].y0);
+        points.push_back(p.origin + p.u * p.edges[first].x0 + p.v * p.edges[first].y0);
+    }
+    std::string s = "polygon { " + std::to_string(points.size());
+    for (const Vec3<double>& q : points) s += ", " + vec(q);
+    return s;
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -129,6 +146,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::TorusPrimitive> t = torus_case();
     cases.push_back({"torus", "torus_isolate", kPovTorusCopies, t.eye, t.lo, t.hi, pov_torus(t.prim),
                      shifts(t, kPovTorusCopies)});
+    const ShapeCase<K::PolygonPrimitive> p = polygon_case();
+    cases.push_back({"polygon", "polygon", kPovQuadricCopies, p.eye, p.lo, p.hi, pov_polygon(p.prim),
+                     shifts(p, kPovQuadricCopies)});
     return cases;
 }
 

@@ -4,7 +4,9 @@
 // measured in the same run. No include guard on purpose: each including TU defines its own K.
 #include "bench/bench_shapes_common.hpp"
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -54,6 +56,20 @@ inline ShapeCase<K::TorusPrimitive> torus_case(const Vec3<double>& shift = {}) {
     const K::TorusPrimitive t0 = K::make_torus(1.0, 0.25, Affine3::identity());
     const K::TorusPrimitive t = K::make_torus(1.0, 0.25, Affine3::translate(shift));
     return {t, {0, 3, -4}, t0.bounds.lo, t0.bounds.hi};
+}
+
+// A concave 5-pointed star (10 edges, outer radius 1, inner 0.42) tilted 35 degrees, seen from
+// the front; rays aimed into its bounding box.
+inline ShapeCase<K::PolygonPrimitive> polygon_case(const Vec3<double>& shift = {}) {
+    std::vector<Vec3<double>> loop;
+    for (int k = 0; k < 10; ++k) {
+        const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 1.0 : 0.42;
+        loop.push_back({r * std::cos(a), r * std::sin(a), 0});
+    }
+    const Affine3 tilt = Affine3::rotate({1, 0.5, 0}, 35);
+    const K::PolygonPrimitive p0 = K::make_polygon({loop}, tilt);
+    const K::PolygonPrimitive p = K::make_polygon({loop}, then(tilt, Affine3::translate(shift)));
+    return {p, {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
 }
 
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
@@ -129,6 +145,18 @@ void shapes_torus(benchmark::State& state) {
     });
 }
 
+template <class V, RaySet S, Copies C>
+void shapes_polygon(benchmark::State& state) {
+    const auto c = polygon_case();
+    std::vector<K::PolygonPrimitive> copies;
+    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(polygon_case, k, C).prim);
+    const lanecast::PolygonSoA table = K::polygon_table(copies, std::vector<std::int32_t>(kCopies, 0));
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 6);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::PolygonKind::intersect(table, k, 7, ray, hit);
+    });
+}
+
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
@@ -142,6 +170,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     reg("clipped" + suffix + "/floatv", shapes_clipped<simd::floatv, S, C>);
     reg("torus_isolate" + suffix + "/float", shapes_torus<float, S, K::QuarticSolver::isolate, C>);
     reg("torus_isolate" + suffix + "/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate, C>);
+    reg("polygon" + suffix + "/float", shapes_polygon<float, S, C>);
+    reg("polygon" + suffix + "/floatv", shapes_polygon<simd::floatv, S, C>);
     if (C == Copies::coincident) return;
     reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
     reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);

@@ -149,7 +149,8 @@ struct PolygonPrimitive {
     Vec3<double> normal{0, 0, 1}, origin{0, 0, 0}, u{1, 0, 0}, v{0, 1, 0};
     double offset = 0;
     double rect_lo_a = 0, rect_lo_b = 0, rect_hi_a = 0, rect_hi_b = 0;
-    std::vector<PolygonEdge> edges;
+    std::vector<PolygonEdge> edges;          // the loops' edges, loop after loop
+    std::vector<std::size_t> loop_sizes;     // edges (= vertices) per loop
     Bounds3f bounds;
 };
 
@@ -261,6 +262,7 @@ inline PolygonPrimitive make_polygon(const std::vector<std::vector<Vec3<double>>
                     std::numeric_limits<double>::infinity()};
     Vec3<double> hi = lo * -1.0;
     for (const auto& loop : w) {
+        g.loop_sizes.push_back(loop.size());
         for (std::size_t k = 0; k < loop.size(); ++k) {
             const Vec3<double> p = loop[k] - c, q = loop[(k + 1) % loop.size()] - c;
             const double x0 = to_f(dot(p, g.u)), y0 = to_f(dot(p, g.v));
