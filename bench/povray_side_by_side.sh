@@ -11,9 +11,9 @@
 # Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
 # copies (N = 33 quadrics and polygon, 17 torus), no light, ambient-only finish. Each round, per
-# shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one thread) and
-# then bench_shapes' float and floatv image entries (3 repetitions), interleaved so both see the
-# same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
+# shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
+# thread) and then bench_shapes' float and floatv image entries (3 repetitions), interleaved so
+# both see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
 # CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,
 # the median over all repetitions of all rounds. The hit rates are the check that both trace the
 # same thing: POV's is counted on a 64 x 64 render of the K = 1 scene (lanecast's exact ray set),
