@@ -8,6 +8,7 @@
 #pragma once
 
 #include "soa/aligned.hpp"
+#include "soa/bounds.hpp"
 #include "soa/vec3.hpp"
 
 #include <cstdint>
@@ -67,6 +68,16 @@ struct TriangleSoA {
         material[i] = mat;
     }
 };
+
+// The world bounds a bounded kind stores in its bound_lo_* / bound_hi_* columns (closed and
+// clipped quadrics, tori, polygons).
+template <class Table>
+inline Bounds3f stored_bounds(const Table& s, std::size_t i) noexcept {
+    Bounds3f b;
+    b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
+    b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
+    return b;
+}
 
 // Load field columns at primitive index i as lanes: broadcast (uniform) for a scalar index,
 // consecutive entries for a packet index that is a multiple of the lane width.

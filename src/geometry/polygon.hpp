@@ -130,12 +130,7 @@ struct PolygonKind {
         return {simd::gather<V>(s.normal_x.data(), prim), simd::gather<V>(s.normal_y.data(), prim),
                 simd::gather<V>(s.normal_z.data(), prim)};
     }
-    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
-        Bounds3f b;
-        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
-        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
-        return b;
-    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
 // ---- construction (double, scene compile time) -------------------------------------------------

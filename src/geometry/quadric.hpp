@@ -392,12 +392,7 @@ struct ClosedQuadricKind {
     static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         return quadric_interval(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i));
     }
-    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
-        Bounds3f b;
-        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
-        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
-        return b;
-    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
 struct ClippedQuadricKind {

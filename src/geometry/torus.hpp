@@ -309,12 +309,7 @@ struct TorusKind {
                                gather<V>(s.rho.data(), prim), gather<V>(s.bound_y_scale.data(), prim)};
         return torus_normal(fr, p);
     }
-    static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
-        Bounds3f b;
-        b.extend(Vec3<float>{s.bound_lo_x[i], s.bound_lo_y[i], s.bound_lo_z[i]});
-        b.extend(Vec3<float>{s.bound_hi_x[i], s.bound_hi_y[i], s.bound_hi_z[i]});
-        return b;
-    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
 // ---- construction (double, scene compile time) -------------------------------------------------

@@ -473,8 +473,9 @@ Shape parse_torus(const Fields& f) {
 // {"type": "polygon", "vertices": [[x, y, z], ...]} (one loop) or {"type": "polygon", "loops":
 // [[[x, y, z], ...], ...]}: a planar polygon filled by the even-odd rule (a loop inside another
 // is a hole). Checked here, in object space (make_polygon: at least 3 vertices per loop, a first
-// loop with area, coplanar vertices), so an error points at the loop or vertex; an invertible
-// transform keeps all three.
+// loop with area, coplanar vertices), so an error points at the loop or vertex. An invertible
+// transform keeps all three up to rounding; should an extreme non-uniform scale push a vertex
+// past the coplanarity tolerance, compiling the scene reports it at the object.
 Shape parse_polygon(const Fields& f) {
     const Walker& w = f.walker();
     const auto loops_node = f.find("loops");
