@@ -118,6 +118,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_quadric.cpp
     tests/test_torus.cpp
     tests/test_polygon.cpp
+    tests/test_prism.cpp
     tests/test_transform.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp

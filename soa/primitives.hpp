@@ -70,7 +70,7 @@ struct TriangleSoA {
 };
 
 // The world bounds a bounded kind stores in its bound_lo_* / bound_hi_* columns (closed and
-// clipped quadrics, tori, polygons).
+// clipped quadrics, tori, polygons, prisms).
 template <class Table>
 inline Bounds3f stored_bounds(const Table& s, std::size_t i) noexcept {
     Bounds3f b;
@@ -212,6 +212,33 @@ struct PolygonSoA {
     void resize_edges(std::size_t n) {
         edge_total = n;
         resize_columns(n, edge_x0, edge_y0, edge_y1, edge_slope);
+    }
+};
+
+// Prisms (src/geometry/prism.hpp): a profile of closed loops in the object's xz plane, filled by
+// the even-odd rule and swept along y from y_lo to y_hi (a closed solid: walls and two caps).
+// Like a torus, a prism keeps its own frame: x = L (w - center) maps world to object space (L's
+// rows l0, l1, l2). Its edge columns (edge_total entries, edge_begin/edge_count per prism) hold
+// each profile edge (x0, z0) -> (x1, z1), the slope (x1 - x0) / (z1 - z0) (0 where z0 == z1) for
+// the caps' crossing test, and the wall's outward unit normal (nx, nz) in object space.
+struct PrismSoA {
+    AlignedVector<float> center_x, center_y, center_z;
+    AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
+    AlignedVector<float> y_lo, y_hi;
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+    AlignedVector<std::int32_t> edge_begin, edge_count, material;
+    AlignedVector<float> edge_x0, edge_z0, edge_x1, edge_z1, edge_slope, edge_nx, edge_nz;
+    std::size_t count = 0, edge_total = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
+                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, edge_begin, edge_count,
+                       material);
+    }
+    void resize_edges(std::size_t n) {
+        edge_total = n;
+        resize_columns(n, edge_x0, edge_z0, edge_x1, edge_z1, edge_slope, edge_nx, edge_nz);
     }
 };
 

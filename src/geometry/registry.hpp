@@ -8,6 +8,7 @@
 
 #include "src/geometry/plane.hpp"
 #include "src/geometry/polygon.hpp"
+#include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/sphere.hpp"
 #include "src/geometry/torus.hpp"
@@ -28,7 +29,8 @@ struct KindList {
 // Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
 // end so existing ids (and statistics) stay stable.
 using PrimitiveKinds =
-    KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind>;
+    KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind,
+             PrismKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

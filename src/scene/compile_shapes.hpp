@@ -6,8 +6,8 @@
 // (ClosedQuadricKind); planes get M p and (M^-1)^T n; triangle and mesh vertices get M v;
 // quadrics are transformed as 4x4 forms and sorted into the unbounded (QuadricKind), closed
 // (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind) kinds; tori keep their unit
-// frame (TorusKind); polygons get M v for their vertices (PolygonKind). Construction errors the
-// loader could not see become a SceneError at the object.
+// frame (TorusKind), and so do prisms (PrismKind); polygons get M v for their vertices
+// (PolygonKind). Construction errors the loader could not see become a SceneError at the object.
 #pragma once
 
 #include "src/geometry/registry.hpp"
@@ -94,6 +94,23 @@ inline void fill_polygons(const Description& d, CompiledScene& s) {
         materials.push_back(o.material);
     }
     table_of<PolygonKind>(s.tables) = polygon_table(polygons, materials);
+}
+
+// Fills the prism table (each keeps its own frame).
+inline void fill_prisms(const Description& d, CompiledScene& s) {
+    std::vector<PrismPrimitive> prisms;
+    std::vector<std::int32_t> materials;
+    for (const ObjectDesc& o : d.objects) {
+        const auto* p = std::get_if<PrismDesc>(&o.shape);
+        if (!p) continue;
+        try {
+            prisms.push_back(make_prism(p->loops, p->y_lo, p->y_hi, o.transform));
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+        materials.push_back(o.material);
+    }
+    table_of<PrismKind>(s.tables) = prism_table(prisms, materials);
 }
 
 }  // namespace lanecast::scene

@@ -15,6 +15,7 @@
 #include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
 #include "src/geometry/polygon.hpp"
+#include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
 
 #include <array>
@@ -122,7 +123,15 @@ struct PolygonDesc {
     std::vector<std::vector<Vec3d>> loops;
 };
 
-using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc>;
+// A prism (src/geometry/prism.hpp): profile loops of (x, z) pairs in the object's xz plane (each
+// at least 3; the first with an area), filled by the even-odd rule, swept along y over
+// [y_lo, y_hi] (y_lo < y_hi).
+struct PrismDesc {
+    std::vector<std::vector<std::pair<double, double>>> loops;
+    double y_lo = 0, y_hi = 1;
+};
+
+using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc, PrismDesc>;
 
 struct ObjectDesc {
     Shape shape;

@@ -500,6 +500,42 @@ Shape parse_polygon(const Fields& f) {
     return p;
 }
 
+// {"type": "prism", "profile": [[x, z], ...] (one loop) or "loops": [[[x, z], ...], ...],
+// "height": [y_lo, y_hi]}: the profile (in the object's xz plane, even-odd filled) swept along
+// y from y_lo to y_hi, a closed solid (walls and caps).
+Shape parse_prism(const Fields& f) {
+    const Walker& w = f.walker();
+    const auto loops_node = f.find("loops");
+    if (loops_node && f.find("profile")) w.fail(*loops_node, "a prism takes \"profile\" (one loop) or \"loops\", not both");
+    const Node where = loops_node ? *loops_node : f.get("profile");
+    const std::vector<Node> loop_nodes = loops_node ? w.array(where) : std::vector<Node>{where};
+    if (loop_nodes.empty()) w.fail(where, "a prism needs at least one profile loop");
+    PrismDesc p;
+    for (const Node& loop : loop_nodes) {
+        const std::vector<Node> vertices = w.array(loop);
+        if (vertices.size() < 3)
+            w.fail(loop, "a prism profile loop needs at least 3 vertices, got " + std::to_string(vertices.size()));
+        p.loops.emplace_back();
+        for (const Node& v : vertices) {
+            const std::vector<Node> xz = w.array(v);
+            if (xz.size() != 2) w.fail(v, "a profile vertex is [x, z], 2 numbers, got " + std::to_string(xz.size()));
+            p.loops.back().push_back({w.number(xz[0]), w.number(xz[1])});
+        }
+    }
+    const Node height = f.get("height");
+    const std::vector<Node> h = w.array(height);
+    if (h.size() != 2) w.fail(height, "height is [y_lo, y_hi], 2 numbers, got " + std::to_string(h.size()));
+    p.y_lo = w.number(h[0]);
+    p.y_hi = w.number(h[1]);
+    if (!(p.y_lo < p.y_hi)) w.fail(height, "height needs y_lo < y_hi, got " + w.literal(height));
+    try {
+        make_prism(p.loops, p.y_lo, p.y_hi, Affine3::identity());
+    } catch (const std::invalid_argument& e) {
+        w.fail(where, e.what());
+    }
+    return p;
+}
+
 // "transform": a list of steps applied in order, each an object with one key:
 // {"translate": [x, y, z]}, {"rotate": [degrees about x, y, z]} (x first, then y, then z),
 // {"rotate": {"axis": [x, y, z], "angle": degrees}}, {"scale": [sx, sy, sz]} or {"scale": s},
@@ -561,6 +597,7 @@ const ObjectParser kObjectTypes[] = {
     {"quadric", {"type", "material", "shape", "radii", "coefficients", "clip", "transform"}, parse_quadric},
     {"torus", {"type", "material", "major", "minor", "transform"}, parse_torus},
     {"polygon", {"type", "material", "vertices", "loops", "transform"}, parse_polygon},
+    {"prism", {"type", "material", "profile", "loops", "height", "transform"}, parse_prism},
 };
 
 // ---- lights ---------------------------------------------------------------------------------
