@@ -2,11 +2,11 @@
 //
 // Each benchmark is a BENCHMARK_TEMPLATE over float (the scalar fallback) and simd::floatv, run on
 // the same SoA data, so the ratio of their items/s is the SIMD speed-up of the kernel itself:
-//  * sphere, plane, polygon (16 concave 10-edge stars), triangle (watertight, Möller-Trumbore):
-//    4096 coherent rays (a 64 x 64 pinhole grid) against a small set of 16 primitives, each
-//    primitive broadcast to the lanes (as a brute-force loop or a BVH leaf with rays varying
-//    does); items = rays. The watertight kernel
-//    computes its per-ray precalc once per packet and shares it over the 16 triangles.
+//  * sphere, plane, polygon (16 concave 10-edge stars), prism (the stars swept), triangle
+//    (watertight, Möller-Trumbore): 4096 coherent rays (a 64 x 64 pinhole grid) against a small
+//    set of 16 primitives, each primitive broadcast to the lanes (as a brute-force loop or a BVH
+//    leaf with rays varying does); items = rays. The watertight kernel computes its per-ray
+//    precalc once per packet and shares it over the 16 triangles.
 //  * phong: 4096 shading points with materials gathered by per-point index (every lane of a packet
 //    a different material) from a table of 16 (the register-permute path of simd::TableGather) or
 //    256 (the spilled-index path), one point light (sample_light + phong_light + ambient);
@@ -132,6 +132,33 @@ void BM_polygon(benchmark::State& state) {
     const PolygonSoA s = bench_polygons();
     run_rays<V>(state, rays, [&](const RayPacket<V>& r, HitPacket<V>& h) {
         for (std::size_t p = 0; p < kPrims; ++p) PolygonKind::intersect(s, p, kind_id<PolygonKind>, r, h);
+    });
+}
+
+// 16 prisms: the same stars swept over a height of 0.5, on the same grid, each tilted.
+PrismSoA bench_prisms() {
+    Rng rng{13};
+    std::vector<PrismPrimitive> prisms;
+    for (std::size_t i = 0; i < kPrims; ++i) {
+        std::vector<std::pair<double, double>> loop;
+        for (int k = 0; k < 10; ++k) {
+            const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 0.9 : 0.38;
+            loop.push_back({r * std::cos(a), r * std::sin(a)});
+        }
+        const Affine3 m = then(then(Affine3::rotate({1, 0, 0}, -90), Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0},
+                                                                                       rng.uniform(5, 25))),
+                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
+        prisms.push_back(make_prism({loop}, -0.25, 0.25, m));
+    }
+    return prism_table(prisms, std::vector<std::int32_t>(kPrims, 0));
+}
+
+template <class V>
+void BM_prism(benchmark::State& state) {
+    const RaySoA rays = coherent_rays();
+    const PrismSoA s = bench_prisms();
+    run_rays<V>(state, rays, [&](const RayPacket<V>& r, HitPacket<V>& h) {
+        for (std::size_t p = 0; p < kPrims; ++p) PrismKind::intersect(s, p, kind_id<PrismKind>, r, h);
     });
 }
 
@@ -270,6 +297,8 @@ BENCHMARK_TEMPLATE(BM_plane, float);
 BENCHMARK_TEMPLATE(BM_plane, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_polygon, float);
 BENCHMARK_TEMPLATE(BM_polygon, lanecast::simd::floatv);
+BENCHMARK_TEMPLATE(BM_prism, float);
+BENCHMARK_TEMPLATE(BM_prism, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, float);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_mt, float);

@@ -225,6 +225,7 @@ struct PrismSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
     AlignedVector<float> y_lo, y_hi;
+    AlignedVector<float> rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z;  // the profile's bounding rectangle
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> edge_begin, edge_count, material;
     AlignedVector<float> edge_x0, edge_z0, edge_x1, edge_z1, edge_slope, edge_nx, edge_nz;
@@ -233,7 +234,7 @@ struct PrismSoA {
     void resize(std::size_t n) {
         count = n;
         resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
-                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, edge_begin, edge_count,
+                       rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, edge_begin, edge_count,
                        material);
     }
     void resize_edges(std::size_t n) {

@@ -11,8 +11,9 @@
 // Kernel (one prism broadcast, rays varying; every loop over the prism's edges, the same count
 // for every lane, no per-lane branch):
 //  1. The slab y_lo <= y <= y_hi: its interval [t0, t1] along the ray (rays with d.y = 0 inside
-//     the slab: the whole line). A packet with no lane whose interval meets [t_min, t_limit]
-//     (t_limit: the current hit's t, or t_max for shadow rays) returns.
+//     the slab: the whole line), cut to [t_min, t_limit] (t_limit: the current hit's t, or t_max
+//     for shadow rays); lanes whose cut segment is empty, or whose xz box misses the profile's
+//     bounding rectangle, are dead, and a packet without a live lane returns.
 //  2. Walls: edge P0 -> P1 (E = P1 - P0, W = P0 - o) against the ray's xz projection, Cramer's
 //     rule: denom = d.x E.z - d.z E.x, t = (W.x E.z - W.z E.x) / denom, and the edge parameter
 //     s = (W.x d.z - W.z d.x) / denom tested as 0 <= s denom <= denom (sign-aware, no second
@@ -81,10 +82,24 @@ inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA
     const simd::mask_t<V> in_slab = (o.y >= y_lo) && (o.y <= y_hi);
     const V t0 = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
     const V t1 = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
-    PrismCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(d.x) &&
-                            simd::is_finite(d.z) && simd::is_finite(o.x) && simd::is_finite(o.z),
+    const V ta = simd::max(t0, ray.t_min), tb = simd::min(t1, t_limit);
+    PrismCandidate<V> c{(ta <= tb) && simd::is_finite(d.x) && simd::is_finite(d.z) && simd::is_finite(o.x) &&
+                            simd::is_finite(o.z),
                         inf, V(0), V(0)};
     if (simd::none(c.found)) return c;
+    // ... and the segment [ta, tb]'s xz box against the profile's rectangle. An infinite end gives
+    // +-Inf where the coordinate moves (the box is then unbounded that way) and NaN (0 Inf) where
+    // it does not: simd::min / max (std:: semantics) then keep the other end, the constant itself,
+    // or return the NaN, which fails every comparison (no rejection). Either way it is conservative.
+    {
+        const V x_a = simd::fma(ta, d.x, o.x), z_a = simd::fma(ta, d.z, o.z);
+        const V x_b = simd::fma(tb, d.x, o.x), z_b = simd::fma(tb, d.z, o.z);
+        const simd::mask_t<V> outside =
+            (simd::max(x_a, x_b) < column_at<V>(s.rect_lo_x, i)) || (simd::min(x_a, x_b) > column_at<V>(s.rect_hi_x, i)) ||
+            (simd::max(z_a, z_b) < column_at<V>(s.rect_lo_z, i)) || (simd::min(z_a, z_b) > column_at<V>(s.rect_hi_z, i));
+        c.found = c.found && !outside;
+        if (simd::none(c.found)) return c;
+    }
     // The caps' points (x, z) at y_lo and y_hi.
     const V xb = simd::fma(t_bottom, d.x, o.x), zb = simd::fma(t_bottom, d.z, o.z);
     const V xt = simd::fma(t_top, d.x, o.x), zt = simd::fma(t_top, d.z, o.z);
@@ -186,6 +201,7 @@ struct PrismPrimitive {
     Vec3<double> center{0, 0, 0};
     Affine3 to_object;  // world-to-object linear map (translation unused)
     double y_lo = 0, y_hi = 1;
+    double rect_lo_x = 0, rect_lo_z = 0, rect_hi_x = 0, rect_hi_z = 0;
     std::vector<PrismEdge> edges;
     Bounds3f bounds;
 };
@@ -250,6 +266,7 @@ inline PrismPrimitive make_prism(const std::vector<std::vector<std::pair<double,
             p.edges.push_back({x0, z0, x1, z1, z1 != z0 ? (x1 - x0) / (z1 - z0) : 0.0, nx, nz});
             lo_x = std::min(lo_x, x0), hi_x = std::max(hi_x, x0), lo_z = std::min(lo_z, z0), hi_z = std::max(hi_z, z0);
         }
+    p.rect_lo_x = lo_x, p.rect_lo_z = lo_z, p.rect_hi_x = hi_x, p.rect_hi_z = hi_z;
     // World bounds: the object box's corners placed, padded outward.
     Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
@@ -285,6 +302,8 @@ inline PrismSoA prism_table(const std::vector<PrismPrimitive>& prisms, const std
         s.l1x[i] = float(m[1][0]), s.l1y[i] = float(m[1][1]), s.l1z[i] = float(m[1][2]);
         s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
         s.y_lo[i] = float(p.y_lo), s.y_hi[i] = float(p.y_hi);
+        s.rect_lo_x[i] = float(p.rect_lo_x), s.rect_lo_z[i] = float(p.rect_lo_z);
+        s.rect_hi_x[i] = float(p.rect_hi_x), s.rect_hi_z[i] = float(p.rect_hi_z);
         s.bound_lo_x[i] = p.bounds.lo.x, s.bound_lo_y[i] = p.bounds.lo.y, s.bound_lo_z[i] = p.bounds.lo.z;
         s.bound_hi_x[i] = p.bounds.hi.x, s.bound_hi_y[i] = p.bounds.hi.y, s.bound_hi_z[i] = p.bounds.hi.z;
         s.edge_begin[i] = static_cast<std::int32_t>(next);
