@@ -192,7 +192,7 @@ if(LANECAST_BUILD_BENCH)
     add_executable(bench_kernels ${LANECAST_BENCH_KERNEL_SOURCES})
     target_link_libraries(bench_kernels PRIVATE lanecast::lanecast benchmark::benchmark)
   endif()
-  # bench_shapes: quadric, torus and polygon kernels, scalar vs SIMD, each quartic solver (own main).
+  # bench_shapes: quadric, torus, polygon and prism kernels, scalar vs SIMD, each quartic solver (own main).
   add_executable(bench_shapes bench/bench_quadric.cpp)
   target_link_libraries(bench_shapes PRIVATE lanecast::lanecast benchmark::benchmark)
 endif()

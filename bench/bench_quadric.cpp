@@ -1,5 +1,5 @@
-// bench/bench_quadric.cpp — the bench_shapes program: quadric, torus and polygon kernels, scalar
-// float vs 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
+// bench/bench_quadric.cpp — the bench_shapes program: quadric, torus, polygon and prism kernels,
+// scalar float vs 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
 // 1e9 / (items/s) is the ns per test to compare with POV-Ray's micro-benchmarks
 // (reference/POVRAY.md §4: quadric ~19 ns, torus ~84 ns per ray-object pair, one thread).
 //
@@ -20,6 +20,7 @@
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
 #include "src/geometry/polygon.hpp"
+#include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
@@ -120,6 +121,21 @@ std::string pov_polygon(const K::PolygonPrimitive& p) {
     return s;
 }
 
+// The prism lanecast stores: POV's linear prism of the same profile (edge starts, each loop
+// closed by repeating its first point) and heights, placed by the inverse of the stored frame.
+std::string pov_prism(const K::PrismPrimitive& p) {
+    std::string pts;
+    std::size_t e = 0, n_points = 0;
+    for (const std::size_t n : p.loop_sizes) {
+        const std::size_t first = e;
+        for (std::size_t k = 0; k < n; ++k, ++e, ++n_points) pts += ", <" + num(p.edges[e].x0) + ", " + num(p.edges[e].z0) + ">";
+        pts += ", <" + num(p.edges[first].x0) + ", " + num(p.edges[first].z0) + ">";
+        ++n_points;
+    }
+    return "prism { linear_sweep linear_spline " + num(p.y_lo) + ", " + num(p.y_hi) + ", " + std::to_string(n_points) + pts +
+           " " + pov_matrix(p.to_object.inverse()) + translated(p.center);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -149,6 +165,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::PolygonPrimitive> p = polygon_case();
     cases.push_back({"polygon", "polygon", kPovQuadricCopies, p.eye, p.lo, p.hi, pov_polygon(p.prim),
                      shifts(p, kPovQuadricCopies)});
+    const ShapeCase<K::PrismPrimitive> pr = prism_case();
+    cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
+                     shifts(pr, kPovQuadricCopies)});
     return cases;
 }
 

@@ -72,6 +72,20 @@ inline ShapeCase<K::PolygonPrimitive> polygon_case(const Vec3<double>& shift = {
     return {p, {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
 }
 
+// The same star as a prism of height 0.5 (y from -0.25 to 0.25), tilted so walls and a cap
+// face the camera.
+inline ShapeCase<K::PrismPrimitive> prism_case(const Vec3<double>& shift = {}) {
+    std::vector<std::pair<double, double>> loop;
+    for (int k = 0; k < 10; ++k) {
+        const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 1.0 : 0.42;
+        loop.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    const Affine3 tilt = then(Affine3::rotate({1, 0, 0}, -60), Affine3::rotate({0, 1, 0}, 20));
+    const K::PrismPrimitive p0 = K::make_prism({loop}, -0.25, 0.25, tilt);
+    const K::PrismPrimitive p = K::make_prism({loop}, -0.25, 0.25, then(tilt, Affine3::translate(shift)));
+    return {p, {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
+}
+
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
 // moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
 // give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
@@ -157,6 +171,18 @@ void shapes_polygon(benchmark::State& state) {
     });
 }
 
+template <class V, RaySet S, Copies C>
+void shapes_prism(benchmark::State& state) {
+    const auto c = prism_case();
+    std::vector<K::PrismPrimitive> copies;
+    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(prism_case, k, C).prim);
+    const lanecast::PrismSoA table = K::prism_table(copies, std::vector<std::int32_t>(kCopies, 0));
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 7);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::PrismKind::intersect(table, k, 8, ray, hit);
+    });
+}
+
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
@@ -172,6 +198,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     reg("torus_isolate" + suffix + "/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate, C>);
     reg("polygon" + suffix + "/float", shapes_polygon<float, S, C>);
     reg("polygon" + suffix + "/floatv", shapes_polygon<simd::floatv, S, C>);
+    reg("prism" + suffix + "/float", shapes_prism<float, S, C>);
+    reg("prism" + suffix + "/floatv", shapes_prism<simd::floatv, S, C>);
     if (C == Copies::coincident) return;
     reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
     reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);

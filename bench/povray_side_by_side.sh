@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# bench/povray_side_by_side.sh — lanecast's quadric, torus and polygon kernels against POV-Ray 3.7
-# in ONE run on this machine (its speed varies ~1.3x between days, so figures from another day
-# don't compare).
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon and prism kernels against
+# POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
+# another day don't compare).
 #
 # Usage: bench/povray_side_by_side.sh [BUILD_DIR] [ROUNDS]   (defaults: build, 3; BUILD_DIR relative
 #        to the repository root)
 #   Needs BUILD_DIR/bench_shapes (ninja -C BUILD_DIR bench_shapes), povray (Debian package
-#   `povray`, listed in setup.sh) and python3. Takes about 40 s per round.
+#   `povray`, listed in setup.sh) and python3. Takes about 50 s per round.
 #
 # Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
-# copies (N = 33 quadrics and polygon, 17 torus), no light, ambient-only finish. Each round, per
+# copies (N = 33 quadrics, polygon and prism, 17 torus), no light, ambient-only finish. Each round, per
 # shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
 # thread) and then bench_shapes' float and floatv image entries (3 repetitions), interleaved so
 # both see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
@@ -92,9 +92,10 @@ def ppm_hit_fraction(path):
     return sum(1 for k in range(0, w * h * step, step) if any(px[k:k + step])) / (w * h)
 
 def pov_tests(log, copies):
-    # POV's primitive counter (Quadric / Torus) per ray-object pair: < 1 where its bbox check rejected.
+    # POV's primitive counter (Quadric, Torus, Polygon, Prism) per ray-object pair: < 1 where its
+    # bbox check rejected.
     for line in open(log, errors="replace"):
-        m = re.match(r"(Quadric|Torus)\s+(\d+)\s+(\d+)", line)
+        m = re.match(r"(Quadric|Torus|Polygon|Prism)\s+(\d+)\s+(\d+)", line)
         if m:
             return int(m.group(2)) / (rays * copies)
     return float("nan")

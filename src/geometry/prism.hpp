@@ -202,7 +202,8 @@ struct PrismPrimitive {
     Affine3 to_object;  // world-to-object linear map (translation unused)
     double y_lo = 0, y_hi = 1;
     double rect_lo_x = 0, rect_lo_z = 0, rect_hi_x = 0, rect_hi_z = 0;
-    std::vector<PrismEdge> edges;
+    std::vector<PrismEdge> edges;       // the profile loops' edges, loop after loop
+    std::vector<std::size_t> loop_sizes;  // edges (= vertices) per loop
     Bounds3f bounds;
 };
 
@@ -253,7 +254,8 @@ inline PrismPrimitive make_prism(const std::vector<std::vector<std::pair<double,
     p.y_lo = y_lo, p.y_hi = y_hi;
     const auto to_f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
     double lo_x = std::numeric_limits<double>::infinity(), lo_z = lo_x, hi_x = -lo_x, hi_z = -lo_x;
-    for (const auto& loop : loops)
+    for (const auto& loop : loops) {
+        p.loop_sizes.push_back(loop.size());
         for (std::size_t k = 0; k < loop.size(); ++k) {
             const double x0 = to_f(loop[k].first), z0 = to_f(loop[k].second);
             const double x1 = to_f(loop[(k + 1) % loop.size()].first), z1 = to_f(loop[(k + 1) % loop.size()].second);
@@ -266,6 +268,7 @@ inline PrismPrimitive make_prism(const std::vector<std::vector<std::pair<double,
             p.edges.push_back({x0, z0, x1, z1, z1 != z0 ? (x1 - x0) / (z1 - z0) : 0.0, nx, nz});
             lo_x = std::min(lo_x, x0), hi_x = std::max(hi_x, x0), lo_z = std::min(lo_z, z0), hi_z = std::max(hi_z, z0);
         }
+    }
     p.rect_lo_x = lo_x, p.rect_lo_z = lo_z, p.rect_hi_x = hi_x, p.rect_hi_z = hi_z;
     // World bounds: the object box's corners placed, padded outward.
     Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
