@@ -70,7 +70,7 @@ struct TriangleSoA {
 };
 
 // The world bounds a bounded kind stores in its bound_lo_* / bound_hi_* columns (closed and
-// clipped quadrics, tori, polygons, prisms).
+// clipped quadrics, tori, polygons, prisms, lathes).
 template <class Table>
 inline Bounds3f stored_bounds(const Table& s, std::size_t i) noexcept {
     Bounds3f b;
@@ -240,6 +240,35 @@ struct PrismSoA {
     void resize_edges(std::size_t n) {
         edge_total = n;
         resize_columns(n, edge_x0, edge_z0, edge_x1, edge_z1, edge_slope, edge_nx, edge_nz);
+    }
+};
+
+// Lathes (src/geometry/lathe.hpp): a surface of revolution about the object's y axis, the sweep
+// of a polyline profile of (r, y) points. Own frame as tori and prisms (x = L (w - center)).
+// Segment columns (segment_total entries, segment_begin/segment_count per lathe) hold each
+// profile segment (r0, y0) -> (r1, y1) as its y range [y_min, y_max], its radius line
+// r(y) = r_at0 + slope y (a cone frustum; for a flat segment, y0 == y1, an annulus: slope 0 and
+// radii [r_min, r_max]), and the unit meridian normal (n_radial, n_axial) of the segment.
+struct LatheSoA {
+    AlignedVector<float> center_x, center_y, center_z;
+    AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
+    AlignedVector<float> y_lo, y_hi;  // the profile's y range
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+    AlignedVector<std::int32_t> segment_begin, segment_count, material;
+    AlignedVector<float> seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial;
+    AlignedVector<std::int32_t> seg_flat;
+    std::size_t count = 0, segment_total = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
+                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, segment_begin,
+                       segment_count, material);
+    }
+    void resize_segments(std::size_t n) {
+        segment_total = n;
+        resize_columns(n, seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial,
+                       seg_flat);
     }
 };
 

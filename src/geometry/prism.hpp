@@ -58,20 +58,42 @@ struct PrismCandidate {
     V t, nx, nz;
 };
 
-template <class V>
-inline TorusFrame<V> prism_frame_at(const PrismSoA& s, std::size_t i) noexcept {
+// The object frame of entry i of a table with center_* and l0*..l2* columns (prisms, lathes),
+// broadcast, in the torus's TorusFrame (its rho fields unused); and its rows gathered per lane
+// (normals need only L).
+template <class V, class Table>
+inline TorusFrame<V> own_frame_at(const Table& s, std::size_t i) noexcept {
     return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
             {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
             {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
             {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
             V(0), V(0)};
 }
+template <class V, class Table>
+inline TorusFrame<V> own_frame_rows_gather(const Table& s, const simd::index_t<V>& prim) noexcept {
+    using simd::gather;
+    return {{V(0), V(0), V(0)},
+            {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
+            {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
+            {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
+            V(0), V(0)};
+}
+// A placed frame at compile time: center = the transform's translation, L = its linear part's
+// inverse, stored in a table's center_* and l* columns.
+template <class Table>
+inline void store_own_frame(Table& s, std::size_t i, const Vec3<double>& center, const Affine3& to_object) noexcept {
+    const auto& m = to_object.m;
+    s.center_x[i] = float(center.x), s.center_y[i] = float(center.y), s.center_z[i] = float(center.z);
+    s.l0x[i] = float(m[0][0]), s.l0y[i] = float(m[0][1]), s.l0z[i] = float(m[0][2]);
+    s.l1x[i] = float(m[1][0]), s.l1y[i] = float(m[1][1]), s.l1z[i] = float(m[1][2]);
+    s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
+}
 
 template <class V>
 inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& s, std::size_t i,
                                          const V& t_limit) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
-    const TorusFrame<V> fr = prism_frame_at<V>(s, i);
+    const TorusFrame<V> fr = own_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
     const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
@@ -180,13 +202,7 @@ struct PrismKind {
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V& u, const V& v) noexcept {
-        using simd::gather;
-        const TorusFrame<V> fr{{V(0), V(0), V(0)},
-                               {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
-                               {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
-                               {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
-                               V(0), V(0)};
-        return prism_normal(fr, u, v);
+        return prism_normal(own_frame_rows_gather<V>(s, prim), u, v);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -299,11 +315,7 @@ inline PrismSoA prism_table(const std::vector<PrismPrimitive>& prisms, const std
     std::size_t next = 0;
     for (std::size_t i = 0; i < prisms.size(); ++i) {
         const PrismPrimitive& p = prisms[i];
-        const auto& m = p.to_object.m;
-        s.center_x[i] = float(p.center.x), s.center_y[i] = float(p.center.y), s.center_z[i] = float(p.center.z);
-        s.l0x[i] = float(m[0][0]), s.l0y[i] = float(m[0][1]), s.l0z[i] = float(m[0][2]);
-        s.l1x[i] = float(m[1][0]), s.l1y[i] = float(m[1][1]), s.l1z[i] = float(m[1][2]);
-        s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
+        store_own_frame(s, i, p.center, p.to_object);
         s.y_lo[i] = float(p.y_lo), s.y_hi[i] = float(p.y_hi);
         s.rect_lo_x[i] = float(p.rect_lo_x), s.rect_lo_z[i] = float(p.rect_lo_z);
         s.rect_hi_x[i] = float(p.rect_hi_x), s.rect_hi_z[i] = float(p.rect_hi_z);

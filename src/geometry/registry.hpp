@@ -6,6 +6,7 @@
 // list at compile time, so adding a kind here is all the rest of the code needs.
 #pragma once
 
+#include "src/geometry/lathe.hpp"
 #include "src/geometry/plane.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
@@ -30,7 +31,7 @@ struct KindList {
 // end so existing ids (and statistics) stay stable.
 using PrimitiveKinds =
     KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind,
-             PrismKind>;
+             PrismKind, LatheKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

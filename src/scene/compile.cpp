@@ -179,7 +179,8 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                                            to_float(placed_point(o, shape.vertices[f[2]])), mat);
                 } else {
                     static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
-                                      std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc>,
+                                      std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc> ||
+                                      std::is_same_v<T, LatheDesc>,
                                   "every Shape alternative needs a compile step");
                 }
             },
@@ -188,6 +189,7 @@ void fill_primitives(const Description& d, CompiledScene& s) {
     fill_quadrics_and_tori(d, s);
     fill_polygons(d, s);
     fill_prisms(d, s);
+    fill_lathes(d, s);
 }
 
 void fill_bounds(CompiledScene& s) {

@@ -6,7 +6,7 @@
 // (ClosedQuadricKind); planes get M p and (M^-1)^T n; triangle and mesh vertices get M v;
 // quadrics are transformed as 4x4 forms and sorted into the unbounded (QuadricKind), closed
 // (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind) kinds; tori keep their unit
-// frame (TorusKind), and so do prisms (PrismKind); polygons get M v for their vertices
+// frame (TorusKind), and so do prisms and lathes (PrismKind, LatheKind); polygons get M v for their vertices
 // (PolygonKind). Construction errors the loader could not see become a SceneError at the object.
 #pragma once
 
@@ -111,6 +111,23 @@ inline void fill_prisms(const Description& d, CompiledScene& s) {
         materials.push_back(o.material);
     }
     table_of<PrismKind>(s.tables) = prism_table(prisms, materials);
+}
+
+// Fills the lathe table (each keeps its own frame).
+inline void fill_lathes(const Description& d, CompiledScene& s) {
+    std::vector<LathePrimitive> lathes;
+    std::vector<std::int32_t> materials;
+    for (const ObjectDesc& o : d.objects) {
+        const auto* l = std::get_if<LatheDesc>(&o.shape);
+        if (!l) continue;
+        try {
+            lathes.push_back(make_lathe(l->profile, o.transform));
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+        materials.push_back(o.material);
+    }
+    table_of<LatheKind>(s.tables) = lathe_table(lathes, materials);
 }
 
 }  // namespace lanecast::scene

@@ -14,6 +14,7 @@
 #include "soa/vec3.hpp"
 #include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
+#include "src/geometry/lathe.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
@@ -131,7 +132,14 @@ struct PrismDesc {
     double y_lo = 0, y_hi = 1;
 };
 
-using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc, PrismDesc>;
+// A lathe (src/geometry/lathe.hpp): a polyline profile of (r, y) points (r >= 0, at least 2)
+// turned about the object's y axis.
+struct LatheDesc {
+    std::vector<std::pair<double, double>> profile;
+};
+
+using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc, PrismDesc,
+                           LatheDesc>;
 
 struct ObjectDesc {
     Shape shape;

@@ -536,6 +536,29 @@ Shape parse_prism(const Fields& f) {
     return p;
 }
 
+// {"type": "lathe", "profile": [[r, y], ...]}: the polyline of (radius, height) points, at least
+// 2, r >= 0, turned about the object's y axis.
+Shape parse_lathe(const Fields& f) {
+    const Walker& w = f.walker();
+    const Node list = f.get("profile");
+    const std::vector<Node> points = w.array(list);
+    if (points.size() < 2) w.fail(list, "a lathe profile needs at least 2 points, got " + std::to_string(points.size()));
+    LatheDesc l;
+    for (const Node& p : points) {
+        const std::vector<Node> ry = w.array(p);
+        if (ry.size() != 2) w.fail(p, "a lathe profile point is [r, y], 2 numbers, got " + std::to_string(ry.size()));
+        const double r = w.number(ry[0]);
+        if (r < 0) w.fail(ry[0], "a lathe radius must be >= 0, got " + w.literal(ry[0]));
+        l.profile.push_back({r, w.number(ry[1])});
+    }
+    try {
+        make_lathe(l.profile, Affine3::identity());
+    } catch (const std::invalid_argument& e) {
+        w.fail(list, e.what());
+    }
+    return l;
+}
+
 // "transform": a list of steps applied in order, each an object with one key:
 // {"translate": [x, y, z]}, {"rotate": [degrees about x, y, z]} (x first, then y, then z),
 // {"rotate": {"axis": [x, y, z], "angle": degrees}}, {"scale": [sx, sy, sz]} or {"scale": s},
@@ -598,6 +621,7 @@ const ObjectParser kObjectTypes[] = {
     {"torus", {"type", "material", "major", "minor", "transform"}, parse_torus},
     {"polygon", {"type", "material", "vertices", "loops", "transform"}, parse_polygon},
     {"prism", {"type", "material", "profile", "loops", "height", "transform"}, parse_prism},
+    {"lathe", {"type", "material", "profile", "transform"}, parse_lathe},
 };
 
 // ---- lights ---------------------------------------------------------------------------------

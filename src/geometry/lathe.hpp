@@ -1,0 +1,278 @@
+// src/geometry/lathe.hpp — ray/lathe intersection over the lane type V, and lathe construction.
+//
+// A lathe is a surface of revolution: a polyline profile of (r, y) points (r >= 0) turned about
+// the object's y axis, POV-Ray's `lathe` with `linear_spline`. Each profile segment sweeps a
+// cone frustum, x^2 + z^2 = r(y)^2 with r(y) = r_at0 + slope y on its y range (a cylinder where
+// slope = 0), or, when it is flat (y0 == y1), an annulus r_min <= sqrt(x^2 + z^2) <= r_max in
+// the plane y = y0. A profile that starts and ends on the axis (or closes on itself) bounds a
+// solid; an open one is a surface (a vase, a lampshade). Own frame as tori and prisms
+// (prism.hpp): x = L (w - center), t unchanged, normals back by L^T.
+//
+// Kernel (one lathe broadcast, rays varying; one loop over the segments, the same for every
+// lane; the frustum/annulus choice is per segment, uniform across the packet):
+//  1. The slab of the profile's y range, cut to [t_min, t_limit], rejects first (a packet with
+//     no live lane returns).
+//  2. Frustum: along the ray, r(y(t)) = c0 + c1 t with c0 = r_at0 + slope o.y, c1 = slope d.y, so
+//     a t^2 + 2 b t + c = 0 with a = d.x^2 + d.z^2 - c1^2, b = o.x d.x + o.z d.z - c0 c1,
+//     c = o.x^2 + o.z^2 - c0^2, solved as the quadric kernel does (quadric.hpp: Kahan's fma
+//     discriminant, Citardauq roots: stable as a -> 0, rays along a cylinder or a cone's
+//     slant); each root counts when its y lies on the segment (where r(y) >= 0, so the other
+//     nappe of the double cone is never taken; the range is padded by 1e-6 of the lathe's size
+//     so that two segments leave no crack where they meet). Annulus: the plane's t and the radius test in
+//     squares. The nearest accepted root of all segments wins (segment order on exact ties).
+// The hit record's u, v carry the segment's unit meridian normal (n_radial, n_axial): the
+// profile's tangent (dr, dy) turned to (dy, -dr). Shading rebuilds n_radial (x, 0, z)/rho +
+// n_axial (0, 1, 0) at the hit (rho = its distance from the axis).
+//
+// Construction (double): at least 2 points, all finite with r >= 0; segments of zero length or
+// lying on the axis (r0 = r1 = 0) are dropped, and at least one must remain.
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/rays.hpp"
+#include "soa/transform.hpp"
+#include "src/geometry/prism.hpp"
+#include "src/geometry/quadric.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lanecast {
+
+// ---- kernels ----------------------------------------------------------------------------------
+
+// A candidate hit. Lane invariant: found implies t finite in [t_min, t_limit].
+template <class V>
+struct LatheCandidate {
+    simd::mask_t<V> found;
+    V t, n_radial, n_axial;
+};
+
+template <class V>
+inline LatheCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& s, std::size_t i,
+                                         const V& t_limit) noexcept {
+    const V inf = lit<V>(std::numeric_limits<double>::infinity());
+    const TorusFrame<V> fr = own_frame_at<V>(s, i);
+    const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
+    const Vec3<V> d = apply_rows(fr, ray.dir);
+    // 1. The slab of the profile's y range, as the prism's.
+    const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
+    const V inv_dy = V(1) / d.y;  // +-Inf where d.y == 0 (the `flat` selects and the annuli's NaN)
+    const V t_bottom = (y_lo - o.y) * inv_dy, t_top = (y_hi - o.y) * inv_dy;
+    const simd::mask_t<V> flat_ray = d.y == V(0);
+    const simd::mask_t<V> in_slab = (o.y >= y_lo) && (o.y <= y_hi);
+    const V t0 = simd::select(flat_ray, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
+    const V t1 = simd::select(flat_ray, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
+    LatheCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(o.x) &&
+                            simd::is_finite(o.z) && simd::is_finite(d.x) && simd::is_finite(d.z),
+                        inf, V(0), V(0)};
+    if (simd::none(c.found)) return c;
+    // 2. The segments. Per-ray parts of the frustum quadratic first.
+    const V dd = simd::fma(d.x, d.x, d.z * d.z);
+    const V od = simd::fma(o.x, d.x, o.z * d.z);
+    const V oo = simd::fma(o.x, o.x, o.z * o.z);
+    V best = inf, n_radial = V(0), n_axial = V(0);
+    const auto first = static_cast<std::size_t>(s.segment_begin[i]);
+    const std::size_t last = first + static_cast<std::size_t>(s.segment_count[i]);
+    for (std::size_t e = first; e < last; ++e) {
+        const V y_min(s.seg_y_min[e]), y_max(s.seg_y_max[e]);
+        simd::mask_t<V> take;
+        V t;
+        if (s.seg_flat[e] != 0) {
+            // Annulus in the plane y = y_min.
+            t = (y_min - o.y) * inv_dy;
+            const V x = simd::fma(t, d.x, o.x), z = simd::fma(t, d.z, o.z);
+            const V rho2 = simd::fma(x, x, z * z);
+            const V r_min(s.seg_r_min[e]), r_max(s.seg_r_max[e]);
+            take = simd::is_finite(t) && (t >= ray.t_min) && (t < best) && (rho2 >= r_min * r_min) &&
+                   (rho2 <= r_max * r_max);
+        } else {
+            const V slope(s.seg_slope[e]);
+            const V c0 = simd::fma(slope, o.y, V(s.seg_r_at0[e]));
+            const V c1 = slope * d.y;
+            const RayQuadratic<V> q{simd::fma(-c1, c1, dd), simd::fma(-c0, c1, od), simd::fma(-c0, c0, oo)};
+            const RootCandidates<V> r = quadratic_candidates_stable(q);
+            const V ya = simd::fma(r.t0, d.y, o.y), yb = simd::fma(r.t1, d.y, o.y);
+            const simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min) && (ya >= y_min) && (ya <= y_max);
+            const simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min) && (yb >= y_min) && (yb <= y_max);
+            const V ta = simd::select(ok0, r.t0, inf), tb = simd::select(ok1, r.t1, inf);
+            t = simd::min(ta, tb);
+            take = (ok0 || ok1) && (t < best);
+        }
+        best = simd::select(take, t, best);
+        n_radial = simd::select(take, V(s.seg_n_radial[e]), n_radial);
+        n_axial = simd::select(take, V(s.seg_n_axial[e]), n_axial);
+    }
+    c.found = c.found && simd::is_finite(best) && (best <= t_limit);
+    c.t = simd::select(c.found, best, V(0));
+    c.n_radial = n_radial;
+    c.n_axial = n_axial;
+    return c;
+}
+
+template <class V>
+inline void intersect_lathe(const LatheSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                            HitPacket<V>& hit) noexcept {
+    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
+    const LatheCandidate<V> c = lathe_candidate(ray, s, i, hit.t);
+    const simd::mask_t<V> accept = c.found && closer_than(hit, c.t, prim, kind);
+    record_hit(hit, accept, c.t, c.n_radial, c.n_axial, prim, kind);
+}
+
+template <class V>
+inline simd::mask_t<V> occluded_lathe(const LatheSoA& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+    return lathe_candidate(ray, s, i, ray.t_max).found;
+}
+
+// Unit world-space normal at world point p from the hit record's meridian normal (u, v).
+template <class V>
+inline Vec3<V> lathe_normal(const TorusFrame<V>& rows, const Vec3<V>& center, const Vec3<V>& p, const V& u,
+                            const V& v) noexcept {
+    const Vec3<V> x = apply_rows(rows, p - center);
+    const V rho = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
+    const simd::mask_t<V> off_axis = rho > V(0);
+    const V k = simd::select(off_axis, u / simd::select(off_axis, rho, V(1)), V(0));
+    Vec3<V> n{k * x.x, v, k * x.z};
+    // On the axis with no axial part (a degenerate point): +y rather than a zero vector.
+    n.y = simd::select(off_axis || (v != V(0)), n.y, V(1));
+    return normalize(rows.l0 * n.x + rows.l1 * n.y + rows.l2 * n.z);
+}
+
+struct LatheKind {
+    using Table = LatheSoA;
+    static constexpr const char* name = "lathe";
+    static constexpr bool bounded = true;
+
+    template <class V>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        intersect_lathe(s, i, kind, ray, hit);
+    }
+    template <class V>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return occluded_lathe(s, i, ray);
+    }
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u, const V& v) noexcept {
+        const Vec3<V> center{simd::gather<V>(s.center_x.data(), prim), simd::gather<V>(s.center_y.data(), prim),
+                             simd::gather<V>(s.center_z.data(), prim)};
+        return lathe_normal(own_frame_rows_gather<V>(s, prim), center, p, u, v);
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
+};
+
+// ---- construction (double, scene compile time) -------------------------------------------------
+
+struct LatheSegment {
+    double y_min, y_max, r_at0, slope, r_min, r_max, n_radial, n_axial;
+    bool flat;
+};
+
+struct LathePrimitive {
+    Vec3<double> center{0, 0, 0};
+    Affine3 to_object;  // world-to-object linear map (translation unused)
+    double y_lo = 0, y_hi = 0;
+    std::vector<LatheSegment> segments;
+    std::vector<std::pair<double, double>> profile;  // the (r, y) points as given
+    Bounds3f bounds;
+};
+
+// The lathe of the (r, y) profile placed by object_to_world. Throws std::invalid_argument unless
+// there are at least 2 points, all finite with r >= 0, at least one segment remains once those
+// of zero length or on the axis are dropped, and the transform is invertible.
+inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& profile, const Affine3& object_to_world) {
+    if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
+    if (profile.size() < 2) throw std::invalid_argument("a lathe profile needs at least 2 points, got " + std::to_string(profile.size()));
+    for (const auto& [r, y] : profile) {
+        if (!(std::isfinite(r) && std::isfinite(y))) throw std::invalid_argument("lathe profile points must be finite");
+        if (r < 0) throw std::invalid_argument("lathe profile radii must be >= 0");
+    }
+    LathePrimitive l;
+    l.profile = profile;
+    l.center = object_to_world.translation();
+    Affine3 linear = object_to_world;
+    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
+    l.to_object = linear.inverse();
+    const auto to_f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+    double r_max_all = 0;
+    l.y_lo = std::numeric_limits<double>::infinity(), l.y_hi = -l.y_lo;
+    for (std::size_t k = 0; k + 1 < profile.size(); ++k) {
+        const double r0 = to_f(profile[k].first), y0 = to_f(profile[k].second);
+        const double r1 = to_f(profile[k + 1].first), y1 = to_f(profile[k + 1].second);
+        if ((r0 == r1 && y0 == y1) || (r0 == 0 && r1 == 0)) continue;
+        LatheSegment g{};
+        g.y_min = std::min(y0, y1), g.y_max = std::max(y0, y1);
+        g.flat = y0 == y1;
+        g.slope = g.flat ? 0.0 : (r1 - r0) / (y1 - y0);
+        g.r_at0 = g.flat ? 0.0 : r0 - g.slope * y0;
+        g.r_min = std::min(r0, r1), g.r_max = std::max(r0, r1);
+        const double dr = r1 - r0, dy = y1 - y0, len = std::hypot(dr, dy);
+        g.n_radial = dy / len, g.n_axial = -dr / len;
+        l.segments.push_back(g);
+        r_max_all = std::max(r_max_all, g.r_max);
+        l.y_lo = std::min(l.y_lo, g.y_min), l.y_hi = std::max(l.y_hi, g.y_max);
+    }
+    if (l.segments.empty())
+        throw std::invalid_argument("a lathe profile needs a segment off the axis with non-zero length");
+    // Frusta accept their roots over a y range padded by 1e-6 of the lathe's size, so rounding in
+    // a root's y cannot open a crack where two segments meet (the frustum's continuation that
+    // far is within rounding of its neighbour).
+    const double pad_y = 1e-6 * std::max({std::fabs(l.y_lo), std::fabs(l.y_hi), r_max_all, l.y_hi - l.y_lo});
+    for (LatheSegment& g : l.segments)
+        if (!g.flat) g.y_min -= pad_y, g.y_max += pad_y;
+    l.y_lo -= pad_y, l.y_hi += pad_y;
+    Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    Vec3<double> hi = lo * -1.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3<double> q = object_to_world.point({(corner & 1) ? r_max_all : -r_max_all, (corner & 2) ? l.y_hi : l.y_lo,
+                                                      (corner & 4) ? r_max_all : -r_max_all});
+        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+    }
+    const double pad = 1e-6 * std::max({length(hi - lo), std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z),
+                                        std::fabs(hi.x), std::fabs(hi.y), std::fabs(hi.z)});
+    const auto down = [](double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); };
+    const auto up = [](double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); };
+    l.bounds.extend(Vec3<float>{down(lo.x - pad), down(lo.y - pad), down(lo.z - pad)});
+    l.bounds.extend(Vec3<float>{up(hi.x + pad), up(hi.y + pad), up(hi.z + pad)});
+    return l;
+}
+
+// A table of the given lathes (tests, benchmarks, the scene compiler).
+inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std::vector<std::int32_t>& materials) {
+    LatheSoA s;
+    s.resize(lathes.size());
+    std::size_t segments = 0;
+    for (const LathePrimitive& l : lathes) segments += l.segments.size();
+    s.resize_segments(segments);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < lathes.size(); ++i) {
+        const LathePrimitive& l = lathes[i];
+        store_own_frame(s, i, l.center, l.to_object);
+        s.y_lo[i] = float(l.y_lo), s.y_hi[i] = float(l.y_hi);
+        s.bound_lo_x[i] = l.bounds.lo.x, s.bound_lo_y[i] = l.bounds.lo.y, s.bound_lo_z[i] = l.bounds.lo.z;
+        s.bound_hi_x[i] = l.bounds.hi.x, s.bound_hi_y[i] = l.bounds.hi.y, s.bound_hi_z[i] = l.bounds.hi.z;
+        s.segment_begin[i] = static_cast<std::int32_t>(next);
+        s.segment_count[i] = static_cast<std::int32_t>(l.segments.size());
+        s.material[i] = i < materials.size() ? materials[i] : 0;
+        for (const LatheSegment& g : l.segments) {
+            s.seg_y_min[next] = float(g.y_min), s.seg_y_max[next] = float(g.y_max);
+            s.seg_r_at0[next] = float(g.r_at0), s.seg_slope[next] = float(g.slope);
+            s.seg_r_min[next] = float(g.r_min), s.seg_r_max[next] = float(g.r_max);
+            s.seg_n_radial[next] = float(g.n_radial), s.seg_n_axial[next] = float(g.n_axial);
+            s.seg_flat[next] = g.flat ? 1 : 0;
+            ++next;
+        }
+    }
+    return s;
+}
+
+}  // namespace lanecast
