@@ -119,6 +119,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_torus.cpp
     tests/test_polygon.cpp
     tests/test_prism.cpp
+    tests/test_lathe.cpp
     tests/test_transform.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp

@@ -17,8 +17,8 @@
 //     c = o.x^2 + o.z^2 - c0^2, solved as the quadric kernel does (quadric.hpp: Kahan's fma
 //     discriminant, Citardauq roots: stable as a -> 0, rays along a cylinder or a cone's
 //     slant); each root counts when its y lies on the segment (where r(y) >= 0, so the other
-//     nappe of the double cone is never taken; the range is padded by 1e-6 of the lathe's size
-//     so that two segments leave no crack where they meet). Annulus: the plane's t and the radius test in
+//     nappe of the double cone is never taken). Neighbouring segments share their joint's float
+//     y, so rays at a joint find one of them (test_lathe.cpp, "no crack"). Annulus: the plane's t and the radius test in
 //     squares. The nearest accepted root of all segments wins (segment order on exact ties).
 // The hit record's u, v carry the segment's unit meridian normal (n_radial, n_axial): the
 // profile's tangent (dr, dy) turned to (dy, -dr). Shading rebuilds n_radial (x, 0, z)/rho +
@@ -221,13 +221,6 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
     }
     if (l.segments.empty())
         throw std::invalid_argument("a lathe profile needs a segment off the axis with non-zero length");
-    // Frusta accept their roots over a y range padded by 1e-6 of the lathe's size, so rounding in
-    // a root's y cannot open a crack where two segments meet (the frustum's continuation that
-    // far is within rounding of its neighbour).
-    const double pad_y = 1e-6 * std::max({std::fabs(l.y_lo), std::fabs(l.y_hi), r_max_all, l.y_hi - l.y_lo});
-    for (LatheSegment& g : l.segments)
-        if (!g.flat) g.y_min -= pad_y, g.y_max += pad_y;
-    l.y_lo -= pad_y, l.y_hi += pad_y;
     Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
     Vec3<double> hi = lo * -1.0;
