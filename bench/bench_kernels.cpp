@@ -2,8 +2,8 @@
 //
 // Each benchmark is a BENCHMARK_TEMPLATE over float (the scalar fallback) and simd::floatv, run on
 // the same SoA data, so the ratio of their items/s is the SIMD speed-up of the kernel itself:
-//  * sphere, plane, polygon (16 concave 10-edge stars), prism (the stars swept), triangle
-//    (watertight, Möller-Trumbore): 4096 coherent rays (a 64 x 64 pinhole grid) against a small
+//  * sphere, plane, polygon (16 concave 10-edge stars), prism (the stars swept), lathe (a vase
+//    of 6 segments), triangle (watertight, Möller-Trumbore): 4096 coherent rays (a 64 x 64 pinhole grid) against a small
 //    set of 16 primitives, each primitive broadcast to the lanes (as a brute-force loop or a BVH
 //    leaf with rays varying does); items = rays. The watertight kernel computes its per-ray
 //    precalc once per packet and shares it over the 16 triangles.
@@ -162,6 +162,28 @@ void BM_prism(benchmark::State& state) {
     });
 }
 
+// 16 lathes: a vase profile of 6 segments (radius up to 0.8), on the same grid, each tilted.
+LatheSoA bench_lathes() {
+    Rng rng{15};
+    const std::vector<std::pair<double, double>> vase = {{0, -0.8}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1}, {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}};
+    std::vector<LathePrimitive> lathes;
+    for (std::size_t i = 0; i < kPrims; ++i) {
+        const Affine3 m = then(Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0}, rng.uniform(5, 25)),
+                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
+        lathes.push_back(make_lathe(vase, m));
+    }
+    return lathe_table(lathes, std::vector<std::int32_t>(kPrims, 0));
+}
+
+template <class V>
+void BM_lathe(benchmark::State& state) {
+    const RaySoA rays = coherent_rays();
+    const LatheSoA s = bench_lathes();
+    run_rays<V>(state, rays, [&](const RayPacket<V>& r, HitPacket<V>& h) {
+        for (std::size_t p = 0; p < kPrims; ++p) LatheKind::intersect(s, p, kind_id<LatheKind>, r, h);
+    });
+}
+
 // 16 triangles: a 4 x 2 grid of quads over [-4, 4] x [-2, 2] at z from 1 to 3 (jittered).
 TriangleSoA bench_triangles() {
     TriangleSoA t;
@@ -299,6 +321,8 @@ BENCHMARK_TEMPLATE(BM_polygon, float);
 BENCHMARK_TEMPLATE(BM_polygon, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_prism, float);
 BENCHMARK_TEMPLATE(BM_prism, lanecast::simd::floatv);
+BENCHMARK_TEMPLATE(BM_lathe, float);
+BENCHMARK_TEMPLATE(BM_lathe, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, float);
 BENCHMARK_TEMPLATE(BM_triangle_watertight, lanecast::simd::floatv);
 BENCHMARK_TEMPLATE(BM_triangle_mt, float);

@@ -19,6 +19,7 @@
 // parameters, so POV traces the kernels' geometry; the cases come from bench_shapes_cases.hpp's
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
+#include "src/geometry/lathe.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
@@ -136,6 +137,14 @@ std::string pov_prism(const K::PrismPrimitive& p) {
            " " + pov_matrix(p.to_object.inverse()) + translated(p.center);
 }
 
+// The lathe lanecast stores: POV's linear-spline lathe of the profile (the float-rounded points
+// the segments were built from), placed by the inverse of the stored frame.
+std::string pov_lathe(const K::LathePrimitive& l) {
+    std::string s = "lathe { linear_spline " + std::to_string(l.profile.size());
+    for (const auto& [r, y] : l.profile) s += ", <" + num(double(float(r))) + ", " + num(double(float(y))) + ">";
+    return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -165,6 +174,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::PolygonPrimitive> p = polygon_case();
     cases.push_back({"polygon", "polygon", kPovQuadricCopies, p.eye, p.lo, p.hi, pov_polygon(p.prim),
                      shifts(p, kPovQuadricCopies)});
+    const ShapeCase<K::LathePrimitive> la = lathe_case();
+    cases.push_back({"lathe", "lathe", kPovQuadricCopies, la.eye, la.lo, la.hi, pov_lathe(la.prim),
+                     shifts(la, kPovQuadricCopies)});
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});

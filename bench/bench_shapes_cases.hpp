@@ -86,6 +86,16 @@ inline ShapeCase<K::PrismPrimitive> prism_case(const Vec3<double>& shift = {}) {
     return {p, {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
 }
 
+// A vase lathe of 6 segments, tilted towards the camera.
+inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
+    const std::vector<std::pair<double, double>> vase = {{0, -0.8}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
+                                                          {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}};
+    const Affine3 tilt = Affine3::rotate({1, 0, 0}, -30);
+    const K::LathePrimitive l0 = K::make_lathe(vase, tilt);
+    const K::LathePrimitive l = K::make_lathe(vase, then(tilt, Affine3::translate(shift)));
+    return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
+}
+
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
 // moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
 // give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
@@ -183,6 +193,18 @@ void shapes_prism(benchmark::State& state) {
     });
 }
 
+template <class V, RaySet S, Copies C>
+void shapes_lathe(benchmark::State& state) {
+    const auto c = lathe_case();
+    std::vector<K::LathePrimitive> copies;
+    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(lathe_case, k, C).prim);
+    const lanecast::LatheSoA table = K::lathe_table(copies, std::vector<std::int32_t>(kCopies, 0));
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 8);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::LatheKind::intersect(table, k, 9, ray, hit);
+    });
+}
+
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
@@ -200,6 +222,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     reg("polygon" + suffix + "/floatv", shapes_polygon<simd::floatv, S, C>);
     reg("prism" + suffix + "/float", shapes_prism<float, S, C>);
     reg("prism" + suffix + "/floatv", shapes_prism<simd::floatv, S, C>);
+    reg("lathe" + suffix + "/float", shapes_lathe<float, S, C>);
+    reg("lathe" + suffix + "/floatv", shapes_lathe<simd::floatv, S, C>);
     if (C == Copies::coincident) return;
     reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
     reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);

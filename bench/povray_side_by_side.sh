@@ -95,7 +95,7 @@ def pov_tests(log, copies):
     # POV's primitive counter (Quadric, Torus, Polygon, Prism) per ray-object pair: < 1 where its
     # bbox check rejected.
     for line in open(log, errors="replace"):
-        m = re.match(r"(Quadric|Torus|Polygon|Prism)\s+(\d+)\s+(\d+)", line)
+        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe)\s+(\d+)\s+(\d+)", line)
         if m:
             return int(m.group(2)) / (rays * copies)
     return float("nan")

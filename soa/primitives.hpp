@@ -252,7 +252,7 @@ struct PrismSoA {
 struct LatheSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
-    AlignedVector<float> y_lo, y_hi;  // the profile's y range
+    AlignedVector<float> y_lo, y_hi, r_max;  // the profile's y range and largest radius
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> segment_begin, segment_count, material;
     AlignedVector<float> seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial;
@@ -262,8 +262,8 @@ struct LatheSoA {
     void resize(std::size_t n) {
         count = n;
         resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
-                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, segment_begin,
-                       segment_count, material);
+                       r_max, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z,
+                       segment_begin, segment_count, material);
     }
     void resize_segments(std::size_t n) {
         segment_total = n;

@@ -10,8 +10,8 @@
 //
 // Kernel (one lathe broadcast, rays varying; one loop over the segments, the same for every
 // lane; the frustum/annulus choice is per segment, uniform across the packet):
-//  1. The slab of the profile's y range, cut to [t_min, t_limit], rejects first (a packet with
-//     no live lane returns).
+//  1. The slab of the profile's y range, cut to [t_min, t_limit], and the bounding cylinder
+//     r <= r_max reject first (a packet with no live lane returns).
 //  2. Frustum: along the ray, r(y(t)) = c0 + c1 t with c0 = r_at0 + slope o.y, c1 = slope d.y, so
 //     a t^2 + 2 b t + c = 0 with a = d.x^2 + d.z^2 - c1^2, b = o.x d.x + o.z d.z - c0 c1,
 //     c = o.x^2 + o.z^2 - c0^2, solved as the quadric kernel does (quadric.hpp: Kahan's fma
@@ -74,10 +74,20 @@ inline LatheCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA
                             simd::is_finite(o.z) && simd::is_finite(d.x) && simd::is_finite(d.z),
                         inf, V(0), V(0)};
     if (simd::none(c.found)) return c;
-    // 2. The segments. Per-ray parts of the frustum quadratic first.
+    // ... and the bounding cylinder x^2 + z^2 <= r_max^2 (padded by 1e-6 of r_max against
+    // rounding): lanes whose line misses it are dead (discriminant od^2 - dd (oo - r^2) < 0; a
+    // line parallel to the axis, dd = 0, misses when it runs outside).
     const V dd = simd::fma(d.x, d.x, d.z * d.z);
     const V od = simd::fma(o.x, d.x, o.z * d.z);
     const V oo = simd::fma(o.x, o.x, o.z * o.z);
+    {
+        const V r_bound = column_at<V>(s.r_max, i) * lit<V>(1.000001);
+        const V c_bound = simd::fma(-r_bound, r_bound, oo);
+        c.found = c.found && (quadric_difference_of_products(od, od, dd, c_bound) >= V(0)) &&
+                  ((dd > V(0)) || (c_bound <= V(0)));
+        if (simd::none(c.found)) return c;
+    }
+    // 2. The segments (the per-ray parts of the frustum quadratic are dd, od, oo above).
     V best = inf, n_radial = V(0), n_axial = V(0);
     const auto first = static_cast<std::size_t>(s.segment_begin[i]);
     const std::size_t last = first + static_cast<std::size_t>(s.segment_count[i]);
@@ -178,7 +188,7 @@ struct LatheSegment {
 struct LathePrimitive {
     Vec3<double> center{0, 0, 0};
     Affine3 to_object;  // world-to-object linear map (translation unused)
-    double y_lo = 0, y_hi = 0;
+    double y_lo = 0, y_hi = 0, r_max = 0;
     std::vector<LatheSegment> segments;
     std::vector<std::pair<double, double>> profile;  // the (r, y) points as given
     Bounds3f bounds;
@@ -221,6 +231,7 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
     }
     if (l.segments.empty())
         throw std::invalid_argument("a lathe profile needs a segment off the axis with non-zero length");
+    l.r_max = r_max_all;
     Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
     Vec3<double> hi = lo * -1.0;
@@ -250,7 +261,7 @@ inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std
     for (std::size_t i = 0; i < lathes.size(); ++i) {
         const LathePrimitive& l = lathes[i];
         store_own_frame(s, i, l.center, l.to_object);
-        s.y_lo[i] = float(l.y_lo), s.y_hi[i] = float(l.y_hi);
+        s.y_lo[i] = float(l.y_lo), s.y_hi[i] = float(l.y_hi), s.r_max[i] = float(l.r_max);
         s.bound_lo_x[i] = l.bounds.lo.x, s.bound_lo_y[i] = l.bounds.lo.y, s.bound_lo_z[i] = l.bounds.lo.z;
         s.bound_hi_x[i] = l.bounds.hi.x, s.bound_hi_y[i] = l.bounds.hi.y, s.bound_hi_z[i] = l.bounds.hi.z;
         s.segment_begin[i] = static_cast<std::int32_t>(next);
