@@ -22,7 +22,9 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -108,20 +110,28 @@ void BM_plane(benchmark::State& state) {
     });
 }
 
-// 16 polygons: concave 5-pointed stars (10 edges each, outer radius 0.9, inner 0.38) on a 4 x 4
-// grid over [-4, 4]^2, each tilted a little, at z = 2 (as the spheres' grid).
+// Point k of the 10 of a concave 5-pointed star (outer radius 0.9, inner 0.38), counter-clockwise
+// from the top.
+std::pair<double, double> star_point(int k) {
+    const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 0.9 : 0.38;
+    return {r * std::cos(a), r * std::sin(a)};
+}
+// Grid cell i of 4 x 4 over [-4, 4]^2 at z = 2 (the spheres' grid), after a small random tilt.
+Affine3 tilted_cell(Rng& rng, std::size_t i) {
+    const Vec3<double> axis{rng.uniform(-1, 1), rng.uniform(-1, 1), 0};
+    const double degrees = rng.uniform(5, 25);
+    const Vec3<double> at{-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2};
+    return then(Affine3::rotate(axis, degrees), Affine3::translate(at));
+}
+
+// 16 polygons: the stars (10 edges each) in the xy plane, one per grid cell.
 PolygonSoA bench_polygons() {
     Rng rng{11};
     std::vector<PolygonPrimitive> stars;
     for (std::size_t i = 0; i < kPrims; ++i) {
         std::vector<Vec3<double>> loop;
-        for (int k = 0; k < 10; ++k) {
-            const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 0.9 : 0.38;
-            loop.push_back({r * std::cos(a), r * std::sin(a), 0});
-        }
-        const Affine3 m = then(Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0}, rng.uniform(5, 25)),
-                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
-        stars.push_back(make_polygon({loop}, m));
+        for (int k = 0; k < 10; ++k) loop.push_back({star_point(k).first, star_point(k).second, 0});
+        stars.push_back(make_polygon({loop}, tilted_cell(rng, i)));
     }
     return polygon_table(stars, std::vector<std::int32_t>(kPrims, 0));
 }
@@ -135,21 +145,14 @@ void BM_polygon(benchmark::State& state) {
     });
 }
 
-// 16 prisms: the same stars swept over a height of 0.5, on the same grid, each tilted.
+// 16 prisms: the stars swept over a height of 0.5 along the view axis, one per grid cell.
 PrismSoA bench_prisms() {
     Rng rng{13};
     std::vector<PrismPrimitive> prisms;
-    for (std::size_t i = 0; i < kPrims; ++i) {
-        std::vector<std::pair<double, double>> loop;
-        for (int k = 0; k < 10; ++k) {
-            const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 0.9 : 0.38;
-            loop.push_back({r * std::cos(a), r * std::sin(a)});
-        }
-        const Affine3 m = then(then(Affine3::rotate({1, 0, 0}, -90), Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0},
-                                                                                       rng.uniform(5, 25))),
-                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
-        prisms.push_back(make_prism({loop}, -0.25, 0.25, m));
-    }
+    std::vector<std::pair<double, double>> loop;
+    for (int k = 0; k < 10; ++k) loop.push_back(star_point(k));
+    for (std::size_t i = 0; i < kPrims; ++i)
+        prisms.push_back(make_prism({loop}, -0.25, 0.25, then(Affine3::rotate({1, 0, 0}, -90), tilted_cell(rng, i))));
     return prism_table(prisms, std::vector<std::int32_t>(kPrims, 0));
 }
 
@@ -162,16 +165,13 @@ void BM_prism(benchmark::State& state) {
     });
 }
 
-// 16 lathes: a vase profile of 6 segments (radius up to 0.8), on the same grid, each tilted.
+// 16 lathes: a vase profile of 6 segments (radius up to 0.8), one per grid cell.
 LatheSoA bench_lathes() {
     Rng rng{15};
-    const std::vector<std::pair<double, double>> vase = {{0, -0.8}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1}, {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}};
+    const std::vector<std::pair<double, double>> vase = {{0, -0.8},  {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
+                                                          {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}};
     std::vector<LathePrimitive> lathes;
-    for (std::size_t i = 0; i < kPrims; ++i) {
-        const Affine3 m = then(Affine3::rotate({rng.uniform(-1, 1), rng.uniform(-1, 1), 0}, rng.uniform(5, 25)),
-                               Affine3::translate({-3.0 + 2.0 * static_cast<double>(i % 4), -3.0 + 2.0 * static_cast<double>(i / 4), 2}));
-        lathes.push_back(make_lathe(vase, m));
-    }
+    for (std::size_t i = 0; i < kPrims; ++i) lathes.push_back(make_lathe(vase, tilted_cell(rng, i)));
     return lathe_table(lathes, std::vector<std::int32_t>(kPrims, 0));
 }
 

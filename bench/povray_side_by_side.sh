@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon and prism kernels against
-# POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe and prism kernels
+# against POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
 # another day don't compare).
 #
 # Usage: bench/povray_side_by_side.sh [BUILD_DIR] [ROUNDS]   (defaults: build, 3; BUILD_DIR relative
 #        to the repository root)
 #   Needs BUILD_DIR/bench_shapes (ninja -C BUILD_DIR bench_shapes), povray (Debian package
-#   `povray`, listed in setup.sh) and python3. Takes about 50 s per round.
+#   `povray`, listed in setup.sh) and python3. Takes about 60 s per round.
 #
 # Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
-# copies (N = 33 quadrics, polygon and prism, 17 torus), no light, ambient-only finish. Each round, per
-# shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
+# copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
+# Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
 # thread) and then bench_shapes' float and floatv image entries (3 repetitions), interleaved so
 # both see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
 # CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,

@@ -234,8 +234,8 @@ struct PrismSoA {
     void resize(std::size_t n) {
         count = n;
         resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
-                       rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, edge_begin, edge_count,
-                       material);
+                       rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x,
+                       bound_hi_y, bound_hi_z, edge_begin, edge_count, material);
     }
     void resize_edges(std::size_t n) {
         edge_total = n;

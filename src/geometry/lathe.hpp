@@ -199,7 +199,8 @@ struct LathePrimitive {
 // of zero length or on the axis are dropped, and the transform is invertible.
 inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& profile, const Affine3& object_to_world) {
     if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
-    if (profile.size() < 2) throw std::invalid_argument("a lathe profile needs at least 2 points, got " + std::to_string(profile.size()));
+    if (profile.size() < 2)
+        throw std::invalid_argument("a lathe profile needs at least 2 points, got " + std::to_string(profile.size()));
     for (const auto& [r, y] : profile) {
         if (!(std::isfinite(r) && std::isfinite(y))) throw std::invalid_argument("lathe profile points must be finite");
         if (r < 0) throw std::invalid_argument("lathe profile radii must be >= 0");
