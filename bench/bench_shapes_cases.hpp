@@ -169,40 +169,30 @@ void shapes_torus(benchmark::State& state) {
     });
 }
 
+// A case whose primitives a table builder lays out (polygon, prism, lathe: each keeps an edge or
+// segment list): the copies built by Make, laid out by Table, tested as Kind with kind id Id.
+template <class V, RaySet S, Copies C, class Kind, auto Make, auto Table, std::uint32_t Seed, std::int32_t Id>
+void shapes_built(benchmark::State& state) {
+    const auto c = Make(Vec3<double>{});
+    std::vector<decltype(c.prim)> copies;
+    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(Make, k, C).prim);
+    const typename Kind::Table table = Table(copies, std::vector<std::int32_t>(kCopies, 0));
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, Seed);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        Kind::intersect(table, k, Id, ray, hit);
+    });
+}
 template <class V, RaySet S, Copies C>
 void shapes_polygon(benchmark::State& state) {
-    const auto c = polygon_case();
-    std::vector<K::PolygonPrimitive> copies;
-    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(polygon_case, k, C).prim);
-    const lanecast::PolygonSoA table = K::polygon_table(copies, std::vector<std::int32_t>(kCopies, 0));
-    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 6);
-    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::PolygonKind::intersect(table, k, 7, ray, hit);
-    });
+    shapes_built<V, S, C, K::PolygonKind, &polygon_case, &K::polygon_table, 6, 7>(state);
 }
-
 template <class V, RaySet S, Copies C>
 void shapes_prism(benchmark::State& state) {
-    const auto c = prism_case();
-    std::vector<K::PrismPrimitive> copies;
-    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(prism_case, k, C).prim);
-    const lanecast::PrismSoA table = K::prism_table(copies, std::vector<std::int32_t>(kCopies, 0));
-    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 7);
-    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::PrismKind::intersect(table, k, 8, ray, hit);
-    });
+    shapes_built<V, S, C, K::PrismKind, &prism_case, &K::prism_table, 7, 8>(state);
 }
-
 template <class V, RaySet S, Copies C>
 void shapes_lathe(benchmark::State& state) {
-    const auto c = lathe_case();
-    std::vector<K::LathePrimitive> copies;
-    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(lathe_case, k, C).prim);
-    const lanecast::LatheSoA table = K::lathe_table(copies, std::vector<std::int32_t>(kCopies, 0));
-    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 8);
-    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::LatheKind::intersect(table, k, 9, ray, hit);
-    });
+    shapes_built<V, S, C, K::LatheKind, &lathe_case, &K::lathe_table, 8, 9>(state);
 }
 
 template <RaySet S, Copies C>

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <vector>
 
@@ -293,5 +294,27 @@ inline void poison_one_component(RaySoA& rays, Rng& rng) {
 }
 
 inline AlignedVector<float> column(std::size_t n, float value = 0.0f) { return AlignedVector<float>(padded_size(n), value); }
+
+// The packet-against-scalar checks of a kernel on one primitive, per seed: 100,003 rays aimed at
+// the target (RayMix::with_nonfinite), traced from fresh hits and from earlier ones; SIMD equals
+// scalar bit for bit, the hit-record contract holds, occlusion agrees, and more than min_hits
+// rays hit (so the rays reach the primitive at all).
+template <class Kernel, class Occluded>
+inline void check_packets_match_scalar(const RayTarget& target, std::initializer_list<std::uint64_t> seeds, std::int32_t kind,
+                                       Kernel&& kernel, Occluded&& occluded, std::size_t min_hits) {
+    for (const std::uint64_t seed : seeds) {
+        INFO("seed = " << seed);
+        const RaySoA rays = make_rays(100'003, seed, target, RayMix::with_nonfinite);
+        for (const HitSoA& start : {fresh_hits(rays), prior_hits(rays, seed + 100)}) {
+            const HitSoA a = trace_mixed(rays, start, kernel);
+            std::size_t first = 0;
+            CHECK(count_bit_differences(a, trace_scalar(rays, start, kernel), &first) == 0);
+            INFO("first: " << first);
+            CHECK(count_contract_violations(rays, start, a, kind, &first) == 0);
+        }
+        CHECK(occlusion_mixed(rays, occluded) == occlusion_scalar(rays, occluded));
+        CHECK(count_hits(trace_mixed(rays, fresh_hits(rays), kernel)) > min_hits);
+    }
+}
 
 }  // namespace lanecast::test

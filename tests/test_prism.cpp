@@ -154,19 +154,7 @@ TEST_CASE("intersect_prism: SIMD equals scalar float bit for bit, and the hit co
                            }};
     const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { intersect_prism(s, 0, kKind, ray, hit); };
     const auto occluded = [&](const auto& ray, std::size_t) { return occluded_prism(s, 0, ray); };
-    for (const std::uint64_t seed : {41ull, 42ull}) {
-        INFO("seed = " << seed);
-        const RaySoA rays = make_rays(100'003, seed, target, RayMix::with_nonfinite);
-        for (const HitSoA& start : {fresh_hits(rays), prior_hits(rays, seed + 100)}) {
-            const HitSoA a = trace_mixed(rays, start, kernel);
-            std::size_t first = 0;
-            CHECK(count_bit_differences(a, trace_scalar(rays, start, kernel), &first) == 0);
-            INFO("first: " << first);
-            CHECK(count_contract_violations(rays, start, a, kKind, &first) == 0);
-        }
-        CHECK(occlusion_mixed(rays, occluded) == occlusion_scalar(rays, occluded));
-        CHECK(count_hits(trace_mixed(rays, fresh_hits(rays), kernel)) > 10000);
-    }
+    check_packets_match_scalar(target, {41ull, 42ull}, kKind, kernel, occluded, 10000);
 }
 
 TEST_CASE("PrismKind::normal: a non-uniformly scaled prism has normals perpendicular to its faces") {

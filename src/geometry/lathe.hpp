@@ -6,7 +6,7 @@
 // slope = 0), or, when it is flat (y0 == y1), an annulus r_min <= sqrt(x^2 + z^2) <= r_max in
 // the plane y = y0. A profile that starts and ends on the axis (or closes on itself) bounds a
 // solid; an open one is a surface (a vase, a lampshade). Own frame as tori and prisms
-// (prism.hpp): x = L (w - center), t unchanged, normals back by L^T.
+// (own_frame.hpp): x = L (w - center), t unchanged, normals back by L^T.
 //
 // Kernel (one lathe broadcast, rays varying; one loop over the segments, the same for every
 // lane; the frustum/annulus choice is per segment, uniform across the packet):
@@ -32,7 +32,7 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
-#include "src/geometry/prism.hpp"
+#include "src/geometry/own_frame.hpp"
 #include "src/geometry/quadric.hpp"
 
 #include <algorithm>
@@ -208,9 +208,7 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
     LathePrimitive l;
     l.profile = profile;
     l.center = object_to_world.translation();
-    Affine3 linear = object_to_world;
-    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
-    l.to_object = linear.inverse();
+    l.to_object = inverse_linear_part(object_to_world);
     const auto to_f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
     double r_max_all = 0;
     l.y_lo = std::numeric_limits<double>::infinity(), l.y_hi = -l.y_lo;
@@ -233,21 +231,7 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
     if (l.segments.empty())
         throw std::invalid_argument("a lathe profile needs a segment off the axis with non-zero length");
     l.r_max = r_max_all;
-    Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                    std::numeric_limits<double>::infinity()};
-    Vec3<double> hi = lo * -1.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const Vec3<double> q = object_to_world.point({(corner & 1) ? r_max_all : -r_max_all, (corner & 2) ? l.y_hi : l.y_lo,
-                                                      (corner & 4) ? r_max_all : -r_max_all});
-        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-    }
-    const double pad = 1e-6 * std::max({length(hi - lo), std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z),
-                                        std::fabs(hi.x), std::fabs(hi.y), std::fabs(hi.z)});
-    const auto down = [](double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); };
-    const auto up = [](double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); };
-    l.bounds.extend(Vec3<float>{down(lo.x - pad), down(lo.y - pad), down(lo.z - pad)});
-    l.bounds.extend(Vec3<float>{up(hi.x + pad), up(hi.y + pad), up(hi.z + pad)});
+    l.bounds = placed_box_bounds(object_to_world, {-r_max_all, l.y_lo, -r_max_all}, {r_max_all, l.y_hi, r_max_all});
     return l;
 }
 

@@ -34,6 +34,7 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
+#include "src/geometry/own_frame.hpp"
 #include "src/geometry/quartic.hpp"
 #include "src/geometry/torus.hpp"
 
@@ -57,37 +58,6 @@ struct PrismCandidate {
     simd::mask_t<V> found;
     V t, nx, nz;
 };
-
-// The object frame of entry i of a table with center_* and l0*..l2* columns (prisms, lathes),
-// broadcast, in the torus's TorusFrame (its rho fields unused); and its rows gathered per lane
-// (normals need only L).
-template <class V, class Table>
-inline TorusFrame<V> own_frame_at(const Table& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
-            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
-            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
-            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            V(0), V(0)};
-}
-template <class V, class Table>
-inline TorusFrame<V> own_frame_rows_gather(const Table& s, const simd::index_t<V>& prim) noexcept {
-    using simd::gather;
-    return {{V(0), V(0), V(0)},
-            {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
-            {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
-            {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
-            V(0), V(0)};
-}
-// A placed frame at compile time: center = the transform's translation, L = its linear part's
-// inverse, stored in a table's center_* and l* columns.
-template <class Table>
-inline void store_own_frame(Table& s, std::size_t i, const Vec3<double>& center, const Affine3& to_object) noexcept {
-    const auto& m = to_object.m;
-    s.center_x[i] = float(center.x), s.center_y[i] = float(center.y), s.center_z[i] = float(center.z);
-    s.l0x[i] = float(m[0][0]), s.l0y[i] = float(m[0][1]), s.l0z[i] = float(m[0][2]);
-    s.l1x[i] = float(m[1][0]), s.l1y[i] = float(m[1][1]), s.l1z[i] = float(m[1][2]);
-    s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
-}
 
 template <class V>
 inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& s, std::size_t i,
@@ -264,9 +234,7 @@ inline PrismPrimitive make_prism(const std::vector<std::vector<std::pair<double,
         throw std::invalid_argument("the prism profile's first loop encloses no area (its vertices are collinear or coincide)");
     PrismPrimitive p;
     p.center = object_to_world.translation();
-    Affine3 linear = object_to_world;
-    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
-    p.to_object = linear.inverse();
+    p.to_object = inverse_linear_part(object_to_world);
     p.y_lo = y_lo, p.y_hi = y_hi;
     const auto to_f = [](double x) { return static_cast<double>(static_cast<float>(x)); };
     double lo_x = std::numeric_limits<double>::infinity(), lo_z = lo_x, hi_x = -lo_x, hi_z = -lo_x;
@@ -286,22 +254,7 @@ inline PrismPrimitive make_prism(const std::vector<std::vector<std::pair<double,
         }
     }
     p.rect_lo_x = lo_x, p.rect_lo_z = lo_z, p.rect_hi_x = hi_x, p.rect_hi_z = hi_z;
-    // World bounds: the object box's corners placed, padded outward.
-    Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                    std::numeric_limits<double>::infinity()};
-    Vec3<double> hi = lo * -1.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const Vec3<double> q = object_to_world.point(
-            {(corner & 1) ? hi_x : lo_x, (corner & 2) ? y_hi : y_lo, (corner & 4) ? hi_z : lo_z});
-        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-    }
-    const double pad = 1e-6 * std::max({length(hi - lo), std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z),
-                                        std::fabs(hi.x), std::fabs(hi.y), std::fabs(hi.z)});
-    const auto down = [](double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); };
-    const auto up = [](double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); };
-    p.bounds.extend(Vec3<float>{down(lo.x - pad), down(lo.y - pad), down(lo.z - pad)});
-    p.bounds.extend(Vec3<float>{up(hi.x + pad), up(hi.y + pad), up(hi.z + pad)});
+    p.bounds = placed_box_bounds(object_to_world, {lo_x, y_lo, lo_z}, {hi_x, y_hi, hi_z});
     return p;
 }
 

@@ -187,9 +187,7 @@ void fill_primitives(const Description& d, CompiledScene& s) {
             o.shape);
     }
     fill_quadrics_and_tori(d, s);
-    fill_polygons(d, s);
-    fill_prisms(d, s);
-    fill_lathes(d, s);
+    fill_polygons_prisms_lathes(d, s);
 }
 
 void fill_bounds(CompiledScene& s) {

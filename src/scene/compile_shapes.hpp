@@ -79,55 +79,34 @@ inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
     for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].first, tori[i].second);
 }
 
-// Fills the polygon table (vertices placed by the object transform).
-inline void fill_polygons(const Description& d, CompiledScene& s) {
-    std::vector<PolygonPrimitive> polygons;
+// Fills Kind's table from the objects whose shape is a Desc: build(desc, transform) makes each
+// primitive (its errors become a SceneError at the object) and table(primitives, materials)
+// lays them out.
+template <class Kind, class Desc, class Build, class Table>
+inline void fill_built_kind(const Description& d, CompiledScene& s, Build&& build, Table&& table) {
+    std::vector<decltype(build(std::declval<const Desc&>(), std::declval<const Affine3&>()))> built;
     std::vector<std::int32_t> materials;
     for (const ObjectDesc& o : d.objects) {
-        const auto* p = std::get_if<PolygonDesc>(&o.shape);
-        if (!p) continue;
+        const auto* desc = std::get_if<Desc>(&o.shape);
+        if (!desc) continue;
         try {
-            polygons.push_back(make_polygon(p->loops, o.transform));
+            built.push_back(build(*desc, o.transform));
         } catch (const std::invalid_argument& e) {
             throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
         }
         materials.push_back(o.material);
     }
-    table_of<PolygonKind>(s.tables) = polygon_table(polygons, materials);
+    table_of<Kind>(s.tables) = table(built, materials);
 }
 
-// Fills the prism table (each keeps its own frame).
-inline void fill_prisms(const Description& d, CompiledScene& s) {
-    std::vector<PrismPrimitive> prisms;
-    std::vector<std::int32_t> materials;
-    for (const ObjectDesc& o : d.objects) {
-        const auto* p = std::get_if<PrismDesc>(&o.shape);
-        if (!p) continue;
-        try {
-            prisms.push_back(make_prism(p->loops, p->y_lo, p->y_hi, o.transform));
-        } catch (const std::invalid_argument& e) {
-            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
-        }
-        materials.push_back(o.material);
-    }
-    table_of<PrismKind>(s.tables) = prism_table(prisms, materials);
-}
-
-// Fills the lathe table (each keeps its own frame).
-inline void fill_lathes(const Description& d, CompiledScene& s) {
-    std::vector<LathePrimitive> lathes;
-    std::vector<std::int32_t> materials;
-    for (const ObjectDesc& o : d.objects) {
-        const auto* l = std::get_if<LatheDesc>(&o.shape);
-        if (!l) continue;
-        try {
-            lathes.push_back(make_lathe(l->profile, o.transform));
-        } catch (const std::invalid_argument& e) {
-            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
-        }
-        materials.push_back(o.material);
-    }
-    table_of<LatheKind>(s.tables) = lathe_table(lathes, materials);
+// Polygons (vertices placed by the object transform), prisms and lathes (their own frames).
+inline void fill_polygons_prisms_lathes(const Description& d, CompiledScene& s) {
+    fill_built_kind<PolygonKind, PolygonDesc>(
+        d, s, [](const PolygonDesc& p, const Affine3& m) { return make_polygon(p.loops, m); }, polygon_table);
+    fill_built_kind<PrismKind, PrismDesc>(
+        d, s, [](const PrismDesc& p, const Affine3& m) { return make_prism(p.loops, p.y_lo, p.y_hi, m); }, prism_table);
+    fill_built_kind<LatheKind, LatheDesc>(
+        d, s, [](const LatheDesc& l, const Affine3& m) { return make_lathe(l.profile, m); }, lathe_table);
 }
 
 }  // namespace lanecast::scene

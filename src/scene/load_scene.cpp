@@ -500,6 +500,15 @@ Shape parse_polygon(const Fields& f) {
     return p;
 }
 
+// The two numbers of [a, b] (profile points, height ranges); `shape` names them in the error,
+// e.g. "a profile vertex is [x, z]". The nodes come back for errors about one of them.
+std::pair<Node, Node> two_numbers(const Walker& w, const Node& n, const std::string& shape) {
+    const std::vector<Node> e = w.array(n);
+    if (e.size() != 2) w.fail(n, shape + ", 2 numbers, got " + std::to_string(e.size()));
+    w.number(e[0]), w.number(e[1]);
+    return {e[0], e[1]};
+}
+
 // {"type": "prism", "profile": [[x, z], ...] (one loop) or "loops": [[[x, z], ...], ...],
 // "height": [y_lo, y_hi]}: the profile (in the object's xz plane, even-odd filled) swept along
 // y from y_lo to y_hi, a closed solid (walls and caps).
@@ -517,16 +526,14 @@ Shape parse_prism(const Fields& f) {
             w.fail(loop, "a prism profile loop needs at least 3 vertices, got " + std::to_string(vertices.size()));
         p.loops.emplace_back();
         for (const Node& v : vertices) {
-            const std::vector<Node> xz = w.array(v);
-            if (xz.size() != 2) w.fail(v, "a profile vertex is [x, z], 2 numbers, got " + std::to_string(xz.size()));
-            p.loops.back().push_back({w.number(xz[0]), w.number(xz[1])});
+            const auto [x, z] = two_numbers(w, v, "a profile vertex is [x, z]");
+            p.loops.back().push_back({w.number(x), w.number(z)});
         }
     }
     const Node height = f.get("height");
-    const std::vector<Node> h = w.array(height);
-    if (h.size() != 2) w.fail(height, "height is [y_lo, y_hi], 2 numbers, got " + std::to_string(h.size()));
-    p.y_lo = w.number(h[0]);
-    p.y_hi = w.number(h[1]);
+    const auto [lo, hi] = two_numbers(w, height, "height is [y_lo, y_hi]");
+    p.y_lo = w.number(lo);
+    p.y_hi = w.number(hi);
     if (!(p.y_lo < p.y_hi)) w.fail(height, "height needs y_lo < y_hi, got " + w.literal(height));
     try {
         make_prism(p.loops, p.y_lo, p.y_hi, Affine3::identity());
@@ -545,11 +552,10 @@ Shape parse_lathe(const Fields& f) {
     if (points.size() < 2) w.fail(list, "a lathe profile needs at least 2 points, got " + std::to_string(points.size()));
     LatheDesc l;
     for (const Node& p : points) {
-        const std::vector<Node> ry = w.array(p);
-        if (ry.size() != 2) w.fail(p, "a lathe profile point is [r, y], 2 numbers, got " + std::to_string(ry.size()));
-        const double r = w.number(ry[0]);
-        if (r < 0) w.fail(ry[0], "a lathe radius must be >= 0, got " + w.literal(ry[0]));
-        l.profile.push_back({r, w.number(ry[1])});
+        const auto [r_node, y_node] = two_numbers(w, p, "a lathe profile point is [r, y]");
+        const double r = w.number(r_node);
+        if (r < 0) w.fail(r_node, "a lathe radius must be >= 0, got " + w.literal(r_node));
+        l.profile.push_back({r, w.number(y_node)});
     }
     try {
         make_lathe(l.profile, Affine3::identity());

@@ -1,0 +1,80 @@
+// src/geometry/own_frame.hpp — the object frame of kinds that keep one (prisms, lathes; tori
+// have their own TorusFrame with extra fields): x = L (w - center), L the inverse of the object
+// transform's linear part. A kernel maps the ray into the frame (t unchanged: the direction is
+// mapped, not normalised) and normals come back by L^T ((T^-1)^T rule). Why a frame rather than
+// folding the transform into the data: an affinely transformed prism or lathe is no longer one in
+// world space (walls shear, circles become ellipses).
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/transform.hpp"
+#include "src/geometry/torus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lanecast {
+
+// The object frame of entry i of a table with center_* and l0*..l2* columns (prisms, lathes),
+// broadcast, in the torus's TorusFrame (its rho fields unused); and its rows gathered per lane
+// (normals need only L).
+template <class V, class Table>
+inline TorusFrame<V> own_frame_at(const Table& s, std::size_t i) noexcept {
+    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
+            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
+            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
+            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
+            V(0), V(0)};
+}
+template <class V, class Table>
+inline TorusFrame<V> own_frame_rows_gather(const Table& s, const simd::index_t<V>& prim) noexcept {
+    using simd::gather;
+    return {{V(0), V(0), V(0)},
+            {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
+            {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
+            {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
+            V(0), V(0)};
+}
+// A placed frame at compile time: center = the transform's translation, L = its linear part's
+// inverse, stored in a table's center_* and l* columns.
+template <class Table>
+inline void store_own_frame(Table& s, std::size_t i, const Vec3<double>& center, const Affine3& to_object) noexcept {
+    const auto& m = to_object.m;
+    s.center_x[i] = float(center.x), s.center_y[i] = float(center.y), s.center_z[i] = float(center.z);
+    s.l0x[i] = float(m[0][0]), s.l0y[i] = float(m[0][1]), s.l0z[i] = float(m[0][2]);
+    s.l1x[i] = float(m[1][0]), s.l1y[i] = float(m[1][1]), s.l1z[i] = float(m[1][2]);
+    s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
+}
+
+// L of object_to_world: the inverse of its linear part (callers check invertible() first).
+inline Affine3 inverse_linear_part(const Affine3& object_to_world) noexcept {
+    Affine3 linear = object_to_world;
+    linear.m[0][3] = linear.m[1][3] = linear.m[2][3] = 0;
+    return linear.inverse();
+}
+
+// World bounds of the object-space box [lo, hi] placed by object_to_world: its 8 corners, padded
+// outward by 1e-6 of the box's size and magnitude (hit points are rounded off the surface) and
+// rounded outward to float.
+inline Bounds3f placed_box_bounds(const Affine3& object_to_world, const Vec3<double>& lo, const Vec3<double>& hi) noexcept {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    Vec3<double> wlo{inf, inf, inf}, whi{-inf, -inf, -inf};
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3<double> q =
+            object_to_world.point({(corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z});
+        wlo = {std::min(wlo.x, q.x), std::min(wlo.y, q.y), std::min(wlo.z, q.z)};
+        whi = {std::max(whi.x, q.x), std::max(whi.y, q.y), std::max(whi.z, q.z)};
+    }
+    const double pad = 1e-6 * std::max({length(whi - wlo), std::fabs(wlo.x), std::fabs(wlo.y), std::fabs(wlo.z),
+                                        std::fabs(whi.x), std::fabs(whi.y), std::fabs(whi.z)});
+    const auto down = [](double x) { return std::nextafter(static_cast<float>(x), -std::numeric_limits<float>::infinity()); };
+    const auto up = [](double x) { return std::nextafter(static_cast<float>(x), std::numeric_limits<float>::infinity()); };
+    Bounds3f b;
+    b.extend(Vec3<float>{down(wlo.x - pad), down(wlo.y - pad), down(wlo.z - pad)});
+    b.extend(Vec3<float>{up(whi.x + pad), up(whi.y + pad), up(whi.z + pad)});
+    return b;
+}
+
+}  // namespace lanecast
