@@ -28,7 +28,8 @@
 // Construction (double): the profile's first loop must enclose an area, every loop needs 3
 // vertices, y_lo < y_hi; each wall's outward normal is the side of the edge that is outside the
 // filled profile (tested at the edge's midpoint by the even-odd rule in double: quadratic in the
-// edge count, ~0.1 s at 10,000 edges, where every test would read 10,000 edges anyway).
+// edge count: 0.46 s for a 10,000-edge profile, measured once with a throwaway timing program,
+// where every ray test would read 10,000 edges anyway).
 #pragma once
 
 #include "soa/bounds.hpp"
