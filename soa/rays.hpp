@@ -149,6 +149,21 @@ inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& 
     h.kind = simd::select(accept, simd::index_of<V>(kind), h.kind);
 }
 
+// A kernel's candidate hit before the closest-hit test: lanes `found` have a finite t in
+// [t_min, t_limit], and (u, v) are the kind's surface values for the hit record (polygons: the
+// point's frame coordinates; prisms and lathes: the surface's object-space normal data).
+template <class V>
+struct HitCandidate {
+    simd::mask_t<V> found;
+    V t, u, v;
+};
+// Record candidate c of primitive i of kind `kind` where it is closer than the current hit.
+template <class V>
+inline void accept_candidate(HitPacket<V>& h, const HitCandidate<V>& c, std::size_t i, std::int32_t kind) noexcept {
+    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
+    record_hit(h, c.found && closer_than(h, c.t, prim, kind), c.t, c.u, c.v, prim, kind);
+}
+
 template <class V>
 inline HitPacket<V> load_hits(const HitSoA& h, std::size_t i) noexcept {
     return {simd::load<V>(&h.t[i]), simd::load<V>(&h.u[i]), simd::load<V>(&h.v[i]),

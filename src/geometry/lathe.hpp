@@ -48,16 +48,9 @@ namespace lanecast {
 
 // ---- kernels ----------------------------------------------------------------------------------
 
-// A candidate hit. Lane invariant: found implies t finite in [t_min, t_limit].
 template <class V>
-struct LatheCandidate {
-    simd::mask_t<V> found;
-    V t, n_radial, n_axial;
-};
-
-template <class V>
-inline LatheCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& s, std::size_t i,
-                                         const V& t_limit) noexcept {
+inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& s, std::size_t i,
+                                       const V& t_limit) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
     const TorusFrame<V> fr = own_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
@@ -70,7 +63,7 @@ inline LatheCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA
     const simd::mask_t<V> in_slab = (o.y >= y_lo) && (o.y <= y_hi);
     const V t0 = simd::select(flat_ray, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
     const V t1 = simd::select(flat_ray, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
-    LatheCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(o.x) &&
+    HitCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(o.x) &&
                             simd::is_finite(o.z) && simd::is_finite(d.x) && simd::is_finite(d.z),
                         inf, V(0), V(0)};
     if (simd::none(c.found)) return c;
@@ -122,18 +115,15 @@ inline LatheCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA
     }
     c.found = c.found && simd::is_finite(best) && (best <= t_limit);
     c.t = simd::select(c.found, best, V(0));
-    c.n_radial = n_radial;
-    c.n_axial = n_axial;
+    c.u = n_radial;
+    c.v = n_axial;
     return c;
 }
 
 template <class V>
 inline void intersect_lathe(const LatheSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                             HitPacket<V>& hit) noexcept {
-    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-    const LatheCandidate<V> c = lathe_candidate(ray, s, i, hit.t);
-    const simd::mask_t<V> accept = c.found && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.n_radial, c.n_axial, prim, kind);
+    accept_candidate(hit, lathe_candidate(ray, s, i, hit.t), i, kind);
 }
 
 template <class V>

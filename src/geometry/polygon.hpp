@@ -56,59 +56,50 @@ namespace lanecast {
 
 // ---- kernels ----------------------------------------------------------------------------------
 
-// A candidate hit: t and the polygon-frame coordinates (a, b). Lane invariant: inside implies t
-// finite in [t_min, t_limit] and (a, b) inside the polygon.
-template <class V>
-struct PolygonCandidate {
-    simd::mask_t<V> inside;
-    V t, a, b;
-};
-
 // Steps 1-3 for polygon i of the table (broadcast: one polygon, the rays varying; the edge data
-// are read as scalars, so the loop is uniform).
+// are read as scalars, so the loop is uniform). The candidate's (u, v) are the point's polygon-
+// frame coordinates (a, b); found implies (a, b) inside the polygon.
 template <class V>
-inline PolygonCandidate<V> polygon_candidate(const RayPacket<V>& ray, const PolygonSoA& s, std::size_t i,
-                                             const V& t_limit) noexcept {
+inline HitCandidate<V> polygon_candidate(const RayPacket<V>& ray, const PolygonSoA& s, std::size_t i,
+                                         const V& t_limit) noexcept {
     const Vec3<V> n{column_at<V>(s.normal_x, i), column_at<V>(s.normal_y, i), column_at<V>(s.normal_z, i)};
     const V t = plane_distance(ray, n, column_at<V>(s.offset, i));
-    PolygonCandidate<V> c{simd::is_finite(t) && (t >= ray.t_min) && (t <= t_limit), t, V(0), V(0)};
-    if (simd::none(c.inside)) return c;
+    HitCandidate<V> c{simd::is_finite(t) && (t >= ray.t_min) && (t <= t_limit), t, V(0), V(0)};
+    if (simd::none(c.found)) return c;
     const Vec3<V> origin{column_at<V>(s.origin_x, i), column_at<V>(s.origin_y, i), column_at<V>(s.origin_z, i)};
     const Vec3<V> u{column_at<V>(s.u_x, i), column_at<V>(s.u_y, i), column_at<V>(s.u_z, i)};
     const Vec3<V> v{column_at<V>(s.v_x, i), column_at<V>(s.v_y, i), column_at<V>(s.v_z, i)};
     const Vec3<V> rel = ray.org - origin;
     // Dead lanes may hold any t (NaN included): their a and b are never used as a hit.
-    c.a = simd::fma(t, dot(ray.dir, u), dot(rel, u));
-    c.b = simd::fma(t, dot(ray.dir, v), dot(rel, v));
-    c.inside = c.inside && (c.a >= column_at<V>(s.rect_lo_a, i)) && (c.a <= column_at<V>(s.rect_hi_a, i)) &&
-               (c.b >= column_at<V>(s.rect_lo_b, i)) && (c.b <= column_at<V>(s.rect_hi_b, i));
-    if (simd::none(c.inside)) return c;
+    const V a = simd::fma(t, dot(ray.dir, u), dot(rel, u));
+    const V b = simd::fma(t, dot(ray.dir, v), dot(rel, v));
+    c.u = a, c.v = b;
+    c.found = c.found && (a >= column_at<V>(s.rect_lo_a, i)) && (a <= column_at<V>(s.rect_hi_a, i)) &&
+              (b >= column_at<V>(s.rect_lo_b, i)) && (b <= column_at<V>(s.rect_hi_b, i));
+    if (simd::none(c.found)) return c;
     simd::mask_t<V> odd = simd::mask_of<V>(false);
     const auto first = static_cast<std::size_t>(s.edge_begin[i]);
     const std::size_t last = first + static_cast<std::size_t>(s.edge_count[i]);
     for (std::size_t e = first; e < last; ++e) {
         const V y0(s.edge_y0[e]), y1(s.edge_y1[e]);
-        const simd::mask_t<V> straddles = (y0 > c.b) != (y1 > c.b);
+        const simd::mask_t<V> straddles = (y0 > b) != (y1 > b);
         if (simd::none(straddles)) continue;  // packet-level: no lane's line meets this edge
-        const V x = simd::fma(c.b - y0, V(s.edge_slope[e]), V(s.edge_x0[e]));
-        odd = odd != (straddles && (c.a < x));
+        const V x = simd::fma(b - y0, V(s.edge_slope[e]), V(s.edge_x0[e]));
+        odd = odd != (straddles && (a < x));
     }
-    c.inside = c.inside && odd;
+    c.found = c.found && odd;
     return c;
 }
 
 template <class V>
 inline void intersect_polygon(const PolygonSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                               HitPacket<V>& hit) noexcept {
-    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-    const PolygonCandidate<V> c = polygon_candidate(ray, s, i, hit.t);
-    const simd::mask_t<V> accept = c.inside && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.a, c.b, prim, kind);
+    accept_candidate(hit, polygon_candidate(ray, s, i, hit.t), i, kind);
 }
 
 template <class V>
 inline simd::mask_t<V> occluded_polygon(const PolygonSoA& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-    return polygon_candidate(ray, s, i, ray.t_max).inside;
+    return polygon_candidate(ray, s, i, ray.t_max).found;
 }
 
 struct PolygonKind {

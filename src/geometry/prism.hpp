@@ -53,17 +53,9 @@ namespace lanecast {
 
 // ---- kernels ----------------------------------------------------------------------------------
 
-// A candidate hit. Lane invariant: found implies t finite in [t_min, t_limit]; (nx, nz) as the
-// hit record's (u, v) above.
 template <class V>
-struct PrismCandidate {
-    simd::mask_t<V> found;
-    V t, nx, nz;
-};
-
-template <class V>
-inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& s, std::size_t i,
-                                         const V& t_limit) noexcept {
+inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& s, std::size_t i,
+                                       const V& t_limit) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
     const TorusFrame<V> fr = own_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
@@ -77,7 +69,7 @@ inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA
     const V t0 = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
     const V t1 = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
     const V ta = simd::max(t0, ray.t_min), tb = simd::min(t1, t_limit);
-    PrismCandidate<V> c{(ta <= tb) && simd::is_finite(d.x) && simd::is_finite(d.z) && simd::is_finite(o.x) &&
+    HitCandidate<V> c{(ta <= tb) && simd::is_finite(d.x) && simd::is_finite(d.z) && simd::is_finite(o.x) &&
                             simd::is_finite(o.z),
                         inf, V(0), V(0)};
     if (simd::none(c.found)) return c;
@@ -130,18 +122,15 @@ inline PrismCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA
     nz = simd::select(top, V(2), nz);
     c.found = c.found && simd::is_finite(best) && (best <= t_limit);  // inf: nothing accepted
     c.t = simd::select(c.found, best, V(0));
-    c.nx = nx;
-    c.nz = nz;
+    c.u = nx;
+    c.v = nz;
     return c;
 }
 
 template <class V>
 inline void intersect_prism(const PrismSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                             HitPacket<V>& hit) noexcept {
-    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-    const PrismCandidate<V> c = prism_candidate(ray, s, i, hit.t);
-    const simd::mask_t<V> accept = c.found && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.nx, c.nz, prim, kind);
+    accept_candidate(hit, prism_candidate(ray, s, i, hit.t), i, kind);
 }
 
 template <class V>
