@@ -57,12 +57,8 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     const Vec3<V> d = apply_rows(fr, ray.dir);
     // 1. The slab of the profile's y range, as the prism's.
     const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
-    const V inv_dy = V(1) / d.y;  // +-Inf where d.y == 0 (the `flat` selects and the annuli's NaN)
-    const V t_bottom = (y_lo - o.y) * inv_dy, t_top = (y_hi - o.y) * inv_dy;
-    const simd::mask_t<V> flat_ray = d.y == V(0);
-    const simd::mask_t<V> in_slab = (o.y >= y_lo) && (o.y <= y_hi);
-    const V t0 = simd::select(flat_ray, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
-    const V t1 = simd::select(flat_ray, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
+    const YSlab<V> slab = y_slab(o, d, y_lo, y_hi);
+    const V inv_dy = slab.inv_dy, t0 = slab.t0, t1 = slab.t1;  // inv_dy: +-Inf (annuli: NaN t) where d.y == 0
     HitCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(o.x) &&
                             simd::is_finite(o.z) && simd::is_finite(d.x) && simd::is_finite(d.z),
                         inf, V(0), V(0)};

@@ -48,6 +48,26 @@ inline void store_own_frame(Table& s, std::size_t i, const Vec3<double>& center,
     s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
 }
 
+// The ray x = o + t d (object space) against the slab y_lo <= y <= y_hi: its planes' distances
+// t_lo, t_hi (+-Inf or NaN where d.y == 0) and the interval [t0, t1] inside it (where d.y == 0:
+// the whole line when o.y is inside, empty otherwise). inv_dy = 1 / d.y for other planes y = c.
+template <class V>
+struct YSlab {
+    V inv_dy, t_lo, t_hi, t0, t1;
+};
+template <class V>
+inline YSlab<V> y_slab(const Vec3<V>& o, const Vec3<V>& d, const V& y_lo, const V& y_hi) noexcept {
+    const V inf = V(std::numeric_limits<simd::scalar_t<V>>::infinity());
+    YSlab<V> s;
+    s.inv_dy = V(1) / d.y;
+    s.t_lo = (y_lo - o.y) * s.inv_dy, s.t_hi = (y_hi - o.y) * s.inv_dy;
+    const simd::mask_t<V> flat = d.y == V(0);
+    const simd::mask_t<V> inside = (o.y >= y_lo) && (o.y <= y_hi);
+    s.t0 = simd::select(flat, simd::select(inside, -inf, inf), simd::min(s.t_lo, s.t_hi));
+    s.t1 = simd::select(flat, simd::select(inside, inf, -inf), simd::max(s.t_lo, s.t_hi));
+    return s;
+}
+
 // L of object_to_world: the inverse of its linear part (callers check invertible() first).
 inline Affine3 inverse_linear_part(const Affine3& object_to_world) noexcept {
     Affine3 linear = object_to_world;

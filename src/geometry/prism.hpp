@@ -62,12 +62,8 @@ inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& 
     const Vec3<V> d = apply_rows(fr, ray.dir);
     const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
     // 1. The slab.
-    const V inv_dy = V(1) / d.y;  // +-Inf where d.y == 0 (those lanes take the `flat` selects)
-    const V t_bottom = (y_lo - o.y) * inv_dy, t_top = (y_hi - o.y) * inv_dy;
-    const simd::mask_t<V> flat = d.y == V(0);
-    const simd::mask_t<V> in_slab = (o.y >= y_lo) && (o.y <= y_hi);
-    const V t0 = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(t_bottom, t_top));
-    const V t1 = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(t_bottom, t_top));
+    const YSlab<V> slab = y_slab(o, d, y_lo, y_hi);
+    const V t_bottom = slab.t_lo, t_top = slab.t_hi, t0 = slab.t0, t1 = slab.t1;
     const V ta = simd::max(t0, ray.t_min), tb = simd::min(t1, t_limit);
     HitCandidate<V> c{(ta <= tb) && simd::is_finite(d.x) && simd::is_finite(d.z) && simd::is_finite(o.x) &&
                             simd::is_finite(o.z),
