@@ -138,9 +138,12 @@ void shapes_clipped(benchmark::State& state) {
     lanecast::ClippedQuadricSoA table;
     table.resize(kCopies);
     for (std::size_t k = 0; k < kCopies; ++k) K::store_clipped_quadric(table, k, case_copy(clipped_case, k, C).prim, 0);
+    // The cylinder's box is as wide as the cylinder, so only its y slab is left (clip_rows == 1):
+    // the scene compiler files it under SlabClippedQuadricKind, and so does this benchmark.
+    if (c.prim.clip_rows != 1) state.SkipWithError("the clipped cylinder should keep one clip row");
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 4);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::ClippedQuadricKind::intersect(table, k, 5, ray, hit);
+        K::SlabClippedQuadricKind::intersect(table, k, 5, ray, hit);
     });
 }
 

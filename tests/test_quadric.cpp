@@ -342,6 +342,71 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
 // must not depend on whether its packet took that path. Lanes 0-6 see the near root first (rays
 // from outside); lane 7 starts inside the ellipsoid (packet A: the far root is needed) or outside
 // too (packet B: no lane needs it). Every lane equals the scalar kernel bit for bit in both.
+TEST_CASE("make_quadric: clip rows the surface implies are dropped, and dropping them changes no hit") {
+    const Affine3 m = then(Affine3::rotate({0.4, 1, 0.3}, 35), Affine3::translate({0.2, -0.3, 0.5}));
+    const QuadricClip box{true, {-1, -0.5, -1}, {1, 0.8, 1}};
+    // The cylinder (radii 0.7 and 0.6 across its y axis) lies inside the box's x and z slabs:
+    // one row (y) is left, the other two are stored as zeros.
+    const QuadricPrimitive slab = named(QuadricShape::cylinder, {0.7, 1, 0.6}, m, box);
+    CHECK(slab.clip_rows == 1);
+    for (std::size_t k = 4; k < 12; ++k) CHECK(slab.clip[k] == 0.0);
+    CHECK(named(QuadricShape::cone, {0.7, 1, 0.6}, m, box).clip_rows == 3);         // unbounded across its axis
+    CHECK(named(QuadricShape::cylinder, {1.2, 1, 0.6}, m, box).clip_rows == 2);     // wider than the x slab
+    CHECK(named(QuadricShape::ellipsoid, {0.7, 0.4, 0.6}, m, box).clip_rows == 1);  // inside every slab: a zero row
+    // The same surface as a raw form keeps all three rows (no shape to reason from): the
+    // reference the one-row kind must match bit for bit, since no surface point is near the
+    // dropped slabs (|x| <= 0.7 against 1, |z| <= 0.6 against 1).
+    const QuadricPrimitive full = make_quadric(QuadricShape::raw, {1, 1, 1}, quadric_form(QuadricShape::cylinder, {0.7, 1, 0.6}), m, box);
+    REQUIRE(full.clip_rows == 3);
+    ClippedQuadricSoA one, three;
+    QuadricSoA unclipped;  // the y slab must matter on these rays
+    one.resize(1);
+    three.resize(1);
+    unclipped.resize(1);
+    store_quadric(unclipped, 0, named(QuadricShape::cylinder, {0.7, 1, 0.6}, m), 0);
+    store_clipped_quadric(one, 0, slab, 0);
+    store_clipped_quadric(three, 0, full, 0);
+    const std::uint32_t seed = 777;
+    INFO("seed " << seed);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1, 1);
+    RaySoA rays;
+    const std::size_t n = 20000;
+    rays.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3<float> o{u(rng) * 4, u(rng) * 4, u(rng) * 4};
+        const Vec3<float> aim{0.2f + 0.8f * u(rng), -0.3f + 0.8f * u(rng), 0.5f + 0.8f * u(rng)};
+        rays.set(i, o, aim - o, 0.0f, kInf);
+    }
+    const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
+    std::size_t hits = 0, unclipped_hits = 0, mismatches = 0;
+    for (std::size_t base = 0; base < rays.padded(); base += simd::kWidth) {
+        const RayPacket<simd::floatv> rp = load_rays<simd::floatv>(rays, base);
+        HitPacket<simd::floatv> hv = no_hit(rp);
+        SlabClippedQuadricKind::intersect(one, 0, 11, rp, hv);
+        const simd::mask_t<simd::floatv> occ_v = SlabClippedQuadricKind::occluded(one, 0, rp);
+        for (std::size_t l = 0; l < simd::kWidth && base + l < n; ++l) {
+            const RayPacket<float> rs = load_rays<float>(rays, base + l);
+            HitPacket<float> h1 = no_hit(rs), h3 = no_hit(rs);
+            SlabClippedQuadricKind::intersect(one, 0, 11, rs, h1);
+            ClippedQuadricKind::intersect(three, 0, 11, rs, h3);
+            const bool hit1 = hit_lanes(h1), hit3 = hit_lanes(h3);
+            const bool hit_v = ((simd::bits(hit_lanes(hv)) >> l) & 1u) != 0;
+            hits += hit1 ? 1 : 0;
+            HitPacket<float> hu = no_hit(rs);
+            QuadricKind::intersect(unclipped, 0, 11, rs, hu);
+            unclipped_hits += hit_lanes(hu) ? 1 : 0;
+            const bool same = hit1 == hit3 && hit1 == hit_v && (!hit1 || (bits(h1.t) == bits(h3.t) && bits(h1.t) == bits(simd::get(hv.t, l)))) &&
+                              SlabClippedQuadricKind::occluded(one, 0, rs) == ClippedQuadricKind::occluded(three, 0, rs) &&
+                              SlabClippedQuadricKind::occluded(one, 0, rs) == (((simd::bits(occ_v) >> l) & 1u) != 0);
+            mismatches += same ? 0 : 1;
+        }
+    }
+    CHECK(hits > n / 5);
+    CHECK(unclipped_hits > hits + n / 20);
+    CHECK(mismatches == 0);
+}
+
 TEST_CASE("quadric_first_root: a lane's bits do not depend on whether its packet computes the far root") {
     QuadricSoA table;
     table.resize(1);

@@ -192,6 +192,8 @@ TEST_CASE("compile: quadrics, tori and transformed objects land in the right kin
         {"type": "quadric", "shape": "cone", "radii": [1, 1, 1], "material": "m",
          "clip": {"min": [-1, -1, -1], "max": [1, 1, 1]}},
         {"type": "quadric", "shape": "raw", "coefficients": [1, 0, 1, 0, 0, 0, 0, -1, 0, 0], "material": "m"},
+        {"type": "quadric", "shape": "cylinder", "radii": 1, "material": "m",
+         "clip": {"min": [-2, -1, -1], "max": [2, 1, 1]}},
         {"type": "torus", "major": 2, "minor": 0.5, "material": "m", "transform": [{"rotate": {"axis": [1, 0, 0], "angle": 90}}]},
         {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"scale": 2}, {"translate": [1, 0, 0]}]},
         {"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m", "transform": [{"scale": [1, 2, 1]}]},
@@ -203,6 +205,7 @@ TEST_CASE("compile: quadrics, tori and transformed objects land in the right kin
     CHECK(table_of<QuadricKind>(s.tables).count == 2);         // cylinder, raw paraboloid
     CHECK(table_of<ClosedQuadricKind>(s.tables).count == 2);   // ellipsoid, the squashed sphere
     CHECK(table_of<ClippedQuadricKind>(s.tables).count == 1);  // cone
+    CHECK(table_of<SlabClippedQuadricKind>(s.tables).count == 1);  // the cylinder: only its y slab cuts it
     CHECK(table_of<TorusKind>(s.tables).count == 1);
     const SphereSoA& spheres = table_of<SphereKind>(s.tables);
     REQUIRE(spheres.count == 1);  // a similarity keeps a sphere a sphere

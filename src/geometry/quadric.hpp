@@ -35,7 +35,13 @@
 //   ClippedQuadricKind ("clipped_quadric"): any quadric clipped by a box given in object space
 //     (transformed with the object), bounded by the clipped part, in the BVH.
 // The clip test maps f and d into the box's [-1, 1]^3 frame once per ray and primitive, then
-// each root costs 3 fma and 3 compares.
+// each root costs 3 fma and 3 compares, one per clip row (x, y, z slab of the object-space box).
+// A row that cannot reject any point of the surface is dropped at compile time (make_quadric):
+// for an ellipsoid or elliptic cylinder every point of the surface has |x| <= r_x (and so on), so
+// a slab at least that wide is implied. The kept rows come first, dropped rows are stored as
+// zeros (|0| <= 1 always holds, so a kernel that runs all three rows gives the same answer), and
+// ClippedQuadricKind runs the kernel instantiated for the primitive's row count (a branch per
+// primitive, not per lane): a cylinder clipped at its ends costs one row instead of three.
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -195,24 +201,29 @@ template <class V>
 struct ClipBox {
     V m[12];
 };
-// The ray in clip coordinates: u(t) = uf + t ud.
-template <class V>
+// The ray in clip coordinates, row k: u_k(t) = uf[k] + t ud[k]; Rows: how many rows are tested
+// (the first Rows of the box; the others are zero rows, which every point passes).
+template <class V, int Rows = 3>
 struct ClipRay {
-    Vec3<V> uf, ud;
+    V uf[Rows], ud[Rows];
 };
-template <class V>
-inline ClipRay<V> clip_ray(const ClipBox<V>& b, const Vec3<V>& f, const Vec3<V>& d) noexcept {
-    return {{simd::fma(b.m[0], f.x, simd::fma(b.m[1], f.y, simd::fma(b.m[2], f.z, b.m[3]))),
-             simd::fma(b.m[4], f.x, simd::fma(b.m[5], f.y, simd::fma(b.m[6], f.z, b.m[7]))),
-             simd::fma(b.m[8], f.x, simd::fma(b.m[9], f.y, simd::fma(b.m[10], f.z, b.m[11])))},
-            {simd::fma(b.m[0], d.x, simd::fma(b.m[1], d.y, b.m[2] * d.z)), simd::fma(b.m[4], d.x, simd::fma(b.m[5], d.y, b.m[6] * d.z)),
-             simd::fma(b.m[8], d.x, simd::fma(b.m[9], d.y, b.m[10] * d.z))}};
+template <int Rows = 3, class V>
+inline ClipRay<V, Rows> clip_ray(const ClipBox<V>& b, const Vec3<V>& f, const Vec3<V>& d) noexcept {
+    static_assert(Rows >= 1 && Rows <= 3, "one to three clip rows");
+    ClipRay<V, Rows> c;
+    for (int k = 0; k < Rows; ++k) {
+        const V* r = &b.m[4 * k];
+        c.uf[k] = simd::fma(r[0], f.x, simd::fma(r[1], f.y, simd::fma(r[2], f.z, r[3])));
+        c.ud[k] = simd::fma(r[0], d.x, simd::fma(r[1], d.y, r[2] * d.z));
+    }
+    return c;
 }
-template <class V>
-inline simd::mask_t<V> clip_contains(const ClipRay<V>& c, const V& t) noexcept {
+template <class V, int Rows>
+inline simd::mask_t<V> clip_contains(const ClipRay<V, Rows>& c, const V& t) noexcept {
     const V one(1.0f);
-    return (simd::abs(simd::fma(t, c.ud.x, c.uf.x)) <= one) && (simd::abs(simd::fma(t, c.ud.y, c.uf.y)) <= one) &&
-           (simd::abs(simd::fma(t, c.ud.z, c.uf.z)) <= one);
+    simd::mask_t<V> in = simd::abs(simd::fma(t, c.ud[0], c.uf[0])) <= one;
+    for (int k = 1; k < Rows; ++k) in = in && (simd::abs(simd::fma(t, c.ud[k], c.uf[k])) <= one);
+    return in;
 }
 template <class V>
 inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
@@ -235,7 +246,7 @@ struct QuadricFirst {
     simd::mask_t<V> found;
     V t;
 };
-template <bool Clipped, class V, class P = DefaultAccuracy>
+template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>
 inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                           const ClipBox<V>* clip) noexcept {
     const V inf = V(std::numeric_limits<float>::infinity());
@@ -260,9 +271,9 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
         } else {
             ok0 = real && simd::is_finite(t0) && (t0 >= ray.t_min);
         }
-        ClipRay<V> c;
+        ClipRay<V, ClipRows> c;
         if constexpr (Clipped) {
-            c = clip_ray(*clip, f, ray.dir);
+            c = clip_ray<ClipRows>(*clip, f, ray.dir);
             ok0 = ok0 && clip_contains(c, t0);
         }
         const simd::mask_t<V> first0 = ok0 && (qh * e.a > V(0.0f));
@@ -277,7 +288,7 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
         simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min);
         simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min);
         if constexpr (Clipped) {
-            const ClipRay<V> c = clip_ray(*clip, f, ray.dir);
+            const ClipRay<V, ClipRows> c = clip_ray<ClipRows>(*clip, f, ray.dir);
             ok0 = ok0 && clip_contains(c, r.t0);
             ok1 = ok1 && clip_contains(c, r.t1);
         }
@@ -303,19 +314,19 @@ inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<
 }
 
 // P: the accuracy policy (src/accuracy/policy.hpp); P::quadric picks the quadratic solver.
-template <bool Clipped, class V, class P = DefaultAccuracy>
+template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>
 inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                               const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,
                               HitPacket<V>& hit) noexcept {
-    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P>(ray, center, q, clip);
+    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P, ClipRows>(ray, center, q, clip);
     const simd::mask_t<V> accept = r.found && closer_than(hit, r.t, prim, kind);
     record_hit(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
 }
 
-template <bool Clipped, class V, class P = DefaultAccuracy>
+template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>
 inline simd::mask_t<V> occluded_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                                         const ClipBox<V>* clip) noexcept {
-    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P>(ray, center, q, clip);
+    const QuadricFirst<V> r = quadric_first_root<Clipped, V, P, ClipRows>(ray, center, q, clip);
     return r.found && (r.t <= ray.t_max);
 }
 
@@ -395,9 +406,10 @@ struct ClosedQuadricKind {
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
-struct ClippedQuadricKind {
+// The clipped kinds over the kernel instantiated for Rows clip rows; Name: the kind's name.
+template <int Rows>
+struct ClippedQuadricKindOf {
     using Table = ClippedQuadricSoA;
-    static constexpr const char* name = "clipped_quadric";
     static constexpr bool bounded = true;
     static constexpr unsigned accuracy_knobs = kKnobQuadric;
 
@@ -405,13 +417,13 @@ struct ClippedQuadricKind {
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
         const ClipBox<V> clip = clip_box_at<V>(s, i);
-        intersect_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip,
-                                      simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
+        intersect_quadric<true, V, P, Rows>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip,
+                                            simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         const ClipBox<V> clip = clip_box_at<V>(s, i);
-        return occluded_quadric<true, V, P>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip);
+        return occluded_quadric<true, V, P, Rows>(ray, QuadricKind::center<V>(s, i), quadric_coeffs_at<V>(s, i), &clip);
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u,
@@ -419,6 +431,15 @@ struct ClippedQuadricKind {
         return QuadricKind::normal<V>(s, prim, p, u, v);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return ClosedQuadricKind::bounds(s, i); }
+};
+// Any clipped quadric (three rows; a primitive with two keeps a zero row).
+struct ClippedQuadricKind : ClippedQuadricKindOf<3> {
+    static constexpr const char* name = "clipped_quadric";
+};
+// A clipped quadric left with one clip row (clip_rows == 1): a cylinder or an ellipsoid cut by
+// one slab. Its table is a ClippedQuadricSoA like the other's (rows 2 and 3 zero, never read).
+struct SlabClippedQuadricKind : ClippedQuadricKindOf<1> {
+    static constexpr const char* name = "slab_clipped_quadric";
 };
 
 // ---- construction (double, scene compile time) -------------------------------------------------
@@ -490,6 +511,7 @@ struct QuadricPrimitive {
     bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
     bool clipped = false;           // ClippedQuadricKind
     std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points
+    int clip_rows = 3;              // the first clip_rows rows are tested; the rest are zero rows
     Bounds3f bounds;                // world bounds (closed or clipped only)
 };
 
@@ -544,10 +566,26 @@ inline QuadricPrimitive make_quadric(QuadricShape shape, const Vec3<double>& rad
     out.clipped = clip.enabled;
     const Vec3<double> mid = (clip.lo + clip.hi) * 0.5, half = (clip.hi - clip.lo) * 0.5;
     const double mids[3] = {mid.x, mid.y, mid.z}, halves[3] = {half.x, half.y, half.z};
-    for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) out.clip[static_cast<std::size_t>(4 * r + c)] = inv_linear.m[r][c] / halves[r];
-        out.clip[static_cast<std::size_t>(4 * r + 3)] = -mids[r] / halves[r];
+    // Object axis `axis` needs no row when the surface's own extent along it, [-r, r] for an
+    // ellipsoid (every axis) or an elliptic cylinder (x and z; its axis is y), lies in the box's
+    // slab: no surface point can fail that row.
+    const double radius[3] = {radii.x, radii.y, radii.z};
+    const double box_lo[3] = {clip.lo.x, clip.lo.y, clip.lo.z}, box_hi[3] = {clip.hi.x, clip.hi.y, clip.hi.z};
+    const auto implied = [&](int axis) {
+        const bool bounded = shape == QuadricShape::ellipsoid || (shape == QuadricShape::cylinder && axis != 1);
+        return out.clipped && bounded && box_lo[axis] <= -radius[axis] && box_hi[axis] >= radius[axis];
+    };
+    int row = 0;  // the rows to test come first; the rest of out.clip stays zero
+    for (int axis = 0; axis < 3; ++axis) {
+        if (implied(axis)) continue;
+        for (int c = 0; c < 3; ++c) out.clip[static_cast<std::size_t>(4 * row + c)] = inv_linear.m[axis][c] / halves[axis];
+        out.clip[static_cast<std::size_t>(4 * row + 3)] = -mids[axis] / halves[axis];
+        ++row;
     }
+    for (std::size_t k = static_cast<std::size_t>(4 * row); k < 12; ++k) out.clip[k] = 0;
+    // A box that implies nothing new (every row dropped: an ellipsoid inside its box) keeps one
+    // zero row: the kernels test at least one.
+    out.clip_rows = std::max(row, 1);
     // World bounds: the transformed clip box's corners, intersected with the ellipsoid's own box.
     Vec3<double> lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::infinity()};
@@ -601,7 +639,7 @@ inline void store_clipped_quadric(ClippedQuadricSoA& t, std::size_t i, const Qua
     store_closed_quadric(t, i, q, material);
     float m[12];
     for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip[k]);
-    t.set_clip(i, m);
+    t.set_clip(i, m, q.clip_rows);
 }
 
 }  // namespace lanecast

@@ -31,7 +31,7 @@ struct KindList {
 // end so existing ids (and statistics) stay stable.
 using PrimitiveKinds =
     KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind,
-             PrismKind, LatheKind>;
+             PrismKind, LatheKind, SlabClippedQuadricKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

@@ -5,7 +5,8 @@
 // scale, translation) stay spheres, other transformed spheres become ellipsoid quadrics
 // (ClosedQuadricKind); planes get M p and (M^-1)^T n; triangle and mesh vertices get M v;
 // quadrics are transformed as 4x4 forms and sorted into the unbounded (QuadricKind), closed
-// (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind) kinds; tori keep their unit
+// (ellipsoid, ClosedQuadricKind) and clipped (ClippedQuadricKind, or SlabClippedQuadricKind
+// when one clip row is left) kinds; tori keep their unit
 // frame (TorusKind), and so do prisms and lathes (PrismKind, LatheKind); polygons get M v for their vertices
 // (PolygonKind). Construction errors the loader could not see become a SceneError at the object.
 #pragma once
@@ -45,14 +46,15 @@ inline Vec3d placed_point(const ObjectDesc& o, const Vec3d& v) noexcept {
 
 // Fills the quadric and torus tables (including transformed spheres that became ellipsoids).
 inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
-    std::vector<std::pair<QuadricPrimitive, std::int32_t>> open, closed, clipped;
+    // slab: clipped quadrics left with one clip row, SlabClippedQuadricKind (quadric.hpp).
+    std::vector<std::pair<QuadricPrimitive, std::int32_t>> open, closed, clipped, slab;
     std::vector<std::pair<TorusPrimitive, std::int32_t>> tori;
     for (const ObjectDesc& o : d.objects) {
         try {
             if (const auto* q = std::get_if<QuadricDesc>(&o.shape)) {
                 const QuadricClip clip{q->clipped, q->clip_min, q->clip_max};
                 QuadricPrimitive p = make_quadric(q->shape, q->radii, q->coefficients, o.transform, clip);
-                (p.clipped ? clipped : (p.closed ? closed : open)).push_back({std::move(p), o.material});
+                (p.clipped ? (p.clip_rows == 1 ? slab : clipped) : (p.closed ? closed : open)).push_back({std::move(p), o.material});
             } else if (const auto* t = std::get_if<TorusDesc>(&o.shape)) {
                 tori.push_back({make_torus(t->major, t->minor, o.transform), o.material});
             } else if (sphere_is_quadric(o)) {
@@ -66,16 +68,19 @@ inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
     QuadricSoA& open_table = table_of<QuadricKind>(s.tables);
     ClosedQuadricSoA& closed_table = table_of<ClosedQuadricKind>(s.tables);
     ClippedQuadricSoA& clipped_table = table_of<ClippedQuadricKind>(s.tables);
+    ClippedQuadricSoA& slab_table = table_of<SlabClippedQuadricKind>(s.tables);
     TorusSoA& torus_table = table_of<TorusKind>(s.tables);
     open_table.resize(open.size());
     closed_table.resize(closed.size());
     clipped_table.resize(clipped.size());
+    slab_table.resize(slab.size());
     torus_table.resize(tori.size());
     for (std::size_t i = 0; i < open.size(); ++i) store_quadric(open_table, i, open[i].first, open[i].second);
     for (std::size_t i = 0; i < closed.size(); ++i)
         store_closed_quadric(closed_table, i, closed[i].first, closed[i].second);
     for (std::size_t i = 0; i < clipped.size(); ++i)
         store_clipped_quadric(clipped_table, i, clipped[i].first, clipped[i].second);
+    for (std::size_t i = 0; i < slab.size(); ++i) store_clipped_quadric(slab_table, i, slab[i].first, slab[i].second);
     for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].first, tori[i].second);
 }
 
