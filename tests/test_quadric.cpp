@@ -349,7 +349,8 @@ TEST_CASE("make_quadric: clip rows the surface implies are dropped, and dropping
     // one row (y) is left, the other two are stored as zeros.
     const QuadricPrimitive slab = named(QuadricShape::cylinder, {0.7, 1, 0.6}, m, box);
     CHECK(slab.clip_rows == 1);
-    for (std::size_t k = 4; k < 12; ++k) CHECK(slab.clip[k] == 0.0);
+    for (std::size_t k = 0; k < 4; ++k) CHECK(slab.clip_tested[k] == slab.clip[4 + k]);  // the y row
+    for (std::size_t k = 4; k < 12; ++k) CHECK(slab.clip_tested[k] == 0.0);
     CHECK(named(QuadricShape::cone, {0.7, 1, 0.6}, m, box).clip_rows == 3);         // unbounded across its axis
     CHECK(named(QuadricShape::cylinder, {1.2, 1, 0.6}, m, box).clip_rows == 2);     // wider than the x slab
     CHECK(named(QuadricShape::ellipsoid, {0.7, 0.4, 0.6}, m, box).clip_rows == 1);  // inside every slab: a zero row

@@ -510,8 +510,11 @@ struct QuadricPrimitive {
     QuadricForm form{};
     bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
     bool clipped = false;           // ClippedQuadricKind
-    std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points
-    int clip_rows = 3;              // the first clip_rows rows are tested; the rest are zero rows
+    std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points: the box
+    // The rows the kernels test, first the clip_rows rows the surface does not imply, then zeros
+    // (what store_clipped_quadric stores).
+    std::array<double, 12> clip_tested{};
+    int clip_rows = 3;
     Bounds3f bounds;                // world bounds (closed or clipped only)
 };
 
@@ -575,14 +578,15 @@ inline QuadricPrimitive make_quadric(QuadricShape shape, const Vec3<double>& rad
         const bool bounded = shape == QuadricShape::ellipsoid || (shape == QuadricShape::cylinder && axis != 1);
         return out.clipped && bounded && box_lo[axis] <= -radius[axis] && box_hi[axis] >= radius[axis];
     };
-    int row = 0;  // the rows to test come first; the rest of out.clip stays zero
+    int row = 0;  // out.clip_tested: the rows not implied come first, the rest stays zero
     for (int axis = 0; axis < 3; ++axis) {
+        for (int c = 0; c < 3; ++c) out.clip[static_cast<std::size_t>(4 * axis + c)] = inv_linear.m[axis][c] / halves[axis];
+        out.clip[static_cast<std::size_t>(4 * axis + 3)] = -mids[axis] / halves[axis];
         if (implied(axis)) continue;
-        for (int c = 0; c < 3; ++c) out.clip[static_cast<std::size_t>(4 * row + c)] = inv_linear.m[axis][c] / halves[axis];
-        out.clip[static_cast<std::size_t>(4 * row + 3)] = -mids[axis] / halves[axis];
+        for (int c = 0; c < 4; ++c)
+            out.clip_tested[static_cast<std::size_t>(4 * row + c)] = out.clip[static_cast<std::size_t>(4 * axis + c)];
         ++row;
     }
-    for (std::size_t k = static_cast<std::size_t>(4 * row); k < 12; ++k) out.clip[k] = 0;
     // A box that implies nothing new (every row dropped: an ellipsoid inside its box) keeps one
     // zero row: the kernels test at least one.
     out.clip_rows = std::max(row, 1);
@@ -638,7 +642,7 @@ inline void store_clipped_quadric(ClippedQuadricSoA& t, std::size_t i, const Qua
                                   std::int32_t material) noexcept {
     store_closed_quadric(t, i, q, material);
     float m[12];
-    for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip[k]);
+    for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip_tested[k]);
     t.set_clip(i, m, q.clip_rows);
 }
 
