@@ -235,10 +235,10 @@ int run_info(const std::string& path) {
     std::size_t total = 0;
     lc::for_each_kind(scene.tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
-        std::printf("  %-16s %zu%s\n", Kind::name, table.count, Kind::bounded ? "" : " (unbounded)");
+        std::printf("  %-20s %zu%s\n", Kind::name, table.count, Kind::bounded ? "" : " (unbounded)");
         total += table.count;
     });
-    std::printf("  %-16s %zu\n", "total", total);
+    std::printf("  %-20s %zu\n", "total", total);
     std::map<lc::LightKind, int> lights;
     int shadowing = 0;
     for (const lc::Light& l : scene.lights.lights) {
