@@ -142,22 +142,18 @@ struct ClippedQuadricSoA : ClosedQuadricSoA {
     AlignedVector<float> clip_0x, clip_0y, clip_0z, clip_0w;
     AlignedVector<float> clip_1x, clip_1y, clip_1z, clip_1w;
     AlignedVector<float> clip_2x, clip_2y, clip_2z, clip_2w;
-    // How many of the rows the kernel tests (1-3): rows past it are zero rows, which every point
-    // passes (src/geometry/quadric.hpp, make_quadric drops rows the surface itself implies).
-    AlignedVector<std::int32_t> clip_rows;
 
     void resize(std::size_t n) {
         ClosedQuadricSoA::resize(n);
         resize_columns(n, clip_0x, clip_0y, clip_0z, clip_0w, clip_1x, clip_1y, clip_1z, clip_1w, clip_2x, clip_2y,
                        clip_2z, clip_2w);
-        clip_rows.resize(n, 3);
     }
-    // clip: three rows of (x, y, z, w), of which the first `rows` are tested.
-    void set_clip(std::size_t i, const float (&m)[12], std::int32_t rows = 3) noexcept {
+    // clip: three rows of (x, y, z, w). Rows a quadric's surface implies are stored as zeros, after
+    // the tested ones (src/geometry/quadric.hpp: SlabClippedQuadricKind reads the first only).
+    void set_clip(std::size_t i, const float (&m)[12]) noexcept {
         clip_0x[i] = m[0], clip_0y[i] = m[1], clip_0z[i] = m[2], clip_0w[i] = m[3];
         clip_1x[i] = m[4], clip_1y[i] = m[5], clip_1z[i] = m[6], clip_1w[i] = m[7];
         clip_2x[i] = m[8], clip_2y[i] = m[9], clip_2z[i] = m[10], clip_2w[i] = m[11];
-        clip_rows[i] = rows;
     }
 };
 

@@ -33,15 +33,20 @@
 //   ClosedQuadricKind ("closed_quadric"): ellipsoids (and transformed spheres), bounded by their
 //     analytic box, in the BVH, no clip test;
 //   ClippedQuadricKind ("clipped_quadric"): any quadric clipped by a box given in object space
-//     (transformed with the object), bounded by the clipped part, in the BVH.
+//     (transformed with the object), bounded by the clipped part, in the BVH;
+//   SlabClippedQuadricKind ("slab_clipped_quadric"): the same when only one of the box's slabs
+//     can cut the surface (below), with a one-row clip test.
 // The clip test maps f and d into the box's [-1, 1]^3 frame once per ray and primitive, then
 // each root costs 3 fma and 3 compares, one per clip row (x, y, z slab of the object-space box).
 // A row that cannot reject any point of the surface is dropped at compile time (make_quadric):
 // for an ellipsoid or elliptic cylinder every point of the surface has |x| <= r_x (and so on), so
 // a slab at least that wide is implied. The kept rows come first, dropped rows are stored as
 // zeros (|0| <= 1 always holds, so a kernel that runs all three rows gives the same answer), and
-// ClippedQuadricKind runs the kernel instantiated for the primitive's row count (a branch per
-// primitive, not per lane): a cylinder clipped at its ends costs one row instead of three.
+// a quadric left with one row (a cylinder or ellipsoid clipped at its ends, POV-Ray's finite
+// cylinder) is its own kind, SlabClippedQuadricKind, whose kernel tests that row only. A kind
+// rather than a per-primitive switch: kinds are chosen per BVH leaf, and a switch in every call
+// cost the one-row kernel 20 % (bench_shapes' clipped cylinder, 1.62 ns hard-wired against
+// 1.99 ns switched) by splitting the closest-hit loop into separate regions.
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -406,7 +411,7 @@ struct ClosedQuadricKind {
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
-// The clipped kinds over the kernel instantiated for Rows clip rows; Name: the kind's name.
+// The clipped kinds: the kernel instantiated for Rows clip rows (the first Rows of the box).
 template <int Rows>
 struct ClippedQuadricKindOf {
     using Table = ClippedQuadricSoA;
@@ -509,7 +514,7 @@ struct QuadricPrimitive {
     Vec3<double> center{0, 0, 0};
     QuadricForm form{};
     bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
-    bool clipped = false;           // ClippedQuadricKind
+    bool clipped = false;           // ClippedQuadricKind, or SlabClippedQuadricKind if clip_rows == 1
     std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points: the box
     // The rows the kernels test, first the clip_rows rows the surface does not imply, then zeros
     // (what store_clipped_quadric stores).
@@ -643,7 +648,7 @@ inline void store_clipped_quadric(ClippedQuadricSoA& t, std::size_t i, const Qua
     store_closed_quadric(t, i, q, material);
     float m[12];
     for (std::size_t k = 0; k < 12; ++k) m[k] = static_cast<float>(q.clip_tested[k]);
-    t.set_clip(i, m, q.clip_rows);
+    t.set_clip(i, m);
 }
 
 }  // namespace lanecast
