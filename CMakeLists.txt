@@ -57,6 +57,8 @@ set(LANECAST_SOURCES
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
   src/io/mesh_import.cpp
+  src/io/image_input.cpp
+  src/geometry/tessellate.cpp
   src/render/camera.cpp
   src/render/trace.cpp
   src/render/trace_workload.cpp
@@ -121,6 +123,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_prism.cpp
     tests/test_lathe.cpp
     tests/test_transform.cpp
+    tests/test_tessellate.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp

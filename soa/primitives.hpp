@@ -51,14 +51,31 @@ struct PlaneSoA {
 };
 
 // Triangles by their three vertices; the geometric normal cross(v1 - v0, v2 - v0) is "outside".
+// Optional shading normals (smooth meshes, height fields, bicubic patches): one per corner, in
+// world space, interpolated with the hit's barycentrics (TriangleKind::normal). The nk_* columns
+// are empty unless some triangle of the scene is smooth (enable_shading_normals); a triangle
+// with all three stored as 0 is flat. The intersection kernels never read them, and the BVH's
+// leaf-order copy leaves them out: shading reads them by original primitive index.
 struct TriangleSoA {
     AlignedVector<float> v0_x, v0_y, v0_z, v1_x, v1_y, v1_z, v2_x, v2_y, v2_z;
+    AlignedVector<float> n0_x, n0_y, n0_z, n1_x, n1_y, n1_z, n2_x, n2_y, n2_z;
     AlignedVector<std::int32_t> material;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
         resize_columns(n, v0_x, v0_y, v0_z, v1_x, v1_y, v1_z, v2_x, v2_y, v2_z, material);
+        if (has_shading_normals()) enable_shading_normals();
+    }
+    bool has_shading_normals() const noexcept { return !n0_x.empty(); }
+    // Allocates the shading-normal columns, every triangle flat (zero normals) until set.
+    void enable_shading_normals() {
+        resize_columns(count, n0_x, n0_y, n0_z, n1_x, n1_y, n1_z, n2_x, n2_y, n2_z);
+    }
+    void set_shading_normals(std::size_t i, const Vec3<float>& a, const Vec3<float>& b, const Vec3<float>& c) noexcept {
+        n0_x[i] = a.x, n0_y[i] = a.y, n0_z[i] = a.z;
+        n1_x[i] = b.x, n1_y[i] = b.y, n1_z[i] = b.z;
+        n2_x[i] = c.x, n2_y[i] = c.y, n2_z[i] = c.z;
     }
     void set(std::size_t i, const Vec3<float>& a, const Vec3<float>& b, const Vec3<float>& c,
              std::int32_t mat) noexcept {

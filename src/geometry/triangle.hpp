@@ -278,12 +278,27 @@ struct TriangleKind {
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         return occluded_triangle<V, P>(ray, vertex<V>(s, i, 0), vertex<V>(s, i, 1), vertex<V>(s, i, 2));
     }
-    // Geometric normal of each lane's triangle (prim gathered; non-triangle lanes hold prim 0).
+    // Unit normal of each lane's triangle at barycentrics (u, v) (prim gathered; non-triangle lanes
+    // hold prim 0): the geometric normal, or where the table has shading normals and the
+    // triangle's are not all 0, their interpolation (1 - u - v) n0 + u n1 + v n2 (Phong
+    // normal interpolation), normalised and turned to the geometric normal's side, so a shading
+    // normal never contradicts which side of the surface the hit is on.
     template <class V>
-    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V&, const V&) noexcept {
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V& u, const V& v) noexcept {
         const auto g = [&](const AlignedVector<float>& c) { return simd::gather<V>(c.data(), prim); };
-        return triangle_normal(Vec3<V>{g(s.v0_x), g(s.v0_y), g(s.v0_z)}, Vec3<V>{g(s.v1_x), g(s.v1_y), g(s.v1_z)},
-                               Vec3<V>{g(s.v2_x), g(s.v2_y), g(s.v2_z)});
+        const Vec3<V> ng = triangle_normal(Vec3<V>{g(s.v0_x), g(s.v0_y), g(s.v0_z)},
+                                           Vec3<V>{g(s.v1_x), g(s.v1_y), g(s.v1_z)},
+                                           Vec3<V>{g(s.v2_x), g(s.v2_y), g(s.v2_z)});
+        if (!s.has_shading_normals()) return ng;
+        const V w0 = V(1) - u - v;
+        const Vec3<V> n = Vec3<V>{g(s.n0_x), g(s.n0_y), g(s.n0_z)} * w0 + Vec3<V>{g(s.n1_x), g(s.n1_y), g(s.n1_z)} * u +
+                          Vec3<V>{g(s.n2_x), g(s.n2_y), g(s.n2_z)} * v;
+        const V len2 = dot(n, n);
+        // Lanes of flat triangles (zero normals) and any interpolation that cancels keep ng.
+        const simd::mask_t<V> smooth = (len2 > V(1e-12f)) && simd::is_finite(len2);
+        const Vec3<V> ns = n * (V(1) / simd::sqrt(simd::select(smooth, len2, V(1))));
+        const Vec3<V> oriented = select(dot(ns, ng) < V(0), -ns, ns);
+        return select(smooth, oriented, ng);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept {
         Bounds3f b;

@@ -151,6 +151,11 @@ void fill_primitives(const Description& d, CompiledScene& s) {
     plane_table.resize(planes);
     TriangleSoA& triangle_table = table_of<TriangleKind>(s.tables);
     triangle_table.resize(triangle_count(d));
+    if (std::any_of(d.objects.begin(), d.objects.end(), [](const ObjectDesc& o) {
+            const auto* m = std::get_if<MeshDesc>(&o.shape);
+            return m && !m->normals.empty();
+        }))
+        triangle_table.enable_shading_normals();
 
     std::size_t next_sphere = 0, next_plane = 0, next_triangle = 0;
     for (const ObjectDesc& o : d.objects) {
@@ -173,10 +178,21 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                                        to_float(placed_point(o, shape.vertices[1])),
                                        to_float(placed_point(o, shape.vertices[2])), mat);
                 } else if constexpr (std::is_same_v<T, MeshDesc>) {
-                    for (const auto& f : shape.faces)  // indices validated by load_scene
+                    // Shading normals by (T^-1)^T, renormalised (zero normals stay zero: flat).
+                    const Affine3 inverse = o.transformed ? o.transform.inverse() : Affine3{};
+                    const auto placed_normal = [&](std::int32_t k) {
+                        const Vec3d n = o.transformed ? inverse.transposed_vector(shape.normals[k]) : shape.normals[k];
+                        const double len = std::sqrt(dot(n, n));
+                        return to_float(len > 0 ? n * (1 / len) : n);
+                    };
+                    for (const auto& f : shape.faces) {  // indices validated by load_scene
+                        if (!shape.normals.empty())
+                            triangle_table.set_shading_normals(next_triangle, placed_normal(f[0]), placed_normal(f[1]),
+                                                               placed_normal(f[2]));
                         triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[f[0]])),
                                            to_float(placed_point(o, shape.vertices[f[1]])),
                                            to_float(placed_point(o, shape.vertices[f[2]])), mat);
+                    }
                 } else {
                     static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
                                       std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc> ||
@@ -294,12 +310,17 @@ void check_references(const Description& d) {
             throw std::out_of_range("scene::compile: object " + o.where.path + " has material index " +
                                     std::to_string(o.material) + " but the scene has " +
                                     std::to_string(d.materials.size()) + " materials");
-        if (const auto* m = std::get_if<MeshDesc>(&o.shape))
+        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) {
+            if (!m->normals.empty() && m->normals.size() != m->vertices.size())
+                throw std::out_of_range("scene::compile: object " + o.where.path + " has " +
+                                        std::to_string(m->normals.size()) + " normals for " +
+                                        std::to_string(m->vertices.size()) + " vertices");
             for (const auto& f : m->faces)
                 for (std::int32_t i : f)
                     if (i < 0 || static_cast<std::size_t>(i) >= m->vertices.size())
                         throw std::out_of_range("scene::compile: face index " + std::to_string(i) +
                                                 " out of range in object " + o.where.path);
+        }
     }
 }
 

@@ -97,10 +97,14 @@ struct PlaneDesc {
 struct TriangleDesc {
     std::array<Vec3d, 3> vertices;
 };
-// An inline indexed triangle mesh; every face index is in [0, vertices.size()).
+// An indexed triangle mesh (inline "triangles", a "mesh" file, or a tessellated "height_field" or
+// "bicubic_patch", src/geometry/tessellate.hpp); every face index is in [0, vertices.size()).
+// normals: empty (flat shading) or one object-space shading normal per vertex (unit, or zero for
+// a vertex without one); compile maps them with the (T^-1)^T rule.
 struct MeshDesc {
     std::vector<Vec3d> vertices;
     std::vector<std::array<std::int32_t, 3>> faces;
+    std::vector<Vec3d> normals;
 };
 
 // A quadric surface (src/geometry/quadric.hpp): a named shape with semi-axes `radii` (all > 0),

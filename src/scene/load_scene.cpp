@@ -12,6 +12,8 @@
 // parser function and one table row here, plus its Description struct and its compile step.
 #include "src/scene/load_scene.hpp"
 
+#include "src/geometry/tessellate.hpp"
+#include "src/io/image_input.hpp"
 #include "src/io/mesh_import.hpp"
 #include "src/scene/effects.hpp"
 
@@ -357,6 +359,12 @@ Shape parse_triangle(const Fields& f) {
     return TriangleDesc{{w.vec3(v[0]), w.vec3(v[1]), w.vec3(v[2])}};
 }
 
+// "smooth": true: shading normals interpolated from area-weighted vertex normals (tessellate.hpp).
+bool smooth_option(const Fields& f) {
+    const auto n = f.find("smooth");
+    return n && f.walker().boolean(*n);
+}
+
 Shape parse_triangles(const Fields& f) {
     const Walker& w = f.walker();
     MeshDesc m;
@@ -376,6 +384,16 @@ Shape parse_triangles(const Fields& f) {
             tri[k] = static_cast<std::int32_t>(i);
         }
         m.faces.push_back(tri);
+    }
+    if (auto list = f.find("normals")) {
+        if (auto sm = f.find("smooth")) w.fail(*sm, "give either \"normals\" or \"smooth\", not both");
+        const std::vector<Node> n = w.array(*list);
+        if (n.size() != m.vertices.size())
+            w.fail(*list, "\"normals\" needs one normal per vertex (" + std::to_string(m.vertices.size()) + "), got " +
+                              std::to_string(n.size()));
+        for (const Node& e : n) m.normals.push_back(normalize(w.direction(e, "a vertex normal")));
+    } else if (smooth_option(f)) {
+        m.normals = smooth_vertex_normals(m.vertices, m.faces);
     }
     return m;
 }
@@ -400,7 +418,124 @@ Shape parse_mesh(const Fields& f) {
     m.vertices.reserve(mesh.vertices.size());
     for (const Vec3<float>& v : mesh.vertices) m.vertices.push_back({v.x, v.y, v.z});
     m.faces = std::move(mesh.faces);
+    if (smooth_option(f)) m.normals = smooth_vertex_normals(m.vertices, m.faces);
     return m;
+}
+
+MeshDesc mesh_of(TessellatedMesh&& t) {
+    MeshDesc m;
+    m.vertices = std::move(t.vertices);
+    m.faces = std::move(t.faces);
+    m.normals = std::move(t.normals);
+    return m;
+}
+
+// {"type": "height_field", "image": FILE | "heights": [[row], ...], "smooth": bool,
+//  "water_level": h}: the unit-box height field of tessellate.hpp. Image row 0 is the top of the
+// picture and lies at z = 1 (POV-Ray: the picture's lower left corner at the origin); inline
+// rows run from z = 0 upward.
+inline constexpr int kMaxHeightFieldSide = 2048;
+Shape parse_height_field(const Fields& f) {
+    const Walker& w = f.walker();
+    const auto image = f.find("image");
+    const auto rows = f.find("heights");
+    if (image && rows) w.fail(*rows, "give either \"image\" or \"heights\", not both");
+    if (!image && !rows) w.fail(f.node(), "a height_field needs \"image\" (a file) or \"heights\" (rows of numbers)");
+    std::vector<double> heights;
+    int width = 0, depth = 0;
+    if (image) {
+        const std::string name = w.string(*image);
+        if (name.empty()) w.fail(*image, "the image file name is empty");
+        std::filesystem::path path(name);
+        if (path.is_relative()) path = std::filesystem::path(w.source_name()).parent_path() / path;
+        HeightImage img;
+        try {
+            img = read_height_image(path.string(), kMaxHeightFieldSide);
+        } catch (const ImageInputError& e) {
+            w.fail(*image, "cannot load height map '" + name + "': " + e.what());
+        }
+        width = img.width, depth = img.height;
+        if (width < 2 || depth < 2)
+            w.fail(*image, "a height map needs at least 2 x 2 pixels, got " + std::to_string(width) + " x " + std::to_string(depth));
+        heights.resize(img.values.size());
+        for (int j = 0; j < depth; ++j)  // bottom picture row first: z grows up the picture
+            for (int i = 0; i < width; ++i)
+                heights[static_cast<std::size_t>(j) * width + i] = img.values[static_cast<std::size_t>(depth - 1 - j) * width + i];
+        for (std::size_t k = 0; k < heights.size(); ++k)
+            if (!std::isfinite(heights[k]))
+                w.fail(*image, "height map '" + name + "' has a pixel that is not finite (NaN or Inf)");
+    } else {
+        const std::vector<Node> r = w.array(*rows);
+        if (r.size() < 2) w.fail(*rows, "\"heights\" needs at least 2 rows, got " + std::to_string(r.size()));
+        if (r.size() > std::size_t{kMaxHeightFieldSide})
+            w.fail(*rows, "\"heights\" may have at most " + std::to_string(kMaxHeightFieldSide) + " rows");
+        depth = static_cast<int>(r.size());
+        for (const Node& row : r) {
+            const std::vector<Node> e = w.array(row);
+            if (width == 0) {
+                if (e.size() < 2) w.fail(row, "a row of \"heights\" needs at least 2 numbers, got " + std::to_string(e.size()));
+                if (e.size() > std::size_t{kMaxHeightFieldSide})
+                    w.fail(row, "a row of \"heights\" may have at most " + std::to_string(kMaxHeightFieldSide) + " numbers");
+                width = static_cast<int>(e.size());
+            } else if (e.size() != static_cast<std::size_t>(width)) {
+                w.fail(row, "every row of \"heights\" needs " + std::to_string(width) + " numbers (as the first), got " +
+                                std::to_string(e.size()));
+            }
+            for (const Node& h : e) heights.push_back(w.number(h));
+        }
+    }
+    double water_level = -std::numeric_limits<double>::infinity();
+    if (auto n = f.find("water_level")) water_level = w.number(*n);
+    TessellatedMesh t = height_field_mesh(heights, width, depth, water_level, smooth_option(f));
+    if (t.faces.empty()) w.fail(f.find("water_level").value_or(f.node()), "the whole height field lies below water_level");
+    return mesh_of(std::move(t));
+}
+
+// {"type": "bicubic_patch", "points": [16 x [x, y, z]], "subdivisions": [nu, nv] | "tolerance": e,
+//  "smooth": bool (default true)}: a Bezier patch tessellated as tessellate.hpp describes; without
+// either option the tolerance is 1e-3 of the control points' bounding-box diagonal.
+inline constexpr int kMaxPatchCells = 1024;
+Shape parse_bicubic_patch(const Fields& f) {
+    const Walker& w = f.walker();
+    const Node list = f.get("points");
+    const std::vector<Node> pts = w.array(list);
+    if (pts.size() != 16)
+        w.fail(list, "a bicubic patch needs 16 control points (4 rows of 4), got " + std::to_string(pts.size()));
+    PatchPoints p;
+    for (std::size_t k = 0; k < 16; ++k) p[k] = w.vec3(pts[k]);
+    const auto sub = f.find("subdivisions");
+    const auto tol = f.find("tolerance");
+    if (sub && tol) w.fail(*tol, "give either \"subdivisions\" or \"tolerance\", not both");
+    std::array<int, 2> grid{};
+    if (sub) {
+        const std::vector<Node> e = w.array(*sub);
+        if (e.size() != 2) w.fail(*sub, "\"subdivisions\" needs [nu, nv], got " + std::to_string(e.size()) + " numbers");
+        for (int k = 0; k < 2; ++k) grid[k] = static_cast<int>(w.integer(e[k], 1, kMaxPatchCells, "a subdivision count"));
+    } else {
+        double tolerance;
+        if (tol) {
+            tolerance = w.at_least(*tol, 0.0, false, "tolerance");
+        } else {
+            Vec3d lo = p[0], hi = p[0];
+            for (const Vec3d& q : p) {
+                lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+                hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+            }
+            const Vec3d d = hi - lo;
+            tolerance = 1e-3 * std::sqrt(dot(d, d));
+            if (!(tolerance > 0)) w.fail(list, "the 16 control points are all the same point");
+        }
+        try {
+            grid = bezier_patch_grid(p, tolerance, kMaxPatchCells);
+        } catch (const std::invalid_argument& e) {
+            w.fail(tol ? *tol : list, e.what());
+        }
+    }
+    bool smooth = true;
+    if (auto n = f.find("smooth")) smooth = w.boolean(*n);
+    TessellatedMesh t = bezier_patch_mesh(p, grid[0], grid[1], smooth);
+    if (t.faces.empty()) w.fail(list, "the patch has no area (its control points are collinear or coincide)");
+    return mesh_of(std::move(t));
 }
 
 // {"type": "quadric", "shape": NAME, "radii": [a, b, c] | r, "clip": {"min": [..], "max": [..]}}
@@ -621,8 +756,10 @@ const ObjectParser kObjectTypes[] = {
     {"sphere", {"type", "material", "center", "radius", "transform"}, parse_sphere},
     {"plane", {"type", "material", "point", "normal", "transform"}, parse_plane},
     {"triangle", {"type", "material", "vertices", "transform"}, parse_triangle},
-    {"triangles", {"type", "material", "vertices", "faces", "transform"}, parse_triangles},
-    {"mesh", {"type", "material", "file", "transform"}, parse_mesh},
+    {"triangles", {"type", "material", "vertices", "faces", "normals", "smooth", "transform"}, parse_triangles},
+    {"mesh", {"type", "material", "file", "smooth", "transform"}, parse_mesh},
+    {"height_field", {"type", "material", "image", "heights", "smooth", "water_level", "transform"}, parse_height_field},
+    {"bicubic_patch", {"type", "material", "points", "subdivisions", "tolerance", "smooth", "transform"}, parse_bicubic_patch},
     {"quadric", {"type", "material", "shape", "radii", "coefficients", "clip", "transform"}, parse_quadric},
     {"torus", {"type", "material", "major", "minor", "transform"}, parse_torus},
     {"polygon", {"type", "material", "vertices", "loops", "transform"}, parse_polygon},

@@ -1,0 +1,37 @@
+// src/io/image_input.cpp — height maps read with OpenImageIO (see image_input.hpp).
+#include "src/io/image_input.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace lanecast {
+
+HeightImage read_height_image(const std::string& path, int max_side) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw ImageInputError(OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width > max_side || spec.height > max_side)
+        throw ImageInputError("the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                              " pixels; a height map may have at most " + std::to_string(max_side) + " per side");
+    const int channels = spec.nchannels;
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * channels);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
+        const std::string why = in->geterror();
+        throw ImageInputError(why.empty() ? std::string("cannot read the pixels") : why);
+    }
+    HeightImage out;
+    out.width = spec.width;
+    out.height = spec.height;
+    out.values.resize(static_cast<std::size_t>(spec.width) * spec.height);
+    for (std::size_t p = 0; p < out.values.size(); ++p) {
+        const float* px = &pixels[p * channels];
+        out.values[p] = channels >= 3 ? 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2] : double(px[0]);
+    }
+    return out;
+}
+
+}  // namespace lanecast
