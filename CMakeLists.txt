@@ -85,6 +85,10 @@ if(LANECAST_EFFECTS STREQUAL "local")
 endif()
 target_link_libraries(lanecast PRIVATE assimp::assimp)
 
+# ---- the height map of scenes/heightfield.json: `build/make_terrain scenes/terrain.pgm` rewrites it ----
+add_executable(make_terrain scenes/generators/make_terrain.cpp scenes/generators/terrain.cpp)
+target_link_libraries(make_terrain PRIVATE lanecast::soa)
+
 # ---- generated benchmark scenes (WORKLOADS.md W2, W3) into the build tree: scenes/bench/ ----
 add_executable(make_workloads scenes/generators/make_workloads.cpp scenes/generators/workload_geometry.cpp)
 target_link_libraries(make_workloads PRIVATE lanecast::soa)
@@ -128,6 +132,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
     scenes/generators/workload_geometry.cpp
+    scenes/generators/terrain.cpp
     tests/test_scene.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp

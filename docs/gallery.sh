@@ -13,6 +13,11 @@ scenes=(
   scenes/showcase.json
   scenes/quadrics.json
   scenes/tori.json
+  scenes/polygons.json
+  scenes/prisms.json
+  scenes/lathes.json
+  scenes/heightfield.json
+  scenes/patches.json
   scenes/effects/lamp.json
   scenes/effects/area-light.json
   scenes/effects/area-light-center.json

@@ -3,6 +3,7 @@
 // patches, POV-Ray's image orientation, the Filip et al. error bound checked against the true
 // patch (and a too-coarse grid shown to break it), interpolated normals closer to the true
 // surface than flat ones, the (T^-1)^T rule for shading normals, and SIMD == scalar shading.
+#include "scenes/generators/terrain.hpp"
 #include "src/accel/brute_force.hpp"
 #include "src/geometry/tessellate.hpp"
 #include "src/render/surface.hpp"
@@ -16,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -290,4 +292,11 @@ TEST_CASE("smooth shading normals: the SIMD surface pass equals the scalar one b
     }
     CHECK(hits > 2000);
     CHECK(mismatches == 0);
+}
+
+TEST_CASE("scenes/terrain.pgm is the map make_terrain writes") {
+    std::ifstream in(std::string(LANECAST_SOURCE_DIR) + "/scenes/terrain.pgm", std::ios::binary);
+    REQUIRE(in);
+    const std::string committed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(committed == generators::terrain_pgm(generators::kTerrainSide));
 }
