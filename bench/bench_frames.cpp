@@ -1,4 +1,6 @@
-// bench/bench_frames.cpp — whole-frame throughput: W1's primary rays and the showcase render.
+// bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
+// the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
+// map; scenes/patches.json: 10 bicubic patches).
 //
 // Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
@@ -40,11 +42,9 @@ void BM_TraceW1Primary(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<std::int64_t>(rays));
 }
 
-template <Backend B>
-void BM_RenderShowcase(benchmark::State& state) {
-    static const CompiledScene scene = load("scenes/showcase.json");
+void render_rays(benchmark::State& state, const CompiledScene& scene, Backend backend) {
     RenderOptions o;
-    o.backend = B;
+    o.backend = backend;
     o.threads = 1;
     Framebuffer fb;
     std::uint64_t rays = 0;
@@ -55,6 +55,24 @@ void BM_RenderShowcase(benchmark::State& state) {
     state.SetItemsProcessed(static_cast<std::int64_t>(rays));
 }
 
+template <Backend B>
+void BM_RenderShowcase(benchmark::State& state) {
+    static const CompiledScene scene = load("scenes/showcase.json");
+    render_rays(state, scene, B);
+}
+
+template <Backend B>
+void BM_RenderHeightField(benchmark::State& state) {
+    static const CompiledScene scene = load("scenes/heightfield.json");
+    render_rays(state, scene, B);
+}
+
+template <Backend B>
+void BM_RenderPatches(benchmark::State& state) {
+    static const CompiledScene scene = load("scenes/patches.json");
+    render_rays(state, scene, B);
+}
+
 }  // namespace
 
 // W1: the timed region is the tracing itself (the rays' set-up is outside, as for Embree).
@@ -62,5 +80,9 @@ BENCHMARK_TEMPLATE(BM_TraceW1Primary, Backend::scalar)->UseManualTime()->Unit(be
 BENCHMARK_TEMPLATE(BM_TraceW1Primary, Backend::simd)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderShowcase, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderShowcase, Backend::simd)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
