@@ -1,6 +1,6 @@
 // bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
-// map; scenes/patches.json: 10 bicubic patches).
+// map; scenes/patches.json: 11 bicubic patches).
 //
 // Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
