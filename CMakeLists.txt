@@ -128,6 +128,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_lathe.cpp
     tests/test_transform.cpp
     tests/test_tessellate.cpp
+    tests/test_csg.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp

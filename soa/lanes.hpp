@@ -388,6 +388,16 @@ template <class V>
 inline index_t<V> index_of(std::int32_t i) noexcept {
     return index_t<V>(i);
 }
+// Integral float lanes (exact in float: |x| < 2^24) as index lanes (a CSG hit's leaf number).
+template <class V>
+inline index_t<V> index_from_float(const V& x) noexcept {
+    if constexpr (std::is_same_v<V, floatv>) {
+        return xsimd::to_int(x);
+    } else {
+        static_assert(!is_simd_v<V>, "index lanes are converted for float and floatv lanes");
+        return static_cast<std::int32_t>(x);
+    }
+}
 template <class V>
 inline index_t<V> load_index(const std::int32_t* p) noexcept {
     if constexpr (std::is_same_v<V, floatv>) {

@@ -12,6 +12,7 @@
 #include "soa/vec3.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace lanecast {
 
@@ -287,6 +288,27 @@ struct LatheSoA {
         segment_total = n;
         resize_columns(n, seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial,
                        seg_flat);
+    }
+};
+
+// CSG solids (src/geometry/csg.hpp): each object is a Boolean expression over leaf solids
+// {Q <= 0}, every leaf a general quadric (spheres, the named quadrics, half-spaces and box faces
+// all are; the coefficient layout of QuadricSoA, relative to the leaf's centre). Leaves of object
+// i are leaves[leaf_begin[i] .. + leaf_count[i]); its expression is program[program_begin[i] ..
+// + program_count[i]) in postfix: a value k >= 0 pushes "inside leaf k" (k local to the object),
+// kCsgUnion / kCsgIntersection / kCsgDifference pop two and push the result.
+inline constexpr std::int32_t kCsgUnion = -1, kCsgIntersection = -2, kCsgDifference = -3;
+struct CsgSoA {
+    AlignedVector<std::int32_t> leaf_begin, leaf_count, program_begin, program_count, material;
+    AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
+    QuadricSoA leaves;                  // material unused
+    std::vector<std::int32_t> program;  // read as one uniform sequence per object, never per lane
+    std::size_t count = 0;
+
+    void resize(std::size_t n) {
+        count = n;
+        resize_columns(n, leaf_begin, leaf_count, program_begin, program_count, material, bound_lo_x, bound_lo_y,
+                       bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z);
     }
 };
 

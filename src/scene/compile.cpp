@@ -196,7 +196,8 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                 } else {
                     static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
                                       std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc> ||
-                                      std::is_same_v<T, LatheDesc>,
+                                      std::is_same_v<T, LatheDesc> || std::is_same_v<T, BoxDesc> ||
+                                      std::is_same_v<T, CsgDesc>,
                                   "every Shape alternative needs a compile step");
                 }
             },
@@ -204,6 +205,7 @@ void fill_primitives(const Description& d, CompiledScene& s) {
     }
     fill_quadrics_and_tori(d, s);
     fill_polygons_prisms_lathes(d, s);
+    fill_csg(d, s);
 }
 
 void fill_bounds(CompiledScene& s) {

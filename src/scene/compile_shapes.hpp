@@ -114,4 +114,44 @@ inline void fill_polygons_prisms_lathes(const Description& d, CompiledScene& s) 
         d, s, [](const LatheDesc& l, const Affine3& m) { return make_lathe(l.profile, m); }, lathe_table);
 }
 
+// The CSG expression of a CSG child or object placed by `parent` (object to world); a child's
+// own transform applies first. Errors in a child (a singular transform, bad radii) are reported
+// at that child.
+inline CsgNode csg_node(const Description& d, const ObjectDesc& o, const Affine3& parent) {
+    const Affine3 m = then(o.transform, parent);
+    try {
+        if (const auto* sp = std::get_if<SphereDesc>(&o.shape))
+            return csg_quadric(QuadricShape::ellipsoid, {sp->radius, sp->radius, sp->radius}, {},
+                               then(Affine3::translate(sp->center), m));
+        if (const auto* q = std::get_if<QuadricDesc>(&o.shape)) return csg_quadric(q->shape, q->radii, q->coefficients, m);
+        if (const auto* pl = std::get_if<PlaneDesc>(&o.shape)) return csg_half_space(pl->point, pl->normal, m);
+        if (const auto* b = std::get_if<BoxDesc>(&o.shape)) return csg_box(b->min, b->max, m);
+    } catch (const std::invalid_argument& e) {
+        throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+    }
+    const CsgDesc& c = std::get<CsgDesc>(o.shape);  // load_scene admits no other child type
+    CsgNode n;
+    n.op = c.op == CsgOp::union_ ? CsgNode::Op::union_
+           : c.op == CsgOp::intersection ? CsgNode::Op::intersection : CsgNode::Op::difference;
+    for (const ObjectDesc& child : c.children) n.children.push_back(csg_node(d, child, m));
+    return n;
+}
+
+// CSG objects and boxes (a box is a CSG solid of its six half-spaces).
+inline void fill_csg(const Description& d, CompiledScene& s) {
+    std::vector<CsgPrimitive> built;
+    std::vector<std::int32_t> materials;
+    for (const ObjectDesc& o : d.objects) {
+        if (!std::holds_alternative<CsgDesc>(o.shape) && !std::holds_alternative<BoxDesc>(o.shape)) continue;
+        const CsgNode root = csg_node(d, o, Affine3::identity());
+        try {
+            built.push_back(make_csg(root));
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+        materials.push_back(o.material);
+    }
+    table_of<CsgKind>(s.tables) = csg_table(built, materials);
+}
+
 }  // namespace lanecast::scene

@@ -142,8 +142,25 @@ struct LatheDesc {
     std::vector<std::pair<double, double>> profile;
 };
 
+// An axis-aligned box min < max (object space); compiled as a CSG solid (src/geometry/csg.hpp).
+struct BoxDesc {
+    Vec3d min{-1, -1, -1}, max{1, 1, 1};
+};
+
+// A CSG solid (src/geometry/csg.hpp): the operation over its children, which are spheres,
+// quadrics without a clip box, planes (the half-space behind them), boxes or CSG solids, each with
+// its own transform (applied before the parent's) and the parent's material. union: >= 1 child
+// (POV-Ray's merge is the same here); intersection: >= 1; difference: >= 2 (the first minus all
+// the others).
+struct ObjectDesc;
+enum class CsgOp { union_, intersection, difference };
+struct CsgDesc {
+    CsgOp op = CsgOp::union_;
+    std::vector<ObjectDesc> children;
+};
+
 using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc, PrismDesc,
-                           LatheDesc>;
+                           LatheDesc, BoxDesc, CsgDesc>;
 
 struct ObjectDesc {
     Shape shape;

@@ -746,11 +746,101 @@ Affine3 parse_transform(const Walker& w, const Node& list) {
     return m;
 }
 
+// The "type" member of an object or light, matched against a table of type names.
+template <class Table>
+const auto& lookup_type(const Walker& w, const Node& node, const Table& table, const char* what) {
+    if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
+    const Json::Value* t = node->find("type", "type" + 4);
+    if (t == nullptr) {
+        // A misspelt "type" is reported as such, not as a missing key.
+        for (const auto& [key, member] : members_in_file_order(node))
+            if (!suggestion(key, std::vector<std::string_view>{"type"}).empty())
+                w.fail_at(w.key_offset(*member), member.path, "unknown key '" + key + "', did you mean 'type'?");
+        w.fail(node, std::string("missing required key 'type' of the ") + what);
+    }
+    const Node type_node{t, member_path(node.path, "type")};
+    const std::string name = w.string(type_node);
+    std::vector<std::string_view> names;
+    for (const auto& row : table) {
+        if (row.name == name) return row;
+        names.push_back(row.name);
+    }
+    std::string known;
+    for (std::string_view n : names) known += (known.empty() ? "'" : ", '") + std::string(n) + "'";
+    w.fail(type_node, "unknown " + std::string(what) + " type '" + name + "'" + suggestion(name, names) +
+                          " (known: " + known + ")");
+}
+
 struct ObjectParser {
     std::string_view name;                // the "type" value
     std::vector<std::string_view> keys;   // every key the object accepts
     Shape (*parse)(const Fields&);
 };
+
+// {"type": "box", "min": [x, y, z], "max": [x, y, z]}: min < max on every axis.
+Shape parse_box(const Fields& f) {
+    const Walker& w = f.walker();
+    BoxDesc b;
+    b.min = w.vec3(f.get("min"));
+    const Node hi = f.get("max");
+    b.max = w.vec3(hi);
+    if (!(b.min.x < b.max.x && b.min.y < b.max.y && b.min.z < b.max.z))
+        w.fail(hi, "a box needs min < max on every axis");
+    return b;
+}
+
+Shape parse_csg(const Fields& f);
+
+// The types a CSG solid is made of; they take no material (the CSG object's is used).
+const ObjectParser kCsgChildTypes[] = {
+    {"sphere", {"type", "center", "radius", "transform"}, parse_sphere},
+    {"quadric", {"type", "shape", "radii", "coefficients", "transform"}, parse_quadric},
+    {"plane", {"type", "point", "normal", "transform"}, parse_plane},
+    {"box", {"type", "min", "max", "transform"}, parse_box},
+    {"csg", {"type", "operation", "children", "transform"}, parse_csg},
+};
+
+// {"type": "csg", "operation": "union" | "merge" | "intersection" | "difference", "children": [...]}
+Shape parse_csg(const Fields& f) {
+    const Walker& w = f.walker();
+    const Node opn = f.get("operation");
+    const std::string op = w.string(opn);
+    static const std::pair<std::string_view, CsgOp> kOps[] = {{"union", CsgOp::union_},
+                                                              {"merge", CsgOp::union_},
+                                                              {"intersection", CsgOp::intersection},
+                                                              {"difference", CsgOp::difference}};
+    const auto it = std::find_if(std::begin(kOps), std::end(kOps), [&](const auto& e) { return e.first == op; });
+    if (it == std::end(kOps)) {
+        std::vector<std::string_view> names;
+        for (const auto& e : kOps) names.push_back(e.first);
+        w.fail(opn, "unknown csg operation '" + op + "'" + suggestion(op, names) +
+                        " (known: 'union', 'merge', 'intersection', 'difference')");
+    }
+    CsgDesc c;
+    c.op = it->second;
+    const Node list = f.get("children");
+    const std::vector<Node> children = w.array(list);
+    const std::size_t least = c.op == CsgOp::difference ? 2 : 1;
+    if (children.size() < least)
+        w.fail(list, "a csg " + op + " needs at least " + std::to_string(least) + " children, got " +
+                         std::to_string(children.size()));
+    for (const Node& child : children) {
+        if (child->isObject() && child->isMember("material"))
+            w.fail(Node{&(*child)["material"], member_path(child.path, "material")},
+                   "csg children take the csg object's material; give \"material\" on the csg object only");
+        const ObjectParser& type = lookup_type(w, child, kCsgChildTypes, "csg child");
+        const Fields cf(w, child, type.keys, "a csg child");
+        ObjectDesc o;
+        o.where = w.source().at(static_cast<std::size_t>(child->getOffsetStart()), child.path);
+        o.shape = type.parse(cf);
+        if (auto t = cf.find("transform")) {
+            o.transform = parse_transform(w, *t);
+            o.transformed = true;
+        }
+        c.children.push_back(std::move(o));
+    }
+    return c;
+}
 
 const ObjectParser kObjectTypes[] = {
     {"sphere", {"type", "material", "center", "radius", "transform"}, parse_sphere},
@@ -765,6 +855,8 @@ const ObjectParser kObjectTypes[] = {
     {"polygon", {"type", "material", "vertices", "loops", "transform"}, parse_polygon},
     {"prism", {"type", "material", "profile", "loops", "height", "transform"}, parse_prism},
     {"lathe", {"type", "material", "profile", "transform"}, parse_lathe},
+    {"box", {"type", "material", "min", "max", "transform"}, parse_box},
+    {"csg", {"type", "material", "operation", "children", "transform"}, parse_csg},
 };
 
 // ---- lights ---------------------------------------------------------------------------------
@@ -889,30 +981,6 @@ const LightParser kLightTypes[] = {
      parse_disc},
 };
 
-// The "type" member of an object or light, matched against a table of type names.
-template <class Table>
-const auto& lookup_type(const Walker& w, const Node& node, const Table& table, const char* what) {
-    if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
-    const Json::Value* t = node->find("type", "type" + 4);
-    if (t == nullptr) {
-        // A misspelt "type" is reported as such, not as a missing key.
-        for (const auto& [key, member] : members_in_file_order(node))
-            if (!suggestion(key, std::vector<std::string_view>{"type"}).empty())
-                w.fail_at(w.key_offset(*member), member.path, "unknown key '" + key + "', did you mean 'type'?");
-        w.fail(node, std::string("missing required key 'type' of the ") + what);
-    }
-    const Node type_node{t, member_path(node.path, "type")};
-    const std::string name = w.string(type_node);
-    std::vector<std::string_view> names;
-    for (const auto& row : table) {
-        if (row.name == name) return row;
-        names.push_back(row.name);
-    }
-    std::string known;
-    for (std::string_view n : names) known += (known.empty() ? "'" : ", '") + std::string(n) + "'";
-    w.fail(type_node, "unknown " + std::string(what) + " type '" + name + "'" + suggestion(name, names) +
-                          " (known: " + known + ")");
-}
 
 // ---- top level ------------------------------------------------------------------------------
 

@@ -1,0 +1,326 @@
+// src/geometry/csg.hpp — constructive solid geometry: union, intersection and difference of
+// quadric solids, as one kernel over the lane type V, and the compile-time construction.
+//
+// A CSG object is a Boolean expression over leaf solids {Q <= 0}, every leaf a general quadric
+// (a sphere or any named quadric, a half-space, or one face of a box; CsgSoA). The kernel is the
+// classic ray-classification method (S. D. Roth, "Ray casting for modeling solids", CGIP 18,
+// 1982) in its event form, written for packets: along the ray every leaf contributes at most two
+// boundary crossings (the roots of its quadratic a t^2 + 2 b t + c, quadric.hpp's stable
+// citardauq form, the linear root where a == 0); the kernel knows each leaf's inside state just
+// after t_min, steps through the crossings in increasing t (the smallest remaining crossing over
+// all leaves, every leaf crossing at exactly that t flipped together), and evaluates the
+// expression (a postfix program over per-leaf inside masks) after each step. The first step at
+// which the expression's value changes is the hit: the surface of the composite, entered or left
+// (a ray starting inside, such as a refraction ray, finds the exit). Internal boundaries — one
+// operand's surface inside another of a union, a subtracted solid's surface outside the first
+// operand — never change the value and are never hits, so a union is also POV-Ray's "merge".
+// Lane invariants: every lane runs the same number of steps (2 per leaf, or fewer when no lane
+// has a crossing left before t_max); a lane stops changing once it has its hit or no crossing is
+// left; NaN or Inf in the ray gives no crossing and no hit.
+// Tangent rays: a double root (t0 == t1) touches the solid at one point; it is no crossing.
+//
+// The hit records the global leaf index (exact as a float) in u and the normal's sign in v: the
+// composite's outward normal is the leaf's gradient where the leaf changed the same way as the
+// composite (both entered or both left), and its negation where they changed oppositely (leaving a
+// subtracted solid enters the difference). Cost: O(leaves^2) per ray (2 steps per leaf, each
+// visiting every leaf and the program); objects are limited to kMaxCsgLeaves leaves.
+#pragma once
+
+#include "soa/bounds.hpp"
+#include "soa/primitives.hpp"
+#include "soa/rays.hpp"
+#include "src/geometry/quadric.hpp"
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lanecast {
+
+inline constexpr int kMaxCsgLeaves = 32;
+
+// The value of object `prog` (postfix, see CsgSoA) for per-leaf inside masks.
+template <class V>
+inline simd::mask_t<V> csg_evaluate(const std::int32_t* prog, std::int32_t n, const simd::mask_t<V>* inside) noexcept {
+    simd::mask_t<V> stack[kMaxCsgLeaves];
+    int top = 0;
+    for (std::int32_t k = 0; k < n; ++k) {
+        const std::int32_t op = prog[k];
+        if (op >= 0) {
+            stack[top++] = inside[op];
+            continue;
+        }
+        const simd::mask_t<V> b = stack[--top];
+        const simd::mask_t<V> a = stack[top - 1];
+        stack[top - 1] = op == kCsgUnion ? (a || b) : op == kCsgIntersection ? (a && b) : (a && !b);
+    }
+    return stack[0];
+}
+
+template <class V>
+struct CsgHit {
+    simd::mask_t<V> found;
+    V t, leaf, sign;  // leaf: global leaf index (a float); sign: +1 or -1 on the leaf's gradient
+};
+
+template <class V>
+inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
+    using M = simd::mask_t<V>;
+    const V inf = V(std::numeric_limits<float>::infinity());
+    const std::int32_t base = s.leaf_begin[i], n = s.leaf_count[i];
+    const std::int32_t* prog = s.program.data() + s.program_begin[i];
+    const std::int32_t prog_n = s.program_count[i];
+    V c0[kMaxCsgLeaves], c1[kMaxCsgLeaves];  // each leaf's crossings after t_min, c0 < c1 (inf: none)
+    M inside[kMaxCsgLeaves];                 // each leaf's state just after the current t
+    for (std::int32_t k = 0; k < n; ++k) {
+        const std::size_t leaf = static_cast<std::size_t>(base + k);
+        const RayQuadratic<V> e = quadric_ray_quadratic(quadric_coeffs_at<V>(s.leaves, leaf),
+                                                        ray.org - QuadricKind::center<V>(s.leaves, leaf), ray.dir);
+        const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
+        const M real = disc >= V(0.0f);  // NaN: false
+        const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+        const V q = -(e.b + simd::copysign(root, e.b));
+        const V tc = e.c / q, tq = q / e.a;  // tq is +-Inf or NaN where a == 0 (the linear case)
+        const M quadratic = real && simd::is_finite(tc) && simd::is_finite(tq) && (tc != tq) && (e.a != V(0.0f));
+        const M linear = (e.a == V(0.0f)) && (e.b != V(0.0f)) && simd::is_finite(tc);
+        const V lo = simd::min(tc, tq), hi = simd::max(tc, tq);
+        const V tl = ray.t_min;
+        // Inside just after t_min: between the roots (a > 0) or outside them (a < 0); on the
+        // negative side of the linear root; Q's constant sign without a crossing.
+        const M a_pos = e.a > V(0.0f), b_pos = e.b > V(0.0f), a_zero = e.a == V(0.0f);
+        const M in_quadratic = (a_pos && (lo <= tl) && (tl < hi)) || (!a_pos && ((tl < lo) || (tl >= hi)));
+        const M in_linear = (b_pos && (tl < tc)) || (!b_pos && (tl >= tc));
+        const M no_crossing_inside = (a_zero && (e.b == V(0.0f)) && (e.c <= V(0.0f))) || (e.a < V(0.0f));
+        inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (!quadratic && !linear && no_crossing_inside);
+        const V first = simd::select(quadratic, lo, simd::select(linear, tc, inf));
+        const V second = simd::select(quadratic, hi, inf);
+        c0[k] = simd::select(first > tl, first, inf);
+        c1[k] = simd::select(second > tl, second, inf);
+    }
+    M state = csg_evaluate<V>(prog, prog_n, inside);
+    M active = ray.t_min <= t_max;  // NaN: false
+    CsgHit<V> h{simd::mask_of<V>(false), inf, V(0.0f), V(1.0f)};
+    V t_cur = ray.t_min;
+    for (std::int32_t step = 0; step < 2 * n; ++step) {
+        V t_next = inf;
+        for (std::int32_t k = 0; k < n; ++k)
+            t_next = simd::min(t_next, simd::min(simd::select(c0[k] > t_cur, c0[k], inf), simd::select(c1[k] > t_cur, c1[k], inf)));
+        const M live = active && (t_next <= t_max);  // inf > t_max unless t_max is inf: then is_finite
+        const M go = live && simd::is_finite(t_next);
+        if (simd::none(go)) break;
+        V leaf = V(0.0f);
+        M leaf_in = simd::mask_of<V>(false);
+        for (std::int32_t k = n - 1; k >= 0; --k) {
+            const M flip = go && ((c0[k] == t_next) || (c1[k] == t_next));
+            inside[k] = (inside[k] && !flip) || (!inside[k] && flip);
+            leaf = simd::select(flip, V(static_cast<float>(base + k)), leaf);  // the lowest flipped leaf
+            leaf_in = (flip && inside[k]) || (!flip && leaf_in);
+        }
+        const M value = csg_evaluate<V>(prog, prog_n, inside);
+        const M changed = go && ((value && !state) || (!value && state));
+        h.found = h.found || changed;
+        h.t = simd::select(changed, t_next, h.t);
+        h.leaf = simd::select(changed, leaf, h.leaf);
+        // Same direction (both entered or both left): the leaf's outward normal; else its negation.
+        const M same = (leaf_in && value) || (!leaf_in && !value);
+        h.sign = simd::select(changed, simd::select(same, V(1.0f), V(-1.0f)), h.sign);
+        state = value;
+        active = go && !changed;
+        t_cur = simd::select(go, t_next, t_cur);
+    }
+    return h;
+}
+
+template <class V>
+inline void intersect_csg(const CsgSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+    const CsgHit<V> h = csg_first_crossing(s, i, ray, hit.t);
+    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
+    const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
+    record_hit(hit, accept, h.t, h.leaf, h.sign, prim, kind);
+}
+
+struct CsgKind {
+    using Table = CsgSoA;
+    static constexpr const char* name = "csg";
+    static constexpr bool bounded = true;
+    static constexpr unsigned accuracy_knobs = 0;  // the stable quadric roots only
+
+    template <class V, class P = DefaultAccuracy>
+    static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
+                          HitPacket<V>& hit) noexcept {
+        intersect_csg(s, i, kind, ray, hit);
+    }
+    template <class V, class P = DefaultAccuracy>
+    static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
+        return csg_first_crossing(s, i, ray, ray.t_max).found;
+    }
+    // u: the global leaf index; v: the sign on its gradient (csg_first_crossing).
+    template <class V>
+    static Vec3<V> normal(const Table& s, const simd::index_t<V>&, const Vec3<V>& p, const V& u, const V& v) noexcept {
+        const simd::index_t<V> leaf = simd::index_from_float(u);
+        const Vec3<V> c{simd::gather<V>(s.leaves.center_x.data(), leaf), simd::gather<V>(s.leaves.center_y.data(), leaf),
+                        simd::gather<V>(s.leaves.center_z.data(), leaf)};
+        return quadric_normal(quadric_coeffs_gather<V>(s.leaves, leaf), p - c) * v;
+    }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
+};
+
+// ---- construction (double, scene compile time) -------------------------------------------------
+
+// World-space axis-aligned bounds in double; nullopt: unbounded.
+using CsgBounds = std::optional<std::pair<Vec3<double>, Vec3<double>>>;
+
+// A node of the expression: a leaf (one quadric solid) or an operation over children (n-ary:
+// union and intersection of all, difference = the first minus all the others). A node may carry
+// known bounds tighter than the rule would give (a box: six half-spaces, bounded together).
+struct CsgNode {
+    enum class Op { leaf, union_, intersection, difference };
+    Op op = Op::leaf;
+    QuadricPrimitive leaf;  // Op::leaf
+    CsgBounds leaf_bounds;  // Op::leaf: the solid's bounds (ellipsoids), nullopt if unbounded
+    std::vector<CsgNode> children;
+    CsgBounds known_bounds;  // overrides the rule when set
+};
+
+struct CsgPrimitive {
+    std::vector<QuadricPrimitive> leaves;
+    std::vector<std::int32_t> program;
+    Bounds3f bounds;
+};
+
+// Leaf builders. A solid quadric {Q <= 0}: one of the named shapes (radii) or the raw form, placed
+// by object_to_world. Throws std::invalid_argument on bad radii or a singular transform.
+inline CsgNode csg_quadric(QuadricShape shape, const Vec3<double>& radii, const QuadricForm& raw,
+                           const Affine3& object_to_world) {
+    CsgNode n;
+    n.leaf = make_quadric(shape, radii, raw, object_to_world);
+    if (n.leaf.closed) {
+        const Bounds3f& b = n.leaf.bounds;
+        n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
+    }
+    return n;
+}
+// The half-space behind a plane {p : normal . (p - point) <= 0} (normal != 0).
+inline CsgNode csg_half_space(const Vec3<double>& point, const Vec3<double>& normal, const Affine3& object_to_world) {
+    const QuadricForm f{0, 0, 0, 0, 0, 0, normal.x, normal.y, normal.z, -dot(normal, point)};
+    return csg_quadric(QuadricShape::raw, {1, 1, 1}, f, object_to_world);
+}
+// The box lo <= p <= hi (lo < hi) as the intersection of its six half-spaces, bounded by its
+// transformed corners.
+inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Affine3& object_to_world) {
+    if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) throw std::invalid_argument("a box needs min < max on every axis");
+    CsgNode n;
+    n.op = CsgNode::Op::intersection;
+    const Vec3<double> axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (const Vec3<double>& a : axes) {
+        n.children.push_back(csg_half_space(hi, a, object_to_world));
+        n.children.push_back(csg_half_space(lo, a * -1.0, object_to_world));
+    }
+    Vec3<double> blo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
+    Vec3<double> bhi = blo * -1.0;
+    for (int c = 0; c < 8; ++c) {
+        const Vec3<double> w = object_to_world.point({(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z});
+        blo = {std::min(blo.x, w.x), std::min(blo.y, w.y), std::min(blo.z, w.z)};
+        bhi = {std::max(bhi.x, w.x), std::max(bhi.y, w.y), std::max(bhi.z, w.z)};
+    }
+    n.known_bounds = std::make_pair(blo, bhi);
+    return n;
+}
+
+namespace detail {
+inline CsgBounds csg_emit(const CsgNode& node, CsgPrimitive& out) {
+    if (node.op == CsgNode::Op::leaf) {
+        if (out.leaves.size() >= std::size_t{kMaxCsgLeaves})
+            throw std::invalid_argument("a csg object may have at most " + std::to_string(kMaxCsgLeaves) +
+                                        " leaf solids (a box counts 6)");
+        out.program.push_back(static_cast<std::int32_t>(out.leaves.size()));
+        out.leaves.push_back(node.leaf);
+        return node.known_bounds ? node.known_bounds : node.leaf_bounds;
+    }
+    if (node.children.empty()) throw std::invalid_argument("a csg operation needs at least one operand");
+    const std::int32_t op = node.op == CsgNode::Op::union_ ? kCsgUnion
+                            : node.op == CsgNode::Op::intersection ? kCsgIntersection : kCsgDifference;
+    CsgBounds b;
+    bool all_bounded = true, any_bounded = false;
+    for (std::size_t c = 0; c < node.children.size(); ++c) {
+        const CsgBounds cb = csg_emit(node.children[c], out);
+        // Difference: a - b - c = a - (b u c) as a chain of binary differences.
+        if (c > 0) out.program.push_back(op);
+        all_bounded = all_bounded && cb.has_value();
+        if (node.op == CsgNode::Op::union_) {
+            if (cb && (c == 0 || b)) {
+                b = c == 0 ? cb : std::make_pair(Vec3<double>{std::min(b->first.x, cb->first.x), std::min(b->first.y, cb->first.y),
+                                                              std::min(b->first.z, cb->first.z)},
+                                                 Vec3<double>{std::max(b->second.x, cb->second.x), std::max(b->second.y, cb->second.y),
+                                                              std::max(b->second.z, cb->second.z)});
+            } else {
+                b.reset();
+            }
+        } else if (node.op == CsgNode::Op::intersection) {
+            if (cb) {
+                b = !any_bounded ? cb : std::make_pair(Vec3<double>{std::max(b->first.x, cb->first.x), std::max(b->first.y, cb->first.y),
+                                                                    std::max(b->first.z, cb->first.z)},
+                                                       Vec3<double>{std::min(b->second.x, cb->second.x), std::min(b->second.y, cb->second.y),
+                                                                    std::min(b->second.z, cb->second.z)});
+                any_bounded = true;
+            }
+        } else if (c == 0) {
+            b = cb;
+        }
+    }
+    if (node.op == CsgNode::Op::union_ && !all_bounded) b.reset();
+    return node.known_bounds ? node.known_bounds : b;
+}
+}  // namespace detail
+
+// The program and bounds of an expression. Throws std::invalid_argument when the solid is
+// unbounded (a union with an unbounded operand, an intersection of unbounded ones, a difference
+// whose first operand is unbounded), provably empty (an intersection whose operands' bounds are
+// disjoint), or has more than kMaxCsgLeaves leaves.
+inline CsgPrimitive make_csg(const CsgNode& root) {
+    CsgPrimitive out;
+    const CsgBounds b = detail::csg_emit(root, out);
+    if (!b)
+        throw std::invalid_argument(
+            "the csg solid is unbounded: a union needs every operand bounded, an intersection at least one, a "
+            "difference its first (planes, cylinders, cones, paraboloids and hyperboloids are unbounded)");
+    if (!(b->first.x <= b->second.x && b->first.y <= b->second.y && b->first.z <= b->second.z))
+        throw std::invalid_argument("the csg intersection is empty: its operands' bounds do not overlap");
+    const double pad = 1e-6 * std::max({std::abs(b->first.x), std::abs(b->first.y), std::abs(b->first.z),
+                                        std::abs(b->second.x), std::abs(b->second.y), std::abs(b->second.z), 1e-30});
+    const auto down = [](double v) { return std::nextafter(static_cast<float>(v), -std::numeric_limits<float>::infinity()); };
+    const auto up = [](double v) { return std::nextafter(static_cast<float>(v), std::numeric_limits<float>::infinity()); };
+    out.bounds.extend(Vec3<float>{down(b->first.x - pad), down(b->first.y - pad), down(b->first.z - pad)});
+    out.bounds.extend(Vec3<float>{up(b->second.x + pad), up(b->second.y + pad), up(b->second.z + pad)});
+    return out;
+}
+
+// Appends the objects to a CsgSoA laid out by csg_table.
+inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vector<std::int32_t>& materials) {
+    CsgSoA s;
+    s.resize(objects.size());
+    std::size_t leaves = 0;
+    for (const CsgPrimitive& o : objects) leaves += o.leaves.size();
+    s.leaves.resize(leaves);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const CsgPrimitive& o = objects[i];
+        s.leaf_begin[i] = static_cast<std::int32_t>(next);
+        s.leaf_count[i] = static_cast<std::int32_t>(o.leaves.size());
+        s.program_begin[i] = static_cast<std::int32_t>(s.program.size());
+        s.program_count[i] = static_cast<std::int32_t>(o.program.size());
+        s.program.insert(s.program.end(), o.program.begin(), o.program.end());
+        s.material[i] = materials[i];
+        s.bound_lo_x[i] = o.bounds.lo.x, s.bound_lo_y[i] = o.bounds.lo.y, s.bound_lo_z[i] = o.bounds.lo.z;
+        s.bound_hi_x[i] = o.bounds.hi.x, s.bound_hi_y[i] = o.bounds.hi.y, s.bound_hi_z[i] = o.bounds.hi.z;
+        for (const QuadricPrimitive& q : o.leaves) store_quadric(s.leaves, next++, q, 0);
+    }
+    return s;
+}
+
+}  // namespace lanecast

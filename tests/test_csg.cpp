@@ -1,0 +1,281 @@
+// tests/test_csg.cpp — CSG solids (src/geometry/csg.hpp): the event kernel against an
+// independent double-precision oracle (all crossings sorted, the expression tree evaluated
+// recursively from the sign of every leaf's Q at the midpoint of each span), known answers (a
+// bite out of a sphere, a union without internal surfaces, box faces), occlusion agreeing with
+// the closest hit, and SIMD == scalar bit for bit, hits and normals.
+#include "src/geometry/registry.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+using namespace lanecast;
+
+namespace {
+
+const Affine3 kId = Affine3::identity();
+
+CsgNode op(CsgNode::Op o, std::vector<CsgNode> children) {
+    CsgNode n;
+    n.op = o;
+    n.children = std::move(children);
+    return n;
+}
+CsgNode sphere(const Vec3<double>& c, double r) {
+    return csg_quadric(QuadricShape::ellipsoid, {r, r, r}, {}, Affine3::translate(c));
+}
+CsgNode cylinder(double r, const Affine3& m) { return csg_quadric(QuadricShape::cylinder, {r, 1, r}, {}, m); }
+
+// POV-Ray's CSG demo: (box and sphere) minus three axis cylinders.
+CsgNode demo() {
+    using O = CsgNode::Op;
+    return op(O::difference, {op(O::intersection, {csg_box({-1, -1, -1}, {1, 1, 1}, kId), sphere({0, 0, 0}, 1.35)}),
+                              cylinder(0.55, kId), cylinder(0.55, Affine3::rotate({1, 0, 0}, 90)),
+                              cylinder(0.55, Affine3::rotate({0, 0, 1}, 90))});
+}
+// Assorted expressions: a union of overlapping spheres, a bite, a lens of rotated ellipsoids, and
+// a sphere cut by a half-space with a box subtracted.
+std::vector<CsgNode> expressions() {
+    using O = CsgNode::Op;
+    std::vector<CsgNode> out;
+    out.push_back(demo());
+    out.push_back(op(O::union_, {sphere({-0.5, 0, 0}, 1), sphere({0.6, 0.2, 0}, 0.8), sphere({0, 0.9, 0.3}, 0.5)}));
+    out.push_back(op(O::difference, {sphere({0, 0, 0}, 1), sphere({0.9, 0.3, -0.2}, 0.7)}));
+    out.push_back(op(O::intersection,
+                     {csg_quadric(QuadricShape::ellipsoid, {1.4, 0.6, 0.9}, {}, Affine3::rotate({0, 1, 1}, 35)),
+                      csg_quadric(QuadricShape::ellipsoid, {0.7, 1.3, 0.8}, {}, Affine3::translate({0.3, 0, 0}))}));
+    out.push_back(op(O::difference, {op(O::intersection, {sphere({0, 0, 0}, 1.2), csg_half_space({0, 0.3, 0}, {0.2, 1, 0.1}, kId)}),
+                                     csg_box({-0.3, -2, -0.3}, {0.3, 0, 0.3}, Affine3::rotate({0, 1, 0}, 20))}));
+    return out;
+}
+
+// ---- the oracle: double precision, sorting, recursive evaluation --------------------------------
+
+struct LeafD {
+    double c[10];
+    Vec3<double> center;
+};
+// The leaves as stored (float coefficients widened), so oracle and kernel see the same surfaces.
+std::vector<LeafD> stored_leaves(const CsgSoA& s) {
+    std::vector<LeafD> out(s.leaves.count);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const QuadricSoA& q = s.leaves;
+        const float c[10] = {q.c_xx[i], q.c_yy[i], q.c_zz[i], q.c_xy[i], q.c_xz[i], q.c_yz[i], q.c_x[i], q.c_y[i], q.c_z[i], q.c_k[i]};
+        for (int k = 0; k < 10; ++k) out[i].c[k] = c[k];
+        out[i].center = {q.center_x[i], q.center_y[i], q.center_z[i]};
+    }
+    return out;
+}
+double q_value(const LeafD& l, const Vec3<double>& w) {
+    const Vec3<double> p = w - l.center;
+    const double* c = l.c;
+    return c[0] * p.x * p.x + c[1] * p.y * p.y + c[2] * p.z * p.z + c[3] * p.x * p.y + c[4] * p.x * p.z + c[5] * p.y * p.z +
+           c[6] * p.x + c[7] * p.y + c[8] * p.z + c[9];
+}
+// Roots of Q along o + t d (double, textbook with the linear case: the oracle needs no stability
+// beyond double's for these well-scaled scenes).
+void q_roots(const LeafD& l, const Vec3<double>& o, const Vec3<double>& d, std::vector<double>& out) {
+    const double q0 = q_value(l, o), q1 = q_value(l, o + d), qm = q_value(l, o - d);
+    const double a = (q1 + qm) / 2 - q0, b = (q1 - qm) / 2, c = q0;  // Q(t) = a t^2 + b t + c exactly for a quadratic
+    if (std::fabs(a) < 1e-14 * (std::fabs(b) + std::fabs(c))) {
+        if (b != 0) out.push_back(-c / b);
+        return;
+    }
+    const double disc = b * b - 4 * a * c;
+    if (disc <= 0) return;
+    const double r = std::sqrt(disc), qq = -0.5 * (b + std::copysign(r, b));
+    out.push_back(qq / a);
+    out.push_back(c / qq);
+}
+// The tree's value at point w; leaves are numbered in depth-first order (make_csg's order).
+bool inside(const CsgNode& n, const std::vector<LeafD>& leaves, std::size_t& next, const Vec3<double>& w) {
+    if (n.op == CsgNode::Op::leaf) return q_value(leaves[next++], w) <= 0;
+    bool v = false;
+    for (std::size_t c = 0; c < n.children.size(); ++c) {
+        const bool x = inside(n.children[c], leaves, next, w);  // every child consumes its leaves
+        if (c == 0) v = x;
+        else if (n.op == CsgNode::Op::union_) v = v || x;
+        else if (n.op == CsgNode::Op::intersection) v = v && x;
+        else v = v && !x;
+    }
+    return v;
+}
+bool oracle_first(const CsgNode& root, const std::vector<LeafD>& leaves, const Vec3<double>& o, const Vec3<double>& d,
+                  double& t_hit) {
+    std::vector<double> ts;
+    for (const LeafD& l : leaves) q_roots(l, o, d, ts);
+    ts.erase(std::remove_if(ts.begin(), ts.end(), [](double t) { return !(t > 0) || !std::isfinite(t); }), ts.end());
+    std::sort(ts.begin(), ts.end());
+    const auto state = [&](double t) {
+        std::size_t next = 0;
+        return inside(root, leaves, next, o + d * t);
+    };
+    double prev_t = 0;
+    bool prev = state(ts.empty() ? 1.0 : ts.front() / 2);
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+        const double after = k + 1 < ts.size() ? (ts[k] + ts[k + 1]) / 2 : ts[k] + 1;
+        const bool now = state(after);
+        if (now != prev) {
+            t_hit = ts[k];
+            return true;
+        }
+        prev = now, prev_t = ts[k];
+    }
+    (void)prev_t;
+    return false;
+}
+
+CsgSoA table_of_one(const CsgNode& n) { return csg_table({make_csg(n)}, {0}); }
+
+RaySoA random_rays(std::uint32_t seed, std::size_t n) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1, 1);
+    RaySoA r;
+    r.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3<float> o{u(rng) * 5, u(rng) * 5, u(rng) * 5};
+        const Vec3<float> target{u(rng) * 1.3f, u(rng) * 1.3f, u(rng) * 1.3f};
+        r.set(i, o, normalize(target - o), 0.0f, 1e30f);
+    }
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("csg: the event kernel finds the double oracle's first surface crossing") {
+    const std::vector<CsgNode> all = expressions();
+    for (std::size_t e = 0; e < all.size(); ++e) {
+        INFO("expression ", e);
+        const CsgSoA s = table_of_one(all[e]);
+        const std::vector<LeafD> leaves = stored_leaves(s);
+        const RaySoA rays = random_rays(50 + std::uint32_t(e), 20000);
+        int hits = 0, disagree = 0;
+        std::vector<double> errors;
+        for (std::size_t i = 0; i < rays.count; ++i) {
+            const RayPacket<float> ray = load_rays<float>(rays, i);
+            HitPacket<float> h = no_hit(ray);
+            CsgKind::intersect(s, 0, kind_id<CsgKind>, ray, h);
+            double t_ref = 0;
+            const bool ref = oracle_first(all[e], leaves, {ray.org.x, ray.org.y, ray.org.z}, {ray.dir.x, ray.dir.y, ray.dir.z}, t_ref);
+            const bool got = h.kind != kMissKind;
+            if (got != ref) {
+                ++disagree;
+                continue;
+            }
+            if (!got) continue;
+            ++hits;
+            errors.push_back(std::fabs(h.t - t_ref) / t_ref);
+        }
+        std::sort(errors.begin(), errors.end());
+        const double worst = errors.empty() ? 0 : errors.back();
+        const double p999 = errors.empty() ? 0 : errors[errors.size() * 999 / 1000];
+        INFO("hits ", hits, ", disagreements ", disagree, ", relative t error: 99.9 % ", p999, ", worst ", worst);
+        CHECK(hits > 2000);
+        CHECK(disagree <= 2);  // rays through a shared edge or a tangent point within rounding
+        // Float roots: ~1e-7 relative, except near a tangent, where t moves with the square root
+        // of a surface's rounding (a grazing hit is ill-conditioned in any precision-limited solver).
+        CHECK(p999 < 1e-5);
+        CHECK(worst < 2e-3);
+    }
+}
+
+TEST_CASE("csg: known answers — a bite, a union without internal surfaces, box faces") {
+    using O = CsgNode::Op;
+    // A unit sphere minus a sphere of radius 0.5 at (1, 0, 0): along -x from x = 3 the first
+    // surface is the bite's bottom at x = 0.5, whose outward normal points +x (out of the solid,
+    // into the bite), the negated normal of the subtracted sphere.
+    const CsgSoA bite = table_of_one(op(O::difference, {sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 0.5)}));
+    const RayPacket<float> r1{{3, 0, 0}, {-1, 0, 0}, 0.0f, 1e30f};
+    HitPacket<float> h1 = no_hit(r1);
+    CsgKind::intersect(bite, 0, kind_id<CsgKind>, r1, h1);
+    REQUIRE(h1.kind != kMissKind);
+    CHECK(h1.t == doctest::Approx(2.5).epsilon(1e-6));
+    const Vec3<float> n1 = CsgKind::normal<float>(bite, 0, point_at(r1.org, r1.dir, h1.t), h1.u, h1.v);
+    CHECK(n1.x == doctest::Approx(1.0).epsilon(1e-6));
+    // Two overlapping spheres: from inside the first the ray leaves the union at the second's far
+    // side (x = 1.6), not where it leaves the first (x = 1).
+    const CsgSoA both = table_of_one(op(O::union_, {sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 0.6)}));
+    const RayPacket<float> r2{{0, 0, 0}, {1, 0, 0}, 0.0f, 1e30f};
+    HitPacket<float> h2 = no_hit(r2);
+    CsgKind::intersect(both, 0, kind_id<CsgKind>, r2, h2);
+    REQUIRE(h2.kind != kMissKind);
+    CHECK(h2.t == doctest::Approx(1.6).epsilon(1e-6));
+    // A box rotated 30 degrees about y: the ray down the y axis hits its top face, normal +y; a
+    // ray along the rotated x axis hits the face x = -1 with the rotated -x normal.
+    const Affine3 rot = Affine3::rotate({0, 1, 0}, 30);
+    const CsgSoA box = table_of_one(csg_box({-1, -0.5, -2}, {1, 0.5, 2}, rot));
+    const RayPacket<float> r3{{0.1f, 5, 0.2f}, {0, -1, 0}, 0.0f, 1e30f};
+    HitPacket<float> h3 = no_hit(r3);
+    CsgKind::intersect(box, 0, kind_id<CsgKind>, r3, h3);
+    REQUIRE(h3.kind != kMissKind);
+    CHECK(h3.t == doctest::Approx(4.5).epsilon(1e-6));
+    CHECK(CsgKind::normal<float>(box, 0, point_at(r3.org, r3.dir, h3.t), h3.u, h3.v).y == doctest::Approx(1.0).epsilon(1e-6));
+    const Vec3<double> ax = rot.vector({1, 0, 0});
+    const RayPacket<float> r4{{float(-4 * ax.x), 0, float(-4 * ax.z)}, {float(ax.x), 0, float(ax.z)}, 0.0f, 1e30f};
+    HitPacket<float> h4 = no_hit(r4);
+    CsgKind::intersect(box, 0, kind_id<CsgKind>, r4, h4);
+    REQUIRE(h4.kind != kMissKind);
+    CHECK(h4.t == doctest::Approx(3.0).epsilon(1e-5));
+    const Vec3<float> n4 = CsgKind::normal<float>(box, 0, point_at(r4.org, r4.dir, h4.t), h4.u, h4.v);
+    CHECK(n4.x == doctest::Approx(-ax.x).epsilon(1e-5));
+    CHECK(n4.z == doctest::Approx(-ax.z).epsilon(1e-5));
+    // t_max bounds the search: the same ray stopped short of the face finds nothing.
+    HitPacket<float> h5 = no_hit(r4);
+    h5.t = 2.9f;
+    CsgKind::intersect(box, 0, kind_id<CsgKind>, r4, h5);
+    CHECK(h5.kind == kMissKind);
+}
+
+TEST_CASE("csg: occlusion agrees with the closest hit, and SIMD lanes equal the scalar kernel bit for bit") {
+    const std::vector<CsgNode> all = expressions();
+    for (std::size_t e = 0; e < all.size(); ++e) {
+        INFO("expression ", e);
+        const CsgSoA s = table_of_one(all[e]);
+        const RaySoA rays = random_rays(70 + std::uint32_t(e), 8 * 2000);
+        int mismatches = 0, hits = 0;
+        for (std::size_t i = 0; i < rays.count; i += simd::kWidth) {
+            const RayPacket<simd::floatv> rv = load_rays<simd::floatv>(rays, i);
+            HitPacket<simd::floatv> hv = no_hit(rv);
+            CsgKind::intersect(s, 0, kind_id<CsgKind>, rv, hv);
+            const unsigned occluded = simd::bits(CsgKind::occluded(s, 0, rv));
+            const Vec3<simd::floatv> nv = CsgKind::normal<simd::floatv>(s, hv.prim, point_at(rv.org, rv.dir, hv.t), hv.u, hv.v);
+            alignas(32) float t[8], nx[8], ny[8], nz[8];
+            alignas(32) std::int32_t kind[8];
+            hv.t.store_aligned(t), nv.x.store_aligned(nx), nv.y.store_aligned(ny), nv.z.store_aligned(nz);
+            hv.kind.store_aligned(kind);
+            for (std::size_t l = 0; l < simd::kWidth; ++l) {
+                const RayPacket<float> r = load_rays<float>(rays, i + l);
+                HitPacket<float> h = no_hit(r);
+                CsgKind::intersect(s, 0, kind_id<CsgKind>, r, h);
+                const bool hit = h.kind != kMissKind;
+                CHECK(CsgKind::occluded(s, 0, r) == hit);
+                CHECK(((occluded >> l) & 1u) == unsigned(hit));
+                mismatches += (kind[l] != h.kind) || std::memcmp(&t[l], &h.t, 4) != 0;
+                if (!hit) continue;
+                ++hits;
+                const Vec3<float> n = CsgKind::normal<float>(s, 0, point_at(r.org, r.dir, h.t), h.u, h.v);
+                mismatches += std::memcmp(&nx[l], &n.x, 4) != 0 || std::memcmp(&ny[l], &n.y, 4) != 0 ||
+                              std::memcmp(&nz[l], &n.z, 4) != 0;
+            }
+        }
+        CHECK(hits > 1000);
+        CHECK(mismatches == 0);
+    }
+}
+
+TEST_CASE("make_csg: unbounded, empty and oversized solids are refused") {
+    using O = CsgNode::Op;
+    CHECK_THROWS_AS(make_csg(op(O::union_, {sphere({0, 0, 0}, 1), csg_half_space({0, 0, 0}, {0, 1, 0}, kId)})),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(make_csg(op(O::difference, {cylinder(1, kId), sphere({0, 0, 0}, 1)})), std::invalid_argument);
+    CHECK_THROWS_AS(make_csg(op(O::intersection, {sphere({0, 0, 0}, 1), sphere({5, 0, 0}, 1)})), std::invalid_argument);
+    CHECK_NOTHROW(make_csg(op(O::intersection, {cylinder(1, kId), sphere({0, 0, 0}, 2)})));
+    std::vector<CsgNode> many(kMaxCsgLeaves + 1, sphere({0, 0, 0}, 1));
+    CHECK_THROWS_AS(make_csg(op(O::union_, many)), std::invalid_argument);
+    many.pop_back();
+    CHECK_NOTHROW(make_csg(op(O::union_, many)));
+}
