@@ -19,6 +19,7 @@
 // parameters, so POV traces the kernels' geometry; the cases come from bench_shapes_cases.hpp's
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
+#include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
@@ -145,6 +146,14 @@ std::string pov_lathe(const K::LathePrimitive& l) {
     return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
 }
 
+// The CSG demo as a POV-Ray user writes it (native box, sphere and capped cylinders reaching past
+// the box: inside the intersection the same solid as lanecast's infinite quadric cylinders).
+std::string pov_csg_demo(const Affine3& placement) {
+    return "difference { intersection { box { <-1, -1, -1>, <1, 1, 1> } sphere { <0, 0, 0>, 1.35 } }"
+           " cylinder { <0, -2, 0>, <0, 2, 0>, 0.55 } cylinder { <0, 0, -2>, <0, 0, 2>, 0.55 }"
+           " cylinder { <-2, 0, 0>, <2, 0, 0>, 0.55 } " + pov_matrix(placement);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -180,6 +189,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});
+    const ShapeCase<K::CsgPrimitive> cs = csg_case();
+    cases.push_back({"csg", "csg", kPovQuadricCopies, cs.eye, cs.lo, cs.hi, pov_csg_demo(kCsgDemoPlacement),
+                     shifts(cs, kPovQuadricCopies)});
     return cases;
 }
 

@@ -96,6 +96,30 @@ inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
     return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
 }
 
+// POV-Ray's CSG demo: (box [-1, 1]^3 and a sphere of radius 1.35) minus three cylinders of radius
+// 0.55 along the axes, turned 25 degrees about (1, 0.3, 0) (24 leaves: the box is 6 half-spaces).
+inline const Affine3 kCsgDemoPlacement = Affine3::rotate({1, 0.3, 0}, 25);
+inline K::CsgNode csg_demo(const Affine3& m) {
+    using O = K::CsgNode::Op;
+    const auto node = [](O op, std::vector<K::CsgNode> children) {
+        K::CsgNode n;
+        n.op = op;
+        n.children = std::move(children);
+        return n;
+    };
+    const auto cylinder = [&](const Affine3& r) {
+        return K::csg_quadric(K::QuadricShape::cylinder, {0.55, 1, 0.55}, {}, then(r, m));
+    };
+    return node(O::difference,
+                {node(O::intersection, {K::csg_box({-1, -1, -1}, {1, 1, 1}, m),
+                                        K::csg_quadric(K::QuadricShape::ellipsoid, {1.35, 1.35, 1.35}, {}, m)}),
+                 cylinder(Affine3::identity()), cylinder(Affine3::rotate({1, 0, 0}, 90)), cylinder(Affine3::rotate({0, 0, 1}, 90))});
+}
+inline ShapeCase<K::CsgPrimitive> csg_case(const Vec3<double>& shift = {}) {
+    const K::CsgPrimitive c0 = K::make_csg(csg_demo(kCsgDemoPlacement));
+    return {K::make_csg(csg_demo(then(kCsgDemoPlacement, Affine3::translate(shift)))), {0, 0, -5}, c0.bounds.lo, c0.bounds.hi};
+}
+
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
 // moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
 // give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
@@ -172,6 +196,18 @@ void shapes_torus(benchmark::State& state) {
     });
 }
 
+template <class V, RaySet S, Copies C>
+void shapes_csg(benchmark::State& state) {
+    const auto c = csg_case();
+    std::vector<K::CsgPrimitive> copies;
+    for (std::size_t k = 0; k < kCopies; ++k) copies.push_back(case_copy(csg_case, k, C).prim);
+    const lanecast::CsgSoA table = K::csg_table(copies, std::vector<std::int32_t>(kCopies, 0));
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 9);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::CsgKind::intersect(table, k, 10, ray, hit);
+    });
+}
+
 // A case whose primitives a table builder lays out (polygon, prism, lathe: each keeps an edge or
 // segment list): the copies built by Make, laid out by Table, tested as Kind with kind id Id.
 template <class V, RaySet S, Copies C, class Kind, auto Make, auto Table, std::uint32_t Seed, std::int32_t Id>
@@ -217,6 +253,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     reg("prism" + suffix + "/floatv", shapes_prism<simd::floatv, S, C>);
     reg("lathe" + suffix + "/float", shapes_lathe<float, S, C>);
     reg("lathe" + suffix + "/floatv", shapes_lathe<simd::floatv, S, C>);
+    reg("csg" + suffix + "/float", shapes_csg<float, S, C>);
+    reg("csg" + suffix + "/floatv", shapes_csg<simd::floatv, S, C>);
     if (C == Copies::coincident) return;
     reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
     reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);

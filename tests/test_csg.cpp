@@ -58,6 +58,8 @@ std::vector<CsgNode> expressions() {
 struct LeafD {
     double c[10];
     Vec3<double> center;
+    bool box = false;
+    double rows[9];
 };
 // The leaves as stored (float coefficients widened), so oracle and kernel see the same surfaces.
 std::vector<LeafD> stored_leaves(const CsgSoA& s) {
@@ -67,6 +69,10 @@ std::vector<LeafD> stored_leaves(const CsgSoA& s) {
         const float c[10] = {q.c_xx[i], q.c_yy[i], q.c_zz[i], q.c_xy[i], q.c_xz[i], q.c_yz[i], q.c_x[i], q.c_y[i], q.c_z[i], q.c_k[i]};
         for (int k = 0; k < 10; ++k) out[i].c[k] = c[k];
         out[i].center = {q.center_x[i], q.center_y[i], q.center_z[i]};
+        out[i].box = s.leaf_is_box[i] != 0;
+        const float r[9] = {s.box_r0x[i], s.box_r0y[i], s.box_r0z[i], s.box_r1x[i], s.box_r1y[i],
+                            s.box_r1z[i], s.box_r2x[i], s.box_r2y[i], s.box_r2z[i]};
+        for (int k = 0; k < 9; ++k) out[i].rows[k] = r[k];
     }
     return out;
 }
@@ -76,9 +82,36 @@ double q_value(const LeafD& l, const Vec3<double>& w) {
     return c[0] * p.x * p.x + c[1] * p.y * p.y + c[2] * p.z * p.z + c[3] * p.x * p.y + c[4] * p.x * p.z + c[5] * p.y * p.z +
            c[6] * p.x + c[7] * p.y + c[8] * p.z + c[9];
 }
-// Roots of Q along o + t d (double, textbook with the linear case: the oracle needs no stability
-// beyond double's for these well-scaled scenes).
+// A box leaf's frame coordinates u = R (w - centre).
+Vec3<double> box_frame(const LeafD& l, const Vec3<double>& w) {
+    const Vec3<double> f = w - l.center;
+    const double* r = l.rows;
+    return {r[0] * f.x + r[1] * f.y + r[2] * f.z, r[3] * f.x + r[4] * f.y + r[5] * f.z, r[6] * f.x + r[7] * f.y + r[8] * f.z};
+}
+bool leaf_inside(const LeafD& l, const Vec3<double>& w) {
+    if (!l.box) return q_value(l, w) <= 0;
+    const Vec3<double> u = box_frame(l, w);
+    return std::max({std::fabs(u.x), std::fabs(u.y), std::fabs(u.z)}) <= 1;
+}
+// A leaf's boundary crossings along o + t d: a box's slab entry and exit, or the roots of Q
+// (double, textbook with the linear case: the oracle needs no stability beyond double's for
+// these well-scaled scenes).
 void q_roots(const LeafD& l, const Vec3<double>& o, const Vec3<double>& d, std::vector<double>& out) {
+    if (l.box) {
+        const Vec3<double> uo = box_frame(l, o), ud = box_frame(l, o + d) - uo;
+        double lo = -1e300, hi = 1e300;
+        for (const auto& [a, b] : {std::pair{uo.x, ud.x}, std::pair{uo.y, ud.y}, std::pair{uo.z, ud.z}}) {
+            if (b == 0) {
+                if (std::fabs(a) > 1) return;
+                continue;
+            }
+            const double t0 = (-1 - a) / b, t1 = (1 - a) / b;
+            lo = std::max(lo, std::min(t0, t1));
+            hi = std::min(hi, std::max(t0, t1));
+        }
+        if (lo < hi) out.push_back(lo), out.push_back(hi);
+        return;
+    }
     const double q0 = q_value(l, o), q1 = q_value(l, o + d), qm = q_value(l, o - d);
     const double a = (q1 + qm) / 2 - q0, b = (q1 - qm) / 2, c = q0;  // Q(t) = a t^2 + b t + c exactly for a quadratic
     if (std::fabs(a) < 1e-14 * (std::fabs(b) + std::fabs(c))) {
@@ -93,7 +126,7 @@ void q_roots(const LeafD& l, const Vec3<double>& o, const Vec3<double>& d, std::
 }
 // The tree's value at point w; leaves are numbered in depth-first order (make_csg's order).
 bool inside(const CsgNode& n, const std::vector<LeafD>& leaves, std::size_t& next, const Vec3<double>& w) {
-    if (n.op == CsgNode::Op::leaf) return q_value(leaves[next++], w) <= 0;
+    if (n.op == CsgNode::Op::leaf) return leaf_inside(leaves[next++], w);
     bool v = false;
     for (std::size_t c = 0; c < n.children.size(); ++c) {
         const bool x = inside(n.children[c], leaves, next, w);  // every child consumes its leaves

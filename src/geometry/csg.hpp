@@ -1,29 +1,34 @@
 // src/geometry/csg.hpp — constructive solid geometry: union, intersection and difference of
-// quadric solids, as one kernel over the lane type V, and the compile-time construction.
+// quadric solids and boxes, as one kernel over the lane type V, and the compile-time construction.
 //
-// A CSG object is a Boolean expression over leaf solids {Q <= 0}, every leaf a general quadric
-// (a sphere or any named quadric, a half-space, or one face of a box; CsgSoA). The kernel is the
-// classic ray-classification method (S. D. Roth, "Ray casting for modeling solids", CGIP 18,
-// 1982) in its event form, written for packets: along the ray every leaf contributes at most two
-// boundary crossings (the roots of its quadratic a t^2 + 2 b t + c, quadric.hpp's stable
-// citardauq form, the linear root where a == 0); the kernel knows each leaf's inside state just
-// after t_min, steps through the crossings in increasing t (the smallest remaining crossing over
-// all leaves, every leaf crossing at exactly that t flipped together), and evaluates the
-// expression (a postfix program over per-leaf inside masks) after each step. The first step at
-// which the expression's value changes is the hit: the surface of the composite, entered or left
-// (a ray starting inside, such as a refraction ray, finds the exit). Internal boundaries — one
-// operand's surface inside another of a union, a subtracted solid's surface outside the first
-// operand — never change the value and are never hits, so a union is also POV-Ray's "merge".
-// Lane invariants: every lane runs the same number of steps (2 per leaf, or fewer when no lane
-// has a crossing left before t_max); a lane stops changing once it has its hit or no crossing is
-// left; NaN or Inf in the ray gives no crossing and no hit.
-// Tangent rays: a double root (t0 == t1) touches the solid at one point; it is no crossing.
+// A CSG object is a Boolean expression over leaf solids (CsgSoA): general quadrics {Q <= 0} (a
+// sphere or any named quadric, or a half-space) and boxes (any affine image of a cube). The
+// kernel is the classic ray-classification method (S. D. Roth, "Ray casting for modeling
+// solids", CGIP 18, 1982) in its event form, written for packets: along the ray every leaf has at
+// most two boundary crossings (a quadric's roots of a t^2 + 2 b t + c, quadric.hpp's stable
+// citardauq form, the linear root where a == 0; a box's slab entry and exit); the kernel knows
+// each leaf's inside state just after the segment start, steps through the crossings in
+// increasing t (the smallest remaining crossing over all leaves, every leaf crossing at exactly
+// that t flipped together), and evaluates the expression (a postfix program over per-leaf inside
+// masks) after each step. The first step at which the expression's value changes is the hit: the
+// surface of the composite, entered or left (a ray starting inside, such as a refraction ray,
+// finds the exit). Internal boundaries — one operand's surface inside another of a union, a
+// subtracted solid's surface outside the first operand — never change the value and are never
+// hits, so a union is also POV-Ray's "merge". The segment is first cut to the object's bounds
+// (a slab test on the stored box): crossings outside it cannot be hits, and the leaf states are
+// computed where the cut segment starts, so they are skipped (an infinite cylinder's far
+// crossings, say). Lane invariants: every lane runs the same number of steps (2 per leaf, or
+// fewer when no lane has a crossing left); a lane stops changing once it has its hit or no
+// crossing is left; NaN or Inf in the ray gives no crossing and no hit. A double root (t0 == t1,
+// a tangent ray) touches a quadric at one point: it is no crossing.
 //
 // The hit records the global leaf index (exact as a float) in u and the normal's sign in v: the
-// composite's outward normal is the leaf's gradient where the leaf changed the same way as the
-// composite (both entered or both left), and its negation where they changed oppositely (leaving a
-// subtracted solid enters the difference). Cost: O(leaves^2) per ray (2 steps per leaf, each
-// visiting every leaf and the program); objects are limited to kMaxCsgLeaves leaves.
+// composite's outward normal is the leaf's outward normal where the leaf changed the same way as
+// the composite (both entered or both left), and its negation where they changed oppositely
+// (leaving a subtracted solid enters the difference). A box leaf's normal is its face's, the face
+// of the largest |u_a| at the hit. Cost: O(leaves^2) per ray (2 steps per leaf, each visiting
+// every leaf and the program); objects are limited to kMaxCsgLeaves leaves. Boxes are one leaf,
+// not six half-spaces, for that reason: the six would bring twelve crossings into every step.
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -66,50 +71,87 @@ struct CsgHit {
     V t, leaf, sign;  // leaf: global leaf index (a float); sign: +1 or -1 on the leaf's gradient
 };
 
+// Where the segment [t_lo, t_hi] of the ray meets the box lo..hi (padded bounds; lanes that miss
+// get t_lo > t_hi). Division by a zero component gives +-Inf, which the min/max handle.
+template <class V>
+inline void csg_clip_to_bounds(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, V& t_lo, V& t_hi) noexcept {
+    const auto slab = [&](const V& o, const V& d, float lo, float hi) {
+        const V inv = V(1.0f) / d;
+        const V ta = (V(lo) - o) * inv, tb = (V(hi) - o) * inv;
+        t_lo = simd::max(t_lo, simd::min(ta, tb));
+        t_hi = simd::min(t_hi, simd::max(ta, tb));
+    };
+    slab(ray.org.x, ray.dir.x, s.bound_lo_x[i], s.bound_hi_x[i]);
+    slab(ray.org.y, ray.dir.y, s.bound_lo_y[i], s.bound_hi_y[i]);
+    slab(ray.org.z, ray.dir.z, s.bound_lo_z[i], s.bound_hi_z[i]);
+}
+
 template <class V>
 inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using M = simd::mask_t<V>;
     const V inf = V(std::numeric_limits<float>::infinity());
+    V tl = ray.t_min, t_end = t_max;
+    csg_clip_to_bounds(s, i, ray, tl, t_end);
+    M active = tl <= t_end;  // NaN: false
+    CsgHit<V> h{simd::mask_of<V>(false), inf, V(0.0f), V(1.0f)};
+    if (simd::none(active)) return h;
+    tl = simd::select(active, tl, ray.t_min);
     const std::int32_t base = s.leaf_begin[i], n = s.leaf_count[i];
     const std::int32_t* prog = s.program.data() + s.program_begin[i];
     const std::int32_t prog_n = s.program_count[i];
-    V c0[kMaxCsgLeaves], c1[kMaxCsgLeaves];  // each leaf's crossings after t_min, c0 < c1 (inf: none)
+    V c0[kMaxCsgLeaves], c1[kMaxCsgLeaves];  // each leaf's crossings after tl, c0 < c1 (inf: none)
     M inside[kMaxCsgLeaves];                 // each leaf's state just after the current t
     for (std::int32_t k = 0; k < n; ++k) {
         const std::size_t leaf = static_cast<std::size_t>(base + k);
-        const RayQuadratic<V> e = quadric_ray_quadratic(quadric_coeffs_at<V>(s.leaves, leaf),
-                                                        ray.org - QuadricKind::center<V>(s.leaves, leaf), ray.dir);
-        const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
-        const M real = disc >= V(0.0f);  // NaN: false
-        const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
-        const V q = -(e.b + simd::copysign(root, e.b));
-        const V tc = e.c / q, tq = q / e.a;  // tq is +-Inf or NaN where a == 0 (the linear case)
-        const M quadratic = real && simd::is_finite(tc) && simd::is_finite(tq) && (tc != tq) && (e.a != V(0.0f));
-        const M linear = (e.a == V(0.0f)) && (e.b != V(0.0f)) && simd::is_finite(tc);
-        const V lo = simd::min(tc, tq), hi = simd::max(tc, tq);
-        const V tl = ray.t_min;
-        // Inside just after t_min: between the roots (a > 0) or outside them (a < 0); on the
-        // negative side of the linear root; Q's constant sign without a crossing.
-        const M a_pos = e.a > V(0.0f), b_pos = e.b > V(0.0f), a_zero = e.a == V(0.0f);
-        const M in_quadratic = (a_pos && (lo <= tl) && (tl < hi)) || (!a_pos && ((tl < lo) || (tl >= hi)));
-        const M in_linear = (b_pos && (tl < tc)) || (!b_pos && (tl >= tc));
-        const M no_crossing_inside = (a_zero && (e.b == V(0.0f)) && (e.c <= V(0.0f))) || (e.a < V(0.0f));
-        inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (!quadratic && !linear && no_crossing_inside);
-        const V first = simd::select(quadratic, lo, simd::select(linear, tc, inf));
-        const V second = simd::select(quadratic, hi, inf);
+        const Vec3<V> f = ray.org - QuadricKind::center<V>(s.leaves, leaf);
+        V first, second;
+        if (s.leaf_is_box[leaf]) {  // uniform: the same leaf in every lane
+            const Vec3<V> r0{column_at<V>(s.box_r0x, leaf), column_at<V>(s.box_r0y, leaf), column_at<V>(s.box_r0z, leaf)};
+            const Vec3<V> r1{column_at<V>(s.box_r1x, leaf), column_at<V>(s.box_r1y, leaf), column_at<V>(s.box_r1z, leaf)};
+            const Vec3<V> r2{column_at<V>(s.box_r2x, leaf), column_at<V>(s.box_r2y, leaf), column_at<V>(s.box_r2z, leaf)};
+            V lo = -inf, hi = inf;
+            for (const Vec3<V>* r : {&r0, &r1, &r2}) {
+                const V o = simd::fma(r->x, f.x, simd::fma(r->y, f.y, r->z * f.z));
+                const V d = simd::fma(r->x, ray.dir.x, simd::fma(r->y, ray.dir.y, r->z * ray.dir.z));
+                const V inv = V(1.0f) / d;
+                const V ta = (V(-1.0f) - o) * inv, tb = (V(1.0f) - o) * inv;
+                lo = simd::max(lo, simd::min(ta, tb));
+                hi = simd::min(hi, simd::max(ta, tb));
+            }
+            const M box = lo < hi;  // an empty or NaN span: no crossing
+            inside[k] = box && (lo <= tl) && (tl < hi);
+            first = simd::select(box, lo, inf);
+            second = simd::select(box, hi, inf);
+        } else {
+            const RayQuadratic<V> e = quadric_ray_quadratic(quadric_coeffs_at<V>(s.leaves, leaf), f, ray.dir);
+            const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
+            const M real = disc >= V(0.0f);  // NaN: false
+            const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
+            const V q = -(e.b + simd::copysign(root, e.b));
+            const V tc = e.c / q, tq = q / e.a;  // tq is +-Inf or NaN where a == 0 (the linear case)
+            const M quadratic = real && simd::is_finite(tc) && simd::is_finite(tq) && (tc != tq) && (e.a != V(0.0f));
+            const M linear = (e.a == V(0.0f)) && (e.b != V(0.0f)) && simd::is_finite(tc);
+            const V lo = simd::min(tc, tq), hi = simd::max(tc, tq);
+            // Inside just after tl: between the roots (a > 0) or outside them (a < 0); on the
+            // negative side of the linear root; Q's constant sign without a crossing.
+            const M a_pos = e.a > V(0.0f), b_pos = e.b > V(0.0f), a_zero = e.a == V(0.0f);
+            const M in_quadratic = (a_pos && (lo <= tl) && (tl < hi)) || (!a_pos && ((tl < lo) || (tl >= hi)));
+            const M in_linear = (b_pos && (tl < tc)) || (!b_pos && (tl >= tc));
+            const M no_crossing_inside = (a_zero && (e.b == V(0.0f)) && (e.c <= V(0.0f))) || (e.a < V(0.0f));
+            inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (!quadratic && !linear && no_crossing_inside);
+            first = simd::select(quadratic, lo, simd::select(linear, tc, inf));
+            second = simd::select(quadratic, hi, inf);
+        }
         c0[k] = simd::select(first > tl, first, inf);
         c1[k] = simd::select(second > tl, second, inf);
     }
     M state = csg_evaluate<V>(prog, prog_n, inside);
-    M active = ray.t_min <= t_max;  // NaN: false
-    CsgHit<V> h{simd::mask_of<V>(false), inf, V(0.0f), V(1.0f)};
-    V t_cur = ray.t_min;
+    V t_cur = tl;
     for (std::int32_t step = 0; step < 2 * n; ++step) {
         V t_next = inf;
         for (std::int32_t k = 0; k < n; ++k)
             t_next = simd::min(t_next, simd::min(simd::select(c0[k] > t_cur, c0[k], inf), simd::select(c1[k] > t_cur, c1[k], inf)));
-        const M live = active && (t_next <= t_max);  // inf > t_max unless t_max is inf: then is_finite
-        const M go = live && simd::is_finite(t_next);
+        const M go = active && (t_next <= t_end) && simd::is_finite(t_next);
         if (simd::none(go)) break;
         V leaf = V(0.0f);
         M leaf_in = simd::mask_of<V>(false);
@@ -158,13 +200,24 @@ struct CsgKind {
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
         return csg_first_crossing(s, i, ray, ray.t_max).found;
     }
-    // u: the global leaf index; v: the sign on its gradient (csg_first_crossing).
+    // u: the global leaf index; v: the sign on its outward normal (csg_first_crossing).
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>&, const Vec3<V>& p, const V& u, const V& v) noexcept {
         const simd::index_t<V> leaf = simd::index_from_float(u);
-        const Vec3<V> c{simd::gather<V>(s.leaves.center_x.data(), leaf), simd::gather<V>(s.leaves.center_y.data(), leaf),
-                        simd::gather<V>(s.leaves.center_z.data(), leaf)};
-        return quadric_normal(quadric_coeffs_gather<V>(s.leaves, leaf), p - c) * v;
+        const auto g = [&](const AlignedVector<float>& c) { return simd::gather<V>(c.data(), leaf); };
+        const Vec3<V> f = p - Vec3<V>{g(s.leaves.center_x), g(s.leaves.center_y), g(s.leaves.center_z)};
+        const Vec3<V> n_quadric = quadric_normal(quadric_coeffs_gather<V>(s.leaves, leaf), f);
+        // Box: the row of the largest |u_a| (the face the point is on), with u_a's sign.
+        const Vec3<V> r0{g(s.box_r0x), g(s.box_r0y), g(s.box_r0z)}, r1{g(s.box_r1x), g(s.box_r1y), g(s.box_r1z)},
+            r2{g(s.box_r2x), g(s.box_r2y), g(s.box_r2z)};
+        const V u0 = dot(r0, f), u1 = dot(r1, f), u2 = dot(r2, f);
+        const V a0 = simd::abs(u0), a1 = simd::abs(u1), a2 = simd::abs(u2);
+        const simd::mask_t<V> pick0 = (a0 >= a1) && (a0 >= a2), pick1 = !pick0 && (a1 >= a2);
+        const Vec3<V> row = select(pick0, r0, select(pick1, r1, r2));
+        const V along = simd::select(pick0, u0, simd::select(pick1, u1, u2));
+        const Vec3<V> n_box = normalize(row * simd::copysign(V(1.0f), along));
+        const simd::mask_t<V> box = simd::to_float_mask(simd::gather_index<V>(s.leaf_is_box.data(), leaf) != simd::index_of<V>(0));
+        return select(box, n_box, n_quadric) * v;
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -174,20 +227,26 @@ struct CsgKind {
 // World-space axis-aligned bounds in double; nullopt: unbounded.
 using CsgBounds = std::optional<std::pair<Vec3<double>, Vec3<double>>>;
 
-// A node of the expression: a leaf (one quadric solid) or an operation over children (n-ary:
-// union and intersection of all, difference = the first minus all the others). A node may carry
-// known bounds tighter than the rule would give (a box: six half-spaces, bounded together).
+// One leaf solid: a quadric {Q <= 0}, or (box) the box u = rows (w - center) in [-1, 1]^3.
+struct CsgLeaf {
+    bool box = false;
+    QuadricPrimitive quadric;                 // !box
+    Vec3<double> center{0, 0, 0};             // box
+    std::array<double, 9> rows{};             // box: row-major 3 x 3
+};
+
+// A node of the expression: a leaf or an operation over children (n-ary: union and intersection
+// of all, difference = the first minus all the others).
 struct CsgNode {
     enum class Op { leaf, union_, intersection, difference };
     Op op = Op::leaf;
-    QuadricPrimitive leaf;  // Op::leaf
-    CsgBounds leaf_bounds;  // Op::leaf: the solid's bounds (ellipsoids), nullopt if unbounded
+    CsgLeaf leaf;            // Op::leaf
+    CsgBounds leaf_bounds;   // Op::leaf: the solid's bounds (ellipsoids, boxes), nullopt if unbounded
     std::vector<CsgNode> children;
-    CsgBounds known_bounds;  // overrides the rule when set
 };
 
 struct CsgPrimitive {
-    std::vector<QuadricPrimitive> leaves;
+    std::vector<CsgLeaf> leaves;
     std::vector<std::int32_t> program;
     Bounds3f bounds;
 };
@@ -197,9 +256,9 @@ struct CsgPrimitive {
 inline CsgNode csg_quadric(QuadricShape shape, const Vec3<double>& radii, const QuadricForm& raw,
                            const Affine3& object_to_world) {
     CsgNode n;
-    n.leaf = make_quadric(shape, radii, raw, object_to_world);
-    if (n.leaf.closed) {
-        const Bounds3f& b = n.leaf.bounds;
+    n.leaf.quadric = make_quadric(shape, radii, raw, object_to_world);
+    if (n.leaf.quadric.closed) {
+        const Bounds3f& b = n.leaf.quadric.bounds;
         n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
     }
     return n;
@@ -209,17 +268,18 @@ inline CsgNode csg_half_space(const Vec3<double>& point, const Vec3<double>& nor
     const QuadricForm f{0, 0, 0, 0, 0, 0, normal.x, normal.y, normal.z, -dot(normal, point)};
     return csg_quadric(QuadricShape::raw, {1, 1, 1}, f, object_to_world);
 }
-// The box lo <= p <= hi (lo < hi) as the intersection of its six half-spaces, bounded by its
-// transformed corners.
+// The box lo <= p <= hi (lo < hi) placed by object_to_world, bounded by its transformed corners.
 inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Affine3& object_to_world) {
+    if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) throw std::invalid_argument("a box needs min < max on every axis");
     CsgNode n;
-    n.op = CsgNode::Op::intersection;
-    const Vec3<double> axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (const Vec3<double>& a : axes) {
-        n.children.push_back(csg_half_space(hi, a, object_to_world));
-        n.children.push_back(csg_half_space(lo, a * -1.0, object_to_world));
-    }
+    n.leaf.box = true;
+    const Vec3<double> mid = (lo + hi) * 0.5, half = (hi - lo) * 0.5;
+    n.leaf.center = object_to_world.point(mid);
+    const Affine3 inv = object_to_world.inverse();
+    const double halves[3] = {half.x, half.y, half.z};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) n.leaf.rows[static_cast<std::size_t>(3 * r + c)] = inv.m[r][c] / halves[r];
     Vec3<double> blo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity()};
     Vec3<double> bhi = blo * -1.0;
@@ -228,7 +288,7 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
         blo = {std::min(blo.x, w.x), std::min(blo.y, w.y), std::min(blo.z, w.z)};
         bhi = {std::max(bhi.x, w.x), std::max(bhi.y, w.y), std::max(bhi.z, w.z)};
     }
-    n.known_bounds = std::make_pair(blo, bhi);
+    n.leaf_bounds = std::make_pair(blo, bhi);
     return n;
 }
 
@@ -237,10 +297,10 @@ inline CsgBounds csg_emit(const CsgNode& node, CsgPrimitive& out) {
     if (node.op == CsgNode::Op::leaf) {
         if (out.leaves.size() >= std::size_t{kMaxCsgLeaves})
             throw std::invalid_argument("a csg object may have at most " + std::to_string(kMaxCsgLeaves) +
-                                        " leaf solids (a box counts 6)");
+                                        " leaf solids");
         out.program.push_back(static_cast<std::int32_t>(out.leaves.size()));
         out.leaves.push_back(node.leaf);
-        return node.known_bounds ? node.known_bounds : node.leaf_bounds;
+        return node.leaf_bounds;
     }
     if (node.children.empty()) throw std::invalid_argument("a csg operation needs at least one operand");
     const std::int32_t op = node.op == CsgNode::Op::union_ ? kCsgUnion
@@ -274,7 +334,7 @@ inline CsgBounds csg_emit(const CsgNode& node, CsgPrimitive& out) {
         }
     }
     if (node.op == CsgNode::Op::union_ && !all_bounded) b.reset();
-    return node.known_bounds ? node.known_bounds : b;
+    return b;
 }
 }  // namespace detail
 
@@ -306,7 +366,7 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
     s.resize(objects.size());
     std::size_t leaves = 0;
     for (const CsgPrimitive& o : objects) leaves += o.leaves.size();
-    s.leaves.resize(leaves);
+    s.resize_leaves(leaves);
     std::size_t next = 0;
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const CsgPrimitive& o = objects[i];
@@ -318,7 +378,20 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
         s.material[i] = materials[i];
         s.bound_lo_x[i] = o.bounds.lo.x, s.bound_lo_y[i] = o.bounds.lo.y, s.bound_lo_z[i] = o.bounds.lo.z;
         s.bound_hi_x[i] = o.bounds.hi.x, s.bound_hi_y[i] = o.bounds.hi.y, s.bound_hi_z[i] = o.bounds.hi.z;
-        for (const QuadricPrimitive& q : o.leaves) store_quadric(s.leaves, next++, q, 0);
+        for (const CsgLeaf& leaf : o.leaves) {
+            if (leaf.box) {
+                QuadricPrimitive centre_only;
+                centre_only.center = leaf.center;
+                store_quadric(s.leaves, next, centre_only, 0);
+                s.leaf_is_box[next] = 1;
+                AlignedVector<float>* rows[9] = {&s.box_r0x, &s.box_r0y, &s.box_r0z, &s.box_r1x, &s.box_r1y,
+                                                 &s.box_r1z, &s.box_r2x, &s.box_r2y, &s.box_r2z};
+                for (std::size_t k = 0; k < 9; ++k) (*rows[k])[next] = static_cast<float>(leaf.rows[k]);
+            } else {
+                store_quadric(s.leaves, next, leaf.quadric, 0);
+            }
+            ++next;
+        }
     }
     return s;
 }
