@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe and prism kernels
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism and CSG kernels
 # against POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
 # another day don't compare).
 #
@@ -126,7 +126,8 @@ for line in open(os.path.join(tmp, "manifest")):
         notes.append(f"WARNING: {shape}: POV hits {100 * pov_hit:.2f}% vs lanecast {100 * hit:.2f}%: the scenes "
                      "no longer trace the same geometry (bench_quadric.cpp pov_cases vs bench_shapes_cases.hpp)")
     log = os.path.join(tmp, f"{shape}_K{copies}_r1.log")
-    tests.append(f"{shape} {pov_tests(log, copies):.2f}")
+    counted = pov_tests(log, copies)  # nan for CSG: POV counts its children, not the object
+    tests.append(f"{shape} {counted:.2f}" if counted == counted else f"{shape} n/a")
 
 print("| shape | POV-Ray ns/pair | POV hit % | lanecast SIMD ns/test | lanecast scalar ns/test | lanecast hit % "
       "| SIMD / scalar | POV/lanecast (SIMD) |")

@@ -18,6 +18,7 @@ scenes=(
   scenes/lathes.json
   scenes/heightfield.json
   scenes/patches.json
+  scenes/csg.json
   scenes/effects/lamp.json
   scenes/effects/area-light.json
   scenes/effects/area-light-center.json
