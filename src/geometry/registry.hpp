@@ -6,6 +6,7 @@
 // list at compile time, so adding a kind here is all the rest of the code needs.
 #pragma once
 
+#include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/plane.hpp"
@@ -32,7 +33,7 @@ struct KindList {
 // end so existing ids (and statistics) stay stable.
 using PrimitiveKinds =
     KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind,
-             PrismKind, LatheKind, SlabClippedQuadricKind, CsgKind>;
+             PrismKind, LatheKind, SlabClippedQuadricKind, CsgKind, BlobKind>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

@@ -197,7 +197,7 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                     static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
                                       std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc> ||
                                       std::is_same_v<T, LatheDesc> || std::is_same_v<T, BoxDesc> ||
-                                      std::is_same_v<T, CsgDesc>,
+                                      std::is_same_v<T, CsgDesc> || std::is_same_v<T, BlobDesc>,
                                   "every Shape alternative needs a compile step");
                 }
             },

@@ -112,6 +112,8 @@ inline void fill_polygons_prisms_lathes(const Description& d, CompiledScene& s) 
         d, s, [](const PrismDesc& p, const Affine3& m) { return make_prism(p.loops, p.y_lo, p.y_hi, m); }, prism_table);
     fill_built_kind<LatheKind, LatheDesc>(
         d, s, [](const LatheDesc& l, const Affine3& m) { return make_lathe(l.profile, m); }, lathe_table);
+    fill_built_kind<BlobKind, BlobDesc>(
+        d, s, [](const BlobDesc& b, const Affine3& m) { return make_blob(b.threshold, b.components, m); }, blob_table);
 }
 
 // The CSG expression of a CSG child or object placed by `parent` (object to world); a child's

@@ -14,6 +14,7 @@
 #include "soa/vec3.hpp"
 #include "src/accuracy/policy.hpp"
 #include "src/scene/scene_error.hpp"
+#include "src/geometry/blob.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
@@ -142,6 +143,13 @@ struct LatheDesc {
     std::vector<std::pair<double, double>> profile;
 };
 
+// A blob (src/geometry/blob.hpp): threshold > 0 and 1..32 components (radius > 0, strength != 0,
+// at least one strength > 0), in object space.
+struct BlobDesc {
+    double threshold = 0.5;
+    std::vector<BlobComponent> components;
+};
+
 // An axis-aligned box min < max (object space); compiled as a CSG solid (src/geometry/csg.hpp).
 struct BoxDesc {
     Vec3d min{-1, -1, -1}, max{1, 1, 1};
@@ -160,7 +168,7 @@ struct CsgDesc {
 };
 
 using Shape = std::variant<SphereDesc, PlaneDesc, TriangleDesc, MeshDesc, QuadricDesc, TorusDesc, PolygonDesc, PrismDesc,
-                           LatheDesc, BoxDesc, CsgDesc>;
+                           LatheDesc, BoxDesc, CsgDesc, BlobDesc>;
 
 struct ObjectDesc {
     Shape shape;

@@ -789,6 +789,33 @@ Shape parse_box(const Fields& f) {
     return b;
 }
 
+// {"type": "blob", "threshold": T, "components": [{"center": [..], "radius": r, "strength": s}, ...]}
+Shape parse_blob(const Fields& f) {
+    const Walker& w = f.walker();
+    BlobDesc b;
+    b.threshold = w.at_least(f.get("threshold"), 0.0, false, "threshold");
+    const Node list = f.get("components");
+    const std::vector<Node> comps = w.array(list);
+    if (comps.empty() || comps.size() > std::size_t{kMaxBlobComponents})
+        w.fail(list, "a blob needs 1 to " + std::to_string(kMaxBlobComponents) + " components, got " +
+                         std::to_string(comps.size()));
+    bool positive = false;
+    for (const Node& c : comps) {
+        const Fields cf(w, c, {"center", "radius", "strength"}, "a blob component");
+        BlobComponent k;
+        k.center = w.vec3(cf.get("center"));
+        k.radius = w.at_least(cf.get("radius"), 0.0, false, "radius");
+        if (auto s = cf.find("strength")) {
+            k.strength = w.number(*s);
+            if (k.strength == 0) w.fail(*s, "a component's strength must not be 0");
+        }
+        positive = positive || k.strength > 0;
+        b.components.push_back(k);
+    }
+    if (!positive) w.fail(list, "a blob needs at least one component with strength > 0 (the others only subtract)");
+    return b;
+}
+
 Shape parse_csg(const Fields& f);
 
 // The types a CSG solid is made of; they take no material (the CSG object's is used).
@@ -857,6 +884,7 @@ const ObjectParser kObjectTypes[] = {
     {"lathe", {"type", "material", "profile", "transform"}, parse_lathe},
     {"box", {"type", "material", "min", "max", "transform"}, parse_box},
     {"csg", {"type", "material", "operation", "children", "transform"}, parse_csg},
+    {"blob", {"type", "material", "threshold", "components", "transform"}, parse_blob},
 };
 
 // ---- lights ---------------------------------------------------------------------------------
