@@ -129,6 +129,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_transform.cpp
     tests/test_tessellate.cpp
     tests/test_csg.cpp
+    tests/test_blob.cpp
     tests/test_bvh.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
