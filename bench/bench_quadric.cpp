@@ -19,6 +19,7 @@
 // parameters, so POV traces the kernels' geometry; the cases come from bench_shapes_cases.hpp's
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
+#include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/polygon.hpp"
@@ -154,6 +155,16 @@ std::string pov_csg_demo(const Affine3& placement) {
            " cylinder { <-2, 0, 0>, <2, 0, 0>, 0.55 } " + pov_matrix(placement);
 }
 
+// The blob lanecast stores: POV's blob of the same components (POV-Ray's field is lanecast's,
+// strength (1 - d^2 / r^2)^2), placed by the inverse of the stored frame.
+std::string pov_blob(const K::BlobPrimitive& b) {
+    std::string s = "blob { threshold " + num(double(float(b.threshold)));
+    for (const K::BlobComponent& c : b.components)
+        s += " sphere { " + vec(Vec3<double>{double(float(c.center.x)), double(float(c.center.y)), double(float(c.center.z))}) +
+             ", " + num(std::sqrt(double(float(c.radius * c.radius)))) + ", strength " + num(double(float(c.strength))) + " }";
+    return s + " " + pov_matrix(b.to_object.inverse()) + translated(b.center);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -189,6 +200,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});
+    const ShapeCase<K::BlobPrimitive> bl = blob_case();
+    cases.push_back({"blob", "blob", kPovQuadricCopies, bl.eye, bl.lo, bl.hi, pov_blob(bl.prim),
+                     shifts(bl, kPovQuadricCopies)});
     const ShapeCase<K::CsgPrimitive> cs = csg_case();
     cases.push_back({"csg", "csg", kPovQuadricCopies, cs.eye, cs.lo, cs.hi, pov_csg_demo(kCsgDemoPlacement),
                      shifts(cs, kPovQuadricCopies)});

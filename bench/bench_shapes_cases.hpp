@@ -120,6 +120,16 @@ inline ShapeCase<K::CsgPrimitive> csg_case(const Vec3<double>& shift = {}) {
     return {K::make_csg(csg_demo(then(kCsgDemoPlacement, Affine3::translate(shift)))), {0, 0, -5}, c0.bounds.lo, c0.bounds.hi};
 }
 
+// A blob of three spheres with a fourth, negative component denting it (threshold 0.6), turned
+// 20 degrees about y.
+inline ShapeCase<K::BlobPrimitive> blob_case(const Vec3<double>& shift = {}) {
+    const std::vector<K::BlobComponent> comps = {
+        {{-0.7, 0, 0}, 1.2, 1}, {{0.7, 0, 0}, 1.2, 1}, {{0, 0.8, 0}, 0.9, 1}, {{0, 0, -0.9}, 0.7, -1}};
+    const Affine3 turn = Affine3::rotate({0, 1, 0}, 20);
+    const K::BlobPrimitive b0 = K::make_blob(0.6, comps, turn);
+    return {K::make_blob(0.6, comps, then(turn, Affine3::translate(shift))), {0, 0, -5}, b0.bounds.lo, b0.bounds.hi};
+}
+
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
 // moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
 // give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
@@ -233,6 +243,10 @@ template <class V, RaySet S, Copies C>
 void shapes_lathe(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &lathe_case, &K::lathe_table, 8, 9>(state);
 }
+template <class V, RaySet S, Copies C>
+void shapes_blob(benchmark::State& state) {
+    shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
+}
 
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
@@ -255,6 +269,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     reg("lathe" + suffix + "/floatv", shapes_lathe<simd::floatv, S, C>);
     reg("csg" + suffix + "/float", shapes_csg<float, S, C>);
     reg("csg" + suffix + "/floatv", shapes_csg<simd::floatv, S, C>);
+    reg("blob" + suffix + "/float", shapes_blob<float, S, C>);
+    reg("blob" + suffix + "/floatv", shapes_blob<simd::floatv, S, C>);
     if (C == Copies::coincident) return;
     reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
     reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);

@@ -82,9 +82,8 @@ TEST_CASE("blob: one component is the sphere of radius r sqrt(1 - sqrt(T / s))")
         ++hits;
         const double t = (-b - std::sqrt(disc)) / a;
         const Vec3<float> p = point_at(ray.org, ray.dir, h.t);
-        // On the sphere within 1e-5 (the piece quartic is solved in float over sigma in [0, 1]); t
-        // too, except near a tangent, where t moves
-        // with the square root of the surface's rounding.
+        // On the sphere within 1e-5 (the piece quartic is solved in float over sigma in [0, 1]);
+        // t too, except near a tangent, where t moves with the square root of that rounding.
         CHECK(std::fabs(std::sqrt(dot(Vec3<double>{p.x - 0.2, p.y - 0.1, p.z}, Vec3<double>{p.x - 0.2, p.y - 0.1, p.z})) - rho) <= 1e-5 * rho);
         if (disc > 0.05 * a * rho * rho) CHECK(std::fabs(h.t - t) <= 1e-5 * t);
         const Vec3<float> n = BlobKind::normal<float>(s, 0, p, 0.0f, 0.0f);

@@ -15,8 +15,10 @@
 // is found by the torus's robust solver (quartic.hpp: derivative isolation, safeguarded Halley,
 // the same fixed iteration counts in every lane). The first piece with a root gives the hit.
 // The segment is first cut to the span of the positive components' spheres: outside them F <=
-// -threshold < 0. A piece is solved only where some lane's active positive strengths can reach
-// the threshold (otherwise F < 0 on all of it); the loop ends once no lane is left.
+// -threshold < 0. A piece is solved only where F can reach 0 in some lane: F <= sum over the
+// active positive components of s u_max^2 - threshold, u_max the largest value on the piece of
+// the component's concave 1 - d^2 / r^2 (so rays through the spheres' outer shells, most of the
+// rays that miss, skip the solver); the loop ends once no lane is left.
 // Lane invariants: every lane runs the same steps and solver iterations (a packet leaves early
 // only when no lane needs more); NaN or Inf in the ray gives no piece and no hit.
 // Normal: -grad F = sum over the components containing x of 4 s_k (1 - d^2/r^2) (x - c_k) / r_k^2,
@@ -89,7 +91,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
         const Vec3<V> D = d * len;
         const V dd = dot_fma(D, D);
         V c4 = V(0.0f), c3 = V(0.0f), c2 = V(0.0f), c1 = V(0.0f), c0 = -threshold;
-        V reach = V(0.0f);  // the active positive strengths: F <= reach - threshold on the piece
+        V reach = V(0.0f);  // sum of s u_max^2 over active s > 0: F <= reach - threshold on the piece
         for (std::int32_t k = 0; k < n; ++k) {
             const std::size_t c = static_cast<std::size_t>(base + k);
             const M on = active && (enter[k] <= t_cur) && (t_cur < leave[k]);
@@ -104,7 +106,10 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             c2 = simd::fma(strength, simd::fma(be, be, V(2.0f) * al * ga), c2);
             c1 = simd::fma(strength, V(2.0f) * be * ga, c1);
             c0 = simd::fma(strength, ga * ga, c0);
-            reach = reach + simd::max(strength, V(0.0f));
+            // u is concave (al <= 0): its largest value on [0, 1] is at an end or at the vertex.
+            const V vertex = simd::min(simd::max(be / (V(-2.0f) * al), V(0.0f)), V(1.0f));  // al == 0: +-Inf, clamped
+            const V u_max = simd::max(simd::max(ga, al + be + ga), simd::fma(simd::fma(al, vertex, be), vertex, ga));
+            reach = simd::fma(simd::max(strength, V(0.0f)), u_max * u_max, reach);
         }
         const M solve = active && (reach > threshold) && (len > V(0.0f)) && (c4 != V(0.0f));
         if (simd::any(solve)) {
