@@ -92,10 +92,10 @@ def ppm_hit_fraction(path):
     return sum(1 for k in range(0, w * h * step, step) if any(px[k:k + step])) / (w * h)
 
 def pov_tests(log, copies):
-    # POV's primitive counter (Quadric, Torus, Polygon, Prism) per ray-object pair: < 1 where its
+    # POV's primitive counter (Quadric, Torus, Polygon, Prism, Lathe, Blob) per ray-object pair: < 1 where its
     # bbox check rejected.
     for line in open(log, errors="replace"):
-        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe)\s+(\d+)\s+(\d+)", line)
+        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe|Blob)\s+(\d+)\s+(\d+)", line)
         if m:
             return int(m.group(2)) / (rays * copies)
     return float("nan")

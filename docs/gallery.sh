@@ -19,6 +19,7 @@ scenes=(
   scenes/heightfield.json
   scenes/patches.json
   scenes/csg.json
+  scenes/blobs.json
   scenes/effects/lamp.json
   scenes/effects/area-light.json
   scenes/effects/area-light-center.json
