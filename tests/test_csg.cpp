@@ -50,6 +50,10 @@ std::vector<CsgNode> expressions() {
                       csg_quadric(QuadricShape::ellipsoid, {0.7, 1.3, 0.8}, {}, Affine3::translate({0.3, 0, 0}))}));
     out.push_back(op(O::difference, {op(O::intersection, {sphere({0, 0, 0}, 1.2), csg_half_space({0, 0.3, 0}, {0.2, 1, 0.1}, kId)}),
                                      csg_box({-0.3, -2, -0.3}, {0.3, 0, 0.3}, Affine3::rotate({0, 1, 0}, 20))}));
+    // Tori: a ring with a box cut out of it, and a tilted ring united with a sphere through its hole.
+    out.push_back(op(O::difference, {csg_torus(1, 0.35, Affine3::rotate({1, 0, 0}, 60)),
+                                     csg_box({0, -1, -2}, {2, 1, 2}, Affine3::rotate({0, 1, 0}, 15))}));
+    out.push_back(op(O::union_, {csg_torus(1.1, 0.3, Affine3::rotate({1, 0.5, 0}, 40)), sphere({0, 0, 0}, 0.6)}));
     return out;
 }
 
@@ -58,8 +62,9 @@ std::vector<CsgNode> expressions() {
 struct LeafD {
     double c[10];
     Vec3<double> center;
-    bool box = false;
+    bool box = false, torus = false;
     double rows[9];
+    double rho = 0;
 };
 // The leaves as stored (float coefficients widened), so oracle and kernel see the same surfaces.
 std::vector<LeafD> stored_leaves(const CsgSoA& s) {
@@ -69,9 +74,11 @@ std::vector<LeafD> stored_leaves(const CsgSoA& s) {
         const float c[10] = {q.c_xx[i], q.c_yy[i], q.c_zz[i], q.c_xy[i], q.c_xz[i], q.c_yz[i], q.c_x[i], q.c_y[i], q.c_z[i], q.c_k[i]};
         for (int k = 0; k < 10; ++k) out[i].c[k] = c[k];
         out[i].center = {q.center_x[i], q.center_y[i], q.center_z[i]};
-        out[i].box = s.leaf_is_box[i] != 0;
-        const float r[9] = {s.box_r0x[i], s.box_r0y[i], s.box_r0z[i], s.box_r1x[i], s.box_r1y[i],
-                            s.box_r1z[i], s.box_r2x[i], s.box_r2y[i], s.box_r2z[i]};
+        out[i].box = s.leaf_kind[i] == kCsgBox;
+        out[i].torus = s.leaf_kind[i] == kCsgTorus;
+        out[i].rho = s.torus_rho[i];
+        const float r[9] = {s.frame_r0x[i], s.frame_r0y[i], s.frame_r0z[i], s.frame_r1x[i], s.frame_r1y[i],
+                            s.frame_r1z[i], s.frame_r2x[i], s.frame_r2y[i], s.frame_r2z[i]};
         for (int k = 0; k < 9; ++k) out[i].rows[k] = r[k];
     }
     return out;
@@ -88,7 +95,14 @@ Vec3<double> box_frame(const LeafD& l, const Vec3<double>& w) {
     const double* r = l.rows;
     return {r[0] * f.x + r[1] * f.y + r[2] * f.z, r[3] * f.x + r[4] * f.y + r[5] * f.z, r[6] * f.x + r[7] * f.y + r[8] * f.z};
 }
+// A torus leaf's distance-like function in its unit frame: negative inside the tube.
+double torus_g(const LeafD& l, const Vec3<double>& w) {
+    const Vec3<double> x = box_frame(l, w);
+    const double q = std::sqrt(x.x * x.x + x.z * x.z) - 1;
+    return q * q + x.y * x.y - l.rho * l.rho;
+}
 bool leaf_inside(const LeafD& l, const Vec3<double>& w) {
+    if (l.torus) return torus_g(l, w) <= 0;
     if (!l.box) return q_value(l, w) <= 0;
     const Vec3<double> u = box_frame(l, w);
     return std::max({std::fabs(u.x), std::fabs(u.y), std::fabs(u.z)}) <= 1;
@@ -97,6 +111,23 @@ bool leaf_inside(const LeafD& l, const Vec3<double>& w) {
 // (double, textbook with the linear case: the oracle needs no stability beyond double's for
 // these well-scaled scenes).
 void q_roots(const LeafD& l, const Vec3<double>& o, const Vec3<double>& d, std::vector<double>& out) {
+    if (l.torus) {  // sign changes of g over 4000 samples of t in (0, 20], each bisected
+        const int n = 4000;
+        double prev_t = 0, prev = torus_g(l, o);
+        for (int k = 1; k <= n; ++k) {
+            const double t = 20.0 * k / n, v = torus_g(l, o + d * t);
+            if ((v > 0) != (prev > 0)) {
+                double lo = prev_t, hi = t;
+                for (int it = 0; it < 60; ++it) {
+                    const double mid = (lo + hi) / 2;
+                    ((torus_g(l, o + d * mid) > 0) == (prev > 0) ? lo : hi) = mid;
+                }
+                out.push_back((lo + hi) / 2);
+            }
+            prev_t = t, prev = v;
+        }
+        return;
+    }
     if (l.box) {
         const Vec3<double> uo = box_frame(l, o), ud = box_frame(l, o + d) - uo;
         double lo = -1e300, hi = 1e300;

@@ -80,7 +80,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
     const V t_end = simd::min(seg_hi, t_max);
     M active = t_cur < t_end;  // NaN: false
     BlobHit<V> h{simd::mask_of<V>(false), inf};
-    for (std::int32_t step = 0; step < 2 * n && simd::any(active); ++step) {
+    for (std::int32_t piece = 0; piece < 2 * n && simd::any(active); ++piece) {
         V t_next = t_end;
         for (std::int32_t k = 0; k < n; ++k)
             t_next = simd::min(t_next, simd::min(simd::select(enter[k] > t_cur, enter[k], inf),

@@ -2,11 +2,12 @@
 // quadric solids and boxes, as one kernel over the lane type V, and the compile-time construction.
 //
 // A CSG object is a Boolean expression over leaf solids (CsgSoA): general quadrics {Q <= 0} (a
-// sphere or any named quadric, or a half-space) and boxes (any affine image of a cube). The
-// kernel is the classic ray-classification method (S. D. Roth, "Ray casting for modeling
-// solids", CGIP 18, 1982) in its event form, written for packets: along the ray every leaf has at
-// most two boundary crossings (a quadric's roots of a t^2 + 2 b t + c, quadric.hpp's stable
-// citardauq form, the linear root where a == 0; a box's slab entry and exit); the kernel knows
+// sphere or any named quadric, or a half-space), boxes (any affine image of a cube) and solid
+// tori. The kernel is the classic ray-classification method (S. D. Roth, "Ray casting for
+// modeling solids", CGIP 18, 1982) in its event form, written for packets: along the ray every
+// leaf has at most two boundary crossings (a quadric's roots of a t^2 + 2 b t + c, quadric.hpp's
+// stable citardauq form, the linear root where a == 0; a box's slab entry and exit) or four (a
+// torus: torus.hpp's bound, origin move and isolating solver, all roots); the kernel knows
 // each leaf's inside state just after the segment start, steps through the crossings in
 // increasing t (the smallest remaining crossing over all leaves, every leaf crossing at exactly
 // that t flipped together), and evaluates the expression (a postfix program over per-leaf inside
@@ -17,10 +18,10 @@
 // hits, so a union is also POV-Ray's "merge". The segment is first cut to the object's bounds
 // (a slab test on the stored box): crossings outside it cannot be hits, and the leaf states are
 // computed where the cut segment starts, so they are skipped (an infinite cylinder's far
-// crossings, say). Lane invariants: every lane runs the same number of steps (2 per leaf, or
-// fewer when no lane has a crossing left); a lane stops changing once it has its hit or no
-// crossing is left; NaN or Inf in the ray gives no crossing and no hit. A double root (t0 == t1,
-// a tangent ray) touches a quadric at one point: it is no crossing.
+// crossings, say). Lane invariants: every lane runs the same number of steps (2 per leaf, 4 in
+// objects with a torus, or fewer when no lane has a crossing left); a lane stops changing once it
+// has its hit or no crossing is left; NaN or Inf in the ray gives no crossing and no hit. A
+// double root (t0 == t1, a tangent ray) touches a quadric at one point: it is no crossing.
 //
 // The hit records the global leaf index (exact as a float) in u and the normal's sign in v: the
 // composite's outward normal is the leaf's outward normal where the leaf changed the same way as
@@ -35,6 +36,7 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "src/geometry/quadric.hpp"
+#include "src/geometry/torus.hpp"
 
 #include <array>
 #include <limits>
@@ -51,6 +53,7 @@ inline constexpr int kMaxCsgLeaves = 32;
 template <class V>
 inline simd::mask_t<V> csg_evaluate(const std::int32_t* prog, std::int32_t n, const simd::mask_t<V>* inside) noexcept {
     simd::mask_t<V> stack[kMaxCsgLeaves];
+    stack[0] = simd::mask_of<V>(false);  // an empty program (never built) reads as outside
     int top = 0;
     for (std::int32_t k = 0; k < n; ++k) {
         const std::int32_t op = prog[k];
@@ -86,8 +89,20 @@ inline void csg_clip_to_bounds(const CsgSoA& s, std::size_t i, const RayPacket<V
     slab(ray.org.z, ray.dir.z, s.bound_lo_z[i], s.bound_hi_z[i]);
 }
 
+// A leaf's frame rows R (boxes and tori) broadcast, and the torus frame of a torus leaf.
 template <class V>
-inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
+inline TorusFrame<V> csg_leaf_frame(const CsgSoA& s, std::size_t leaf) noexcept {
+    return {QuadricKind::center<V>(s.leaves, leaf),
+            {column_at<V>(s.frame_r0x, leaf), column_at<V>(s.frame_r0y, leaf), column_at<V>(s.frame_r0z, leaf)},
+            {column_at<V>(s.frame_r1x, leaf), column_at<V>(s.frame_r1y, leaf), column_at<V>(s.frame_r1z, leaf)},
+            {column_at<V>(s.frame_r2x, leaf), column_at<V>(s.frame_r2y, leaf), column_at<V>(s.frame_r2z, leaf)},
+            column_at<V>(s.torus_rho, leaf), column_at<V>(s.torus_y_scale, leaf)};
+}
+
+// Crossings: the most any leaf of the object has (2, or 4 with a torus leaf); the arrays and the
+// step count follow it, so objects without a torus pay nothing for tori.
+template <int Crossings, class V>
+inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using M = simd::mask_t<V>;
     const V inf = V(std::numeric_limits<float>::infinity());
     V tl = ray.t_min, t_end = t_max;
@@ -99,18 +114,18 @@ inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPac
     const std::int32_t base = s.leaf_begin[i], n = s.leaf_count[i];
     const std::int32_t* prog = s.program.data() + s.program_begin[i];
     const std::int32_t prog_n = s.program_count[i];
-    V c0[kMaxCsgLeaves], c1[kMaxCsgLeaves];  // each leaf's crossings after tl, c0 < c1 (inf: none)
-    M inside[kMaxCsgLeaves];                 // each leaf's state just after the current t
+    V cross[Crossings][kMaxCsgLeaves];  // each leaf's crossings after tl, increasing (inf: none)
+    M inside[kMaxCsgLeaves];            // each leaf's state just after the current t
     for (std::int32_t k = 0; k < n; ++k) {
         const std::size_t leaf = static_cast<std::size_t>(base + k);
         const Vec3<V> f = ray.org - QuadricKind::center<V>(s.leaves, leaf);
-        V first, second;
-        if (s.leaf_is_box[leaf]) {  // uniform: the same leaf in every lane
-            const Vec3<V> r0{column_at<V>(s.box_r0x, leaf), column_at<V>(s.box_r0y, leaf), column_at<V>(s.box_r0z, leaf)};
-            const Vec3<V> r1{column_at<V>(s.box_r1x, leaf), column_at<V>(s.box_r1y, leaf), column_at<V>(s.box_r1z, leaf)};
-            const Vec3<V> r2{column_at<V>(s.box_r2x, leaf), column_at<V>(s.box_r2y, leaf), column_at<V>(s.box_r2z, leaf)};
+        V x[Crossings];
+        for (int j = 0; j < Crossings; ++j) x[j] = inf;
+        const std::int32_t leaf_kind = s.leaf_kind[leaf];  // uniform: the same leaf in every lane
+        if (leaf_kind == kCsgBox) {
+            const TorusFrame<V> fr = csg_leaf_frame<V>(s, leaf);
             V lo = -inf, hi = inf;
-            for (const Vec3<V>* r : {&r0, &r1, &r2}) {
+            for (const Vec3<V>* r : {&fr.l0, &fr.l1, &fr.l2}) {
                 const V o = simd::fma(r->x, f.x, simd::fma(r->y, f.y, r->z * f.z));
                 const V d = simd::fma(r->x, ray.dir.x, simd::fma(r->y, ray.dir.y, r->z * ray.dir.z));
                 const V inv = V(1.0f) / d;
@@ -120,8 +135,26 @@ inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPac
             }
             const M box = lo < hi;  // an empty or NaN span: no crossing
             inside[k] = box && (lo <= tl) && (tl < hi);
-            first = simd::select(box, lo, inf);
-            second = simd::select(box, hi, inf);
+            x[0] = simd::select(box, lo, inf);
+            x[1] = simd::select(box, hi, inf);
+        } else if (leaf_kind == kCsgTorus) {
+            if constexpr (Crossings == 4) {
+                // The torus kernel's bound, origin move and isolating solver (torus.hpp) on the cut
+                // segment: up to four roots, and the state at tl from the distance-like g there.
+                RayPacket<V> seg = ray;
+                seg.t_min = tl;
+                const TorusSetup<V> u = torus_setup<true>(seg, csg_leaf_frame<V>(s, leaf), t_end);
+                inside[k] = simd::mask_of<V>(false);
+                if (simd::any(u.live)) {
+                    const auto g = [&](const V& sv, V& step) { return torus_g(u.P, u.D, u.rho2, sv, step); };
+                    const FirstRoots<V, 4> r = first_roots_isolated<4>(u.f, u.s_min, u.s_end, g);
+                    V step;
+                    inside[k] = u.live && (u.lo <= tl) && !(g(u.s_min, step) > V(0.0f));
+                    for (int j = 0; j < 4; ++j) x[j] = simd::select(u.live && r.found[j], u.shift + r.x[j] * u.inv_len, inf);
+                }
+            } else {
+                inside[k] = simd::mask_of<V>(false);  // not reached: make_csg gives such objects 4 crossings
+            }
         } else {
             const RayQuadratic<V> e = quadric_ray_quadratic(quadric_coeffs_at<V>(s.leaves, leaf), f, ray.dir);
             const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
@@ -139,24 +172,25 @@ inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPac
             const M in_linear = (b_pos && (tl < tc)) || (!b_pos && (tl >= tc));
             const M no_crossing_inside = (a_zero && (e.b == V(0.0f)) && (e.c <= V(0.0f))) || (e.a < V(0.0f));
             inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (!quadratic && !linear && no_crossing_inside);
-            first = simd::select(quadratic, lo, simd::select(linear, tc, inf));
-            second = simd::select(quadratic, hi, inf);
+            x[0] = simd::select(quadratic, lo, simd::select(linear, tc, inf));
+            x[1] = simd::select(quadratic, hi, inf);
         }
-        c0[k] = simd::select(first > tl, first, inf);
-        c1[k] = simd::select(second > tl, second, inf);
+        for (int j = 0; j < Crossings; ++j) cross[j][k] = simd::select(x[j] > tl, x[j], inf);
     }
     M state = csg_evaluate<V>(prog, prog_n, inside);
     V t_cur = tl;
-    for (std::int32_t step = 0; step < 2 * n; ++step) {
+    for (std::int32_t step = 0; step < Crossings * n; ++step) {
         V t_next = inf;
         for (std::int32_t k = 0; k < n; ++k)
-            t_next = simd::min(t_next, simd::min(simd::select(c0[k] > t_cur, c0[k], inf), simd::select(c1[k] > t_cur, c1[k], inf)));
+            for (int j = 0; j < Crossings; ++j) t_next = simd::min(t_next, simd::select(cross[j][k] > t_cur, cross[j][k], inf));
         const M go = active && (t_next <= t_end) && simd::is_finite(t_next);
         if (simd::none(go)) break;
         V leaf = V(0.0f);
         M leaf_in = simd::mask_of<V>(false);
         for (std::int32_t k = n - 1; k >= 0; --k) {
-            const M flip = go && ((c0[k] == t_next) || (c1[k] == t_next));
+            M at = cross[0][k] == t_next;
+            for (int j = 1; j < Crossings; ++j) at = at || (cross[j][k] == t_next);
+            const M flip = go && at;
             inside[k] = (inside[k] && !flip) || (!inside[k] && flip);
             leaf = simd::select(flip, V(static_cast<float>(base + k)), leaf);  // the lowest flipped leaf
             leaf_in = (flip && inside[k]) || (!flip && leaf_in);
@@ -174,6 +208,11 @@ inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPac
         t_cur = simd::select(go, t_next, t_cur);
     }
     return h;
+}
+
+template <class V>
+inline CsgHit<V> csg_first_crossing(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
+    return s.crossings[i] == 4 ? csg_first_crossing_n<4>(s, i, ray, t_max) : csg_first_crossing_n<2>(s, i, ray, t_max);
 }
 
 template <class V>
@@ -205,19 +244,25 @@ struct CsgKind {
     static Vec3<V> normal(const Table& s, const simd::index_t<V>&, const Vec3<V>& p, const V& u, const V& v) noexcept {
         const simd::index_t<V> leaf = simd::index_from_float(u);
         const auto g = [&](const AlignedVector<float>& c) { return simd::gather<V>(c.data(), leaf); };
-        const Vec3<V> f = p - Vec3<V>{g(s.leaves.center_x), g(s.leaves.center_y), g(s.leaves.center_z)};
+        const TorusFrame<V> fr{{g(s.leaves.center_x), g(s.leaves.center_y), g(s.leaves.center_z)},
+                               {g(s.frame_r0x), g(s.frame_r0y), g(s.frame_r0z)},
+                               {g(s.frame_r1x), g(s.frame_r1y), g(s.frame_r1z)},
+                               {g(s.frame_r2x), g(s.frame_r2y), g(s.frame_r2z)},
+                               g(s.torus_rho), g(s.torus_y_scale)};
+        const Vec3<V> f = p - fr.center;
         const Vec3<V> n_quadric = quadric_normal(quadric_coeffs_gather<V>(s.leaves, leaf), f);
         // Box: the row of the largest |u_a| (the face the point is on), with u_a's sign.
-        const Vec3<V> r0{g(s.box_r0x), g(s.box_r0y), g(s.box_r0z)}, r1{g(s.box_r1x), g(s.box_r1y), g(s.box_r1z)},
-            r2{g(s.box_r2x), g(s.box_r2y), g(s.box_r2z)};
-        const V u0 = dot(r0, f), u1 = dot(r1, f), u2 = dot(r2, f);
+        const V u0 = dot(fr.l0, f), u1 = dot(fr.l1, f), u2 = dot(fr.l2, f);
         const V a0 = simd::abs(u0), a1 = simd::abs(u1), a2 = simd::abs(u2);
         const simd::mask_t<V> pick0 = (a0 >= a1) && (a0 >= a2), pick1 = !pick0 && (a1 >= a2);
-        const Vec3<V> row = select(pick0, r0, select(pick1, r1, r2));
+        const Vec3<V> row = select(pick0, fr.l0, select(pick1, fr.l1, fr.l2));
         const V along = simd::select(pick0, u0, simd::select(pick1, u1, u2));
         const Vec3<V> n_box = normalize(row * simd::copysign(V(1.0f), along));
-        const simd::mask_t<V> box = simd::to_float_mask(simd::gather_index<V>(s.leaf_is_box.data(), leaf) != simd::index_of<V>(0));
-        return select(box, n_box, n_quadric) * v;
+        const Vec3<V> n_torus = torus_normal(fr, p);
+        const simd::index_t<V> kind = simd::gather_index<V>(s.leaf_kind.data(), leaf);
+        const simd::mask_t<V> box = simd::to_float_mask(kind == simd::index_of<V>(kCsgBox));
+        const simd::mask_t<V> torus = simd::to_float_mask(kind == simd::index_of<V>(kCsgTorus));
+        return select(box, n_box, select(torus, n_torus, n_quadric)) * v;
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -227,12 +272,13 @@ struct CsgKind {
 // World-space axis-aligned bounds in double; nullopt: unbounded.
 using CsgBounds = std::optional<std::pair<Vec3<double>, Vec3<double>>>;
 
-// One leaf solid: a quadric {Q <= 0}, or (box) the box u = rows (w - center) in [-1, 1]^3.
+// One leaf solid: a quadric {Q <= 0}, a box (u = rows (w - center) in [-1, 1]^3) or a torus.
 struct CsgLeaf {
-    bool box = false;
-    QuadricPrimitive quadric;                 // !box
-    Vec3<double> center{0, 0, 0};             // box
-    std::array<double, 9> rows{};             // box: row-major 3 x 3
+    std::int32_t kind = kCsgQuadric;
+    QuadricPrimitive quadric;                 // kCsgQuadric
+    Vec3<double> center{0, 0, 0};             // kCsgBox
+    std::array<double, 9> rows{};             // kCsgBox: row-major 3 x 3
+    TorusPrimitive torus;                     // kCsgTorus
 };
 
 // A node of the expression: a leaf or an operation over children (n-ary: union and intersection
@@ -273,7 +319,7 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
     if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) throw std::invalid_argument("a box needs min < max on every axis");
     CsgNode n;
-    n.leaf.box = true;
+    n.leaf.kind = kCsgBox;
     const Vec3<double> mid = (lo + hi) * 0.5, half = (hi - lo) * 0.5;
     n.leaf.center = object_to_world.point(mid);
     const Affine3 inv = object_to_world.inverse();
@@ -289,6 +335,16 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
         bhi = {std::max(bhi.x, w.x), std::max(bhi.y, w.y), std::max(bhi.z, w.z)};
     }
     n.leaf_bounds = std::make_pair(blo, bhi);
+    return n;
+}
+
+// The solid torus of major radius R and minor radius r about the object's y axis (make_torus).
+inline CsgNode csg_torus(double major, double minor, const Affine3& object_to_world) {
+    CsgNode n;
+    n.leaf.kind = kCsgTorus;
+    n.leaf.torus = make_torus(major, minor, object_to_world);
+    const Bounds3f& b = n.leaf.torus.bounds;
+    n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
     return n;
 }
 
@@ -378,17 +434,24 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
         s.material[i] = materials[i];
         s.bound_lo_x[i] = o.bounds.lo.x, s.bound_lo_y[i] = o.bounds.lo.y, s.bound_lo_z[i] = o.bounds.lo.z;
         s.bound_hi_x[i] = o.bounds.hi.x, s.bound_hi_y[i] = o.bounds.hi.y, s.bound_hi_z[i] = o.bounds.hi.z;
+        s.crossings[i] = 2;
         for (const CsgLeaf& leaf : o.leaves) {
-            if (leaf.box) {
-                QuadricPrimitive centre_only;
-                centre_only.center = leaf.center;
-                store_quadric(s.leaves, next, centre_only, 0);
-                s.leaf_is_box[next] = 1;
-                AlignedVector<float>* rows[9] = {&s.box_r0x, &s.box_r0y, &s.box_r0z, &s.box_r1x, &s.box_r1y,
-                                                 &s.box_r1z, &s.box_r2x, &s.box_r2y, &s.box_r2z};
-                for (std::size_t k = 0; k < 9; ++k) (*rows[k])[next] = static_cast<float>(leaf.rows[k]);
-            } else {
+            AlignedVector<float>* rows[9] = {&s.frame_r0x, &s.frame_r0y, &s.frame_r0z, &s.frame_r1x, &s.frame_r1y,
+                                             &s.frame_r1z, &s.frame_r2x, &s.frame_r2y, &s.frame_r2z};
+            s.leaf_kind[next] = leaf.kind;
+            if (leaf.kind == kCsgQuadric) {
                 store_quadric(s.leaves, next, leaf.quadric, 0);
+            } else {
+                QuadricPrimitive centre_only;  // zero coefficients: only the centre is used
+                centre_only.center = leaf.kind == kCsgBox ? leaf.center : leaf.torus.center;
+                store_quadric(s.leaves, next, centre_only, 0);
+                for (std::size_t k = 0; k < 9; ++k)
+                    (*rows[k])[next] = static_cast<float>(leaf.kind == kCsgBox ? leaf.rows[k] : leaf.torus.to_unit.m[k / 3][k % 3]);
+            }
+            if (leaf.kind == kCsgTorus) {
+                s.torus_rho[next] = static_cast<float>(leaf.torus.rho);
+                s.torus_y_scale[next] = static_cast<float>(torus_bound_y_scale(leaf.torus.rho));
+                s.crossings[i] = 4;
             }
             ++next;
         }

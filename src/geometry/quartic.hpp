@@ -256,7 +256,7 @@ inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const
     return {w, gw};
 }
 
-// The first N roots in [lo, hi] (N = 1 or 2) of a function with the sign of the monic quartic
+// The first N roots in [lo, hi] (N = 1 to 4: a quartic has at most 4) of a function with the sign of the monic quartic
 // `f`; `sign_fn(x, step)` returns that function's value and sets step to its Newton step, value /
 // derivative (callers fold the two divisions of a quotient derivative into one). found[j]: a j-th
 // root exists in [lo, hi]; the roots are ordered.
@@ -267,7 +267,7 @@ struct FirstRoots {
 };
 template <int N, class V, class SignFn>
 [[gnu::always_inline]] inline FirstRoots<V, N> first_roots_isolated(const Quartic<V>& f, const V& lo, const V& hi, SignFn&& sign_fn) noexcept {
-    static_assert(N == 1 || N == 2, "one or two roots");
+    static_assert(N >= 1 && N <= 4, "one to four roots");
     // Roots of f'' = 12 x^2 + 6 c3 x + 2 c2, i.e. x^2 + (c3/2) x + c2/6: mid -+ h, mid = -c3/4.
     // Textbook form on purpose: they only bound the pieces where f' is monotone, and an error
     // there moves f' by O(error^2) (f' is flat at its extrema), so no division is spent on them.

@@ -128,6 +128,7 @@ inline CsgNode csg_node(const Description& d, const ObjectDesc& o, const Affine3
         if (const auto* q = std::get_if<QuadricDesc>(&o.shape)) return csg_quadric(q->shape, q->radii, q->coefficients, m);
         if (const auto* pl = std::get_if<PlaneDesc>(&o.shape)) return csg_half_space(pl->point, pl->normal, m);
         if (const auto* b = std::get_if<BoxDesc>(&o.shape)) return csg_box(b->min, b->max, m);
+        if (const auto* t = std::get_if<TorusDesc>(&o.shape)) return csg_torus(t->major, t->minor, m);
     } catch (const std::invalid_argument& e) {
         throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
     }

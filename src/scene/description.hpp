@@ -156,7 +156,7 @@ struct BoxDesc {
 };
 
 // A CSG solid (src/geometry/csg.hpp): the operation over its children, which are spheres,
-// quadrics without a clip box, planes (the half-space behind them), boxes or CSG solids, each with
+// quadrics without a clip box, planes (the half-space behind them), boxes, tori or CSG solids, each with
 // its own transform (applied before the parent's) and the parent's material. union: >= 1 child
 // (POV-Ray's merge is the same here); intersection: >= 1; difference: >= 2 (the first minus all
 // the others).

@@ -824,6 +824,7 @@ const ObjectParser kCsgChildTypes[] = {
     {"quadric", {"type", "shape", "radii", "coefficients", "transform"}, parse_quadric},
     {"plane", {"type", "point", "normal", "transform"}, parse_plane},
     {"box", {"type", "min", "max", "transform"}, parse_box},
+    {"torus", {"type", "major", "minor", "transform"}, parse_torus},
     {"csg", {"type", "operation", "children", "transform"}, parse_csg},
 };
 
