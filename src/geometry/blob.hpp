@@ -218,6 +218,9 @@ inline BlobPrimitive make_blob(double threshold, const std::vector<BlobComponent
         if (!(c.radius > 0) || !std::isfinite(c.radius) || !(c.strength != 0) || !std::isfinite(c.strength) ||
             !std::isfinite(c.center.x + c.center.y + c.center.z))
             throw std::invalid_argument("blob components need a finite centre, radius > 0 and strength != 0");
+        // radius^2 is stored in float, and the kernel divides by it.
+        if (!(c.radius * c.radius >= 1e-30 && c.radius * c.radius <= 1e30))
+            throw std::invalid_argument("a blob component's radius must lie between 1e-15 and 1e15");
         if (c.strength < 0) continue;  // the surface lies inside the positive components' spheres
         lo = {std::min(lo.x, c.center.x - c.radius), std::min(lo.y, c.center.y - c.radius), std::min(lo.z, c.center.z - c.radius)};
         hi = {std::max(hi.x, c.center.x + c.radius), std::max(hi.y, c.center.y + c.radius), std::max(hi.z, c.center.z + c.radius)};

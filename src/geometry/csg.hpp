@@ -325,7 +325,11 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
     const Affine3 inv = object_to_world.inverse();
     const double halves[3] = {half.x, half.y, half.z};
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) n.leaf.rows[static_cast<std::size_t>(3 * r + c)] = inv.m[r][c] / halves[r];
+        for (int c = 0; c < 3; ++c) {
+            const double v = inv.m[r][c] / halves[r];
+            if (!(std::fabs(v) < 1e30)) throw std::invalid_argument("the box is too thin for float precision");
+            n.leaf.rows[static_cast<std::size_t>(3 * r + c)] = v;
+        }
     Vec3<double> blo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity()};
     Vec3<double> bhi = blo * -1.0;
