@@ -300,3 +300,29 @@ TEST_CASE("scenes/terrain.pgm is the map make_terrain writes") {
     const std::string committed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     CHECK(committed == generators::terrain_pgm(generators::kTerrainSide));
 }
+
+TEST_CASE("triangles: explicit vertex normals are interpolated with the hit's barycentrics; smooth computes them") {
+    // One triangle in z = 1 with three different corner normals.
+    const CompiledScene s = scene_of(R"({"type": "triangles", "material": "m",
+        "vertices": [[0, 0, 1], [2, 0, 1], [0, 2, 1]], "faces": [[0, 1, 2]],
+        "normals": [[0, 0, -1], [1, 0, -1], [0, 1, -1]]})");
+    const Vec3<double> n0 = unit({0, 0, -1}), n1 = unit({1, 0, -1}), n2 = unit({0, 1, -1});
+    for (const auto& [x, y] : {std::pair{0.2, 0.3}, std::pair{1.0, 0.5}, std::pair{0.1, 1.7}}) {
+        const Traced t = trace(s, {float(x), float(y), -3.0f}, {0, 0, 1});
+        REQUIRE(t.hit);
+        const double u = x / 2, v = y / 2;  // barycentric weights of v1 and v2
+        const Vec3<double> want = unit(n0 * (1 - u - v) + n1 * u + n2 * v);
+        CHECK(dot(t.normal, want) >= 1 - 1e-6);
+    }
+    // "smooth": a square of two triangles folded along its diagonal: at the shared vertices the
+    // normal is the area-weighted mean of both faces, so a hit near the fold sees neither face's.
+    const CompiledScene folded = scene_of(R"({"type": "triangles", "material": "m", "smooth": true,
+        "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0.5], [0, 1, 0]], "faces": [[0, 1, 2], [0, 2, 3]]})");
+    const Traced f = trace(folded, {0.52f, 0.5f, -3.0f}, {0, 0, 1});
+    REQUIRE(f.hit);
+    const Vec3<double> face0 = unit(cross(Vec3<double>{1, 0, 0}, Vec3<double>{1, 1, 0.5}));
+    const Vec3<double> face1 = unit(cross(Vec3<double>{1, 1, 0.5}, Vec3<double>{0, 1, 0}));
+    CHECK(std::fabs(dot(f.normal, face0)) < 1 - 1e-3);
+    CHECK(std::fabs(dot(f.normal, face1)) < 1 - 1e-3);
+    CHECK(std::fabs(dot(f.normal, unit(face0 + face1))) > 1 - 1e-2);
+}
