@@ -326,3 +326,25 @@ TEST_CASE("triangles: explicit vertex normals are interpolated with the hit's ba
     CHECK(std::fabs(dot(f.normal, face1)) < 1 - 1e-3);
     CHECK(std::fabs(dot(f.normal, unit(face0 + face1))) > 1 - 1e-2);
 }
+
+TEST_CASE("mesh: smooth uses the file's vertex normals when it has them, and computes them when not") {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lanecast_test_smooth_mesh";
+    std::filesystem::create_directories(dir);
+    // One triangle in z = 1 whose file normals all lean to +x (not the face normal -z).
+    std::ofstream(dir / "with.obj") << "v 0 0 1\nv 2 0 1\nv 0 2 1\nvn 1 0 -1\nvn 1 0 -1\nvn 1 0 -1\nf 1//1 2//2 3//3\n";
+    std::ofstream(dir / "without.obj") << "v 0 0 1\nv 2 0 1\nv 0 2 1\nf 1 2 3\n";
+    const auto normal_of = [&](const char* file) {
+        std::ofstream(dir / "scene.json") << R"({"lanecast": 1, "camera": {"eye": [0, 0, -3], "target": [0, 0, 0]},
+            "materials": {"m": {"color": [1, 1, 1]}}, "lights": [{"type": "point", "position": [0, 5, 0]}],
+            "objects": [{"type": "mesh", "file": ")" + std::string(file) + R"(", "smooth": true, "material": "m",
+                         "transform": [{"scale": [2, 1, 1]}]}]})";
+        const CompiledScene s = scene::compile(scene::load_scene((dir / "scene.json").string()));
+        const Traced t = trace(s, {0.8f, 0.4f, -3.0f}, {0, 0, 1});
+        REQUIRE(t.hit);
+        return t.normal;
+    };
+    // The file's (1, 0, -1) under scale (2, 1, 1) becomes (1/2, 0, -1) by (T^-1)^T.
+    CHECK(dot(normal_of("with.obj"), unit({0.5, 0, -1})) >= 1 - 1e-6);
+    CHECK(dot(normal_of("without.obj"), Vec3<double>{0, 0, -1}) >= 1 - 1e-6);
+    std::filesystem::remove_all(dir);
+}

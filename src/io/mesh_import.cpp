@@ -6,6 +6,7 @@
 #include <assimp/scene.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 
 namespace lanecast {
@@ -41,12 +42,32 @@ Vec3<float> transform(const Matrix& m, const aiVector3D& p) {
             static_cast<float>(m[2][0] * x + m[2][1] * y + m[2][2] * z + m[2][3])};
 }
 
-void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent, TriangleMesh& out) {
+// (M^-1)^T n up to a positive factor: the cofactor matrix of M's linear part times n, negated
+// when det M < 0 (cof(M) = det(M) (M^-1)^T), normalised; a zero normal stays zero.
+Vec3<float> transform_normal(const Matrix& m, const aiVector3D& n) {
+    const auto c = [&](int r0, int r1, int c0, int c1) { return m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]; };
+    const double cof[3][3] = {{c(1, 2, 1, 2), -c(1, 2, 0, 2), c(1, 2, 0, 1)},
+                              {-c(0, 2, 1, 2), c(0, 2, 0, 2), -c(0, 2, 0, 1)},
+                              {c(0, 1, 1, 2), -c(0, 1, 0, 2), c(0, 1, 0, 1)}};
+    const double det = m[0][0] * cof[0][0] + m[0][1] * cof[0][1] + m[0][2] * cof[0][2];
+    const double sign = det < 0 ? -1 : 1;
+    const double x = sign * (cof[0][0] * n.x + cof[0][1] * n.y + cof[0][2] * n.z);
+    const double y = sign * (cof[1][0] * n.x + cof[1][1] * n.y + cof[1][2] * n.z);
+    const double z = sign * (cof[2][0] * n.x + cof[2][1] * n.y + cof[2][2] * n.z);
+    const double len = std::sqrt(x * x + y * y + z * z);
+    if (!(len > 0) || !std::isfinite(len)) return {0, 0, 0};
+    return {static_cast<float>(x / len), static_cast<float>(y / len), static_cast<float>(z / len)};
+}
+
+void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent, TriangleMesh& out, bool& all_normals) {
     const Matrix world = multiply(parent, to_matrix(node.mTransformation));
     for (unsigned k = 0; k < node.mNumMeshes; ++k) {
         const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
         const auto base = static_cast<std::int32_t>(out.vertices.size());
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) out.vertices.push_back(transform(world, mesh.mVertices[v]));
+        all_normals = all_normals && mesh.HasNormals();
+        if (all_normals)
+            for (unsigned v = 0; v < mesh.mNumVertices; ++v) out.normals.push_back(transform_normal(world, mesh.mNormals[v]));
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
             if (face.mNumIndices != 3) {
@@ -58,7 +79,7 @@ void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent,
                                  base + static_cast<std::int32_t>(face.mIndices[2])});
         }
     }
-    for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], world, out);
+    for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], world, out, all_normals);
 }
 
 }  // namespace
@@ -74,8 +95,10 @@ TriangleMesh import_mesh(const std::string& path) {
         throw MeshImportError(std::string("cannot read mesh: ") + importer.GetErrorString());
     }
     TriangleMesh mesh;
-    append_node(*scene, *scene->mRootNode, identity(), mesh);
+    bool all_normals = true;
+    append_node(*scene, *scene->mRootNode, identity(), mesh, all_normals);
     if (mesh.faces.empty()) throw MeshImportError("the mesh file holds no triangles");
+    if (!all_normals || mesh.normals.size() != mesh.vertices.size()) mesh.normals.clear();
     return mesh;
 }
 

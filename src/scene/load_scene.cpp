@@ -418,7 +418,14 @@ Shape parse_mesh(const Fields& f) {
     m.vertices.reserve(mesh.vertices.size());
     for (const Vec3<float>& v : mesh.vertices) m.vertices.push_back({v.x, v.y, v.z});
     m.faces = std::move(mesh.faces);
-    if (smooth_option(f)) m.normals = smooth_vertex_normals(m.vertices, m.faces);
+    if (smooth_option(f)) {
+        if (mesh.normals.empty()) {
+            m.normals = smooth_vertex_normals(m.vertices, m.faces);
+        } else {
+            m.normals.reserve(mesh.normals.size());
+            for (const Vec3<float>& n : mesh.normals) m.normals.push_back({n.x, n.y, n.z});
+        }
+    }
     return m;
 }
 
