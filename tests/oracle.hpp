@@ -317,4 +317,45 @@ inline void check_packets_match_scalar(const RayTarget& target, std::initializer
     }
 }
 
+// Normals at the hits of `hits` (kind `kind`), computed by normal(position, prim, u, v) in floatv
+// packets (every lane of a packet, the hit ones compared) and in float: the number of hit rays
+// whose three components differ in any bit.
+template <class Normal>
+inline std::size_t count_normal_bit_differences(const RaySoA& rays, const HitSoA& hits, std::int32_t kind, Normal&& normal) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + simd::kWidth <= rays.count; i += simd::kWidth) {
+        const RayPacket<simd::floatv> r = load_rays<simd::floatv>(rays, i);
+        const HitPacket<simd::floatv> h = load_hits<simd::floatv>(hits, i);
+        const simd::index_t<simd::floatv> prim = simd::select(simd::to_float_mask(h.kind == simd::index_of<simd::floatv>(kind)),
+                                                             h.prim, simd::index_of<simd::floatv>(0));
+        const Vec3<simd::floatv> nv = normal(point_at(r.org, r.dir, h.t), prim, h.u, h.v);
+        alignas(32) float nx[8], ny[8], nz[8];
+        nv.x.store_aligned(nx), nv.y.store_aligned(ny), nv.z.store_aligned(nz);
+        for (std::size_t l = 0; l < simd::kWidth; ++l) {
+            if (hits.kind[i + l] != kind) continue;
+            const RayPacket<float> rs = load_rays<float>(rays, i + l);
+            const HitPacket<float> hs = load_hits<float>(hits, i + l);
+            const Vec3<float> ns = normal(point_at(rs.org, rs.dir, hs.t), hs.prim, hs.u, hs.v);
+            n += !same_bits(ns.x, nx[l]) || !same_bits(ns.y, ny[l]) || !same_bits(ns.z, nz[l]);
+        }
+    }
+    return n;
+}
+
+// For kernels whose normal depends on the hit record: on n adversarial rays at `target`, occlusion
+// is exactly the closest hit's existence, and normal(position, prim, u, v) is bit-identical in
+// packets and in float.
+template <class Kernel, class Occluded, class Normal>
+inline void check_occlusion_and_normals(const RayTarget& target, std::uint64_t seed, std::int32_t kind, Kernel&& kernel,
+                                        Occluded&& occluded, Normal&& normal, std::size_t n = 20'000) {
+    INFO("seed = " << seed);
+    const RaySoA rays = make_rays(n, seed, target, RayMix::adversarial);
+    const HitSoA hits = trace_scalar(rays, fresh_hits(rays), kernel);
+    const std::vector<std::uint8_t> occ = occlusion_scalar(rays, occluded);
+    std::size_t disagree = 0;
+    for (std::size_t i = 0; i < rays.count; ++i) disagree += (hits.kind[i] == kind) != (occ[i] != 0);
+    CHECK(disagree == 0);
+    CHECK(count_normal_bit_differences(rays, hits, kind, normal) == 0);
+}
+
 }  // namespace lanecast::test

@@ -4,6 +4,7 @@
 // samples the summed field densely and bisects; normals against the field's numerical gradient;
 // SIMD == scalar bit for bit.
 #include "src/geometry/registry.hpp"
+#include "tests/oracle.hpp"
 
 #include <doctest/doctest.h>
 
@@ -13,8 +14,11 @@
 #include <vector>
 
 using namespace lanecast;
+using namespace lanecast::test;
 
 namespace {
+
+constexpr std::int32_t kKind = kind_id<BlobKind>;
 
 BlobSoA table_of(const BlobPrimitive& b) { return blob_table({b}, {0}); }
 
@@ -166,41 +170,33 @@ TEST_CASE("blob: several components, one negative, match a sampling double oracl
     CHECK(worst_angle < 1e-3);
 }
 
-TEST_CASE("blob: SIMD lanes equal the scalar kernel bit for bit, and occlusion agrees") {
-    const BlobSoA s = table_of(three_with_a_dent(Affine3::scale({1, 1.2, 0.8})));
-    std::mt19937 rng(64);
-    std::uniform_real_distribution<float> u(-1, 1);
-    RaySoA rays;
-    rays.resize(8 * 1000);
-    for (std::size_t i = 0; i < rays.count; ++i) {
-        const Vec3<float> o{u(rng) * 5, 1 + u(rng) * 5, -6};
-        const Vec3<float> target{u(rng) * 2, 1 + u(rng) * 1.5f, u(rng) * 1.5f};
-        rays.set(i, o, normalize(target - o), 0.0f, 1e30f);
-    }
-    int hits = 0, mismatches = 0;
-    for (std::size_t i = 0; i < rays.count; i += simd::kWidth) {
-        const RayPacket<simd::floatv> rv = load_rays<simd::floatv>(rays, i);
-        HitPacket<simd::floatv> hv = no_hit(rv);
-        BlobKind::intersect(s, 0, kind_id<BlobKind>, rv, hv);
-        const unsigned occluded = simd::bits(BlobKind::occluded(s, 0, rv));
-        const Vec3<simd::floatv> nv = BlobKind::normal<simd::floatv>(s, hv.prim, point_at(rv.org, rv.dir, hv.t), hv.u, hv.v);
-        alignas(32) float t[8], nx[8], ny[8], nz[8];
-        hv.t.store_aligned(t), nv.x.store_aligned(nx), nv.y.store_aligned(ny), nv.z.store_aligned(nz);
-        for (std::size_t l = 0; l < simd::kWidth; ++l) {
-            const RayPacket<float> r = load_rays<float>(rays, i + l);
-            HitPacket<float> h = no_hit(r);
-            BlobKind::intersect(s, 0, kind_id<BlobKind>, r, h);
-            const bool hit = h.kind != kMissKind;
-            CHECK(((occluded >> l) & 1u) == unsigned(hit));
-            if (!hit) continue;
-            ++hits;
-            const Vec3<float> n = BlobKind::normal<float>(s, 0, point_at(r.org, r.dir, h.t), h.u, h.v);
-            mismatches += std::memcmp(&t[l], &h.t, 4) != 0 || std::memcmp(&nx[l], &n.x, 4) != 0 ||
-                          std::memcmp(&ny[l], &n.y, 4) != 0 || std::memcmp(&nz[l], &n.z, 4) != 0;
-        }
-    }
-    CHECK(hits > 1000);
-    CHECK(mismatches == 0);
+TEST_CASE("blob: SIMD equals scalar float bit for bit on adversarial rays (hits, contract, occlusion, normals)") {
+    const BlobSoA s = table_of(three_with_a_dent(then(Affine3::scale({1, 1.2, 0.8}), Affine3::rotate({1, 0, 1}, 25))));
+    const Bounds3f b = BlobKind::bounds(s, 0);
+    // Targets: points of the surface, found along random chords through the bounds by bisection.
+    const RayTarget target{(b.lo + b.hi) * 0.5f, 0.5f * length(b.hi - b.lo), [&s, b](Rng& rng) {
+                               const Vec3<double> lo{b.lo.x, b.lo.y, b.lo.z}, hi{b.hi.x, b.hi.y, b.hi.z};
+                               const Vec3<double> c = (lo + hi) * 0.5;
+                               for (int attempt = 0; attempt < 64; ++attempt) {
+                                   const Vec3<double> q{rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
+                                   if ((field(s, c) > 0) == (field(s, q) > 0)) continue;
+                                   double t0 = 0, t1 = 1;
+                                   for (int it = 0; it < 50; ++it) {
+                                       const double m = (t0 + t1) / 2;
+                                       ((field(s, c + (q - c) * m) > 0) == (field(s, c) > 0) ? t0 : t1) = m;
+                                   }
+                                   const Vec3<double> p = c + (q - c) * t0;
+                                   return Vec3<float>{float(p.x), float(p.y), float(p.z)};
+                               }
+                               return Vec3<float>{float(c.x), float(c.y), float(c.z)};
+                           }};
+    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { BlobKind::intersect(s, 0, kKind, ray, hit); };
+    const auto occluded = [&](const auto& ray, std::size_t) { return BlobKind::occluded(s, 0, ray); };
+    check_packets_match_scalar(target, {71ull, 72ull}, kKind, kernel, occluded, 5000);
+    check_occlusion_and_normals(target, 73, kKind, kernel, occluded,
+                                [&](const auto& p, const auto& prim, const auto& u, const auto& v) {
+                                    return BlobKind::normal(s, prim, p, u, v);
+                                });
 }
 
 TEST_CASE("make_blob: bad components are refused") {

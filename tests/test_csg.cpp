@@ -4,6 +4,7 @@
 // bite out of a sphere, a union without internal surfaces, box faces), occlusion agreeing with
 // the closest hit, and SIMD == scalar bit for bit, hits and normals.
 #include "src/geometry/registry.hpp"
+#include "tests/oracle.hpp"
 
 #include <doctest/doctest.h>
 
@@ -14,10 +15,12 @@
 #include <vector>
 
 using namespace lanecast;
+using namespace lanecast::test;
 
 namespace {
 
 const Affine3 kId = Affine3::identity();
+constexpr std::int32_t kKind = kind_id<CsgKind>;
 
 CsgNode op(CsgNode::Op o, std::vector<CsgNode> children) {
     CsgNode n;
@@ -294,40 +297,24 @@ TEST_CASE("csg: known answers — a bite, a union without internal surfaces, box
     CHECK(h5.kind == kMissKind);
 }
 
-TEST_CASE("csg: occlusion agrees with the closest hit, and SIMD lanes equal the scalar kernel bit for bit") {
+TEST_CASE("csg: SIMD equals scalar float bit for bit on adversarial rays (hits, contract, occlusion, normals)") {
     const std::vector<CsgNode> all = expressions();
     for (std::size_t e = 0; e < all.size(); ++e) {
         INFO("expression ", e);
         const CsgSoA s = table_of_one(all[e]);
-        const RaySoA rays = random_rays(70 + std::uint32_t(e), 8 * 2000);
-        int mismatches = 0, hits = 0;
-        for (std::size_t i = 0; i < rays.count; i += simd::kWidth) {
-            const RayPacket<simd::floatv> rv = load_rays<simd::floatv>(rays, i);
-            HitPacket<simd::floatv> hv = no_hit(rv);
-            CsgKind::intersect(s, 0, kind_id<CsgKind>, rv, hv);
-            const unsigned occluded = simd::bits(CsgKind::occluded(s, 0, rv));
-            const Vec3<simd::floatv> nv = CsgKind::normal<simd::floatv>(s, hv.prim, point_at(rv.org, rv.dir, hv.t), hv.u, hv.v);
-            alignas(32) float t[8], nx[8], ny[8], nz[8];
-            alignas(32) std::int32_t kind[8];
-            hv.t.store_aligned(t), nv.x.store_aligned(nx), nv.y.store_aligned(ny), nv.z.store_aligned(nz);
-            hv.kind.store_aligned(kind);
-            for (std::size_t l = 0; l < simd::kWidth; ++l) {
-                const RayPacket<float> r = load_rays<float>(rays, i + l);
-                HitPacket<float> h = no_hit(r);
-                CsgKind::intersect(s, 0, kind_id<CsgKind>, r, h);
-                const bool hit = h.kind != kMissKind;
-                CHECK(CsgKind::occluded(s, 0, r) == hit);
-                CHECK(((occluded >> l) & 1u) == unsigned(hit));
-                mismatches += (kind[l] != h.kind) || std::memcmp(&t[l], &h.t, 4) != 0;
-                if (!hit) continue;
-                ++hits;
-                const Vec3<float> n = CsgKind::normal<float>(s, 0, point_at(r.org, r.dir, h.t), h.u, h.v);
-                mismatches += std::memcmp(&nx[l], &n.x, 4) != 0 || std::memcmp(&ny[l], &n.y, 4) != 0 ||
-                              std::memcmp(&nz[l], &n.z, 4) != 0;
-            }
-        }
-        CHECK(hits > 1000);
-        CHECK(mismatches == 0);
+        const Bounds3f b = CsgKind::bounds(s, 0);
+        const Vec3<float> mid = (b.lo + b.hi) * 0.5f;
+        const RayTarget target{mid, 0.5f * length(b.hi - b.lo), [b](Rng& rng) {
+                                   return Vec3<float>{float(rng.uniform(b.lo.x, b.hi.x)), float(rng.uniform(b.lo.y, b.hi.y)),
+                                                      float(rng.uniform(b.lo.z, b.hi.z))};
+                               }};
+        const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { CsgKind::intersect(s, 0, kKind, ray, hit); };
+        const auto occluded = [&](const auto& ray, std::size_t) { return CsgKind::occluded(s, 0, ray); };
+        check_packets_match_scalar(target, {80ull + e}, kKind, kernel, occluded, 5000);
+        check_occlusion_and_normals(target, 90 + e, kKind, kernel, occluded,
+                                    [&](const auto& p, const auto& prim, const auto& u, const auto& v) {
+                                        return CsgKind::normal(s, prim, p, u, v);
+                                    });
     }
 }
 
