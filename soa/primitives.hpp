@@ -97,6 +97,12 @@ inline Bounds3f stored_bounds(const Table& s, std::size_t i) noexcept {
     return b;
 }
 
+template <class Table>
+inline void set_stored_bounds(Table& s, std::size_t i, const Bounds3f& b) noexcept {
+    s.bound_lo_x[i] = b.lo.x, s.bound_lo_y[i] = b.lo.y, s.bound_lo_z[i] = b.lo.z;
+    s.bound_hi_x[i] = b.hi.x, s.bound_hi_y[i] = b.hi.y, s.bound_hi_z[i] = b.hi.z;
+}
+
 // Load field columns at primitive index i as lanes: broadcast (uniform) for a scalar index,
 // consecutive entries for a packet index that is a multiple of the lane width.
 template <class V>

@@ -241,8 +241,7 @@ inline BlobSoA blob_table(const std::vector<BlobPrimitive>& blobs, const std::ve
         const BlobPrimitive& b = blobs[i];
         store_own_frame(s, i, b.center, b.to_object);
         s.threshold[i] = static_cast<float>(b.threshold);
-        s.bound_lo_x[i] = b.bounds.lo.x, s.bound_lo_y[i] = b.bounds.lo.y, s.bound_lo_z[i] = b.bounds.lo.z;
-        s.bound_hi_x[i] = b.bounds.hi.x, s.bound_hi_y[i] = b.bounds.hi.y, s.bound_hi_z[i] = b.bounds.hi.z;
+        set_stored_bounds(s, i, b.bounds);
         s.comp_begin[i] = static_cast<std::int32_t>(next);
         s.comp_count[i] = static_cast<std::int32_t>(b.components.size());
         s.material[i] = materials[i];

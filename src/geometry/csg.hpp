@@ -436,8 +436,7 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
         s.program_count[i] = static_cast<std::int32_t>(o.program.size());
         s.program.insert(s.program.end(), o.program.begin(), o.program.end());
         s.material[i] = materials[i];
-        s.bound_lo_x[i] = o.bounds.lo.x, s.bound_lo_y[i] = o.bounds.lo.y, s.bound_lo_z[i] = o.bounds.lo.z;
-        s.bound_hi_x[i] = o.bounds.hi.x, s.bound_hi_y[i] = o.bounds.hi.y, s.bound_hi_z[i] = o.bounds.hi.z;
+        set_stored_bounds(s, i, o.bounds);
         s.crossings[i] = 2;
         for (const CsgLeaf& leaf : o.leaves) {
             AlignedVector<float>* rows[9] = {&s.frame_r0x, &s.frame_r0y, &s.frame_r0z, &s.frame_r1x, &s.frame_r1y,
