@@ -80,6 +80,10 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
     const V t_end = simd::min(seg_hi, t_max);
     M active = t_cur < t_end;  // NaN: false
     BlobHit<V> h{simd::mask_of<V>(false), inf};
+    // F at the end of the previous piece: where the next piece's F(0) has the other sign (they
+    // agree but for rounding, F being continuous), the root is at the join itself.
+    V prev_end = V(0.0f);
+    M has_prev = simd::mask_of<V>(false);
     for (std::int32_t piece = 0; piece < 2 * n && simd::any(active); ++piece) {
         V t_next = t_end;
         for (std::int32_t k = 0; k < n; ++k)
@@ -111,6 +115,14 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             const V u_max = simd::max(simd::max(ga, al + be + ga), simd::fma(simd::fma(al, vertex, be), vertex, ga));
             reach = simd::fma(simd::max(strength, V(0.0f)), u_max * u_max, reach);
         }
+        const M start_pos = c0 > V(0.0f), prev_pos = prev_end > V(0.0f);
+        const M join = active && has_prev && ((start_pos && !prev_pos) || (!start_pos && prev_pos)) &&
+                       (t_cur >= ray.t_min) && (t_cur <= t_max);
+        h.found = h.found || join;
+        h.t = simd::select(join, t_cur, h.t);
+        active = active && !join;
+        prev_end = c4 + c3 + c2 + c1 + c0;
+        has_prev = active;
         const M solve = active && (reach > threshold) && (len > V(0.0f)) && (c4 != V(0.0f));
         if (simd::any(solve)) {
             const V inv4 = V(1.0f) / simd::select(solve, c4, V(1.0f));
