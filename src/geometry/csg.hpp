@@ -71,7 +71,7 @@ inline simd::mask_t<V> csg_evaluate(const std::int32_t* prog, std::int32_t n, co
 template <class V>
 struct CsgHit {
     simd::mask_t<V> found;
-    V t, leaf, sign;  // leaf: global leaf index (a float); sign: +1 or -1 on the leaf's gradient
+    V t, leaf, sign;  // leaf: global leaf index (a float); sign: +1 or -1 on the leaf's outward normal
 };
 
 // Where the segment [t_lo, t_hi] of the ray meets the box lo..hi (padded bounds; lanes that miss
@@ -287,7 +287,7 @@ struct CsgNode {
     enum class Op { leaf, union_, intersection, difference };
     Op op = Op::leaf;
     CsgLeaf leaf;            // Op::leaf
-    CsgBounds leaf_bounds;   // Op::leaf: the solid's bounds (ellipsoids, boxes), nullopt if unbounded
+    CsgBounds leaf_bounds;   // Op::leaf: the solid's bounds (ellipsoids, boxes, tori), nullopt if unbounded
     std::vector<CsgNode> children;
 };
 
