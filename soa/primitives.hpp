@@ -334,7 +334,7 @@ struct CsgSoA {
 
 // Blobs (src/geometry/blob.hpp): POV-Ray's blob, the surface where the summed field of spherical
 // components reaches `threshold`. Own frame as tori (x = L (w - center)); components in that
-// frame: centre, radius^2 and strength (component field strength (1 - d^2 / radius^2)^2 inside
+// frame: centre, radius and strength (component field strength (1 - d^2 / radius^2)^2 inside
 // radius, 0 outside). Components of blob i are comp_*[comp_begin[i] .. + comp_count[i]);
 // max_components is the largest comp_count (normals loop to it).
 struct BlobSoA {
@@ -343,7 +343,7 @@ struct BlobSoA {
     AlignedVector<float> threshold;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> comp_begin, comp_count, material;
-    AlignedVector<float> comp_x, comp_y, comp_z, comp_radius2, comp_strength;
+    AlignedVector<float> comp_x, comp_y, comp_z, comp_radius, comp_strength;
     std::size_t count = 0, component_total = 0;
     std::int32_t max_components = 0;
 
@@ -355,7 +355,7 @@ struct BlobSoA {
     }
     void resize_components(std::size_t n) {
         component_total = n;
-        resize_columns(n, comp_x, comp_y, comp_z, comp_radius2, comp_strength);
+        resize_columns(n, comp_x, comp_y, comp_z, comp_radius, comp_strength);
     }
 };
 

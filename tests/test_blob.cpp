@@ -30,7 +30,8 @@ double field(const BlobSoA& s, const Vec3<double>& w) {
     double f = -double(s.threshold[0]);
     for (std::size_t k = 0; k < s.component_total; ++k) {
         const Vec3<double> d = x - Vec3<double>{s.comp_x[k], s.comp_y[k], s.comp_z[k]};
-        const double u = 1 - dot(d, d) / double(s.comp_radius2[k]);
+        const double r = s.comp_radius[k];
+        const double u = 1 - dot(d, d) / double(float(r * r));
         if (u > 0) f += double(s.comp_strength[k]) * u * u;
     }
     return f;

@@ -30,6 +30,7 @@
 #include "soa/rays.hpp"
 #include "src/geometry/own_frame.hpp"
 #include "src/geometry/quartic.hpp"
+#include "src/geometry/sphere.hpp"
 
 #include <limits>
 #include <stdexcept>
@@ -53,24 +54,20 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
     const TorusFrame<V> fr = own_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
-    const V a = dot_fma(d, d);
     const std::int32_t base = s.comp_begin[i], n = s.comp_count[i];
     const V threshold = column_at<V>(s.threshold, i);
     V enter[kMaxBlobComponents], leave[kMaxBlobComponents];
     V seg_lo = inf, seg_hi = -inf;  // the span of the positive components' spheres
+    const RayPacket<V> local{o, d, ray.t_min, t_max};
     for (std::int32_t k = 0; k < n; ++k) {
         const std::size_t c = static_cast<std::size_t>(base + k);
-        const Vec3<V> f = o - Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)};
-        const V b = dot_fma(f, d);
-        const V cq = dot_fma(f, f) - column_at<V>(s.comp_radius2, c);
-        const V w = b * b;
-        const V disc = simd::fma(b, b, -w) + (w - a * cq);  // b^2 - a cq with b^2's rounding error kept
-        const M real = disc > V(0.0f);                      // NaN: false; a tangent touches nothing
-        const V q = -(b + simd::copysign(simd::sqrt(simd::select(real, disc, V(0.0f))), b));
-        const V t0 = cq / q, t1 = q / a;
-        const M ok = real && simd::is_finite(t0) && simd::is_finite(t1);
-        enter[k] = simd::select(ok, simd::min(t0, t1), inf);
-        leave[k] = simd::select(ok, simd::max(t0, t1), inf);
+        // The component's sphere by the sphere kernel's roots (a tangent gives an empty span).
+        const SolidInterval<V> span = sphere_roots<V>(
+            local, Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)},
+            column_at<V>(s.comp_radius, c));
+        const M ok = span.valid && simd::is_finite(span.t_enter) && simd::is_finite(span.t_exit);
+        enter[k] = simd::select(ok, span.t_enter, inf);
+        leave[k] = simd::select(ok, span.t_exit, inf);
         if (s.comp_strength[c] > 0.0f) {  // uniform: the same component in every lane
             seg_lo = simd::select(ok, simd::min(seg_lo, enter[k]), seg_lo);
             seg_hi = simd::select(ok, simd::max(seg_hi, leave[k]), seg_hi);
@@ -100,7 +97,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             const std::size_t c = static_cast<std::size_t>(base + k);
             const M on = active && (enter[k] <= t_cur) && (t_cur < leave[k]);
             const V strength = simd::select(on, V(s.comp_strength[c]), V(0.0f));
-            const V inv_r2 = V(1.0f / s.comp_radius2[c]);
+            const V inv_r2 = V(1.0f / (s.comp_radius[c] * s.comp_radius[c]));
             const Vec3<V> f = p0 - Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)};
             // u(sigma) = 1 - |f + sigma D|^2 / r^2 = al sigma^2 + be sigma + ga; the field is s u^2.
             const V al = -dd * inv_r2, be = V(-2.0f) * dot_fma(f, D) * inv_r2;
@@ -159,7 +156,8 @@ inline Vec3<V> blob_normal(const BlobSoA& s, const simd::index_t<V>& prim, const
         const simd::index_t<V> c = simd::select(mine, begin + simd::index_of<V>(k), simd::index_of<V>(0));
         const Vec3<V> f = x - Vec3<V>{simd::gather<V>(s.comp_x.data(), c), simd::gather<V>(s.comp_y.data(), c),
                                       simd::gather<V>(s.comp_z.data(), c)};
-        const V inv_r2 = V(1.0f) / simd::gather<V>(s.comp_radius2.data(), c);
+        const V r = simd::gather<V>(s.comp_radius.data(), c);
+        const V inv_r2 = V(1.0f) / (r * r);
         const V u = simd::fma(-dot_fma(f, f), inv_r2, V(1.0f));
         const V weight = simd::select(mine && (u > V(0.0f)), simd::gather<V>(s.comp_strength.data(), c) * u * inv_r2, V(0.0f));
         n = n + f * weight;
@@ -262,7 +260,7 @@ inline BlobSoA blob_table(const std::vector<BlobPrimitive>& blobs, const std::ve
             s.comp_x[next] = static_cast<float>(c.center.x);
             s.comp_y[next] = static_cast<float>(c.center.y);
             s.comp_z[next] = static_cast<float>(c.center.z);
-            s.comp_radius2[next] = static_cast<float>(c.radius * c.radius);
+            s.comp_radius[next] = static_cast<float>(c.radius);
             s.comp_strength[next] = static_cast<float>(c.strength);
             ++next;
         }

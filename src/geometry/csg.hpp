@@ -157,13 +157,12 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
             }
         } else {
             const RayQuadratic<V> e = quadric_ray_quadratic(quadric_coeffs_at<V>(s.leaves, leaf), f, ray.dir);
-            const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
-            const M real = disc >= V(0.0f);  // NaN: false
-            const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
-            const V q = -(e.b + simd::copysign(root, e.b));
-            const V tc = e.c / q, tq = q / e.a;  // tq is +-Inf or NaN where a == 0 (the linear case)
-            const M quadratic = real && simd::is_finite(tc) && simd::is_finite(tq) && (tc != tq) && (e.a != V(0.0f));
-            const M linear = (e.a == V(0.0f)) && (e.b != V(0.0f)) && simd::is_finite(tc);
+            // The quadric kernel's stable roots: tc = c / q, tq = q / a (not finite where a == 0,
+            // the linear case, where tc is -c / (2 b)).
+            const RootCandidates<V> roots = quadratic_candidates_stable(e);
+            const V tc = roots.t0, tq = roots.t1;
+            const M quadratic = roots.ok0 && roots.ok1 && (tc != tq) && (e.a != V(0.0f));
+            const M linear = (e.a == V(0.0f)) && (e.b != V(0.0f)) && roots.ok0;
             const V lo = simd::min(tc, tq), hi = simd::max(tc, tq);
             // Inside just after tl: between the roots (a > 0) or outside them (a < 0); on the
             // negative side of the linear root; Q's constant sign without a crossing.
