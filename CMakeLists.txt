@@ -36,9 +36,16 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(assimp REQUIRED CONFIG)  # mesh import (src/io/mesh_import.cpp)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
+# LANECAST_ARCH=x86-64-v4 is the optional AVX-512 build: the same 8-lane renderer plus 16-lane
+# kernels (simd::floatv16, soa/lanes.hpp) that the kernel tests and bench_shapes also run.
+set(LANECAST_ARCH "x86-64-v3" CACHE STRING "target ISA level: x86-64-v3 (default, AVX2 + FMA) or x86-64-v4 (adds 16-lane kernels)")
+set_property(CACHE LANECAST_ARCH PROPERTY STRINGS x86-64-v3 x86-64-v4)
+if(NOT LANECAST_ARCH MATCHES "^x86-64-v[34]$")
+  message(FATAL_ERROR "LANECAST_ARCH must be x86-64-v3 or x86-64-v4, not '${LANECAST_ARCH}'")
+endif()
 add_library(lanecast_options INTERFACE)
 target_compile_options(lanecast_options INTERFACE
-  -march=x86-64-v3      # AVX2 + FMA; never -march=native (AVX-512 would make default batches 16 wide)
+  -march=${LANECAST_ARCH}  # never -march=native; the default batches stay fma3<avx2> either way
   -ffp-contract=off     # no silent a*b+c fusion: scalar and SIMD lanes round identically
   -Wall -Wextra -Wpedantic -Wshadow)
 

@@ -248,32 +248,33 @@ void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
 }
 
+// Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2) and, in an
+// x86-64-v4 build, floatv16 (16 lanes, AVX-512; soa/lanes.hpp).
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
-    const auto reg = [&](const std::string& name, void (*fn)(benchmark::State&)) {
-        benchmark::RegisterBenchmark((name + "/" + set + "/" + tag).c_str(), fn);
+    const auto lane_types = [&](const std::string& name, auto fn_of) {
+        const auto reg = [&](const std::string& lanes, void (*fn)(benchmark::State&)) {
+            benchmark::RegisterBenchmark((name + "/" + lanes + "/" + set + "/" + tag).c_str(), fn);
+        };
+        reg("float", fn_of(std::type_identity<float>{}));
+        reg("floatv", fn_of(std::type_identity<simd::floatv>{}));
+#if LANECAST_HAS_LANES16
+        reg("floatv16", fn_of(std::type_identity<simd::floatv16>{}));
+#endif
     };
-    reg("ellipsoid" + suffix + "/float", shapes_ellipsoid<float, S, C>);
-    reg("ellipsoid" + suffix + "/floatv", shapes_ellipsoid<simd::floatv, S, C>);
-    reg("general" + suffix + "/float", shapes_general<float, S, C>);
-    reg("general" + suffix + "/floatv", shapes_general<simd::floatv, S, C>);
-    reg("clipped" + suffix + "/float", shapes_clipped<float, S, C>);
-    reg("clipped" + suffix + "/floatv", shapes_clipped<simd::floatv, S, C>);
-    reg("torus_isolate" + suffix + "/float", shapes_torus<float, S, K::QuarticSolver::isolate, C>);
-    reg("torus_isolate" + suffix + "/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::isolate, C>);
-    reg("polygon" + suffix + "/float", shapes_polygon<float, S, C>);
-    reg("polygon" + suffix + "/floatv", shapes_polygon<simd::floatv, S, C>);
-    reg("prism" + suffix + "/float", shapes_prism<float, S, C>);
-    reg("prism" + suffix + "/floatv", shapes_prism<simd::floatv, S, C>);
-    reg("lathe" + suffix + "/float", shapes_lathe<float, S, C>);
-    reg("lathe" + suffix + "/floatv", shapes_lathe<simd::floatv, S, C>);
-    reg("csg" + suffix + "/float", shapes_csg<float, S, C>);
-    reg("csg" + suffix + "/floatv", shapes_csg<simd::floatv, S, C>);
-    reg("blob" + suffix + "/float", shapes_blob<float, S, C>);
-    reg("blob" + suffix + "/floatv", shapes_blob<simd::floatv, S, C>);
+    using K::QuarticSolver;
+    lane_types("ellipsoid" + suffix, [](auto v) { return &shapes_ellipsoid<typename decltype(v)::type, S, C>; });
+    lane_types("general" + suffix, [](auto v) { return &shapes_general<typename decltype(v)::type, S, C>; });
+    lane_types("clipped" + suffix, [](auto v) { return &shapes_clipped<typename decltype(v)::type, S, C>; });
+    lane_types("torus_isolate" + suffix,
+               [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::isolate, C>; });
+    lane_types("polygon" + suffix, [](auto v) { return &shapes_polygon<typename decltype(v)::type, S, C>; });
+    lane_types("prism" + suffix, [](auto v) { return &shapes_prism<typename decltype(v)::type, S, C>; });
+    lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
+    lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
+    lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });
     if (C == Copies::coincident) return;
-    reg("torus_ferrari/float", shapes_torus<float, S, K::QuarticSolver::ferrari, C>);
-    reg("torus_ferrari/floatv", shapes_torus<simd::floatv, S, K::QuarticSolver::ferrari, C>);
+    lane_types("torus_ferrari", [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::ferrari, C>; });
 }
 
 int register_shapes(const std::string& tag) {

@@ -1,7 +1,8 @@
 // soa/aligned.hpp — 64-byte aligned column storage padded to the lane width.
 //
 // Every SoA column is an AlignedVector whose length is padded_size(count): a multiple of
-// simd::kWidth, so a packet load at any multiple of kWidth is aligned and in bounds. What the
+// simd::kPadWidth (8, or 16 in an x86-64-v4 build), so a packet load of any lane type at any
+// multiple of its width is aligned and in bounds. What the
 // padding lanes hold is each table's business (rays: an empty interval; primitives: a degenerate
 // record that can never be hit). The allocator is written here, not taken from xsimd, because
 // only soa/lanes.hpp may see xsimd and its default alignment follows the TU's -march.
@@ -36,9 +37,9 @@ struct AlignedAllocator {
 template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
-// The smallest multiple of the lane width that holds n elements.
+// The smallest multiple of the widest lane width (simd::kPadWidth) that holds n elements.
 constexpr std::size_t padded_size(std::size_t n) noexcept {
-    return (n + simd::kWidth - 1) / simd::kWidth * simd::kWidth;
+    return (n + simd::kPadWidth - 1) / simd::kPadWidth * simd::kPadWidth;
 }
 
 }  // namespace lanecast

@@ -11,6 +11,16 @@
 // deliberate exception is `rcp_estimate`, a raw hardware estimate for the named fast modes.
 #pragma once
 
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_ps() (a self-initialised variable) as the
+// unused source of unmasked operations, and -Wuninitialized reports it wherever one is inlined
+// (GCC bug 105593, fixed in 13). The headers' own lines are exempted; user code keeps the warning.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#pragma GCC diagnostic pop
+#endif
 #include <xsimd/xsimd.hpp>
 
 #include <bit>
@@ -34,6 +44,36 @@ using intv = batch<std::int32_t>;
 using longv = batch<std::int64_t>;
 inline constexpr std::size_t kWidth = floatv::size;
 static_assert(kWidth == 8, "lanecast's default build is 8 lanes of float");
+
+// The optional 16-lane kernels (DESIGN.md §3: "a 16-wide build (x86-64-v4) is welcome as an
+// option"): a build configured with -DLANECAST_ARCH=x86-64-v4 compiles every TU for AVX-512 and
+// adds floatv16 (16 x float on xsimd::avx512bw), which kernels, their tests and bench_shapes
+// instantiate beside floatv. The renderer, the BVH and the tiles stay on floatv: only the
+// per-primitive kernels run at 16 lanes so far (README, "Open ends"). Columns are padded to
+// kPadWidth, the widest lane type's width, so a 16-lane load at any multiple of 16 is in bounds.
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && defined(__AVX512VL__)
+#define LANECAST_HAS_LANES16 1
+using arch16 = xsimd::avx512bw;
+using floatv16 = xsimd::batch<float, arch16>;
+using intv16 = xsimd::batch<std::int32_t, arch16>;
+inline constexpr std::size_t kPadWidth = floatv16::size;
+static_assert(kPadWidth == 16, "AVX-512 batches are 16 lanes of float");
+}  // namespace lanecast::simd
+// xsimd 8.1 negates AVX-512 batches as 0 - x, which turns -(+0) into +0 where the scalar -x and
+// the AVX2 kernels (a sign-bit xor) give -0; a signed zero can reach a division (c / q) or a
+// returned t, so the float case is specialised to the sign-bit xor. An explicit specialisation
+// of xsimd's own template, because batch::operator- calls it by qualified name.
+namespace xsimd::kernel {
+template <>
+inline batch<float, avx512bw> neg<avx512bw, float>(batch<float, avx512bw> const& self, requires_arch<avx512f>) noexcept {
+    return _mm512_xor_ps(self, _mm512_castsi512_ps(_mm512_set1_epi32(static_cast<int>(0x80000000u))));
+}
+}  // namespace xsimd::kernel
+namespace lanecast::simd {
+#else
+#define LANECAST_HAS_LANES16 0
+inline constexpr std::size_t kPadWidth = kWidth;
+#endif
 
 // ---- traits: scalar_t<V>, mask_t<V>, index_t<V>, width_v<V> -------------------------------
 
@@ -79,11 +119,14 @@ inline xsimd::batch<T, A> select(const xsimd::batch_bool<T, A>& m, const xsimd::
     return xsimd::select(m, a, b);
 }
 // Index lanes chosen by a float mask of the same width (hit bookkeeping: prim ids, kinds).
-inline intv select(const xsimd::batch_bool<float, arch>& m, const intv& a, const intv& b) noexcept {
+template <class A>
+inline xsimd::batch<std::int32_t, A> select(const xsimd::batch_bool<float, A>& m, const xsimd::batch<std::int32_t, A>& a,
+                                            const xsimd::batch<std::int32_t, A>& b) noexcept {
     return xsimd::select(xsimd::bool_cast(m), a, b);
 }
-inline longv select(const xsimd::batch_bool<double, arch>& m, const longv& a,
-                    const longv& b) noexcept {
+template <class A>
+inline xsimd::batch<std::int64_t, A> select(const xsimd::batch_bool<double, A>& m, const xsimd::batch<std::int64_t, A>& a,
+                                            const xsimd::batch<std::int64_t, A>& b) noexcept {
     return xsimd::select(xsimd::bool_cast(m), a, b);
 }
 
@@ -113,13 +156,22 @@ inline unsigned bits(const xsimd::batch_bool<float, arch>& m) noexcept {
 inline unsigned bits(const xsimd::batch_bool<double, arch>& m) noexcept {
     return static_cast<unsigned>(_mm256_movemask_pd(m));
 }
+#if LANECAST_HAS_LANES16
+// AVX-512 masks are bit registers already (k0-k7).
+inline unsigned bits(const xsimd::batch_bool<float, arch16>& m) noexcept {
+    return static_cast<unsigned>(static_cast<__mmask16>(m));
+}
+inline int count(const xsimd::batch_bool<float, arch16>& m) noexcept { return std::popcount(bits(m)); }
+#endif
 
 // Float mask from an index-lane comparison, and back.
 constexpr bool to_float_mask(bool m) noexcept { return m; }
-inline xsimd::batch_bool<float, arch> to_float_mask(const xsimd::batch_bool<std::int32_t, arch>& m) noexcept {
+template <class A>
+inline xsimd::batch_bool<float, A> to_float_mask(const xsimd::batch_bool<std::int32_t, A>& m) noexcept {
     return xsimd::bool_cast(m);
 }
-inline xsimd::batch_bool<double, arch> to_float_mask(const xsimd::batch_bool<std::int64_t, arch>& m) noexcept {
+template <class A>
+inline xsimd::batch_bool<double, A> to_float_mask(const xsimd::batch_bool<std::int64_t, A>& m) noexcept {
     return xsimd::bool_cast(m);
 }
 
@@ -147,7 +199,7 @@ inline V max(const V& a, const V& b) noexcept {
     return simd::select(a < b, b, a);
 }
 
-// Fused multiply-add, one rounding: std::fma for scalars, vfmadd for fma3<avx2> batches.
+// Fused multiply-add, one rounding: std::fma for scalars, vfmadd for fma3<avx2> and AVX-512 batches.
 inline float fma(float a, float b, float c) noexcept { return std::fma(a, b, c); }
 inline double fma(double a, double b, double c) noexcept { return std::fma(a, b, c); }
 template <class T, class A>
@@ -155,6 +207,12 @@ inline xsimd::batch<T, A> fma(const xsimd::batch<T, A>& a, const xsimd::batch<T,
                               const xsimd::batch<T, A>& c) noexcept {
     return xsimd::fma(a, b, c);
 }
+#if LANECAST_HAS_LANES16
+// xsimd 8.1 has no AVX-512 fma kernel: its generic fallback is a * b + c, two roundings.
+inline floatv16 fma(const floatv16& a, const floatv16& b, const floatv16& c) noexcept {
+    return floatv16(_mm512_fmadd_ps(a, b, c));
+}
+#endif
 
 inline float sqrt(float x) noexcept { return std::sqrt(x); }
 inline double sqrt(double x) noexcept { return std::sqrt(x); }
@@ -190,6 +248,9 @@ inline mask_t<V> is_finite(const V& x) noexcept {
 inline float rcp_estimate(float x) noexcept { return 1.0f / x; }
 inline double rcp_estimate(double x) noexcept { return 1.0 / x; }
 inline floatv rcp_estimate(const floatv& x) noexcept { return floatv(_mm256_rcp_ps(x)); }
+#if LANECAST_HAS_LANES16
+inline floatv16 rcp_estimate(const floatv16& x) noexcept { return floatv16(_mm512_rcp14_ps(x)); }  // ~14 bits
+#endif
 inline doublev rcp_estimate(const doublev& x) noexcept { return doublev(1.0) / x; }
 
 // ---- bit-level helpers for exactly rounded transcendental code (pow in Phong) ---------------
@@ -200,10 +261,12 @@ inline float split_exponent(float x, float& mantissa) noexcept {
     mantissa = std::bit_cast<float>((bits_x & 0x007fffff) | 0x3f800000);
     return static_cast<float>((bits_x >> 23) - 127);
 }
-inline floatv split_exponent(const floatv& x, floatv& mantissa) noexcept {
-    const intv bits_x = xsimd::bitwise_cast<intv>(x);
-    mantissa = xsimd::bitwise_cast<floatv>((bits_x & intv(0x007fffff)) | intv(0x3f800000));
-    return xsimd::to_float((bits_x >> 23) - intv(127));
+template <class A>
+inline xsimd::batch<float, A> split_exponent(const xsimd::batch<float, A>& x, xsimd::batch<float, A>& mantissa) noexcept {
+    using I = xsimd::batch<std::int32_t, A>;
+    const I bits_x = xsimd::bitwise_cast<I>(x);
+    mantissa = xsimd::bitwise_cast<xsimd::batch<float, A>>((bits_x & I(0x007fffff)) | I(0x3f800000));
+    return xsimd::to_float((bits_x >> 23) - I(127));
 }
 inline double split_exponent(double x, double& mantissa) noexcept {
     const auto bits_x = std::bit_cast<std::int64_t>(x);
@@ -215,8 +278,10 @@ inline double split_exponent(double x, double& mantissa) noexcept {
 inline float pow2_int(float n) noexcept {
     return std::bit_cast<float>((static_cast<std::int32_t>(n) + 127) << 23);
 }
-inline floatv pow2_int(const floatv& n) noexcept {
-    return xsimd::bitwise_cast<floatv>((xsimd::to_int(n) + intv(127)) << 23);
+template <class A>
+inline xsimd::batch<float, A> pow2_int(const xsimd::batch<float, A>& n) noexcept {
+    using I = xsimd::batch<std::int32_t, A>;
+    return xsimd::bitwise_cast<xsimd::batch<float, A>>((xsimd::to_int(n) + I(127)) << 23);
 }
 inline double pow2_int(double n) noexcept {
     return std::bit_cast<double>((static_cast<std::int64_t>(n) + 1023) << 52);
@@ -226,7 +291,10 @@ inline double pow2_int(double n) noexcept {
 // default rounding mode; vroundps with _MM_FROUND_TO_NEAREST_INT). Exact.
 inline float round_even(float x) noexcept { return std::nearbyint(x); }
 inline double round_even(double x) noexcept { return std::nearbyint(x); }
-inline floatv round_even(const floatv& x) noexcept { return xsimd::nearbyint(x); }
+template <class A>
+inline xsimd::batch<float, A> round_even(const xsimd::batch<float, A>& x) noexcept {
+    return xsimd::nearbyint(x);
+}
 
 // Horizontal minimum / maximum of the lanes (std::min / std::max semantics are not needed:
 // callers pass finite values or +-inf; a NaN lane gives an unspecified lane's value). Scalars
@@ -239,6 +307,10 @@ inline float reduce_min(const floatv& v) noexcept {
     m = _mm256_min_ps(m, _mm256_shuffle_ps(m, m, 0xb1));
     return _mm256_cvtss_f32(m);
 }
+#if LANECAST_HAS_LANES16
+inline float reduce_min(const floatv16& v) noexcept { return _mm512_reduce_min_ps(v); }
+inline float reduce_max(const floatv16& v) noexcept { return _mm512_reduce_max_ps(v); }
+#endif
 inline float reduce_max(const floatv& v) noexcept {
     __m256 m = _mm256_max_ps(v, _mm256_permute2f128_ps(v, v, 1));
     m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, 0x4e));
@@ -290,6 +362,10 @@ template <class V>
 inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
     if constexpr (std::is_same_v<V, floatv>) {
         return floatv(_mm256_i32gather_ps(base, index, 4));
+#if LANECAST_HAS_LANES16
+    } else if constexpr (std::is_same_v<V, floatv16>) {
+        return floatv16(_mm512_i32gather_ps(index, base, 4));
+#endif
     } else if constexpr (is_simd_v<V>) {
         return V::gather(base, index);
     } else {
@@ -377,6 +453,10 @@ template <class V>
 inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index) noexcept {
     if constexpr (std::is_same_v<V, floatv>) {
         return intv(_mm256_i32gather_epi32(base, index, 4));
+#if LANECAST_HAS_LANES16
+    } else if constexpr (std::is_same_v<V, floatv16>) {
+        return intv16(_mm512_i32gather_epi32(index, base, 4));
+#endif
     } else {
         static_assert(!is_simd_v<V>, "integer columns are gathered for float and floatv lanes");
         return base[index];
@@ -391,7 +471,8 @@ inline index_t<V> index_of(std::int32_t i) noexcept {
 // Integral float lanes (exact in float: |x| < 2^24) as index lanes (a CSG hit's leaf number).
 template <class V>
 inline index_t<V> index_from_float(const V& x) noexcept {
-    if constexpr (std::is_same_v<V, floatv>) {
+    if constexpr (is_simd_v<V>) {
+        static_assert(sizeof(scalar_t<V>) == 4, "index lanes are converted from float lanes");
         return xsimd::to_int(x);
     } else {
         static_assert(!is_simd_v<V>, "index lanes are converted for float and floatv lanes");
@@ -400,8 +481,9 @@ inline index_t<V> index_from_float(const V& x) noexcept {
 }
 template <class V>
 inline index_t<V> load_index(const std::int32_t* p) noexcept {
-    if constexpr (std::is_same_v<V, floatv>) {
-        return intv::load_aligned(p);
+    if constexpr (is_simd_v<V>) {
+        static_assert(sizeof(scalar_t<V>) == 4, "index columns are loaded for float lanes");
+        return index_t<V>::load_aligned(p);
     } else {
         static_assert(!is_simd_v<V>, "index columns are loaded for float and floatv lanes");
         return *p;
@@ -409,10 +491,10 @@ inline index_t<V> load_index(const std::int32_t* p) noexcept {
 }
 template <class V>
 inline void store_index(std::int32_t* p, const index_t<V>& v) noexcept {
-    if constexpr (std::is_same_v<V, floatv>) {
+    if constexpr (is_simd_v<V>) {
+        static_assert(sizeof(scalar_t<V>) == 4, "index columns are stored for float lanes");
         v.store_aligned(p);
     } else {
-        static_assert(!is_simd_v<V>, "index columns are stored for float and floatv lanes");
         *p = v;
     }
 }
@@ -426,6 +508,12 @@ inline V lane_sequence() noexcept {
     } else if constexpr (std::is_same_v<V, doublev>) {
         alignas(32) static constexpr double kLanes[4] = {0.0, 1.0, 2.0, 3.0};
         return doublev::load_aligned(kLanes);
+#if LANECAST_HAS_LANES16
+    } else if constexpr (std::is_same_v<V, floatv16>) {
+        alignas(64) static constexpr float kLanes[16] = {0.f, 1.f, 2.f,  3.f,  4.f,  5.f,  6.f,  7.f,
+                                                         8.f, 9.f, 10.f, 11.f, 12.f, 13.f, 14.f, 15.f};
+        return floatv16::load_aligned(kLanes);
+#endif
     } else {
         return V(0);
     }
@@ -449,7 +537,20 @@ inline bool get(const xsimd::batch_bool<T, A>& m, std::size_t i) noexcept {
 }
 
 // Refuse to run (instead of SIGILL) on CPUs without AVX2 + FMA.
-inline bool cpu_supported() noexcept { return xsimd::available_architectures().fma3_avx2 != 0; }
-inline const char* arch_name() noexcept { return arch::name(); }
+// A 16-lane build needs AVX-512 (F, BW, DQ, VL: x86-64-v4) as well.
+inline bool cpu_supported() noexcept {
+    const auto a = xsimd::available_architectures();
+#if LANECAST_HAS_LANES16
+    if (a.avx512bw == 0 || a.avx512dq == 0) return false;
+#endif
+    return a.fma3_avx2 != 0;
+}
+inline const char* arch_name() noexcept {
+#if LANECAST_HAS_LANES16
+    return "fma3<avx2> (kernels also avx512bw)";
+#else
+    return arch::name();
+#endif
+}
 
 }  // namespace lanecast::simd

@@ -1,13 +1,15 @@
 // tests/oracle.hpp — shared helpers for the kernel tests: bit comparison, a portable seeded RNG,
 // seeded random and adversarial ray sets in RaySoA form, and drivers that run one kernel the way
 // the renderer does (floatv packets, the tail of a ray count that is not a multiple of 8 in float)
-// or purely in float (the scalar oracle), so the two results can be compared bit for bit.
+// or purely in float (the scalar oracle), so the two results can be compared bit for bit. In an
+// x86-64-v4 build (soa/lanes.hpp, LANECAST_HAS_LANES16) the packet checks run at 16 lanes too.
 //
 // Every generator is a pure function of its seed (SplitMix64, Steele, Lea & Flood, OOPSLA 2014),
 // independent of the standard library's distributions, so a failing seed reproduces anywhere.
 #pragma once
 
 #include "soa/rays.hpp"
+#include "tests/lane_types.hpp"
 
 #include <doctest/doctest.h>
 
@@ -17,9 +19,11 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace lanecast::test {
+
 
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -174,15 +178,16 @@ inline HitSoA prior_hits(const RaySoA& rays, std::uint64_t seed) {
 }
 
 // Runs kernel(ray_packet, hit_packet, first_index) over every ray, starting from `start` hits.
-// mixed: floatv packets, then the tail (count % 8 rays) in float, as the renderer does.
-// scalar: float for every ray (the oracle).
-template <class Kernel>
+// mixed: Packet packets (floatv by default), then the tail (count % width rays) in float, as the
+// renderer does. scalar: float for every ray (the oracle).
+template <class Packet = simd::floatv, class Kernel>
 inline HitSoA trace_mixed(const RaySoA& rays, const HitSoA& start, Kernel&& kernel) {
+    constexpr std::size_t w = simd::width_v<Packet>;
     HitSoA hits = start;
     std::size_t i = 0;
-    for (; i + simd::kWidth <= rays.count; i += simd::kWidth) {
-        const RayPacket<simd::floatv> r = load_rays<simd::floatv>(rays, i);
-        HitPacket<simd::floatv> h = load_hits<simd::floatv>(hits, i);
+    for (; i + w <= rays.count; i += w) {
+        const RayPacket<Packet> r = load_rays<Packet>(rays, i);
+        HitPacket<Packet> h = load_hits<Packet>(hits, i);
         kernel(r, h, i);
         store_hits(hits, i, h);
     }
@@ -214,13 +219,14 @@ inline HitSoA fresh_hits(const RaySoA& rays) {
 }
 
 // Occlusion masks, mixed and scalar, as 0/1 per ray.
-template <class Kernel>
+template <class Packet = simd::floatv, class Kernel>
 inline std::vector<std::uint8_t> occlusion_mixed(const RaySoA& rays, Kernel&& kernel) {
+    constexpr std::size_t w = simd::width_v<Packet>;
     std::vector<std::uint8_t> out(rays.count);
     std::size_t i = 0;
-    for (; i + simd::kWidth <= rays.count; i += simd::kWidth) {
-        const unsigned m = simd::bits(kernel(load_rays<simd::floatv>(rays, i), i));
-        for (std::size_t k = 0; k < simd::kWidth; ++k) out[i + k] = static_cast<std::uint8_t>((m >> k) & 1u);
+    for (; i + w <= rays.count; i += w) {
+        const unsigned m = simd::bits(kernel(load_rays<Packet>(rays, i), i));
+        for (std::size_t k = 0; k < w; ++k) out[i + k] = static_cast<std::uint8_t>((m >> k) & 1u);
     }
     for (; i < rays.count; ++i) out[i] = kernel(load_rays<float>(rays, i), i) ? 1 : 0;
     return out;
@@ -295,25 +301,30 @@ inline void poison_one_component(RaySoA& rays, Rng& rng) {
 
 inline AlignedVector<float> column(std::size_t n, float value = 0.0f) { return AlignedVector<float>(padded_size(n), value); }
 
-// The packet-against-scalar checks of a kernel on one primitive, per seed: 100,003 rays aimed at
-// the target (RayMix::with_nonfinite), traced from fresh hits and from earlier ones; SIMD equals
-// scalar bit for bit, the hit-record contract holds, occlusion agrees, and more than min_hits
-// rays hit (so the rays reach the primitive at all).
+// The packet-against-scalar checks of a kernel on one primitive, per seed and packet type: 100,003
+// rays aimed at the target (RayMix::with_nonfinite), traced from fresh hits and from earlier
+// ones; SIMD equals scalar bit for bit, the hit-record contract holds, occlusion agrees, and more
+// than min_hits rays hit (so the rays reach the primitive at all).
 template <class Kernel, class Occluded>
 inline void check_packets_match_scalar(const RayTarget& target, std::initializer_list<std::uint64_t> seeds, std::int32_t kind,
                                        Kernel&& kernel, Occluded&& occluded, std::size_t min_hits) {
     for (const std::uint64_t seed : seeds) {
         INFO("seed = " << seed);
         const RaySoA rays = make_rays(100'003, seed, target, RayMix::with_nonfinite);
-        for (const HitSoA& start : {fresh_hits(rays), prior_hits(rays, seed + 100)}) {
-            const HitSoA a = trace_mixed(rays, start, kernel);
-            std::size_t first = 0;
-            CHECK(count_bit_differences(a, trace_scalar(rays, start, kernel), &first) == 0);
-            INFO("first: " << first);
-            CHECK(count_contract_violations(rays, start, a, kind, &first) == 0);
-        }
-        CHECK(occlusion_mixed(rays, occluded) == occlusion_scalar(rays, occluded));
-        CHECK(count_hits(trace_mixed(rays, fresh_hits(rays), kernel)) > min_hits);
+        const std::vector<std::uint8_t> occ_scalar = occlusion_scalar(rays, occluded);
+        for_each_packet_type([&](auto packet) {
+            using P = typename decltype(packet)::type;
+            INFO("lanes = " << simd::width_v<P>);
+            for (const HitSoA& start : {fresh_hits(rays), prior_hits(rays, seed + 100)}) {
+                const HitSoA a = trace_mixed<P>(rays, start, kernel);
+                std::size_t first = 0;
+                CHECK(count_bit_differences(a, trace_scalar(rays, start, kernel), &first) == 0);
+                INFO("first: " << first);
+                CHECK(count_contract_violations(rays, start, a, kind, &first) == 0);
+            }
+            CHECK(occlusion_mixed<P>(rays, occluded) == occ_scalar);
+            CHECK(count_hits(trace_mixed<P>(rays, fresh_hits(rays), kernel)) > min_hits);
+        });
     }
 }
 

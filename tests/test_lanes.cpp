@@ -1,7 +1,8 @@
 // tests/test_lanes.cpp — the lane vocabulary of soa/lanes.hpp: every operation a kernel relies on
-// gives the same bits in the scalar float instantiation and in each floatv lane (min/max with
-// NaN and signed zeros, select, fma's single rounding, sqrt, abs, copysign, is_finite), plus the
-// mask helpers (any/all/none/count/bits), gathers and index lanes, and the exact bit-level helpers
+// gives the same bits in the scalar float instantiation and in each lane of every packet type of
+// the build (floatv; floatv16 in an x86-64-v4 build): min/max with NaN and signed zeros, select,
+// fma's single rounding, negation's signed zero, sqrt, abs, copysign, is_finite; plus the mask
+// helpers (any/all/none/count/bits), gathers and index lanes, and the exact bit-level helpers
 // split_exponent / pow2_int / round_even.
 #include "soa/lanes.hpp"
 #include "tests/oracle.hpp"
@@ -31,16 +32,17 @@ const std::vector<float>& edge_values() {
 // a * b. Selects, min and max move operands and are compared strictly.
 bool same_value(float a, float b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); }
 
-// Applies a binary op to all pairs of values: lanes of a floatv against the float oracle.
-template <class Op>
-std::size_t count_binary_mismatches(const std::vector<float>& values, Op&& op, bool strict = false) {
+// Applies a binary op to all pairs of values: lanes of every packet type against the float oracle.
+template <class P, class Op>
+std::size_t count_binary_mismatches_at(const std::vector<float>& values, Op&& op, bool strict) {
+    constexpr std::size_t w = simd::width_v<P>;
     std::size_t bad = 0;
     for (const float a : values) {
-        alignas(32) std::array<float, simd::kWidth> bs{};
-        for (std::size_t start = 0; start < values.size(); start += simd::kWidth) {
-            for (std::size_t k = 0; k < simd::kWidth; ++k) bs[k] = values[(start + k) % values.size()];
-            const floatv r = op(floatv(a), floatv::load_aligned(bs.data()));
-            for (std::size_t k = 0; k < simd::kWidth; ++k) {
+        alignas(64) std::array<float, w> bs{};
+        for (std::size_t start = 0; start < values.size(); start += w) {
+            for (std::size_t k = 0; k < w; ++k) bs[k] = values[(start + k) % values.size()];
+            const P r = op(P(a), P::load_aligned(bs.data()));
+            for (std::size_t k = 0; k < w; ++k) {
                 const float expect = op(a, bs[k]);
                 bad += strict ? !same_bits(r.get(k), expect) : !same_value(r.get(k), expect);
             }
@@ -48,10 +50,18 @@ std::size_t count_binary_mismatches(const std::vector<float>& values, Op&& op, b
     }
     return bad;
 }
+template <class Op>
+std::size_t count_binary_mismatches(const std::vector<float>& values, Op&& op, bool strict = false) {
+    std::size_t bad = 0;
+    for_each_packet_type([&](auto packet) {
+        bad += count_binary_mismatches_at<typename decltype(packet)::type>(values, op, strict);
+    });
+    return bad;
+}
 
 }  // namespace
 
-TEST_CASE("simd::min/max: std semantics for NaN and signed zeros, equal in float and floatv") {
+TEST_CASE("simd::min/max: std semantics for NaN and signed zeros, equal in float and every packet type") {
     // std::min(a, b) = (b < a) ? b : a, std::max(a, b) = (a < b) ? b : a.
     for (const float a : edge_values())
         for (const float b : edge_values()) {
@@ -67,7 +77,7 @@ TEST_CASE("simd::min/max: std semantics for NaN and signed zeros, equal in float
     CHECK(std::isnan(simd::max(kNaN, 1.0f)));
 }
 
-TEST_CASE("simd::fma and friends: exactly rounded, equal in float and floatv") {
+TEST_CASE("simd::fma and friends: exactly rounded, equal in float and every packet type") {
     // fma rounds once: (1 + 2^-23)^2 - (1 + 2^-22) = 2^-46 exactly; a separate multiply gives 0.
     const float a = 1.0f + 0x1p-23f, c = -(1.0f + 0x1p-22f);
     CHECK(simd::fma(a, a, c) == 0x1p-46f);
@@ -81,6 +91,9 @@ TEST_CASE("simd::fma and friends: exactly rounded, equal in float and floatv") {
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::sqrt(x * y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::copysign(x, y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::abs(x) - y; }) == 0);
+    // -(+0) is -0 (a sign-bit flip, not 0 - x), strictly for -x: the edge values hold both zeros.
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return -(x * y); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto&) { return -x; }, true) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) {
               return simd::select(simd::is_finite(x * y), x, y);
           }, true) == 0);
@@ -93,40 +106,49 @@ TEST_CASE("simd::is_finite: false exactly for NaN and +-Inf") {
     }
 }
 
-TEST_CASE("simd::select, any/all/none, count, bits: per-lane masks") {
-    const floatv seq = simd::lane_sequence<floatv>();
-    const auto m = seq < floatv(3.0f);  // lanes 0, 1, 2
+TEST_CASE_TEMPLATE("simd::select, any/all/none, count, bits: per-lane masks", P, LANECAST_TEST_PACKET_TYPES) {
+    constexpr std::size_t w = simd::width_v<P>;
+    const P seq = simd::lane_sequence<P>();
+    const auto m = seq < P(3.0f);  // lanes 0, 1, 2
     CHECK(simd::count(m) == 3);
     CHECK(simd::bits(m) == 0b111u);
     CHECK(simd::any(m));
     CHECK(!simd::all(m));
     CHECK(!simd::none(m));
-    CHECK(simd::none(seq < floatv(0.0f)));
-    CHECK(simd::all(seq < floatv(8.0f)));
-    const floatv s = simd::select(m, floatv(1.0f), floatv(-1.0f));
-    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(s.get(k) == (k < 3 ? 1.0f : -1.0f));
+    CHECK(simd::none(seq < P(0.0f)));
+    CHECK(simd::all(seq < P(float(w))));
+    CHECK(simd::bits(seq >= P(float(w - 1))) == 1u << (w - 1));
+    CHECK(simd::count(simd::mask_of<P>(true)) == int(w));
+    const P s = simd::select(m, P(1.0f), P(-1.0f));
+    for (std::size_t k = 0; k < w; ++k) CHECK(s.get(k) == (k < 3 ? 1.0f : -1.0f));
     // Index lanes follow a float mask of the same width.
-    const simd::intv picked = simd::select(m, simd::index_of<floatv>(7), simd::index_of<floatv>(-1));
-    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(picked.get(k) == (k < 3 ? 7 : -1));
+    const simd::index_t<P> picked = simd::select(m, simd::index_of<P>(7), simd::index_of<P>(-1));
+    for (std::size_t k = 0; k < w; ++k) CHECK(picked.get(k) == (k < 3 ? 7 : -1));
     CHECK(simd::count(true) == 1);
     CHECK(simd::bits(false) == 0u);
     CHECK(simd::select(true, 2.0f, 3.0f) == 2.0f);
-    CHECK(simd::get(simd::mask_of<floatv>(true), 6));
+    CHECK(simd::get(simd::mask_of<P>(true), 6));
 }
 
-TEST_CASE("simd::gather and index lanes: lane k reads base[index[k]]") {
+TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", P, LANECAST_TEST_PACKET_TYPES) {
+    constexpr std::size_t w = simd::width_v<P>;
     AlignedVector<float> base(64);
     for (std::size_t i = 0; i < base.size(); ++i) base[i] = static_cast<float>(i) * 0.5f - 3.0f;
-    alignas(32) const std::int32_t idx[simd::kWidth] = {63, 0, 5, 5, 17, 1, 40, 2};
-    const simd::intv iv = simd::load_index<floatv>(idx);
-    const floatv g = simd::gather<floatv>(base.data(), iv);
-    for (std::size_t k = 0; k < simd::kWidth; ++k) {
+    const std::int32_t pattern[16] = {63, 0, 5, 5, 17, 1, 40, 2, 9, 62, 33, 8, 8, 21, 60, 3};
+    alignas(64) std::int32_t idx[w] = {};
+    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k];
+    const simd::index_t<P> iv = simd::load_index<P>(idx);
+    const P g = simd::gather<P>(base.data(), iv);
+    for (std::size_t k = 0; k < w; ++k) {
         CHECK(same_bits(g.get(k), base[static_cast<std::size_t>(idx[k])]));
         CHECK(same_bits(g.get(k), simd::gather<float>(base.data(), idx[k])));
     }
-    alignas(32) std::int32_t back[simd::kWidth] = {};
-    simd::store_index<floatv>(back, iv);
-    for (std::size_t k = 0; k < simd::kWidth; ++k) CHECK(back[k] == idx[k]);
+    alignas(64) std::int32_t back[w] = {};
+    simd::store_index<P>(back, iv);
+    for (std::size_t k = 0; k < w; ++k) CHECK(back[k] == idx[k]);
+    // Integral float lanes as index lanes (truncation, as the scalar cast).
+    const simd::index_t<P> from = simd::index_from_float<P>(simd::lane_sequence<P>() * P(3.0f));
+    for (std::size_t k = 0; k < w; ++k) CHECK(from.get(k) == int(3 * k));
 }
 
 TEST_CASE("simd::TableGather and IndexSpill: equal to gather for every table size") {
@@ -155,7 +177,8 @@ TEST_CASE("simd::TableGather and IndexSpill: equal to gather for every table siz
     }
 }
 
-TEST_CASE("simd::split_exponent / pow2_int / round_even: exact, equal in float and floatv") {
+TEST_CASE_TEMPLATE("simd::split_exponent / pow2_int / round_even: exact, equal in float and every packet type", P,
+                   LANECAST_TEST_PACKET_TYPES) {
     Rng rng(52);
     INFO("seed = 52");
     std::size_t bad = 0, bad_lanes = 0;
@@ -165,11 +188,11 @@ TEST_CASE("simd::split_exponent / pow2_int / round_even: exact, equal in float a
         float m = 0;
         const float e = simd::split_exponent(x, m);
         bad += !(m >= 1.0f && m < 2.0f && e == std::floor(e) && m * simd::pow2_int(e) == x);
-        floatv mv;
-        const floatv ev = simd::split_exponent(floatv(x), mv);
+        P mv;
+        const P ev = simd::split_exponent(P(x), mv);
         bad_lanes += !(same_bits(mv.get(2), m) && same_bits(ev.get(2), e));
-        const floatv p = simd::pow2_int(ev);
-        bad_lanes += !same_bits(p.get(7), simd::pow2_int(e));
+        const P p2 = simd::pow2_int(ev);
+        bad_lanes += !same_bits(p2.get(simd::width_v<P> - 1), simd::pow2_int(e));
     }
     CHECK(bad == 0);
     CHECK(bad_lanes == 0);
@@ -185,7 +208,7 @@ TEST_CASE("simd::split_exponent / pow2_int / round_even: exact, equal in float a
     const float expect[] = {0.0f, 2.0f, 2.0f, -0.0f, -2.0f, -2.0f, 0.0f, -0.0f, 4.0f, -4.0f, 8388609.0f};
     for (std::size_t i = 0; i < r.size(); ++i) {
         CHECK(same_bits(simd::round_even(r[i]), expect[i]));
-        CHECK(same_bits(simd::round_even(floatv(r[i])).get(1), expect[i]));
+        CHECK(same_bits(simd::round_even(P(r[i])).get(1), expect[i]));
     }
 }
 

@@ -45,7 +45,7 @@ Vec3<float> normal_at(const LatheSoA& s, const Vec3<double>& o, const Vec3<doubl
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_lathe: known answers on a closed cylinder, a cone and a tube", V, float, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_lathe: known answers on a closed cylinder, a cone and a tube", V, float, LANECAST_TEST_PACKET_TYPES) {
     const LatheSoA cyl = table_of_one(kClosedCylinder);
     CHECK(double(simd::get(trace_one<V>(cyl, {0.3, 0.2, -5}, {0, 0, 1}).t, 0)) == doctest::Approx(5 - std::sqrt(1 - 0.09)));
     CHECK(double(simd::get(trace_one<V>(cyl, {0.3, 5, 0.2}, {0, -1, 0}).t, 0)) == 4.0);   // top disc

@@ -76,7 +76,7 @@ void random_points(std::uint64_t seed, const Light& l, AlignedVector<float>& px,
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("sample_light: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("sample_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
     Light l;
     l.color = {0.5f, 1.0f, 2.0f};
     l.position = {0.0f, 10.0f, 0.0f};

@@ -53,7 +53,7 @@ void power_inputs(std::uint64_t seed, AlignedVector<float>& x, AlignedVector<flo
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("power: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("power: known answers", V, LANECAST_TEST_LANE_TYPES) {
     using S = simd::scalar_t<V>;
     const auto p = [](double x, double q) { return double(simd::get(power(V(S(x)), V(S(q))), 0)); };
     CHECK(p(0.5, 2.0) == doctest::Approx(0.25).epsilon(2e-6));
@@ -214,7 +214,7 @@ Vec3<V> unit(double x, double y, double z) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("phong_light: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("phong_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
     const MaterialPacket<V> m = one_material<V>(0.6, 0.3, 20.5);
     const auto get = [](const Vec3<V>& c) { return Vec3<double>{double(simd::get(c.x, 0)), double(simd::get(c.y, 0)), double(simd::get(c.z, 0))}; };
     // N = L = V: diffuse kd color, specular ks specular (R.V = 1).

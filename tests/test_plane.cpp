@@ -52,7 +52,7 @@ HitPacket<V> hit_y1(const RayPacket<V>& ray) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_plane: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_plane: known answers", V, LANECAST_TEST_LANE_TYPES) {
     HitPacket<V> h = hit_y1(ray_of<V>({0, 5, 0}, {0, -1, 0}));
     CHECK(simd::all(hit_lanes(h)));
     CHECK(double(simd::get(h.t, 0)) == 4.0);

@@ -94,7 +94,7 @@ bool oracle_inside(const Loops& loops, const Affine3& m, const Vec3<double>& p, 
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_polygon: known answers on a square", V, float, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_polygon: known answers on a square", V, float, LANECAST_TEST_PACKET_TYPES) {
     const PolygonSoA s = table_of_one(kSquare);
     HitPacket<V> h{V(0), V(0), V(0), simd::index_of<V>(0), simd::index_of<V>(0)};
     CHECK(hits_at<V>(s, 0.3, 0.2, &h));

@@ -42,7 +42,7 @@ HitPacket<V> trace_one(const PrismSoA& s, Vec3<double> o, Vec3<double> d) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_prism: known answers on the cube [-1, 1]^3", V, float, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_prism: known answers on the cube [-1, 1]^3", V, float, LANECAST_TEST_PACKET_TYPES) {
     const PrismSoA s = table_of_one(kSquare, -1, 1);
     const auto normal_of = [&](const HitPacket<V>& h) {
         const Vec3<V> n = PrismKind::normal(s, simd::index_of<V>(0), Vec3<V>{V(0), V(0), V(0)}, h.u, h.v);

@@ -2,6 +2,7 @@
 // degenerate cases of NUMERICS.md T-Q1 (a -> 0, a == 0, asymptote-parallel rays, double roots),
 // clip boxes, construction (transform folding, errors), and the bitwise SIMD == scalar contract.
 #include "src/geometry/quadric.hpp"
+#include "tests/lane_types.hpp"
 
 #include <doctest/doctest.h>
 
@@ -66,7 +67,7 @@ void check_normal(const Vec3<double>& n, Vec3<double> expect, double tol) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_quadric: known answers for every named surface", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_quadric: known answers for every named surface", V, LANECAST_TEST_LANE_TYPES) {
     const double tol = std::is_same_v<simd::scalar_t<V>, double> ? 1e-6 : 2e-5;
     const double s2 = std::sqrt(2.0);
     struct Case {
@@ -103,7 +104,7 @@ TEST_CASE_TEMPLATE("intersect_quadric: known answers for every named surface", V
     }
 }
 
-TEST_CASE_TEMPLATE("intersect_quadric: misses and ranges", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_quadric: misses and ranges", V, LANECAST_TEST_LANE_TYPES) {
     const QuadricPrimitive cyl = named(QuadricShape::cylinder, {1, 1, 1});
     CHECK_FALSE(probe<V>(cyl, {-5, 0, 3}, {1, 0, 0}).hit);                 // passes beside the cylinder
     CHECK_FALSE(probe<V>(cyl, {-5, 0, 0}, {1, 0, 0}, 0.0f, 3.0f).hit);     // t_max before the surface
@@ -149,7 +150,7 @@ TEST_CASE("solve_quadratic_stable: near-parallel rays keep the near root, the te
     CHECK(textbook_failures >= 3);
 }
 
-TEST_CASE_TEMPLATE("solve_quadratic_stable: a == 0 takes the linear path", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("solve_quadratic_stable: a == 0 takes the linear path", V, LANECAST_TEST_LANE_TYPES) {
     // Paraboloid, ray exactly parallel to the axis: a = 0, one root t = -c / (2 b) = 9.91.
     const QuadricPrimitive q = make_quadric(QuadricShape::raw, {}, {1, 1, 0, 0, 0, 0, 0, 0, -1, 0}, Affine3::identity());
     const Probe p = probe<V>(q, {0.3f, 0.0f, 10.0f}, {0, 0, -1});
@@ -182,7 +183,7 @@ TEST_CASE("solve_quadratic_stable: rays nearly parallel to a cone asymptote agre
     }
 }
 
-TEST_CASE_TEMPLATE("solve_quadratic_stable: a tangent ray gives the double root", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("solve_quadratic_stable: a tangent ray gives the double root", V, LANECAST_TEST_LANE_TYPES) {
     using S = simd::scalar_t<V>;
     const RayPacket<V> ray{Vec3<V>(V(S(1)), V(S(0)), V(S(-5))), Vec3<V>(V(S(0)), V(S(0)), V(S(1))), V(S(0)), V(S(kInf))};
     const QuadricCoeffs<V> k{V(S(1)), V(S(0)), V(S(1)), V(S(0)), V(S(0)), V(S(0)), V(S(0)), V(S(0)), V(S(0)), V(S(-1))};
@@ -192,7 +193,7 @@ TEST_CASE_TEMPLATE("solve_quadratic_stable: a tangent ray gives the double root"
     CHECK(simd::get(r.t_far, 0) == S(5));
 }
 
-TEST_CASE_TEMPLATE("intersect_quadric: clip boxes keep only the surface inside", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_quadric: clip boxes keep only the surface inside", V, LANECAST_TEST_LANE_TYPES) {
     // Cylinder clipped to x in [0, 2], |y| <= 1, |z| <= 2: the near side (x = -1) is cut away.
     QuadricClip clip{true, {0, -1, -2}, {2, 1, 2}};
     const QuadricPrimitive cyl = named(QuadricShape::cylinder, {1, 1, 1}, Affine3::identity(), clip);
@@ -258,7 +259,7 @@ TEST_CASE("ClosedQuadricKind: ellipsoid bounds are tight and conservative") {
 
 // Bitwise SIMD == scalar float: 100,003 seeded rays (not a multiple of 8) against unclipped and
 // clipped quadrics of every shape, closest hit and any hit, through the registered kinds.
-TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for bit") {
+TEST_CASE_TEMPLATE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for bit", P, LANECAST_TEST_PACKET_TYPES) {
     const std::uint32_t seed = 4242;
     INFO("seed " << seed);
     std::mt19937 rng(seed);
@@ -292,10 +293,10 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
         rays.set(i, o, d, (i % 7 == 0) ? 1.0f : 0.0f, (i % 11 == 0) ? 3.0f : kInf);
     }
     std::size_t mismatches = 0, hits = 0;
-    for (std::size_t base = 0; base < rays.padded(); base += simd::kWidth) {
-        const RayPacket<simd::floatv> rp = load_rays<simd::floatv>(rays, base);
-        HitPacket<simd::floatv> hv = no_hit(rp);
-        simd::mask_t<simd::floatv> occ_v = simd::mask_of<simd::floatv>(false);
+    for (std::size_t base = 0; base < rays.padded(); base += simd::width_v<P>) {
+        const RayPacket<P> rp = load_rays<P>(rays, base);
+        HitPacket<P> hv = no_hit(rp);
+        simd::mask_t<P> occ_v = simd::mask_of<P>(false);
         for (std::size_t k = 0; k < open.count; ++k) {
             QuadricKind::intersect(open, k, 5, rp, hv);
             occ_v = occ_v || QuadricKind::occluded(open, k, rp);
@@ -306,9 +307,9 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
         }
         ClosedQuadricKind::intersect(closed, 0, 7, rp, hv);
         occ_v = occ_v || ClosedQuadricKind::occluded(closed, 0, rp);
-        const Vec3<simd::floatv> pv = point_at(rp.org, rp.dir, hv.t);
-        const Vec3<simd::floatv> nv = QuadricKind::normal(open, hv.prim, pv, hv.u, hv.v);
-        for (std::size_t l = 0; l < simd::kWidth && base + l < n; ++l) {
+        const Vec3<P> pv = point_at(rp.org, rp.dir, hv.t);
+        const Vec3<P> nv = QuadricKind::normal(open, hv.prim, pv, hv.u, hv.v);
+        for (std::size_t l = 0; l < simd::width_v<P> && base + l < n; ++l) {
             const RayPacket<float> rs = load_rays<float>(rays, base + l);
             HitPacket<float> hs = no_hit(rs);
             bool occ_s = false;
@@ -342,7 +343,7 @@ TEST_CASE("intersect_quadric: SIMD lanes equal the scalar float kernel bit for b
 // must not depend on whether its packet took that path. Lanes 0-6 see the near root first (rays
 // from outside); lane 7 starts inside the ellipsoid (packet A: the far root is needed) or outside
 // too (packet B: no lane needs it). Every lane equals the scalar kernel bit for bit in both.
-TEST_CASE("make_quadric: clip rows the surface implies are dropped, and dropping them changes no hit") {
+TEST_CASE_TEMPLATE("make_quadric: clip rows the surface implies are dropped, and dropping them changes no hit", P, LANECAST_TEST_PACKET_TYPES) {
     const Affine3 m = then(Affine3::rotate({0.4, 1, 0.3}, 35), Affine3::translate({0.2, -0.3, 0.5}));
     const QuadricClip box{true, {-1, -0.5, -1}, {1, 0.8, 1}};
     // The cylinder (radii 0.7 and 0.6 across its y axis) lies inside the box's x and z slabs:
@@ -381,12 +382,12 @@ TEST_CASE("make_quadric: clip rows the surface implies are dropped, and dropping
     }
     const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
     std::size_t hits = 0, unclipped_hits = 0, mismatches = 0;
-    for (std::size_t base = 0; base < rays.padded(); base += simd::kWidth) {
-        const RayPacket<simd::floatv> rp = load_rays<simd::floatv>(rays, base);
-        HitPacket<simd::floatv> hv = no_hit(rp);
+    for (std::size_t base = 0; base < rays.padded(); base += simd::width_v<P>) {
+        const RayPacket<P> rp = load_rays<P>(rays, base);
+        HitPacket<P> hv = no_hit(rp);
         SlabClippedQuadricKind::intersect(one, 0, 11, rp, hv);
-        const simd::mask_t<simd::floatv> occ_v = SlabClippedQuadricKind::occluded(one, 0, rp);
-        for (std::size_t l = 0; l < simd::kWidth && base + l < n; ++l) {
+        const simd::mask_t<P> occ_v = SlabClippedQuadricKind::occluded(one, 0, rp);
+        for (std::size_t l = 0; l < simd::width_v<P> && base + l < n; ++l) {
             const RayPacket<float> rs = load_rays<float>(rays, base + l);
             HitPacket<float> h1 = no_hit(rs), h3 = no_hit(rs);
             SlabClippedQuadricKind::intersect(one, 0, 11, rs, h1);

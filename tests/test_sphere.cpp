@@ -49,7 +49,7 @@ HitPacket<V> hit_unit_sphere(const RayPacket<V>& ray) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_sphere: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_sphere: known answers", V, LANECAST_TEST_LANE_TYPES) {
     // Head-on from outside: entry at t = 4 (exit 6).
     HitPacket<V> h = hit_unit_sphere(ray_of<V>({0, 0, -5}, {0, 0, 1}));
     CHECK(simd::all(hit_lanes(h)));

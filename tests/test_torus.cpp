@@ -4,6 +4,7 @@
 // ray, grazing the tube, tori far away (with and without the origin move), thin tubes; and the
 // bound (ellipsoid, slab, hole) against an oracle that knows nothing of the quartic.
 #include "src/geometry/torus.hpp"
+#include "tests/lane_types.hpp"
 
 #include <doctest/doctest.h>
 
@@ -87,10 +88,10 @@ void known_answers() {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("torus_first_hit: known answers, isolating solver", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("torus_first_hit: known answers, isolating solver", V, LANECAST_TEST_LANE_TYPES) {
     known_answers<V, QuarticSolver::isolate>();
 }
-TEST_CASE_TEMPLATE("torus_first_hit: known answers, Ferrari solver", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("torus_first_hit: known answers, Ferrari solver", V, LANECAST_TEST_LANE_TYPES) {
     known_answers<V, QuarticSolver::ferrari>();
 }
 
@@ -134,8 +135,8 @@ TEST_CASE("solve_quartic_ferrari and first_root_isolated: roots of (x-1)(x-2)(x-
 }
 
 // Bitwise SIMD == scalar float for both solvers: 100,003 seeded rays against transformed tori.
-template <QuarticSolver Solver>
-void simd_equals_scalar() {
+template <QuarticSolver Solver, class P>
+void simd_equals_scalar_at() {
     const std::uint32_t seed = 99;
     INFO("seed " << seed);
     std::mt19937 rng(seed);
@@ -159,16 +160,16 @@ void simd_equals_scalar() {
     }
     const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
     std::size_t mismatches = 0, hits = 0;
-    for (std::size_t base = 0; base < rays.padded(); base += simd::kWidth) {
-        const RayPacket<simd::floatv> rp = load_rays<simd::floatv>(rays, base);
-        HitPacket<simd::floatv> hv = no_hit(rp);
-        simd::mask_t<simd::floatv> occ_v = simd::mask_of<simd::floatv>(false);
+    for (std::size_t base = 0; base < rays.padded(); base += simd::width_v<P>) {
+        const RayPacket<P> rp = load_rays<P>(rays, base);
+        HitPacket<P> hv = no_hit(rp);
+        simd::mask_t<P> occ_v = simd::mask_of<P>(false);
         for (std::size_t k = 0; k < tori.count; ++k) {
-            intersect_torus<Solver>(rp, torus_frame_at<simd::floatv>(tori, k), simd::index_of<simd::floatv>(int(k)), 7, hv);
-            occ_v = occ_v || occluded_torus<Solver>(rp, torus_frame_at<simd::floatv>(tori, k));
+            intersect_torus<Solver>(rp, torus_frame_at<P>(tori, k), simd::index_of<P>(int(k)), 7, hv);
+            occ_v = occ_v || occluded_torus<Solver>(rp, torus_frame_at<P>(tori, k));
         }
-        const Vec3<simd::floatv> nv = TorusKind::normal(tori, hv.prim, point_at(rp.org, rp.dir, hv.t), hv.u, hv.v);
-        for (std::size_t l = 0; l < simd::kWidth && base + l < n; ++l) {
+        const Vec3<P> nv = TorusKind::normal(tori, hv.prim, point_at(rp.org, rp.dir, hv.t), hv.u, hv.v);
+        for (std::size_t l = 0; l < simd::width_v<P> && base + l < n; ++l) {
             const RayPacket<float> rs = load_rays<float>(rays, base + l);
             HitPacket<float> hs = no_hit(rs);
             bool occ_s = false;
@@ -189,6 +190,13 @@ void simd_equals_scalar() {
     }
     CHECK(mismatches == 0);
     CHECK(hits > n / 10);
+}
+template <QuarticSolver Solver>
+void simd_equals_scalar() {
+    test::for_each_packet_type([](auto packet) {
+        INFO("lanes = " << simd::width_v<typename decltype(packet)::type>);
+        simd_equals_scalar_at<Solver, typename decltype(packet)::type>();
+    });
 }
 
 TEST_CASE("intersect_torus: SIMD lanes equal the scalar float kernel bit for bit, isolating solver") {
@@ -515,7 +523,7 @@ TEST_CASE("make_torus: bad radii and singular transforms are rejected") {
     CHECK(t.bounds.hi.y <= 0.5001f);
 }
 
-TEST_CASE_TEMPLATE("torus_first_interval: entry and exit of the first span of the solid", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("torus_first_interval: entry and exit of the first span of the solid", V, LANECAST_TEST_LANE_TYPES) {
     using S = simd::scalar_t<V>;
     const TorusSoA s = one_torus(2.0, 0.5, Affine3::translate({1, 2, 3}));
     const auto span = [&](Vec3<float> o, Vec3<float> d, float t_min, float t_max) {

@@ -87,7 +87,7 @@ void check_hit(const HitPacket<V>& h, double t, double u, double v) {
 
 }  // namespace
 
-TEST_CASE_TEMPLATE("intersect_triangle: known answers", V, float, double, simd::floatv) {
+TEST_CASE_TEMPLATE("intersect_triangle: known answers", V, LANECAST_TEST_LANE_TYPES) {
     for (const bool mt : {false, true}) {
         INFO("Moller-Trumbore = " << mt);
         // Triangle in z = 0; u is the weight of v1 (x), v the weight of v2 (y). Dyadic: exact.

@@ -1,0 +1,28 @@
+// tests/lane_types.hpp — the lane types the kernel tests instantiate: the scalar oracle types
+// (float, double) and every packet type of this build (floatv, plus floatv16 in an x86-64-v4
+// build, soa/lanes.hpp), as lists for doctest's TEST_CASE_TEMPLATE.
+#pragma once
+
+#include "soa/lanes.hpp"
+
+#include <type_traits>
+
+#if LANECAST_HAS_LANES16
+#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv16
+#else
+#define LANECAST_TEST_PACKET_TYPES simd::floatv
+#endif
+#define LANECAST_TEST_LANE_TYPES float, double, LANECAST_TEST_PACKET_TYPES
+
+namespace lanecast::test {
+
+// fn(std::type_identity<P>{}) for every packet lane type P of this build.
+template <class Fn>
+inline void for_each_packet_type(Fn&& fn) {
+    fn(std::type_identity<simd::floatv>{});
+#if LANECAST_HAS_LANES16
+    fn(std::type_identity<simd::floatv16>{});
+#endif
+}
+
+}  // namespace lanecast::test
