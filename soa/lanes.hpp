@@ -3,9 +3,10 @@
 // A kernel is a template over a lane type V: `float` or `double` (the scalar fallback and the
 // oracle) or `simd::floatv` (8 x float on xsimd::fma3<xsimd::avx2>), plus `simd::doublev`
 // (4 x double) for the precision experiments and, in the optional x86-64-v4 build only,
-// `simd::floatv16` (16 x float on xsimd::avx512bw) for the 16-lane kernels. Kernels spell every operation `simd::op(...)`,
-// qualified: with xsimd arguments an unqualified select/any/min is ambiguous (ADL also finds
-// xsimd's). This is the ONLY file that includes xsimd, so upgrading xsimd is a one-file change.
+// `simd::floatv16` (16 x float on xsimd::avx512bw) for the 16-lane kernels. Kernels spell every
+// operation `simd::op(...)`, qualified: with xsimd arguments an unqualified select/any/min is
+// ambiguous (ADL also finds xsimd's). This is the ONLY file that includes xsimd, so upgrading
+// xsimd is a one-file change.
 //
 // Only exactly rounded operations live here (+ - * /, sqrt, fma, compares, select, bit moves),
 // so every SIMD lane equals the scalar instantiation bit for bit (-ffp-contract=off). The one
