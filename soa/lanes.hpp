@@ -538,7 +538,7 @@ inline bool get(const xsimd::batch_bool<T, A>& m, std::size_t i) noexcept {
     return m.get(i);
 }
 
-// Refuse to run (instead of SIGILL) on CPUs without AVX2 + FMA.
+// Refuse to run (instead of SIGILL) on CPUs without the build's ISA (required_isa()).
 // A 16-lane build needs AVX-512 (F, BW, DQ, VL: x86-64-v4) as well.
 inline bool cpu_supported() noexcept {
     const auto a = xsimd::available_architectures();
@@ -546,6 +546,14 @@ inline bool cpu_supported() noexcept {
     if (a.avx512bw == 0 || a.avx512dq == 0) return false;
 #endif
     return a.fma3_avx2 != 0;
+}
+// What cpu_supported() asks for, for the error message.
+inline const char* required_isa() noexcept {
+#if LANECAST_HAS_LANES16
+    return "AVX-512 F, BW, DQ and VL (x86-64-v4)";
+#else
+    return "AVX2 and FMA (x86-64-v3)";
+#endif
 }
 inline const char* arch_name() noexcept {
 #if LANECAST_HAS_LANES16

@@ -263,7 +263,7 @@ int run_info(const std::string& path) {
 
 int main(int argc, char** argv) {
     if (!lc::simd::cpu_supported()) {
-        std::fprintf(stderr, "lanecast: error: this CPU lacks AVX2 and FMA (x86-64-v3), which this build requires\n");
+        std::fprintf(stderr, "lanecast: error: this CPU lacks %s, which this build requires\n", lc::simd::required_isa());
         return 1;
     }
     CLI::App app{"lanecast: a data-oriented SIMD ray caster", "lanecast"};
