@@ -19,11 +19,9 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <type_traits>
 #include <vector>
 
 namespace lanecast::test {
-
 
 inline constexpr float kInf = std::numeric_limits<float>::infinity();
 inline constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
