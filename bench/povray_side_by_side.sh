@@ -12,9 +12,10 @@
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
 # copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
 # Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
-# thread) and then bench_shapes' float and floatv image entries (3 repetitions), interleaved so
-# both see the same machine state; in an x86-64-v4 build (LANECAST_ARCH=x86-64-v4 ./setup.sh
-# build-v4, then BUILD_DIR = build-v4) the 16-lane floatv16 entries too, as three more columns. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
+# thread) and then bench_shapes' image entries at every lane type of the build (3 repetitions):
+# float, floatv and floatv_x2, and in an x86-64-v4 build (LANECAST_ARCH=x86-64-v4 ./setup.sh
+# build-v4, then BUILD_DIR = build-v4) floatv16 and floatv16_x2 too; interleaved so POV and
+# lanecast see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
 # CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,
 # the median over all repetitions of all rounds. The hit rates are the check that both trace the
 # same thing: POV's is counted on a 64 x 64 render of the K = 1 scene (lanecast's exact ray set),
@@ -60,7 +61,7 @@ for ((r = 1; r <= rounds; ++r)); do
             [ -n "$cpu" ] || fail "no trace CPU time in $log"
             echo "$cpu" >>"$tmp/${shape}_K${k}.cpu"
         done
-        "$bench" --benchmark_filter="^${prefix}/(float|floatv|floatv16)/image/now\$" --benchmark_repetitions=3 \
+        "$bench" --benchmark_filter="^${prefix}/float(|v|v_x2|v16|v16_x2)/image/now\$" --benchmark_repetitions=3 \
             --benchmark_format=json >"$tmp/${shape}_r${r}.json" 2>/dev/null || fail "$bench failed for $shape"
     done <"$tmp/manifest"
 done
@@ -101,7 +102,10 @@ def pov_tests(log, copies):
             return int(m.group(2)) / (rays * copies)
     return float("nan")
 
-rows, notes, tests, counts = [], [], [], []
+# The packet lane types, in column order, and how the table names them (soa/lanes.hpp).
+lane_types = [("floatv", "8"), ("floatv_x2", "8x2"), ("floatv16", "16"), ("floatv16_x2", "16x2")]
+ns_rows, ratio_rows, notes, tests, counts = [], [], [], [], []
+present = []
 for line in open(os.path.join(tmp, "manifest")):
     shape, copies, prefix = line.split()
     copies = int(copies)
@@ -110,7 +114,8 @@ for line in open(os.path.join(tmp, "manifest")):
     cpun = min(float(x) for x in open(os.path.join(tmp, f"{shape}_K{copies}.cpu")))
     pov_ns = (cpun - cpu1) * 1e9 / (rays * (copies - 1))
     pov_hit = ppm_hit_fraction(os.path.join(tmp, f"{shape}_hit.ppm"))
-    runs = {"float": [], "floatv": [], "floatv16": []}
+    runs = {"float": []}
+    runs.update({t: [] for t, _ in lane_types})
     hit = float("nan")
     for r in range(1, rounds + 1):
         for b in json.load(open(os.path.join(tmp, f"{shape}_r{r}.json")))["benchmarks"]:
@@ -119,15 +124,13 @@ for line in open(os.path.join(tmp, "manifest")):
             kind = b["name"].split("/")[1]
             runs[kind].append(b["items_per_second"])
             hit = b["hit_rate"]
-    simd_ns = 1e9 / statistics.median(runs["floatv"])
+    present = [(t, label) for t, label in lane_types if runs[t]]
     scalar_ns = 1e9 / statistics.median(runs["float"])
-    row = (f"| {shape} | {pov_ns:.1f} | {100 * pov_hit:.2f} | {simd_ns:.2f} | {scalar_ns:.2f} | "
-           f"{100 * hit:.2f} | {scalar_ns / simd_ns:.1f}x | {pov_ns / simd_ns:.1f}x |")
-    wide = bool(runs["floatv16"])
-    if wide:
-        simd16_ns = 1e9 / statistics.median(runs["floatv16"])
-        row += f" {simd16_ns:.2f} | {scalar_ns / simd16_ns:.1f}x | {pov_ns / simd16_ns:.1f}x |"
-    rows.append(row)
+    simd_ns = [1e9 / statistics.median(runs[t]) for t, _ in present]
+    ns_rows.append(f"| {shape} | {pov_ns:.1f} | {100 * pov_hit:.2f} | {100 * hit:.2f} | {scalar_ns:.2f} | "
+                   + " | ".join(f"{x:.2f}" for x in simd_ns) + " |")
+    ratio_rows.append(f"| {shape} | " + " | ".join(f"{scalar_ns / x:.1f}x" for x in simd_ns) + " | "
+                      + " | ".join(f"{pov_ns / x:.1f}x" for x in simd_ns) + " |")
     if abs(pov_hit - hit) > 0.01:
         notes.append(f"WARNING: {shape}: POV hits {100 * pov_hit:.2f}% vs lanecast {100 * hit:.2f}%: the scenes "
                      "no longer trace the same geometry (bench_quadric.cpp pov_cases vs bench_shapes_cases.hpp)")
@@ -135,19 +138,21 @@ for line in open(os.path.join(tmp, "manifest")):
     counted = pov_tests(log, copies)  # nan for CSG: POV counts its children, not the object
     tests.append(f"{shape} {counted:.2f}" if counted == counted else f"{shape} n/a")
 
-header = ("| shape | POV-Ray ns/pair | POV hit % | lanecast SIMD ns/test | lanecast scalar ns/test | lanecast hit % "
-          "| SIMD / scalar | POV/lanecast (SIMD) |")
-rule = "|---|---|---|---|---|---|---|---|"
-if wide:
-    header += " SIMD16 ns/test | SIMD16 / scalar | POV/lanecast (SIMD16) |"
-    rule += "---|---|---|"
-print(header)
-print(rule)
-print("\n".join(rows))
+labels = [label for _, label in present]
+print("| shape | POV-Ray ns/pair | POV hit % | lanecast hit % | lanecast scalar ns/test | "
+      + " | ".join(f"SIMD{l} ns/test" for l in labels) + " |")
+print("|---|---|---|---|---|" + "---|" * len(labels))
+print("\n".join(ns_rows))
+print()
+print("| shape | " + " | ".join(f"SIMD{l} / scalar" for l in labels) + " | "
+      + " | ".join(f"POV / SIMD{l}" for l in labels) + " |")
+print("|---|" + "---|" * (2 * len(labels)))
+print("\n".join(ratio_rows))
 print()
 print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N: "
       + ", ".join(counts) + f"), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, "
-      "4096 rays x 16 copies" + (" (SIMD: 8 lanes, AVX2; SIMD16: 16 lanes, AVX-512)." if wide else "."))
+      "4096 rays x 16 copies. SIMD8: floatv, 8 lanes (AVX2); SIMD8x2: floatv_x2, two floatv packets in "
+      "lockstep; SIMD16 and SIMD16x2: floatv16 (AVX-512) and floatv16_x2, x86-64-v4 builds only.")
 print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted tests per ray-object pair: "
       + ", ".join(tests) + ".")
 for n in notes:

@@ -3,7 +3,8 @@
 // A kernel is a template over a lane type V: `float` or `double` (the scalar fallback and the
 // oracle) or `simd::floatv` (8 x float on xsimd::fma3<xsimd::avx2>), plus `simd::doublev`
 // (4 x double) for the precision experiments and, in the optional x86-64-v4 build only,
-// `simd::floatv16` (16 x float on xsimd::avx512bw) for the 16-lane kernels. Kernels spell every
+// `simd::floatv16` (16 x float on xsimd::avx512bw) for the 16-lane kernels, and `simd::Twin<V>`
+// (two packets of V in lockstep: floatv_x2, floatv16_x2) for latency-bound kernels. Kernels spell every
 // operation `simd::op(...)`, qualified: with xsimd arguments an unqualified select/any/min is
 // ambiguous (ADL also finds xsimd's). This is the ONLY file that includes xsimd, so upgrading
 // xsimd is a one-file change.
@@ -51,15 +52,14 @@ static_assert(kWidth == 8, "lanecast's default build is 8 lanes of float");
 // option"): a build configured with -DLANECAST_ARCH=x86-64-v4 compiles every TU for AVX-512 and
 // adds floatv16 (16 x float on xsimd::avx512bw), which kernels, their tests and bench_shapes
 // instantiate beside floatv. The renderer, the BVH and the tiles stay on floatv: only the
-// per-primitive kernels run at 16 lanes so far (README, "Open ends"). Columns are padded to
-// kPadWidth, the widest lane type's width, so a 16-lane load at any multiple of 16 is in bounds.
+// per-primitive kernels run at 16 lanes so far (README, "Open ends").
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && defined(__AVX512VL__)
 #define LANECAST_HAS_LANES16 1
 using arch16 = xsimd::avx512bw;
 using floatv16 = xsimd::batch<float, arch16>;
 using intv16 = xsimd::batch<std::int32_t, arch16>;
-inline constexpr std::size_t kPadWidth = floatv16::size;
-static_assert(kPadWidth == 16, "AVX-512 batches are 16 lanes of float");
+inline constexpr std::size_t kWidestNative = floatv16::size;
+static_assert(kWidestNative == 16, "AVX-512 batches are 16 lanes of float");
 }  // namespace lanecast::simd
 // xsimd 8.1 negates AVX-512 batches as 0 - x, which turns -(+0) into +0 where the scalar -x and
 // the AVX2 kernels (a sign-bit xor) give -0; a signed zero can reach a division (c / q) or a
@@ -74,8 +74,10 @@ inline batch<float, avx512bw> neg<avx512bw, float>(batch<float, avx512bw> const&
 namespace lanecast::simd {
 #else
 #define LANECAST_HAS_LANES16 0
-inline constexpr std::size_t kPadWidth = kWidth;
+inline constexpr std::size_t kWidestNative = kWidth;
 #endif
+// Columns are padded for the widest lane type, a Twin of the widest native batch (below).
+inline constexpr std::size_t kPadWidth = 2 * kWidestNative;
 
 // ---- traits: scalar_t<V>, mask_t<V>, index_t<V>, width_v<V> -------------------------------
 
@@ -107,6 +109,80 @@ template <class V>
 inline constexpr std::size_t width_v = lane_traits<V>::width;
 template <class V>
 inline constexpr bool is_simd_v = (width_v<V> > 1);
+
+// ---- Twin<V>: two packets of V in lockstep ---------------------------------------------------
+// A gang twice the hardware width, as ISPC's double-pumped targets (avx2-i32x16,
+// avx512skx-x32): every operation is applied to both halves, lo (lanes 0 .. w-1) and hi (lanes
+// w .. 2w-1), so each lane computes exactly what V's lane computes, and what the scalar kernel
+// computes, bit for bit. The only change is in the schedule: a kernel instantiated on Twin runs
+// two independent dependency chains where V runs one, which the out-of-order core overlaps. That
+// pays where a kernel is latency-bound (the torus's Halley iterations: each step waits for a
+// division) and the halves fit in registers: with AVX-512's 32 zmm registers floatv16_x2 is
+// faster for the torus, CSG, lathe and polygon kernels; with AVX2's 16 ymm registers the twin
+// spills and is slower for most (bench_shapes measures every kernel at every lane type; README).
+// Packet-level skips (`if (simd::none(...))`) then look at all 2w lanes; they never change a
+// lane's bits, only whether work that changes no lane is done.
+template <class M>
+struct TwinMask {
+    M lo, hi;
+    static constexpr std::size_t half = M::size;
+    TwinMask() = default;
+    TwinMask(const M& a, const M& b) noexcept : lo(a), hi(b) {}
+    explicit TwinMask(bool b) noexcept : lo(b), hi(b) {}
+    bool get(std::size_t i) const noexcept { return i < half ? lo.get(i) : hi.get(i - half); }
+    friend TwinMask operator&&(const TwinMask& a, const TwinMask& b) noexcept { return {a.lo && b.lo, a.hi && b.hi}; }
+    friend TwinMask operator||(const TwinMask& a, const TwinMask& b) noexcept { return {a.lo || b.lo, a.hi || b.hi}; }
+    friend TwinMask operator==(const TwinMask& a, const TwinMask& b) noexcept { return {a.lo == b.lo, a.hi == b.hi}; }
+    friend TwinMask operator!=(const TwinMask& a, const TwinMask& b) noexcept { return {a.lo != b.lo, a.hi != b.hi}; }
+    friend TwinMask operator!(const TwinMask& a) noexcept { return {!a.lo, !a.hi}; }
+};
+template <class V>
+struct Twin {
+    using scalar = typename lane_traits<V>::scalar;
+    using mask = TwinMask<typename lane_traits<V>::mask>;
+    static constexpr std::size_t half = lane_traits<V>::width;
+    static constexpr std::size_t size = 2 * half;
+    V lo, hi;
+    Twin() = default;
+    Twin(scalar x) noexcept : lo(x), hi(x) {}  // implicit, as a batch's broadcast
+    Twin(const V& a, const V& b) noexcept : lo(a), hi(b) {}
+    static Twin load_aligned(const scalar* p) noexcept { return {V::load_aligned(p), V::load_aligned(p + half)}; }
+    static Twin load_unaligned(const scalar* p) noexcept { return {V::load_unaligned(p), V::load_unaligned(p + half)}; }
+    void store_aligned(scalar* p) const noexcept { lo.store_aligned(p), hi.store_aligned(p + half); }
+    void store_unaligned(scalar* p) const noexcept { lo.store_unaligned(p), hi.store_unaligned(p + half); }
+    scalar get(std::size_t i) const noexcept { return i < half ? lo.get(i) : hi.get(i - half); }
+    friend Twin operator+(const Twin& a, const Twin& b) noexcept { return {a.lo + b.lo, a.hi + b.hi}; }
+    friend Twin operator-(const Twin& a, const Twin& b) noexcept { return {a.lo - b.lo, a.hi - b.hi}; }
+    friend Twin operator*(const Twin& a, const Twin& b) noexcept { return {a.lo * b.lo, a.hi * b.hi}; }
+    friend Twin operator/(const Twin& a, const Twin& b) noexcept { return {a.lo / b.lo, a.hi / b.hi}; }
+    friend Twin operator-(const Twin& a) noexcept { return {-a.lo, -a.hi}; }
+    friend mask operator<(const Twin& a, const Twin& b) noexcept { return {a.lo < b.lo, a.hi < b.hi}; }
+    friend mask operator<=(const Twin& a, const Twin& b) noexcept { return {a.lo <= b.lo, a.hi <= b.hi}; }
+    friend mask operator>(const Twin& a, const Twin& b) noexcept { return {a.lo > b.lo, a.hi > b.hi}; }
+    friend mask operator>=(const Twin& a, const Twin& b) noexcept { return {a.lo >= b.lo, a.hi >= b.hi}; }
+    friend mask operator==(const Twin& a, const Twin& b) noexcept { return {a.lo == b.lo, a.hi == b.hi}; }
+    friend mask operator!=(const Twin& a, const Twin& b) noexcept { return {a.lo != b.lo, a.hi != b.hi}; }
+    Twin& operator+=(const Twin& b) noexcept { return *this = *this + b; }
+    Twin& operator-=(const Twin& b) noexcept { return *this = *this - b; }
+    Twin& operator*=(const Twin& b) noexcept { return *this = *this * b; }
+    Twin& operator/=(const Twin& b) noexcept { return *this = *this / b; }
+};
+template <class V>
+struct lane_traits<Twin<V>> {
+    using scalar = typename lane_traits<V>::scalar;
+    using mask = TwinMask<typename lane_traits<V>::mask>;
+    using index = Twin<typename lane_traits<V>::index>;
+    static constexpr std::size_t width = 2 * lane_traits<V>::width;
+};
+template <class V>
+inline constexpr bool is_twin_v = false;
+template <class V>
+inline constexpr bool is_twin_v<Twin<V>> = true;
+
+using floatv_x2 = Twin<floatv>;
+#if LANECAST_HAS_LANES16
+using floatv16_x2 = Twin<floatv16>;
+#endif
 
 // ---- masks -----------------------------------------------------------------------------------
 // xsimd 8.1 has no scalar select/any/all/none (added in 9.0 and 11.0), so they are supplied here.
@@ -177,6 +253,29 @@ inline xsimd::batch_bool<double, A> to_float_mask(const xsimd::batch_bool<std::i
     return xsimd::bool_cast(m);
 }
 
+// Twin masks: each half by its own overload; `none` and `any` test the halves' union once.
+template <class M, class V>
+inline Twin<V> select(const TwinMask<M>& m, const Twin<V>& a, const Twin<V>& b) noexcept {
+    return {simd::select(m.lo, a.lo, b.lo), simd::select(m.hi, a.hi, b.hi)};
+}
+template <class M>
+inline bool any(const TwinMask<M>& m) noexcept { return simd::any(m.lo || m.hi); }
+template <class M>
+inline bool all(const TwinMask<M>& m) noexcept { return simd::all(m.lo && m.hi); }
+template <class M>
+inline bool none(const TwinMask<M>& m) noexcept { return simd::none(m.lo || m.hi); }
+template <class M>
+inline int count(const TwinMask<M>& m) noexcept { return simd::count(m.lo) + simd::count(m.hi); }
+template <class M>
+inline unsigned bits(const TwinMask<M>& m) noexcept {
+    static_assert(2 * M::size <= 32, "a Twin mask fits an unsigned");
+    return simd::bits(m.lo) | (simd::bits(m.hi) << M::size);
+}
+template <class M>
+inline auto to_float_mask(const TwinMask<M>& m) noexcept {
+    return TwinMask<decltype(simd::to_float_mask(m.lo))>{simd::to_float_mask(m.lo), simd::to_float_mask(m.hi)};
+}
+
 // A mask with every lane set to b.
 template <class V>
 inline mask_t<V> mask_of(bool b) noexcept {
@@ -238,6 +337,19 @@ inline xsimd::batch<T, A> copysign(const xsimd::batch<T, A>& a, const xsimd::bat
     return xsimd::copysign(a, b);
 }
 
+template <class V>
+inline Twin<V> fma(const Twin<V>& a, const Twin<V>& b, const Twin<V>& c) noexcept {
+    return {simd::fma(a.lo, b.lo, c.lo), simd::fma(a.hi, b.hi, c.hi)};
+}
+template <class V>
+inline Twin<V> sqrt(const Twin<V>& x) noexcept { return {simd::sqrt(x.lo), simd::sqrt(x.hi)}; }
+template <class V>
+inline Twin<V> abs(const Twin<V>& x) noexcept { return {simd::abs(x.lo), simd::abs(x.hi)}; }
+template <class V>
+inline Twin<V> copysign(const Twin<V>& a, const Twin<V>& b) noexcept {
+    return {simd::copysign(a.lo, b.lo), simd::copysign(a.hi, b.hi)};
+}
+
 // True where x is finite (not NaN, not +-Inf): x - x is 0 exactly for finite x, NaN otherwise.
 template <class V>
 inline mask_t<V> is_finite(const V& x) noexcept {
@@ -254,6 +366,9 @@ inline floatv rcp_estimate(const floatv& x) noexcept { return floatv(_mm256_rcp_
 inline floatv16 rcp_estimate(const floatv16& x) noexcept { return floatv16(_mm512_rcp14_ps(x)); }  // ~14 bits
 #endif
 inline doublev rcp_estimate(const doublev& x) noexcept { return doublev(1.0) / x; }
+
+template <class V>
+inline Twin<V> rcp_estimate(const Twin<V>& x) noexcept { return {simd::rcp_estimate(x.lo), simd::rcp_estimate(x.hi)}; }
 
 // ---- bit-level helpers for exactly rounded transcendental code (pow in Phong) ---------------
 
@@ -298,6 +413,15 @@ inline xsimd::batch<float, A> round_even(const xsimd::batch<float, A>& x) noexce
     return xsimd::nearbyint(x);
 }
 
+template <class V>
+inline Twin<V> split_exponent(const Twin<V>& x, Twin<V>& mantissa) noexcept {
+    return {simd::split_exponent(x.lo, mantissa.lo), simd::split_exponent(x.hi, mantissa.hi)};
+}
+template <class V>
+inline Twin<V> pow2_int(const Twin<V>& n) noexcept { return {simd::pow2_int(n.lo), simd::pow2_int(n.hi)}; }
+template <class V>
+inline Twin<V> round_even(const Twin<V>& x) noexcept { return {simd::round_even(x.lo), simd::round_even(x.hi)}; }
+
 // Horizontal minimum / maximum of the lanes (std::min / std::max semantics are not needed:
 // callers pass finite values or +-inf; a NaN lane gives an unspecified lane's value). Scalars
 // return themselves. Three shuffle + min/max steps instead of a store and a scalar loop.
@@ -319,6 +443,10 @@ inline float reduce_max(const floatv& v) noexcept {
     m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, 0xb1));
     return _mm256_cvtss_f32(m);
 }
+template <class V>
+inline float reduce_min(const Twin<V>& v) noexcept { return simd::reduce_min(simd::min(v.lo, v.hi)); }
+template <class V>
+inline float reduce_max(const Twin<V>& v) noexcept { return simd::reduce_max(simd::max(v.lo, v.hi)); }
 
 // ---- loads, stores, gathers ------------------------------------------------------------------
 // Columns are 64-byte aligned and padded to kWidth (soa/aligned.hpp), so packet loads are
@@ -362,7 +490,10 @@ inline void store_unaligned(scalar_t<V>* p, const V& v) noexcept {
 // instructions are used directly for the 8-lane types.)
 template <class V>
 inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
-    if constexpr (std::is_same_v<V, floatv>) {
+    if constexpr (is_twin_v<V>) {
+        using H = decltype(V::lo);
+        return {gather<H>(base, index.lo), gather<H>(base, index.hi)};
+    } else if constexpr (std::is_same_v<V, floatv>) {
         return floatv(_mm256_i32gather_ps(base, index, 4));
 #if LANECAST_HAS_LANES16
     } else if constexpr (std::is_same_v<V, floatv16>) {
@@ -453,7 +584,10 @@ class TableGather {
 // Gather int32 base[index] per lane (material ids and other integer columns).
 template <class V>
 inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index) noexcept {
-    if constexpr (std::is_same_v<V, floatv>) {
+    if constexpr (is_twin_v<V>) {
+        using H = decltype(V::lo);
+        return {gather_index<H>(base, index.lo), gather_index<H>(base, index.hi)};
+    } else if constexpr (std::is_same_v<V, floatv>) {
         return intv(_mm256_i32gather_epi32(base, index, 4));
 #if LANECAST_HAS_LANES16
     } else if constexpr (std::is_same_v<V, floatv16>) {
@@ -473,7 +607,10 @@ inline index_t<V> index_of(std::int32_t i) noexcept {
 // Integral float lanes (exact in float: |x| < 2^24) as index lanes (a CSG hit's leaf number).
 template <class V>
 inline index_t<V> index_from_float(const V& x) noexcept {
-    if constexpr (is_simd_v<V>) {
+    if constexpr (is_twin_v<V>) {
+        using H = decltype(V::lo);
+        return {index_from_float<H>(x.lo), index_from_float<H>(x.hi)};
+    } else if constexpr (is_simd_v<V>) {
         static_assert(sizeof(scalar_t<V>) == 4, "index lanes are converted from float lanes");
         return xsimd::to_int(x);
     } else {
@@ -504,7 +641,11 @@ inline void store_index(std::int32_t* p, const index_t<V>& v) noexcept {
 template <class V>
 inline V lane_sequence() noexcept {
     // xsimd 8.1 has no 8-value batch constructor on fma3<avx2>: load the lanes from memory.
-    if constexpr (std::is_same_v<V, floatv>) {
+    if constexpr (is_twin_v<V>) {
+        using H = decltype(V::lo);
+        const H lanes = lane_sequence<H>();
+        return {lanes, lanes + H(static_cast<scalar_t<V>>(V::half))};
+    } else if constexpr (std::is_same_v<V, floatv>) {
         alignas(32) static constexpr float kLanes[8] = {0.f, 1.f, 2.f, 3.f, 4.f, 5.f, 6.f, 7.f};
         return floatv::load_aligned(kLanes);
     } else if constexpr (std::is_same_v<V, doublev>) {
@@ -535,6 +676,10 @@ inline auto get(const V& v, std::size_t i) noexcept {
 inline bool get(bool m, std::size_t) noexcept { return m; }
 template <class T, class A>
 inline bool get(const xsimd::batch_bool<T, A>& m, std::size_t i) noexcept {
+    return m.get(i);
+}
+template <class M>
+inline bool get(const TwinMask<M>& m, std::size_t i) noexcept {
     return m.get(i);
 }
 

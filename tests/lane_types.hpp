@@ -1,6 +1,7 @@
 // tests/lane_types.hpp — the lane types the kernel tests instantiate: the scalar oracle types
-// (float, double) and every packet type of this build (floatv, plus floatv16 in an x86-64-v4
-// build, soa/lanes.hpp), as lists for doctest's TEST_CASE_TEMPLATE.
+// (float, double) and every packet type of this build (floatv and its Twin floatv_x2, plus
+// floatv16 and floatv16_x2 in an x86-64-v4 build, soa/lanes.hpp), as lists for doctest's
+// TEST_CASE_TEMPLATE.
 #pragma once
 
 #include "soa/lanes.hpp"
@@ -8,9 +9,9 @@
 #include <type_traits>
 
 #if LANECAST_HAS_LANES16
-#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv16
+#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_x2, simd::floatv16, simd::floatv16_x2
 #else
-#define LANECAST_TEST_PACKET_TYPES simd::floatv
+#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_x2
 #endif
 #define LANECAST_TEST_LANE_TYPES float, double, LANECAST_TEST_PACKET_TYPES
 
@@ -20,8 +21,10 @@ namespace lanecast::test {
 template <class Fn>
 inline void for_each_packet_type(Fn&& fn) {
     fn(std::type_identity<simd::floatv>{});
+    fn(std::type_identity<simd::floatv_x2>{});
 #if LANECAST_HAS_LANES16
     fn(std::type_identity<simd::floatv16>{});
+    fn(std::type_identity<simd::floatv16_x2>{});
 #endif
 }
 

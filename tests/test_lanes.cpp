@@ -136,7 +136,7 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
     for (std::size_t i = 0; i < base.size(); ++i) base[i] = static_cast<float>(i) * 0.5f - 3.0f;
     const std::int32_t pattern[16] = {63, 0, 5, 5, 17, 1, 40, 2, 9, 62, 33, 8, 8, 21, 60, 3};
     alignas(64) std::int32_t idx[w] = {};
-    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k];
+    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];  // 32 lanes in floatv16_x2
     const simd::index_t<P> iv = simd::load_index<P>(idx);
     const P g = simd::gather<P>(base.data(), iv);
     for (std::size_t k = 0; k < w; ++k) {
