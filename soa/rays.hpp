@@ -71,6 +71,17 @@ inline RayPacket<V> broadcast_ray(const RayPacket<float>& r) noexcept {
             V(r.t_min), V(r.t_max)};
 }
 
+// Two packets as one simd::Twin packet (a's lanes first, then b's), for kernels that run two
+// packets in lockstep (src/accel/traverse_tile.hpp); no lane changes.
+template <class V>
+inline RayPacket<simd::Twin<V>> pair_packets(const RayPacket<V>& a, const RayPacket<V>& b) noexcept {
+    using T = simd::Twin<V>;
+    return {{T(a.org.x, b.org.x), T(a.org.y, b.org.y), T(a.org.z, b.org.z)},
+            {T(a.dir.x, b.dir.x), T(a.dir.y, b.dir.y), T(a.dir.z, b.dir.z)},
+            T(a.t_min, b.t_min),
+            T(a.t_max, b.t_max)};
+}
+
 // True in lanes whose segment is not empty (t_min <= t_max): the rays still worth tracing.
 template <class V>
 inline simd::mask_t<V> active_lanes(const RayPacket<V>& r) noexcept {
@@ -112,6 +123,17 @@ inline HitPacket<V> no_hit(const RayPacket<V>& ray) noexcept {
 template <class V>
 inline simd::mask_t<V> hit_lanes(const HitPacket<V>& h) noexcept {
     return simd::to_float_mask(h.kind != simd::index_of<V>(kMissKind));
+}
+
+template <class V>
+inline HitPacket<simd::Twin<V>> pair_packets(const HitPacket<V>& a, const HitPacket<V>& b) noexcept {
+    return {{a.t, b.t}, {a.u, b.u}, {a.v, b.v}, {a.prim, b.prim}, {a.kind, b.kind}};
+}
+// The two halves of a paired hit packet, back into a and b.
+template <class V>
+inline void split_packets(const HitPacket<simd::Twin<V>>& h, HitPacket<V>& a, HitPacket<V>& b) noexcept {
+    a = {h.t.lo, h.u.lo, h.v.lo, h.prim.lo, h.kind.lo};
+    b = {h.t.hi, h.u.hi, h.v.hi, h.prim.hi, h.kind.hi};
 }
 
 // True where a candidate at distance t from primitive (kind, prim) beats the closest hit so far.

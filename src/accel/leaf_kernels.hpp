@@ -57,6 +57,13 @@ template <class V>
     return {V(x[e]), V(y[e]), V(z[e])};
 }
 
+// Kinds whose packet kernel is latency-bound opt in with `static constexpr bool lockstep_pairs =
+// true`: the tile traversal then runs two of a tile's packets in lockstep at their leaves, as one
+// simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus
+// (bench_shapes: floatv_x2 ~10 % faster than floatv on the image set, 20 % on scattered rays).
+template <class Kind>
+inline constexpr bool lockstep_pairs_v = requires { requires Kind::lockstep_pairs; };
+
 template <class V>
 struct NoPrecalc {};
 

@@ -8,7 +8,9 @@
 // the interval spanned by the four corner products, so ONE SIMD test of the node's 8 children
 // (children as lanes, as in single-ray traversal) culls a child for all 64 rays. Only children
 // that pass are tested per packet (8 rays as lanes, the child broadcast), which yields the mask of
-// packets that continue below it. Leaves test each primitive against each active packet.
+// packets that continue below it. Leaves test each primitive against each active packet, or, for
+// kinds that opt in (lockstep_pairs_v, src/accel/leaf_kernels.hpp), against two active packets at
+// a time as one simd::Twin packet: the same lanes, two dependency chains.
 //
 // Exactness: rounding is monotonic, so the corner products of the rounded (b - o) bound every
 // ray's rounded slab distance, and the frustum passes whenever any ray's own test would (the far
@@ -247,7 +249,27 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
                 using P = decltype(policy);
                 const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
                 const auto& table = std::get<kind_id<Kind>>(tables);
-                for (unsigned b = packets; b; b &= b - 1) {
+                unsigned singles = packets;
+                if constexpr (lockstep_pairs_v<Kind>) {
+                    // Packets two by two as one Twin packet; an odd one left over runs alone.
+                    using T = simd::Twin<V>;
+                    for (; std::popcount(singles) >= 2; singles &= singles - 1, singles &= singles - 1) {
+                        const int p0 = std::countr_zero(singles);
+                        const int p1 = std::countr_zero(singles & (singles - 1));
+                        const RayPacket<T> ray2 = pair_packets(rays[p0], rays[p1]);
+                        const auto pk = LeafOps<Kind>::template precalc<T>(ray2);
+                        HitPacket<T> hit2 = pair_packets(hits[p0], hits[p1]);
+                        for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
+                            LeafOps<Kind>::template intersect<T, P>(lt, table, pk, e, ray2, hit2);
+                        }
+                        split_packets(hit2, hits[p0], hits[p1]);
+                        for (const int p : {p0, p1}) {
+                            t_far[p] = max_lane(simd::select(active_lanes(rays[p]), hits[p].t,
+                                                             V(-std::numeric_limits<float>::infinity())));
+                        }
+                    }
+                }
+                for (unsigned b = singles; b; b &= b - 1) {
                     const int p = std::countr_zero(b);
                     const auto& pk = std::get<kind_id<Kind>>(pre[p]);
                     for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
@@ -315,7 +337,30 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                     using P = decltype(policy);
                     const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
                     const auto& table = std::get<kind_id<Kind>>(tables);
-                    for (unsigned b = packets; b; b &= b - 1) {
+                    unsigned singles = packets;
+                    if constexpr (lockstep_pairs_v<Kind>) {
+                        // Packets two by two as one Twin packet, as in intersect_tile.
+                        using T = simd::Twin<V>;
+                        for (; std::popcount(singles) >= 2; singles &= singles - 1, singles &= singles - 1) {
+                            const int p0 = std::countr_zero(singles);
+                            const int p1 = std::countr_zero(singles & (singles - 1));
+                            const RayPacket<T> ray2 = pair_packets(rays[p0], rays[p1]);
+                            const auto pk = LeafOps<Kind>::template precalc<T>(ray2);
+                            const simd::mask_t<T> active2{active[p0], active[p1]};
+                            simd::mask_t<T> blocked2{blocked[p0], blocked[p1]};
+                            for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
+                                blocked2 = blocked2 ||
+                                           (active2 && LeafOps<Kind>::template occluded<T, P>(lt, table, pk, e, ray2));
+                            }
+                            blocked[p0] = blocked2.lo;
+                            blocked[p1] = blocked2.hi;
+                            for (const int p : {p0, p1}) {
+                                if (simd::all(blocked[p] || !active[p])) live &= ~(1u << p);
+                                t_limit[p] = simd::select(blocked[p], V(-inf), t_limit[p]);
+                            }
+                        }
+                    }
+                    for (unsigned b = singles; b; b &= b - 1) {
                         const int p = std::countr_zero(b);
                         const auto& pk = std::get<kind_id<Kind>>(pre[p]);
                         for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {

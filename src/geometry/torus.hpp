@@ -282,6 +282,9 @@ struct TorusKind {
     static constexpr const char* name = "torus";
     static constexpr bool bounded = true;
     static constexpr unsigned accuracy_knobs = kKnobTorus;
+    // Two packets in lockstep at BVH leaves (src/accel/leaf_kernels.hpp): the solver is a chain of
+    // dependent Halley steps, which two independent chains overlap.
+    static constexpr bool lockstep_pairs = true;
 
     template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
