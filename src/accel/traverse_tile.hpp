@@ -168,6 +168,21 @@ struct TileEntry {
     float key;
 };
 
+// A lockstep_pairs kind's leaf (leaf_kernels.hpp): fn(p0, p1, ray2, pre2) for the packets of
+// `packets` two by two, lowest first, ray2 being packets p0 and p1 as one Twin packet and pre2
+// the kind's set-up for it. Returns the packet left over (a mask of at most one), which the
+// caller runs alone.
+template <class Kind, class V, class Fn>
+inline unsigned for_each_packet_pair(unsigned packets, const RayPacket<V>* rays, Fn&& fn) noexcept {
+    for (; std::popcount(packets) >= 2; packets &= packets - 1, packets &= packets - 1) {
+        const int p0 = std::countr_zero(packets);
+        const int p1 = std::countr_zero(packets & (packets - 1));
+        const RayPacket<simd::Twin<V>> ray2 = pair_packets(rays[p0], rays[p1]);
+        fn(p0, p1, ray2, LeafOps<Kind>::template precalc<simd::Twin<V>>(ray2));
+    }
+    return packets;
+}
+
 }  // namespace detail
 
 // Closest hits of `count` (<= 8) packets of coherent rays, narrowing hits[0..count).
@@ -251,23 +266,17 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
                 const auto& table = std::get<kind_id<Kind>>(tables);
                 unsigned singles = packets;
                 if constexpr (lockstep_pairs_v<Kind>) {
-                    // Packets two by two as one Twin packet; an odd one left over runs alone.
-                    using T = simd::Twin<V>;
-                    for (; std::popcount(singles) >= 2; singles &= singles - 1, singles &= singles - 1) {
-                        const int p0 = std::countr_zero(singles);
-                        const int p1 = std::countr_zero(singles & (singles - 1));
-                        const RayPacket<T> ray2 = pair_packets(rays[p0], rays[p1]);
-                        const auto pk = LeafOps<Kind>::template precalc<T>(ray2);
-                        HitPacket<T> hit2 = pair_packets(hits[p0], hits[p1]);
+                    singles = for_each_packet_pair<Kind>(packets, rays, [&](int p0, int p1, const auto& ray2, const auto& pk) {
+                        auto hit2 = pair_packets(hits[p0], hits[p1]);
                         for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                            LeafOps<Kind>::template intersect<T, P>(lt, table, pk, e, ray2, hit2);
+                            LeafOps<Kind>::template intersect<simd::Twin<V>, P>(lt, table, pk, e, ray2, hit2);
                         }
                         split_packets(hit2, hits[p0], hits[p1]);
                         for (const int p : {p0, p1}) {
                             t_far[p] = max_lane(simd::select(active_lanes(rays[p]), hits[p].t,
                                                              V(-std::numeric_limits<float>::infinity())));
                         }
-                    }
+                    });
                 }
                 for (unsigned b = singles; b; b &= b - 1) {
                     const int p = std::countr_zero(b);
@@ -339,13 +348,8 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                     const auto& table = std::get<kind_id<Kind>>(tables);
                     unsigned singles = packets;
                     if constexpr (lockstep_pairs_v<Kind>) {
-                        // Packets two by two as one Twin packet, as in intersect_tile.
-                        using T = simd::Twin<V>;
-                        for (; std::popcount(singles) >= 2; singles &= singles - 1, singles &= singles - 1) {
-                            const int p0 = std::countr_zero(singles);
-                            const int p1 = std::countr_zero(singles & (singles - 1));
-                            const RayPacket<T> ray2 = pair_packets(rays[p0], rays[p1]);
-                            const auto pk = LeafOps<Kind>::template precalc<T>(ray2);
+                        singles = for_each_packet_pair<Kind>(packets, rays, [&](int p0, int p1, const auto& ray2, const auto& pk) {
+                            using T = simd::Twin<V>;
                             const simd::mask_t<T> active2{active[p0], active[p1]};
                             simd::mask_t<T> blocked2{blocked[p0], blocked[p1]};
                             for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
@@ -358,7 +362,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                                 if (simd::all(blocked[p] || !active[p])) live &= ~(1u << p);
                                 t_limit[p] = simd::select(blocked[p], V(-inf), t_limit[p]);
                             }
-                        }
+                        });
                     }
                     for (unsigned b = singles; b; b &= b - 1) {
                         const int p = std::countr_zero(b);
