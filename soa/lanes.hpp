@@ -449,7 +449,7 @@ template <class V>
 inline float reduce_max(const Twin<V>& v) noexcept { return simd::reduce_max(simd::max(v.lo, v.hi)); }
 
 // ---- loads, stores, gathers ------------------------------------------------------------------
-// Columns are 64-byte aligned and padded to kWidth (soa/aligned.hpp), so packet loads are
+// Columns are 64-byte aligned and padded to kPadWidth (soa/aligned.hpp), so packet loads are
 // aligned; a scalar "load" is one element.
 
 template <class V>
@@ -545,7 +545,7 @@ inline V gather(const scalar_t<V>* base, const IndexSpill<V>& index) noexcept {
 }
 
 // Gathers from a small table with one index per lane, for several columns of the same table
-// (the ten fields of a material). The column holds `count` entries padded to kWidth (soa/aligned.hpp).
+// (the ten fields of a material). The column holds `count` entries padded to kPadWidth (soa/aligned.hpp).
 // Up to 16 entries the lanes are picked from the loaded table with vpermps (two permutes and a
 // blend above 8); larger tables use the index spill above. Every path moves the same floats, so
 // the result is bit-identical to gather(base, index) and to the scalar base[index].
