@@ -226,8 +226,8 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0
 // of a minimum, where f'' > 0, so it lies above its tangent at x): then f > 0 on the whole piece,
 // and x with sign_fn(x) > 0 splits it into two pieces without a root whose end signs agree, as the
 // minimum would. Rays passing beside the tube (most of a packet's misses) stop after one or two
-// steps instead of running all of them (bench_shapes' torus: 6 % less time at 16 lanes on the
-// image set, 14 % on scattered rays).
+// steps instead of running all of them (bench_shapes' torus at 16 lanes, binaries before and
+// after run alternately: 9.15 -> 8.52 ns on the image set, 17.5 -> 14.8 ns on scattered rays).
 // Returns the point and sign_fn's value there (computed by the search anyway: the caller's sign
 // test of the point then costs nothing more on the latency chain).
 template <class V>
@@ -256,7 +256,7 @@ inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const
         const simd::mask_t<V> same = (fx > V(0)) == left_pos;
         l = simd::select(same, x, l);
         r = simd::select(same, r, x);
-        // [l, r] still holds the minimum; a lane whose f is certified positive there is done.
+        // [l, r] still holds the minimum; a lane certified f > 0 there (so on its whole piece) is done.
         const simd::mask_t<V> clear = minimum && !taken && (gx > V(0)) && positive_fn(x, fx, l, r);
         w = simd::select(clear, x, w);
         gw = simd::select(clear, gx, gw);
@@ -301,7 +301,7 @@ template <int N, class V, class SignFn>
     const V ends[4] = {lo, b1, b2, hi};
     // f > 0 on [l, r] around a minimum (critical_point): the tangent at x, f(x) + f'(x) (y - x),
     // bounds the convex f from below, so its smaller end value is a lower bound. It must clear
-    // a margin for rounding: 1e-5 (about 170 ulp) of the magnitudes of the terms of f(x) and of
+    // a margin for rounding: 1e-5 (about 80 float epsilons) of the magnitudes of the terms of f(x) and of
     // f'(x) (r - l), plus 1e-5 absolute for the coefficients' own rounding (they are O(1) for
     // the torus, whose origin is moved next to it). A margin too large only stops fewer lanes.
     const V a3 = simd::abs(f.c3), a2 = simd::abs(f.c2), a1 = simd::abs(f.c1), a0 = simd::abs(f.c0);
