@@ -554,15 +554,19 @@ TEST_CASE_TEMPLATE("torus_first_interval: entry and exit of the first span of th
 // inside the tube; a lane's answer must not depend on whether its packet stopped early. Lanes 0-6
 // cross the tube solidly; lane 7 passes just above it (its search runs every step: packet A) or
 // crosses solidly too (packet B). Every lane equals the scalar kernel bit for bit in both.
-TEST_CASE("torus_first_hit: a lane's bits do not depend on whether its packet's critical-point search stops early") {
+TEST_CASE("torus_first_hit: a lane's bits do not depend on whether its packet's searches stop early") {
+    // Lanes 0-6 hit the tube squarely: their critical-point searches stop at the first iterate and
+    // their Halley refinements after two steps. Lane 7 passes just above the tube (its critical-point
+    // search runs longer), or grazes just inside it (a near-double root: its Halley refinement runs
+    // every step while the other lanes have stopped), or hits squarely too.
     const TorusSoA s = one_torus(1.0, 0.25, Affine3::identity());
     const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };
-    for (const bool grazing_lane : {true, false}) {
-        INFO("lane 7 passes above the tube: " << grazing_lane);
+    for (const float lane7_y : {0.2502f, 0.2498f, 0.1f}) {
+        INFO("lane 7 at height " << lane7_y);
         RaySoA rays;
         rays.resize(8);
         for (int i = 0; i < 7; ++i) rays.set(i, {-3, 0.03f * float(i) - 0.09f, 0.02f * float(i)}, {1, 0, 0.01f}, 0.0f, kInf);
-        rays.set(7, {-3, grazing_lane ? 0.2502f : 0.1f, 0}, {1, 0, 0}, 0.0f, kInf);
+        rays.set(7, {-3, lane7_y, 0}, {1, 0, 0}, 0.0f, kInf);
         const TorusHit<simd::floatv> v = torus_first_hit<QuarticSolver::isolate>(
             load_rays<simd::floatv>(rays, 0), torus_frame_at<simd::floatv>(s, 0), simd::floatv(kInf));
         int hits = 0;
@@ -574,6 +578,10 @@ TEST_CASE("torus_first_hit: a lane's bits do not depend on whether its packet's 
             if (h.found) CHECK(bits(simd::get(v.t, std::size_t(i))) == bits(h.t));
             hits += h.found ? 1 : 0;
         }
-        CHECK(hits == (grazing_lane ? 7 : 8));
+        CHECK(hits == (lane7_y > 0.25f ? 7 : 8));
+        if (lane7_y < 0.25f && lane7_y > 0.2f) {  // the grazing hit is still accurate: t = 2 - sqrt(r^2 - y^2)
+            const double y = lane7_y;
+            CHECK(std::abs(double(simd::get(v.t, 7)) - (2 - std::sqrt(0.0625 - y * y))) < 1e-5);
+        }
     }
 }

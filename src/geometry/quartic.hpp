@@ -1,9 +1,11 @@
 // src/geometry/quartic.hpp — quartic root solvers over the lane type V (float, double, floatv).
 //
 // Two solvers for a monic quartic x^4 + c3 x^3 + c2 x^2 + c1 x + c0, both branch-free (every lane
-// runs the same instruction path and the same fixed iteration counts, so SIMD lanes equal the
-// scalar instantiation bit for bit; only exactly rounded operations are used, so even the cube
-// root is computed here from + - * / and exponent moves rather than with std::cbrt):
+// runs the same instruction path with fixed maximum iteration counts; a lane that stops early
+// keeps its value while its packet runs on, and a packet stops only when all its lanes have, so
+// SIMD lanes equal the scalar instantiation bit for bit; only exactly rounded operations are
+// used, so even the cube root is computed here from + - * / and exponent moves rather than with
+// std::cbrt):
 //
 //  * solve_quartic_ferrari: the closed form. Depress (x = y - c3/4), solve Ferrari's resolvent
 //    cubic for its largest real root m (Cardano with exact_cbrt when it has one real root;
@@ -154,7 +156,7 @@ struct Quartic {
     V d2(const V& x) const noexcept { return simd::fma(simd::fma(lit<V>(12), x, lit<V>(6) * c3), x, V(2) * c2); }
 };
 
-// Fixed iteration counts (every lane runs them all, except the early exit of critical_point).
+// Maximum iteration counts (a lane stops earlier in critical_point and bracketed_halley).
 // Float needs fewer than double: a steep start plus Halley's cubic convergence reach float
 // precision in a few steps. The critical points only have to split the roots; the root itself
 // gets kRootSteps Halley steps on the polynomial and kPolishSteps Newton steps on the caller's
@@ -172,33 +174,54 @@ inline constexpr int kPolishSteps = 1;
 // Safeguarded Halley on fn (returns F, sets F' and F'') over N independent brackets [l, r] where
 // the sign of F changes (fl: F's value at l), run in lockstep so their latency chains overlap:
 // start at the steepest point of the bracket, take the Halley step x - 2 F F' / (2 F'^2 - F F'')
-// when it stays inside the current bracket, bisect otherwise; a fixed number of steps. One
-// division per step, as Newton, but cubic convergence (F'' of a polynomial is two more fma off
-// the chain). Lanes without a sign change return an unspecified point of [l, r] (callers mask
-// them). F is monotone on the bracket, so |F'| is largest at an end or at an inflection point of
-// F (z0, z1: F'' = 0) inside it; those are the candidates. The secant point, the start before,
+// when it stays inside the current bracket, bisect otherwise; at most Steps steps. One division
+// per step, as Newton, but cubic convergence (F'' of a polynomial is two more fma off the chain).
+// Lanes outside `active` (no sign change) return an unspecified point of [l, r] (callers mask
+// them). F is monotone on the bracket, so |F'| is largest at an end or at an inflection point of F
+// (z0, z1: F'' = 0) inside it; those are the candidates. The secant point, the start before,
 // fails where both ends sit near critical points (F flat there: a bracket between a maximum and
 // a minimum): it lands in a flat part and the steps creep (0.2 % of generic torus hits were off
 // by more than 1e-3 after 4 steps; test_torus.cpp, "generic rays").
+// A lane stops (keeps its point from then on) after a Halley step inside the bracket that moved
+// the point by at most kHalleyStop and by at most the square of the step before (so never at the
+// first step, unless it did not move at all). Under cubic convergence a step is about the error
+// it removes, so the point is then within about C kHalleyStop^3 of the root (C = |F'''/6F' -
+// (F''/2F')^2|), far below a float ulp. Under linear convergence (a near-double root, where
+// steps shrink by a constant factor q) both tests pass together only if q <= kHalleyStop^(1/2)
+// (about 0.03), which leaves an error of at most about q kHalleyStop (3e-5) for the polish that
+// follows; slower lanes, the grazing hits, run every step. The loop ends when
+// every active lane has stopped; a lane's point depends only on its own iterates, so SIMD lanes
+// still equal the scalar instantiation bit for bit. On bench_shapes' torus image set 78 % of the
+// hits stop after two steps, 20 % after three (the steepest-point start); a regula falsi start
+// on the caller's sign function stopped 95 % after two but its extra division and evaluations
+// cost more than the saved step.
+template <class V>
+inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
 template <int Steps, int N, class V, class Fn>
 inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1, V (&x)[N],
-                             Fn&& fn) noexcept {
-    simd::mask_t<V> left_pos[N];
+                             const simd::mask_t<V> (&active)[N], Fn&& fn) noexcept {
+    simd::mask_t<V> left_pos[N], done[N];
+    V last_step[N];
     for (int k = 0; k < N; ++k) {
         left_pos[k] = fl[k] > V(0);
-        // Start at the steepest of l, r and the inflection points inside [l, r].
+        done[k] = !active[k];
+        last_step[k] = V(0);
+        // The steepest of l, r and the inflection points clamped into [l, r] (a two-level tree).
         const V cand[4] = {l[k], r[k], simd::min(simd::max(z0, l[k]), r[k]), simd::min(simd::max(z1, l[k]), r[k])};
-        V best = cand[0], slope = V(-1);
+        V slope[4];
         for (int c = 0; c < 4; ++c) {
             V d1, d2;
             fn(cand[c], d1, d2);
-            const simd::mask_t<V> steeper = simd::abs(d1) > slope;
-            best = simd::select(steeper, cand[c], best);
-            slope = simd::select(steeper, simd::abs(d1), slope);
+            slope[c] = simd::abs(d1);
         }
-        x[k] = best;
+        const simd::mask_t<V> right = slope[1] > slope[0], second = slope[3] > slope[2];
+        const V end = simd::select(right, cand[1], cand[0]), end_slope = simd::max(slope[0], slope[1]);
+        const V inner = simd::select(second, cand[3], cand[2]), inner_slope = simd::max(slope[2], slope[3]);
+        x[k] = simd::select(inner_slope > end_slope, inner, end);
     }
+    const V stop = lit<V>(kHalleyStop<V>);
     for (int it = 0; it < Steps; ++it) {
+        unsigned running = 0;
         for (int k = 0; k < N; ++k) {
             V d1, d2;
             const V fx = fn(x[k], d1, d2);
@@ -208,8 +231,14 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0
             const V two_d1 = d1 + d1;
             const V xn = x[k] - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
             const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (0 / 0) is false
-            x[k] = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
+            const V next = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
+            const V step = simd::abs(next - x[k]);
+            x[k] = simd::select(done[k], x[k], next);
+            done[k] = done[k] || (inside && (step <= stop) && (step <= last_step[k] * last_step[k]));
+            last_step[k] = step;
+            running |= simd::bits(!done[k]);
         }
+        if (running == 0u) break;
     }
 }
 
@@ -372,7 +401,7 @@ template <int N, class V, class SignFn>
     };
     V bl[N], br[N];
     for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
-    bracketed_halley<kRootSteps<V>>(bl, br, gl, z0, z1, out.x, f_fn);
+    bracketed_halley<kRootSteps<V>>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
     for (int it = 0; it < kPolishSteps; ++it) {
         for (int j = 0; j < N; ++j) {
             V step;
