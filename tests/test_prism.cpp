@@ -36,7 +36,7 @@ HitPacket<V> trace_one(const PrismSoA& s, Vec3<double> o, Vec3<double> d) {
     const RayPacket<V> ray{{V(S(o.x)), V(S(o.y)), V(S(o.z))}, {V(S(d.x)), V(S(d.y)), V(S(d.z))}, V(0), V(S(1e30))};
     HitPacket<V> h = no_hit(ray);
     intersect_prism(s, 0, kKind, ray, h);
-    CHECK(simd::all(hit_lanes(h) == occluded_prism(s, 0, ray)));
+    CHECK(simd::all(simd::mask_eq(hit_lanes(h), occluded_prism(s, 0, ray))));
     return h;
 }
 

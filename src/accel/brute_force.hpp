@@ -39,7 +39,7 @@ inline simd::mask_t<V> occluded_brute_force(const PrimitiveTables& tables, const
         with_kernel_policy<Kind>(acc, [&](auto policy) {
             using P = decltype(policy);
             for (std::size_t i = 0; i < table.count; ++i) {
-                if (simd::none(active && !blocked)) return;
+                if (simd::none(active && simd::mask_not(blocked))) return;
                 blocked = blocked || (active && kind_occluded<Kind, P>(table, i, ray));
             }
         });

@@ -483,7 +483,7 @@ inline simd::mask_t<V> occluded_packet(const Bvh& bvh, const PrimitiveTables& ta
                     }
                 });
             });
-            if (simd::all(blocked || !active)) return blocked;
+            if (simd::all(blocked || simd::mask_not(active))) return blocked;
             t_limit = simd::select(blocked, V(-std::numeric_limits<float>::infinity()), t_limit);
             continue;
         }

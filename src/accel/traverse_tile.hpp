@@ -359,7 +359,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                             blocked[p0] = blocked2.lo;
                             blocked[p1] = blocked2.hi;
                             for (const int p : {p0, p1}) {
-                                if (simd::all(blocked[p] || !active[p])) live &= ~(1u << p);
+                                if (simd::all(blocked[p] || simd::mask_not(active[p]))) live &= ~(1u << p);
                                 t_limit[p] = simd::select(blocked[p], V(-inf), t_limit[p]);
                             }
                         });
@@ -371,7 +371,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                             blocked[p] = blocked[p] ||
                                          (active[p] && LeafOps<Kind>::template occluded<V, P>(lt, table, pk, e, rays[p]));
                         }
-                        if (simd::all(blocked[p] || !active[p])) live &= ~(1u << p);
+                        if (simd::all(blocked[p] || simd::mask_not(active[p]))) live &= ~(1u << p);
                         t_limit[p] = simd::select(blocked[p], V(-inf), t_limit[p]);
                     }
                 });

@@ -113,11 +113,11 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             reach = simd::fma(simd::max(strength, V(0.0f)), u_max * u_max, reach);
         }
         const M start_pos = c0 > V(0.0f), prev_pos = prev_end > V(0.0f);
-        const M join = active && has_prev && ((start_pos && !prev_pos) || (!start_pos && prev_pos)) &&
+        const M join = active && has_prev && ((start_pos && simd::mask_not(prev_pos)) || (simd::mask_not(start_pos) && prev_pos)) &&
                        (t_cur >= ray.t_min) && (t_cur <= t_max);
         h.found = h.found || join;
         h.t = simd::select(join, t_cur, h.t);
-        active = active && !join;
+        active = active && simd::mask_not(join);
         prev_end = c4 + c3 + c2 + c1 + c0;
         has_prev = active;
         const M solve = active && (reach > threshold) && (len > V(0.0f)) && (c4 != V(0.0f));
@@ -134,7 +134,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             const M hit = solve && r.found && simd::is_finite(t) && (t >= ray.t_min) && (t <= t_max);
             h.found = h.found || hit;
             h.t = simd::select(hit, t, h.t);
-            active = active && !hit;
+            active = active && simd::mask_not(hit);
         }
         active = active && (t_next < t_end);
         t_cur = simd::select(active, t_next, t_cur);

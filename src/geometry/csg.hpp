@@ -63,7 +63,7 @@ inline simd::mask_t<V> csg_evaluate(const std::int32_t* prog, std::int32_t n, co
         }
         const simd::mask_t<V> b = stack[--top];
         const simd::mask_t<V> a = stack[top - 1];
-        stack[top - 1] = op == kCsgUnion ? (a || b) : op == kCsgIntersection ? (a && b) : (a && !b);
+        stack[top - 1] = op == kCsgUnion ? (a || b) : op == kCsgIntersection ? (a && b) : (a && simd::mask_not(b));
     }
     return stack[0];
 }
@@ -149,7 +149,7 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
                     const auto g = [&](const V& sv, V& step) { return torus_g(u.P, u.D, u.rho2, sv, step); };
                     const FirstRoots<V, 4> r = first_roots_isolated<4>(u.f, u.s_min, u.s_end, g);
                     V step;
-                    inside[k] = u.live && (u.lo <= tl) && !(g(u.s_min, step) > V(0.0f));
+                    inside[k] = u.live && (u.lo <= tl) && simd::mask_not(g(u.s_min, step) > V(0.0f));
                     for (int j = 0; j < 4; ++j) x[j] = simd::select(u.live && r.found[j], u.shift + r.x[j] * u.inv_len, inf);
                 }
             } else {
@@ -167,10 +167,10 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
             // Inside just after tl: between the roots (a > 0) or outside them (a < 0); on the
             // negative side of the linear root; Q's constant sign without a crossing.
             const M a_pos = e.a > V(0.0f), b_pos = e.b > V(0.0f), a_zero = e.a == V(0.0f);
-            const M in_quadratic = (a_pos && (lo <= tl) && (tl < hi)) || (!a_pos && ((tl < lo) || (tl >= hi)));
-            const M in_linear = (b_pos && (tl < tc)) || (!b_pos && (tl >= tc));
+            const M in_quadratic = (a_pos && (lo <= tl) && (tl < hi)) || (simd::mask_not(a_pos) && ((tl < lo) || (tl >= hi)));
+            const M in_linear = (b_pos && (tl < tc)) || (simd::mask_not(b_pos) && (tl >= tc));
             const M no_crossing_inside = (a_zero && (e.b == V(0.0f)) && (e.c <= V(0.0f))) || (e.a < V(0.0f));
-            inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (!quadratic && !linear && no_crossing_inside);
+            inside[k] = (quadratic && in_quadratic) || (linear && in_linear) || (simd::mask_not(quadratic) && simd::mask_not(linear) && no_crossing_inside);
             x[0] = simd::select(quadratic, lo, simd::select(linear, tc, inf));
             x[1] = simd::select(quadratic, hi, inf);
         }
@@ -190,20 +190,20 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
             M at = cross[0][k] == t_next;
             for (int j = 1; j < Crossings; ++j) at = at || (cross[j][k] == t_next);
             const M flip = go && at;
-            inside[k] = (inside[k] && !flip) || (!inside[k] && flip);
+            inside[k] = (inside[k] && simd::mask_not(flip)) || (simd::mask_not(inside[k]) && flip);
             leaf = simd::select(flip, V(static_cast<float>(base + k)), leaf);  // the lowest flipped leaf
-            leaf_in = (flip && inside[k]) || (!flip && leaf_in);
+            leaf_in = (flip && inside[k]) || (simd::mask_not(flip) && leaf_in);
         }
         const M value = csg_evaluate<V>(prog, prog_n, inside);
-        const M changed = go && ((value && !state) || (!value && state));
+        const M changed = go && ((value && simd::mask_not(state)) || (simd::mask_not(value) && state));
         h.found = h.found || changed;
         h.t = simd::select(changed, t_next, h.t);
         h.leaf = simd::select(changed, leaf, h.leaf);
         // Same direction (both entered or both left): the leaf's outward normal; else its negation.
-        const M same = (leaf_in && value) || (!leaf_in && !value);
+        const M same = (leaf_in && value) || (simd::mask_not(leaf_in) && simd::mask_not(value));
         h.sign = simd::select(changed, simd::select(same, V(1.0f), V(-1.0f)), h.sign);
         state = value;
-        active = go && !changed;
+        active = go && simd::mask_not(changed);
         t_cur = simd::select(go, t_next, t_cur);
     }
     return h;
@@ -253,7 +253,7 @@ struct CsgKind {
         // Box: the row of the largest |u_a| (the face the point is on), with u_a's sign.
         const V u0 = dot(fr.l0, f), u1 = dot(fr.l1, f), u2 = dot(fr.l2, f);
         const V a0 = simd::abs(u0), a1 = simd::abs(u1), a2 = simd::abs(u2);
-        const simd::mask_t<V> pick0 = (a0 >= a1) && (a0 >= a2), pick1 = !pick0 && (a1 >= a2);
+        const simd::mask_t<V> pick0 = (a0 >= a1) && (a0 >= a2), pick1 = simd::mask_not(pick0) && (a1 >= a2);
         const Vec3<V> row = select(pick0, fr.l0, select(pick1, fr.l1, fr.l2));
         const V along = simd::select(pick0, u0, simd::select(pick1, u1, u2));
         const Vec3<V> n_box = normalize(row * simd::copysign(V(1.0f), along));

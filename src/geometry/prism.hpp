@@ -79,7 +79,7 @@ inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& 
         const simd::mask_t<V> outside =
             (simd::max(x_a, x_b) < column_at<V>(s.rect_lo_x, i)) || (simd::min(x_a, x_b) > column_at<V>(s.rect_hi_x, i)) ||
             (simd::max(z_a, z_b) < column_at<V>(s.rect_lo_z, i)) || (simd::min(z_a, z_b) > column_at<V>(s.rect_hi_z, i));
-        c.found = c.found && !outside;
+        c.found = c.found && simd::mask_not(outside);
         if (simd::none(c.found)) return c;
     }
     // The caps' points (x, z) at y_lo and y_hi.

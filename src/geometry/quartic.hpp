@@ -130,9 +130,9 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     const simd::mask_t<V> w0 = w.real && (w.r0 >= V(0)), w1 = w.real && (w.r1 >= V(0));
     const V sw0 = simd::sqrt(simd::select(w0, w.r0, V(0))), sw1 = simd::sqrt(simd::select(w1, w.r1, V(0)));
     QuarticRoots<V> out;
-    out.real[0] = (ferrari && r1.real) || (!ferrari && w0);
+    out.real[0] = (ferrari && r1.real) || (simd::mask_not(ferrari) && w0);
     out.real[1] = out.real[0];
-    out.real[2] = (ferrari && r2.real) || (!ferrari && w1);
+    out.real[2] = (ferrari && r2.real) || (simd::mask_not(ferrari) && w1);
     out.real[3] = out.real[2];
     out.x[0] = simd::select(ferrari, r1.r0, sw0) - bq;
     out.x[1] = simd::select(ferrari, r1.r1, -sw0) - bq;
@@ -200,11 +200,11 @@ inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e
 template <int Steps, int N, class V, class Fn>
 inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1, V (&x)[N],
                              const simd::mask_t<V> (&active)[N], Fn&& fn) noexcept {
-    simd::mask_t<V> left_pos[N], done[N];
+    simd::mask_t<V> left_neg[N], done[N];
     V last_step[N];
     for (int k = 0; k < N; ++k) {
-        left_pos[k] = fl[k] > V(0);
-        done[k] = !active[k];
+        left_neg[k] = simd::mask_not(fl[k] > V(0));
+        done[k] = simd::mask_not(active[k]);
         last_step[k] = V(0);
         // The steepest of l, r and the inflection points clamped into [l, r] (a two-level tree).
         const V cand[4] = {l[k], r[k], simd::min(simd::max(z0, l[k]), r[k]), simd::min(simd::max(z1, l[k]), r[k])};
@@ -225,7 +225,7 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0
         for (int k = 0; k < N; ++k) {
             V d1, d2;
             const V fx = fn(x[k], d1, d2);
-            const simd::mask_t<V> same = (fx > V(0)) == left_pos[k];
+            const simd::mask_t<V> same = (fx > V(0)) != left_neg[k];  // F(x) has F(l)'s sign
             l[k] = simd::select(same, x[k], l[k]);
             r[k] = simd::select(same, r[k], x[k]);
             const V two_d1 = d1 + d1;
@@ -236,7 +236,7 @@ inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0
             x[k] = simd::select(done[k], x[k], next);
             done[k] = done[k] || (inside && (step <= stop) && (step <= last_step[k] * last_step[k]));
             last_step[k] = step;
-            running |= simd::bits(!done[k]);
+            running |= simd::bits(simd::mask_not(done[k]));
         }
         if (running == 0u) break;
     }
@@ -266,7 +266,7 @@ struct CriticalPoint {
 template <int Steps, class V, class D1Fn, class SignFn, class BoundFn>
 inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V>& change, D1Fn&& d1_fn,
                                        SignFn&& sign_fn, BoundFn&& positive_fn) noexcept {
-    const simd::mask_t<V> left_pos = fl > V(0);
+    const simd::mask_t<V> left_neg = simd::mask_not(fl > V(0));
     const simd::mask_t<V> minimum = change && (fr > V(0));
     const V secant = l - fl * (r - l) / (fr - fl);
     V x = simd::select((secant >= l) && (secant <= r), secant, (l + r) * lit<V>(0.5));
@@ -282,11 +282,11 @@ inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const
         if (it == Steps || (simd::bits(change) & ~simd::bits(taken)) == 0u) break;
         V d1, d2;
         const V fx = d1_fn(x, d1, d2);
-        const simd::mask_t<V> same = (fx > V(0)) == left_pos;
+        const simd::mask_t<V> same = (fx > V(0)) != left_neg;  // f'(x) has f'(l)'s sign
         l = simd::select(same, x, l);
         r = simd::select(same, r, x);
         // [l, r] still holds the minimum; a lane certified f > 0 there (so on its whole piece) is done.
-        const simd::mask_t<V> clear = minimum && !taken && (gx > V(0)) && positive_fn(x, fx, l, r);
+        const simd::mask_t<V> clear = minimum && simd::mask_not(taken) && (gx > V(0)) && positive_fn(x, fx, l, r);
         w = simd::select(clear, x, w);
         gw = simd::select(clear, gx, gw);
         taken = taken || clear;
@@ -376,7 +376,7 @@ template <int N, class V, class SignFn>
     for (int k = 3; k >= 0; --k) {
         const simd::mask_t<V> change = (g[k] > V(0)) != (g[k + 1] > V(0));
         for (int j = N - 1; j > 0; --j) {
-            out.found[j] = (change && out.found[j - 1]) || (!change && out.found[j]);
+            out.found[j] = (change && out.found[j - 1]) || (simd::mask_not(change) && out.found[j]);
             l[j] = simd::select(change, l[j - 1], l[j]);
             r[j] = simd::select(change, r[j - 1], r[j]);
             gl[j] = simd::select(change, gl[j - 1], gl[j]);

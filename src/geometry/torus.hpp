@@ -158,7 +158,7 @@ template <bool MoveOrigin, class V>
     const V hole2 = hole * hole;
     const simd::mask_t<V> in_hole = (hole > V(0)) && (simd::fma(xl, xl, zl * zl) < hole2) &&
                                     (simd::fma(xe, xe, ze * ze) < hole2);
-    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max) && !in_hole;  // NaN: false
+    u.live = in_sphere && (u.lo <= u.hi) && (ray.t_min <= t_max) && simd::mask_not(in_hole);  // NaN: false
     if (simd::none(u.live)) return u;
     u.lo = simd::select(u.live, u.lo, V(0));
     u.hi = simd::select(u.live, u.hi, V(0));
@@ -234,9 +234,9 @@ inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const Toru
     const auto g = [&](const V& s, V& step) { return torus_g(u.P, u.D, u.rho2, s, step); };
     const FirstRoots<V, 2> r = first_roots_isolated<2>(u.f, u.s_min, u.s_max, g);
     V step;
-    const simd::mask_t<V> inside_start = !(g(u.s_min, step) > V(0));
+    const simd::mask_t<V> inside_start = simd::mask_not(g(u.s_min, step) > V(0));
     const V s_enter = simd::select(inside_start, u.s_min, r.x[0]);
-    const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (!inside_start && r.found[1]);
+    const simd::mask_t<V> exit_found = (inside_start && r.found[0]) || (simd::mask_not(inside_start) && r.found[1]);
     const V s_exit = simd::select(exit_found, simd::select(inside_start, r.x[0], r.x[1]), u.s_max);
     const V t_enter = simd::select(inside_start, u.lo, u.shift + s_enter * u.inv_len);
     const V t_exit = u.shift + s_exit * u.inv_len;

@@ -80,18 +80,18 @@ template <class V>
     const V ax = simd::abs(ray.dir.x), ay = simd::abs(ray.dir.y), az = simd::abs(ray.dir.z);
     // kz: x if |dx| is the largest (ties prefer x, then y); NaN directions fall through to z.
     const simd::mask_t<V> z0 = (ax >= ay) && (ax >= az);
-    const simd::mask_t<V> z1 = !z0 && (ay >= az);
-    const simd::mask_t<V> z2 = !(z0 || z1);
+    const simd::mask_t<V> z1 = simd::mask_not(z0) && (ay >= az);
+    const simd::mask_t<V> z2 = simd::mask_not(z0 || z1);
     const V dz = pick_axis(ray.dir, z0, z1);
     // Cyclic kx = kz + 1, ky = kz + 2; swapped where dir[kz] < 0 so the winding is preserved.
     const simd::mask_t<V> flip = dz < V(0);
     const simd::mask_t<V> next_x = z2, next_y = z0;          // kz + 1 is x (kz = z) or y (kz = x)
     const simd::mask_t<V> after_x = z1, after_y = z2;        // kz + 2 is x (kz = y) or y (kz = z)
     TrianglePrecalc<V> p;
-    p.x0 = (next_x && !flip) || (after_x && flip);
-    p.x1 = (next_y && !flip) || (after_y && flip);
-    p.y0 = (after_x && !flip) || (next_x && flip);
-    p.y1 = (after_y && !flip) || (next_y && flip);
+    p.x0 = (next_x && simd::mask_not(flip)) || (after_x && flip);
+    p.x1 = (next_y && simd::mask_not(flip)) || (after_y && flip);
+    p.y0 = (after_x && simd::mask_not(flip)) || (next_x && flip);
+    p.y1 = (after_y && simd::mask_not(flip)) || (next_y && flip);
     p.z0 = z0;
     p.z1 = z1;
     // A non-finite direction component would give sz = 0 (1/Inf) and a bogus hit at t = 0:

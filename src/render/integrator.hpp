@@ -360,7 +360,7 @@ private:
             const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
             const LightSample<V> ls = sample(i, p);
             simd::mask_t<V> lit = hit_mask && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
-            if (shadows) lit = lit && !simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) != simd::index_of<V>(0));
+            if (shadows) lit = lit && simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) == simd::index_of<V>(0));
             if (simd::none(lit)) continue;
             const MaterialPacket<V> mat = gather_material<V>(sc_.materials, simd::load_index<V>(&s_.material[i]));
             const Vec3<V> to_eye = -ray.dir;

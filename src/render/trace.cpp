@@ -69,7 +69,7 @@ void occluded_stream(const CompiledScene& scene, const RaySoA& rays, AlignedVect
                     blocked[p] = simd::any(active)
                                      ? occluded_brute_force(scene.tables, ray[p], active, kUnboundedKinds, acc)
                                      : simd::mask_of<V>(false);
-                    open[p] = active && !blocked[p];
+                    open[p] = active && simd::mask_not(blocked[p]);
                 }
                 occluded_tile(*scene.bvh, scene.tables, ray, open, bvh_blocked, count, acc);
                 for (int p = 0; p < count; ++p) {
@@ -89,7 +89,7 @@ void occluded_stream(const CompiledScene& scene, const RaySoA& rays, AlignedVect
         if (simd::any(active)) {
             if (scene.bvh) {
                 blocked = occluded_brute_force(scene.tables, ray, active, kUnboundedKinds, acc);
-                const simd::mask_t<V> open = active && !blocked;
+                const simd::mask_t<V> open = active && simd::mask_not(blocked);
                 if (simd::any(open)) blocked = blocked || occluded_bvh(*scene.bvh, scene.tables, ray, open, mode, acc);
             } else {
                 blocked = occluded_brute_force(scene.tables, ray, active, kAllKinds, acc);

@@ -58,7 +58,7 @@ inline simd::mask_t<V> front_facing(const PrimitiveTables& tables, const RayPack
         if (simd::none(of_kind)) return;
         const simd::index_t<V> prim = simd::select(of_kind, hit.prim, simd::index_of<V>(0));
         const Vec3<V> n = Kind::normal(table, prim, position, hit.u, hit.v);
-        front = (of_kind && (dot(n, ray.dir) <= V(S(0)))) || (front && !of_kind);
+        front = (of_kind && (dot(n, ray.dir) <= V(S(0)))) || (front && simd::mask_not(of_kind));
     });
     return front;
 }
