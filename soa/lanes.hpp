@@ -110,6 +110,17 @@ inline constexpr std::size_t width_v = lane_traits<V>::width;
 template <class V>
 inline constexpr bool is_simd_v = (width_v<V> > 1);
 
+// Mask complement and mask equality, for every mask type (bool and xsimd masks here, TwinMask below).
+// xsimd 8.1 implements !m and m == n on AVX2 masks as 32-bit integer compares on the two 128-bit
+// halves (an extract, two compares and an insert: five instructions and a cross-lane round trip
+// on the dependency chain), while ~m is one xor with an all-ones register and m != n one xor.
+// Kernels therefore write simd::mask_not(m) and simd::mask_eq(m, n), never !m or m == n on masks.
+inline bool mask_not(bool m) noexcept { return !m; }
+template <class T, class A>
+inline xsimd::batch_bool<T, A> mask_not(const xsimd::batch_bool<T, A>& m) noexcept {
+    return ~m;
+}
+
 // ---- Twin<V>: two packets of V in lockstep ---------------------------------------------------
 // A gang twice the hardware width, as ISPC's double-pumped targets (avx2-i32x16,
 // avx512skx-x32): every operation is applied to both halves, lo (lanes 0 .. w-1) and hi (lanes
@@ -122,17 +133,6 @@ inline constexpr bool is_simd_v = (width_v<V> > 1);
 // spills and is slower for most (bench_shapes measures every kernel at every lane type; README).
 // Packet-level skips (`if (simd::none(...))`) then look at all 2w lanes; they never change a
 // lane's bits, only whether work that changes no lane is done.
-// Mask complement and mask equality, for every mask type (bool, xsimd masks, TwinMask below).
-// xsimd 8.1 implements !m and m == n on AVX2 masks as 32-bit integer compares on the two 128-bit
-// halves (an extract, two compares and an insert: five instructions and a cross-lane round trip
-// on the dependency chain), while ~m is one xor with an all-ones register and m != n one xor.
-// Kernels therefore write simd::mask_not(m) and simd::mask_eq(m, n), never !m or m == n on masks.
-inline bool mask_not(bool m) noexcept { return !m; }
-template <class T, class A>
-inline xsimd::batch_bool<T, A> mask_not(const xsimd::batch_bool<T, A>& m) noexcept {
-    return ~m;
-}
-
 template <class M>
 struct TwinMask {
     M lo, hi;
@@ -149,6 +149,7 @@ template <class M>
 inline TwinMask<M> mask_not(const TwinMask<M>& m) noexcept {
     return {simd::mask_not(m.lo), simd::mask_not(m.hi)};
 }
+// a == b lane by lane, for any mask type (declared after every mask_not overload it calls).
 template <class M>
 inline M mask_eq(const M& a, const M& b) noexcept {
     return simd::mask_not(a != b);

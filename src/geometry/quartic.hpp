@@ -189,12 +189,13 @@ inline constexpr int kPolishSteps = 1;
 // (F''/2F')^2|), far below a float ulp. Under linear convergence (a near-double root, where
 // steps shrink by a constant factor q) both tests pass together only if q <= kHalleyStop^(1/2)
 // (about 0.03), which leaves an error of at most about q kHalleyStop (3e-5) for the polish that
-// follows; slower lanes, the grazing hits, run every step. The loop ends when
-// every active lane has stopped; a lane's point depends only on its own iterates, so SIMD lanes
-// still equal the scalar instantiation bit for bit. On bench_shapes' torus image set 78 % of the
-// hits stop after two steps, 20 % after three (the steepest-point start); a regula falsi start
-// on the caller's sign function stopped 95 % after two but its extra division and evaluations
-// cost more than the saved step.
+// follows; slower lanes, the grazing hits, run every step. kHalleyStop is absolute, in the
+// solver's variable (for the torus, major radii along the ray from the moved origin: O(1)).
+// The loop ends when every active lane has stopped; a lane's point depends only on its own
+// iterates, so SIMD lanes still equal the scalar instantiation bit for bit. On bench_shapes'
+// torus image set 78 % of the hits stop after two steps, 20 % after three; a regula falsi start
+// on the caller's sign function stopped 95 % after two, but its extra division and evaluations
+// cost more than the saved step (README, "Measured figures").
 template <class V>
 inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
 template <int Steps, int N, class V, class Fn>
