@@ -2,7 +2,7 @@
 // gives the same bits in the scalar float instantiation and in each lane of every packet type of
 // the build (floatv; floatv16 in an x86-64-v4 build): min/max with NaN and signed zeros, select,
 // fma's single rounding, negation's signed zero, sqrt, abs, copysign, is_finite; plus the mask
-// helpers (any/all/none/count/bits), gathers and index lanes, and the exact bit-level helpers
+// helpers (any/all/none/count/bits, mask_not, mask_eq), gathers and index lanes, and the exact bit-level helpers
 // split_exponent / pow2_int / round_even.
 #include "soa/lanes.hpp"
 #include "tests/oracle.hpp"
@@ -106,7 +106,7 @@ TEST_CASE("simd::is_finite: false exactly for NaN and +-Inf") {
     }
 }
 
-TEST_CASE_TEMPLATE("simd::select, any/all/none, count, bits: per-lane masks", P, LANECAST_TEST_PACKET_TYPES) {
+TEST_CASE_TEMPLATE("simd::select, any/all/none, count, bits, mask_not, mask_eq: per-lane masks", P, LANECAST_TEST_PACKET_TYPES) {
     constexpr std::size_t w = simd::width_v<P>;
     const P seq = simd::lane_sequence<P>();
     const auto m = seq < P(3.0f);  // lanes 0, 1, 2
@@ -128,6 +128,19 @@ TEST_CASE_TEMPLATE("simd::select, any/all/none, count, bits: per-lane masks", P,
     CHECK(simd::bits(false) == 0u);
     CHECK(simd::select(true, 2.0f, 3.0f) == 2.0f);
     CHECK(simd::get(simd::mask_of<P>(true), 6));
+    // Complement and equality, lane by lane (every lane set, then every lane checked).
+    const auto from2 = seq >= P(2.0f), from5 = seq >= P(5.0f);
+    const unsigned all_lanes = w == 32 ? ~0u : (1u << w) - 1u;
+    CHECK(simd::bits(simd::mask_not(m)) == (all_lanes & ~0b111u));
+    CHECK(simd::bits(simd::mask_not(simd::mask_of<P>(false))) == all_lanes);
+    for (std::size_t k = 0; k < w; ++k) {
+        INFO("lane " << k);
+        CHECK(simd::get(simd::mask_eq(m, from2), k) == ((k < 3) == (k >= 2)));  // true only in lane 2
+        CHECK(simd::get(simd::mask_eq(m, from5), k) == ((k < 3) == (k >= 5)));  // true in lanes 3, 4
+    }
+    CHECK(simd::mask_not(false));
+    CHECK(simd::mask_eq(true, true));
+    CHECK(!simd::mask_eq(true, false));
 }
 
 TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", P, LANECAST_TEST_PACKET_TYPES) {
