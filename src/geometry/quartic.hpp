@@ -193,9 +193,10 @@ inline constexpr int kPolishSteps = 1;
 // solver's variable (for the torus, major radii along the ray from the moved origin: O(1)).
 // The loop ends when every active lane has stopped; a lane's point depends only on its own
 // iterates, so SIMD lanes still equal the scalar instantiation bit for bit. On bench_shapes'
-// torus image set 78 % of the hits stop after two steps, 20 % after three; a regula falsi start
-// on the caller's sign function stopped 95 % after two, but its extra division and evaluations
-// cost more than the saved step (README, "Measured figures").
+// torus image set 78 % of the hits stop after two steps, 20 % after three (counted once by a
+// throwaway instrumented copy); a regula falsi start on the caller's sign function stopped 95 %
+// after two, but its extra division and evaluations cost more than the saved step (README,
+// "Measured figures").
 template <class V>
 inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
 template <int Steps, int N, class V, class Fn>
