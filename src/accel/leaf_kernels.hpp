@@ -60,7 +60,8 @@ template <class V>
 // Kinds whose packet kernel is latency-bound opt in with `static constexpr bool lockstep_pairs =
 // true`: the tile traversal then runs two of a tile's packets in lockstep at their leaves, as one
 // simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus
-// (bench_shapes: floatv_x2 ~10 % faster than floatv on the image set, 20 % on scattered rays).
+// (bench_shapes, default build, 2026-12-18: floatv_x2 8 % faster than floatv on the image set,
+// 17 % on scattered rays; README, "Measured figures").
 template <class Kind>
 inline constexpr bool lockstep_pairs_v = requires { requires Kind::lockstep_pairs; };
 
