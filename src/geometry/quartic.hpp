@@ -178,10 +178,12 @@ inline constexpr int kPolishSteps = 1;
 // per step, as Newton, but cubic convergence (F'' of a polynomial is two more fma off the chain).
 // Lanes outside `active` (no sign change) return an unspecified point of [l, r] (callers mask
 // them). F is monotone on the bracket, so |F'| is largest at an end or at an inflection point of F
-// (z0, z1: F'' = 0) inside it; those are the candidates. The secant point, the start before,
-// fails where both ends sit near critical points (F flat there: a bracket between a maximum and
-// a minimum): it lands in a flat part and the steps creep (0.2 % of generic torus hits were off
-// by more than 1e-3 after 4 steps; test_torus.cpp, "generic rays").
+// (z0, z1: F'' = 0) inside it; those are the candidates (Inflections = false: the caller knows
+// that z0 and z1 clamp to l in every lane, so only the ends are compared, with the same result).
+// The secant point, the start before, fails where both ends sit near critical points (F flat
+// there: a bracket between a maximum and a minimum): it lands in a flat part and the steps creep
+// (0.2 % of generic torus hits were off by more than 1e-3 after 4 steps; test_torus.cpp,
+// "generic rays").
 // A lane stops (keeps its point from then on) after a Halley step inside the bracket that moved
 // the point by at most kHalleyStop and by at most the square of the step before (so never at the
 // first step, unless it did not move at all). Under cubic convergence a step is about the error
@@ -199,27 +201,37 @@ inline constexpr int kPolishSteps = 1;
 // "Measured figures").
 template <class V>
 inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
-template <int Steps, int N, class V, class Fn>
-inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1, V (&x)[N],
-                             const simd::mask_t<V> (&active)[N], Fn&& fn) noexcept {
+// Always inlined, as critical_point: with the convex path's second call site GCC kept both out
+// of line at the twin type, and bench_shapes' floatv_x2 torus ran 10.52 ns instead of 9.35
+// (image set, binaries run alternately; 9.76 ns before the convex path).
+template <int Steps, bool Inflections, int N, class V, class Fn>
+[[gnu::always_inline]] inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1,
+                                                    V (&x)[N], const simd::mask_t<V> (&active)[N], Fn&& fn) noexcept {
     simd::mask_t<V> left_neg[N], done[N];
     V last_step[N];
     for (int k = 0; k < N; ++k) {
         left_neg[k] = simd::mask_not(fl[k] > V(0));
         done[k] = simd::mask_not(active[k]);
         last_step[k] = V(0);
-        // The steepest of l, r and the inflection points clamped into [l, r] (a two-level tree).
-        const V cand[4] = {l[k], r[k], simd::min(simd::max(z0, l[k]), r[k]), simd::min(simd::max(z1, l[k]), r[k])};
-        V slope[4];
-        for (int c = 0; c < 4; ++c) {
-            V d1, d2;
-            fn(cand[c], d1, d2);
-            slope[c] = simd::abs(d1);
+        // The steepest of l, r and (with Inflections) the inflection points clamped into [l, r]
+        // (a two-level tree).
+        V d1, d2;
+        fn(l[k], d1, d2);
+        const V slope_l = simd::abs(d1);
+        fn(r[k], d1, d2);
+        const V slope_r = simd::abs(d1);
+        const V end = simd::select(slope_r > slope_l, r[k], l[k]);
+        if constexpr (Inflections) {
+            const V c0 = simd::min(simd::max(z0, l[k]), r[k]), c1 = simd::min(simd::max(z1, l[k]), r[k]);
+            fn(c0, d1, d2);
+            const V slope_c0 = simd::abs(d1);
+            fn(c1, d1, d2);
+            const V slope_c1 = simd::abs(d1);
+            const V inner = simd::select(slope_c1 > slope_c0, c1, c0);
+            x[k] = simd::select(simd::max(slope_c0, slope_c1) > simd::max(slope_l, slope_r), inner, end);
+        } else {
+            x[k] = end;
         }
-        const simd::mask_t<V> right = slope[1] > slope[0], second = slope[3] > slope[2];
-        const V end = simd::select(right, cand[1], cand[0]), end_slope = simd::max(slope[0], slope[1]);
-        const V inner = simd::select(second, cand[3], cand[2]), inner_slope = simd::max(slope[2], slope[3]);
-        x[k] = simd::select(inner_slope > end_slope, inner, end);
     }
     const V stop = lit<V>(kHalleyStop<V>);
     for (int it = 0; it < Steps; ++it) {
@@ -266,8 +278,9 @@ struct CriticalPoint {
     V x, sign;
 };
 template <int Steps, class V, class D1Fn, class SignFn, class BoundFn>
-inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr, const simd::mask_t<V>& change, D1Fn&& d1_fn,
-                                       SignFn&& sign_fn, BoundFn&& positive_fn) noexcept {
+[[gnu::always_inline]] inline CriticalPoint<V> critical_point(V l, V r, const V& fl, const V& fr,
+                                                              const simd::mask_t<V>& change, D1Fn&& d1_fn,
+                                                              SignFn&& sign_fn, BoundFn&& positive_fn) noexcept {
     const simd::mask_t<V> left_neg = simd::mask_not(fl > V(0));
     const simd::mask_t<V> minimum = change && (fr > V(0));
     const V secant = l - fl * (r - l) / (fr - fl);
@@ -343,28 +356,56 @@ template <int N, class V, class SignFn>
         const V low = f.value(x) + simd::min(d1x * (l - x), d1x * (r - x));
         return low > lit<V>(1e-5) * (simd::fma(mag1, r - l, mag) + V(1));
     };
-    const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
-    // A piece whose f' has no sign change in any lane is skipped (its point is the piece's left
-    // end in every lane, whether refined or not, so skipping changes no lane's bits). The pieces
-    // run one after another; they are independent, so out-of-order execution overlaps them.
-    // g: sign_fn at lo, the three points and hi, i.e. at ends[k] for a skipped piece k (those
-    // values and hi's do not wait for the searches) and from the search otherwise.
-    V g[5];
+    // One convex piece: in every lane b2 == lo, i.e. z1 <= lo, f'' has no real root, or the
+    // segment is empty. Then f'' > 0 on (lo, hi], f' is increasing there, and the pieces [lo, b1]
+    // and [b1, b2] are empty. The general path would skip them and compute the same values in
+    // every lane; this path only avoids work: it does not wait for the roots of f'' (nothing in
+    // it depends on them), evaluates sign_fn and f' at lo and hi only (b1 and b2 equal lo), and
+    // starts the refinement from the bracket's ends only (the inflection candidates clamp to l:
+    // bracketed_halley<.., false>). The common case on bench_shapes' torus image set: 83 % of the
+    // 8-lane packets that reach the solver, 79 % of the 16-lane ones; on its scattered rays 28 %
+    // and 6 % (counted once by a throwaway instrumented copy).
+    const bool convex = simd::all(b2 <= lo);
+    V g[5], w[3];
     {
         V step;
-        for (int k = 0; k < 3; ++k) g[k + 1] = sign_fn(ends[k], step);  // w[k] where piece k is skipped
-        g[0] = g[1];                                                    // lo = ends[0]
+        g[1] = sign_fn(lo, step);
         g[4] = sign_fn(hi, step);
     }
-    V w[3];
-    for (int k = 0; k < 3; ++k) {
-        const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
-        w[k] = ends[k];
-        if (simd::none(change)) continue;
-        const CriticalPoint<V> c = critical_point<kCriticalPointSteps<V>>(ends[k], ends[k + 1], d1_ends[k],
-                                                                          d1_ends[k + 1], change, d1_fn, sign_fn, positive_fn);
-        w[k] = simd::select(change, c.x, ends[k]);
-        g[k + 1] = simd::select(change, c.sign, g[k + 1]);
+    g[0] = g[1];
+    if (convex) {
+        const V d1_lo = f.d1(lo), d1_hi = f.d1(hi);
+        g[2] = g[1];
+        g[3] = g[1];
+        w[0] = lo, w[1] = lo, w[2] = lo;
+        const simd::mask_t<V> change = (d1_lo > V(0)) != (d1_hi > V(0));
+        if (simd::any(change)) {
+            const CriticalPoint<V> c =
+                critical_point<kCriticalPointSteps<V>>(lo, hi, d1_lo, d1_hi, change, d1_fn, sign_fn, positive_fn);
+            w[2] = simd::select(change, c.x, lo);
+            g[3] = simd::select(change, c.sign, g[3]);
+        }
+    } else {
+        const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
+        // A piece whose f' has no sign change in any lane is skipped (its point is the piece's left
+        // end in every lane, whether refined or not, so skipping changes no lane's bits). The pieces
+        // run one after another; they are independent, so out-of-order execution overlaps them.
+        // g: sign_fn at lo, the three points and hi, i.e. at ends[k] for a skipped piece k (those
+        // values and hi's do not wait for the searches) and from the search otherwise.
+        {
+            V step;
+            g[2] = sign_fn(b1, step);
+            g[3] = sign_fn(b2, step);
+        }
+        for (int k = 0; k < 3; ++k) {
+            const simd::mask_t<V> change = (d1_ends[k] > V(0)) != (d1_ends[k + 1] > V(0));
+            w[k] = ends[k];
+            if (simd::none(change)) continue;
+            const CriticalPoint<V> c = critical_point<kCriticalPointSteps<V>>(ends[k], ends[k + 1], d1_ends[k],
+                                                                              d1_ends[k + 1], change, d1_fn, sign_fn, positive_fn);
+            w[k] = simd::select(change, c.x, ends[k]);
+            g[k + 1] = simd::select(change, c.sign, g[k + 1]);
+        }
     }
     // Pieces [lo, w0], [w0, w1], [w1, w2], [w2, hi] each hold at most one root; take the first N
     // with a sign change (scan from the last; each change pushes the earlier picks down a slot).
@@ -403,7 +444,10 @@ template <int N, class V, class SignFn>
     };
     V bl[N], br[N];
     for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
-    bracketed_halley<kRootSteps<V>>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
+    if (convex)  // z0 and z1 clamp to l in every lane: the two inflection candidates cannot win
+        bracketed_halley<kRootSteps<V>, false>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
+    else
+        bracketed_halley<kRootSteps<V>, true>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
     for (int it = 0; it < kPolishSteps; ++it) {
         for (int j = 0; j < N; ++j) {
             V step;
