@@ -364,7 +364,9 @@ template <int N, class V, class SignFn>
     // starts the refinement from the bracket's ends only (the inflection candidates clamp to l:
     // bracketed_halley<.., false>). The common case on bench_shapes' torus image set: 83 % of the
     // 8-lane packets that reach the solver, 79 % of the 16-lane ones; on its scattered rays 28 %
-    // and 6 % (counted once by a throwaway instrumented copy).
+    // and 6 % (counted once by a throwaway instrumented copy). Written out rather than as the
+    // general loop run over ends {lo, lo, lo, hi}: that shorter form was 7 % slower at floatv_x2
+    // and 2 % at floatv (image set, binaries run alternately).
     const bool convex = simd::all(b2 <= lo);
     V g[5], w[3];
     {
