@@ -133,12 +133,31 @@ inline xsimd::batch_bool<T, A> mask_not(const xsimd::batch_bool<T, A>& m) noexce
 // spills and is slower for most (bench_shapes measures every kernel at every lane type; README).
 // Packet-level skips (`if (simd::none(...))`) then look at all 2w lanes; they never change a
 // lane's bits, only whether work that changes no lane is done.
+// Copies are written out member by member. With the implicit (trivial) copy, GCC 12 copied
+// Twin values in the x86-64-v3 build's twin torus kernel as block moves: 16-byte pieces, the low
+// one through general registers, then a 32-byte load of the slot so written, which cannot take
+// its data from the store buffer (a store-to-load forwarding stall on the dependency chain).
+// Member copies compile to plain vector moves. Measured with bench_shapes, binaries before and
+// after run alternately on one core (README, "Measured figures"): the default build's floatv_x2
+// torus 9.32 -> 8.01 ns, ellipsoid 2.73 -> 1.25 ns, CSG demo -20 % (image set). An AVX-512 mask
+// is a 2-byte k-register value (xsimd's batch_bool for avx512f): its TwinMask keeps the trivial
+// copy, which measured faster there (x86-64-v4 floatv16_x2 CSG demo).
 template <class M>
 struct TwinMask {
     M lo, hi;
     static constexpr std::size_t half = M::size;
     TwinMask() = default;
     TwinMask(const M& a, const M& b) noexcept : lo(a), hi(b) {}
+    // Member copies for vector masks, the trivial copy for bit masks (see above).
+    static constexpr bool vector_mask = sizeof(M) >= 16;
+    TwinMask(const TwinMask&) requires(!vector_mask) = default;
+    TwinMask(const TwinMask& o) noexcept requires vector_mask : lo(o.lo), hi(o.hi) {}
+    TwinMask& operator=(const TwinMask&) requires(!vector_mask) = default;
+    TwinMask& operator=(const TwinMask& o) noexcept requires vector_mask {
+        lo = o.lo;
+        hi = o.hi;
+        return *this;
+    }
     explicit TwinMask(bool b) noexcept : lo(b), hi(b) {}
     bool get(std::size_t i) const noexcept { return i < half ? lo.get(i) : hi.get(i - half); }
     friend TwinMask operator&&(const TwinMask& a, const TwinMask& b) noexcept { return {a.lo && b.lo, a.hi && b.hi}; }
@@ -164,6 +183,12 @@ struct Twin {
     Twin() = default;
     Twin(scalar x) noexcept : lo(x), hi(x) {}  // implicit, as a batch's broadcast
     Twin(const V& a, const V& b) noexcept : lo(a), hi(b) {}
+    Twin(const Twin& o) noexcept : lo(o.lo), hi(o.hi) {}  // member copies (see above)
+    Twin& operator=(const Twin& o) noexcept {
+        lo = o.lo;
+        hi = o.hi;
+        return *this;
+    }
     static Twin load_aligned(const scalar* p) noexcept { return {V::load_aligned(p), V::load_aligned(p + half)}; }
     static Twin load_unaligned(const scalar* p) noexcept { return {V::load_unaligned(p), V::load_unaligned(p + half)}; }
     void store_aligned(scalar* p) const noexcept { lo.store_aligned(p), hi.store_aligned(p + half); }
