@@ -130,7 +130,10 @@ inline xsimd::batch_bool<T, A> mask_not(const xsimd::batch_bool<T, A>& m) noexce
 // pays where a kernel is latency-bound (the torus's Halley iterations: each step waits for a
 // division) and the halves fit in registers: with AVX-512's 32 zmm registers floatv16_x2 is
 // faster for the torus, CSG, lathe and polygon kernels; with AVX2's 16 ymm registers the twin
-// spills and is slower for most (bench_shapes measures every kernel at every lane type; README).
+// spills: in one side-by-side run floatv_x2 was faster than floatv for the torus (-20 %) and CSG
+// (-7 %), within 5 % for the ellipsoid, general quadric, polygon, lathe and blob, and slower for
+// the prism (+8 %) and the clipped cylinder (+59 %) (bench_shapes measures every kernel at every
+// lane type; README).
 // Packet-level skips (`if (simd::none(...))`) then look at all 2w lanes; they never change a
 // lane's bits, only whether work that changes no lane is done.
 // Copies are written out member by member. With the implicit (trivial) copy, GCC 12 copied
@@ -139,7 +142,7 @@ inline xsimd::batch_bool<T, A> mask_not(const xsimd::batch_bool<T, A>& m) noexce
 // its data from the store buffer (a store-to-load forwarding stall on the dependency chain).
 // Member copies compile to plain vector moves. Measured with bench_shapes, binaries before and
 // after run alternately on one core (README, "Measured figures"): the default build's floatv_x2
-// torus 9.32 -> 8.01 ns, ellipsoid 2.73 -> 1.25 ns, CSG demo -20 % (image set). An AVX-512 mask
+// torus 9.69 -> 8.14 ns, ellipsoid 2.79 -> 1.20 ns, CSG demo 29.4 -> 17.6 ns (image set). An AVX-512 mask
 // is a 2-byte k-register value (xsimd's batch_bool for avx512f): its TwinMask keeps the trivial
 // copy, which measured faster there (x86-64-v4 floatv16_x2 CSG demo).
 template <class M>
