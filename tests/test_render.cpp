@@ -46,6 +46,22 @@ TEST_CASE("render_image: the showcase is bit-identical with the scalar and the S
     CHECK(simd_fb.hit == scalar_fb.hit);
 }
 
+// The kinds whose BVH leaves run two packets in lockstep as one Twin packet (lockstep_pairs:
+// the torus and CSG, src/accel/leaf_kernels.hpp): pairing and splitting the hits back must leave
+// every lane as the scalar backend computes it.
+TEST_CASE("render_image: the tori and CSG scenes (packet pairs at leaves) are bit-identical with the scalar backend") {
+    for (const char* scene : {"scenes/tori.json", "scenes/csg.json"}) {
+        INFO(scene);
+        const CompiledScene s = load_compiled(scene, 200, 150);
+        const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
+        const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 2);
+        INFO("differing channel values: ", count_different(simd_fb.rgb, scalar_fb.rgb));
+        CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
+        CHECK(same_bits(simd_fb.depth, scalar_fb.depth));
+        CHECK(simd_fb.hit == scalar_fb.hit);
+    }
+}
+
 TEST_CASE("render_image: the showcase is bit-identical at 1 and 2 threads") {
     const CompiledScene s = load_compiled("scenes/showcase.json");
     const Framebuffer one = testing::render_frame(s, Backend::simd, 1);

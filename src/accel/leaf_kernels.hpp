@@ -61,7 +61,9 @@ template <class V>
 // true`: the tile traversal then runs two of a tile's packets in lockstep at their leaves, as one
 // simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus
 // (bench_shapes, default build, 2026-12-18: floatv_x2 8 % faster than floatv on the image set,
-// 17 % on scattered rays; README, "Measured figures").
+// 17 % on scattered rays; README, "Measured figures") and, since the twin's copies are member
+// by member, the CSG solid (scenes/csg.json on one core, best of 5 alternating runs: primary rays
+// 33.9 -> 36.4 Mrays/s, shadow rays 47.4 -> 49.5).
 template <class Kind>
 inline constexpr bool lockstep_pairs_v = requires { requires Kind::lockstep_pairs; };
 

@@ -228,6 +228,9 @@ struct CsgKind {
     static constexpr const char* name = "csg";
     static constexpr bool bounded = true;
     static constexpr unsigned accuracy_knobs = 0;  // the stable quadric roots only
+    // Two packets in lockstep at BVH leaves (src/accel/leaf_kernels.hpp): bench_shapes' CSG demo
+    // at floatv_x2 took 18.51 ns per test against 20.01 at floatv in one side-by-side run.
+    static constexpr bool lockstep_pairs = true;
 
     template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
