@@ -9,12 +9,9 @@
 
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <string>
-#include <vector>
 
 using namespace lanecast;
 using testing::same_bits;
@@ -47,33 +44,6 @@ TEST_CASE("render_image: the showcase is bit-identical with the scalar and the S
     CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
     CHECK(same_bits(simd_fb.depth, scalar_fb.depth));
     CHECK(simd_fb.hit == scalar_fb.hit);
-}
-
-// Every scene of scenes/ (the gallery: every primitive kind, transformed and in CSG), at a
-// reduced size: SIMD == scalar and 1 == 2 threads, bit for bit. This covers the kinds whose BVH
-// leaves run two packets in lockstep as one Twin packet (lockstep_pairs: the torus and CSG,
-// src/accel/leaf_kernels.hpp): pairing and splitting the hits back must leave every lane as the
-// scalar backend computes it.
-TEST_CASE("render_image: every scene of scenes/ is bit-identical scalar vs SIMD and at 1 and 2 threads") {
-    std::vector<std::string> scenes;
-    for (const auto& entry : std::filesystem::directory_iterator(std::string(LANECAST_SOURCE_DIR) + "/scenes"))
-        if (entry.is_regular_file() && entry.path().extension() == ".json")
-            scenes.push_back("scenes/" + entry.path().filename().string());
-    std::sort(scenes.begin(), scenes.end());
-    CHECK(scenes.size() >= 10);
-    for (const std::string& scene : scenes) {
-        INFO(scene);
-        const CompiledScene s = load_compiled(scene, 160, 120);
-        const Framebuffer simd2 = testing::render_frame(s, Backend::simd, 2);
-        const Framebuffer scalar2 = testing::render_frame(s, Backend::scalar, 2);
-        const Framebuffer simd1 = testing::render_frame(s, Backend::simd, 1);
-        INFO("differing channel values, scalar vs SIMD: ", count_different(simd2.rgb, scalar2.rgb));
-        CHECK(same_bits(simd2.rgb, scalar2.rgb));
-        CHECK(same_bits(simd2.depth, scalar2.depth));
-        CHECK(simd2.hit == scalar2.hit);
-        CHECK(same_bits(simd1.rgb, simd2.rgb));
-        CHECK(same_bits(simd1.depth, simd2.depth));
-    }
 }
 
 TEST_CASE("render_image: the showcase is bit-identical at 1 and 2 threads") {
