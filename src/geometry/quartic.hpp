@@ -204,7 +204,9 @@ inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e
 // Always inlined, as critical_point: with the convex path's second call site GCC kept both out
 // of line at the twin type, and bench_shapes' floatv_x2 torus ran 10.52 ns instead of 9.35
 // (image set, binaries run alternately; 9.76 ns before the convex path), and the renderer's torus
-// leaves (that type) ran 4-5 % slower. The cost: the accuracy report's own 8-lane torus timing
+// leaves (that type) ran 4-5 % slower. Since the twin copies member by member (soa/lanes.hpp)
+// the gap is smaller but still there: 8.16 ns without the forcing against 7.93 with it (image
+// set), 14.51 against 13.65 on scattered rays. The cost: the accuracy report's own 8-lane torus timing
 // (src/accuracy/report.cpp) is 11-19 % slower on three of its four ray sets than with GCC's
 // choice (README, "Measured figures"; cause not found).
 template <int Steps, bool Inflections, int N, class V, class Fn>
