@@ -650,6 +650,18 @@ template <class V>
 inline index_t<V> index_of(std::int32_t i) noexcept {
     return index_t<V>(i);
 }
+// Index lanes mapped to slots of a blocked table (soa/blocks.hpp): i -> (i / W) * Stride + i % W,
+// W a power of two. Integer shifts and masks only: exact for every i >= 0.
+template <std::int32_t W, std::int32_t Stride, class I>
+inline I block_slot(const I& i) noexcept {
+    static_assert(W > 0 && (W & (W - 1)) == 0, "block widths are powers of two");
+    constexpr int shift = std::countr_zero(static_cast<unsigned>(W));
+    if constexpr (is_twin_v<I>) {
+        return {block_slot<W, Stride>(i.lo), block_slot<W, Stride>(i.hi)};
+    } else {
+        return ((i >> shift) * I(Stride)) + (i & I(W - 1));
+    }
+}
 // Integral float lanes (exact in float: |x| < 2^24) as index lanes (a CSG hit's leaf number).
 template <class V>
 inline index_t<V> index_from_float(const V& x) noexcept {

@@ -1,6 +1,7 @@
 // soa/primitives.hpp — one SoA table per primitive kind, one column per field.
 //
-// Tables are plain columns, padded to the lane width like every SoA column. Kernels take one
+// Tables are plain columns, padded to the lane width like every SoA column, except the quadrics'
+// kernel fields, which are blocked (soa/blocks.hpp: columns inside blocks of 16). Kernels take one
 // primitive broadcast to all lanes (rays varying) or width_v<V> consecutive primitives loaded as
 // lanes (ray uniform, in BVH leaves); both read these columns. Padding entries are degenerate
 // copies of entry 0's layout with zero size and are never tested: loops run to `count`, and
@@ -8,9 +9,11 @@
 #pragma once
 
 #include "soa/aligned.hpp"
+#include "soa/blocks.hpp"
 #include "soa/bounds.hpp"
 #include "soa/vec3.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -124,23 +127,35 @@ inline V column_lanes(const AlignedVector<float>& column, std::size_t i) noexcep
 // object's origin), so translating a quadric never touches them and the ray origin is moved to
 // the centre before Q is evaluated (no cancellation between large linear terms and k).
 // Q < 0 is the inside; the unit normal is grad Q / |grad Q|. Unclipped quadrics are unbounded.
+// The centre and coefficients are blocked fields (soa/blocks.hpp): the kernels broadcast one
+// quadric's thirteen values through one pointer.
+enum class QuadricField : std::uint8_t { center_x, center_y, center_z, xx, yy, zz, xy, xz, yz, x, y, z, k, count };
 struct QuadricSoA {
-    AlignedVector<float> center_x, center_y, center_z;
-    AlignedVector<float> c_xx, c_yy, c_zz, c_xy, c_xz, c_yz, c_x, c_y, c_z, c_k;
+    FieldBlocks<QuadricField> fields;
     AlignedVector<std::int32_t> material;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
-        resize_columns(n, center_x, center_y, center_z, c_xx, c_yy, c_zz, c_xy, c_xz, c_yz, c_x, c_y, c_z, c_k,
-                       material);
+        fields.resize(n);
+        resize_columns(n, material);
     }
     // coeffs: xx, yy, zz, xy, xz, yz, x, y, z, k.
     void set(std::size_t i, const Vec3<float>& c, const float (&q)[10], std::int32_t mat) noexcept {
-        center_x[i] = c.x, center_y[i] = c.y, center_z[i] = c.z;
-        c_xx[i] = q[0], c_yy[i] = q[1], c_zz[i] = q[2], c_xy[i] = q[3], c_xz[i] = q[4];
-        c_yz[i] = q[5], c_x[i] = q[6], c_y[i] = q[7], c_z[i] = q[8], c_k[i] = q[9];
+        using F = QuadricField;
+        fields.at(F::center_x, i) = c.x, fields.at(F::center_y, i) = c.y, fields.at(F::center_z, i) = c.z;
+        for (std::size_t k = 0; k < 10; ++k) fields.at(static_cast<F>(std::size_t(F::xx) + k), i) = q[k];
         material[i] = mat;
+    }
+    Vec3<float> center(std::size_t i) const noexcept {
+        using F = QuadricField;
+        return {fields.at(F::center_x, i), fields.at(F::center_y, i), fields.at(F::center_z, i)};
+    }
+    // coeffs in set's order.
+    std::array<float, 10> coefficients(std::size_t i) const noexcept {
+        std::array<float, 10> q{};
+        for (std::size_t k = 0; k < 10; ++k) q[k] = fields.at(static_cast<QuadricField>(std::size_t(QuadricField::xx) + k), i);
+        return q;
     }
 };
 
@@ -162,22 +177,18 @@ struct ClosedQuadricSoA : QuadricSoA {
 // A quadric clipped by a (possibly transformed) box: only the surface points p with
 // |clip_r(p - center)| <= 1 for the three rows r remain, clip_r(v) = r.x v.x + r.y v.y + r.z v.z + r.w
 // (the box mapped to [-1, 1]^3). Bounded: `bound_*` is a world-space box around what remains.
+enum class ClipField : std::uint8_t { r0x, r0y, r0z, r0w, r1x, r1y, r1z, r1w, r2x, r2y, r2z, r2w, count };
 struct ClippedQuadricSoA : ClosedQuadricSoA {
-    AlignedVector<float> clip_0x, clip_0y, clip_0z, clip_0w;
-    AlignedVector<float> clip_1x, clip_1y, clip_1z, clip_1w;
-    AlignedVector<float> clip_2x, clip_2y, clip_2z, clip_2w;
+    FieldBlocks<ClipField> clip;
 
     void resize(std::size_t n) {
         ClosedQuadricSoA::resize(n);
-        resize_columns(n, clip_0x, clip_0y, clip_0z, clip_0w, clip_1x, clip_1y, clip_1z, clip_1w, clip_2x, clip_2y,
-                       clip_2z, clip_2w);
+        clip.resize(n);
     }
     // clip: three rows of (x, y, z, w). Rows a quadric's surface implies are stored as zeros, after
     // the tested ones (src/geometry/quadric.hpp: SlabClippedQuadricKind reads the first only).
     void set_clip(std::size_t i, const float (&m)[12]) noexcept {
-        clip_0x[i] = m[0], clip_0y[i] = m[1], clip_0z[i] = m[2], clip_0w[i] = m[3];
-        clip_1x[i] = m[4], clip_1y[i] = m[5], clip_1z[i] = m[6], clip_1w[i] = m[7];
-        clip_2x[i] = m[8], clip_2y[i] = m[9], clip_2z[i] = m[10], clip_2w[i] = m[11];
+        for (std::size_t k = 0; k < 12; ++k) clip.at(static_cast<ClipField>(k), i) = m[k];
     }
 };
 

@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -74,9 +75,10 @@ std::vector<LeafD> stored_leaves(const CsgSoA& s) {
     std::vector<LeafD> out(s.leaves.count);
     for (std::size_t i = 0; i < out.size(); ++i) {
         const QuadricSoA& q = s.leaves;
-        const float c[10] = {q.c_xx[i], q.c_yy[i], q.c_zz[i], q.c_xy[i], q.c_xz[i], q.c_yz[i], q.c_x[i], q.c_y[i], q.c_z[i], q.c_k[i]};
-        for (int k = 0; k < 10; ++k) out[i].c[k] = c[k];
-        out[i].center = {q.center_x[i], q.center_y[i], q.center_z[i]};
+        const std::array<float, 10> c = q.coefficients(i);
+        for (std::size_t k = 0; k < 10; ++k) out[i].c[k] = c[k];
+        const Vec3<float> center = q.center(i);
+        out[i].center = {center.x, center.y, center.z};
         out[i].box = s.leaf_kind[i] == kCsgBox;
         out[i].torus = s.leaf_kind[i] == kCsgTorus;
         out[i].rho = s.torus_rho[i];

@@ -2,8 +2,9 @@
 // gives the same bits in the scalar float instantiation and in each lane of every packet type of
 // the build (floatv; floatv16 in an x86-64-v4 build): min/max with NaN and signed zeros, select,
 // fma's single rounding, negation's signed zero, sqrt, abs, copysign, is_finite; plus the mask
-// helpers (any/all/none/count/bits, mask_not, mask_eq), gathers and index lanes, and the exact bit-level helpers
-// split_exponent / pow2_int / round_even.
+// helpers (any/all/none/count/bits, mask_not, mask_eq), gathers and index lanes, blocked tables'
+// slots (soa/blocks.hpp), and the exact bit-level helpers split_exponent / pow2_int / round_even.
+#include "soa/blocks.hpp"
 #include "soa/lanes.hpp"
 #include "tests/oracle.hpp"
 
@@ -162,6 +163,36 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
     // Integral float lanes as index lanes (truncation, as the scalar cast).
     const simd::index_t<P> from = simd::index_from_float<P>(simd::lane_sequence<P>() * P(3.0f));
     for (std::size_t k = 0; k < w; ++k) CHECK(from.get(k) == int(3 * k));
+}
+
+// A blocked table (soa/blocks.hpp) of 3 fields over 40 primitives: three blocks of 16.
+enum class TestField : std::uint8_t { a, b, c, count };
+
+TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
+    constexpr std::size_t w = simd::width_v<P>;
+    FieldBlocks<TestField> t;
+    t.resize(40);
+    CHECK(t.data.size() == 3 * 16 * 3);
+    for (std::size_t i = 0; i < 40; ++i)
+        for (std::size_t f = 0; f < 3; ++f) t.at(static_cast<TestField>(f), i) = static_cast<float>(100 * f + i);
+    // The slots never overlap: every value written is read back.
+    for (std::size_t i = 0; i < 40; ++i) {
+        CHECK(t.at(TestField::c, i) == static_cast<float>(200 + i));
+        CHECK(field_of<float>(t.fields_of(i), TestField::b) == static_cast<float>(100 + i));
+        CHECK(same_bits(field_of<P>(t.fields_of(i), TestField::a).get(w - 1), static_cast<float>(i)));
+    }
+    // Indices across block boundaries (15, 16, 31, 32, 39), as one lane each.
+    const std::int32_t pattern[16] = {15, 16, 0, 39, 31, 32, 1, 17, 33, 14, 2, 30, 38, 18, 5, 20};
+    alignas(64) std::int32_t idx[w] = {};
+    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];
+    const simd::index_t<P> iv = simd::load_index<P>(idx);
+    for (std::size_t f = 0; f < 3; ++f) {
+        const P g = gather_field<P>(t, static_cast<TestField>(f), iv);
+        for (std::size_t k = 0; k < w; ++k) {
+            CHECK(same_bits(g.get(k), static_cast<float>(100 * f + static_cast<std::size_t>(idx[k]))));
+            CHECK(same_bits(g.get(k), gather_field<float>(t, static_cast<TestField>(f), idx[k])));
+        }
+    }
 }
 
 TEST_CASE("simd::TableGather and IndexSpill: equal to gather for every table size") {

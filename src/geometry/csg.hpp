@@ -246,7 +246,7 @@ struct CsgKind {
     static Vec3<V> normal(const Table& s, const simd::index_t<V>&, const Vec3<V>& p, const V& u, const V& v) noexcept {
         const simd::index_t<V> leaf = simd::index_from_float(u);
         const auto g = [&](const AlignedVector<float>& c) { return simd::gather<V>(c.data(), leaf); };
-        const TorusFrame<V> fr{{g(s.leaves.center_x), g(s.leaves.center_y), g(s.leaves.center_z)},
+        const TorusFrame<V> fr{quadric_center_gather<V>(s.leaves, leaf),
                                {g(s.frame_r0x), g(s.frame_r0y), g(s.frame_r0z)},
                                {g(s.frame_r1x), g(s.frame_r1y), g(s.frame_r1z)},
                                {g(s.frame_r2x), g(s.frame_r2y), g(s.frame_r2z)},

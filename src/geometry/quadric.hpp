@@ -80,11 +80,13 @@ inline V quadric_difference_of_products(const V& a, const V& b, const V& c, cons
     return f + e;
 }
 
+// The doubled diagonal terms are xx (p.x + p.x): the same exact product as (2 xx) p.x, so the
+// same fma result, with one vector add per axis instead of doubling each broadcast coefficient.
 template <class V>
 inline Vec3<V> quadric_gradient(const QuadricCoeffs<V>& q, const Vec3<V>& p) noexcept {
-    return {simd::fma(V(2.0f) * q.xx, p.x, simd::fma(q.xy, p.y, simd::fma(q.xz, p.z, q.x))),
-            simd::fma(V(2.0f) * q.yy, p.y, simd::fma(q.xy, p.x, simd::fma(q.yz, p.z, q.y))),
-            simd::fma(V(2.0f) * q.zz, p.z, simd::fma(q.xz, p.x, simd::fma(q.yz, p.y, q.z)))};
+    return {simd::fma(q.xx, p.x + p.x, simd::fma(q.xy, p.y, simd::fma(q.xz, p.z, q.x))),
+            simd::fma(q.yy, p.y + p.y, simd::fma(q.xy, p.x, simd::fma(q.yz, p.z, q.y))),
+            simd::fma(q.zz, p.z + p.z, simd::fma(q.xz, p.x, simd::fma(q.yz, p.y, q.z)))};
 }
 
 // Q(p) by nested Horner in fma (one rounding per coefficient).
@@ -188,17 +190,29 @@ inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
 
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_at(const QuadricSoA& s, std::size_t i) noexcept {
-    return {column_at<V>(s.c_xx, i), column_at<V>(s.c_yy, i), column_at<V>(s.c_zz, i), column_at<V>(s.c_xy, i),
-            column_at<V>(s.c_xz, i), column_at<V>(s.c_yz, i), column_at<V>(s.c_x, i),  column_at<V>(s.c_y, i),
-            column_at<V>(s.c_z, i),  column_at<V>(s.c_k, i)};
+    using F = QuadricField;
+    const float* p = s.fields.fields_of(i);
+    return {field_of<V>(p, F::xx), field_of<V>(p, F::yy), field_of<V>(p, F::zz), field_of<V>(p, F::xy),
+            field_of<V>(p, F::xz), field_of<V>(p, F::yz), field_of<V>(p, F::x),  field_of<V>(p, F::y),
+            field_of<V>(p, F::z),  field_of<V>(p, F::k)};
 }
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
-    using simd::gather;
-    return {gather<V>(s.c_xx.data(), i), gather<V>(s.c_yy.data(), i), gather<V>(s.c_zz.data(), i),
-            gather<V>(s.c_xy.data(), i), gather<V>(s.c_xz.data(), i), gather<V>(s.c_yz.data(), i),
-            gather<V>(s.c_x.data(), i),  gather<V>(s.c_y.data(), i),  gather<V>(s.c_z.data(), i),
-            gather<V>(s.c_k.data(), i)};
+    using F = QuadricField;
+    const auto g = [&](F f) { return gather_field<V>(s.fields, f, i); };
+    return {g(F::xx), g(F::yy), g(F::zz), g(F::xy), g(F::xz), g(F::yz), g(F::x), g(F::y), g(F::z), g(F::k)};
+}
+template <class V>
+inline Vec3<V> quadric_center_at(const QuadricSoA& s, std::size_t i) noexcept {
+    using F = QuadricField;
+    const float* p = s.fields.fields_of(i);
+    return {field_of<V>(p, F::center_x), field_of<V>(p, F::center_y), field_of<V>(p, F::center_z)};
+}
+template <class V>
+inline Vec3<V> quadric_center_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
+    using F = QuadricField;
+    return {gather_field<V>(s.fields, F::center_x, i), gather_field<V>(s.fields, F::center_y, i),
+            gather_field<V>(s.fields, F::center_z, i)};
 }
 
 // Three clip rows (x, y, z, w): a local point p is kept when |r . p + w| <= 1 for every row.
@@ -232,10 +246,11 @@ inline simd::mask_t<V> clip_contains(const ClipRay<V, Rows>& c, const V& t) noex
 }
 template <class V>
 inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.clip_0x, i), column_at<V>(s.clip_0y, i), column_at<V>(s.clip_0z, i),
-             column_at<V>(s.clip_0w, i), column_at<V>(s.clip_1x, i), column_at<V>(s.clip_1y, i),
-             column_at<V>(s.clip_1z, i), column_at<V>(s.clip_1w, i), column_at<V>(s.clip_2x, i),
-             column_at<V>(s.clip_2y, i), column_at<V>(s.clip_2z, i), column_at<V>(s.clip_2w, i)}};
+    using F = ClipField;
+    const float* p = s.clip.fields_of(i);
+    return {{field_of<V>(p, F::r0x), field_of<V>(p, F::r0y), field_of<V>(p, F::r0z), field_of<V>(p, F::r0w),
+             field_of<V>(p, F::r1x), field_of<V>(p, F::r1y), field_of<V>(p, F::r1z), field_of<V>(p, F::r1w),
+             field_of<V>(p, F::r2x), field_of<V>(p, F::r2y), field_of<V>(p, F::r2z), field_of<V>(p, F::r2w)}};
 }
 
 // The first surface distance of one quadric at or after t_min (and, when Clipped, inside the clip
@@ -361,7 +376,7 @@ struct QuadricKind {
 
     template <class V>
     static Vec3<V> center(const QuadricSoA& s, std::size_t i) noexcept {
-        return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
+        return quadric_center_at<V>(s, i);
     }
     template <class V, class P = DefaultAccuracy>
     static void intersect(const QuadricSoA& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
@@ -377,9 +392,7 @@ struct QuadricKind {
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
-        const Vec3<V> c{simd::gather<V>(s.center_x.data(), prim), simd::gather<V>(s.center_y.data(), prim),
-                        simd::gather<V>(s.center_z.data(), prim)};
-        return quadric_normal(quadric_coeffs_gather<V>(s, prim), p - c);
+        return quadric_normal(quadric_coeffs_gather<V>(s, prim), p - quadric_center_gather<V>(s, prim));
     }
 };
 
