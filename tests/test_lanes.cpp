@@ -165,14 +165,14 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
     for (std::size_t k = 0; k < w; ++k) CHECK(from.get(k) == int(3 * k));
 }
 
-// A blocked table (soa/blocks.hpp) of 3 fields over 40 primitives: three blocks of 16.
+// A blocked table (soa/blocks.hpp) of 3 fields over 40 primitives, in blocks of 16.
 enum class TestField : std::uint8_t { a, b, c, count };
 
 TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
     constexpr std::size_t w = simd::width_v<P>;
     FieldBlocks<TestField> t;
     t.resize(40);
-    CHECK(t.data.size() == 3 * 16 * 3);
+    CHECK(t.data.size() == padded_size(40) / kBlockWidth * (kBlockWidth * 3));  // 3 or 4 blocks (kPadWidth 16 or 32)
     for (std::size_t i = 0; i < 40; ++i)
         for (std::size_t f = 0; f < 3; ++f) t.at(static_cast<TestField>(f), i) = static_cast<float>(100 * f + i);
     // The slots never overlap: every value written is read back.
