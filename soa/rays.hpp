@@ -162,13 +162,26 @@ inline simd::mask_t<V> closer_than(const HitPacket<V>& h, const V& t, const simd
 // Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`.
 // Callers have already narrowed accept to t_min <= t and closer_than(...).
 template <class V>
-inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
-                       const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
+inline void record_hit_blend(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
+                             const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
     h.t = simd::select(accept, t, h.t);
     h.u = simd::select(accept, u, h.u);
     h.v = simd::select(accept, v, h.v);
     h.prim = simd::select(accept, prim, h.prim);
     h.kind = simd::select(accept, simd::index_of<V>(kind), h.kind);
+}
+// The same, except that a packet in which no lane accepts leaves at once (the blends would leave
+// the record as it is too). Most tests in a closest-hit loop improve no lane, and the five blends
+// (the integer ones usually on the stack in 8-lane code) are then skipped: bench_shapes' 8-lane
+// quadrics 5-8 % faster, W1 and W2 primary rays 4-5 %. Triangles keep record_hit_blend: in W3
+// and W4's leaves (about two active lanes per packet) the branch cost 2-5 %.
+template <class V>
+inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
+                       const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
+    if constexpr (simd::is_simd_v<V>) {
+        if (simd::none(accept)) return;
+    }
+    record_hit_blend(h, accept, t, u, v, prim, kind);
 }
 
 // A kernel's candidate hit before the closest-hit test: lanes `found` have a finite t in

@@ -215,7 +215,7 @@ template <class V, class P = DefaultAccuracy>
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
     if (simd::none(c.inside)) return;  // the common miss path skips the hit bookkeeping
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
+    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 template <class V, class P = DefaultAccuracy>
@@ -244,7 +244,7 @@ inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, co
     const TriangleCandidate<V> c = mt_candidate<V, P>(ray, v0, v1, v2);
     if (simd::none(c.inside)) return;
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit(hit, accept, c.t, c.u, c.v, prim, kind);
+    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 // Unit geometric normal normalize(cross(v1 - v0, v2 - v0)) (the "outside" of TriangleSoA).
