@@ -13,7 +13,9 @@
 // are laid out the same way (groups of 4 or 8 triangles, SoA inside a group).
 //
 // Fields is an enum class with a final enumerator `count`; FieldBlocks<Fields> holds
-// blocks for padded_size(n) primitives (padding slots are zero, like padded columns).
+// blocks for padded_size(n) primitives (padding slots are zero, like padded columns). Gathers
+// index floats with int32 lanes, so a gathered table holds fewer than 2^31 / kFields primitives
+// (165 million quadrics).
 #pragma once
 
 #include "soa/aligned.hpp"
