@@ -7,9 +7,10 @@
 // than x86-64's general registers hold beside the loop's own, so GCC reloads the pointers from the
 // stack on every call (seen in `perf annotate` of bench_shapes' clipped cylinder). In blocks,
 // field f of primitive i sits at a constant offset f * kBlockWidth from the primitive's slot, so
-// the kernel needs one pointer and one index. Inside a block the fields are still columns: width_v<V>
-// consecutive primitives (any lane type up to 16 lanes) starting at a multiple of the width are
-// one aligned load, and gathers take block_slot'ed indices. Embree's Triangle4/Triangle8 leaves
+// the kernel needs one pointer and one index. Inside a block the fields are still columns, so
+// width_v<V> consecutive primitives (any lane type up to 16 lanes) starting at a multiple of the
+// width could be loaded as one aligned packet (no kernel reads quadrics that way yet), and
+// gathers take block_slot'ed indices. Embree's Triangle4/Triangle8 leaves
 // are laid out the same way (groups of 4 or 8 triangles, SoA inside a group).
 //
 // Fields is an enum class with a final enumerator `count`; FieldBlocks<Fields> holds
@@ -49,12 +50,7 @@ struct FieldBlocks {
 // Field f of the primitive whose fields_of pointer is p, broadcast to every lane.
 template <class V, class Fields>
 inline V field_of(const float* p, Fields f) noexcept {
-    const float value = p[static_cast<std::size_t>(f) * kBlockWidth];
-    if constexpr (simd::is_simd_v<V>) {
-        return V(value);
-    } else {
-        return value;
-    }
+    return V(p[static_cast<std::size_t>(f) * kBlockWidth]);
 }
 
 // Field f of the primitives `index` (one per lane).

@@ -173,8 +173,9 @@ inline void record_hit_blend(HitPacket<V>& h, const simd::mask_t<V>& accept, con
 // The same, except that a packet in which no lane accepts leaves at once (the blends would leave
 // the record as it is too). Most tests in a closest-hit loop improve no lane, and the five blends
 // (the integer ones usually on the stack in 8-lane code) are then skipped: bench_shapes' 8-lane
-// quadrics 5-8 % faster, W1 and W2 primary rays 4-5 %. Triangles keep record_hit_blend: in W3
-// and W4's leaves (about two active lanes per packet) the branch cost 2-5 %.
+// quadrics 5-8 % faster (the clipped cylinder 5 %), bench_embree's W1 and W2 primary rays 4-5 %.
+// Triangles keep record_hit_blend: in W3 and W4's leaves (about two active lanes per packet) the
+// branch cost 2-5 %.
 template <class V>
 inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
                        const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
