@@ -173,8 +173,9 @@ inline constexpr int kPolishSteps = 1;
 
 // Safeguarded Halley on fn (returns F, sets F' and F'') over N independent brackets [l, r] where
 // the sign of F changes (fl: F's value at l), run in lockstep so their latency chains overlap:
-// start at the steepest point of the bracket, take the Halley step x - 2 F F' / (2 F'^2 - F F'')
-// when it stays inside the current bracket, bisect otherwise; at most Steps steps. One division
+// start at the steepest point of the bracket (or at x_lo, below), take the Halley step
+// x - 2 F F' / (2 F'^2 - F F'') when it stays inside the current bracket, bisect otherwise; at
+// most Steps steps. One division
 // per step, as Newton, but cubic convergence (F'' of a polynomial is two more fma off the chain).
 // Lanes outside `active` (no sign change) return an unspecified point of [l, r] (callers mask
 // them). F is monotone on the bracket, so |F'| is largest at an end or at an inflection point of F
@@ -184,6 +185,12 @@ inline constexpr int kPolishSteps = 1;
 // there: a bracket between a maximum and a minimum): it lands in a flat part and the steps creep
 // (0.2 % of generic torus hits were off by more than 1e-3 after 4 steps; test_torus.cpp,
 // "generic rays").
+// x_lo is the caller's Halley step from the segment start lo. In the lanes of use_lo where it
+// lies inside the bracket, it is the start instead, and where the bracket begins at lo that step
+// counts as the step before (last_step, below), so the lane may stop after one step in the loop.
+// The first root's piece usually begins at lo, and x_lo depends on f at lo only: it is computed
+// while the critical point search runs, and the loop starts one step further on. Callers pass
+// use_lo per lane (not per packet path), so every lane starts where the scalar kernel starts.
 // A lane stops (keeps its point from then on) after a Halley step inside the bracket that moved
 // the point by at most kHalleyStop and by at most the square of the step before (so never at the
 // first step, unless it did not move at all). Under cubic convergence a step is about the error
@@ -195,10 +202,11 @@ inline constexpr int kPolishSteps = 1;
 // solver's variable (for the torus, major radii along the ray from the moved origin: O(1)).
 // The loop ends when every active lane has stopped; a lane's point depends only on its own
 // iterates, so SIMD lanes still equal the scalar instantiation bit for bit. On bench_shapes'
-// torus image set 78 % of the hits stop after two steps, 20 % after three (counted once by a
-// throwaway instrumented copy); a regula falsi start on the caller's sign function stopped 95 %
-// after two, but its extra division and evaluations cost more than the saved step (README,
-// "Measured figures").
+// torus image set 74 % of the hits stop after one step in the loop, 15 % after two and 9 % after
+// three (scalar lanes, counted once by a throwaway instrumented copy; before the x_lo start, 78 %
+// stopped after two steps and 20 % after three). A regula falsi start on the caller's sign
+// function stopped 95 % after two, but its extra division and evaluations cost more than the
+// saved step (README, "Measured figures").
 template <class V>
 inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
 // Always inlined, as critical_point: with the convex path's second call site GCC kept both out
@@ -211,13 +219,15 @@ inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e
 // choice (README, "Measured figures"; cause not found).
 template <int Steps, bool Inflections, int N, class V, class Fn>
 [[gnu::always_inline]] inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1,
-                                                    V (&x)[N], const simd::mask_t<V> (&active)[N], Fn&& fn) noexcept {
+                                                    V (&x)[N], const simd::mask_t<V> (&active)[N], Fn&& fn,
+                                                    const V& lo, const V& x_lo, const simd::mask_t<V>& use_lo) noexcept {
     simd::mask_t<V> left_neg[N], done[N];
     V last_step[N];
     for (int k = 0; k < N; ++k) {
         left_neg[k] = simd::mask_not(fl[k] > V(0));
         done[k] = simd::mask_not(active[k]);
-        last_step[k] = V(0);
+        const simd::mask_t<V> from_lo = use_lo && (x_lo > l[k]) && (x_lo < r[k]);  // NaN: false
+        last_step[k] = simd::select(from_lo && (l[k] == lo), simd::abs(x_lo - lo), V(0));
         // The steepest of l, r and (with Inflections) the inflection points clamped into [l, r]
         // (a two-level tree).
         V d1, d2;
@@ -237,6 +247,7 @@ template <int Steps, bool Inflections, int N, class V, class Fn>
         } else {
             x[k] = end;
         }
+        x[k] = simd::select(from_lo, x_lo, x[k]);
     }
     const V stop = lit<V>(kHalleyStop<V>);
     for (int it = 0; it < Steps; ++it) {
@@ -373,6 +384,13 @@ template <int N, class V, class SignFn>
     // general loop run over ends {lo, lo, lo, hi}: that shorter form was 7 % slower at floatv_x2
     // and 2 % at floatv (image set, binaries run alternately).
     const bool convex = simd::all(b2 <= lo);
+    // Halley's step from lo, the refinement's start where it falls inside the first root's piece
+    // (bracketed_halley); it waits for nothing but the coefficients.
+    V x_lo;
+    {
+        const V f_lo = f.value(lo), d1_lo = f.d1(lo), two_d1 = d1_lo + d1_lo;
+        x_lo = lo - (f_lo * two_d1) / simd::fma(two_d1, d1_lo, -(f_lo * f.d2(lo)));
+    }
     V g[5], w[3];
     {
         V step;
@@ -452,9 +470,10 @@ template <int N, class V, class SignFn>
     V bl[N], br[N];
     for (int j = 0; j < N; ++j) bl[j] = l[j], br[j] = r[j];
     if (convex)  // z0 and z1 clamp to l in every lane: the two inflection candidates cannot win
-        bracketed_halley<kRootSteps<V>, false>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
+        bracketed_halley<kRootSteps<V>, false>(bl, br, gl, z0, z1, out.x, out.found, f_fn, lo, x_lo,
+                                               simd::mask_of<V>(true));
     else
-        bracketed_halley<kRootSteps<V>, true>(bl, br, gl, z0, z1, out.x, out.found, f_fn);
+        bracketed_halley<kRootSteps<V>, true>(bl, br, gl, z0, z1, out.x, out.found, f_fn, lo, x_lo, b2 <= lo);
     for (int it = 0; it < kPolishSteps; ++it) {
         for (int j = 0; j < N; ++j) {
             V step;

@@ -137,6 +137,13 @@ template <bool MoveOrigin, class V>
     const Vec3<V> l{simd::fma(-tc, de.x, oe.x), simd::fma(-tc, de.y, oe.y), simd::fma(-tc, de.z, oe.z)};
     const V h2 = inv_a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
     const simd::mask_t<V> in_sphere = h2 >= V(0);
+    TorusSetup<V> u;
+    // Packets that miss the ellipsoid leave before the square root, the slab and the hole (a
+    // third of bench_shapes' twin torus packets on its image set).
+    if (simd::none(in_sphere)) {
+        u.live = in_sphere;
+        return u;
+    }
     const V h = simd::sqrt(simd::select(in_sphere, h2, V(0)));
     const V s0 = -(tc + h), s1 = h - tc;
     // ... and the slab |y| <= rho (padded).
@@ -147,7 +154,6 @@ template <bool MoveOrigin, class V>
     const V ya = (-ys - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
     const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
     const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
-    TorusSetup<V> u;
     u.lo = simd::max(simd::max(s0, slab_lo), ray.t_min);
     const V exit = simd::min(s1, slab_hi);  // the bound's exit, whatever t_max is
     u.hi = simd::min(exit, t_max);
