@@ -66,6 +66,7 @@ set(LANECAST_SOURCES
   src/io/mesh_import.cpp
   src/io/image_input.cpp
   src/geometry/tessellate.cpp
+  src/geometry/torus_kernels.cpp
   src/render/camera.cpp
   src/render/trace.cpp
   src/render/trace_workload.cpp
@@ -78,6 +79,8 @@ set(LANECAST_SOURCES
   src/render/render_image.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
+# The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
+set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
 add_library(lanecast::lanecast ALIAS lanecast)
 target_link_libraries(lanecast
   PUBLIC lanecast::soa TBB::tbb

@@ -187,8 +187,9 @@ template <bool MoveOrigin, class V>
     return u;
 }
 
-template <QuarticSolver Solver, bool MoveOrigin = true, class V>
-inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+template <QuarticSolver Solver, bool MoveOrigin, class V>
+[[gnu::always_inline]] inline TorusHit<V> torus_first_hit_body(const RayPacket<V>& ray, const TorusFrame<V>& fr,
+                                                               const V& t_max) noexcept {
     // The roots are searched on the whole bounded segment [s_min, s_end], not cut at t_max, and
     // t_max is applied to the result: the same first root, but the solver's long dependency chain
     // no longer waits for the previous primitive's hit.t (closest-hit loops overlap consecutive
@@ -234,7 +235,8 @@ inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>&
 // (bound exit or t_max) when it ends inside. A segment can cross the solid twice; later spans are
 // not reported (a CSG walker asks again from t_exit). Isolating solver only (two roots at once).
 template <class V>
-inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+[[gnu::always_inline]] inline SolidInterval<V> torus_first_interval_body(const RayPacket<V>& ray,
+                                                                         const TorusFrame<V>& fr) noexcept {
     const TorusSetup<V> u = torus_setup<true>(ray, fr, ray.t_max);
     if (simd::none(u.live)) return {u.live, ray.t_min, ray.t_min};
     const auto g = [&](const V& s, V& step) { return torus_g(u.P, u.D, u.rho2, s, step); };
@@ -248,6 +250,51 @@ inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const Toru
     const V t_exit = u.shift + s_exit * u.inv_len;
     const simd::mask_t<V> valid = u.live && (inside_start || r.found[0]) && simd::is_finite(t_exit);
     return {valid, simd::select(valid, t_enter, ray.t_min), simd::select(valid, t_exit, ray.t_min)};
+}
+
+// The kernels out of line, once per lane type. For the build's lane types the instantiations are
+// compiled in one translation unit, src/geometry/torus_kernels.cpp, with GCC's register-pressure
+// aware scheduling before allocation (-fschedule-insns -fsched-pressure; CMakeLists.txt): the
+// kernel's live values exceed the 16 ymm registers, and the default order spills the hit's t and
+// the iteration state that this order keeps in registers. bench_shapes' torus, binaries before
+// and after run alternately on one core: floatv_x2 7.15 -> 6.83 ns, floatv 8.7 -> 8.4 ns (image
+// set). The flags stay out of the other translation units: for every target they made
+// bench_embree's traversals 2-5 % slower (README, "Measured figures").
+template <class V>
+struct TorusKernels {
+    [[gnu::noinline]] static TorusHit<V> first_hit_isolate(const RayPacket<V>& ray, const TorusFrame<V>& fr,
+                                                           const V& t_max) noexcept {
+        return torus_first_hit_body<QuarticSolver::isolate, true>(ray, fr, t_max);
+    }
+    [[gnu::noinline]] static TorusHit<V> first_hit_ferrari(const RayPacket<V>& ray, const TorusFrame<V>& fr,
+                                                           const V& t_max) noexcept {
+        return torus_first_hit_body<QuarticSolver::ferrari, true>(ray, fr, t_max);
+    }
+    [[gnu::noinline]] static SolidInterval<V> first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+        return torus_first_interval_body(ray, fr);
+    }
+};
+extern template struct TorusKernels<float>;
+extern template struct TorusKernels<simd::floatv>;
+extern template struct TorusKernels<simd::floatv_x2>;
+#if LANECAST_HAS_LANES16
+extern template struct TorusKernels<simd::floatv16>;
+extern template struct TorusKernels<simd::floatv16_x2>;
+#endif
+
+// The first hit in [t_min, t_max] (MoveOrigin = false: the naive variant of the tests, inline).
+template <QuarticSolver Solver, bool MoveOrigin = true, class V>
+inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+    if constexpr (!MoveOrigin)
+        return torus_first_hit_body<Solver, false>(ray, fr, t_max);
+    else if constexpr (Solver == QuarticSolver::isolate)
+        return TorusKernels<V>::first_hit_isolate(ray, fr, t_max);
+    else
+        return TorusKernels<V>::first_hit_ferrari(ray, fr, t_max);
+}
+template <class V>
+inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
+    return TorusKernels<V>::first_interval(ray, fr);
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
