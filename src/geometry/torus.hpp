@@ -180,10 +180,13 @@ template <bool MoveOrigin, class V>
     u.s_end = (end - u.shift) * u.len;  // >= s_max
     // 3. The quartic.
     u.rho2 = rho * rho;
-    const V k1 = dot(u.P, u.P) - V(1) - u.rho2;
-    const V k2 = dot(u.P, u.D);
-    u.f = {V(4) * k2, V(2) * (k1 + V(2) * (k2 * k2 + u.D.y * u.D.y)), V(4) * (k1 * k2 + V(2) * u.P.y * u.D.y),
-           k1 * k1 + V(4) * (u.P.y * u.P.y - u.rho2)};
+    // In fma, so the coefficients are ready sooner (they start the solver's latency chain) and
+    // round less: k1 = P.P - (1 + rho^2), c2 = 2 k1 + 4 (k2^2 + Dy^2), c1 = 4 (k1 k2 + 2 Py Dy),
+    // c0 = k1^2 + 4 (Py^2 - rho^2) (the factors 2 and 4 are exact).
+    const V k1 = simd::fma(u.P.x, u.P.x, simd::fma(u.P.y, u.P.y, simd::fma(u.P.z, u.P.z, -(V(1) + u.rho2))));
+    const V k2 = dot_fma(u.P, u.D);
+    u.f = {V(4) * k2, simd::fma(V(4), simd::fma(k2, k2, u.D.y * u.D.y), k1 + k1),
+           V(4) * simd::fma(k1, k2, (u.P.y + u.P.y) * u.D.y), simd::fma(k1, k1, V(4) * simd::fma(u.P.y, u.P.y, -u.rho2))};
     return u;
 }
 
