@@ -202,8 +202,7 @@ void shapes_torus(benchmark::State& state) {
     for (std::size_t k = 0; k < kCopies; ++k) K::store_torus(table, k, case_copy(torus_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 3);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::intersect_torus<Solver>(ray, K::torus_frame_at<V>(table, k),
-                                   simd::index_of<V>(static_cast<std::int32_t>(k)), 5, hit);
+        K::intersect_torus<Solver>(ray, table, k, 5, hit);
     });
 }
 

@@ -41,7 +41,7 @@ Probe probe(const TorusSoA& s, const Vec3<float>& o, const Vec3<float>& d, float
     const RayPacket<V> ray{Vec3<V>(V(S(o.x)), V(S(o.y)), V(S(o.z))), Vec3<V>(V(S(d.x)), V(S(d.y)), V(S(d.z))),
                            V(S(t_min)), V(S(t_max))};
     const TorusFrame<V> fr = torus_frame_at<V>(s, 0);
-    const TorusHit<V> h = torus_first_hit<Solver, Move>(ray, fr, ray.t_max);
+    const TorusHit<V> h = torus_first_hit<Solver, Move>(ray, s, 0, ray.t_max);
     Probe p;
     p.hit = (simd::bits(h.found) & 1u) != 0;
     p.t = double(simd::get(h.t, 0));
@@ -165,8 +165,8 @@ void simd_equals_scalar_at() {
         HitPacket<P> hv = no_hit(rp);
         simd::mask_t<P> occ_v = simd::mask_of<P>(false);
         for (std::size_t k = 0; k < tori.count; ++k) {
-            intersect_torus<Solver>(rp, torus_frame_at<P>(tori, k), simd::index_of<P>(int(k)), 7, hv);
-            occ_v = occ_v || occluded_torus<Solver>(rp, torus_frame_at<P>(tori, k));
+            intersect_torus<Solver>(rp, tori, k, 7, hv);
+            occ_v = occ_v || occluded_torus<Solver>(rp, tori, k);
         }
         const Vec3<P> nv = TorusKind::normal(tori, hv.prim, point_at(rp.org, rp.dir, hv.t), hv.u, hv.v);
         for (std::size_t l = 0; l < simd::width_v<P> && base + l < n; ++l) {
@@ -174,8 +174,8 @@ void simd_equals_scalar_at() {
             HitPacket<float> hs = no_hit(rs);
             bool occ_s = false;
             for (std::size_t k = 0; k < tori.count; ++k) {
-                intersect_torus<Solver>(rs, torus_frame_at<float>(tori, k), int(k), 7, hs);
-                occ_s = occ_s || occluded_torus<Solver>(rs, torus_frame_at<float>(tori, k));
+                intersect_torus<Solver>(rs, tori, k, 7, hs);
+                occ_s = occ_s || occluded_torus<Solver>(rs, tori, k);
             }
             const Vec3<float> ns = TorusKind::normal(tori, hs.prim, point_at(rs.org, rs.dir, hs.t), hs.u, hs.v);
             const bool same_normal = hs.kind == kMissKind ||
@@ -568,11 +568,11 @@ TEST_CASE("torus_first_hit: a lane's bits do not depend on whether its packet's 
         for (int i = 0; i < 7; ++i) rays.set(i, {-3, 0.03f * float(i) - 0.09f, 0.02f * float(i)}, {1, 0, 0.01f}, 0.0f, kInf);
         rays.set(7, {-3, lane7_y, 0}, {1, 0, 0}, 0.0f, kInf);
         const TorusHit<simd::floatv> v = torus_first_hit<QuarticSolver::isolate>(
-            load_rays<simd::floatv>(rays, 0), torus_frame_at<simd::floatv>(s, 0), simd::floatv(kInf));
+            load_rays<simd::floatv>(rays, 0), s, 0, simd::floatv(kInf));
         int hits = 0;
         for (int i = 0; i < 8; ++i) {
             const TorusHit<float> h =
-                torus_first_hit<QuarticSolver::isolate>(load_rays<float>(rays, std::size_t(i)), torus_frame_at<float>(s, 0), kInf);
+                torus_first_hit<QuarticSolver::isolate>(load_rays<float>(rays, std::size_t(i)), s, 0, kInf);
             INFO("lane " << i);
             REQUIRE(((simd::bits(v.found) >> i) & 1u) == (h.found ? 1u : 0u));
             if (h.found) CHECK(bits(simd::get(v.t, std::size_t(i))) == bits(h.t));

@@ -900,12 +900,11 @@ KernelResult run_torus(const TorusSet& s, int repeats) {
     KernelResult r;
     r.hit.resize(s.n);
     r.t.resize(s.n);
-    const TorusFrame<V> fr{{V(0.0f), V(0.0f), V(0.0f)},
-                           {V(1.0f), V(0.0f), V(0.0f)},
-                           {V(0.0f), V(1.0f), V(0.0f)},
-                           {V(0.0f), V(0.0f), V(1.0f)},
-                           V(static_cast<float>(s.rho)),
-                           V(static_cast<float>(torus_bound_y_scale(static_cast<float>(s.rho))))};
+    // The unit torus (R = 1) of the set's float rho, stored as a scene stores it: the same kernel
+    // entry the renderer calls.
+    TorusSoA tori;
+    tori.resize(1);
+    store_torus(tori, 0, make_torus(1.0, double(static_cast<float>(s.rho)), Affine3::identity()), 0);
     double best = std::numeric_limits<double>::infinity();
     volatile float sink = 0;
     for (int rep = 0; rep < repeats; ++rep) {
@@ -913,7 +912,7 @@ KernelResult run_torus(const TorusSet& s, int repeats) {
         const auto t0 = Clock::now();
         for (std::size_t i = 0; i + w <= s.n; i += w) {
             const RayPacket<V> ray{s.rays.o.load<V>(i), s.rays.d.load<V>(i), V(0.0f), V(std::numeric_limits<float>::infinity())};
-            const TorusHit<V> h = torus_first_hit<Solver>(ray, fr, ray.t_max);
+            const TorusHit<V> h = torus_first_hit<Solver>(ray, tori, 0, ray.t_max);
             acc = acc + simd::select(h.found, h.t, V(0.0f));
             if (rep == 0)
                 for (std::size_t l = 0; l < w; ++l) r.hit[i + l] = simd::get(h.found, l), r.t[i + l] = simd::get(h.t, l);

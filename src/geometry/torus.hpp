@@ -255,26 +255,40 @@ template <class V>
     return {valid, simd::select(valid, t_enter, ray.t_min), simd::select(valid, t_exit, ray.t_min)};
 }
 
-// The kernels out of line, once per lane type. For the build's lane types the instantiations are
-// compiled in one translation unit, src/geometry/torus_kernels.cpp, with GCC's register-pressure
-// aware scheduling before allocation (-fschedule-insns -fsched-pressure; CMakeLists.txt): the
-// kernel's live values exceed the 16 ymm registers, and the default order spills the hit's t and
-// the iteration state that this order keeps in registers. bench_shapes' torus, binaries before
-// and after run alternately on one core: floatv_x2 7.15 -> 6.83 ns, floatv 8.7 -> 8.4 ns (image
-// set). The flags stay out of the other translation units: for every target they made
-// bench_embree's traversals 2-5 % slower (README, "Measured figures").
+// Torus i of s as the frame every lane tests (a broadcast of its columns).
+template <class V>
+inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
+    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
+            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
+            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
+            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
+            column_at<V>(s.rho, i), column_at<V>(s.bound_y_scale, i)};
+}
+
+// The kernels out of line, once per lane type, against torus i of a TorusSoA. For the build's
+// lane types the instantiations are compiled in one translation unit,
+// src/geometry/torus_kernels.cpp, with GCC's register-pressure aware scheduling before allocation
+// (-fschedule-insns -fsched-pressure; CMakeLists.txt): the kernel's live values exceed the 16 ymm
+// registers, and the default order spills values this order keeps in registers. bench_shapes'
+// torus, binaries before and after run alternately on one core: floatv_x2 7.15 -> 6.83 ns,
+// floatv 8.7 -> 8.4 ns (image set). The flags stay out of the other translation units: for every
+// target they made bench_embree's traversals 2-5 % slower (README, "Measured figures").
+// The kernels take the table and the index rather than a TorusFrame: they broadcast the columns
+// themselves, so the twin's two halves share one register per field, where a frame passed in
+// would be two copies on the stack (floatv_x2 7.0 -> 6.7 ns, floatv 8.3 -> 7.9 ns, same method).
 template <class V>
 struct TorusKernels {
-    [[gnu::noinline]] static TorusHit<V> first_hit_isolate(const RayPacket<V>& ray, const TorusFrame<V>& fr,
+    [[gnu::noinline]] static TorusHit<V> first_hit_isolate(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i,
                                                            const V& t_max) noexcept {
-        return torus_first_hit_body<QuarticSolver::isolate, true>(ray, fr, t_max);
+        return torus_first_hit_body<QuarticSolver::isolate, true>(ray, torus_frame_at<V>(s, i), t_max);
     }
-    [[gnu::noinline]] static TorusHit<V> first_hit_ferrari(const RayPacket<V>& ray, const TorusFrame<V>& fr,
+    [[gnu::noinline]] static TorusHit<V> first_hit_ferrari(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i,
                                                            const V& t_max) noexcept {
-        return torus_first_hit_body<QuarticSolver::ferrari, true>(ray, fr, t_max);
+        return torus_first_hit_body<QuarticSolver::ferrari, true>(ray, torus_frame_at<V>(s, i), t_max);
     }
-    [[gnu::noinline]] static SolidInterval<V> first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
-        return torus_first_interval_body(ray, fr);
+    [[gnu::noinline]] static SolidInterval<V> first_interval(const RayPacket<V>& ray, const TorusSoA& s,
+                                                             std::size_t i) noexcept {
+        return torus_first_interval_body(ray, torus_frame_at<V>(s, i));
     }
 };
 extern template struct TorusKernels<float>;
@@ -285,32 +299,34 @@ extern template struct TorusKernels<simd::floatv16>;
 extern template struct TorusKernels<simd::floatv16_x2>;
 #endif
 
-// The first hit in [t_min, t_max] (MoveOrigin = false: the naive variant of the tests, inline).
+// The first hit of torus i of s in [t_min, t_max] (MoveOrigin = false: the naive variant the
+// tests compare with, inline).
 template <QuarticSolver Solver, bool MoveOrigin = true, class V>
-inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusFrame<V>& fr, const V& t_max) noexcept {
+inline TorusHit<V> torus_first_hit(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i, const V& t_max) noexcept {
     if constexpr (!MoveOrigin)
-        return torus_first_hit_body<Solver, false>(ray, fr, t_max);
+        return torus_first_hit_body<Solver, false>(ray, torus_frame_at<V>(s, i), t_max);
     else if constexpr (Solver == QuarticSolver::isolate)
-        return TorusKernels<V>::first_hit_isolate(ray, fr, t_max);
+        return TorusKernels<V>::first_hit_isolate(ray, s, i, t_max);
     else
-        return TorusKernels<V>::first_hit_ferrari(ray, fr, t_max);
+        return TorusKernels<V>::first_hit_ferrari(ray, s, i, t_max);
 }
 template <class V>
-inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
-    return TorusKernels<V>::first_interval(ray, fr);
+inline SolidInterval<V> torus_first_interval(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i) noexcept {
+    return TorusKernels<V>::first_interval(ray, s, i);
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
-inline void intersect_torus(const RayPacket<V>& ray, const TorusFrame<V>& fr, const simd::index_t<V>& prim,
-                            std::int32_t kind, HitPacket<V>& hit) noexcept {
-    const TorusHit<V> h = torus_first_hit<Solver>(ray, fr, hit.t);
+inline void intersect_torus(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i, std::int32_t kind,
+                            HitPacket<V>& hit) noexcept {
+    const TorusHit<V> h = torus_first_hit<Solver>(ray, s, i, hit.t);
+    const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
     const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
     record_hit(hit, accept, h.t, V(0), V(0), prim, kind);
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>
-inline simd::mask_t<V> occluded_torus(const RayPacket<V>& ray, const TorusFrame<V>& fr) noexcept {
-    return torus_first_hit<Solver>(ray, fr, ray.t_max).found;
+inline simd::mask_t<V> occluded_torus(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i) noexcept {
+    return torus_first_hit<Solver>(ray, s, i, ray.t_max).found;
 }
 
 // Unit world-space normal at world point p: L^T grad g(L (p - center)).
@@ -322,15 +338,6 @@ inline Vec3<V> torus_normal(const TorusFrame<V>& fr, const Vec3<V>& p) noexcept 
     const Vec3<V> n{k * x.x, x.y, k * x.z};
     const Vec3<V> w = fr.l0 * n.x + fr.l1 * n.y + fr.l2 * n.z;
     return normalize(w);
-}
-
-template <class V>
-inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
-            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
-            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
-            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            column_at<V>(s.rho, i), column_at<V>(s.bound_y_scale, i)};
 }
 
 struct TorusKind {
@@ -345,17 +352,16 @@ struct TorusKind {
     template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i), simd::index_of<V>(static_cast<std::int32_t>(i)),
-                                      kind, hit);
+        intersect_torus<kSolverOf<P>>(ray, s, i, kind, hit);
     }
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_torus<kSolverOf<P>>(ray, torus_frame_at<V>(s, i));
+        return occluded_torus<kSolverOf<P>>(ray, s, i);
     }
     // The first entry/exit span of the solid along the ray segment (CSG).
     template <class V>
     static SolidInterval<V> interval(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return torus_first_interval(ray, torus_frame_at<V>(s, i));
+        return torus_first_interval(ray, s, i);
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V&, const V&) noexcept {
