@@ -214,9 +214,10 @@ inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e
 // (image set, binaries run alternately; 9.76 ns before the convex path), and the renderer's torus
 // leaves (that type) ran 4-5 % slower. Since the twin copies member by member (soa/lanes.hpp)
 // the gap is smaller but still there: 8.16 ns without the forcing against 7.93 with it (image
-// set), 14.51 against 13.65 on scattered rays. The cost: the accuracy report's own 8-lane torus timing
-// (src/accuracy/report.cpp) is 11-19 % slower on three of its four ray sets than with GCC's
-// choice (README, "Measured figures"; cause not found).
+// set), 14.51 against 13.65 on scattered rays. The cost, while the accuracy report compiled its
+// own copy of the kernel: its 8-lane torus timing (src/accuracy/report.cpp) was 11-19 % slower
+// on three of its four ray sets than with GCC's choice (README, "Measured figures"; cause not
+// found). It now calls the one copy in src/geometry/torus_kernels.cpp (torus.hpp, TorusKernels).
 template <int Steps, bool Inflections, int N, class V, class Fn>
 [[gnu::always_inline]] inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1,
                                                     V (&x)[N], const simd::mask_t<V> (&active)[N], Fn&& fn,
