@@ -270,8 +270,9 @@ inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
 // src/geometry/torus_kernels.cpp, with GCC's register-pressure aware scheduling before allocation
 // (-fschedule-insns -fsched-pressure; CMakeLists.txt): the kernel's live values exceed the 16 ymm
 // registers, and the default order spills values this order keeps in registers. bench_shapes'
-// torus, binaries before and after run alternately on one core: floatv_x2 7.15 -> 6.83 ns,
-// floatv 8.7 -> 8.4 ns (image set). The flags stay out of the other translation units: for every
+// torus, binaries before and after run alternately on one core, image set, a slow phase of the
+// machine: floatv_x2 9.73-9.81 -> 8.98-9.23 ns, floatv 10.44-10.50 -> 10.02-10.28 ns (README,
+// "Measured figures"). The flags stay out of the other translation units: for every
 // target they made bench_embree's traversals 2-5 % slower (README, "Measured figures").
 // The kernels take the table and the index rather than a TorusFrame: they broadcast the columns
 // themselves, so the twin's two halves share one register per field, where a frame passed in
