@@ -387,9 +387,10 @@ template <int N, class V, class SignFn>
     const bool convex = simd::all(b2 <= lo);
     // Halley's step from lo, the refinement's start where it falls inside the first root's piece
     // (bracketed_halley); it waits for nothing but the coefficients.
+    const V d1_lo = f.d1(lo);
     V x_lo;
     {
-        const V f_lo = f.value(lo), d1_lo = f.d1(lo), two_d1 = d1_lo + d1_lo;
+        const V f_lo = f.value(lo), two_d1 = d1_lo + d1_lo;
         x_lo = lo - (f_lo * two_d1) / simd::fma(two_d1, d1_lo, -(f_lo * f.d2(lo)));
     }
     V g[5], w[3];
@@ -400,7 +401,7 @@ template <int N, class V, class SignFn>
     }
     g[0] = g[1];
     if (convex) {
-        const V d1_lo = f.d1(lo), d1_hi = f.d1(hi);
+        const V d1_hi = f.d1(hi);
         g[2] = g[1];
         g[3] = g[1];
         w[0] = lo, w[1] = lo, w[2] = lo;
@@ -412,7 +413,7 @@ template <int N, class V, class SignFn>
             g[3] = simd::select(change, c.sign, g[3]);
         }
     } else {
-        const V d1_ends[4] = {f.d1(lo), f.d1(b1), f.d1(b2), f.d1(hi)};
+        const V d1_ends[4] = {d1_lo, f.d1(b1), f.d1(b2), f.d1(hi)};
         // A piece whose f' has no sign change in any lane is skipped (its point is the piece's left
         // end in every lane, whether refined or not, so skipping changes no lane's bits). The pieces
         // run one after another; they are independent, so out-of-order execution overlaps them.
