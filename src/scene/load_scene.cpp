@@ -1,11 +1,13 @@
 // src/scene/load_scene.cpp — JSON scene text -> validated scene::Description (format v1).
 //
-// Two passes over the text. JsonCpp's CharReader builds the value tree (comments allowed;
-// duplicate keys, trailing commas, single quotes and trailing garbage rejected). Its error text
-// "* Line L, Column C\n  MESSAGE" is turned into our one-line form. Then a recursive walk checks
-// the tree against the format: every object's keys against the list its parser accepts (typos
-// get a "did you mean" from the optimal-string-alignment edit distance, Damerau 1964 without
-// repeated transpositions), types, ranges, references. Every Json::Value knows its byte offset
+// Three passes over the text. A linear scan (StrictJsonScan) refuses what JsonCpp would let
+// through although RFC 8259 forbids it: malformed numbers, NUL bytes, raw control characters in
+// strings, and nesting past 64 levels, each at its own line and column. JsonCpp's CharReader
+// then builds the value tree (comments allowed; duplicate keys, trailing commas, single quotes
+// and trailing garbage rejected). Its error text "* Line L, Column C\n  MESSAGE" is turned into
+// our one-line form. Then a recursive walk checks the tree against the format: every object's
+// keys against the list its parser accepts (typos get a "did you mean", src/scene/suggest.hpp),
+// types, ranges, references. Every Json::Value knows its byte offset
 // (getOffsetStart); Source maps offsets to 1-based line and column (code points).
 //
 // Object and light types are tables of (type name, accepted keys, parser): adding a type is one
@@ -16,6 +18,7 @@
 #include "src/io/image_input.hpp"
 #include "src/io/mesh_import.hpp"
 #include "src/scene/effects.hpp"
+#include "src/scene/suggest.hpp"
 
 #include <json/json.h>
 
@@ -37,6 +40,22 @@ namespace lanecast::scene {
 namespace {
 
 constexpr double kFloatMax = std::numeric_limits<float>::max();
+
+// Bounds that keep every pixel sum finite in float (each value alone may be in the float range
+// while products and sums of them are not, and an overflowing pixel renders black). Per camera
+// sample the renderer adds ambient * ka * color + emission + sum over lights (and area-light
+// samples, which split a light's radiance) of radiance * (kd * color + ks * specular_color),
+// with every cosine, spot and shadow factor in [0, 1]; a visible emitter shows its colour.
+// Reflection and refraction add children of weight kr w and kt w (kr, kt <= 1) over at most 16
+// bounces, at most 2^17 paths in all, and a pixel sums at most 256 samples before dividing. With
+//   ambient + sum of every light's color * intensity <= kMaxRadiance (per channel),
+//   emission and a visible area light's colour <= kMaxRadiance,
+//   ka * color, kd * color and ks * specular_color <= kMaxReflectance (per channel),
+// one sample is at most 3 kMaxReflectance kMaxRadiance + kMaxRadiance < 4e26 and a pixel sum at
+// most 2^17 * 256 * 4e26 < 1.4e34, far inside FLT_MAX (3.4e38) even with rounding. Distance
+// attenuation 1 / (c + l d + q d^2) is the one factor that can exceed 1 and is not bounded here.
+constexpr double kMaxRadiance = 1e20;
+constexpr double kMaxReflectance = 1e6;
 
 // ---- positions ------------------------------------------------------------------------------
 
@@ -79,38 +98,6 @@ private:
     std::vector<std::size_t> line_starts_;
 };
 
-// ---- suggestions ----------------------------------------------------------------------------
-
-// Optimal string alignment distance (insert, delete, substitute, swap adjacent).
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    }
-    return d[a.size()][b.size()];
-}
-
-// ", did you mean 'x'?" for the first closest candidate within distance 2 (and closer than
-// the word's own length, so "x" does not suggest "ka"), else "".
-template <class Candidates>
-std::string suggestion(std::string_view word, const Candidates& candidates) {
-    std::size_t best = 3;
-    std::string_view pick;
-    for (const auto& c : candidates) {
-        const std::string_view cv(c);
-        const std::size_t d = edit_distance(word, cv);
-        if (d < best && d < std::max(word.size(), cv.size())) best = d, pick = cv;
-    }
-    return pick.empty() ? std::string() : ", did you mean '" + std::string(pick) + "'?";
-}
-
 // ---- the value walker -----------------------------------------------------------------------
 
 const char* type_name(const Json::Value& v) {
@@ -132,13 +119,15 @@ bool is_identifier(std::string_view s) {
     return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
+// A member's JSON path, for messages: keys over kMaxQuotedName bytes are shortened (suggest.hpp).
 std::string member_path(const std::string& parent, std::string_view key) {
+    const std::string name = shortened(key);
     if (!is_identifier(key)) {
         std::string escaped;
-        for (char c : key) escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        for (char c : name) escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
         return parent + "[\"" + escaped + "\"]";
     }
-    return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+    return parent.empty() ? name : parent + "." + name;
 }
 
 // A value in the tree and its JSON path.
@@ -164,12 +153,13 @@ public:
     // are relative to its directory).
     const std::string& source_name() const noexcept { return src_.name(); }
 
-    // The source text of a value (numbers are quoted as written: "got -1", not "got -1.000000").
+    // The source text of a value (numbers are quoted as written: "got -1", not "got -1.000000"),
+    // shortened as names are.
     std::string literal(const Node& n) const {
         const auto start = static_cast<std::size_t>(n->getOffsetStart());
         const auto limit = static_cast<std::size_t>(n->getOffsetLimit());
-        if (limit > start && limit <= src_.text().size()) return std::string(src_.text().substr(start, limit - start));
-        return n->toStyledString();
+        if (limit > start && limit <= src_.text().size()) return shortened(src_.text().substr(start, limit - start));
+        return shortened(n->toStyledString());
     }
 
     // Offset of the key whose value is `member`: the value's offset, back over white space and
@@ -325,7 +315,7 @@ private:
                 for (std::string_view a : accepted) list += (list.empty() ? "'" : ", '") + std::string(a) + "'";
                 hint = list.empty() ? std::string(" (no keys are accepted here)") : " (accepted: " + list + ")";
             }
-            w_.fail_at(w_.key_offset(*member), member.path, "unknown key '" + key + "'" + hint);
+            w_.fail_at(w_.key_offset(*member), member.path, "unknown key '" + shortened(key) + "'" + hint);
         }
     }
 
@@ -566,7 +556,7 @@ Shape parse_quadric(const Fields& f) {
     if (it == std::end(kShapes)) {
         std::vector<std::string_view> names;
         for (const auto& e : kShapes) names.push_back(e.first);
-        w.fail(shape, "unknown quadric shape '" + name + "'" + suggestion(name, names));
+        w.fail(shape, "unknown quadric shape '" + shortened(name) + "'" + suggestion(name, names));
     }
     q.shape = it->second;
     if (q.shape == QuadricShape::raw) {
@@ -711,6 +701,13 @@ Shape parse_lathe(const Fields& f) {
 // {"translate": [x, y, z]}, {"rotate": [degrees about x, y, z]} (x first, then y, then z),
 // {"rotate": {"axis": [x, y, z], "angle": degrees}}, {"scale": [sx, sy, sz]} or {"scale": s},
 // {"matrix": [12 numbers]} (3x4 row-major: rows of the linear part with the translation last).
+bool within_float_range(const Affine3& a) {
+    for (const auto& row : a.m)
+        for (double v : row)
+            if (!(std::abs(v) <= kFloatMax)) return false;
+    return true;
+}
+
 Affine3 parse_transform(const Walker& w, const Node& list) {
     static const std::vector<std::string_view> kSteps = {"translate", "rotate", "scale", "matrix"};
     Affine3 m = Affine3::identity();
@@ -744,10 +741,14 @@ Affine3 parse_transform(const Walker& w, const Node& list) {
             for (std::size_t i = 0; i < 12; ++i) a[i] = w.number(e[i]);
             s = Affine3::from_rows(a);
         } else {
-            w.fail_at(w.key_offset(*v), v.path, "unknown transform step '" + key + "'" + suggestion(key, kSteps));
+            w.fail_at(w.key_offset(*v), v.path, "unknown transform step '" + shortened(key) + "'" + suggestion(key, kSteps));
         }
         if (!s.invertible()) w.fail(v, "transform step '" + key + "' is singular (e.g. a zero scale)");
         m = then(m, s);
+        // The kernels see the composed matrix and its inverse in float: both must fit.
+        if (!within_float_range(m) || (m.invertible() && !within_float_range(m.inverse())))
+            w.fail(v, "the transform composed up to this step overflows the 32-bit float range "
+                      "(an entry of its matrix or of its inverse is over 3.4e38)");
     }
     if (!m.invertible()) w.fail(list, "the composed transform is singular or too ill-conditioned");
     return m;
@@ -762,7 +763,7 @@ const auto& lookup_type(const Walker& w, const Node& node, const Table& table, c
         // A misspelt "type" is reported as such, not as a missing key.
         for (const auto& [key, member] : members_in_file_order(node))
             if (!suggestion(key, std::vector<std::string_view>{"type"}).empty())
-                w.fail_at(w.key_offset(*member), member.path, "unknown key '" + key + "', did you mean 'type'?");
+                w.fail_at(w.key_offset(*member), member.path, "unknown key '" + shortened(key) + "', did you mean 'type'?");
         w.fail(node, std::string("missing required key 'type' of the ") + what);
     }
     const Node type_node{t, member_path(node.path, "type")};
@@ -774,7 +775,7 @@ const auto& lookup_type(const Walker& w, const Node& node, const Table& table, c
     }
     std::string known;
     for (std::string_view n : names) known += (known.empty() ? "'" : ", '") + std::string(n) + "'";
-    w.fail(type_node, "unknown " + std::string(what) + " type '" + name + "'" + suggestion(name, names) +
+    w.fail(type_node, "unknown " + std::string(what) + " type '" + shortened(name) + "'" + suggestion(name, names) +
                           " (known: " + known + ")");
 }
 
@@ -848,7 +849,7 @@ Shape parse_csg(const Fields& f) {
     if (it == std::end(kOps)) {
         std::vector<std::string_view> names;
         for (const auto& e : kOps) names.push_back(e.first);
-        w.fail(opn, "unknown csg operation '" + op + "'" + suggestion(op, names) +
+        w.fail(opn, "unknown csg operation '" + shortened(op) + "'" + suggestion(op, names) +
                         " (known: 'union', 'merge', 'intersection', 'difference')");
     }
     CsgDesc c;
@@ -938,7 +939,7 @@ void parse_area(const Fields& f, LightDesc& l) {
         else if (s == "center")
             l.sampling = AreaSampling::center;
         else
-            w.fail(*n, "sampling must be 'area' or 'center', got '" + s + "'" +
+            w.fail(*n, "sampling must be 'area' or 'center', got '" + shortened(s) + "'" +
                            suggestion(s, std::vector<std::string_view>{"area", "center"}));
     }
     if (auto n = f.find("visible")) l.visible = w.boolean(*n);
@@ -1044,6 +1045,24 @@ MaterialDesc parse_material(const Walker& w, const std::string& name, const Node
     unit_interval("reflectivity", m.reflectivity);
     unit_interval("transparency", m.transparency);
     if (auto n = f.find("ior")) m.ior = w.at_least(*n, 0.0, false, "ior");
+    if (auto n = f.find("emission")) {
+        const std::vector<Node> e = w.array(*n);
+        for (const Node& c : e)
+            if (w.number(c) > kMaxRadiance)
+                w.fail(c, "emission " + w.literal(c) + " is over the radiance limit of " + Walker::shortest(kMaxRadiance));
+    }
+    // Each reflection coefficient times its colour, reported at the coefficient (or the colour
+    // when the coefficient is the default).
+    const auto reflectance = [&](const char* key, double k, const char* colour_key, const Vec3d& colour) {
+        const double most = k * std::max({colour.x, colour.y, colour.z});
+        if (!(most > kMaxReflectance)) return;
+        const auto at = f.find(key);
+        w.fail(at ? *at : f.get(colour_key), std::string(key) + " * " + colour_key + " = " + Walker::shortest(most) +
+                                                 " is over the reflectance limit of " + Walker::shortest(kMaxReflectance));
+    };
+    reflectance("ka", m.ka, "color", m.color);
+    reflectance("kd", m.kd, "color", m.color);
+    reflectance("ks", m.ks, f.find("specular_color") ? "specular_color" : "color", m.specular_color);
     return m;
 }
 
@@ -1057,6 +1076,13 @@ LightDesc parse_light(const Walker& w, const Node& node) {
     if (auto n = f.find("intensity")) l.intensity = w.at_least(*n, 0.0, true, "intensity");
     if (auto n = f.find("shadows")) l.shadows = w.boolean(*n);
     type.parse(f, l);
+    const double brightest = l.intensity * std::max({l.color.x, l.color.y, l.color.z});
+    if (brightest > kMaxRadiance)
+        w.fail(f.find("intensity").value_or(f.find("color").value_or(node)),
+               "color * intensity = " + Walker::shortest(brightest) + " is over the radiance limit of " +
+                   Walker::shortest(kMaxRadiance));
+    if (l.visible && std::max({l.color.x, l.color.y, l.color.z}) > kMaxRadiance)
+        w.fail(f.get("color"), "a visible area light's color is over the radiance limit of " + Walker::shortest(kMaxRadiance));
     return l;
 }
 
@@ -1072,7 +1098,7 @@ ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<Mat
     if (it == materials.end()) {
         std::vector<std::string> names;
         for (const MaterialDesc& m : materials) names.push_back(m.name);
-        w.fail(mat, "unknown material '" + o.material_name + "'" + suggestion(o.material_name, names));
+        w.fail(mat, "unknown material '" + shortened(o.material_name) + "'" + suggestion(o.material_name, names));
     }
     o.material = static_cast<std::int32_t>(it - materials.begin());
     o.shape = type.parse(f);
@@ -1134,7 +1160,7 @@ RenderDesc parse_render(const Walker& w, const Node& node) {
         for (Effect e : kAllEffects) known.push_back(effect_name(e));
         for (const Node& e : w.array(*n)) {
             const std::string name = w.string(e);
-            if (!effect_from_name(name)) w.fail(e, "unknown effect '" + name + "'" + suggestion(name, known));
+            if (!effect_from_name(name)) w.fail(e, "unknown effect '" + shortened(name) + "'" + suggestion(name, known));
             r.disable_effects.push_back(name);
         }
     }
@@ -1171,13 +1197,159 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
             d.materials.push_back(parse_material(w, mname, mnode));
         }
     }
-    if (auto n = f.find("lights"))
-        for (const Node& l : w.array(*n)) d.lights.push_back(parse_light(w, l));
+    if (auto n = f.find("ambient")) {
+        for (const Node& c : w.array(*n))
+            if (w.number(c) > kMaxRadiance)
+                w.fail(c, "ambient " + w.literal(c) + " is over the radiance limit of " + Walker::shortest(kMaxRadiance));
+    }
+    if (auto n = f.find("lights")) {
+        Vec3d total = d.ambient;  // the radiance limit holds for the ambient light and all lights together
+        for (const Node& l : w.array(*n)) {
+            d.lights.push_back(parse_light(w, l));
+            const LightDesc& light = d.lights.back();
+            total = total + light.color * light.intensity;
+            const double most = std::max({total.x, total.y, total.z});
+            if (most > kMaxRadiance) {
+                const Json::Value* intensity = l->find("intensity", "intensity" + 9);
+                const Json::Value* colour = l->find("color", "color" + 5);
+                const Node at = intensity ? Node{intensity, member_path(l.path, "intensity")}
+                                : colour  ? Node{colour, member_path(l.path, "color")}
+                                          : l;
+                w.fail(at, "the ambient light and the lights up to this one add up to radiance " + Walker::shortest(most) +
+                               ", over the limit of " + Walker::shortest(kMaxRadiance));
+            }
+        }
+    }
     if (auto n = f.find("objects"))
         for (const Node& o : w.array(*n)) d.objects.push_back(parse_object(w, o, d.materials));
     if (auto n = f.find("render")) d.render = parse_render(w, *n);
     return d;
 }
+
+// ---- the strict pre-pass --------------------------------------------------------------------
+
+inline constexpr int kMaxNesting = 64;  // arrays and objects nested deeper are refused
+
+// What JsonCpp lets through although RFC 8259 forbids it, refused before JsonCpp sees the text,
+// each at the offending character: a number that does not match RFC 8259 section 6,
+//   -? (0 | [1-9][0-9]*) (\.[0-9]+)? ([eE][+-]?[0-9]+)?
+// (JsonCpp takes "+1", "01", "1.", "1.e3", "-" and calls "1e" not finite); a NUL byte anywhere
+// (JsonCpp stops reading at one, so text after it was silently ignored); a raw control character
+// U+0000-U+001F inside a string (section 7: they must be escaped); and nesting deeper than
+// kMaxNesting, reported at the bracket that goes past it (JsonCpp's own stack limit throws
+// without a position). One linear scan that steps over strings and comments (comments are the
+// format's documented extension); everything else (structure, keys, escapes, literals) is left
+// to JsonCpp, which also rejects what this scan passes over unchecked, such as an unterminated
+// string or comment.
+class StrictJsonScan {
+public:
+    explicit StrictJsonScan(const Source& src) : src_(src), t_(src.text()) {}
+
+    void run() {
+        while (i_ < t_.size()) {
+            const char c = t_[i_];
+            if (c == '\0') fail(i_, "a NUL byte is not allowed in a scene file");
+            if (c == '"') {
+                string();
+            } else if (c == '/' && i_ + 1 < t_.size() && (t_[i_ + 1] == '/' || t_[i_ + 1] == '*')) {
+                comment();
+            } else if (c == '[' || c == '{') {
+                if (++depth_ > kMaxNesting)
+                    fail(i_, "arrays and objects are nested more than " + std::to_string(kMaxNesting) + " deep");
+                ++i_;
+            } else if (c == ']' || c == '}') {
+                if (depth_ > 0) --depth_;
+                ++i_;
+            } else if (c == '-' || c == '+' || c == '.' || is_digit(c)) {
+                number();
+            } else if (is_word(c)) {
+                while (i_ < t_.size() && is_word(t_[i_])) ++i_;  // true, false, null or an error for JsonCpp
+            } else {
+                ++i_;
+            }
+        }
+    }
+
+private:
+    static bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+    static bool is_word(char c) noexcept {
+        return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    }
+
+    [[noreturn]] void fail(std::size_t at, const std::string& message) const {
+        throw SceneError(src_.name(), SceneErrorKind::syntax, src_.at(at, ""), "invalid JSON: " + message);
+    }
+
+    void string() {
+        for (++i_; i_ < t_.size(); ++i_) {
+            const auto c = static_cast<unsigned char>(t_[i_]);
+            if (c == '"') {
+                ++i_;
+                return;
+            }
+            if (c < 0x20) fail(i_, control_message(c));
+            if (c == '\\' && i_ + 1 < t_.size()) {
+                ++i_;  // the escaped character; a control character there is refused too
+                if (static_cast<unsigned char>(t_[i_]) < 0x20) fail(i_, control_message(static_cast<unsigned char>(t_[i_])));
+            }
+        }
+    }
+    static std::string control_message(unsigned char c) {
+        static constexpr char kHex[] = "0123456789ABCDEF";
+        if (c == 0) return "a NUL byte is not allowed in a scene file";
+        return std::string("a string must not contain the control character U+00") + kHex[c >> 4] + kHex[c & 0xF] +
+               " (write it as an escape such as \\n or \\u00XX)";
+    }
+
+    void comment() {
+        const bool line = t_[i_ + 1] == '/';
+        for (i_ += 2; i_ < t_.size(); ++i_) {
+            if (t_[i_] == '\0') fail(i_, "a NUL byte is not allowed in a scene file");
+            if (line && (t_[i_] == '\n' || t_[i_] == '\r')) return;
+            if (!line && t_[i_] == '*' && i_ + 1 < t_.size() && t_[i_ + 1] == '/') {
+                i_ += 2;
+                return;
+            }
+        }
+    }
+
+    // A number token: the run of characters that can continue one, checked against the grammar.
+    void number() {
+        const std::size_t start = i_;
+        std::size_t end = i_;
+        while (end < t_.size() && (is_word(t_[end]) || t_[end] == '.' || t_[end] == '+' || t_[end] == '-')) ++end;
+        const std::string_view token = t_.substr(start, end - start);
+        const auto quoted = [&] { return ": '" + shortened(token) + "'"; };
+        std::size_t p = start;
+        const auto digits = [&] {
+            const std::size_t from = p;
+            while (p < end && is_digit(t_[p])) ++p;
+            return p - from;
+        };
+        if (t_[p] == '+') fail(p, "a number must not start with '+'" + quoted());
+        if (t_[p] == '.') fail(p, "a number needs a digit before the decimal point" + quoted());
+        if (t_[p] == '-') ++p;
+        if (p == end || !is_digit(t_[p])) fail(p, "a number needs a digit after '-'" + quoted());
+        if (t_[p] == '0' && p + 1 < end && is_digit(t_[p + 1])) fail(p + 1, "a number must not have a leading zero" + quoted());
+        digits();
+        if (p < end && t_[p] == '.') {
+            ++p;
+            if (digits() == 0) fail(p, "a number needs a digit after the decimal point" + quoted());
+        }
+        if (p < end && (t_[p] == 'e' || t_[p] == 'E')) {
+            ++p;
+            if (p < end && (t_[p] == '+' || t_[p] == '-')) ++p;
+            if (digits() == 0) fail(p, "a number needs a digit in its exponent" + quoted());
+        }
+        if (p < end) fail(p, "unexpected '" + std::string(1, t_[p]) + "' in the number" + quoted());
+        i_ = end;
+    }
+
+    const Source& src_;
+    std::string_view t_;
+    std::size_t i_ = 0;
+    int depth_ = 0;
+};
 
 // JsonCpp's "* Line L, Column C\n  MESSAGE\n..." -> (line, column, message) of the first error.
 SceneError syntax_error(const Source& src, const std::string& errors) {
@@ -1218,6 +1390,8 @@ Description parse_scene(std::string_view text, const std::string& name) {
     if (text.starts_with(bom)) text.remove_prefix(bom.size());
     const Source src(text, name);
 
+    StrictJsonScan(src).run();
+
     Json::CharReaderBuilder builder;
     builder["collectComments"] = false;
     builder["allowComments"] = true;
@@ -1230,7 +1404,7 @@ Description parse_scene(std::string_view text, const std::string& name) {
     builder["rejectDupKeys"] = true;
     builder["allowSpecialFloats"] = false;
     builder["skipBom"] = false;
-    builder["stackLimit"] = 64;
+    builder["stackLimit"] = 4 * kMaxNesting;  // never reached: the pre-pass refuses deeper nesting first
     const std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
     Json::Value root;
     std::string errors;
@@ -1238,8 +1412,7 @@ Description parse_scene(std::string_view text, const std::string& name) {
     try {
         ok = reader->parse(text.data(), text.data() + text.size(), &root, &errors);
     } catch (const std::exception& e) {  // JsonCpp throws (without a position) past stackLimit
-        throw SceneError(name, SceneErrorKind::syntax, src.at(0, ""),
-                         std::string("invalid JSON: ") + e.what() + " (nested more than 64 deep)");
+        throw SceneError(name, SceneErrorKind::syntax, src.at(0, ""), std::string("invalid JSON: ") + e.what());
     }
     if (!ok) throw syntax_error(src, errors);
     return parse_root(Walker(src), root, name);
