@@ -8,6 +8,7 @@
 // must load and compile, so the documentation cannot drift from the parser.
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
+#include "src/scene/suggest.hpp"
 
 #include <doctest/doctest.h>
 
@@ -312,6 +313,127 @@ TEST_CASE("parse_scene: lines and columns count CRLF line ends, code points and 
     const std::string odd = R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]},
       "materials": {"my \"mat\"": {"color": [1, 1, 1], "ka": -1}}})";
     CHECK(error_of(odd) == R"(t.json:2:62: error: ka must be >= 0, got -1 (at materials["my \"mat\""].ka))");
+}
+
+TEST_CASE("parse_scene: numbers follow RFC 8259 exactly; comments and strings are not numbers") {
+    const auto with_radius = [](const std::string& r) {
+        return R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]},
+          "materials": {"m": {"color": [1, 1, 1]}}, "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": )" +
+               r + R"(, "material": "m"}]})";
+    };
+    for (const char* good : {"1", "0.5", "2e0", "2E+0", "25e-1", "1.0e1", "0.25E1"}) {
+        INFO("number: " << good);
+        CHECK_NOTHROW(parse_scene(with_radius(good), "t.json"));
+    }
+    CHECK(error_of(with_radius("-0")).find("radius must be > 0, got -0") != std::string::npos);
+    CHECK(error_of(with_radius(".5")) == "t.json:2:115: error: invalid JSON: a number needs a digit before the decimal point: '.5'");
+    CHECK(error_of(with_radius("1e+")) == "t.json:2:118: error: invalid JSON: a number needs a digit in its exponent: '1e+'");
+    CHECK(error_of(with_radius("0x1F")) == "t.json:2:116: error: invalid JSON: unexpected 'x' in the number: '0x1F'");
+    CHECK(error_of(with_radius("-Infinity")) == "t.json:2:116: error: invalid JSON: a number needs a digit after '-': '-Infinity'");
+    // Digits in comments, strings and escapes are not number tokens.
+    const std::string quiet = "// 01 +1 1.\n/* 1.e3 */ {\"lanecast\": 1, \"camera\": {\"eye\": [0, 0, -5], \"target\": [0, 0, 0]}, "
+                              "\"materials\": {\"01 +1 \\u0031.\": {\"color\": [1, 1, 1]}}}";
+    CHECK_NOTHROW(parse_scene(quiet, "t.json"));
+}
+
+TEST_CASE("parse_scene: NUL bytes, raw control characters and nesting past 64 are refused where they are") {
+    const std::string scene = R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]}})";
+    CHECK(error_of(scene + std::string("\0", 1)) == "t.json:1:68: error: invalid JSON: a NUL byte is not allowed in a scene file");
+    CHECK(error_of(std::string("// a\0b\n", 7) + scene).rfind("t.json:1:5: error: invalid JSON: a NUL byte", 0) == 0);
+    CHECK(error_of("{\"lanecast\": 1, \"a\x1f\": 1}").rfind(
+              "t.json:1:19: error: invalid JSON: a string must not contain the control character U+001F", 0) == 0);
+    // An escaped control character is fine JSON (the key is then unknown).
+    CHECK(error_of(R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]}, "a\u001f": 1})")
+              .rfind("t.json:1:69: error: unknown key 'a\\u001f'", 0) == 0);
+    // 64 levels (the scene object and 63 arrays) parse; the 65th bracket is reported.
+    const auto nested = [&](int arrays) {
+        return R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]}, "x": )" + std::string(arrays, '[') +
+               std::string(arrays, ']') + "}";
+    };
+    CHECK(error_of(nested(63)).find("unknown key 'x'") != std::string::npos);
+    CHECK(error_of(nested(64)) == "t.json:1:137: error: invalid JSON: arrays and objects are nested more than 64 deep");
+    CHECK(error_of(nested(100000)) == "t.json:1:137: error: invalid JSON: arrays and objects are nested more than 64 deep");
+}
+
+TEST_CASE("scene errors: what() is one line whatever the names and the file name hold") {
+    CHECK(printable("a\nb\rc\td\x1b[0m\x7f") == "a\\nb\\rc\\td\\u001b[0m\\u007f");
+    CHECK(printable(std::string("nul\0!", 5)) == "nul\\u0000!");
+    CHECK(printable("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80") == "caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80");  // valid UTF-8 kept
+    CHECK(printable("\xC3 \xFF \xC0\xAF \xED\xA0\x80 \xF4\x90\x80\x80") ==
+          "\\xc3 \\xff \\xc0\\xaf \\xed\\xa0\\x80 \\xf4\\x90\\x80\\x80");  // truncated, overlong, surrogate, > U+10FFFF
+    try {
+        parse_scene("{\"lanecast\": 2}", "evil\nt.json:1:1: error: forged.json");
+        FAIL("no exception");
+    } catch (const SceneError& e) {
+        CHECK(std::string(e.what()) ==
+              "evil\\nt.json:1:1: error: forged.json:1:14: error: unsupported scene format version 2: this lanecast reads "
+              "version 1 (at lanecast)");
+        CHECK(e.file() == "evil\nt.json:1:1: error: forged.json");  // the parts stay as they were
+    }
+}
+
+TEST_CASE("suggestions: bounded work however long the word; long names shortened") {
+    const std::vector<std::string_view> keys = {"type", "material", "center", "radius", "transform"};
+    std::size_t cells = 0;
+    CHECK(suggestion("raduis", keys, &cells) == ", did you mean 'radius'?");
+    CHECK(cells > 0);
+    CHECK(cells <= keys.size() * 5 * 7);  // the band: at most 5 cells in each of the word's rows
+    CHECK(suggestion("materail", keys) == ", did you mean 'material'?");
+    CHECK(suggestion("x", keys).empty());
+
+    const std::string huge(1 << 20, 'r');
+    cells = 0;
+    CHECK(suggestion(huge, keys, &cells).empty());
+    CHECK(cells == 0);
+    const std::string near_limit = std::string(kMaxSuggestedWord - 1, 'a') + "b";
+    const std::string near_other = std::string(kMaxSuggestedWord, 'a');
+    cells = 0;
+    CHECK(bounded_edit_distance(near_limit, near_other, &cells) == 1);
+    CHECK(cells <= 5 * kMaxSuggestedWord);
+    cells = 0;  // unrelated words of the same length stop after the first rows
+    CHECK(bounded_edit_distance(std::string(60, 'a'), std::string(60, 'b'), &cells) == kMaxSuggestDistance + 1);
+    CHECK(cells <= 3 * 5);
+
+    CHECK(shortened("radius") == "radius");
+    CHECK(shortened(huge) == std::string(kMaxQuotedName, 'r') + "...");
+    const std::string euros = std::string(kMaxQuotedName - 1, 'e') + "\xE2\x82\xAC";  // a cut inside the euro sign
+    CHECK(shortened(euros) == std::string(kMaxQuotedName - 1, 'e') + "...");
+
+    // A scene with a 1 MB unknown key: no suggestion, a short message.
+    const std::string scene = R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]}, ")" + huge + R"(": 1})";
+    const std::string message = error_of(scene);
+    CHECK(message.rfind("t.json:1:69: error: unknown key '" + std::string(kMaxQuotedName, 'r') + "...' (accepted: ", 0) == 0);
+    CHECK(message.size() < 400);
+}
+
+TEST_CASE("parse_scene: radiance, reflectance and transform bounds keep every pixel sum finite") {
+    const auto scene = [](const std::string& material, const std::string& lights, const std::string& object_extra) {
+        return R"({"lanecast": 1, "camera": {"eye": [0, 0, -5], "target": [0, 0, 0]}, "ambient": [1e19, 0, 0],
+          "materials": {"m": )" + material + R"(}, "lights": )" + lights +
+               R"(, "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m")" + object_extra + "}]}";
+    };
+    const std::string m = R"({"color": [1, 1, 1]})", l = R"([{"type": "point", "position": [0, 5, 0]}])";
+    // At the limits: accepted.
+    CHECK_NOTHROW(parse_scene(scene(R"({"color": [1e5, 1, 1], "kd": 10, "ks": 1e6, "emission": [1e20, 0, 0]})",
+                                    R"([{"type": "point", "position": [0, 5, 0], "intensity": 9e19}])",
+                                    R"(, "transform": [{"scale": 1e19}, {"scale": 1e19}])"),
+                              "t.json"));
+    // The ambient light counts towards the lights' total.
+    CHECK(error_of(scene(m, R"([{"type": "point", "position": [0, 5, 0], "intensity": 9.5e19}])", "")) ==
+          "t.json:2:118: error: the ambient light and the lights up to this one add up to radiance 1.05e+20, over the "
+          "limit of 1e+20 (at lights[0].intensity)");
+    // Without an intensity the colour is reported.
+    CHECK(error_of(scene(m, R"([{"type": "point", "position": [0, 5, 0], "color": [0, 2e20, 0]}])", ""))
+              .find("color * intensity = 2e+20 is over the radiance limit of 1e+20 (at lights[0].color)") != std::string::npos);
+    CHECK(error_of(scene(m, R"([{"type": "rect", "position": [0, 5, 0], "u": [1, 0, 0], "v": [0, 0, 1], "visible": true,
+                               "color": [2e20, 0, 0], "intensity": 1e-3}])", ""))
+              .find("a visible area light's color is over the radiance limit of 1e+20 (at lights[0].color)") != std::string::npos);
+    CHECK(error_of(scene(R"({"color": [1, 1, 1], "ks": 1, "specular_color": [0, 0, 2e6]})", l, ""))
+              .find("ks * specular_color = 2e+06 is over the reflectance limit of 1e+06 (at materials.m.ks)") != std::string::npos);
+    // A transform whose inverse overflows (two tiny scales), reported at the step that tips it over.
+    CHECK(error_of(scene(m, l, R"(, "transform": [{"scale": 1e-20}, {"translate": [1, 2, 3]}, {"scale": 1e-20}])"))
+              .find("overflows the 32-bit float range (an entry of its matrix or of its inverse is over 3.4e38) "
+                    "(at objects[0].transform[2].scale)") != std::string::npos);
 }
 
 TEST_CASE("load_scene: a missing file is reported without a position") {
