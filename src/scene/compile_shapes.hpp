@@ -17,6 +17,8 @@
 #include "src/scene/description.hpp"
 #include "src/scene/scene_error.hpp"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <variant>
@@ -121,6 +123,18 @@ inline void fill_polygons_prisms_lathes(const Description& d, CompiledScene& s) 
 // at that child.
 inline CsgNode csg_node(const Description& d, const ObjectDesc& o, const Affine3& parent) {
     const Affine3 m = then(o.transform, parent);
+    // The loader bounds each object's own transform; the composition with the parents' is only
+    // known here, and must stay in float range both ways (the kernels run in float).
+    const auto in_float_range = [](const Affine3& a) {
+        for (const auto& row : a.m)
+            for (double v : row)
+                if (!(std::abs(v) <= double(std::numeric_limits<float>::max()))) return false;
+        return true;
+    };
+    if (!m.invertible() || !in_float_range(m) || !in_float_range(m.inverse()))
+        throw SceneError(d.name, SceneErrorKind::invalid, o.where,
+                         "this CSG child's transform composed with its parents' overflows the 32-bit float range "
+                         "or is singular");
     try {
         if (const auto* sp = std::get_if<SphereDesc>(&o.shape))
             return csg_quadric(QuadricShape::ellipsoid, {sp->radius, sp->radius, sp->radius}, {},
