@@ -72,6 +72,7 @@ set(LANECAST_SOURCES
   src/render/trace_workload.cpp
   src/render/statistics.cpp
   src/io/image_output.cpp
+  src/io/output_file.cpp
   src/render/render_tile.cpp
   src/render/render_tile_local.cpp
   src/render/render_tile_extras_simd.cpp
@@ -141,6 +142,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_csg.cpp
     tests/test_blob.cpp
     tests/test_bvh.cpp
+    tests/test_image_output.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
     scenes/generators/workload_geometry.cpp
@@ -165,6 +167,8 @@ if(LANECAST_BUILD_TESTS)
   if(TARGET lanecast_cli)
     add_test(NAME cli.errors_outputs_and_statistics
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
+    add_test(NAME cli.outputs_never_lose_data
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_outputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
   endif()
 endif()
 

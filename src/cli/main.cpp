@@ -3,11 +3,23 @@
 // The edges of the program live here: argument parsing (CLI11), reading the scene, reporting
 // errors as one line with file, line and column and a non-zero exit status, timing each phase,
 // and writing the image and the statistics. Exit status: 0 success, 1 bad input or failed output,
-// 2 bad command line. Nothing is written unless everything before it succeeded; images and the
-// statistics JSON are written to a temporary file and renamed.
+// 2 bad command line.
+//
+// Outputs (src/io/output_file.hpp, src/io/image_output.hpp): every output is opened before the
+// scene is compiled and the image format is checked against the image size before the render,
+// so a path that cannot be written (missing or read-only directory, a directory, an unknown
+// format, a size the format refuses, the image and the statistics naming the same file) fails
+// with nothing rendered. Each output is then written whole or not at all: encoded in memory,
+// written to a temporary file with checked writes, fsynced and renamed over the target (a full
+// disk leaves the old file as it was); FIFOs, devices and the standard streams ("-",
+// /dev/stdout) are written through, never replaced; a symlink keeps pointing to the replaced
+// file. SIGINT, SIGTERM and SIGHUP remove the temporary files before the process dies of the
+// signal. NaN pixels are an error, +Inf is the format's brightest value, and the files carry no
+// wall-clock time (SOURCE_DATE_EPOCH sets one), so equal renders give equal bytes.
 #include "src/accel/acceleration.hpp"
 #include "src/accuracy/report.hpp"
 #include "src/io/image_output.hpp"
+#include "src/io/output_file.hpp"
 #include "src/render/render_image.hpp"
 #include "src/render/statistics.hpp"
 #include "src/render/trace_workload.hpp"
@@ -21,9 +33,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <unistd.h>
 
@@ -55,12 +68,14 @@ struct Prepared {
     double load_seconds = 0, build_seconds = 0;
 };
 
-Prepared prepare(const std::string& path, int width, int height) {
+// check_size sees the image size before anything is compiled, built or rendered.
+Prepared prepare(const std::string& path, int width, int height, const std::function<void(int, int)>& check_size = {}) {
     Prepared p;
     const auto t0 = Clock::now();
     lc::scene::Description d = lc::scene::load_scene(path);
     if (width > 0) d.image.width = width;
     if (height > 0) d.image.height = height;
+    if (check_size) check_size(d.image.width, d.image.height);
     p.scene = lc::scene::compile(d);
     p.load_seconds = seconds_since(t0);
     const auto t1 = Clock::now();
@@ -69,34 +84,21 @@ Prepared prepare(const std::string& path, int width, int height) {
     return p;
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-    const std::filesystem::path target(path);
-    const std::filesystem::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(tmp, ec);
-            throw std::runtime_error(path + ": error: cannot write the statistics file");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(path + ": error: cannot write the statistics file: " + ec.message());
-    }
-}
+// The outputs of a run, opened before any work; null where not asked for.
+struct Outputs {
+    std::unique_ptr<lc::OutputFile> image, stats;
+};
 
-// Refuse before any work if the statistics file cannot be created (directory missing).
-void check_writable_dir(const std::string& path, const char* what) {
-    if (path.empty()) return;
-    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (!dir.empty() && !std::filesystem::is_directory(dir))
-        throw std::runtime_error(path + ": error: cannot write the " + std::string(what) + ": directory " + dir.string() +
-                                 " does not exist");
+Outputs open_outputs(const std::string& image_path, const std::string& stats_path) {
+    Outputs o;
+    if (!image_path.empty()) {
+        lc::check_image_format(image_path);
+        o.image = std::make_unique<lc::OutputFile>(image_path);
+    }
+    if (!stats_path.empty()) o.stats = std::make_unique<lc::OutputFile>(stats_path);
+    if (o.image && o.stats && o.image->same_file_as(*o.stats))
+        throw lc::OutputError(stats_path + ": error: the statistics file is the same file as the image " + image_path);
+    return o;
 }
 
 lc::Backend parse_backend(const std::string& b) { return b == "scalar" ? lc::Backend::scalar : lc::Backend::simd; }
@@ -114,8 +116,12 @@ void fill_common(lc::RunStats& s, const lc::CompiledScene& scene, const CommonOp
     s.accel = lc::accel_stats(scene);
 }
 
-void report(const lc::RunStats& s, const CommonOptions& o) {
-    if (!o.stats_json.empty()) write_text_atomically(o.stats_json, lc::stats_to_json(s));
+void report(const lc::RunStats& s, const CommonOptions& o, lc::OutputFile* stats_file) {
+    if (stats_file) {
+        std::cout.flush();  // the JSON may go to stdout too ("-"): keep the order
+        std::fflush(stdout);
+        stats_file->commit(lc::stats_to_json(s));
+    }
     if (o.stats) std::cout << lc::stats_to_text(s);
 }
 
@@ -141,10 +147,7 @@ struct Progress {
 int run_render(const CommonOptions& o, std::string output, int width, int height) {
     const auto t_start = Clock::now();
     if (output.empty()) output = std::filesystem::path(o.scene).stem().string() + ".png";
-    if (!lc::image_format_supported(output))
-        throw std::runtime_error(output + ": error: unknown or unsupported image format (use .png, .exr, .tif, .jpg, ...)");
-    check_writable_dir(output, "image");
-    check_writable_dir(o.stats_json, "statistics file");
+    Outputs outputs = open_outputs(output, o.stats_json);
 
     lc::RenderOptions ro;
     ro.backend = parse_backend(o.backend);
@@ -152,7 +155,7 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     // --threads bounds every thread of the process, not only the render's task arena.
     const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
                                                    static_cast<std::size_t>(ro.threads));
-    Prepared p = prepare(o.scene, width, height);
+    Prepared p = prepare(o.scene, width, height, [&](int w, int h) { lc::check_image_size(output, w, h); });
     apply_accuracy(p.scene, o.accuracy);
     lc::Framebuffer fb;
     Progress progress(!o.quiet);
@@ -162,7 +165,8 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     const double render_seconds = seconds_since(t_render);
 
     const auto t_write = Clock::now();
-    lc::write_image(fb, output);
+    const std::vector<unsigned char> image = lc::encode_image(fb, output);
+    outputs.image->commit({reinterpret_cast<const char*>(image.data()), image.size()});
     const double write_seconds = seconds_since(t_write);
 
     lc::RunStats s;
@@ -176,7 +180,7 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     s.seconds = {p.load_seconds, p.build_seconds, render_seconds, write_seconds, seconds_since(t_start)};
     s.mrays_per_second = render_seconds > 0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0;
     s.output = output;
-    report(s, o);
+    report(s, o, outputs.stats.get());
     if (!o.quiet && !o.stats)
         std::fprintf(stderr, "lanecast: wrote %s (%d x %d) in %.3f s\n", output.c_str(), fb.width, fb.height,
                      s.seconds.total);
@@ -185,7 +189,7 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
 
 int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int width, int height) {
     const auto t_start = Clock::now();
-    check_writable_dir(o.stats_json, "statistics file");
+    Outputs outputs = open_outputs("", o.stats_json);
     lc::TraceOptions to;
     to.backend = parse_backend(o.backend);
     to.rays = kind == "shadow" ? lc::TraceRays::shadow : lc::TraceRays::primary;
@@ -214,7 +218,7 @@ int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int w
     const double median = r.median_seconds();
     s.seconds = {p.load_seconds, p.build_seconds, median, 0.0, seconds_since(t_start)};
     s.mrays_per_second = median > 0 ? double(r.rays) / median * 1e-6 : 0.0;
-    report(s, o);
+    report(s, o, outputs.stats.get());
     if (!o.quiet)
         std::printf("%s %s rays: %llu rays, median %.4f s over %d, %.2f Mrays/s; hits %llu, sum t %.9f, sum prim %llu%s\n",
                     o.scene.c_str(), kind.c_str(), static_cast<unsigned long long>(r.rays), median, repeat,
@@ -331,6 +335,9 @@ int main(int argc, char** argv) {
         if (*info) return run_info(info_scene);
         if (*accuracy) return lc::run_accuracy_report(accuracy_report);
     } catch (const lc::scene::SceneError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    } catch (const lc::OutputError& e) {  // already "PATH: error: ..."
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
     } catch (const std::exception& e) {

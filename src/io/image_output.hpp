@@ -1,26 +1,55 @@
-// src/io/image_output.hpp — writing a framebuffer through OpenImageIO, atomically.
+// src/io/image_output.hpp — encoding a framebuffer through OpenImageIO and writing it safely.
 //
-// The format follows the file extension (png, exr, tif, jpg, and whatever else OpenImageIO
-// writes). Float formats (exr, hdr, float tiff) get linear values; 8- and 16-bit formats get the
-// sRGB transfer curve applied and are clamped. The image is written to a temporary file in the
-// target's directory and renamed over the target, so a failure never leaves a partial image.
+// The format follows the file extension (png, exr, tif, jpg, and the other formats OpenImageIO
+// writes into memory). Float formats (exr, hdr) get linear values in half floats; 8- and 16-bit
+// formats get the sRGB transfer curve applied and are clamped; tif is 16-bit.
+//
+// What must stay true:
+// - The image is encoded completely in memory first (OpenImageIO's ImageOutput on an
+//   IOVecOutput proxy): no encoder ever writes to the file system, because some of them (PNG)
+//   ignore failed writes. The bytes then go through an OutputFile (src/io/output_file.hpp):
+//   checked writes, fsync, rename over the target, fsync of the directory; FIFOs, devices and
+//   the standard streams are written through. A format whose writer cannot encode into memory
+//   (OpenImageIO's supports("ioproxy") is false: ico, sgi, rla, fits, heif, zfile, term) is
+//   refused rather than written unchecked.
+// - Formats and sizes are checked before the render: check_image_format() needs only the path,
+//   check_image_size() opens the writer for the real size on a scratch proxy (some formats
+//   refuse sizes: IFF above 8192 pixels a side), so a render is never thrown away at the end.
+// - Non-finite pixels: +Inf (and any value above the format's range) becomes the format's
+//   largest value (white in 8- and 16-bit formats, 65504, the largest half, in EXR and HDR);
+//   negative values and -Inf become 0. NaN is an error: encode_image() throws "N pixels are not
+//   a number (the first at x X, y Y)" and nothing is written. A pixel never turns silently black.
+// - The files are deterministic: two renders of the same scene give identical bytes. No
+//   wall-clock time is written (OpenImageIO's TIFF and EXR writers would add one): DateTime is
+//   empty unless the environment sets SOURCE_DATE_EPOCH (seconds since 1970, UTC), whose time
+//   is then written as DateTime.
 #pragma once
 
+#include "src/io/output_file.hpp"
 #include "src/render/framebuffer.hpp"
 
-#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace lanecast {
 
-struct ImageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+// what() is a complete message: "PATH: error: ...".
+struct ImageError : OutputError {
+    using OutputError::OutputError;
 };
 
-// Throws ImageError with "PATH: error: ..." on any failure (unknown extension, I/O error).
-void write_image(const Framebuffer& fb, const std::string& path);
+// Throws ImageError if the path's extension names no format OpenImageIO can encode into memory,
+// or if SOURCE_DATE_EPOCH is set but not a number of seconds.
+void check_image_format(const std::string& path);
 
-// True if OpenImageIO can write files with this path's extension.
-bool image_format_supported(const std::string& path);
+// Throws ImageError if the format refuses a width x height image.
+void check_image_size(const std::string& path, int width, int height);
+
+// The complete file, in the format of the path's extension. Throws ImageError (NaN pixels,
+// encoder failure).
+std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string& path);
+
+// encode_image() and OutputFile in one step.
+void write_image(const Framebuffer& fb, const std::string& path);
 
 }  // namespace lanecast
