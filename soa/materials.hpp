@@ -34,6 +34,20 @@ struct MaterialSoA {
 
 enum class LightKind : std::int32_t { point = 0, directional = 1, spot = 2, headlight = 3, rect = 4, disc = 5 };
 
+// The kind's name as a scene file spells its "type". Every enumerator has a case and there is
+// no default, so -Wswitch flags a kind added without a name.
+constexpr const char* light_kind_name(LightKind kind) noexcept {
+    switch (kind) {
+        case LightKind::point: return "point";
+        case LightKind::directional: return "directional";
+        case LightKind::spot: return "spot";
+        case LightKind::headlight: return "headlight";
+        case LightKind::rect: return "rect";
+        case LightKind::disc: return "disc";
+    }
+    return "unknown";  // a value outside the enumeration
+}
+
 // One light. Directional lights use `direction` (the way the light travels); point-like lights
 // use `position`; spots (and headlights, spots at the eye along the view) also use `direction`,
 // cos_cone (light is zero outside the cone) and falloff (cos^falloff inside it).

@@ -245,9 +245,8 @@ int run_info(const std::string& path) {
         ++lights[l.kind];
         shadowing += l.casts_shadows ? 1 : 0;
     }
-    static const char* kLightNames[] = {"point", "directional", "spot", "headlight"};
     std::printf("lights     %zu (%d casting shadows)\n", scene.lights.lights.size(), shadowing);
-    for (const auto& [k, n] : lights) std::printf("  %-16s %d\n", kLightNames[static_cast<int>(k)], n);
+    for (const auto& [k, n] : lights) std::printf("  %-16s %d\n", lc::light_kind_name(k), n);
     std::printf("materials  %zu\n", scene.material_names.size());
     std::printf("effects   ");
     for (const auto& e : scene.effects.names()) std::printf(" %s", e.c_str());

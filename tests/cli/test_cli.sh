@@ -81,6 +81,8 @@ done
 [ -z "$(ls -A "$work/out" | grep tmp)" ] && pass || fail "temporary files left: $(ls -A "$work/out")"
 "$bin" info "$good" >"$work/info.txt" && grep -q "sphere" "$work/info.txt" && grep -q "effects" "$work/info.txt" && pass \
     || fail "info failed: $(cat "$work/info.txt")"
+"$bin" info "$src/scenes/effects/area-light.json" >"$work/info-lights.txt" && grep -q "^  rect  *1$" "$work/info-lights.txt" \
+    && grep -q "^  disc  *1$" "$work/info-lights.txt" && pass || fail "info lacks the rect and disc lights: $(cat "$work/info-lights.txt")"
 
 # ---- 4. the accuracy report ------------------------------------------------------------------
 # (run from the source tree: the report's image rows read scenes/ relative to it)
