@@ -10,6 +10,16 @@ endif()
 
 option(LANECAST_BUILD_TESTS "Build the doctest suite" ON)
 option(LANECAST_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The libFuzzer harnesses (tests/fuzz/README.md). Clang only: every target of the build, the
+# library and the tests included, then carries coverage, AddressSanitizer and UBSan.
+option(LANECAST_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang only)" OFF)
+if(LANECAST_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LANECAST_FUZZ=ON needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- dependencies: Debian 12 packages (README: set-up) ---------------------------------------
 find_package(xsimd 8.1 REQUIRED CONFIG)
@@ -80,7 +90,10 @@ set(LANECAST_SOURCES
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
-set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
+# GCC's flags; Clang's scheduler has no such switch and the TU builds without it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
+endif()
 add_library(lanecast::lanecast ALIAS lanecast)
 target_link_libraries(lanecast
   PUBLIC lanecast::soa TBB::tbb
@@ -224,5 +237,16 @@ if(LANECAST_BUILD_BENCH)
   # (the floatv instantiations were inlined). With a larger budget every instantiation is inlined
   # as in a program that uses only that kernel; the floatv and quadric timings do not change.
   # (bench_kernels is left at the default: there the larger budget made every entry slower.)
-  target_compile_options(bench_shapes PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC's inliner parameters
+    target_compile_options(bench_shapes PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
+  endif()
+endif()
+
+# ---- libFuzzer harnesses (tests/fuzz/README.md; .ci/fuzz.sh builds and runs them) -------------
+if(LANECAST_FUZZ)
+  foreach(_harness fuzz_scene fuzz_mesh fuzz_height_map)
+    add_executable(${_harness} tests/fuzz/${_harness}.cpp)
+    target_link_libraries(${_harness} PRIVATE lanecast::lanecast)
+    target_link_options(${_harness} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
