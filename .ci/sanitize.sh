@@ -3,9 +3,11 @@
 # UndefinedBehaviorSanitizer (build-asan). Any sanitizer report aborts its test, so it fails CI.
 #
 # Usage: .ci/sanitize.sh [extra ctest arguments]   (run by .ci/run after the plain builds)
-# -O1: at -O2 the sanitized suite's build and run cost more than CI's budget allows on two
-# cores, and -O1 keeps the stack traces close to the source. -g1: file and line in the traces.
-# Leak detection is on: the suite has no leak that needs a suppression.
+# -O1, not the Release -O3: GCC compiles the sanitized SIMD templates several times slower, and
+# the build dominates this step on two cores; -O1 also keeps the reports close to the source.
+# -g1: file and line in the stack traces. NDEBUG is not defined: assertions are checked too.
+# Leak detection is on (detect_leaks=1); a leak reported from a system library would get a
+# suppressions file here, with the library and the reason.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=build-asan
