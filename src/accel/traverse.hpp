@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <tuple>
@@ -43,6 +44,13 @@ namespace lanecast {
 
 inline constexpr float kFarScale = 1.0f + 4.0f * 0x1p-23f;  // >= 1 + 2 gamma(3) (Ize 2013)
 inline constexpr int kTraversalStack = 1024;                  // >= 7 * kMaxDepth + 8
+// Alignment of a node's per-child distance array (float t_near[kBvhWidth]): the child lanes are
+// one floatv (32 bytes, 8 lanes, in every build: the x86-64-v4 build keeps the traversal on
+// floatv), written with an aligned store (frustum_hits), so every such array is declared
+// alignas(kChildLanesAlignment). Without it the store's alignment is undefined behaviour, and a
+// frame laid out differently faults.
+inline constexpr std::size_t kChildLanesAlignment = alignof(simd::floatv);
+static_assert(kBvhWidth * sizeof(float) == sizeof(simd::floatv), "a node's children are one floatv of lanes");
 
 enum class Traversal : std::uint8_t {
     packet,  // coherent rays: 8 rays per packet against each child box
@@ -57,7 +65,7 @@ namespace detail {
 template <class F>
 inline void with_kind(std::int32_t kind, F&& f) {
     [&]<class... Kinds>(KindList<Kinds...>) {
-        ((kind == kind_id<Kinds> ? (f(Kinds{}), true) : false) || ...);
+        (void)((kind == kind_id<Kinds> ? (f(Kinds{}), true) : false) || ...);  // the first match stops the fold
     }(PrimitiveKinds{});
 }
 
@@ -273,7 +281,7 @@ inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, cons
     for (;;) {
         while (ref >= 0) {
             const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
-            float t_near[kBvhWidth];
+            alignas(kChildLanesAlignment) float t_near[kBvhWidth];
             const unsigned bits = node_hits<L>(n, br, hit.t, t_near);
             if (bits == 0) {
                 ref = kEmptyChild;
@@ -321,7 +329,7 @@ inline bool occluded_single(const Bvh& bvh, const PrimitiveTables& tables, const
             continue;
         }
         const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
-        float t_near[kBvhWidth];
+        alignas(kChildLanesAlignment) float t_near[kBvhWidth];
         for (unsigned bits = node_hits<L>(n, br, ray.t_max, t_near); bits; bits &= bits - 1) {
             stack[sp++] = n.child[std::countr_zero(bits)];
         }

@@ -99,7 +99,8 @@ template <class L>
 }
 
 // Frustum test of the 8 children of n (lanes): bit j set when some ray of the tile may enter
-// child j before t_limit. t_near: the frustum's entry distance per child (a sort key).
+// child j before t_limit. t_near: the frustum's entry distance per child (a sort key), stored
+// as one aligned floatv: the array must be alignas(kChildLanesAlignment).
 template <class V>
 [[gnu::always_inline]] inline unsigned frustum_hits(const WideNode& n, const TileFrustum<V>& f, float t_limit, float (&t_near)[kBvhWidth]) noexcept {
     using L = simd::floatv;
@@ -132,7 +133,7 @@ template <class V>
 template <class V>
 inline bool tile_misses_root(const Bvh& bvh, const TileFrustum<V>& f) noexcept {
     if (bvh.root < 0) return false;  // a leaf root: its box is not stored, the packets test it
-    float t_near[kBvhWidth];
+    alignas(kChildLanesAlignment) float t_near[kBvhWidth];
     return frustum_hits(bvh.nodes[static_cast<std::size_t>(bvh.root)], f, std::numeric_limits<float>::infinity(), t_near) == 0;
 }
 
@@ -225,7 +226,7 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
         unsigned packets = top.packets;
         while (ref >= 0) {
             const WideNode& n = bvh.nodes[static_cast<std::size_t>(ref)];
-            float t_near[kBvhWidth];
+            alignas(kChildLanesAlignment) float t_near[kBvhWidth];
             unsigned children = frustum_hits(n, f, limit(packets), t_near);
             const int base = sp;
             for (; children; children &= children - 1) {
@@ -380,7 +381,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
             continue;
         }
         const WideNode& n = bvh.nodes[static_cast<std::size_t>(top.ref)];
-        float t_near[kBvhWidth];
+        alignas(kChildLanesAlignment) float t_near[kBvhWidth];
         for (unsigned children = frustum_hits(n, f, t_far, t_near); children; children &= children - 1) {
             const int j = std::countr_zero(children);
             unsigned mask = 0;
