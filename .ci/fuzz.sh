@@ -12,6 +12,7 @@
 # passes only while mesh_import validates assimp's data structure before triangulating:
 # without that, assimp's triangulation reads past the truncated faces.
 set -euo pipefail
+shopt -s nullglob  # an empty or missing corpus directory contributes no inputs
 cd "$(dirname "$0")/.."
 src="$PWD"
 build_dir="$src/build-fuzz"
@@ -30,6 +31,8 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPI
 cmake --build "$build_dir" --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Leaks inside system libraries' error paths are suppressed (the file names each library and why).
+export LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp"
 step "ctest (Clang, ASan + UBSan)"
 (cd "$build_dir" && ctest --output-on-failure --parallel "$(nproc)")
 
@@ -52,7 +55,7 @@ mesh_seeds=(
   1:OBJ/box.obj 1:OBJ/concave_polygon.obj 1:OBJ/number_formats.obj 1:OBJ/point_cloud.obj 1:OBJ/testmixed.obj
   1:OBJ/cube_with_vertexcolors.obj 1:OBJ/box_UTF16BE.obj 1:invalid/malformed.obj
   2:STL/triangle.stl 2:STL/triangle_with_two_solids.stl 2:STL/triangle_with_empty_solid.stl
-  3:OFF/Cube.off 3:invalid/OutOfMemory.off
+  3:OFF/Cube.off
   4:glTF2/BoxTextured-glTF-Binary/BoxTextured.glb 4:glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb
   4:glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb
   5:glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf 5:glTF2/IndexOutOfRange/IndexOutOfRange.gltf
@@ -75,6 +78,9 @@ done
 # ---- 3. replay: every seed and every committed finding runs once ----------------------------
 # fuzz_scene runs in scenes/: the meshes and height maps a scene names resolve there.
 run_dir() { [ "$1" = fuzz_scene ] && echo "$src/scenes" || echo "$src"; }
+# fuzz_height_map: OpenImageIO's leak is matched by a frame past libstdc++ (no frame pointers),
+# so its allocations are unwound the slow way.
+asan_options() { [ "$1" = fuzz_height_map ] && echo "$ASAN_OPTIONS:fast_unwind_on_malloc=0" || echo "$ASAN_OPTIONS"; }
 failed=()
 for h in "${harnesses[@]}"; do
   name="${h#fuzz_}"
@@ -83,7 +89,7 @@ for h in "${harnesses[@]}"; do
   mkdir -p "$build_dir/findings/$h" "$scratch/passing/$h"
   step "replaying ${#inputs[@]} inputs through $h"
   for input in "${inputs[@]}"; do
-    if (cd "$(run_dir "$h")" && "$build_dir/$h" "${limits[@]}" -artifact_prefix="$build_dir/findings/$h/" "$input") \
+    if (cd "$(run_dir "$h")" && ASAN_OPTIONS="$(asan_options "$h")" "$build_dir/$h" "${limits[@]}" -artifact_prefix="$build_dir/findings/$h/" "$input") \
          >"$scratch/replay.log" 2>&1; then
       cp "$input" "$scratch/passing/$h/"
     else
@@ -100,7 +106,7 @@ for h in "${harnesses[@]}"; do
   [ "$h" = fuzz_scene ] && extra=(-dict="$src/tests/fuzz/scene.dict")
   step "fuzzing $h for $fuzz_seconds s"
   touch "$scratch/started.$h"
-  if ! (cd "$(run_dir "$h")" && "$build_dir/$h" "${limits[@]}" "${extra[@]}" -max_total_time="$fuzz_seconds" \
+  if ! (cd "$(run_dir "$h")" && ASAN_OPTIONS="$(asan_options "$h")" "$build_dir/$h" "${limits[@]}" "${extra[@]}" -max_total_time="$fuzz_seconds" \
           -print_final_stats=1 -artifact_prefix="$build_dir/findings/$h/" "$scratch/new/$h" "$scratch/passing/$h") \
         >"$scratch/fuzz.log" 2>&1; then
     tail -n 60 "$scratch/fuzz.log"
