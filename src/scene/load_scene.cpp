@@ -100,6 +100,11 @@ private:
 
 // ---- the value walker -----------------------------------------------------------------------
 
+// The member `key` of an object value, or nullptr (JsonCpp's find takes a [begin, end) range).
+const Json::Value* find_member(const Json::Value& object, std::string_view key) {
+    return object.find(key.data(), key.data() + key.size());
+}
+
 const char* type_name(const Json::Value& v) {
     switch (v.type()) {
         case Json::nullValue: return "null";
@@ -758,7 +763,7 @@ Affine3 parse_transform(const Walker& w, const Node& list) {
 template <class Table>
 const auto& lookup_type(const Walker& w, const Node& node, const Table& table, const char* what) {
     if (!node->isObject()) w.fail(node, std::string("expected ") + what + " (a JSON object), got " + type_name(*node));
-    const Json::Value* t = node->find("type", "type" + 4);
+    const Json::Value* t = find_member(*node, "type");
     if (t == nullptr) {
         // A misspelt "type" is reported as such, not as a missing key.
         for (const auto& [key, member] : members_in_file_order(node))
@@ -1171,7 +1176,7 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
     const Node top{&root, ""};
     if (!root.isObject()) w.fail(top, std::string("a scene must be a JSON object, got ") + type_name(root));
     // The version first: a file for another version may well use keys this one does not know.
-    const Json::Value* version = root.find("lanecast", "lanecast" + 8);
+    const Json::Value* version = find_member(root, "lanecast");
     if (version == nullptr) w.fail(top, "missing required key 'lanecast' (the format version, 1)");
     const Node vnode{version, "lanecast"};
     if (!version->isNumeric())
@@ -1210,8 +1215,8 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
             total = total + light.color * light.intensity;
             const double most = std::max({total.x, total.y, total.z});
             if (most > kMaxRadiance) {
-                const Json::Value* intensity = l->find("intensity", "intensity" + 9);
-                const Json::Value* colour = l->find("color", "color" + 5);
+                const Json::Value* intensity = find_member(*l, "intensity");
+                const Json::Value* colour = find_member(*l, "color");
                 const Node at = intensity ? Node{intensity, member_path(l.path, "intensity")}
                                 : colour  ? Node{colour, member_path(l.path, "color")}
                                           : l;
