@@ -61,6 +61,7 @@ set(LANECAST_SOURCES
   src/scene/effects.cpp
   src/scene/load_scene.cpp
   src/scene/compile.cpp
+  src/scene/budget.cpp
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
   src/io/mesh_import.cpp
@@ -158,13 +159,20 @@ if(LANECAST_BUILD_TESTS)
   target_compile_definitions(lanecast_tests PRIVATE
     LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(doctest)
-  doctest_discover_tests(lanecast_tests)
+  # The tests run under a fixed memory budget (src/scene/budget.hpp), not half of whatever
+  # machine runs them, so the bad scenes over the budget fail at the same element everywhere.
+  set(LANECAST_TEST_ENVIRONMENT "LANECAST_MAX_MEMORY=1G")
+  doctest_discover_tests(lanecast_tests PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   # W1-W4 checksum tests read the generated W2/W3 scenes.
   target_compile_definitions(lanecast_tests PRIVATE LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
   add_dependencies(lanecast_tests workload_scenes)
   if(TARGET lanecast_cli)
     add_test(NAME cli.errors_outputs_and_statistics
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
+    add_test(NAME cli.bounded_inputs
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_inputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli.errors_outputs_and_statistics cli.bounded_inputs
+                         PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
 endif()
 

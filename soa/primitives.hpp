@@ -65,6 +65,10 @@ struct TriangleSoA {
     AlignedVector<float> n0_x, n0_y, n0_z, n1_x, n1_y, n1_z, n2_x, n2_y, n2_z;
     AlignedVector<std::int32_t> material;
     std::size_t count = 0;
+    // Memory per triangle (the scene's memory estimate, src/scene/budget.cpp): the 9 vertex
+    // columns and the material, and the 9 shading-normal columns when they are enabled.
+    static constexpr std::size_t kBytesPerTriangle = 9 * sizeof(float) + sizeof(std::int32_t);
+    static constexpr std::size_t kShadingNormalBytesPerTriangle = 9 * sizeof(float);
 
     void resize(std::size_t n) {
         count = n;

@@ -83,6 +83,14 @@ struct leaf_tables<KindList<Kinds...>> {
 }  // namespace detail
 using LeafTables = detail::leaf_tables<PrimitiveKinds>::type;
 
+// Peak memory of the build per bounded primitive, beyond the scene's own tables and the
+// reordered table copy of each kind (the scene's memory estimate, src/scene/budget.cpp): the
+// PrimRef array (32 bytes each, bvh_build.cpp), the fragments' nodes and leaves in their arenas
+// and again in the final arrays (~38 bytes each time: a 256-byte WideNode per ~7.6 primitives
+// and an 8-byte BvhLeaf per ~2 at max_leaf_size 3), and the leaf-table ids (4). Measured: the
+// finished BVH of a 2M-triangle height field is 82 bytes per primitive, 40 of them its table.
+inline constexpr std::size_t kBvhBuildBytesPerPrimitive = 32 + 2 * 38 + 4;
+
 struct BvhStats {
     double build_seconds = 0;
     std::size_t primitives = 0;  // bounded primitives in the tree

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <unistd.h>
@@ -42,6 +43,8 @@ struct CommonOptions {
     bool stats = false;
     bool quiet = false;
     std::string accuracy;  // --accuracy SPEC (src/accuracy/policy.hpp); empty: the scene's setting
+    lc::scene::Limits limits = lc::scene::default_limits();  // --max-memory, --max-rays
+    bool max_rays_given = false;
 };
 
 // --accuracy: a mode replaces the scene's setting, bare knob=value items apply on top of it.
@@ -55,16 +58,34 @@ struct Prepared {
     double load_seconds = 0, build_seconds = 0;
 };
 
-Prepared prepare(const std::string& path, int width, int height) {
+// Runs `step`, turning std::bad_alloc into one line naming what was being built (the estimates
+// of src/scene/budget.hpp make this rare: the budget must be above what the system can give).
+template <class Step>
+auto out_of_memory_as_error(const std::string& what, Step&& step) {
+    try {
+        return step();
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error("error: out of memory while " + what);
+    }
+}
+
+std::size_t primitive_total(const lc::CompiledScene& scene) {
+    std::size_t n = 0;
+    lc::for_each_kind(scene.tables, [&](auto, const auto& table) { n += table.count; });
+    return n;
+}
+
+Prepared prepare(const std::string& path, const lc::scene::Limits& limits) {
     Prepared p;
     const auto t0 = Clock::now();
-    lc::scene::Description d = lc::scene::load_scene(path);
-    if (width > 0) d.image.width = width;
-    if (height > 0) d.image.height = height;
-    p.scene = lc::scene::compile(d);
+    {  // the Description is freed before the BVH build: it is not needed past compile
+        lc::scene::Description d = out_of_memory_as_error("loading " + path, [&] { return lc::scene::load_scene(path, limits); });
+        p.scene = out_of_memory_as_error("compiling " + path, [&] { return lc::scene::compile(d); });
+    }
     p.load_seconds = seconds_since(t0);
     const auto t1 = Clock::now();
-    lc::prepare_for_rendering(p.scene);
+    out_of_memory_as_error("building the BVH (" + std::to_string(primitive_total(p.scene)) + " primitives)",
+                           [&] { lc::prepare_for_rendering(p.scene); });
     p.build_seconds = seconds_since(t1);
     return p;
 }
@@ -152,13 +173,17 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     // --threads bounds every thread of the process, not only the render's task arena.
     const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
                                                    static_cast<std::size_t>(ro.threads));
-    Prepared p = prepare(o.scene, width, height);
+    lc::scene::Limits limits = o.limits;
+    limits.width = width, limits.height = height;
+    Prepared p = prepare(o.scene, limits);
     apply_accuracy(p.scene, o.accuracy);
     lc::Framebuffer fb;
     Progress progress(!o.quiet);
     ro.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
     const auto t_render = Clock::now();
-    const lc::RayCounts rays = lc::render_image(p.scene, ro, fb);
+    const lc::RayCounts rays = out_of_memory_as_error(
+        "rendering " + std::to_string(p.scene.width) + " x " + std::to_string(p.scene.height) + " pixels",
+        [&] { return lc::render_image(p.scene, ro, fb); });
     const double render_seconds = seconds_since(t_render);
 
     const auto t_write = Clock::now();
@@ -192,10 +217,16 @@ int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int w
     to.threads = o.threads > 0 ? o.threads : 1;
     const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
                                                    static_cast<std::size_t>(to.threads));
-    Prepared p = prepare(o.scene, width, height);
+    lc::scene::Limits limits = o.limits;
+    limits.width = width, limits.height = height;
+    // trace casts one generation of primary or shadow rays, not a render: the render's ray
+    // estimate applies only when --max-rays asks for it.
+    if (!o.max_rays_given) limits.max_rays = std::numeric_limits<std::uint64_t>::max();
+    Prepared p = prepare(o.scene, limits);
     apply_accuracy(p.scene, o.accuracy);
     to.repeat = repeat;
-    const lc::TraceResult r = lc::trace_workload(p.scene, to);
+    const lc::TraceResult r =
+        out_of_memory_as_error("tracing " + o.scene, [&] { return lc::trace_workload(p.scene, to); });
 
     lc::RunStats s;
     s.mode = "trace";
@@ -226,9 +257,9 @@ int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int w
     return 0;
 }
 
-int run_info(const std::string& path) {
-    lc::scene::Description d = lc::scene::load_scene(path);
-    lc::CompiledScene scene = lc::scene::compile(d);
+int run_info(const std::string& path, const lc::scene::Limits& limits) {
+    lc::scene::Description d = out_of_memory_as_error("loading " + path, [&] { return lc::scene::load_scene(path, limits); });
+    lc::CompiledScene scene = out_of_memory_as_error("compiling " + path, [&] { return lc::scene::compile(d); });
     std::printf("scene      %s\n", path.c_str());
     std::printf("image      %d x %d\n", scene.width, scene.height);
     std::printf("primitives\n");
@@ -273,6 +304,21 @@ int main(int argc, char** argv) {
     CommonOptions common;
     std::string output, rays_kind = "primary";
     int width = 0, height = 0, repeat = 5;
+    // --max-memory SIZE and --max-rays N (src/scene/budget.hpp), on render, trace and info.
+    std::string max_memory;
+    const auto add_limits = [&](CLI::App* sub) {
+        sub->add_option("--max-memory", max_memory,
+                        "memory budget: 512M, 4G, ... or bytes (default: half of physical memory, or $LANECAST_MAX_MEMORY)")
+            ->check([](const std::string& v) {
+                return lc::scene::parse_size(v) ? std::string() : std::string("expected a size such as 512M, 4G or bytes");
+            });
+        sub->add_option("--max-rays", common.limits.max_rays, "most rays a render may trace (default 1e10)")
+            ->check([](const std::string& v) {
+                return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
+                           ? std::string()
+                           : std::string("expected a positive whole number of rays");
+            });
+    };
     auto add_common = [&](CLI::App* sub, bool with_image_size) {
         sub->add_option("scene", common.scene, "scene file (JSON, see docs/scene-format.md)")->required();
         sub->add_option("--threads", common.threads, "threads to use (0: all hardware threads; trace: 1)")
@@ -292,6 +338,7 @@ int main(int argc, char** argv) {
         sub->add_flag("--stats", common.stats, "print a summary of the statistics");
         sub->add_option("--stats-json", common.stats_json, "write the statistics as JSON to FILE");
         sub->add_flag("--quiet,-q", common.quiet, "print nothing but errors");
+        add_limits(sub);
         if (with_image_size) {
             sub->add_option("--width", width, "image width in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
             sub->add_option("--height", height, "image height in pixels (overrides the scene)")->check(CLI::Range(1, 16384));
@@ -309,6 +356,7 @@ int main(int argc, char** argv) {
     std::string info_scene;
     CLI::App* info = app.add_subcommand("info", "count primitives and lights and list the effects a scene needs");
     info->add_option("scene", info_scene, "scene file")->required();
+    add_limits(info);
 
     lc::AccuracyReportOptions accuracy_report;
     CLI::App* accuracy = app.add_subcommand(
@@ -325,10 +373,12 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
 
+    if (!max_memory.empty()) common.limits.max_memory = *lc::scene::parse_size(max_memory);
+    common.max_rays_given = trace->count("--max-rays") > 0;
     try {
         if (*render) return run_render(common, output, width, height);
         if (*trace) return run_trace(common, rays_kind, repeat, width, height);
-        if (*info) return run_info(info_scene);
+        if (*info) return run_info(info_scene, common.limits);
         if (*accuracy) return lc::run_accuracy_report(accuracy_report);
     } catch (const lc::scene::SceneError& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -8,6 +8,15 @@
 
 namespace lanecast {
 
+ImageSize read_image_size(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw ImageInputError(OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    return {spec.width, spec.height, spec.nchannels};
+}
+
 HeightImage read_height_image(const std::string& path, int max_side) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");

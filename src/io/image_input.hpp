@@ -21,6 +21,13 @@ struct HeightImage {
     std::vector<double> values;  // row-major, row 0 = the image's top row
 };
 
+// The size of the image at `path` from its header alone (no pixels are read), so a caller can
+// check the memory reading it takes first. Throws ImageInputError as read_height_image does.
+struct ImageSize {
+    int width = 0, height = 0, channels = 0;
+};
+ImageSize read_image_size(const std::string& path);
+
 // Throws ImageInputError with OpenImageIO's reason when the file is missing or unreadable, or
 // when the image is larger than max_side pixels along either axis.
 HeightImage read_height_image(const std::string& path, int max_side);

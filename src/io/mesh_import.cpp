@@ -8,6 +8,9 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
 
 namespace lanecast {
 namespace {
@@ -74,6 +77,12 @@ void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent,
                 ++out.skipped_faces;
                 continue;
             }
+            // Indices are per mesh: each must name one of this mesh's vertices.
+            for (unsigned c = 0; c < 3; ++c)
+                if (face.mIndices[c] >= mesh.mNumVertices)
+                    throw MeshImportError("face " + std::to_string(out.faces.size()) + " has vertex index " +
+                                          std::to_string(face.mIndices[c]) + ", but its mesh has " +
+                                          std::to_string(mesh.mNumVertices) + " vertices");
             out.faces.push_back({base + static_cast<std::int32_t>(face.mIndices[0]),
                                  base + static_cast<std::int32_t>(face.mIndices[1]),
                                  base + static_cast<std::int32_t>(face.mIndices[2])});
@@ -82,7 +91,99 @@ void append_node(const aiScene& scene, const aiNode& node, const Matrix& parent,
     for (unsigned c = 0; c < node.mNumChildren; ++c) append_node(scene, *node.mChildren[c], world, out, all_normals);
 }
 
+// Bytes of one PLY scalar type, 0 for an unknown name.
+std::uint64_t ply_type_size(std::string_view type) {
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32")
+        return 4;
+    if (type == "double" || type == "float64") return 8;
+    return 0;
+}
+
+// The header of a PLY file (`ply`, `format ...`, `element NAME COUNT`, `property ...`, ...,
+// `end_header`): checks the declared elements against the bytes after the header. Every
+// element row needs, in binary, the sizes of its scalar properties plus each list's count
+// (lists may be empty), and in ASCII at least 2 bytes (a digit and a separator) per scalar and
+// per list count. Headers longer than 1 MiB or malformed ones are left for assimp to judge.
+void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFileInfo& info) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) return;
+    bool binary = false, format_seen = false;
+    struct Element {
+        std::string name;
+        std::uint64_t count = 0, row_bytes = 0;
+    };
+    std::vector<Element> elements;
+    std::uint64_t header_bytes = line.size() + 1;
+    while (std::getline(in, line)) {
+        header_bytes += line.size() + 1;
+        if (header_bytes > (1u << 20)) return;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::istringstream words(line);
+        std::string keyword;
+        words >> keyword;
+        if (keyword == "end_header") {
+            if (!format_seen) return;
+            const std::uint64_t data = file_bytes - std::min(file_bytes, header_bytes);
+            double needed = 0;
+            for (const Element& e : elements) needed += double(e.count) * double(e.row_bytes);
+            if (needed > double(data)) {
+                std::string what;
+                for (const Element& e : elements)
+                    what += (what.empty() ? "element '" : ", '") + e.name + "' with " + std::to_string(e.count) + " rows";
+                throw MeshImportError("the PLY header declares " + what + ", which need at least " +
+                                      std::to_string(static_cast<unsigned long long>(needed)) +
+                                      " bytes of data, but the file has " + std::to_string(data) +
+                                      " bytes after its header (a truncated or corrupt file)");
+            }
+            for (const Element& e : elements) {
+                if (e.name == "vertex") info.vertices = e.count;
+                if (e.name == "face") info.faces = e.count;
+            }
+            info.counts_known = true;
+            return;
+        }
+        if (keyword == "format") {
+            std::string kind;
+            words >> kind;
+            format_seen = true;
+            binary = kind != "ascii";
+        } else if (keyword == "element") {
+            Element e;
+            words >> e.name >> e.count;
+            if (!words) return;
+            elements.push_back(e);
+        } else if (keyword == "property" && !elements.empty()) {
+            std::string type;
+            words >> type;
+            if (type == "list") {
+                std::string count_type;
+                words >> count_type;
+                const std::uint64_t size = ply_type_size(count_type);
+                if (size == 0) return;
+                elements.back().row_bytes += binary ? size : 2;
+            } else {
+                const std::uint64_t size = ply_type_size(type);
+                if (size == 0) return;
+                elements.back().row_bytes += binary ? size : 2;
+            }
+        }
+    }
+}
+
 }  // namespace
+
+MeshFileInfo inspect_mesh_file(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError("no such mesh file");
+    MeshFileInfo info;
+    info.file_bytes = std::filesystem::file_size(path, ec);
+    if (ec) throw MeshImportError("cannot read mesh: " + ec.message());
+    check_ply_header(path, info.file_bytes, info);
+    return info;
+}
 
 TriangleMesh import_mesh(const std::string& path) {
     std::error_code ec;
@@ -90,7 +191,9 @@ TriangleMesh import_mesh(const std::string& path) {
     Assimp::Importer importer;
     // Only polygons are split into triangles (fans, in order); triangles pass unchanged, nothing is
     // welded, sorted or removed, so primitive ids follow the file.
-    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+    // Validation checks that every face index is below its mesh's vertex count (among much
+    // else) before triangulation reads them: a truncated file is an error, not a crash.
+    const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate);
     if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
         throw MeshImportError(std::string("cannot read mesh: ") + importer.GetErrorString());
     }

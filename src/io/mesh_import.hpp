@@ -7,7 +7,13 @@
 // faces with indices offset by the vertices already appended, and its vertex normals (if the
 // file has them) by the inverse transpose. Instanced meshes are duplicated.
 // No post-processing that reorders, welds or drops anything (aiProcess flags 0 apart from
-// triangulating polygons, which leaves triangles untouched): primitive ids follow the file.
+// triangulating polygons, which leaves triangles untouched, and assimp's validation, which only
+// checks): primitive ids follow the file.
+//
+// Bad files are refused, never trusted: a PLY header's element counts are checked against the
+// file size before assimp allocates for them (inspect_mesh_file), assimp validates its scene
+// (aiProcess_ValidateDataStructure: a truncated file's garbage face indices are an error, not a
+// crash), and every face index is checked against the vertex count after the import.
 #pragma once
 
 #include "soa/vec3.hpp"
@@ -33,8 +39,21 @@ struct MeshImportError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// What a mesh file declares before it is read: its size, and for PLY the vertex and face counts
+// of its header (0 for other formats, whose counts assimp only knows after reading).
+struct MeshFileInfo {
+    std::uint64_t file_bytes = 0;
+    bool counts_known = false;
+    std::uint64_t vertices = 0, faces = 0;
+};
+// Throws MeshImportError when the file is missing or not a regular file, or when a PLY header's
+// elements need more data than the file holds (binary: count x row size bytes; ASCII: at least
+// 2 bytes per value).
+MeshFileInfo inspect_mesh_file(const std::string& path);
+
 // Reads the mesh file at `path`. Throws MeshImportError with assimp's reason when the file is
-// missing, unreadable, or holds no triangles.
+// missing, unreadable, or holds no triangles, and naming the face when a face index is not below
+// the vertex count.
 TriangleMesh import_mesh(const std::string& path);
 
 }  // namespace lanecast

@@ -66,6 +66,8 @@ struct Framebuffer {
     PixelBuffer<float> rgb;          // 3 floats per pixel
     PixelBuffer<float> depth;        // primary hit distance, 0 where missed
     PixelBuffer<std::uint8_t> hit;   // 1 where the primary ray hit
+    // Memory per pixel (the scene's memory estimate, src/scene/budget.cpp): rgb, depth, hit.
+    static constexpr std::size_t kBytesPerPixel = 3 * sizeof(float) + sizeof(float) + sizeof(std::uint8_t);
 
     // Sizes the buffers for w x h pixels; their contents are unspecified until clear_rect() or a
     // tile writes them (render_image() does both for every pixel).

@@ -186,6 +186,7 @@ struct RenderDesc {
     int samples_per_pixel = 1;       // 1..256: stratified jittered samples per pixel
     double adaptive_threshold = -1;  // >= 0: supersample only where neighbours differ; < 0 off
     std::vector<std::string> disable_effects;  // effect names (src/scene/effects.hpp) switched off
+    SourceLocation where;            // the "render" object (line 0 when the scene has none)
 };
 
 struct Description {

@@ -12,12 +12,17 @@
 // parser function and one table row here, plus its Description struct and its compile step.
 #include "src/scene/load_scene.hpp"
 
+#include "src/scene/budget.hpp"
 #include "src/geometry/tessellate.hpp"
 #include "src/io/image_input.hpp"
 #include "src/io/mesh_import.hpp"
 #include "src/scene/effects.hpp"
 
 #include <json/json.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -399,8 +404,12 @@ Shape parse_triangles(const Fields& f) {
 }
 
 // {"type": "mesh", "file": "..."}: a triangle mesh file read with assimp (src/io/mesh_import.hpp),
-// the path relative to the scene file's directory. A missing or unreadable file is reported at
-// the "file" value.
+// the path relative to the scene file's directory. A missing, unreadable or corrupt file, and a
+// mesh over the memory budget, is reported at the "file" value.
+// Memory per byte of a mesh file whose counts are unknown before reading (OBJ, STL, glTF, ...):
+// an OBJ vertex or face line is at least 8 bytes, a binary glTF position 12, and each costs
+// ~100-160 bytes in assimp and the copies after it (budget.cpp).
+inline constexpr double kMeshBytesPerFileByte = 16;
 Shape parse_mesh(const Fields& f) {
     const Walker& w = f.walker();
     const Node file = f.get("file");
@@ -408,17 +417,48 @@ Shape parse_mesh(const Fields& f) {
     if (name.empty()) w.fail(file, "the mesh file name is empty");
     std::filesystem::path path(name);
     if (path.is_relative()) path = std::filesystem::path(w.source_name()).parent_path() / path;
+    const bool smooth = smooth_option(f);
+    // Memory: before assimp reads the file, what its header declares (PLY) or what its size
+    // allows (other formats: kMeshBytesPerFileByte); after, the real counts.
+    MeshFileInfo info;
+    try {
+        info = inspect_mesh_file(path.string());
+    } catch (const MeshImportError& e) {
+        w.fail(file, "cannot load mesh '" + name + "': " + e.what());
+    }
+    // A PLY face may be a polygon that becomes several triangles; counted as one here, the rest
+    // is charged after the import.
+    const double before = info.counts_known ? imported_mesh_bytes(double(info.vertices), double(info.faces), smooth) +
+                                                  mesh_compiled_bytes(double(info.faces), smooth)
+                                            : double(info.file_bytes) * kMeshBytesPerFileByte;
+    const double before_compiled = info.counts_known ? mesh_compiled_bytes(double(info.faces), smooth) : 0.0;
+    const std::string counts = info.counts_known ? " (" + std::to_string(info.vertices) + " vertices, " +
+                                                       std::to_string(info.faces) + " faces)"
+                                                 : " (" + format_bytes(double(info.file_bytes)) + ")";
+    if (const std::string why = charge_memory(before, "mesh '" + name + "'" + counts, before_compiled); !why.empty())
+        w.fail(file, why);
     TriangleMesh mesh;
     try {
         mesh = import_mesh(path.string());
     } catch (const MeshImportError& e) {
         w.fail(file, "cannot load mesh '" + name + "': " + e.what());
+    } catch (const std::bad_alloc&) {
+        w.fail(file, "out of memory while reading mesh '" + name + "'" + counts);
+    }
+    const double after_compiled = mesh_compiled_bytes(double(mesh.faces.size()), smooth);
+    const double after = imported_mesh_bytes(double(mesh.vertices.size()), double(mesh.faces.size()), smooth) + after_compiled;
+    if (after > before) {
+        const std::string why = charge_memory(after - before,
+                                              "mesh '" + name + "' (" + std::to_string(mesh.vertices.size()) + " vertices, " +
+                                                  std::to_string(mesh.faces.size()) + " triangles)",
+                                              std::max(0.0, after_compiled - before_compiled));
+        if (!why.empty()) w.fail(file, why);
     }
     MeshDesc m;
     m.vertices.reserve(mesh.vertices.size());
     for (const Vec3<float>& v : mesh.vertices) m.vertices.push_back({v.x, v.y, v.z});
     m.faces = std::move(mesh.faces);
-    if (smooth_option(f)) {
+    if (smooth) {
         if (mesh.normals.empty()) {
             m.normals = smooth_vertex_normals(m.vertices, m.faces);
         } else {
@@ -442,8 +482,21 @@ MeshDesc mesh_of(TessellatedMesh&& t) {
 // picture and lies at z = 1 (POV-Ray: the picture's lower left corner at the origin); inline
 // rows run from z = 0 upward.
 inline constexpr int kMaxHeightFieldSide = 2048;
+// " (W x D NOUN)" for messages.
+std::string grid_of(long long a, long long b, const char* noun) {
+    return " (" + std::to_string(a) + " x " + std::to_string(b) + " " + noun + ")";
+}
+// Memory of a W x D height field's mesh (two triangles per cell; budget.cpp), and its share of
+// the compiled tables and BVH.
+double height_field_bytes(int width, int depth, bool smooth) {
+    return tessellated_mesh_bytes(double(width) * depth, 2.0 * (width - 1) * (depth - 1), smooth);
+}
+double height_field_compiled_bytes(int width, int depth, bool smooth) {
+    return mesh_compiled_bytes(2.0 * (width - 1) * (depth - 1), smooth);
+}
 Shape parse_height_field(const Fields& f) {
     const Walker& w = f.walker();
+    const bool smooth = smooth_option(f);
     const auto image = f.find("image");
     const auto rows = f.find("heights");
     if (image && rows) w.fail(*rows, "give either \"image\" or \"heights\", not both");
@@ -457,17 +510,30 @@ Shape parse_height_field(const Fields& f) {
         if (path.is_relative()) path = std::filesystem::path(w.source_name()).parent_path() / path;
         HeightImage img;
         try {
+            const ImageSize size = read_image_size(path.string());
+            if (size.width <= kMaxHeightFieldSide && size.height <= kMaxHeightFieldSide) {
+                const double cells = double(size.width) * double(size.height);
+                const double compiled = height_field_compiled_bytes(size.width, size.height, smooth);
+                const std::string why = charge_memory(
+                    height_image_bytes(cells, size.channels) + height_field_bytes(size.width, size.height, smooth) + compiled,
+                    "this height field" + grid_of(size.width, size.height, "heights"), compiled);
+                if (!why.empty()) w.fail(f.node(), why);
+            }
             img = read_height_image(path.string(), kMaxHeightFieldSide);
         } catch (const ImageInputError& e) {
             w.fail(*image, "cannot load height map '" + name + "': " + e.what());
+        } catch (const std::bad_alloc&) {
+            w.fail(f.node(), "out of memory while reading height map '" + name + "'");
         }
         width = img.width, depth = img.height;
         if (width < 2 || depth < 2)
             w.fail(*image, "a height map needs at least 2 x 2 pixels, got " + std::to_string(width) + " x " + std::to_string(depth));
-        heights.resize(img.values.size());
-        for (int j = 0; j < depth; ++j)  // bottom picture row first: z grows up the picture
-            for (int i = 0; i < width; ++i)
-                heights[static_cast<std::size_t>(j) * width + i] = img.values[static_cast<std::size_t>(depth - 1 - j) * width + i];
+        // Bottom picture row first (z grows up the picture): the rows reversed in place.
+        heights = std::move(img.values);
+        for (int j = 0; j < depth / 2; ++j)
+            std::swap_ranges(heights.begin() + static_cast<std::ptrdiff_t>(j) * width,
+                             heights.begin() + static_cast<std::ptrdiff_t>(j + 1) * width,
+                             heights.begin() + static_cast<std::ptrdiff_t>(depth - 1 - j) * width);
         for (std::size_t k = 0; k < heights.size(); ++k)
             if (!std::isfinite(heights[k]))
                 w.fail(*image, "height map '" + name + "' has a pixel that is not finite (NaN or Inf)");
@@ -493,7 +559,18 @@ Shape parse_height_field(const Fields& f) {
     }
     double water_level = -std::numeric_limits<double>::infinity();
     if (auto n = f.find("water_level")) water_level = w.number(*n);
-    TessellatedMesh t = height_field_mesh(heights, width, depth, water_level, smooth_option(f));
+    if (!image) {  // an image's grid was charged before it was read
+        const double compiled = height_field_compiled_bytes(width, depth, smooth);
+        const std::string why = charge_memory(height_field_bytes(width, depth, smooth) + compiled,
+                                              "this height field" + grid_of(width, depth, "heights"), compiled);
+        if (!why.empty()) w.fail(f.node(), why);
+    }
+    TessellatedMesh t;
+    try {
+        t = height_field_mesh(heights, width, depth, water_level, smooth);
+    } catch (const std::bad_alloc&) {
+        w.fail(f.node(), "out of memory while tessellating this height field" + grid_of(width, depth, "heights"));
+    }
     if (t.faces.empty()) w.fail(f.find("water_level").value_or(f.node()), "the whole height field lies below water_level");
     return mesh_of(std::move(t));
 }
@@ -540,7 +617,18 @@ Shape parse_bicubic_patch(const Fields& f) {
     }
     bool smooth = true;
     if (auto n = f.find("smooth")) smooth = w.boolean(*n);
-    TessellatedMesh t = bezier_patch_mesh(p, grid[0], grid[1], smooth);
+    const std::string cells = grid_of(grid[0], grid[1], "cells");
+    const double compiled = mesh_compiled_bytes(2.0 * grid[0] * grid[1], smooth);
+    const std::string why = charge_memory(
+        tessellated_mesh_bytes(double(grid[0] + 1) * (grid[1] + 1), 2.0 * grid[0] * grid[1], smooth) + compiled,
+        "this patch" + cells, compiled);
+    if (!why.empty()) w.fail(f.node(), why);
+    TessellatedMesh t;
+    try {
+        t = bezier_patch_mesh(p, grid[0], grid[1], smooth);
+    } catch (const std::bad_alloc&) {
+        w.fail(f.node(), "out of memory while tessellating this patch" + cells);
+    }
     if (t.faces.empty()) w.fail(list, "the patch has no area (its control points are collinear or coincide)");
     return mesh_of(std::move(t));
 }
@@ -1117,6 +1205,7 @@ RenderDesc parse_render(const Walker& w, const Node& node) {
                     "accuracy"},
                    "render settings");
     RenderDesc r;
+    r.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
     if (auto n = f.find("shadow_offset")) r.shadow_offset = w.at_least(*n, 0.0, true, "shadow_offset");
     if (auto n = f.find("accuracy")) {
         try {
@@ -1245,16 +1334,157 @@ Description parse_scene(std::string_view text, const std::string& name) {
     return parse_root(Walker(src), root, name);
 }
 
-Description load_scene(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw SceneError(path, SceneErrorKind::io, {}, "cannot open scene file: it is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SceneError(path, SceneErrorKind::io, {}, std::string("cannot open scene file: ") + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw SceneError(path, SceneErrorKind::io, {}, std::string("cannot read scene file: ") + std::strerror(errno));
-    return parse_scene(text.str(), path);
+namespace {
+
+// What a scene's text costs while it is parsed: the text and Source's line table (~2 bytes per
+// byte), and per JSON token (every string, key included, number, literal, array and object)
+// JsonCpp's value and the map node holding it (arrays are maps too): ~120 bytes, measured on
+// W2's 64k spheres (9.7 MB of text, 0.79M tokens, ~100 MB of parse tree). Inline triangle
+// lists ("[0,0,0],") come to ~60 bytes per byte of text.
+constexpr double kParseBytesPerTextByte = 2;
+constexpr double kParseBytesPerToken = 120;
+
+// Counts the tokens above in one pass, skipping comments and the insides of strings; the count
+// is at least what JsonCpp builds (keys are counted as values), whatever the text holds.
+std::size_t json_token_count(std::string_view t) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < t.size();) {
+        const char c = t[i];
+        if (c == '"') {
+            ++n;
+            for (++i; i < t.size() && t[i] != '"'; ++i)
+                if (t[i] == '\\') ++i;
+            ++i;
+        } else if (c == '/' && i + 1 < t.size() && t[i + 1] == '/') {
+            while (i < t.size() && t[i] != '\n') ++i;
+        } else if (c == '/' && i + 1 < t.size() && t[i + 1] == '*') {
+            const std::size_t end = t.find("*/", i + 2);
+            i = end == std::string_view::npos ? t.size() : end + 2;
+        } else if (c == '[' || c == '{') {
+            ++n, ++i;
+        } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '-') {
+            ++n;  // a number or a literal: one token to the next delimiter
+            while (i < t.size() && (std::isalnum(static_cast<unsigned char>(t[i])) || t[i] == '-' || t[i] == '+' || t[i] == '.')) ++i;
+        } else {
+            ++i;
+        }
+    }
+    return n;
+}
+
+[[noreturn]] void io_error(const std::string& path, const std::string& message) {
+    throw SceneError(path, SceneErrorKind::io, {}, message);
+}
+
+std::string file_kind(mode_t mode) {
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+}
+
+// The whole file, checked with stat before it is opened (a FIFO would block the open, a device
+// such as /dev/zero would never end) and again on the open descriptor (the path may have been
+// replaced in between); opened non-blocking so even a FIFO swapped in cannot block.
+std::string read_scene_file(const std::string& path) {
+    struct stat st{};
+    if (::stat(path.c_str(), &st) != 0) io_error(path, std::string("cannot open scene file: ") + std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) io_error(path, "cannot open scene file: it is " + file_kind(st.st_mode));
+    const auto too_large = [&](std::uint64_t size) {
+        io_error(path, "the scene file is " + format_bytes(double(size)) + ", over the limit of " +
+                           format_bytes(double(kMaxSceneFileBytes)) + " (put large meshes in mesh files)");
+    };
+    if (static_cast<std::uint64_t>(st.st_size) > kMaxSceneFileBytes) too_large(static_cast<std::uint64_t>(st.st_size));
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) io_error(path, std::string("cannot open scene file: ") + std::strerror(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    if (::fstat(fd, &st) != 0) io_error(path, std::string("cannot read scene file: ") + std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) io_error(path, "cannot open scene file: it is " + file_kind(st.st_mode));
+    if (static_cast<std::uint64_t>(st.st_size) > kMaxSceneFileBytes) too_large(static_cast<std::uint64_t>(st.st_size));
+    // Read up to one byte past the limit: a file that grew since fstat is still refused.
+    std::string text(static_cast<std::size_t>(st.st_size), '\0');
+    std::size_t got = 0;
+    for (;;) {
+        if (got == text.size()) {
+            if (text.size() > kMaxSceneFileBytes) too_large(text.size());
+            text.resize(std::min<std::size_t>(text.size() + 65536, kMaxSceneFileBytes + 1));
+        }
+        const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            io_error(path, std::string("cannot read scene file: ") + std::strerror(errno));
+        }
+        if (n == 0) break;
+        got += static_cast<std::size_t>(n);
+    }
+    text.resize(got);
+    return text;
+}
+
+}  // namespace
+
+Description load_scene(const std::string& path, const Limits& limits) {
+    const std::string text = read_scene_file(path);
+    MemoryLedger ledger(limits.max_memory);
+    const LedgerScope scope(ledger);
+    const std::size_t tokens = json_token_count(text);
+    const std::string why_text =
+        ledger.charge(double(text.size()) * kParseBytesPerTextByte + double(tokens) * kParseBytesPerToken,
+                      "the scene text (" + format_bytes(double(text.size())) + ", " + std::to_string(tokens) +
+                          " JSON values)");
+    if (!why_text.empty()) io_error(path, why_text);
+    Description d = parse_scene(text, path);
+    if (limits.width > 0) d.image.width = limits.width;
+    if (limits.height > 0) d.image.height = limits.height;
+
+    const int width = d.image.width, height = d.image.height;
+    std::size_t triangles = 0;
+    for (const ObjectDesc& o : d.objects) {
+        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) triangles += m->faces.size();
+        if (std::holds_alternative<TriangleDesc>(o.shape)) ++triangles;
+    }
+    const std::string why_compiled = ledger.charge(
+        std::max(0.0, compiled_scene_bytes(d, width, height) - ledger.compiled_share),
+        "the compiled scene (" + std::to_string(triangles) + " triangles and " +
+            std::to_string(d.objects.size()) + " objects, their BVH and the " + std::to_string(width) + " x " +
+            std::to_string(height) + " framebuffer)");
+    if (!why_compiled.empty()) io_error(path, why_compiled);
+
+    const RayEstimate rays = estimated_rays(d, width, height);
+    if (rays.rays > static_cast<double>(limits.max_rays)) {
+        // 786432, 2.6e10: integers below a million, two significant digits above.
+        const auto count = [](double v) {
+            char buf[32];
+            if (v < 1e6) {
+                std::snprintf(buf, sizeof buf, "%.0f", v);
+                return std::string(buf);
+            }
+            int exponent = static_cast<int>(std::floor(std::log10(v)));
+            std::snprintf(buf, sizeof buf, "%.2g", v / std::pow(10.0, exponent));
+            std::string mantissa(buf);
+            if (mantissa == "10") mantissa = "1", ++exponent;
+            return mantissa + "e" + std::to_string(exponent);
+        };
+        const std::string generations = count(rays.generations) + (rays.generations == 1 ? " ray generation" : " ray generations");
+        // Reported at the area light with the most samples when there is one, else at the render
+        // settings (or the camera, the view that sets the pixel count, when there are none).
+        SourceLocation where = d.render.where.line > 0 ? d.render.where : d.camera.where;
+        int most = 0;
+        for (const LightDesc& l : d.lights)
+            if ((l.type == LightType::rect || l.type == LightType::disc) && l.sampling == AreaSampling::area &&
+                l.samples > most)
+                most = l.samples, where = l.where;
+        throw SceneError(path, SceneErrorKind::invalid, where, "this render traces up to " + count(rays.rays) + " rays (" + count(rays.camera_rays) +
+                           " camera rays x (1 + " + count(rays.shadow_per_hit) + " shadow rays and area light samples per hit) x " +
+                           generations + "), over the budget of " + count(double(limits.max_rays)) +
+                           " (--max-rays); lower samples_per_pixel, the area lights' samples or max_depth");
+    }
+    return d;
 }
 
 }  // namespace lanecast::scene
