@@ -121,5 +121,14 @@ expect 1 "big_field.json:7:5: error: out of memory while tessellating this heigh
     "bad_alloc in a height field" render "$work/big_field.json" --max-memory 100G -o "$work/out/a.png"
 vmem=""
 
+# The same for the BVH build: a flat 1024 x 1024 field loads and compiles in ~700 MB of address
+# space, and its BVH (2093058 triangles) does not fit.
+sed -e 's/flat-height-2048.png/flat-height-1024.png/' -e 's/"smooth": true/"smooth": false/' "$work/big_field.json" \
+    >"$work/field_1024.json"
+vmem=700000
+expect 1 "lanecast: error: out of memory while building the BVH (2093058 primitives)" "bad_alloc in the BVH build" \
+    render "$work/field_1024.json" --max-memory 100G --threads 1 -o "$work/out/a.png"
+vmem=""
+
 echo "$checks passed, $failures failed"
 [ "$failures" -eq 0 ]
