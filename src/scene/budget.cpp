@@ -14,8 +14,9 @@
 //     (src/render/framebuffer.hpp).
 // Measured against peak RSS less the ~140 MB the program and its libraries take at start
 // (`/usr/bin/time -v lanecast render`, 2 threads): height fields of 1024 x 1024 and 2048 x 2048,
-// flat and smooth, a 1024 x 1024 patch and the 1.3M-triangle PLY of W3; the estimates lie
-// between 1.1x and 1.6x the measured peaks (over, never under: the budget errs on the safe side).
+// flat and smooth, a 1024 x 1024 patch, W2's 64k spheres and the 1.3M-triangle PLY of W3: the
+// estimates lie between 1.1x and 1.9x the measured peaks (over, never under: the budget errs on
+// the safe side, and the phases' peaks, summed here, do not all coincide).
 #include "src/scene/budget.hpp"
 
 #include "soa/primitives.hpp"

@@ -457,6 +457,7 @@ Shape parse_mesh(const Fields& f) {
     MeshDesc m;
     m.vertices.reserve(mesh.vertices.size());
     for (const Vec3<float>& v : mesh.vertices) m.vertices.push_back({v.x, v.y, v.z});
+    std::vector<Vec3<float>>().swap(mesh.vertices);  // the float copy is not needed past here
     m.faces = std::move(mesh.faces);
     if (smooth) {
         if (mesh.normals.empty()) {
