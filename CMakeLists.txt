@@ -147,6 +147,7 @@ if(LANECAST_BUILD_TESTS)
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp
+    tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_triangle.cpp

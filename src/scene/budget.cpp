@@ -22,6 +22,7 @@
 #include "soa/primitives.hpp"
 #include "src/accel/bvh.hpp"
 #include "src/render/framebuffer.hpp"
+#include "src/render/render_tile.hpp"
 #include "src/scene/description.hpp"
 #include "src/scene/effects.hpp"
 
@@ -216,7 +217,12 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
     const double pixels = static_cast<double>(width) * static_cast<double>(height);
     const int spp = enabled(Effect::supersampling) ? d.render.samples_per_pixel : 1;
     r.camera_rays = pixels * spp;
-    if (spp > 1 && d.render.adaptive_threshold >= 0 && enabled(Effect::adaptive_aa)) r.camera_rays += pixels;
+    // Adaptive anti-aliasing first traces a centre ray per pixel of every tile and of its
+    // one-pixel border (render_tile.hpp): (W + 2 columns of tiles) x (H + 2 rows of tiles).
+    if (spp > 1 && d.render.adaptive_threshold >= 0 && enabled(Effect::adaptive_aa)) {
+        const double columns = std::ceil(double(width) / kTileSize), rows = std::ceil(double(height) / kTileSize);
+        r.camera_rays += (width + 2 * columns) * (height + 2 * rows);
+    }
     if (lit_material && any_object) {
         for (const LightDesc& l : d.lights) {
             const bool area = (l.type == LightType::rect || l.type == LightType::disc) &&

@@ -111,7 +111,7 @@ double compiled_scene_bytes(const Description& d, int width, int height);
 // (render.disable_effects, unlit scenes) are left out here too.
 struct RayEstimate {
     double rays = 0;
-    double camera_rays = 0;       // pixels x samples per pixel (+ pixels with adaptive_aa)
+    double camera_rays = 0;       // pixels x samples per pixel (+ the centre rays of adaptive_aa)
     double shadow_per_hit = 0;    // shadow rays per shading point
     double generations = 1;       // the depth factor
 };
