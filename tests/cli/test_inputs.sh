@@ -3,8 +3,8 @@
 # block, never end, crash it or exhaust memory or time (run by ctest).
 #
 # Usage: test_inputs.sh LANECAST_BINARY SOURCE_DIR
-# Every case must end quickly (each run is guarded by `timeout 10`: a hang is a failure, not a
-# stuck test) with exit status 1 (2 for a bad command line), one line on stderr naming the
+# Every case must end quickly (each run is guarded by `timeout 10`, 60 for the out-of-memory
+# cases that build millions of triangles first: a hang is a failure, not a stuck test) with exit status 1 (2 for a bad command line), one line on stderr naming the
 # problem, and nothing written. The memory budget of these runs is what CMake sets for the tests
 # (LANECAST_MAX_MEMORY) unless a case passes --max-memory itself.
 set -u
@@ -18,17 +18,18 @@ checks=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { checks=$((checks + 1)); }
 
-# expect STATUS MESSAGE DESCRIPTION ARGS...: runs lanecast ARGS under `timeout 10` (and, when
-# $vmem is set, `ulimit -v $vmem`); checks the exit status, that stderr is one line containing
-# MESSAGE, and that nothing was written.
+# expect STATUS MESSAGE DESCRIPTION ARGS...: runs lanecast ARGS under `timeout $guard` (and,
+# when $vmem is set, `ulimit -v $vmem`); checks the exit status, that stderr is one line
+# containing MESSAGE, and that nothing was written.
 vmem=""
+guard=10
 expect() {
     local want="$1" message="$2" what="$3"
     shift 3
     rm -rf "$work/out" && mkdir -p "$work/out"
     (
         if [ -n "$vmem" ]; then ulimit -v "$vmem"; fi
-        exec timeout 10 "$bin" "$@"
+        exec timeout "$guard" "$bin" "$@"
     ) >"$work/stdout" 2>"$work/stderr"
     local got=$?
     if [ "$got" -ne "$want" ]; then fail "$what: exit status $got, expected $want ($(head -c 300 "$work/stderr"))"; else pass; fi
@@ -105,6 +106,8 @@ expect 1 "over the budget of 1000 (--max-rays); lower samples_per_pixel, the are
 # ---- running out of memory all the same --------------------------------------------------------
 # A budget above what the process may have (ulimit -v): the estimate lets the height field
 # through and its tessellation fails; the failure is one line naming what was being built.
+# These build millions of triangles first: a longer guard, for a loaded machine.
+guard=60
 cat >"$work/big_field.json" <<EOF
 {
   "lanecast": 1,
@@ -129,6 +132,7 @@ vmem=700000
 expect 1 "lanecast: error: out of memory while building the BVH (2093058 primitives)" "bad_alloc in the BVH build" \
     render "$work/field_1024.json" --max-memory 100G --threads 1 -o "$work/out/a.png"
 vmem=""
+guard=10
 
 echo "$checks passed, $failures failed"
 [ "$failures" -eq 0 ]
