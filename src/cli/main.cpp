@@ -31,12 +31,15 @@
 #include <oneapi/tbb/global_control.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <unistd.h>
@@ -47,6 +50,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// --max-rays: a whole number of rays in decimal or exponent form (1e10), 1 to 1e19.
+std::optional<std::uint64_t> parse_ray_count(const std::string& text) {
+    if (text.empty() || text.find_first_not_of("0123456789.eE+") != std::string::npos) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !(v >= 1 && v <= 1e19) || std::floor(v) != v) return std::nullopt;
+    return static_cast<std::uint64_t>(v);
+}
 
 struct CommonOptions {
     std::string scene;
@@ -310,18 +322,16 @@ int main(int argc, char** argv) {
     std::string output, rays_kind = "primary";
     int width = 0, height = 0, repeat = 5;
     // --max-memory SIZE and --max-rays N (src/scene/budget.hpp), on render, trace and info.
-    std::string max_memory;
+    std::string max_memory, max_rays;
     const auto add_limits = [&](CLI::App* sub) {
         sub->add_option("--max-memory", max_memory,
                         "memory budget: 512M, 4G, ... or bytes (default: half of physical memory, or $LANECAST_MAX_MEMORY)")
             ->check([](const std::string& v) {
                 return lc::scene::parse_size(v) ? std::string() : std::string("expected a size such as 512M, 4G or bytes");
             });
-        sub->add_option("--max-rays", common.limits.max_rays, "most rays a render may trace (default 1e10)")
+        sub->add_option("--max-rays", max_rays, "most rays a render may trace: 5e9, 20000000000, ... (default 1e10)")
             ->check([](const std::string& v) {
-                return v.find_first_not_of("0123456789") == std::string::npos && v.find_first_not_of('0') != std::string::npos
-                           ? std::string()
-                           : std::string("expected a positive whole number of rays");
+                return parse_ray_count(v) ? std::string() : std::string("expected a whole number of rays, 1 to 1e19");
             });
     };
     auto add_common = [&](CLI::App* sub, bool with_image_size) {
@@ -379,6 +389,7 @@ int main(int argc, char** argv) {
     }
 
     if (!max_memory.empty()) common.limits.max_memory = *lc::scene::parse_size(max_memory);
+    if (!max_rays.empty()) common.limits.max_rays = *parse_ray_count(max_rays);
     common.max_rays_given = trace->count("--max-rays") > 0;
     try {
         if (*render) return run_render(common, output, width, height);

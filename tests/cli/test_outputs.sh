@@ -212,7 +212,7 @@ no_temporaries "$sig" "SIGTERM in the write phase"
 [ "$(cat "$sig/old.png")" = old ] && pass || fail "SIGTERM in the write phase: the old file changed"
 
 # SIGINT in the render. A background job of a script ignores SIGINT: give it the default back.
-env --default-signal=INT "$bin" render "$scene" --width 2000 --height 2000 --threads 1 -q -o "$sig/big.png" \
+env --default-signal=INT "$bin" render "$scene" --width 2000 --height 2000 --threads 1 --max-rays 1e11 -q -o "$sig/big.png" \
     --stats-json "$sig/big.json" 2>"$work/stderr" &
 pid=$!
 sleep 1

@@ -91,7 +91,10 @@ TEST_CASE("render_image: estimate modes stay within tolerance of the default, sc
     // docs/accuracy/, measures the image error they cost).
     const std::vector<std::pair<std::string, double>> modes{
         {"default,division=newton", 2e-3}, {"default,division=estimate", 0.15}, {"fast", 0.15}};
-    for (const auto& [mode, tolerance] : modes) {
+    for (const auto& entry : modes) {
+        // Named variables, not a structured binding: doctest's INFO captures them in a lambda.
+        const std::string& mode = entry.first;
+        const double tolerance = entry.second;
         const CompiledScene s = load_small(path, mode);
         const Framebuffer simd = testing::render_frame(s, Backend::simd, 1);
         const Framebuffer scalar = testing::render_frame(s, Backend::scalar, 1);
