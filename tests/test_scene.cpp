@@ -466,7 +466,9 @@ TEST_CASE("load_scene: every bad scene fails with its expected message") {
     for (const std::string& f : on_disk) CHECK_MESSAGE(expected.count(f) == 1, "not listed in expected.txt: " << f);
     CHECK(on_disk.size() >= 25);
 
-    for (const auto& [file, text] : expected) {
+    for (const auto& entry : expected) {
+        const std::string& file = entry.first;  // not a structured binding: INFO captures it
+        const std::string& text = entry.second;
         INFO("scene: " << file);
         REQUIRE_MESSAGE(on_disk.count(file) == 1, "listed but missing: " << file);
         const std::string path = dir + "/" + file;
