@@ -173,6 +173,42 @@ void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFil
     }
 }
 
+// The header of an OFF file (`OFF` or a variant such as `COFF`/`NOFF`, comments, then
+// `VERTICES FACES EDGES`): assimp reserves for the declared counts before reading them, so they
+// are checked against the bytes that follow. Every vertex line needs at least 6 bytes (three
+// numbers and their separators) and every face line at least 2. Anything unexpected is left for
+// assimp to judge.
+void check_off_header(const std::string& path, std::uint64_t file_bytes, MeshFileInfo& info) {
+    std::ifstream in(path, std::ios::binary);
+    std::string keyword;
+    if (!(in >> keyword) || keyword.size() < 3 || keyword.size() > 8 || !keyword.ends_with("OFF")) return;
+    const auto skip_comments = [&] {
+        for (;;) {
+            in >> std::ws;
+            if (in.peek() != '#') return;
+            std::string comment;
+            std::getline(in, comment);
+        }
+    };
+    skip_comments();
+    std::uint64_t vertices = 0, faces = 0;
+    if (!(in >> vertices)) return;
+    skip_comments();
+    if (!(in >> faces)) return;
+    const auto at = in.tellg();
+    if (at < 0) return;
+    const std::uint64_t data = file_bytes - std::min<std::uint64_t>(file_bytes, static_cast<std::uint64_t>(at));
+    const double needed = 6.0 * double(vertices) + 2.0 * double(faces);
+    if (needed > double(data))
+        throw MeshImportError("the OFF header declares " + std::to_string(vertices) + " vertices and " +
+                              std::to_string(faces) + " faces, which need at least " +
+                              std::to_string(static_cast<unsigned long long>(needed)) + " bytes, but the file has " +
+                              std::to_string(data) + " bytes after its header (a truncated or corrupt file)");
+    info.vertices = vertices;
+    info.faces = faces;
+    info.counts_known = true;
+}
+
 }  // namespace
 
 MeshFileInfo inspect_mesh_file(const std::string& path) {
@@ -182,12 +218,12 @@ MeshFileInfo inspect_mesh_file(const std::string& path) {
     info.file_bytes = std::filesystem::file_size(path, ec);
     if (ec) throw MeshImportError("cannot read mesh: " + ec.message());
     check_ply_header(path, info.file_bytes, info);
+    if (!info.counts_known) check_off_header(path, info.file_bytes, info);
     return info;
 }
 
 TriangleMesh import_mesh(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw MeshImportError("no such mesh file");
+    inspect_mesh_file(path);  // the declared counts are checked before assimp allocates for them
     Assimp::Importer importer;
     // Only polygons are split into triangles (fans, in order); triangles pass unchanged, nothing is
     // welded, sorted or removed, so primitive ids follow the file.

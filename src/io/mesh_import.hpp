@@ -10,8 +10,8 @@
 // triangulating polygons, which leaves triangles untouched, and assimp's validation, which only
 // checks): primitive ids follow the file.
 //
-// Bad files are refused, never trusted: a PLY header's element counts are checked against the
-// file size before assimp allocates for them (inspect_mesh_file), assimp validates its scene
+// Bad files are refused, never trusted: a PLY or OFF header's element counts are checked against
+// the file size before assimp allocates for them (inspect_mesh_file, which import_mesh calls too), assimp validates its scene
 // (aiProcess_ValidateDataStructure: a truncated file's garbage face indices are an error, not a
 // crash), and every face index is checked against the vertex count after the import.
 #pragma once
@@ -39,16 +39,16 @@ struct MeshImportError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// What a mesh file declares before it is read: its size, and for PLY the vertex and face counts
-// of its header (0 for other formats, whose counts assimp only knows after reading).
+// What a mesh file declares before it is read: its size, and for PLY and OFF the vertex and face
+// counts of its header (0 for other formats, whose counts assimp only knows after reading).
 struct MeshFileInfo {
     std::uint64_t file_bytes = 0;
     bool counts_known = false;
     std::uint64_t vertices = 0, faces = 0;
 };
-// Throws MeshImportError when the file is missing or not a regular file, or when a PLY header's
-// elements need more data than the file holds (binary: count x row size bytes; ASCII: at least
-// 2 bytes per value).
+// Throws MeshImportError when the file is missing or not a regular file, or when a PLY or OFF
+// header's counts need more data than the file holds (PLY binary: count x row size bytes; ASCII:
+// at least 2 bytes per value; OFF: 6 bytes per vertex, 2 per face).
 MeshFileInfo inspect_mesh_file(const std::string& path);
 
 // Reads the mesh file at `path`. Throws MeshImportError with assimp's reason when the file is

@@ -25,7 +25,7 @@ struct Description;
 
 // Default --max-rays: every scene in scenes/ and the tests needs far less (the largest,
 // scenes/showcase.json, at most 1.4e9); 8 area lights x 4096 samples x 256 samples per pixel at
-// 64 x 48 need 2.6e10, hours of rendering.
+// 64 x 48 need 2.6e10, minutes on a fast machine and hours on a slow one.
 inline constexpr std::uint64_t kDefaultMaxRays = 10'000'000'000ull;
 
 // The largest scene file read (its parse tree costs up to ~60 bytes of memory per byte of text,
