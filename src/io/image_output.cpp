@@ -9,12 +9,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 
 namespace lanecast {
 
@@ -91,6 +93,17 @@ void close_unwritten(OIIO::ImageOutput& out) {
     if (saved >= 0) ::close(saved);
 }
 
+// OpenImageIO 2.4's GIF writer (gif.h) crashes on frames of more than about 2^24 pixels, with
+// pixel data or without: that size is refused before the writer is opened.
+constexpr std::uint64_t kMaxGifPixels = std::uint64_t{1} << 24;
+
+void check_writer_limits(const OIIO::ImageOutput& out, const std::string& path, int width, int height) {
+    if (std::string_view(out.format_name()) == "gif" && std::uint64_t(width) * std::uint64_t(height) > kMaxGifPixels)
+        throw ImageError(path + ": error: the gif format cannot take a " + std::to_string(width) + " x " +
+                         std::to_string(height) + " image: OpenImageIO's GIF writer takes at most " +
+                         std::to_string(kMaxGifPixels) + " pixels");
+}
+
 }  // namespace
 
 void check_image_format(const std::string& path) {
@@ -101,6 +114,7 @@ void check_image_format(const std::string& path) {
 void check_image_size(const std::string& path, int width, int height) {
     OIIO::Filesystem::IOVecOutput scratch;  // outlives the writer
     auto out = memory_writer(path);
+    check_writer_limits(*out, path, width, height);
     out->set_ioproxy(&scratch);
     const bool opened = out->open(path, image_spec(path, width, height));
     const std::string why = opened ? "" : out->geterror();
@@ -135,6 +149,7 @@ std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives the writer
     auto out = memory_writer(path);
+    check_writer_limits(*out, path, fb.width, fb.height);
     out->set_ioproxy(&memory);
     if (!out->open(path, image_spec(path, fb.width, fb.height))) {
         const std::string why = out->geterror();

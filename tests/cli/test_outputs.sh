@@ -178,6 +178,10 @@ run 1 "a directory as --stats-json" render "$scene" "${small[@]}" -q -o "$out/c.
 run 1 "an image size the format refuses" render "$scene" --width 8193 --height 2 -o "$out/wide.iff"
 grep -q "cannot take a 8193 x 2 image" "$work/stderr" && pass || fail "size refused: message: $(cat "$work/stderr")"
 [ ! -e "$out/wide.iff" ] && pass || fail "size refused: file written"
+# OpenImageIO's GIF writer crashes past about 2^24 pixels: refused before the render, no crash.
+run 1 "a GIF too large for its writer" render "$scene" --width 4200 --height 4200 --max-rays 1e12 -o "$out/big.gif"
+grep -q "gif format cannot take a 4200 x 4200 image" "$work/stderr" && pass || fail "gif size: message: $(cat "$work/stderr")"
+[ ! -e "$out/big.gif" ] && pass || fail "gif size refused: file written"
 
 readonly_dir="$work/readonly"
 mkdir -p "$readonly_dir"
