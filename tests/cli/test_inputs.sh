@@ -15,8 +15,16 @@ trap 'rm -rf "$work"' EXIT
 failures=0
 checks=0
 
+skipped=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { checks=$((checks + 1)); }
+# AddressSanitizer reserves terabytes of address space for its shadow memory, so `ulimit -v`
+# cannot be used on a sanitized binary (the CI's Clang build): there the cases that need the
+# limit to fail an allocation are skipped (the default build runs them), and the limit that
+# only guards against a regression taking the machine down is left out.
+sanitized=false
+grep -qa "__asan_init" "$bin" && sanitized=true
+skip() { echo "skipped: $* (AddressSanitizer build: ulimit -v cannot limit it)"; skipped=$((skipped + 1)); }
 
 # expect STATUS MESSAGE DESCRIPTION ARGS...: runs lanecast ARGS under `timeout $guard` (and,
 # when $vmem is set, `ulimit -v $vmem`); checks the exit status, that stderr is one line
@@ -28,7 +36,7 @@ expect() {
     shift 3
     rm -rf "$work/out" && mkdir -p "$work/out"
     (
-        if [ -n "$vmem" ]; then ulimit -v "$vmem"; fi
+        if [ -n "$vmem" ] && [ "$sanitized" = false ]; then ulimit -v "$vmem"; fi
         exec timeout "$guard" "$bin" "$@"
     ) >"$work/stdout" 2>"$work/stderr"
     local got=$?
@@ -120,8 +128,10 @@ cat >"$work/big_field.json" <<EOF
 }
 EOF
 vmem=1200000
+if [ "$sanitized" = true ]; then skip "bad_alloc in a height field"; else
 expect 1 "big_field.json:7:5: error: out of memory while tessellating this height field (2048 x 2048 heights) (at objects[0])" \
     "bad_alloc in a height field" render "$work/big_field.json" --max-memory 100G -o "$work/out/a.png"
+fi
 vmem=""
 
 # The same for the BVH build: a flat 1024 x 1024 field loads and compiles in ~700 MB of address
@@ -129,10 +139,12 @@ vmem=""
 sed -e 's/flat-height-2048.png/flat-height-1024.png/' -e 's/"smooth": true/"smooth": false/' "$work/big_field.json" \
     >"$work/field_1024.json"
 vmem=700000
+if [ "$sanitized" = true ]; then skip "bad_alloc in the BVH build"; else
 expect 1 "lanecast: error: out of memory while building the BVH (2093058 primitives)" "bad_alloc in the BVH build" \
     render "$work/field_1024.json" --max-memory 100G --threads 1 -o "$work/out/a.png"
+fi
 vmem=""
 guard=10
 
-echo "$checks passed, $failures failed"
+echo "$checks passed, $failures failed, $skipped skipped"
 [ "$failures" -eq 0 ]
