@@ -138,7 +138,7 @@ inline ShapeCase<K::BlobPrimitive> blob_case(const Vec3<double>& shift = {}) {
 // closest-hit tests of distinct primitives do. Coincident: every copy the same object, so every
 // test after a ray's first hit is an exact tie and runs closer_than's integer tie-break, the rare
 // path of real scenes (coincident surfaces, shared edges); kept as the `_coincident` entries, the
-// configuration of every figure before 2026-12-17's third session. The hit rates of the two agree
+// earlier configuration of the shape benchmarks. The hit rates of the two agree
 // to the hundredth (the rays are framed on the unshifted object).
 enum class Copies { staggered, coincident };
 inline constexpr double kCopyStep = 1e-4;

@@ -59,11 +59,10 @@ template <class V>
 
 // Kinds whose packet kernel is latency-bound opt in with `static constexpr bool lockstep_pairs =
 // true`: the tile traversal then runs two of a tile's packets in lockstep at their leaves, as one
-// simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus
-// (bench_shapes, default build, 2026-12-18: floatv_x2 8 % faster than floatv on the image set,
-// 17 % on scattered rays; README, "Measured figures") and, since the twin's copies are member
-// by member, the CSG solid (scenes/csg.json on one core, best of 5 alternating runs: primary rays
-// 33.9 -> 36.4 Mrays/s, shadow rays 47.4 -> 49.5).
+// simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus and, since the
+// twin's copies are member by member, the CSG solid, whose kernels are long dependency chains
+// that one packet leaves the core waiting on (bench_shapes' floatv and floatv_x2 entries measure
+// the difference).
 template <class Kind>
 inline constexpr bool lockstep_pairs_v = requires { requires Kind::lockstep_pairs; };
 
