@@ -51,6 +51,7 @@ void install_signal_handlers() {
 }
 
 int claim_slot(const std::string& path) {
+    if (path.size() >= PATH_MAX) return -1;  // no path the kernel accepts is this long
     install_signal_handlers();
     std::lock_guard<std::mutex> lock(g_slots_mutex);
     for (int i = 0; i < kTemporarySlots; ++i)
