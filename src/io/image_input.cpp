@@ -1,6 +1,8 @@
 // src/io/image_input.cpp — height maps read with OpenImageIO (see image_input.hpp).
 #include "src/io/image_input.hpp"
 
+#include "src/io/muted_stderr.hpp"
+
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
@@ -8,11 +10,23 @@
 
 namespace lanecast {
 
+namespace {
+
+// OpenImageIO's reason for a failure on one line (it chains the library's own lines with "\n").
+std::string one_line(std::string why, const char* otherwise) {
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    for (std::size_t at = why.find('\n'); at != std::string::npos; at = why.find('\n', at)) why.replace(at, 1, "; ");
+    return why.empty() ? std::string(otherwise) : why;
+}
+
+}  // namespace
+
 ImageSize read_image_size(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
     auto in = OIIO::ImageInput::open(path);
-    if (!in) throw ImageInputError(OIIO::geterror());
+    if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
     const OIIO::ImageSpec& spec = in->spec();
     return {spec.width, spec.height, spec.nchannels};
 }
@@ -20,8 +34,9 @@ ImageSize read_image_size(const std::string& path) {
 HeightImage read_height_image(const std::string& path, int max_side) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
     auto in = OIIO::ImageInput::open(path);
-    if (!in) throw ImageInputError(OIIO::geterror());
+    if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width > max_side || spec.height > max_side)
         throw ImageInputError("the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
@@ -29,8 +44,7 @@ HeightImage read_height_image(const std::string& path, int max_side) {
     const int channels = spec.nchannels;
     std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * channels);
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-        const std::string why = in->geterror();
-        throw ImageInputError(why.empty() ? std::string("cannot read the pixels") : why);
+        throw ImageInputError(one_line(in->geterror(), "cannot read the pixels"));
     }
     HeightImage out;
     out.width = spec.width;

@@ -1,6 +1,8 @@
 // src/io/image_output.cpp — OpenImageIO encoding into memory, then an OutputFile.
 #include "src/io/image_output.hpp"
 
+#include "src/io/muted_stderr.hpp"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -79,18 +81,11 @@ std::unique_ptr<OIIO::ImageOutput> memory_writer(const std::string& path) {
 }
 
 // Closes a writer that was opened but given no pixels. Some encoders report that on stderr
-// (libpng: "No IDATs written"), which is not an error here, so stderr is muted meanwhile.
+// (libpng: "No IDATs written"), which is not an error here.
 void close_unwritten(OIIO::ImageOutput& out) {
-    std::fflush(stderr);
-    const int saved = ::fcntl(2, F_DUPFD_CLOEXEC, 3);
-    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved >= 0 && null >= 0) ::dup2(null, 2);
+    const MutedStderr muted;
     (void)out.close();
     (void)out.geterror();
-    std::fflush(stderr);
-    if (saved >= 0 && null >= 0) ::dup2(saved, 2);
-    if (null >= 0) ::close(null);
-    if (saved >= 0) ::close(saved);
 }
 
 // OpenImageIO 2.4's GIF writer (gif.h) crashes on frames of more than about 2^24 pixels, with
