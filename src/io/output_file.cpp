@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <random>
 #include <system_error>
 
 namespace lanecast {
@@ -136,12 +137,24 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
             if (fd_ < 0) throw OutputError(path_ + ": error: cannot open for writing: " + error_text(errno));
         } else {
             const std::string dir = directory_of(target_);
-            std::string pattern = dir + "/.lc-XXXXXX";
-            if (pattern.size() >= PATH_MAX) throw OutputError(path_ + ": error: the path is too long");
-            fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
-            if (fd_ < 0) throw OutputError(path_ + ": error: cannot create a file in directory " + dir + ": " + error_text(errno));
-            temporary_ = pattern;
-            slot_ = claim_slot(temporary_);
+            replaces_ = true;
+            // An unnamed file first (O_TMPFILE): it has no name until commit() links it, so even
+            // SIGKILL (the OOM killer) cannot leave it behind. File systems without O_TMPFILE
+            // get a named temporary file at once.
+            fd_ = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+            if (fd_ >= 0) {
+                unnamed_ = true;
+            } else if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) {
+                std::string pattern = dir + "/.lc-XXXXXX";
+                if (pattern.size() >= PATH_MAX) throw OutputError(path_ + ": error: the path is too long");
+                fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
+                if (fd_ < 0)
+                    throw OutputError(path_ + ": error: cannot create a file in directory " + dir + ": " + error_text(errno));
+                temporary_ = pattern;
+                slot_ = claim_slot(temporary_);
+            } else {
+                throw OutputError(path_ + ": error: cannot create a file in directory " + dir + ": " + error_text(errno));
+            }
             // mkstemp creates mode 0600; the result gets the old file's mode, or a new file's.
             if (::fchmod(fd_, exists ? (st.st_mode & 07777) : creation_mode()) != 0) fail("cannot set the file mode: " + error_text(errno));
             if (exists) {
@@ -192,9 +205,39 @@ bool OutputFile::same_file_as(const OutputFile& other) const {
     return canonical_ == other.canonical_;
 }
 
+// Gives the unnamed file a short hidden name beside the target (".lc-" and 6 random letters),
+// registered with the signal handler, for the rename that follows.
+void OutputFile::link_temporary() {
+    static constexpr char kLetters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    std::random_device entropy;
+    const std::string dir = directory_of(target_);
+    const std::string self = "/proc/self/fd/" + std::to_string(fd_);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        std::string name = dir + "/.lc-";
+        for (int k = 0; k < 6; ++k) name += kLetters[entropy() % (sizeof(kLetters) - 1)];
+        if (name.size() >= PATH_MAX) fail("the path is too long");
+        temporary_ = name;
+        slot_ = claim_slot(temporary_);
+        // /proc/self/fd/N names the open file; without /proc, AT_EMPTY_PATH does (it needs
+        // CAP_DAC_READ_SEARCH).
+        int linked = ::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW);
+        if (linked != 0 && errno == ENOENT) linked = ::linkat(fd_, "", AT_FDCWD, name.c_str(), AT_EMPTY_PATH);
+        if (linked == 0) {
+            unnamed_ = false;
+            return;
+        }
+        const int err = errno;
+        release_slot(slot_);
+        slot_ = -1;
+        temporary_.clear();
+        if (err != EEXIST) fail("cannot name the new file: " + error_text(err) + " (the old file is unchanged)");
+    }
+    fail("cannot name the new file: every name tried exists (the old file is unchanged)");
+}
+
 void OutputFile::commit(std::string_view bytes) {
     if (committed_ || fd_ < 0) throw OutputError(path_ + ": error: written twice");
-    const bool replacing = !temporary_.empty();
+    const bool replacing = replaces_;
     const char* p = bytes.data();
     std::size_t left = bytes.size();
     while (left > 0) {
@@ -210,6 +253,7 @@ void OutputFile::commit(std::string_view bytes) {
         return;
     }
     if (::fsync(fd_) != 0) fail("cannot write: " + error_text(errno) + " (the old file is unchanged)");
+    if (unnamed_) link_temporary();
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) fail("cannot write: " + error_text(errno) + " (the old file is unchanged)");

@@ -3,11 +3,13 @@
 // An OutputFile is opened before any work, so that a path that cannot be written is refused
 // before the render, and committed once with the complete bytes of the file:
 // - A regular file, or a path that does not exist yet, is replaced atomically. Opening creates
-//   a temporary file with a short name (".lc-XXXXXX", mkstemp) in the target's directory, which
-//   also proves the directory exists and is writable (access(2) cannot: it says yes to root and
-//   knows nothing of read-only mounts). commit() writes every byte with checked write(2) calls,
-//   fsyncs and closes the file (checking both), renames it over the target and fsyncs the
-//   directory. On any failure the temporary file is removed and the old target is unchanged;
+//   an unnamed file (O_TMPFILE) in the target's directory, which also proves the directory
+//   exists and is writable (access(2) cannot: it says yes to root and knows nothing of read-only
+//   mounts); until commit() it has no name, so no signal, not even SIGKILL, can leave it
+//   behind. Where the file system has no O_TMPFILE, a named temporary file (".lc-XXXXXX",
+//   mkstemp) is created instead. commit() writes every byte with checked write(2) calls, fsyncs
+//   the file, gives it a short hidden name (".lc-" and 6 letters), closes it (checked), renames
+//   it over the target and fsyncs the directory. On any failure the temporary file is removed and the old target is unchanged;
 //   the destructor removes a temporary file that was never committed.
 // - A symlink is followed to the file it names (chains too, relative links against their own
 //   directory): that file is replaced, the link itself stays.
@@ -61,11 +63,14 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what);
+    void link_temporary();
     void discard_temporary() noexcept;
 
     std::string path_;       // as given
     std::string target_;     // symlinks resolved: the file that is replaced
-    std::string temporary_;  // empty when writing through
+    std::string temporary_;  // the temporary file's name once it has one; empty when writing through
+    bool replaces_ = false;  // the target is replaced by rename (not written through)
+    bool unnamed_ = false;   // the temporary file is still unnamed (O_TMPFILE)
     int fd_ = -1;
     int slot_ = -1;          // index in the signal handler's table
     bool committed_ = false;

@@ -228,6 +228,18 @@ status=$?
 no_temporaries "$sig" "SIGINT during the render"
 [ ! -e "$sig/big.png" ] && [ ! -e "$sig/big.json" ] && pass || fail "SIGINT during the render: outputs written"
 
+# SIGKILL (the OOM killer) in the render cannot be caught: the outputs' files have no name yet
+# (O_TMPFILE), so nothing is left behind all the same.
+"$bin" render "$scene" --width 2000 --height 2000 --threads 1 --max-rays 1e11 -q -o "$sig/killed.png" \
+    --stats-json "$sig/killed.json" 2>"$work/stderr" &
+pid=$!
+sleep 1
+if kill -0 "$pid" 2>/dev/null; then pass; else fail "SIGKILL: the render ended within a second; the case proves nothing"; fi
+kill -KILL "$pid"
+wait "$pid"
+no_temporaries "$sig" "SIGKILL during the render"
+[ ! -e "$sig/killed.png" ] && [ ! -e "$sig/killed.json" ] && pass || fail "SIGKILL during the render: outputs written"
+
 # ---- deterministic files --------------------------------------------------------------------------
 det="$work/deterministic"
 mkdir -p "$det"
