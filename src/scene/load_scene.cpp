@@ -1478,7 +1478,8 @@ SceneError syntax_error(const Source& src, const std::string& errors) {
 
 }  // namespace
 
-Description parse_scene(std::string_view text, const std::string& name) {
+// The text parsed and validated; charges to the active ledger (budget.hpp) as elements are built.
+static Description parse_text(std::string_view text, const std::string& name) {
     // A UTF-8 byte order mark is not part of the JSON; dropped here so offsets stay file offsets
     // of the rest (lines and columns are unaffected: the mark is on line 1 before column 1).
     const std::string_view bom = "\xEF\xBB\xBF";
@@ -1608,7 +1609,10 @@ std::string read_scene_file(const std::string& path) {
 }  // namespace
 
 Description load_scene(const std::string& path, const Limits& limits) {
-    const std::string text = read_scene_file(path);
+    return parse_scene(read_scene_file(path), path, limits);
+}
+
+Description parse_scene(std::string_view text, const std::string& path, const Limits& limits) {
     MemoryLedger ledger(limits.max_memory);
     const LedgerScope scope(ledger);
     const std::size_t tokens = json_token_count(text);
@@ -1617,7 +1621,7 @@ Description load_scene(const std::string& path, const Limits& limits) {
                       "the scene text (" + format_bytes(double(text.size())) + ", " + std::to_string(tokens) +
                           " JSON values)");
     if (!why_text.empty()) io_error(path, why_text);
-    Description d = parse_scene(text, path);
+    Description d = parse_text(text, path);
     if (limits.width > 0) d.image.width = limits.width;
     if (limits.height > 0) d.image.height = limits.height;
 

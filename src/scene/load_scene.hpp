@@ -24,7 +24,8 @@ namespace lanecast::scene {
 // with its position. limits.width / height, when set, replace the scene's image size.
 Description load_scene(const std::string& path, const Limits& limits = default_limits());
 
-// Parse scene text; `name` stands for the file in messages and Description::name.
-Description parse_scene(std::string_view text, const std::string& name);
+// Parse scene text; `name` stands for the file in messages and Description::name. The same
+// checks and the same budgets as load_scene, but for the file's own size and kind.
+Description parse_scene(std::string_view text, const std::string& name, const Limits& limits = default_limits());
 
 }  // namespace lanecast::scene

@@ -40,12 +40,17 @@ void render_tiny(lanecast::CompiledScene& scene) {
         if (!std::isfinite(fb.depth[i])) lanecast::fuzz::unexpected_exception("fuzz_scene", "non-finite depth in the framebuffer");
 }
 
+// A memory budget far below the machine's, so that an input's geometry is refused before it is
+// built rather than built slowly under the sanitizers (a height field or patch over 256 MiB is the
+// loader's refusal path, which is what the harness exercises); the default ray budget.
+const lanecast::scene::Limits kLimits{256ull << 20, lanecast::scene::kDefaultMaxRays, 0, 0};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     try {
-        const lanecast::scene::Description description = lanecast::scene::parse_scene(text, "fuzz.json");
+        const lanecast::scene::Description description = lanecast::scene::parse_scene(text, "fuzz.json", kLimits);
         lanecast::CompiledScene scene = lanecast::scene::compile(description);
         render_tiny(scene);
     } catch (const lanecast::scene::SceneError&) {
