@@ -5,6 +5,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
 #include <filesystem>
 #include <system_error>
 
@@ -19,11 +22,43 @@ std::string one_line(std::string why, const char* otherwise) {
     return why.empty() ? std::string(otherwise) : why;
 }
 
+// A PNG's chunks walked from their headers alone (length, type; RFC 2083): libpng allocates a
+// chunk's declared length before it reads it, so a 746-byte file whose tEXt chunk declares 2 GB
+// costs 2 GB. A chunk that declares more bytes than the file has left is refused first. Other
+// formats, and files that are not PNG, pass unchanged.
+void check_png_chunks(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char signature[8];
+    if (!in.read(reinterpret_cast<char*>(signature), 8)) return;
+    static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (!std::equal(signature, signature + 8, kPng)) return;
+    std::error_code ec;
+    const std::uint64_t file_bytes = std::filesystem::file_size(path, ec);
+    if (ec) return;
+    std::uint64_t at = 8;
+    for (;;) {
+        unsigned char header[8];
+        if (!in.read(reinterpret_cast<char*>(header), 8)) return;  // a short file is libpng's to report
+        const std::uint64_t length = (std::uint64_t{header[0]} << 24) | (std::uint64_t{header[1]} << 16) |
+                                     (std::uint64_t{header[2]} << 8) | std::uint64_t{header[3]};
+        const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+        const std::uint64_t left = file_bytes - std::min(file_bytes, at + 12);  // after length, type and CRC
+        if (length > left)
+            throw ImageInputError("the PNG chunk '" + one_line(type, "?") + "' declares " + std::to_string(length) +
+                                  " bytes, but the file has " + std::to_string(left) +
+                                  " left (a truncated or corrupt file)");
+        if (type == "IEND") return;
+        at += 12 + length;
+        in.seekg(static_cast<std::streamoff>(at));
+    }
+}
+
 }  // namespace
 
 ImageSize read_image_size(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    check_png_chunks(path);
     const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
@@ -34,6 +69,7 @@ ImageSize read_image_size(const std::string& path) {
 HeightImage read_height_image(const std::string& path, int max_side) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
+    check_png_chunks(path);
     const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));

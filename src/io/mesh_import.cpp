@@ -105,7 +105,9 @@ std::uint64_t ply_type_size(std::string_view type) {
 // `end_header`): checks the declared elements against the bytes after the header. Every
 // element row needs, in binary, the sizes of its scalar properties plus each list's count
 // (lists may be empty), and in ASCII at least 2 bytes (a digit and a separator) per scalar and
-// per list count. Headers longer than 1 MiB or malformed ones are left for assimp to judge.
+// per list count. A header that is malformed (a line that is not format, element, property,
+// comment or obj_info, a property of an unknown type, no end_header within 1 MiB) is refused
+// here too: assimp's PLY parser can loop without end on such a header.
 void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFileInfo& info) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
@@ -117,15 +119,20 @@ void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFil
     };
     std::vector<Element> elements;
     std::uint64_t header_bytes = line.size() + 1;
+    int line_number = 1;
+    const auto malformed = [&](const std::string& why) {
+        throw MeshImportError("malformed PLY header, line " + std::to_string(line_number) + ": " + why);
+    };
     while (std::getline(in, line)) {
+        ++line_number;
         header_bytes += line.size() + 1;
-        if (header_bytes > (1u << 20)) return;
+        if (header_bytes > (1u << 20)) malformed("no end_header within 1 MiB");
         if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream words(line);
         std::string keyword;
         words >> keyword;
         if (keyword == "end_header") {
-            if (!format_seen) return;
+            if (!format_seen) malformed("end_header before any format line");
             const std::uint64_t data = file_bytes - std::min(file_bytes, header_bytes);
             double needed = 0;
             for (const Element& e : elements) needed += double(e.count) * double(e.row_bytes);
@@ -153,7 +160,7 @@ void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFil
         } else if (keyword == "element") {
             Element e;
             words >> e.name >> e.count;
-            if (!words) return;
+            if (!words) malformed("an element needs a name and a count");
             elements.push_back(e);
         } else if (keyword == "property" && !elements.empty()) {
             std::string type;
@@ -161,16 +168,23 @@ void check_ply_header(const std::string& path, std::uint64_t file_bytes, MeshFil
             if (type == "list") {
                 std::string count_type;
                 words >> count_type;
+                std::string item_type;
+                words >> item_type;
                 const std::uint64_t size = ply_type_size(count_type);
-                if (size == 0) return;
+                if (size == 0 || ply_type_size(item_type) == 0) malformed("a list property of unknown type");
                 elements.back().row_bytes += binary ? size : 2;
             } else {
                 const std::uint64_t size = ply_type_size(type);
-                if (size == 0) return;
+                if (size == 0) malformed("a property of unknown type '" + type + "'");
                 elements.back().row_bytes += binary ? size : 2;
             }
+        } else if (keyword == "property") {
+            malformed("a property before any element");
+        } else if (!keyword.empty() && keyword != "comment" && keyword != "obj_info") {
+            malformed("unknown keyword '" + keyword.substr(0, 32) + "'");
         }
     }
+    malformed("the file ends before end_header");
 }
 
 // The header of an OFF file (`OFF` or a variant such as `COFF`/`NOFF`, comments, then
