@@ -3,7 +3,11 @@
 # the ctest suite built with Clang, then the libFuzzer harnesses of tests/fuzz (README.md there):
 # every corpus input replayed, then each harness fuzzed for a bounded time.
 #
-# Usage: .ci/fuzz.sh            (run by .ci/run; LANECAST_FUZZ_SECONDS=N fuzzes N s per harness)
+# Usage: .ci/fuzz.sh            (run by .ci/run; LANECAST_FUZZ_SEED=N picks another mutation sequence)
+# The bounded fuzzing is reproducible: a fixed seed and a fixed number of runs per harness (about
+# 40 s each on CI's two cores), so what passes on one machine passes on the next, and a finding
+# is a regression of the code, not of the dice. Open-ended fuzzing, where new findings come
+# from, is the long run of tests/fuzz/README.md.
 # Corpus: the seeds below, gathered from the tree and the assimp-testmodels package at run time,
 # plus tests/fuzz/corpus/<harness>/, which holds only inputs the fuzzers found (each one a
 # regression: it must pass the replay). New inputs go to a scratch directory, never into the
@@ -16,7 +20,9 @@ shopt -s nullglob  # an empty or missing corpus directory contributes no inputs
 cd "$(dirname "$0")/.."
 src="$PWD"
 build_dir="$src/build-fuzz"
-fuzz_seconds="${LANECAST_FUZZ_SECONDS:-40}"
+fuzz_seed="${LANECAST_FUZZ_SEED:-1}"
+# Runs per harness (about 40 s each here: assimp under ASan is slow, ~2 inputs a second).
+declare -A fuzz_runs=([fuzz_scene]=4000 [fuzz_mesh]=80 [fuzz_height_map]=800)
 harnesses=(fuzz_scene fuzz_mesh fuzz_height_map)
 limits=(-rss_limit_mb=2048 -timeout=10)
 scratch="$(mktemp -d "${TMPDIR:-/tmp}/lanecast-ci-fuzz-XXXXXX")"
@@ -104,9 +110,9 @@ for h in "${harnesses[@]}"; do
   mkdir -p "$scratch/new/$h"
   extra=()
   [ "$h" = fuzz_scene ] && extra=(-dict="$src/tests/fuzz/scene.dict")
-  step "fuzzing $h for $fuzz_seconds s"
+  step "fuzzing $h: ${fuzz_runs[$h]} runs from seed $fuzz_seed"
   touch "$scratch/started.$h"
-  if ! (cd "$(run_dir "$h")" && ASAN_OPTIONS="$(asan_options "$h")" "$build_dir/$h" "${limits[@]}" "${extra[@]}" -max_total_time="$fuzz_seconds" \
+  if ! (cd "$(run_dir "$h")" && ASAN_OPTIONS="$(asan_options "$h")" "$build_dir/$h" "${limits[@]}" "${extra[@]}" -seed="$fuzz_seed" -runs="${fuzz_runs[$h]}" -max_total_time=300 \
           -print_final_stats=1 -artifact_prefix="$build_dir/findings/$h/" "$scratch/new/$h" "$scratch/passing/$h") \
         >"$scratch/fuzz.log" 2>&1; then
     tail -n 60 "$scratch/fuzz.log"
