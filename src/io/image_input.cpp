@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <fstream>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 namespace lanecast {
@@ -53,26 +54,29 @@ void check_png_chunks(const std::string& path) {
     }
 }
 
-}  // namespace
-
-ImageSize read_image_size(const std::string& path) {
+// The reader for `path`, after the checks every read needs (a regular file; PNG chunk lengths).
+// Callers hold a MutedStderr over the whole read.
+std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
     check_png_chunks(path);
-    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
+    return in;
+}
+
+}  // namespace
+
+ImageSize read_image_size(const std::string& path) {
+    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
+    const auto in = open_checked(path);
     const OIIO::ImageSpec& spec = in->spec();
     return {spec.width, spec.height, spec.nchannels};
 }
 
 HeightImage read_height_image(const std::string& path, int max_side) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
-    check_png_chunks(path);
     const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
+    const auto in = open_checked(path);
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width > max_side || spec.height > max_side)
         throw ImageInputError("the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
