@@ -215,30 +215,26 @@ status=$?
 no_temporaries "$sig" "SIGTERM in the write phase"
 [ "$(cat "$sig/old.png")" = old ] && pass || fail "SIGTERM in the write phase: the old file changed"
 
-# SIGINT in the render. A background job of a script ignores SIGINT: give it the default back.
-env --default-signal=INT "$bin" render "$scene" --width 2000 --height 2000 --threads 1 --max-rays 1e11 -q -o "$sig/big.png" \
-    --stats-json "$sig/big.json" 2>"$work/stderr" &
-pid=$!
-sleep 1
-if kill -0 "$pid" 2>/dev/null; then pass; else fail "SIGINT: the render ended within a second; the case proves nothing"; fi
-kill -INT "$pid"
-wait "$pid"
-status=$?
-[ "$status" -eq 130 ] && pass || fail "SIGINT during the render: exit status $status, expected 130"
-no_temporaries "$sig" "SIGINT during the render"
-[ ! -e "$sig/big.png" ] && [ ! -e "$sig/big.json" ] && pass || fail "SIGINT during the render: outputs written"
-
-# SIGKILL (the OOM killer) in the render cannot be caught: the outputs' files have no name yet
-# (O_TMPFILE), so nothing is left behind all the same.
-"$bin" render "$scene" --width 2000 --height 2000 --threads 1 --max-rays 1e11 -q -o "$sig/killed.png" \
-    --stats-json "$sig/killed.json" 2>"$work/stderr" &
-pid=$!
-sleep 1
-if kill -0 "$pid" 2>/dev/null; then pass; else fail "SIGKILL: the render ended within a second; the case proves nothing"; fi
-kill -KILL "$pid"
-wait "$pid"
-no_temporaries "$sig" "SIGKILL during the render"
-[ ! -e "$sig/killed.png" ] && [ ! -e "$sig/killed.json" ] && pass || fail "SIGKILL during the render: outputs written"
+# signal_during_render SIGNAL STATUS: a 2000 x 2000 render gets SIGNAL after a second; it must
+# end with STATUS and leave neither its outputs nor a temporary file. A background job of a
+# script ignores SIGINT: the default action is given back. SIGKILL (the OOM killer) cannot be
+# caught: the outputs' files have no name yet (O_TMPFILE), so nothing is left all the same.
+signal_during_render() {
+    local signal="$1" want="$2"
+    env --default-signal=INT "$bin" render "$scene" --width 2000 --height 2000 --threads 1 --max-rays 1e11 -q \
+        -o "$sig/$signal.png" --stats-json "$sig/$signal.json" 2>"$work/stderr" &
+    local pid=$!
+    sleep 1
+    if kill -0 "$pid" 2>/dev/null; then pass; else fail "SIG$signal: the render ended within a second; the case proves nothing"; fi
+    kill -"$signal" "$pid"
+    wait "$pid"
+    local status=$?
+    [ "$status" -eq "$want" ] && pass || fail "SIG$signal during the render: exit status $status, expected $want"
+    no_temporaries "$sig" "SIG$signal during the render"
+    [ ! -e "$sig/$signal.png" ] && [ ! -e "$sig/$signal.json" ] && pass || fail "SIG$signal during the render: outputs written"
+}
+signal_during_render INT 130
+signal_during_render KILL 137
 
 # ---- deterministic files --------------------------------------------------------------------------
 det="$work/deterministic"
