@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # run.sh — the main job: set up, build, render the showcase and print the statistics.
 #
 # Usage: ./run.sh [SCENE] [OUTPUT]   (defaults: scenes/showcase.json, out/showcase.png)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # setup.sh — install what lanecast needs (Debian 12 packages) and build it in Release.
 #
 # Usage: [LANECAST_ARCH=x86-64-v4] ./setup.sh [BUILD_DIR]   (default: build)

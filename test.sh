@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # test.sh — set up, build, and run the whole test suite with ctest (what CI runs).
 #
 # Usage: [LANECAST_ARCH=x86-64-v4] ./test.sh [extra ctest arguments, e.g. -L hard]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # .ci/fuzz.sh — CI: the Clang build (build-fuzz, -O1, coverage + ASan + UBSan on every target):
 # the ctest suite built with Clang, then the libFuzzer harnesses of tests/fuzz (README.md there):
 # every corpus input replayed, then each harness fuzzed for a bounded time.

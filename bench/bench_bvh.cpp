@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_bvh.cpp — BVH build and traversal on WORKLOADS.md's W1-W4 (Google Benchmark).
 //
 // BM_closest / BM_occluded: the whole image's primary rays (closest hit) or shadow rays (any hit)

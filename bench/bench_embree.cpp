@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_embree.cpp — lanecast and Intel Embree 3 side by side on WORKLOADS.md's W1-W4.
 //
 // For each workload: the same scene (loaded by lanecast, handed to Embree as one sphere-point or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
 // map; scenes/patches.json: 11 bicubic patches).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_kernels.cpp — the foundation's kernels, scalar float against 8-wide SIMD.
 //
 // Each benchmark is a BENCHMARK_TEMPLATE over float (the scalar fallback) and simd::floatv, run on

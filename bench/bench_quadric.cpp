@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_quadric.cpp — the bench_shapes program: quadric, torus, polygon and prism kernels,
 // scalar float vs 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
 // 1e9 / (items/s) is the ns per test to compare with POV-Ray's micro-benchmarks

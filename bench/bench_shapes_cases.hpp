@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_shapes_cases.hpp — the bench_shapes cases, written once over a kernel namespace K
 // that the including translation unit defines (`namespace K = lanecast;`), so another set of
 // kernels (an older copy under test, say) can be registered beside them in one binary and

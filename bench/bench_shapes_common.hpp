@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/bench_shapes_common.hpp — ray sets and the timing loop of the bench_shapes cases
 // (bench_shapes_cases.hpp, included by bench_quadric.cpp).
 //

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # bench/compiled_out.sh — does an effect the scene does not use cost anything? Renders a scene
 # with only local Phong shading with two builds side by side: the full one and one configured
 # with -DLANECAST_EFFECTS=local (area lights, emission, reflection/refraction, anti-aliasing

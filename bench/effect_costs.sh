@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # bench/effect_costs.sh — what each effect costs on the showcase, as a Markdown table.
 #
 # Usage: bench/effect_costs.sh [LANECAST] [SCENE] [THREADS] [REPEAT]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism and CSG kernels
 # against POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
 # another day don't compare).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # docs/gallery.sh — render the README gallery and print its table of render times.
 #
 # Usage: docs/gallery.sh [BUILD_DIR]   (default: build; run ./setup.sh first)

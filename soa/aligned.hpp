@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/aligned.hpp — 64-byte aligned column storage padded to the lane width.
 //
 // Every SoA column is an AlignedVector whose length is padded_size(count): a multiple of

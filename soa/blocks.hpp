@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/blocks.hpp — blocked SoA storage (AoSoA): a table's float fields in blocks of kBlockWidth
 // primitives, one column per field inside each block.
 //

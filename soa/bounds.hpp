@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/bounds.hpp — axis-aligned bounding boxes (scalar; built once per primitive).
 #pragma once
 

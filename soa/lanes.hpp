@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/lanes.hpp — lane types and the lane vocabulary shared by scalar and SIMD code.
 //
 // A kernel is a template over a lane type V: `float` or `double` (the scalar fallback and the

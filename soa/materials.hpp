@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/materials.hpp — the scene's materials and lights as SoA tables.
 //
 // Shading gathers material fields per lane by material index (materials vary across a packet);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/primitives.hpp — one SoA table per primitive kind, one column per field.
 //
 // Tables are plain columns, padded to the lane width like every SoA column, except the quadrics'

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/rays.hpp — rays and hits as structure-of-arrays columns, and their in-register packets.
 //
 // RaySoA holds one column per component (Embree's RTCRay8 naming: org_x ... t_max), padded to

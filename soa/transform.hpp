@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/transform.hpp — affine transforms (3x4 matrices in double) for compile-time geometry math.
 //
 // An Affine3 maps object space to world space: w = L x + t, stored row-major as m[row][col] with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // soa/vec3.hpp — Vec3<V>: a 3-vector of lanes, written once over the lane type V.
 //
 // With V = float or double it is an ordinary vector; with V = simd::floatv it is 8 vectors in

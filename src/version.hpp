@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/version.hpp — the lanecast version (the statistics JSON's "version" field).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/lane_types.hpp — the lane types the kernel tests instantiate: the scalar oracle types
 // (float, double) and every packet type of this build (floatv and its Twin floatv_x2, plus
 // floatv16 and floatv16_x2 in an x86-64-v4 build, soa/lanes.hpp), as lists for doctest's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/main.cpp — the doctest entry point (one test binary, every area registered with ctest).
 //
 // The bad-scene corpus holds scenes over a 1 GiB memory budget (tests/bad_scenes/*_over_budget):

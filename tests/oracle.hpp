@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/oracle.hpp — shared helpers for the kernel tests: bit comparison, a portable seeded RNG,
 // seeded random and adversarial ray sets in RaySoA form, and drivers that run one kernel the way
 // the renderer does (floatv packets, the tail of a ray count that is not a multiple of 8 in float)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/render_fixture.hpp — rendering whole frames in tests and comparing them bit for bit.
 #pragma once
 

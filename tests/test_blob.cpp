@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_blob.cpp — blobs (src/geometry/blob.hpp): a one-component blob is the sphere of
 // radius r sqrt(1 - sqrt(T / s)) (known answers, and under a non-uniform scale the ellipsoid with
 // (T^-1)^T normals); several components, one negative, against an independent double oracle that

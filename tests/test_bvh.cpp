@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_bvh.cpp — the BVH against brute force, bit for bit, on seeded random scenes.
 //
 // For every ray of every scene, each traversal (scalar single ray, SIMD single ray, SIMD packet)

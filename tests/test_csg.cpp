@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_csg.cpp — CSG solids (src/geometry/csg.hpp): the event kernel against an
 // independent double-precision oracle (all crossings sorted, the expression tree evaluated
 // recursively from the sign of every leaf's Q at the midpoint of each span), known answers (a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_effects.cpp — issue 6: effect planning, ray-kind counts, area lights, emission,
 // attenuation, reflection/refraction (Snell, total internal reflection), anti-aliasing.
 //

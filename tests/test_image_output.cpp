@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_image_output.cpp — the image writer's policy for values outside the format's range.
 //
 // +Inf must come out as the format's largest value (white in 8- and 16-bit formats, the largest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_lanes.cpp — the lane vocabulary of soa/lanes.hpp: every operation a kernel relies on
 // gives the same bits in the scalar float instantiation and in each lane of every packet type of
 // the build (floatv; floatv16 in an x86-64-v4 build): min/max with NaN and signed zeros, select,

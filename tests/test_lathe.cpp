@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_lathe.cpp — ray/lathe kernels (src/geometry/lathe.hpp): a closed cylinder lathe
 // against an analytic cylinder in double (distances and normals, from outside and inside), a
 // cone's other nappe never hit, rays along the axis and parallel to a wall, no crack where

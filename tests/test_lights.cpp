@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_lights.cpp — sample_light (src/shading/lights.hpp): known answers for point,
 // directional, spot and headlight at float and double, SIMD == scalar float bit for bit on seeded
 // random shading points (count not a multiple of 8, tail in float), the float-vs-double bound,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_mesh_import.cpp — import_mesh(): counts, order and node transforms.
 //
 // The W4 glTF file must give WORKLOADS.md's exact triangle list (counts and the first and last

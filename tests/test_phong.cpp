@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_phong.cpp — the real-exponent power (src/shading/power.hpp) and the Phong kernels
 // (src/shading/phong.hpp): known answers at float and double, relative error against std::pow,
 // SIMD == scalar float bit for bit on seeded random and adversarial inputs (counts not a multiple

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_plane.cpp — ray/plane kernels (src/geometry/plane.hpp): known answers at float and
 // double, SIMD == scalar float bit for bit on seeded random and adversarial rays (ray count not a
 // multiple of 8, tail in float), the float-vs-double error bound, inactive lanes, the untouched

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_polygon.cpp — ray/polygon kernels (src/geometry/polygon.hpp): known answers for
 // convex, concave, self-intersecting and holed polygons; points level with a vertex (the case a
 // closed straddle rule gets wrong, checked to fail with that rule); agreement with an independent

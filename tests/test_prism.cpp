@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_prism.cpp — ray/prism kernels (src/geometry/prism.hpp): a square prism against an
 // analytic box in double (distances, faces, normals; from outside and inside), concave and holed
 // profiles, outward wall normals of holes, SIMD == scalar float bit for bit with the hit-record

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_render.cpp — image-level contracts: scalar == SIMD bit for bit, 1 == 2 threads bit
 // for bit, no NaN in pixels, and W1's primary checksum equal to WORKLOADS.md.
 #include "src/render/render_image.hpp"

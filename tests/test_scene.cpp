@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_scene.cpp — the scene format v1: parsing, validation messages, compile to SoA.
 //
 // Good scenes parse to the values written and compile to the expected tables, lights, bounds

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_tessellate.cpp — height fields, bicubic patches and smooth shading normals
 // (src/geometry/tessellate.hpp, TriangleKind::normal): known answers on planar fields and
 // patches, POV-Ray's image orientation, the Filip et al. error bound checked against the true

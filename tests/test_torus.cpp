@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_torus.cpp — ray/torus kernel: known answers (both solvers, every lane type), bitwise
 // SIMD == scalar, and the hard cases of NUMERICS.md T-Q2 against the double oracle (the same
 // kernel with the isolating solver instantiated on double, fed the same float inputs): the axis

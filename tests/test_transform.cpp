@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_transform.cpp — affine transforms: composition and inversion, rejection of singular
 // and non-finite matrices, and the normal rule: a non-uniformly scaled (and rotated) sphere and
 // torus have kernel normals perpendicular to the transformed surface ((T^-1)^T n), while the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_triangle.cpp — ray/triangle kernels (src/geometry/triangle.hpp): known answers at
 // float and double for every dominant axis and sign, SIMD == scalar float bit for bit on seeded
 // random and adversarial rays (ray count not a multiple of 8, tail in float) for the watertight

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/test_workloads.cpp — `lanecast trace` checksums of WORKLOADS.md's W1-W4.
 //
 // Each workload's scene file is loaded, compiled and given its BVH exactly as the CLI does, and

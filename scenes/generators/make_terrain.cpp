@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/make_terrain.cpp — writes scenes/terrain.pgm (terrain.hpp).
 //
 // Usage: make_terrain OUTPUT.pgm

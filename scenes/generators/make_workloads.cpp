@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/make_workloads.cpp — writes the generated benchmark scenes W2 and W3.
 //
 // Usage: make_workloads OUTPUT_DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/terrain.cpp — see terrain.hpp.
 #include "scenes/generators/terrain.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/terrain.hpp — the height map of scenes/heightfield.json, computed.
 //
 // An island: fractal value noise (6 octaves of a hashed integer lattice, smoothstep

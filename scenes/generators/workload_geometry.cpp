@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/workload_geometry.cpp — W2 and W3 geometry, exactly as WORKLOADS.md.
 #include "scenes/generators/workload_geometry.hpp"
 

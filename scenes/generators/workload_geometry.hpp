@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // scenes/generators/workload_geometry.hpp — the generated geometry of WORKLOADS.md's W2 and W3.
 //
 // W2: 65,536 spheres of radius float(0.3), centres from Knuth's MMIX LCG (seed 1), three draws

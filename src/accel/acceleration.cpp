@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/acceleration.cpp — the build phase: the BVH over the scene's bounded primitives.
 //
 // prepare_for_rendering() builds the 8-wide BVH (src/accel/bvh.hpp) over every bounded kind of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/acceleration.hpp — the "build" phase: acceleration structures for a compiled scene.
 //
 // prepare_for_rendering() builds what the tracers use (the BVH over bounded primitives once it

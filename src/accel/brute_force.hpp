@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/brute_force.hpp — every ray packet against every primitive of every kind.
 //
 // The reference the BVH is tested against, and the path for unbounded kinds (planes), which no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/bvh.hpp — an 8-wide bounding volume hierarchy over every bounded primitive kind.
 //
 // Build: top-down binned SAH (Wald, "On fast Construction of SAH-based Bounding Volume

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/bvh_build.cpp — binned SAH construction of the 8-wide BVH (see bvh.hpp).
 //
 // Algorithm: Wald 2007 binned SAH (bins on the centroid bounds of each range, all three axes in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/leaf_kernels.hpp — how BVH leaves run a primitive kind's kernels.
 //
 // Two shapes of one kernel (DESIGN.md §3):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/traverse.hpp — closest-hit and any-hit traversal of the 8-wide BVH.
 //
 // Two traversals, both stack based and front to back:

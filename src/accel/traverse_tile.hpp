@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accel/traverse_tile.hpp — coherent tiles: up to 8 ray packets (64 rays) traversed together
 // behind one interval-arithmetic frustum test.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accuracy/dispatch.hpp — from a run-time AccuracyConfig to a kernel's compile-time policy.
 //
 // with_kernel_policy<Kind>(acc, f) calls f(P{}) with the policy tag P the kernels of Kind must be

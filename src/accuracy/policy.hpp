@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accuracy/policy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
 // run-time AccuracyConfig a scene or the command line selects.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accuracy/report.cpp — the measurements behind `lanecast accuracy -o DIR` (report.hpp).
 //
 // Method. Each ray set is a seeded list of (ray, primitive) pairs; every variant runs on exactly the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/accuracy/report.hpp — `lanecast accuracy -o DIR`: what each accuracy variant costs in time
 // and buys in accuracy, measured, written as Markdown + CSV + gnuplot PNGs.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/cli/main.cpp — the `lanecast` command: render, info, trace.
 //
 // The edges of the program live here: argument parsing (CLI11), reading the scene, reporting

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/blob.hpp — blobs (POV-Ray's `blob`, Wyvill's soft objects): the surface where the
 // summed field of spherical components reaches a threshold, as one kernel over the lane type V.
 //

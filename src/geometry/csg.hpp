@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/csg.hpp — constructive solid geometry: union, intersection and difference of
 // quadric solids and boxes, as one kernel over the lane type V, and the compile-time construction.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/lathe.hpp — ray/lathe intersection over the lane type V, and lathe construction.
 //
 // A lathe is a surface of revolution: a polyline profile of (r, y) points (r >= 0) turned about

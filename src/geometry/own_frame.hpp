@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/own_frame.hpp — the object frame of kinds that keep one (prisms, lathes; tori
 // have their own TorusFrame with extra fields): x = L (w - center), L the inverse of the object
 // transform's linear part. A kernel maps the ray into the frame (t unchanged: the direction is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/plane.hpp — ray/infinite-plane intersection, written once over the lane type V.
 //
 // Plane {p : n.p = offset} with unit n. t = (offset - n.o) / (n.d). Rays parallel to the plane

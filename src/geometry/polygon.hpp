@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/polygon.hpp — ray/planar-polygon intersection over the lane type V, and polygon
 // construction. Convex and general (concave, self-intersecting, with holes) polygons alike.
 //

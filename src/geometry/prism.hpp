@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/prism.hpp — ray/prism intersection over the lane type V, and prism construction.
 //
 // A prism is the linear sweep (extrusion) of a profile: closed loops in the object's xz plane,

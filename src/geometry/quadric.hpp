@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/quadric.hpp — ray/general-quadric intersection, written once over the lane type V,
 // and the compile-time construction of quadrics (named surfaces, transforms, clip boxes).
 //

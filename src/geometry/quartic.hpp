@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/quartic.hpp — quartic root solvers over the lane type V (float, double, floatv).
 //
 // Two solvers for a monic quartic x^4 + c3 x^3 + c2 x^2 + c1 x + c0, both branch-free (every lane

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/registry.hpp — the list of primitive kinds: the one place a new kind registers.
 //
 // A kind is a struct with a `Table` (its SoA table in soa/primitives.hpp), a `name`, `bounded`,

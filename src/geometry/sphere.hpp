@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/sphere.hpp — ray/sphere intersection, written once over the lane type V.
 //
 // Numerically stable form of Haines, Günther & Akenine-Möller, "Precision Improvements for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/tessellate.cpp — height fields, bicubic patches and smooth vertex normals as
 // triangle meshes (see tessellate.hpp for the bounds used).
 #include "src/geometry/tessellate.hpp"

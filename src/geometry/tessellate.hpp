@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/tessellate.hpp — surfaces the scene format turns into triangle meshes at load
 // time: height fields and bicubic (Bezier) patches, and smooth vertex normals for any mesh.
 //

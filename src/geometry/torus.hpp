@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/torus.hpp — ray/torus intersection over the lane type V, and torus construction.
 //
 // Each torus lives in its own unit frame (TorusSoA): x = L (w - center), where the torus is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/torus_kernels.cpp — the torus kernels' instantiations for the build's lane types,
 // compiled here once with register-pressure aware scheduling (-fschedule-insns -fsched-pressure,
 // set for this file alone in CMakeLists.txt; torus.hpp, TorusKernels, says why and what it

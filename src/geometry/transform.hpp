@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/transform.hpp — applying an object's affine transform at scene compile time.
 //
 // lanecast never keeps a per-object matrix for a kernel to multiply by when the transform can be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/geometry/triangle.hpp — watertight ray/triangle intersection, written once over the lane type V.
 //
 // Follows Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1):65-82, 2013:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/image_input.cpp — height maps read with OpenImageIO (see image_input.hpp).
 #include "src/io/image_input.hpp"
 

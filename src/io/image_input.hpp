@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/image_input.hpp — reading a height map through OpenImageIO (height fields).
 //
 // Any format OpenImageIO reads (png, tif, exr, pgm, ...). Values are the stored pixel values,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/image_output.cpp — OpenImageIO encoding into memory, then an OutputFile.
 #include "src/io/image_output.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/image_output.hpp — encoding a framebuffer through OpenImageIO and writing it safely.
 //
 // The format follows the file extension (png, exr, tif, jpg, and the other formats OpenImageIO

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/mesh_import.cpp — assimp scene graph -> one world-space triangle list (see the header).
 #include "src/io/mesh_import.hpp"
 

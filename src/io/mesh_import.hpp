@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/mesh_import.hpp — triangle meshes from files (OBJ, PLY, STL, glTF/GLB, ...) via assimp.
 //
 // One flat triangle list in world space: the scene graph is walked from the root, depth first,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/muted_stderr.hpp — standard error redirected to /dev/null for one scope.
 //
 // Image libraries behind OpenImageIO print their own diagnostics on stderr (libpng: "libpng

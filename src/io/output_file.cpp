@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/output_file.cpp — temporary file + fsync + rename, write-through, signal clean-up.
 #include "src/io/output_file.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/io/output_file.hpp — an output file that is either replaced whole or left untouched.
 //
 // An OutputFile is opened before any work, so that a path that cannot be written is refused

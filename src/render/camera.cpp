@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/camera.cpp — primary ray generation (see camera.hpp for the exact definition).
 #include "src/render/camera.hpp"
 

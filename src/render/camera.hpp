@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/camera.hpp — the pinhole camera and its primary rays, exactly as WORKLOADS.md.
 //
 // Left-handed (+x right, +y up, looking along +z, as POV-Ray and pbrt). The basis and each pixel's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/framebuffer.hpp — the rendered image plus per-pixel primary-hit data.
 //
 // Linear RGB floats, row 0 at the top. `depth` keeps each pixel's primary closest-hit distance

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/integrator.hpp — the tile integrator, a template over the lane type V and the
 // effect features F (src/render/integrator_features.hpp); included only by the TUs that
 // instantiate it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/integrator_features.hpp — the template features of the tile integrator and the
 // declaration of its instantiations (defined in src/render/integrator.hpp, instantiated in
 // render_tile_local.cpp and render_tile_extras_{simd,scalar}.cpp, chosen by render_tile.cpp).

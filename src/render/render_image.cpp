@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_image.cpp — tile scheduling with oneTBB.
 #include "src/render/render_image.hpp"
 

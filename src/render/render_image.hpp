@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_image.hpp — the optional helper that renders a whole image on N threads.
 //
 // Tiles (kTileSize square) are scheduled with oneTBB inside a task_arena of exactly `threads`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile.cpp — render_tile(): picks the integrator instantiation for the
 // scene's effect plan and backend (src/render/integrator.hpp has the integrator itself).
 #include "src/render/render_tile.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile.hpp — render one tile of the image on the caller's thread.
 //
 // The pipeline of DESIGN.md §2 for one tile: camera rays (RaySoA) -> trace_closest -> surface

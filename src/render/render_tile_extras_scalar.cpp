@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile_extras_scalar.cpp — the integrator's instantiations with effects beyond
 // local Phong shading (kExtras, with or without area lights and secondary rays), scalar backend.
 // A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp never asks for them).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile_local.cpp — the integrator's local instantiations (Phong, shadows,
 // spot cones; with and without specular), for both backends: the same TU in the full and the
 // -DLANECAST_EFFECTS=local build (see integrator_features.hpp).

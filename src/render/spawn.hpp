@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/spawn.hpp — origins of secondary (shadow) rays, offset off the surface.
 //
 // A hit point p = o + t d carries a rounding error of about u (|o| + t |d|) per coordinate

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/statistics.cpp — statistics as JSON (JsonCpp) and as text.
 #include "src/render/statistics.hpp"
 

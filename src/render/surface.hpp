@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/surface.hpp — what shading needs at a hit: point, normals, material.
 //
 // Computed once per packet after tracing, from the HitPacket's (kind, prim, u, v): each kind's

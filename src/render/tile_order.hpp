@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/tile_order.hpp — the order in which the pixels of a tile become rays.
 //
 // Packet traversal (src/accel/traverse.hpp, traverse_tile.hpp) takes consecutive groups of 8 rays

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/trace.cpp — the stream tracers, instantiated for the scalar and the SIMD backend.
 //
 // Accuracy dispatch (src/accuracy/policy.hpp): once per stream, on scene.accuracy. With every

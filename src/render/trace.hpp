@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/trace.hpp — closest-hit and any-hit tracing of ray streams against a compiled scene.
 //
 // Stream level: a RaySoA in, a HitSoA (or an occlusion column) out, so the acceleration structure

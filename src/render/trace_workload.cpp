@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/trace_workload.cpp — the timed primary/shadow ray casting of `lanecast trace`.
 #include "src/render/trace_workload.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/render/trace_workload.hpp — `lanecast trace`: the benchmark mode, rays only, no shading.
 //
 // Casts the camera's primary rays (closest hit: t, primitive, geometric normal), or one shadow ray

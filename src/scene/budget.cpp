@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/budget.cpp — memory and work estimates for a scene (see budget.hpp).
 //
 // Memory estimates are sums of the copies the pipeline keeps alive together, per element:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/budget.hpp — the resource limits a scene is checked against before it is built.
 //
 // Two budgets, both checked BEFORE the work or the allocation they bound, so a hostile or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/compile.cpp — scene::Description -> CompiledScene.
 //
 // Counts primitives per kind, sizes each SoA table once (resize, then set by index), converts

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/compile.hpp — Description -> CompiledScene (DESIGN.md §2's second arrow).
 //
 // Fills one SoA table per primitive kind (through table_of<Kind>), the material and light

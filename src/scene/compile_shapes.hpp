@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/compile_shapes.hpp — the compile step for quadrics, tori and object transforms.
 //
 // Used by compile.cpp's fill_primitives. Transforms are folded into each kind's SoA data

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/compiled_scene.hpp — what scene::compile produces and the renderer consumes.
 //
 // Plain SoA tables (one per primitive kind), materials, lights, the camera and the EffectSet.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/description.hpp — scene::Description: a validated scene file as plain structs.
 //
 // The first stage of the data flow (DESIGN.md §2): scene file -> Description -> compile ->

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/effects.hpp — the set of effects a scene needs, derived by scene::compile.
 //
 // The renderer is specialised for this set: an effect that no object or light uses is never

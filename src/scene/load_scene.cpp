@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/load_scene.cpp — JSON scene text -> validated scene::Description (format v1).
 //
 // Three passes over the text. A linear scan (StrictJsonScan) refuses what JsonCpp would let

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/load_scene.hpp — read and validate a scene file (format v1, docs/scene-format.md).
 //
 // JSON with comments, parsed by JsonCpp (chosen over RapidJSON because every Json::Value carries

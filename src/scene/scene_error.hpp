@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/scene_error.hpp — the one exception type for bad scene input.
 //
 // DESIGN.md §4 (errors): bad input gives one clear line naming the file, line and column and the

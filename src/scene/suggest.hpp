@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/scene/suggest.hpp — "did you mean" for misspelt names, and long names shortened for messages.
 //
 // The distance is the optimal string alignment distance (insert, delete, substitute, swap

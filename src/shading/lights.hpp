@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/shading/lights.hpp — what one light delivers to a packet of shading points.
 //
 // sample_light(light, p) gives, per lane, the unit direction from p to the light, the distance to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/shading/phong.hpp — the Phong reflection model over SoA packets of shading points.
 //
 // Phong, "Illumination for Computer Generated Pictures", CACM 18(6), 1975:

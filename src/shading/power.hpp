@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/shading/power.hpp — x^q for x in [0, 1] and real q >= 0, written once over the lane type V.
 //
 // Why a real exponent: Phong's specular term is (R.V)^q, and scene authors write non-integer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // src/shading/secondary.hpp — Whitted's secondary rays: mirror reflection and Snell refraction.
 //
 // Whitted, "An Improved Illumination Model for Shaded Display", CACM 23(6), 1980:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # tests/cli/test_cli.sh — the lanecast command as a user meets it (run by ctest).
 #
 # Usage: test_cli.sh LANECAST_BINARY SOURCE_DIR

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # tests/cli/test_inputs.sh — bounded inputs: what `lanecast` does with scenes and files that would
 # block, never end, crash it or exhaust memory or time (run by ctest).
 #

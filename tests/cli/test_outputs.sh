@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # tests/cli/test_outputs.sh — outputs never lose data (run by ctest).
 #
 # Usage: test_outputs.sh LANECAST_BINARY SOURCE_DIR

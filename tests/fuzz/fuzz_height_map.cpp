@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/fuzz/fuzz_height_map.cpp — libFuzzer harness: bytes -> an image file ->
 // lanecast::read_height_image(path, 2048).
 //

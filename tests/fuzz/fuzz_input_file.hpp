@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/fuzz/fuzz_input_file.hpp — the fuzz harnesses' input bytes as a file on disk.
 //
 // The mesh and height-map readers (assimp, OpenImageIO) take a path and pick the format from its

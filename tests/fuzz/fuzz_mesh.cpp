@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/fuzz/fuzz_mesh.cpp — libFuzzer harness: bytes -> a mesh file -> lanecast::import_mesh.
 //
 // The first byte picks the extension (assimp chooses its importer by it), the rest is the file.

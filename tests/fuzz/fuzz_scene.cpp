@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/fuzz/fuzz_scene.cpp — libFuzzer harness: bytes -> lanecast::scene::parse_scene ->
 // compile -> prepare_for_rendering -> a tiny render.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/hard_common.hpp — shared pieces of the hard-case suite (ctest -L hard): policy tags
 // for the naive and the default variants, 8-wide drivers that run a kernel exactly as the
 // renderer does (simd::floatv packets), and extended-precision oracles on the same float inputs.

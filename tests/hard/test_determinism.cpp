@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_determinism.cpp — the default mode's promise for EVERY scene under scenes/: the
 // image is bit-identical with the scalar and the SIMD backend and at 1 and 2 threads. Scenes are
 // found by walking the directory (a new scene is covered without editing this file) and rendered

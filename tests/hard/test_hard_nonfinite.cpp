@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_hard_nonfinite.cpp — NaN and Inf in ray or primitive data never produce NaN in
 // hits (every kernel variant of every knob) or in pixels (a rendered scene whose sphere table was
 // poisoned after compilation), and the reciprocal knob's accuracy (NUMERICS.md §8 T-R1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_hard_offset.cpp — spawned shadow rays at scales 1e-3 .. 1e5 (NUMERICS.md §8
 // T-S4, T-O1): with the scale-relative origin offset (the default, src/render/spawn.hpp) no shadow
 // ray re-hits its own surface (no acne) and a blocker at a gap of 1e-3 of the scale still casts

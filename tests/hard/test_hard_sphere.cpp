@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_hard_sphere.cpp — ray/sphere hard cases (NUMERICS.md §8 T-S1, T-S2, T-S3), each
 // run with the naive textbook quadratic (which must show the failure) and with the default
 // (stable_fma) kernel or, for the near root of a huge sphere, the robust (compensated) one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_hard_triangle.cpp — ray/triangle hard cases (NUMERICS.md §8 T-T1, T-T2, T-T3):
 // a closed mesh near and far from the origin, rays aimed exactly at shared vertices and edges,
 // zero-area and needle triangles. Each runs with Möller-Trumbore (triangle=moller_trumbore), which
