@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: Apache-2.0
+// lanecast/query.hpp — ray-stream queries on caller-owned memory: closest hit and occlusion.
+//
+// The caller's rays and hits are structure-of-arrays views: one pointer per component, any
+// count (not only multiples of the lane width), and an element stride shared by every column
+// of a view (1: packed columns; k: the component of ray i at pointer[i * k], e.g. rays inside
+// an array of structs of floats). lanecast traces them in packets of its lane width behind the
+// BVH, as the renderer does: coherent groups of rays are traced together, incoherent ones lane
+// by lane.
+//
+// Contract of intersect() and occluded():
+//  * the scene must be committed; it is read only, so any number of threads may query one scene
+//    at once, each with its own QueryScratch;
+//  * they never throw, never start a thread, and never allocate when given a QueryScratch that
+//    has served a call before (the scratch grows to its fixed chunk once); without one they
+//    use a thread-local scratch (one allocation per thread, on its first call);
+//  * the CPU is checked once per process: on a CPU without the instruction set this build's
+//    SIMD kernels need, Backend::simd returns Status::cpu_unsupported (never SIGILL) and
+//    Backend::scalar still works;
+//  * Backend::simd and Backend::scalar return bit-identical hits.
+// A ray is the segment {org + t dir : t_min <= t <= t_max} (inclusive, as Embree); a ray with
+// t_min > t_max (or any NaN component) is inactive and never hits. Directions need not be unit.
+#pragma once
+
+#include "lanecast/scene.hpp"
+#include "lanecast/types.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+namespace lanecast {
+
+struct RayView {
+    const float* org_x = nullptr;
+    const float* org_y = nullptr;
+    const float* org_z = nullptr;
+    const float* dir_x = nullptr;
+    const float* dir_y = nullptr;
+    const float* dir_z = nullptr;
+    const float* t_min = nullptr;  // null: 0 for every ray
+    const float* t_max = nullptr;  // null: +infinity (the largest float) for every ray
+    std::size_t count = 0;
+    std::size_t stride = 1;        // elements between consecutive rays in every column
+};
+
+// Where intersect() writes. Any column may be null: it is not written (and, for the normal,
+// not computed). For ray i: t = the closest hit's distance (t_max where it missed),
+// object = the ObjectId (kNoObject where it missed), primitive = the index within the object
+// (sphere i of add_spheres, triangle k of add_mesh; 0 for single shapes), u, v = barycentrics
+// of the vertices 1 and 2 for triangles, the kind's surface parameters otherwise (0 for kinds
+// without them), ng = the unit geometric normal as the primitive defines it (outward for solids,
+// cross(b - a, c - a) for triangles), not turned to face the ray; 0 where it missed.
+struct HitView {
+    float* t = nullptr;
+    ObjectId* object = nullptr;
+    std::uint32_t* primitive = nullptr;
+    float* u = nullptr;
+    float* v = nullptr;
+    float* ng_x = nullptr;
+    float* ng_y = nullptr;
+    float* ng_z = nullptr;
+    std::size_t stride = 1;
+};
+
+// occluded(): flags[i * stride] = 1 where something blocks ray i within [t_min, t_max], else 0.
+struct OcclusionView {
+    std::uint8_t* flags = nullptr;
+    std::size_t stride = 1;
+};
+
+struct QueryScratchData;  // private
+// Working memory for queries, reused from call to call. One per thread: a scratch object must
+// not be used by two calls at once. Cheap to create; it allocates on its first use.
+class QueryScratch {
+public:
+    QueryScratch();
+    ~QueryScratch();
+    QueryScratch(QueryScratch&&) noexcept;
+    QueryScratch& operator=(QueryScratch&&) noexcept;
+    QueryScratch(const QueryScratch&) = delete;
+    QueryScratch& operator=(const QueryScratch&) = delete;
+    QueryScratchData& data() noexcept { return *data_; }
+
+private:
+    std::unique_ptr<QueryScratchData> data_;
+};
+
+struct QueryOptions {
+    Backend backend = Backend::simd;
+    QueryScratch* scratch = nullptr;  // null: a thread-local one
+};
+
+// Closest hit of every ray. Status::invalid_argument when an origin or direction column is
+// null (with count > 0) or stride is 0.
+Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options = {}) noexcept;
+
+// Any hit of every ray (shadow rays): stops at the first blocker.
+Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
+                const QueryOptions& options = {}) noexcept;
+
+// True where Backend::simd can run on this CPU (checked once per process).
+bool simd_supported() noexcept;
+// The instruction set the SIMD backend runs on this CPU ("avx2", "avx512", ...; "none").
+const char* simd_isa() noexcept;
+
+}  // namespace lanecast

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: Apache-2.0
+// lanecast/render.hpp — render a committed scene into the caller's pixels.
+//
+// render_tile() renders one rectangle on the caller's thread (embedders who schedule their own
+// threads call it per tile); render_image() renders the whole image on a thread count of the
+// caller's choosing. Every pixel's randomness (jitter, area-light samples) is a hash of the
+// pixel, so the image is bit-identical at any tiling, thread count and backend.
+#pragma once
+
+#include "lanecast/scene.hpp"
+#include "lanecast/types.hpp"
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace lanecast {
+
+enum class PixelFormat {
+    rgb_f32,     // 3 floats per pixel, linear radiance (may exceed 1)
+    rgba_f32,    // 4 floats, alpha 1 where the primary ray hit something, 0 where it missed
+    rgb8_srgb,   // 3 bytes, sRGB-encoded, clamped to [0, 1] (as the PNG output)
+    rgba8_srgb,  // 4 bytes, alpha 255 where the primary ray hit, 0 where it missed
+};
+std::size_t bytes_per_pixel(PixelFormat f) noexcept;
+
+// The caller's pixels: pixel (x, y) of the image lives at
+//   data + (y - origin_y) * row_stride + (x - origin_x) * bytes_per_pixel(format).
+// For a whole-image buffer the origin is (0, 0); for a buffer holding one tile, the tile's
+// corner. row_stride is in bytes (at least width * bytes_per_pixel).
+struct ImageView {
+    void* data = nullptr;
+    std::size_t row_stride = 0;
+    PixelFormat format = PixelFormat::rgb_f32;
+    int origin_x = 0, origin_y = 0;
+};
+
+// Optional per-pixel data of the primary rays, addressed as ImageView is (stride in bytes):
+// depth = the closest hit's distance (0 where the primary ray missed), hit = 1 or 0.
+struct PrimaryView {
+    float* depth = nullptr;
+    std::size_t depth_row_stride = 0;
+    std::uint8_t* hit = nullptr;
+    std::size_t hit_row_stride = 0;
+    int origin_x = 0, origin_y = 0;
+};
+
+struct RenderScratchData;  // private
+// Working memory of render_tile, reused from tile to tile (one per thread; about a megabyte,
+// independent of the image size). It allocates on first use.
+class RenderScratch {
+public:
+    RenderScratch();
+    ~RenderScratch();
+    RenderScratch(RenderScratch&&) noexcept;
+    RenderScratch& operator=(RenderScratch&&) noexcept;
+    RenderScratch(const RenderScratch&) = delete;
+    RenderScratch& operator=(const RenderScratch&) = delete;
+    RenderScratchData& data() noexcept { return *data_; }
+
+private:
+    std::unique_ptr<RenderScratchData> data_;
+};
+
+struct TileOptions {
+    Backend backend = Backend::simd;
+    // A camera for this render instead of the scene's (a headlight follows it).
+    std::optional<Camera> camera;
+    PrimaryView primary;       // optional
+    RayCounts* rays = nullptr;  // optional: the tile's rays are added here
+};
+
+// Renders `tile` (inside the scene's image) into `out` on the caller's thread. Never throws,
+// never starts a thread, and allocates nothing once `scratch` has rendered a tile. Returns
+// Status::invalid_argument for a tile outside the image or a null buffer.
+Status render_tile(const Scene& scene, const Tile& tile, const ImageView& out, RenderScratch& scratch,
+                   const TileOptions& options = {}) noexcept;
+
+struct ImageOptions {
+    Backend backend = Backend::simd;
+    int threads = 1;  // 1: the caller's thread only; 0: all hardware threads (oneTBB workers)
+    std::optional<Camera> camera;
+    PrimaryView primary;  // optional
+    // Called as tiles finish with (tiles done, tiles in all), from the rendering threads (one at
+    // a time); must not throw.
+    std::function<void(std::size_t, std::size_t)> progress;
+    // Polled between tiles: once it reads true, no more tiles start and render_image returns
+    // Status::cancelled (the pixels of tiles not rendered are left as they were).
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+// Renders the whole image (the scene's width x height) into `out`; adds the rays to *rays when
+// given. Never throws. Status::out_of_memory when the per-thread scratch cannot be allocated.
+Status render_image(const Scene& scene, const ImageView& out, const ImageOptions& options = {},
+                    RayCounts* rays = nullptr) noexcept;
+
+// Hardware threads available (what threads = 0 means).
+int hardware_threads() noexcept;
+
+}  // namespace lanecast

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: Apache-2.0
+// src/api/scene_data.hpp — what a lanecast::Scene holds behind its pimpl.
+//
+// Before commit: the scene::Description being built (the same structure the JSON loader
+// fills, so both paths meet at validate + compile) and which public object each description
+// object belongs to. After commit: the CompiledScene with its BVH, and per primitive kind two
+// columns mapping a table row to (ObjectId, primitive within the object), which the queries
+// use to name hits. Only the library's own sources include this header.
+#pragma once
+
+#include "lanecast/scene.hpp"
+#include "src/scene/budget.hpp"
+#include "src/scene/compiled_scene.hpp"
+#include "src/scene/description.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lanecast {
+
+struct SceneData {
+    std::string name;
+    scene::Description description;  // emptied by commit
+    // Per description object: the public object it belongs to and the primitive number (within
+    // that object) of its first primitive. add_spheres adds one description object per sphere,
+    // all of one ObjectId; a JSON scene maps object i to ObjectId i.
+    std::vector<ObjectId> object_of;
+    std::vector<std::uint32_t> first_primitive_of;
+    std::size_t objects = 0;
+    // Set by the JSON loader: the budget the scene was loaded under (the render's ray
+    // estimate is checked against it at commit).
+    bool limits_set = false;
+    scene::Limits limits;
+
+    bool committed = false;
+    CompiledScene compiled;
+    double build_seconds = 0;
+    // row_object[k][r], row_primitive[k][r]: the public object and primitive of row r of kind k's
+    // table (k = kind_id<Kind>).
+    std::array<std::vector<ObjectId>, PrimitiveKinds::size> row_object;
+    std::array<std::vector<std::uint32_t>, PrimitiveKinds::size> row_primitive;
+};
+
+// A Scene whose description was filled elsewhere (the JSON loader): object i is ObjectId i.
+Scene scene_from_description(scene::Description description, const scene::Limits* limits);
+
+}  // namespace lanecast
