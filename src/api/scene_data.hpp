@@ -43,6 +43,9 @@ struct SceneData {
     std::array<std::vector<std::uint32_t>, PrimitiveKinds::size> row_primitive;
 };
 
+// Fills row_object and row_primitive from compiled.row_owner (commit calls it after compile).
+void map_rows_to_objects(SceneData& data);
+
 // A Scene whose description was filled elsewhere (the JSON loader): object i is ObjectId i.
 Scene scene_from_description(scene::Description description, const scene::Limits* limits);
 

@@ -12,6 +12,8 @@
 #include "src/geometry/registry.hpp"
 #include "src/scene/effects.hpp"
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,6 +56,9 @@ struct CompiledScene {
     // The BVH over the bounded primitives, built by prepare_for_rendering() (src/accel/
     // acceleration.hpp); null until then, and the tracers fall back to brute force.
     std::shared_ptr<const Bvh> bvh;
+    // row_owner[kind_id<Kind>][r]: the index in Description::objects of the object that made row
+    // r of Kind's table (the public API names hits by it).
+    std::array<std::vector<std::uint32_t>, PrimitiveKinds::size> row_owner;
 };
 
 }  // namespace lanecast
