@@ -63,7 +63,7 @@ target_compile_options(lanecast_options INTERFACE
 # ---- soa/: the data layer, header-only ------------------------------------------------------
 add_library(lanecast_soa INTERFACE)
 add_library(lanecast::soa ALIAS lanecast_soa)
-target_include_directories(lanecast_soa INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(lanecast_soa INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(lanecast_soa INTERFACE xsimd lanecast_options)
 
 # ---- src/: the library tools embed ----------------------------------------------------------

@@ -125,11 +125,11 @@ struct Plane {
 struct Triangle {
     Double3 a, b, c;
 };
-enum class QuadricShape { ellipsoid, cylinder, cone, paraboloid, hyperbolic_paraboloid, hyperboloid, hyperboloid2, raw };
+enum class QuadricType { ellipsoid, cylinder, cone, paraboloid, hyperbolic_paraboloid, hyperboloid, hyperboloid2, raw };
 // A named quadric with semi-axes `radii` (all > 0), or shape raw with the 10 coefficients of
 // xx, yy, zz, xy, xz, yz, x, y, z, 1 (not all 0); optionally clipped to an object-space box.
 struct Quadric {
-    QuadricShape shape = QuadricShape::ellipsoid;
+    QuadricType shape = QuadricType::ellipsoid;
     Double3 radii{1, 1, 1};
     double coefficients[10] = {};
     bool clipped = false;
@@ -156,14 +156,14 @@ struct Box {
     Double3 min{-1, -1, -1}, max{1, 1, 1};  // min < max
 };
 // POV-Ray's polynomial soft objects: threshold > 0, 1..32 components.
-struct BlobComponent {
-    Double3 center{0, 0, 0};
-    double radius = 1.0;    // > 0
-    double strength = 1.0;  // != 0; at least one > 0
-};
 struct Blob {
+    struct Component {
+        Double3 center{0, 0, 0};
+        double radius = 1.0;    // > 0
+        double strength = 1.0;  // != 0; at least one > 0
+    };
     double threshold = 0.5;
-    std::vector<BlobComponent> components;
+    std::vector<Component> components;
 };
 // Constructive solid geometry over spheres, quadrics without a clip box, planes (half-spaces),
 // boxes, tori and CSG solids; each child has its own transform, applied before the parent's.

@@ -65,7 +65,8 @@ struct RayCounts {
     std::uint64_t shadow = 0;       // towards point-like lights (point, directional, spot, headlight)
     std::uint64_t area_shadow = 0;  // towards sample points of area lights
     std::uint64_t reflection = 0;   // mirror rays of materials with reflectivity > 0
-    std::uint64_t refraction = 0;   // transmitted rays of transparent materials
+    std::uint64_t refraction = 0;   // transmitted rays of transparent materials (total internal
+                                    // reflections included: they carry the transmitted share)
 
     RayCounts& operator+=(const RayCounts& o) noexcept {
         primary += o.primary;
@@ -94,8 +95,7 @@ public:
     enum class Kind {
         io,       // a file could not be read
         syntax,   // not valid JSON
-        invalid,  // a value that is not a valid scene
-        limit,    // over a memory or ray budget
+        invalid,  // a value that is not a valid scene, or one over a memory or ray budget
         usage,    // a call out of order (adding to a committed scene, ...)
     };
     Error(Kind kind, std::string file, int line, int column, std::string path, std::string message,

@@ -14,6 +14,7 @@
 // The library never starts threads: callers (the CLI, render_image) schedule tiles.
 #pragma once
 
+#include "lanecast/types.hpp"
 #include "soa/rays.hpp"
 #include "src/render/framebuffer.hpp"
 #include "src/render/statistics.hpp"
@@ -23,12 +24,8 @@
 
 namespace lanecast {
 
-enum class Backend { simd, scalar };
 const char* backend_name(Backend b) noexcept;
 
-struct Tile {
-    int x0 = 0, y0 = 0, width = 0, height = 0;
-};
 
 inline constexpr int kTileSize = 8;  // 8 x 8 pixels: 8 packets of one row each
 

@@ -8,30 +8,15 @@
 
 #include "src/accel/acceleration.hpp"
 
+#include "lanecast/types.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace lanecast {
 
-struct RayCounts {
-    std::uint64_t primary = 0;      // camera rays (every pixel sample, adaptive passes included)
-    std::uint64_t shadow = 0;       // towards point-like lights (point, directional, spot, headlight)
-    std::uint64_t area_shadow = 0;  // towards sample points of area lights
-    std::uint64_t reflection = 0;   // mirror rays of materials with reflectivity > 0
-    std::uint64_t refraction = 0;   // transmitted rays of transparent materials (total internal
-                                    // reflections included: they carry the transmitted share)
-
-    RayCounts& operator+=(const RayCounts& o) noexcept {
-        primary += o.primary;
-        shadow += o.shadow;
-        area_shadow += o.area_shadow;
-        reflection += o.reflection;
-        refraction += o.refraction;
-        return *this;
-    }
-    std::uint64_t total() const noexcept { return primary + shadow + area_shadow + reflection + refraction; }
-};
+// RayCounts: lanecast/types.hpp.
 
 struct Seconds {
     double load = 0, build = 0, render = 0, write = 0, total = 0;
