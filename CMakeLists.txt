@@ -73,6 +73,9 @@ set(LANECAST_SOURCES
   src/scene/load_scene.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
+  src/scene/validate.cpp
+  src/api/scene.cpp
+  src/api/scene_json.cpp
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
   src/io/mesh_import.cpp

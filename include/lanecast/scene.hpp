@@ -253,7 +253,9 @@ enum class Sharing { copy, shared };
 
 // Options every object takes.
 struct ObjectOptions {
-    MaterialId material = 0;               // an id from add_material
+    // An id from add_material. A scene committed without any material gets one, Material{},
+    // as id 0.
+    MaterialId material = 0;
     std::optional<Transform> transform;    // object -> world; invertible
 };
 
@@ -277,6 +279,7 @@ struct SceneInfo {
 // is started), or in parallel on `threads` threads (0: all hardware threads), which starts
 // oneTBB workers. lanecast/tbb.hpp takes a tbb::task_arena instead.
 struct CommitOptions {
+    static constexpr int kCallerArena = -1;  // the oneTBB arena the calling thread is in
     int threads = 1;
 };
 

@@ -9,7 +9,6 @@
 #pragma once
 
 #include "lanecast/scene.hpp"
-#include "src/scene/budget.hpp"
 #include "src/scene/compiled_scene.hpp"
 #include "src/scene/description.hpp"
 
@@ -29,14 +28,11 @@ struct SceneData {
     std::vector<ObjectId> object_of;
     std::vector<std::uint32_t> first_primitive_of;
     std::size_t objects = 0;
-    // Set by the JSON loader: the budget the scene was loaded under (the render's ray
-    // estimate is checked against it at commit).
-    bool limits_set = false;
-    scene::Limits limits;
 
     bool committed = false;
     CompiledScene compiled;
     double build_seconds = 0;
+    std::vector<std::string> disabled_effects;  // RenderSettings::disable_effects as given
     // row_object[k][r], row_primitive[k][r]: the public object and primitive of row r of kind k's
     // table (k = kind_id<Kind>).
     std::array<std::vector<ObjectId>, PrimitiveKinds::size> row_object;
@@ -47,6 +43,6 @@ struct SceneData {
 void map_rows_to_objects(SceneData& data);
 
 // A Scene whose description was filled elsewhere (the JSON loader): object i is ObjectId i.
-Scene scene_from_description(scene::Description description, const scene::Limits* limits);
+Scene scene_from_description(scene::Description description);
 
 }  // namespace lanecast

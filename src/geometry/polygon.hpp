@@ -173,21 +173,21 @@ inline PolygonPrimitive make_polygon(const std::vector<std::vector<Vec3<double>>
     }
     // The first loop's plane without its vertex `skip` (none: kNoVertex): Newell's area vector
     // (twice the vector area) about the vertex centroid, so big coordinates do not cancel.
-    struct Plane {
+    struct LoopPlane {
         Vec3<double> centroid, area;
     };
     const auto first_loop_plane = [&](std::size_t skip) {
         std::vector<Vec3<double>> outer;
         for (std::size_t k = 0; k < w[0].size(); ++k)
             if (k != skip) outer.push_back(w[0][k]);
-        Plane p{{0, 0, 0}, {0, 0, 0}};
+        LoopPlane p{{0, 0, 0}, {0, 0, 0}};
         for (const Vec3<double>& q : outer) p.centroid = p.centroid + q;
         p.centroid = p.centroid * (1.0 / static_cast<double>(outer.size()));
         for (std::size_t k = 0; k < outer.size(); ++k)
             p.area = p.area + cross(outer[k] - p.centroid, outer[(k + 1) % outer.size()] - p.centroid);
         return p;
     };
-    const Plane plane = first_loop_plane(PolygonError::kNoVertex);
+    const LoopPlane plane = first_loop_plane(PolygonError::kNoVertex);
     const Vec3<double> c = plane.centroid;
     double extent = 0;
     for (const auto& loop : w)
@@ -216,7 +216,7 @@ inline PolygonPrimitive make_polygon(const std::vector<std::vector<Vec3<double>>
     if (worst.first > tolerance) {
         if (w[0].size() >= 4 && w[0].size() <= 256) {
             for (std::size_t k = 0; k < w[0].size(); ++k) {
-                const Plane p = first_loop_plane(k);
+                const LoopPlane p = first_loop_plane(k);
                 const double len = length(p.area);
                 if (!(len > 1e-12 * extent * extent)) continue;
                 if (worst_off(p.area * (1.0 / len), p.centroid, k).first <= tolerance) {

@@ -15,6 +15,8 @@
 // byte that is not part of valid UTF-8 (\xNN); valid UTF-8 text passes unchanged.
 #pragma once
 
+#include "lanecast/types.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -87,28 +89,31 @@ inline std::string display_path(const std::string& path) { return path.empty() ?
 inline std::string format_scene_error(const std::string& file, SceneErrorKind kind, const SourceLocation& where,
                                       const std::string& message) {
     if (kind == SceneErrorKind::io) return printable(file) + ": error: " + printable(message);
-    std::string out = printable(file) + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
-                      ": error: " + printable(message);
+    // A scene built in code (lanecast::Scene) has no text, so no line: "SCENE: error: ...".
+    std::string out = where.line == 0 ? printable(file) + ": error: " + printable(message)
+                                      : printable(file) + ":" + std::to_string(where.line) + ":" +
+                                            std::to_string(where.column) + ": error: " + printable(message);
     if (kind == SceneErrorKind::invalid) out += " (at " + printable(display_path(where.path)) + ")";
     return out;
 }
 
-class SceneError : public std::runtime_error {
+// The public lanecast::Error (lanecast/types.hpp) with the position kept as a SourceLocation.
+class SceneError : public Error {
 public:
     SceneError(std::string file, SceneErrorKind kind, SourceLocation where, std::string message)
-        : std::runtime_error(format_scene_error(file, kind, where, message)),
-          file_(std::move(file)), kind_(kind), where_(std::move(where)), message_(std::move(message)) {}
+        : Error(public_kind(kind), file, where.line, where.column, where.path, message,
+                format_scene_error(file, kind, where, message)),
+          kind_(kind), where_(std::move(where)) {}
 
-    const std::string& file() const noexcept { return file_; }
     SceneErrorKind kind() const noexcept { return kind_; }
     const SourceLocation& where() const noexcept { return where_; }
-    const std::string& message() const noexcept { return message_; }  // without file and position
 
 private:
-    std::string file_;
+    static Error::Kind public_kind(SceneErrorKind k) noexcept {
+        return k == SceneErrorKind::io ? Error::Kind::io : k == SceneErrorKind::syntax ? Error::Kind::syntax : Error::Kind::invalid;
+    }
     SceneErrorKind kind_;
     SourceLocation where_;
-    std::string message_;
 };
 
 }  // namespace lanecast::scene
