@@ -173,6 +173,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_phong.cpp
     tests/test_lights.cpp
     tests/test_lanes.cpp
+    tests/test_api_scene.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
