@@ -21,6 +21,7 @@
 #include "src/io/mesh_import.hpp"
 #include "src/scene/effects.hpp"
 #include "src/scene/suggest.hpp"
+#include "src/scene/value_checks.hpp"
 
 #include <json/json.h>
 
@@ -45,23 +46,7 @@ namespace lanecast::scene {
 
 namespace {
 
-constexpr double kFloatMax = std::numeric_limits<float>::max();
-
-// Bounds that keep every pixel sum finite in float (each value alone may be in the float range
-// while products and sums of them are not, and an overflowing pixel renders black). Per camera
-// sample the renderer adds ambient * ka * color + emission + sum over lights (and area-light
-// samples, which split a light's radiance) of radiance * (kd * color + ks * specular_color),
-// with every cosine, spot and shadow factor in [0, 1]; a visible emitter shows its colour.
-// Reflection and refraction add children of weight kr w and kt w (kr, kt <= 1) over at most 16
-// bounces, at most 2^17 paths in all, and a pixel sums at most 256 samples before dividing. With
-//   ambient + sum of every light's color * intensity <= kMaxRadiance (per channel),
-//   emission and a visible area light's colour <= kMaxRadiance,
-//   ka * color, kd * color and ks * specular_color <= kMaxReflectance (per channel),
-// one sample is at most 3 kMaxReflectance kMaxRadiance + kMaxRadiance < 4e26 and a pixel sum at
-// most 2^17 * 256 * 4e26 < 1.4e34, far inside FLT_MAX (3.4e38) even with rounding. Distance
-// attenuation 1 / (c + l d + q d^2) is the one factor that can exceed 1 and is not bounded here.
-constexpr double kMaxRadiance = 1e20;
-constexpr double kMaxReflectance = 1e6;
+// kFloatMax, kMaxRadiance, kMaxReflectance and the integer limits: src/scene/value_checks.hpp.
 
 // ---- positions ------------------------------------------------------------------------------
 
@@ -123,22 +108,6 @@ const char* type_name(const Json::Value& v) {
         case Json::objectValue: return "an object";
     }
     return "a value";
-}
-
-bool is_identifier(std::string_view s) {
-    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
-
-// A member's JSON path, for messages: keys over kMaxQuotedName bytes are shortened (suggest.hpp).
-std::string member_path(const std::string& parent, std::string_view key) {
-    const std::string name = shortened(key);
-    if (!is_identifier(key)) {
-        std::string escaped;
-        for (char c : name) escaped += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-        return parent + "[\"" + escaped + "\"]";
-    }
-    return parent.empty() ? name : parent + "." + name;
 }
 
 // A value in the tree and its JSON path.
@@ -267,11 +236,7 @@ public:
         return v;
     }
 
-    static std::string shortest(double v) {
-        std::ostringstream s;
-        s << v;
-        return s.str();
-    }
+    static std::string shortest(double v) { return format_number(v); }
 
     const Source& source() const noexcept { return src_; }
 
@@ -1026,7 +991,7 @@ void parse_point(const Fields& f, LightDesc& l) {
 void parse_area(const Fields& f, LightDesc& l) {
     const Walker& w = f.walker();
     l.position = w.vec3(f.get("position"));
-    if (auto n = f.find("samples")) l.samples = static_cast<int>(w.integer(*n, 1, 4096, "samples"));
+    if (auto n = f.find("samples")) l.samples = static_cast<int>(w.integer(*n, 1, kMaxAreaLightSamples, "samples"));
     if (auto n = f.find("sampling")) {
         const std::string s = w.string(*n);
         if (s == "area")
@@ -1247,9 +1212,9 @@ RenderDesc parse_render(const Walker& w, const Node& node) {
             w.fail(*n, e.what());
         }
     }
-    if (auto n = f.find("max_depth")) r.max_depth = static_cast<int>(w.integer(*n, 0, 16, "max_depth"));
+    if (auto n = f.find("max_depth")) r.max_depth = static_cast<int>(w.integer(*n, 0, kMaxRenderDepth, "max_depth"));
     if (auto n = f.find("samples_per_pixel"))
-        r.samples_per_pixel = static_cast<int>(w.integer(*n, 1, 256, "samples_per_pixel"));
+        r.samples_per_pixel = static_cast<int>(w.integer(*n, 1, kMaxSamplesPerPixel, "samples_per_pixel"));
     if (auto n = f.find("adaptive_threshold")) r.adaptive_threshold = w.at_least(*n, 0.0, true, "adaptive_threshold");
     if (auto n = f.find("disable_effects")) {
         std::vector<std::string_view> known;
