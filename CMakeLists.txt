@@ -71,6 +71,7 @@ set(LANECAST_SOURCES
   src/accuracy/config.cpp
   src/scene/effects.cpp
   src/scene/load_scene.cpp
+  src/scene/validate.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
   src/accel/acceleration.cpp
@@ -163,6 +164,7 @@ if(LANECAST_BUILD_TESTS)
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp
+    tests/test_validate.cpp
     tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
