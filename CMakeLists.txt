@@ -74,7 +74,6 @@ set(LANECAST_SOURCES
   src/scene/validate.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
-  src/scene/validate.cpp
   src/api/scene.cpp
   src/api/scene_json.cpp
   src/accel/acceleration.cpp
