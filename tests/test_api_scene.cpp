@@ -181,7 +181,8 @@ TEST_CASE("a scene built in code renders bit-identical to the same scene loaded 
     const CompiledScene& b = in_code.data().compiled;
     for_each_kind(a.tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
-        INFO(Kind::name);
+        const std::string kind_name = Kind::name;
+        INFO(kind_name);
         CHECK(table.count == table_of<Kind>(b.tables).count);
     });
     CHECK(a.effects.names() == b.effects.names());

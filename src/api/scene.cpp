@@ -419,9 +419,10 @@ ObjectId Scene::add(const HeightField& h, const ObjectOptions& o) {
     const auto fail = [&](const std::string& message) -> void {
         throw scene::SceneError(data_->name, scene::SceneErrorKind::invalid, {0, 0, path}, message);
     };
-    if (h.width < 2 || h.depth < 2 || h.width > 65536 || h.depth > 65536)
-        fail("a height field needs 2..65536 heights along x and z, got " + std::to_string(h.width) + " x " +
-             std::to_string(h.depth));
+    constexpr int kMaxSide = 2048;  // as the JSON loader's "heights"
+    if (h.width < 2 || h.depth < 2 || h.width > kMaxSide || h.depth > kMaxSide)
+        fail("a height field needs 2.." + std::to_string(kMaxSide) + " heights along x and z, got " +
+             std::to_string(h.width) + " x " + std::to_string(h.depth));
     if (h.heights == nullptr) fail("a height field needs its heights");
     std::vector<double> heights(static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.depth));
     for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = h.heights[i];
@@ -431,6 +432,7 @@ ObjectId Scene::add(const HeightField& h, const ObjectOptions& o) {
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
+    if (t.faces.empty()) fail("the whole height field lies below water_level");
     return add_object(*data_, mesh_of(std::move(t)), o);
 }
 
