@@ -11,7 +11,9 @@
 #include "src/scene/compile_shapes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -37,7 +39,7 @@ std::size_t triangle_count(const Description& d) {
     std::size_t n = 0;
     for (const ObjectDesc& o : d.objects) {
         if (std::holds_alternative<TriangleDesc>(o.shape)) n += 1;
-        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) n += m->faces.size();
+        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) n += m->face_count();
     }
     return n;
 }
@@ -154,13 +156,21 @@ void fill_primitives(const Description& d, CompiledScene& s) {
     triangle_table.resize(triangle_count(d));
     if (std::any_of(d.objects.begin(), d.objects.end(), [](const ObjectDesc& o) {
             const auto* m = std::get_if<MeshDesc>(&o.shape);
-            return m && !m->normals.empty();
+            return m && m->has_normals();
         }))
         triangle_table.enable_shading_normals();
+    std::vector<std::uint32_t>& sphere_owner = s.row_owner[kind_id<SphereKind>];
+    std::vector<std::uint32_t>& plane_owner = s.row_owner[kind_id<PlaneKind>];
+    std::vector<std::uint32_t>& triangle_owner = s.row_owner[kind_id<TriangleKind>];
+    sphere_owner.resize(spheres);
+    plane_owner.resize(planes);
+    triangle_owner.resize(triangle_table.count);
 
     std::size_t next_sphere = 0, next_plane = 0, next_triangle = 0;
-    for (const ObjectDesc& o : d.objects) {
+    for (std::size_t index = 0; index < d.objects.size(); ++index) {
+        const ObjectDesc& o = d.objects[index];
         const std::int32_t mat = o.material;
+        const auto owner = static_cast<std::uint32_t>(index);
         std::visit(
             [&](const auto& shape) {
                 using T = std::decay_t<decltype(shape)>;
@@ -168,31 +178,43 @@ void fill_primitives(const Description& d, CompiledScene& s) {
                 if constexpr (std::is_same_v<T, SphereDesc>) {
                     if (sphere_is_quadric(o)) return;  // an ellipsoid: fill_quadrics_and_tori
                     const SphereDesc sp = placed_sphere(o, shape);
+                    sphere_owner[next_sphere] = owner;
                     sphere_table.set(next_sphere++, to_float(sp.center), static_cast<float>(sp.radius), mat);
                 } else if constexpr (std::is_same_v<T, PlaneDesc>) {
                     // {p : n.p = offset} through the given point, offset computed in double.
                     const PlaneDesc pl = placed_plane(o, shape);
                     const Vec3d n = unit(pl.normal);
+                    plane_owner[next_plane] = owner;
                     plane_table.set(next_plane++, to_float(n), static_cast<float>(dot(n, pl.point)), mat);
                 } else if constexpr (std::is_same_v<T, TriangleDesc>) {
+                    triangle_owner[next_triangle] = owner;
                     triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[0])),
                                        to_float(placed_point(o, shape.vertices[1])),
                                        to_float(placed_point(o, shape.vertices[2])), mat);
                 } else if constexpr (std::is_same_v<T, MeshDesc>) {
+                    // Read through MeshDesc's accessors, so a mesh of caller buffers (float) compiles
+                    // exactly as a JSON mesh whose vertices are the same float values.
                     // Shading normals by (T^-1)^T, renormalised (zero normals stay zero: flat).
                     const Affine3 inverse = o.transformed ? o.transform.inverse() : Affine3{};
                     const auto placed_normal = [&](std::int32_t k) {
-                        const Vec3d n = o.transformed ? inverse.transposed_vector(shape.normals[k]) : shape.normals[k];
+                        const Vec3d given = shape.normal(static_cast<std::size_t>(k));
+                        const Vec3d n = o.transformed ? inverse.transposed_vector(given) : given;
                         const double len = std::sqrt(dot(n, n));
                         return to_float(len > 0 ? n * (1 / len) : n);
                     };
-                    for (const auto& f : shape.faces) {  // indices validated by load_scene
-                        if (!shape.normals.empty())
+                    const auto placed_vertex = [&](std::int32_t k) {
+                        return to_float(placed_point(o, shape.vertex(static_cast<std::size_t>(k))));
+                    };
+                    const bool normals = shape.has_normals();
+                    const std::size_t faces = shape.face_count();
+                    for (std::size_t k = 0; k < faces; ++k) {  // indices checked by check_references
+                        const std::array<std::int32_t, 3> f = shape.face(k);
+                        if (normals)
                             triangle_table.set_shading_normals(next_triangle, placed_normal(f[0]), placed_normal(f[1]),
                                                                placed_normal(f[2]));
-                        triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[f[0]])),
-                                           to_float(placed_point(o, shape.vertices[f[1]])),
-                                           to_float(placed_point(o, shape.vertices[f[2]])), mat);
+                        triangle_owner[next_triangle] = owner;
+                        triangle_table.set(next_triangle++, placed_vertex(f[0]), placed_vertex(f[1]), placed_vertex(f[2]),
+                                           mat);
                     }
                 } else {
                     static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
@@ -314,14 +336,21 @@ void check_references(const Description& d) {
                                     std::to_string(o.material) + " but the scene has " +
                                     std::to_string(d.materials.size()) + " materials");
         if (const auto* m = std::get_if<MeshDesc>(&o.shape)) {
-            if (!m->normals.empty() && m->normals.size() != m->vertices.size())
+            // Caller buffers hold one normal per vertex by construction; their indices are
+            // unsigned, and one of 2^31 or more reads as negative through face() and is refused.
+            if (!m->buffers && !m->normals.empty() && m->normals.size() != m->vertices.size())
                 throw std::out_of_range("scene::compile: object " + o.where.path + " has " +
                                         std::to_string(m->normals.size()) + " normals for " +
                                         std::to_string(m->vertices.size()) + " vertices");
-            for (const auto& f : m->faces)
-                for (std::int32_t i : f)
-                    if (i < 0 || static_cast<std::size_t>(i) >= m->vertices.size())
-                        throw std::out_of_range("scene::compile: face index " + std::to_string(i) +
+            if (m->buffers && m->face_count() > 0 && (!m->buffers->indices || !m->buffers->vertices))
+                throw std::out_of_range("scene::compile: object " + o.where.path + " has a null vertex or index buffer");
+            const std::size_t vertices = m->vertex_count(), faces = m->face_count();
+            for (std::size_t k = 0; k < faces; ++k)
+                for (std::int32_t i : m->face(k))
+                    if (i < 0 || static_cast<std::size_t>(i) >= vertices)
+                        throw std::out_of_range("scene::compile: face index " +
+                                                (m->buffers ? std::to_string(static_cast<std::uint32_t>(i))
+                                                            : std::to_string(i)) +
                                                 " out of range in object " + o.where.path);
         }
     }

@@ -10,6 +10,7 @@
 // when one clip row is left) kinds; tori keep their unit
 // frame (TorusKind), and so do prisms and lathes (PrismKind, LatheKind); polygons get M v for their vertices
 // (PolygonKind). Construction errors the loader could not see become a SceneError at the object.
+// Every row set here records the object that made it in CompiledScene::row_owner.
 #pragma once
 
 #include "src/geometry/registry.hpp"
@@ -19,6 +20,7 @@
 #include "src/scene/scene_error.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -47,22 +49,41 @@ inline Vec3d placed_point(const ObjectDesc& o, const Vec3d& v) noexcept {
     return o.transformed ? o.transform.point(v) : v;
 }
 
-// Fills the quadric and torus tables (including transformed spheres that became ellipsoids).
+// A primitive built for a table row, its material, and the index in Description::objects of the
+// object that made it (CompiledScene::row_owner).
+template <class Primitive>
+struct OwnedRow {
+    Primitive primitive;
+    std::int32_t material;
+    std::uint32_t owner;
+};
+template <class Kind, class Rows>
+inline void set_owners(CompiledScene& s, const Rows& rows) {
+    std::vector<std::uint32_t>& owners = s.row_owner[kind_id<Kind>];
+    owners.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) owners[i] = rows[i].owner;
+}
+
+// Fills the quadric and torus tables (including transformed spheres that became ellipsoids),
+// with each row's owner (CompiledScene::row_owner).
 inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
-    // slab: clipped quadrics left with one clip row, SlabClippedQuadricKind (quadric.hpp).
-    std::vector<std::pair<QuadricPrimitive, std::int32_t>> open, closed, clipped, slab;
-    std::vector<std::pair<TorusPrimitive, std::int32_t>> tori;
-    for (const ObjectDesc& o : d.objects) {
+    std::vector<OwnedRow<QuadricPrimitive>> open, closed, clipped, slab;
+    std::vector<OwnedRow<TorusPrimitive>> tori;
+    for (std::size_t index = 0; index < d.objects.size(); ++index) {
+        const ObjectDesc& o = d.objects[index];
+        const auto owner = static_cast<std::uint32_t>(index);
         try {
             if (const auto* q = std::get_if<QuadricDesc>(&o.shape)) {
                 const QuadricClip clip{q->clipped, q->clip_min, q->clip_max};
                 QuadricPrimitive p = make_quadric(q->shape, q->radii, q->coefficients, o.transform, clip);
-                (p.clipped ? (p.clip_rows == 1 ? slab : clipped) : (p.closed ? closed : open)).push_back({std::move(p), o.material});
+                // slab: clipped quadrics left with one clip row, SlabClippedQuadricKind (quadric.hpp).
+                (p.clipped ? (p.clip_rows == 1 ? slab : clipped) : (p.closed ? closed : open))
+                    .push_back({std::move(p), o.material, owner});
             } else if (const auto* t = std::get_if<TorusDesc>(&o.shape)) {
-                tori.push_back({make_torus(t->major, t->minor, o.transform), o.material});
+                tori.push_back({make_torus(t->major, t->minor, o.transform), o.material, owner});
             } else if (sphere_is_quadric(o)) {
                 const auto& sp = std::get<SphereDesc>(o.shape);
-                closed.push_back({sphere_as_quadric(sp.center, sp.radius, o.transform), o.material});
+                closed.push_back({sphere_as_quadric(sp.center, sp.radius, o.transform), o.material, owner});
             }
         } catch (const std::invalid_argument& e) {
             throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
@@ -78,23 +99,32 @@ inline void fill_quadrics_and_tori(const Description& d, CompiledScene& s) {
     clipped_table.resize(clipped.size());
     slab_table.resize(slab.size());
     torus_table.resize(tori.size());
-    for (std::size_t i = 0; i < open.size(); ++i) store_quadric(open_table, i, open[i].first, open[i].second);
+    for (std::size_t i = 0; i < open.size(); ++i) store_quadric(open_table, i, open[i].primitive, open[i].material);
     for (std::size_t i = 0; i < closed.size(); ++i)
-        store_closed_quadric(closed_table, i, closed[i].first, closed[i].second);
+        store_closed_quadric(closed_table, i, closed[i].primitive, closed[i].material);
     for (std::size_t i = 0; i < clipped.size(); ++i)
-        store_clipped_quadric(clipped_table, i, clipped[i].first, clipped[i].second);
-    for (std::size_t i = 0; i < slab.size(); ++i) store_clipped_quadric(slab_table, i, slab[i].first, slab[i].second);
-    for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].first, tori[i].second);
+        store_clipped_quadric(clipped_table, i, clipped[i].primitive, clipped[i].material);
+    for (std::size_t i = 0; i < slab.size(); ++i)
+        store_clipped_quadric(slab_table, i, slab[i].primitive, slab[i].material);
+    for (std::size_t i = 0; i < tori.size(); ++i) store_torus(torus_table, i, tori[i].primitive, tori[i].material);
+    set_owners<QuadricKind>(s, open);
+    set_owners<ClosedQuadricKind>(s, closed);
+    set_owners<ClippedQuadricKind>(s, clipped);
+    set_owners<SlabClippedQuadricKind>(s, slab);
+    set_owners<TorusKind>(s, tori);
 }
 
 // Fills Kind's table from the objects whose shape is a Desc: build(desc, transform) makes each
 // primitive (its errors become a SceneError at the object) and table(primitives, materials)
-// lays them out.
+// lays them out, one row per object in object order.
 template <class Kind, class Desc, class Build, class Table>
 inline void fill_built_kind(const Description& d, CompiledScene& s, Build&& build, Table&& table) {
     std::vector<decltype(build(std::declval<const Desc&>(), std::declval<const Affine3&>()))> built;
     std::vector<std::int32_t> materials;
-    for (const ObjectDesc& o : d.objects) {
+    std::vector<std::uint32_t>& owners = s.row_owner[kind_id<Kind>];
+    owners.clear();
+    for (std::size_t index = 0; index < d.objects.size(); ++index) {
+        const ObjectDesc& o = d.objects[index];
         const auto* desc = std::get_if<Desc>(&o.shape);
         if (!desc) continue;
         try {
@@ -103,6 +133,7 @@ inline void fill_built_kind(const Description& d, CompiledScene& s, Build&& buil
             throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
         }
         materials.push_back(o.material);
+        owners.push_back(static_cast<std::uint32_t>(index));
     }
     table_of<Kind>(s.tables) = table(built, materials);
 }
@@ -155,11 +186,14 @@ inline CsgNode csg_node(const Description& d, const ObjectDesc& o, const Affine3
     return n;
 }
 
-// CSG objects and boxes (a box is a CSG solid of its six half-spaces).
+// CSG objects and boxes (a box is a CSG solid of its six half-spaces), one row per object.
 inline void fill_csg(const Description& d, CompiledScene& s) {
     std::vector<CsgPrimitive> built;
     std::vector<std::int32_t> materials;
-    for (const ObjectDesc& o : d.objects) {
+    std::vector<std::uint32_t>& owners = s.row_owner[kind_id<CsgKind>];
+    owners.clear();
+    for (std::size_t index = 0; index < d.objects.size(); ++index) {
+        const ObjectDesc& o = d.objects[index];
         if (!std::holds_alternative<CsgDesc>(o.shape) && !std::holds_alternative<BoxDesc>(o.shape)) continue;
         const CsgNode root = csg_node(d, o, Affine3::identity());
         try {
@@ -168,6 +202,7 @@ inline void fill_csg(const Description& d, CompiledScene& s) {
             throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
         }
         materials.push_back(o.material);
+        owners.push_back(static_cast<std::uint32_t>(index));
     }
     table_of<CsgKind>(s.tables) = csg_table(built, materials);
 }
