@@ -90,6 +90,7 @@ set(LANECAST_SOURCES
   src/render/render_tile_extras_simd.cpp
   src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
+  src/api/query.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
@@ -160,6 +161,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_image_output.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
+    tests/test_api_query.cpp
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp

@@ -19,7 +19,8 @@
 //    Backend::scalar still works;
 //  * Backend::simd and Backend::scalar return bit-identical hits.
 // A ray is the segment {org + t dir : t_min <= t <= t_max} (inclusive, as Embree); a ray with
-// t_min > t_max (or any NaN component) is inactive and never hits. Directions need not be unit.
+// t_min > t_max, a NaN bound, a NaN or infinite origin or direction component, or a zero
+// direction is inactive and never hits. Directions need not be unit.
 #pragma once
 
 #include "lanecast/scene.hpp"
@@ -39,7 +40,7 @@ struct RayView {
     const float* dir_y = nullptr;
     const float* dir_z = nullptr;
     const float* t_min = nullptr;  // null: 0 for every ray
-    const float* t_max = nullptr;  // null: +infinity (the largest float) for every ray
+    const float* t_max = nullptr;  // null: +infinity for every ray
     std::size_t count = 0;
     std::size_t stride = 1;        // elements between consecutive rays in every column
 };
@@ -47,7 +48,8 @@ struct RayView {
 // Where intersect() writes. Any column may be null: it is not written (and, for the normal,
 // not computed). For ray i: t = the closest hit's distance (t_max where it missed),
 // object = the ObjectId (kNoObject where it missed), primitive = the index within the object
-// (sphere i of add_spheres, triangle k of add_mesh; 0 for single shapes), u, v = barycentrics
+// (sphere i of add_spheres, triangle k of add_mesh; 0 for single shapes; kNoObject where it
+// missed), u, v = barycentrics
 // of the vertices 1 and 2 for triangles, the kind's surface parameters otherwise (0 for kinds
 // without them), ng = the unit geometric normal as the primitive defines it (outward for solids,
 // cross(b - a, c - a) for triangles), not turned to face the ray; 0 where it missed.
@@ -71,7 +73,8 @@ struct OcclusionView {
 
 struct QueryScratchData;  // private
 // Working memory for queries, reused from call to call. One per thread: a scratch object must
-// not be used by two calls at once. Cheap to create; it allocates on its first use.
+// not be used by two calls at once. Cheap to create; it allocates on its first use. A moved-from
+// scratch may only be destroyed or assigned to.
 class QueryScratch {
 public:
     QueryScratch();
