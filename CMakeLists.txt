@@ -93,6 +93,7 @@ set(LANECAST_SOURCES
   src/render/render_tile_extras_simd.cpp
   src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
+  src/api/query.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
@@ -163,6 +164,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_image_output.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
+    tests/test_api_query.cpp
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp
@@ -235,6 +237,16 @@ if(LANECAST_BUILD_BENCH)
       LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
     add_dependencies(bench_embree workload_scenes)
   endif()
+  # The public stream queries vs the internal tracers, and Embree's stream API where found.
+  add_executable(bench_stream bench/bench_stream.cpp)
+  target_link_libraries(bench_stream PRIVATE lanecast::lanecast benchmark::benchmark)
+  target_compile_definitions(bench_stream PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
+  if(embree_FOUND)
+    target_link_libraries(bench_stream PRIVATE embree)
+    target_compile_definitions(bench_stream PRIVATE LANECAST_HAVE_EMBREE=1)
+  endif()
+  add_dependencies(bench_stream workload_scenes)
   add_executable(bench_frames bench/bench_frames.cpp)
   target_link_libraries(bench_frames PRIVATE lanecast::lanecast benchmark::benchmark)
   target_compile_definitions(bench_frames PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
