@@ -614,25 +614,6 @@ SceneInfo Scene::info() const {
     return info;
 }
 
-void map_rows_to_objects(SceneData& d) {
-    const CompiledScene& s = d.compiled;
-    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k) {
-        const std::vector<std::uint32_t>& owner = s.row_owner[k];
-        std::vector<ObjectId>& object = d.row_object[k];
-        std::vector<std::uint32_t>& primitive = d.row_primitive[k];
-        object.resize(owner.size());
-        primitive.resize(owner.size());
-        // Rows of one description object are consecutive within a kind's table, in the order
-        // compile made them: the first row of each run is its primitive first_primitive_of.
-        std::size_t run_start = 0;
-        for (std::size_t r = 0; r < owner.size(); ++r) {
-            if (r == 0 || owner[r] != owner[r - 1]) run_start = r;
-            object[r] = d.object_of[owner[r]];
-            primitive[r] = d.first_primitive_of[owner[r]] + static_cast<std::uint32_t>(r - run_start);
-        }
-    }
-}
-
 Scene scene_from_description(scene::Description description) {
     Scene s(description.name);
     SceneData& d = s.data();

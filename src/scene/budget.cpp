@@ -62,7 +62,7 @@ constexpr double kOtherPrimitiveBytes = 512;
 std::size_t primitive_estimate(const ObjectDesc& o);
 
 std::size_t primitive_estimate(const Shape& shape) {
-    if (const auto* m = std::get_if<MeshDesc>(&shape)) return m->faces.size();
+    if (const auto* m = std::get_if<MeshDesc>(&shape)) return m->face_count();
     if (const auto* c = std::get_if<CsgDesc>(&shape)) {
         std::size_t n = 1;
         for (const ObjectDesc& child : c->children) n += primitive_estimate(child);
@@ -182,8 +182,8 @@ double compiled_scene_bytes(const Description& d, int width, int height) {
         if (std::holds_alternative<TriangleDesc>(o.shape)) {
             triangles += 1;
         } else if (const auto* m = std::get_if<MeshDesc>(&o.shape)) {
-            triangles += static_cast<double>(m->faces.size());
-            normals = normals || !m->normals.empty();
+            triangles += static_cast<double>(m->face_count());
+            normals = normals || m->has_normals();
         } else {
             others += static_cast<double>(primitive_estimate(o));
         }
