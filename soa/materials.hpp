@@ -78,6 +78,10 @@ struct Light {
     LightKind shape = LightKind::point;  // rect or disc for a visible emitter, else point
     int samples = 1;
     bool visible = false;
+    // A headlight: position and direction are the camera's eye and view direction, set by
+    // scene::aim_headlight from whichever camera renders (it stays set when disabling spot
+    // cones turns the light into a point light).
+    bool follows_camera = false;
 };
 
 struct LightTable {

@@ -162,8 +162,8 @@ class TileIntegrator {
     static constexpr bool kWithExtras = (F & kExtras) != 0;
 
 public:
-    TileIntegrator(const CompiledScene& scene, TileScratch& s, RayCounts& counts)
-        : sc_(scene), s_(s), counts_(counts) {}
+    TileIntegrator(const CompiledScene& scene, const LightTable& lights, TileScratch& s, RayCounts& counts)
+        : sc_(scene), lights_(lights), s_(s), counts_(counts) {}
 
     // Traces and shades stream 0 and (with secondary rays) its descendants; the radiance of
     // every ray, times its weight, lands in acc[slot]. Slots of camera rays must be distinct.
@@ -215,7 +215,7 @@ private:
             simd::mask_t<V> on_emitter = simd::mask_of<V>(false);
             if (emitters) {
                 V nearest = simd::select(hit_lanes(hit), hit.t, V(std::numeric_limits<float>::infinity()));
-                for (const Light& light : sc_.lights.lights) {
+                for (const Light& light : lights_.lights) {
                     if (!light.visible) continue;
                     const V t = emitter_distance(light, ray);
                     const simd::mask_t<V> closer = t < nearest;
@@ -236,7 +236,7 @@ private:
             Vec3<V> color(V(0), V(0), V(0));
             if (any_ambient || any_emission) {
                 const MaterialPacket<V> mat = gather_material<V>(sc_.materials, surf.material);
-                if (any_ambient) color = phong_ambient(sc_.lights.ambient, mat);
+                if (any_ambient) color = phong_ambient(lights_.ambient, mat);
                 if (any_emission) {
                     const MaterialSoA& m = sc_.materials;
                     color = color + Vec3<V>(simd::gather<V>(m.emission_r.data(), surf.material),
@@ -254,8 +254,8 @@ private:
 
         const bool lighting = on(Effect::diffuse) || on(Effect::specular);
         if (any_hit && lighting) {
-            for (std::size_t li = 0; li < sc_.lights.lights.size(); ++li) {
-                const Light& light = sc_.lights.lights[li];
+            for (std::size_t li = 0; li < lights_.lights.size(); ++li) {
+                const Light& light = lights_.lights[li];
                 const bool area = light.kind == LightKind::rect || light.kind == LightKind::disc;
                 if constexpr (kWithArea) {
                     if (area) {
@@ -488,6 +488,7 @@ private:
     }
 
     const CompiledScene& sc_;
+    const LightTable& lights_;  // the scene's, or its copy with headlights aimed from the render's camera
     TileScratch& s_;
     RayCounts& counts_;
 };
@@ -544,14 +545,14 @@ void jittered_stream(const CameraBasis& cam, const CompiledScene& scene, std::si
 }
 
 template <class V, unsigned F>
-void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer& fb, TileScratch& s,
-                       RayCounts& counts) {
-    const CameraBasis cam = make_camera(scene.camera, scene.width, scene.height);
-    TileIntegrator<V, F> integrator(scene, s, counts);
+void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const Tile& tile, const PixelTarget& fb,
+                       TileScratch& s, RayCounts& counts) {
+    const CameraBasis cam = make_camera(view.camera, scene.width, scene.height);
+    TileIntegrator<V, F> integrator(scene, *view.lights, s, counts);
     const std::size_t npix = static_cast<std::size_t>(tile.width) * static_cast<std::size_t>(tile.height);
     const int spp = scene.samples_per_pixel;
     const auto pixel_index = [&](int x, int y) {
-        return static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width) + static_cast<std::size_t>(x);
+        return static_cast<std::size_t>(y - fb.origin_y) * fb.row + static_cast<std::size_t>(x - fb.origin_x);
     };
     const auto write = [&](int x, int y, float r, float g, float b) {
         const std::size_t pixel = pixel_index(x, y);

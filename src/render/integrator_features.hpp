@@ -23,7 +23,7 @@ inline constexpr unsigned kBuildFeatures =
     kBuildEffectBits == kLocalEffectBits ? kSpecular : (kSpecular | kExtras | kArea | kSecondary);
 
 template <class V, unsigned F>
-void render_tile_lanes(const CompiledScene& scene, const Tile& tile, Framebuffer& fb, TileScratch& s,
-                       RayCounts& counts);
+void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const Tile& tile, const PixelTarget& target,
+                       TileScratch& s, RayCounts& counts);
 
 }  // namespace lanecast::integrator

@@ -4,6 +4,9 @@
 #include "src/render/render_tile.hpp"
 
 #include "src/render/integrator_features.hpp"
+#include "src/scene/compile.hpp"
+
+#include <algorithm>
 
 namespace lanecast {
 
@@ -24,41 +27,58 @@ unsigned features_of(const CompiledScene& scene) noexcept {
 }
 
 template <class V, unsigned F>
-void run(const CompiledScene& scene, const Tile& tile, Framebuffer& fb, TileScratch& s, RayCounts& counts) {
-    integrator::render_tile_lanes<V, F & kBuildFeatures>(scene, tile, fb, s, counts);
+void run(const CompiledScene& scene, const RenderView& view, const Tile& tile, const PixelTarget& fb, TileScratch& s,
+         RayCounts& counts) {
+    integrator::render_tile_lanes<V, F & kBuildFeatures>(scene, view, tile, fb, s, counts);
 }
 
 // Ten instantiations per backend: specular on/off, times local-only or extras with or without
 // area lights and secondary rays.
 template <class V>
-void dispatch(unsigned f, const CompiledScene& scene, const Tile& tile, Framebuffer& fb, TileScratch& s,
-              RayCounts& counts) {
+void dispatch(unsigned f, const CompiledScene& scene, const RenderView& v, const Tile& tile, const PixelTarget& fb,
+              TileScratch& s, RayCounts& counts) {
     const unsigned spec = f & kSpecular;
     switch (f & ~kSpecular) {
-        case 0: return spec ? run<V, kSpecular>(scene, tile, fb, s, counts) : run<V, 0>(scene, tile, fb, s, counts);
+        case 0: return spec ? run<V, kSpecular>(scene, v, tile, fb, s, counts) : run<V, 0>(scene, v, tile, fb, s, counts);
         case kExtras:
-            return spec ? run<V, kSpecular | kExtras>(scene, tile, fb, s, counts) : run<V, kExtras>(scene, tile, fb, s, counts);
+            return spec ? run<V, kSpecular | kExtras>(scene, v, tile, fb, s, counts)
+                        : run<V, kExtras>(scene, v, tile, fb, s, counts);
         case kExtras | kArea:
-            return spec ? run<V, kSpecular | kExtras | kArea>(scene, tile, fb, s, counts)
-                        : run<V, kExtras | kArea>(scene, tile, fb, s, counts);
+            return spec ? run<V, kSpecular | kExtras | kArea>(scene, v, tile, fb, s, counts)
+                        : run<V, kExtras | kArea>(scene, v, tile, fb, s, counts);
         case kExtras | kSecondary:
-            return spec ? run<V, kSpecular | kExtras | kSecondary>(scene, tile, fb, s, counts)
-                        : run<V, kExtras | kSecondary>(scene, tile, fb, s, counts);
+            return spec ? run<V, kSpecular | kExtras | kSecondary>(scene, v, tile, fb, s, counts)
+                        : run<V, kExtras | kSecondary>(scene, v, tile, fb, s, counts);
         default:
-            return spec ? run<V, kSpecular | kExtras | kArea | kSecondary>(scene, tile, fb, s, counts)
-                        : run<V, kExtras | kArea | kSecondary>(scene, tile, fb, s, counts);
+            return spec ? run<V, kSpecular | kExtras | kArea | kSecondary>(scene, v, tile, fb, s, counts)
+                        : run<V, kExtras | kArea | kSecondary>(scene, v, tile, fb, s, counts);
     }
 }
 
 }  // namespace
 
-void render_tile(const CompiledScene& scene, Backend backend, const Tile& tile, Framebuffer& fb, TileScratch& scratch,
-                 RayCounts& rays) {
+RenderView camera_view(const CompiledScene& scene, const CameraSpec& camera, LightTable& storage) {
+    RenderView view{camera, &scene.lights};
+    const auto equal = [](const Vec3<double>& a, const Vec3<double>& b) { return a.x == b.x && a.y == b.y && a.z == b.z; };
+    const bool same = equal(scene.camera.eye, camera.eye) && equal(scene.camera.target, camera.target);
+    const bool headlights = std::any_of(scene.lights.lights.begin(), scene.lights.lights.end(),
+                                        [](const Light& l) { return l.follows_camera; });
+    if (same || !headlights) return view;
+    storage.ambient = scene.lights.ambient;
+    storage.lights.assign(scene.lights.lights.begin(), scene.lights.lights.end());
+    for (Light& l : storage.lights)
+        if (l.follows_camera) scene::aim_headlight(l, camera.eye, camera.target);
+    view.lights = &storage;
+    return view;
+}
+
+void render_tile(const CompiledScene& scene, const RenderView& view, Backend backend, const Tile& tile,
+                 const PixelTarget& target, TileScratch& scratch, RayCounts& rays) {
     const unsigned f = features_of(scene);
     if (backend == Backend::simd)
-        dispatch<simd::floatv>(f, scene, tile, fb, scratch, rays);
+        dispatch<simd::floatv>(f, scene, view, tile, target, scratch, rays);
     else
-        dispatch<float>(f, scene, tile, fb, scratch, rays);
+        dispatch<float>(f, scene, view, tile, target, scratch, rays);
 }
 
 }  // namespace lanecast

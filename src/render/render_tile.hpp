@@ -53,8 +53,44 @@ struct TileScratch {
     AlignedVector<std::int32_t> refine;                 // adaptive: tile pixels to supersample
 };
 
+// Where a tile's pixels go: pixel (x, y) of the image is element
+//   (y - origin_y) * row + (x - origin_x)
+// of depth and hit, and 3 times that (then r, g, b) of rgb. A whole-image Framebuffer has origin
+// (0, 0) and row = width; a tile-local buffer has the tile's corner as origin. The renderer
+// writes every pixel of the tile (rgb, depth and hit) and nothing outside it.
+struct PixelTarget {
+    float* rgb = nullptr;
+    float* depth = nullptr;
+    std::uint8_t* hit = nullptr;
+    std::size_t row = 0;  // pixels per row
+    int origin_x = 0, origin_y = 0;
+};
+inline PixelTarget target_of(Framebuffer& fb) noexcept {
+    return {fb.rgb.data(), fb.depth.data(), fb.hit.data(), static_cast<std::size_t>(fb.width), 0, 0};
+}
+
+// The camera a render looks through and the light table it shades with: the scene's own, or a
+// camera given per render with the headlights (Light::follows_camera) aimed from it. The
+// primitive tables are never copied; only the (small) light table is, and only when the scene
+// has a headlight and the camera differs from the scene's.
+struct RenderView {
+    CameraSpec camera;
+    const LightTable* lights = nullptr;
+};
+inline RenderView scene_view(const CompiledScene& scene) noexcept { return {scene.camera, &scene.lights}; }
+// The view through `camera`; `storage` holds the re-aimed light table when one is needed (it
+// must outlive the view; reusing it across renders reuses its memory).
+RenderView camera_view(const CompiledScene& scene, const CameraSpec& camera, LightTable& storage);
+
+// Renders `tile` of the scene, seen through `view`, into `target` (which must hold the tile)
+// and adds its ray counts. Pixel values do not depend on the target, the tiling or the backend.
+void render_tile(const CompiledScene& scene, const RenderView& view, Backend backend, const Tile& tile,
+                 const PixelTarget& target, TileScratch& scratch, RayCounts& rays);
+
 // Renders `tile` of the scene into `fb` (which has the scene's size) and adds its ray counts.
-void render_tile(const CompiledScene& scene, Backend backend, const Tile& tile, Framebuffer& fb,
-                 TileScratch& scratch, RayCounts& rays);
+inline void render_tile(const CompiledScene& scene, Backend backend, const Tile& tile, Framebuffer& fb,
+                        TileScratch& scratch, RayCounts& rays) {
+    render_tile(scene, scene_view(scene), backend, tile, target_of(fb), scratch, rays);
+}
 
 }  // namespace lanecast

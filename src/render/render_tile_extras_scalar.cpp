@@ -7,22 +7,22 @@
 namespace lanecast::integrator {
 
 #if !defined(LANECAST_EFFECTS_LOCAL)
-template void render_tile_lanes<float, kExtras>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kArea>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kArea>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kSecondary>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kSecondary>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kArea | kSecondary>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kArea | kSecondary>(const CompiledScene&, const Tile&, Framebuffer&,
-                                                   TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular | kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular | kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular | kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular | kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+                                                   const PixelTarget&, TileScratch&, RayCounts&);
 #endif
 
 }  // namespace lanecast::integrator

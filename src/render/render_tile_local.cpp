@@ -6,10 +6,10 @@
 
 namespace lanecast::integrator {
 
-template void render_tile_lanes<simd::floatv, 0>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&,
+template void render_tile_lanes<simd::floatv, 0>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<simd::floatv, kSpecular>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&,
                                                          RayCounts&);
-template void render_tile_lanes<float, 0>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular>(const CompiledScene&, const Tile&, Framebuffer&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, 0>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<float, kSpecular>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
 
 }  // namespace lanecast::integrator

@@ -31,6 +31,15 @@ Vec3d unit(const Vec3d& d) noexcept {
     return normalize(d * (1.0 / m));
 }
 
+}  // namespace
+
+void aim_headlight(Light& light, const Vec3d& eye, const Vec3d& target) noexcept {
+    light.position = to_float(eye);
+    light.direction = to_float(unit(target - eye));
+}
+
+namespace {
+
 double cos_degrees(double degrees) noexcept { return std::cos(degrees * (std::numbers::pi / 180.0)); }
 
 std::size_t triangle_count(const Description& d) {
@@ -127,8 +136,8 @@ void fill_lights(const Description& d, CompiledScene& s) {
                 break;
             case LightType::headlight:  // a spot at the eye, pointing along the view
                 out.kind = LightKind::headlight;
-                out.position = to_float(d.camera.eye);
-                out.direction = to_float(unit(d.camera.target - d.camera.eye));
+                out.follows_camera = true;
+                aim_headlight(out, d.camera.eye, d.camera.target);
                 fill_cone(l, out);
                 break;
             case LightType::rect:

@@ -15,4 +15,10 @@ namespace lanecast::scene {
 // for one built in code, out-of-range material or face indices throw std::out_of_range.
 CompiledScene compile(const Description& description);
 
+// Sets a headlight's position to `eye` and its direction to the unit view direction
+// (target - eye, normalised in double, then rounded to float): compile() aims every headlight
+// from the scene's camera, a render through another camera from that one, so both give the same
+// bits for the same camera. eye != target.
+void aim_headlight(Light& light, const Vec3d& eye, const Vec3d& target) noexcept;
+
 }  // namespace lanecast::scene
