@@ -3,6 +3,7 @@
 #include "src/io/image_output.hpp"
 
 #include "src/io/muted_stderr.hpp"
+#include "src/render/srgb.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -34,11 +35,6 @@ std::string extension_of(const std::string& path) {
 }
 
 bool is_float_format(const std::string& ext) { return ext == ".exr" || ext == ".hdr"; }
-
-float srgb_encode(float linear) noexcept {
-    const float c = std::clamp(linear, 0.0f, 1.0f);  // +Inf -> 1 (white), -Inf -> 0
-    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
 
 // DateTime: SOURCE_DATE_EPOCH's time in UTC, or empty (OpenImageIO writes no time then).
 std::string date_time(const std::string& path) {
@@ -120,12 +116,12 @@ void check_image_size(const std::string& path, int width, int height) {
                          " x " + std::to_string(height) + " image: " + why);
 }
 
-std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string& path) {
+std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path) {
     const bool linear = is_float_format(extension_of(path));
-    std::vector<float> pixels(fb.rgb.size());
+    std::vector<float> pixels(3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     std::size_t not_a_number = 0, first = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
-        const float v = fb.rgb[i];
+        const float v = rgb[i];
         if (std::isnan(v)) {
             if (not_a_number++ == 0) first = i / 3;
             // count pixels, not channels: skip the rest of this pixel
@@ -136,7 +132,7 @@ std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string
         pixels[i] = linear ? std::clamp(v, 0.0f, kLargestHalf) : srgb_encode(v);
     }
     if (not_a_number > 0) {
-        const std::size_t w = static_cast<std::size_t>(std::max(fb.width, 1));
+        const std::size_t w = static_cast<std::size_t>(std::max(width, 1));
         throw ImageError(path + ": error: " + std::to_string(not_a_number) + (not_a_number == 1 ? " pixel is" : " pixels are") +
                          " not a number (the first at x " + std::to_string(first % w) + ", y " + std::to_string(first / w) +
                          "); nothing written");
@@ -145,9 +141,9 @@ std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string
     std::vector<unsigned char> bytes;
     OIIO::Filesystem::IOVecOutput memory(bytes);  // outlives the writer
     auto out = memory_writer(path);
-    check_writer_limits(*out, path, fb.width, fb.height);
+    check_writer_limits(*out, path, width, height);
     out->set_ioproxy(&memory);
-    if (!out->open(path, image_spec(path, fb.width, fb.height))) {
+    if (!out->open(path, image_spec(path, width, height))) {
         const std::string why = out->geterror();
         close_unwritten(*out);
         throw ImageError(path + ": error: cannot encode: " + why);
@@ -162,9 +158,9 @@ std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string
     return bytes;
 }
 
-void write_image(const Framebuffer& fb, const std::string& path) {
+void write_image(const float* rgb, int width, int height, const std::string& path) {
     OutputFile file(path);
-    const std::vector<unsigned char> bytes = encode_image(fb, path);
+    const std::vector<unsigned char> bytes = encode_image(rgb, width, height, path);
     file.commit({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 

@@ -34,10 +34,8 @@
 
 namespace lanecast {
 
-// what() is a complete message: "PATH: error: ...".
-struct ImageError : OutputError {
-    using OutputError::OutputError;
-};
+// what() is a complete message: "PATH: error: ..." (the public type, lanecast/io.hpp).
+using ImageError = io::ImageError;
 
 // Throws ImageError if the path's extension names no format OpenImageIO can encode into memory,
 // or if SOURCE_DATE_EPOCH is set but not a number of seconds.
@@ -46,11 +44,15 @@ void check_image_format(const std::string& path);
 // Throws ImageError if the format refuses a width x height image.
 void check_image_size(const std::string& path, int width, int height);
 
-// The complete file, in the format of the path's extension. Throws ImageError (NaN pixels,
-// encoder failure).
-std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string& path);
+// The complete file, in the format of the path's extension, of width x height packed pixels of
+// 3 linear floats. Throws ImageError (NaN pixels, encoder failure).
+std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path);
+inline std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string& path) {
+    return encode_image(fb.rgb.data(), fb.width, fb.height, path);
+}
 
 // encode_image() and OutputFile in one step.
-void write_image(const Framebuffer& fb, const std::string& path);
+void write_image(const float* rgb, int width, int height, const std::string& path);
+inline void write_image(const Framebuffer& fb, const std::string& path) { write_image(fb.rgb.data(), fb.width, fb.height, path); }
 
 }  // namespace lanecast

@@ -29,6 +29,8 @@
 // signal in the write phase deterministically. It has no other effect.
 #pragma once
 
+#include "lanecast/io.hpp"
+
 #include <sys/types.h>
 
 #include <cstddef>
@@ -38,10 +40,9 @@
 
 namespace lanecast {
 
-// what() is a complete message: "PATH: error: ...".
-struct OutputError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// what() is a complete message: "PATH: error: ...". The public type (lanecast/io.hpp), so an
+// embedder catches what the internal writers throw.
+using OutputError = io::OutputError;
 
 class OutputFile {
 public:
