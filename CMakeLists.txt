@@ -90,6 +90,8 @@ set(LANECAST_SOURCES
   src/render/render_tile_extras_simd.cpp
   src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
+  src/api/render.cpp
+  src/io/io.cpp
 )
 add_library(lanecast STATIC ${LANECAST_SOURCES})
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
@@ -170,6 +172,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_phong.cpp
     tests/test_lights.cpp
     tests/test_lanes.cpp
+    tests/test_api_render.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
