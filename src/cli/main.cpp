@@ -17,11 +17,15 @@
 // file. SIGINT, SIGTERM and SIGHUP remove the temporary files before the process dies of the
 // signal. NaN pixels are an error, +Inf is the format's brightest value, and the files carry no
 // wall-clock time (SOURCE_DATE_EPOCH sets one), so equal renders give equal bytes.
+// `render` and `info` use the public API only (lanecast/*.hpp); the accuracy spec parser names
+// the accuracy in force. `trace` and `accuracy` still reach into the library's internals.
+#include <lanecast/io.hpp>
+#include <lanecast/lanecast.hpp>
+#include <lanecast/scene_json.hpp>
+
 #include "src/accel/acceleration.hpp"
 #include "src/accuracy/report.hpp"
-#include "src/io/image_output.hpp"
 #include "src/io/output_file.hpp"
-#include "src/render/render_image.hpp"
 #include "src/render/statistics.hpp"
 #include "src/render/trace_workload.hpp"
 #include "src/scene/compile.hpp"
@@ -121,18 +125,18 @@ Prepared prepare(const std::string& path, const lc::scene::Limits& limits,
 
 // The outputs of a run, opened before any work; null where not asked for.
 struct Outputs {
-    std::unique_ptr<lc::OutputFile> image, stats;
+    std::unique_ptr<lc::io::OutputFile> image, stats;
 };
 
 Outputs open_outputs(const std::string& image_path, const std::string& stats_path) {
     Outputs o;
     if (!image_path.empty()) {
-        lc::check_image_format(image_path);
-        o.image = std::make_unique<lc::OutputFile>(image_path);
+        lc::io::check_image_format(image_path);
+        o.image = std::make_unique<lc::io::OutputFile>(image_path);
     }
-    if (!stats_path.empty()) o.stats = std::make_unique<lc::OutputFile>(stats_path);
+    if (!stats_path.empty()) o.stats = std::make_unique<lc::io::OutputFile>(stats_path);
     if (o.image && o.stats && o.image->same_file_as(*o.stats))
-        throw lc::OutputError(stats_path + ": error: the statistics file is the same file as the image " + image_path);
+        throw lc::io::OutputError(stats_path + ": error: the statistics file is the same file as the image " + image_path);
     return o;
 }
 
@@ -151,7 +155,7 @@ void fill_common(lc::RunStats& s, const lc::CompiledScene& scene, const CommonOp
     s.accel = lc::accel_stats(scene);
 }
 
-void report(const lc::RunStats& s, const CommonOptions& o, lc::OutputFile* stats_file) {
+void report(const lc::RunStats& s, const CommonOptions& o, lc::io::OutputFile* stats_file) {
     if (stats_file) {
         std::cout.flush();  // the JSON may go to stdout too ("-"): keep the order
         std::fflush(stdout);
@@ -179,50 +183,104 @@ struct Progress {
     }
 };
 
+// --max-memory, --max-rays and --width/--height as the loader's options.
+lc::LoadOptions load_options(const CommonOptions& o, int width, int height) {
+    lc::LoadOptions lo;
+    lo.max_memory = o.limits.max_memory;
+    lo.max_rays = o.limits.max_rays;
+    lo.width = width;
+    lo.height = height;
+    return lo;
+}
+
+// --accuracy over the scene's setting: a spec starting with a mode replaces it, a spec of bare
+// knob=value items applies on top of it (parse_accuracy's rule, as a string the scene takes).
+std::string accuracy_over(const std::string& scene_spec, const std::string& spec) {
+    if (spec.empty()) return scene_spec;
+    const std::string first = spec.substr(0, spec.find(','));
+    return first.find('=') == std::string::npos ? spec : scene_spec + "," + spec;
+}
+
+// The statistics every run reports, from the committed scene.
+void fill_from_scene(lc::RunStats& s, const lc::Scene& scene, const lc::SceneInfo& info, const CommonOptions& o,
+                     int threads) {
+    const lc::RenderSettings r = scene.render_settings();
+    s.scene = o.scene;
+    s.backend = o.backend;
+    s.isa = o.backend == "simd" ? lc::simd_isa() : "scalar";
+    s.threads = threads;
+    s.width = info.width;
+    s.height = info.height;
+    s.samples_per_pixel = r.samples_per_pixel;
+    s.effects = info.effects;
+    s.accuracy = lc::accuracy_mode_name(lc::parse_accuracy(r.accuracy));
+    s.accel.present = info.bvh;
+    s.accel.build_seconds = info.build_seconds;
+    s.accel.nodes = info.bvh_nodes;
+    s.accel.leaves = info.bvh_leaves;
+    s.accel.primitives = info.bvh_primitives;
+    s.accel.memory_bytes = info.bvh_bytes;
+}
+
 int run_render(const CommonOptions& o, std::string output, int width, int height) {
     const auto t_start = Clock::now();
     if (output.empty()) output = std::filesystem::path(o.scene).stem().string() + ".png";
     Outputs outputs = open_outputs(output, o.stats_json);
+    const int threads = o.threads > 0 ? o.threads : lc::hardware_threads();
 
-    lc::RenderOptions ro;
+    lc::Scene scene =
+        out_of_memory_as_error("loading " + o.scene, [&] { return lc::load_file(o.scene, load_options(o, width, height)); });
+    lc::RenderSettings settings = scene.render_settings();
+    lc::io::check_image_size(output, settings.width, settings.height);  // before anything is compiled
+    if (!o.accuracy.empty()) {
+        settings.accuracy = accuracy_over(settings.accuracy, o.accuracy);
+        scene.set_render_settings(settings);
+    }
+    out_of_memory_as_error("compiling " + o.scene + " and building its BVH", [&] { scene.commit({threads}); });
+    const lc::SceneInfo info = scene.info();
+    const double load_seconds = seconds_since(t_start) - info.build_seconds;
+
+    // Pixels and primary data, first touched by the rendering threads (no serial zeroing).
+    const std::size_t pixels = static_cast<std::size_t>(info.width) * static_cast<std::size_t>(info.height);
+    const std::string rendering = "rendering " + std::to_string(info.width) + " x " + std::to_string(info.height) + " pixels";
+    auto rgb = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<float[]>(3 * pixels); });
+    auto depth = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<float[]>(pixels); });
+    auto hit = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<std::uint8_t[]>(pixels); });
+    lc::ImageOptions ro;
     ro.backend = parse_backend(o.backend);
-    ro.threads = o.threads > 0 ? o.threads : lc::default_thread_count();
-    // --threads bounds every thread of the process, not only the render's task arena.
-    const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
-                                                   static_cast<std::size_t>(ro.threads));
-    lc::scene::Limits limits = o.limits;
-    limits.width = width, limits.height = height;
-    Prepared p = prepare(o.scene, limits, [&](int w, int h) { lc::check_image_size(output, w, h); });
-    apply_accuracy(p.scene, o.accuracy);
-    lc::Framebuffer fb;
+    ro.threads = threads;
+    ro.primary = {depth.get(), static_cast<std::size_t>(info.width) * sizeof(float), hit.get(),
+                  static_cast<std::size_t>(info.width), 0, 0};
     Progress progress(!o.quiet);
     ro.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
+    const lc::ImageView view{rgb.get(), static_cast<std::size_t>(info.width) * 3 * sizeof(float), lc::PixelFormat::rgb_f32, 0, 0};
+    lc::RayCounts rays;
     const auto t_render = Clock::now();
-    const lc::RayCounts rays = out_of_memory_as_error(
-        "rendering " + std::to_string(p.scene.width) + " x " + std::to_string(p.scene.height) + " pixels",
-        [&] { return lc::render_image(p.scene, ro, fb); });
+    const lc::Status status = lc::render_image(scene, view, ro, &rays);
+    if (status == lc::Status::out_of_memory) throw std::runtime_error("error: out of memory while " + rendering);
+    if (status != lc::Status::ok) throw std::runtime_error(std::string("error: the render failed: ") + lc::status_name(status));
     const double render_seconds = seconds_since(t_render);
 
     const auto t_write = Clock::now();
-    const std::vector<unsigned char> image =
-        out_of_memory_as_error("encoding " + output, [&] { return lc::encode_image(fb, output); });
+    const std::vector<unsigned char> image = out_of_memory_as_error(
+        "encoding " + output, [&] { return lc::io::encode_image(rgb.get(), info.width, info.height, output); });
     outputs.image->commit({reinterpret_cast<const char*>(image.data()), image.size()});
     const double write_seconds = seconds_since(t_write);
 
     lc::RunStats s;
-    fill_common(s, p.scene, o, ro.threads);
+    fill_from_scene(s, scene, info, o, threads);
     s.rays = rays;
-    for (std::size_t i = 0; i < fb.pixel_count(); ++i)
-        if (fb.hit[i]) {
+    for (std::size_t i = 0; i < pixels; ++i)  // in pixel order, in double: the statistics' checksum
+        if (hit[i]) {
             ++s.primary_hits;
-            s.primary_sum_t += static_cast<double>(fb.depth[i]);
+            s.primary_sum_t += static_cast<double>(depth[i]);
         }
-    s.seconds = {p.load_seconds, p.build_seconds, render_seconds, write_seconds, seconds_since(t_start)};
+    s.seconds = {load_seconds, info.build_seconds, render_seconds, write_seconds, seconds_since(t_start)};
     s.mrays_per_second = render_seconds > 0 ? double(rays.total()) / render_seconds * 1e-6 : 0.0;
     s.output = output;
     report(s, o, outputs.stats.get());
     if (!o.quiet && !o.stats)
-        std::fprintf(stderr, "lanecast: wrote %s (%d x %d) in %.3f s\n", output.c_str(), fb.width, fb.height,
+        std::fprintf(stderr, "lanecast: wrote %s (%d x %d) in %.3f s\n", output.c_str(), info.width, info.height,
                      s.seconds.total);
     return 0;
 }
@@ -277,34 +335,33 @@ int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int w
 }
 
 int run_info(const std::string& path, const lc::scene::Limits& limits) {
-    lc::scene::Description d = out_of_memory_as_error("loading " + path, [&] { return lc::scene::load_scene(path, limits); });
-    lc::CompiledScene scene = out_of_memory_as_error("compiling " + path, [&] { return lc::scene::compile(d); });
+    lc::LoadOptions lo;
+    lo.max_memory = limits.max_memory;
+    lo.max_rays = limits.max_rays;
+    lc::Scene scene = out_of_memory_as_error("loading " + path, [&] { return lc::load_file(path, lo); });
+    out_of_memory_as_error("compiling " + path, [&] { scene.commit(); });
+    const lc::SceneInfo info = scene.info();
     std::printf("scene      %s\n", path.c_str());
-    std::printf("image      %d x %d\n", scene.width, scene.height);
+    std::printf("image      %d x %d\n", info.width, info.height);
     std::printf("primitives\n");
     std::size_t total = 0;
-    lc::for_each_kind(scene.tables, [&](auto kind, const auto& table) {
-        using Kind = decltype(kind);
-        std::printf("  %-20s %zu%s\n", Kind::name, table.count, Kind::bounded ? "" : " (unbounded)");
-        total += table.count;
-    });
-    std::printf("  %-20s %zu\n", "total", total);
-    std::map<lc::LightKind, int> lights;
-    int shadowing = 0;
-    for (const lc::Light& l : scene.lights.lights) {
-        ++lights[l.kind];
-        shadowing += l.casts_shadows ? 1 : 0;
+    for (const auto& kind : info.primitives) {
+        std::printf("  %-20s %zu\n", kind.first.c_str(), kind.second);
+        total += kind.second;
     }
-    std::printf("lights     %zu (%d casting shadows)\n", scene.lights.lights.size(), shadowing);
-    for (const auto& [k, n] : lights) std::printf("  %-16s %d\n", lc::light_kind_name(k), n);
-    std::printf("materials  %zu\n", scene.material_names.size());
+    std::printf("  %-20s %zu\n", "total", total);
+    int lights = 0;
+    for (const auto& kind : info.lights) lights += kind.second;
+    std::printf("lights     %d (%d casting shadows)\n", lights, info.shadowing_lights);
+    for (const auto& kind : info.lights) std::printf("  %-16s %d\n", kind.first.c_str(), kind.second);
+    std::printf("materials  %zu\n", info.materials);
     std::printf("effects   ");
-    for (const auto& e : scene.effects.names()) std::printf(" %s", e.c_str());
-    if (scene.effects.names().empty()) std::printf(" (none)");
+    for (const auto& e : info.effects) std::printf(" %s", e.c_str());
+    if (info.effects.empty()) std::printf(" (none)");
     std::printf("\n");
-    if (!scene.bounds.empty())
-        std::printf("bounds     (%g, %g, %g) - (%g, %g, %g)\n", scene.bounds.lo.x, scene.bounds.lo.y, scene.bounds.lo.z,
-                    scene.bounds.hi.x, scene.bounds.hi.y, scene.bounds.hi.z);
+    if (info.bounded)
+        std::printf("bounds     (%g, %g, %g) - (%g, %g, %g)\n", info.bounds_min.x, info.bounds_min.y, info.bounds_min.z,
+                    info.bounds_max.x, info.bounds_max.y, info.bounds_max.z);
     return 0;
 }
 
@@ -397,10 +454,13 @@ int main(int argc, char** argv) {
         if (*trace) return run_trace(common, rays_kind, repeat, width, height);
         if (*info) return run_info(info_scene, common.limits);
         if (*accuracy) return lc::run_accuracy_report(accuracy_report);
-    } catch (const lc::scene::SceneError& e) {
+    } catch (const lc::Error& e) {  // already "FILE:LINE:COLUMN: error: ..."
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
-    } catch (const lc::OutputError& e) {  // already "PATH: error: ..."
+    } catch (const lc::scene::SceneError& e) {  // trace's internal loader
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+    } catch (const lc::io::OutputError& e) {  // already "PATH: error: ..."
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
     } catch (const std::exception& e) {
