@@ -71,8 +71,11 @@ set(LANECAST_SOURCES
   src/accuracy/config.cpp
   src/scene/effects.cpp
   src/scene/load_scene.cpp
+  src/scene/validate.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
+  src/api/scene.cpp
+  src/api/scene_json.cpp
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
   src/io/mesh_import.cpp
@@ -165,6 +168,7 @@ if(LANECAST_BUILD_TESTS)
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp
+    tests/test_validate.cpp
     tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
@@ -172,6 +176,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_phong.cpp
     tests/test_lights.cpp
     tests/test_lanes.cpp
+    tests/test_api_scene.cpp
     tests/test_api_render.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
