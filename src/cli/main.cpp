@@ -20,7 +20,8 @@
 // `render` and `info` use the public API only (lanecast/*.hpp); the accuracy spec parser names
 // the accuracy in force. `trace` and `accuracy` still reach into the library's internals.
 #include <lanecast/io.hpp>
-#include <lanecast/lanecast.hpp>
+#include <lanecast/query.hpp>
+#include <lanecast/render.hpp>
 #include <lanecast/scene_json.hpp>
 
 #include "src/accel/acceleration.hpp"
