@@ -262,7 +262,12 @@ struct ObjectOptions {
 // What a committed scene holds (the CLI's `lanecast info` prints it).
 struct SceneInfo {
     int width = 0, height = 0;
-    std::vector<std::pair<std::string, std::size_t>> primitives;  // per internal kind, every kind listed
+    struct Primitives {
+        std::string kind;   // the internal primitive kind ("sphere", "triangle", ...)
+        std::size_t count;
+        bool bounded;       // false for kinds outside the BVH (planes)
+    };
+    std::vector<Primitives> primitives;  // every kind, in the renderer's order
     std::vector<std::pair<std::string, int>> lights;              // per light kind with at least one
     int shadowing_lights = 0;
     std::size_t materials = 0, objects = 0;
@@ -333,8 +338,8 @@ public:
     ObjectId add_mesh(const MeshView& mesh, const ObjectOptions& o = {}, Sharing sharing = Sharing::copy);
 
     // Validates, compiles and builds the BVH. Throws Error (Kind::invalid with the value's path,
-    // as "objects[2].radius") and leaves the scene uncommitted; std::bad_alloc when memory runs
-    // out. Committing twice is a no-op.
+    // as "objects[2].radius") and leaves the scene uncommitted; OutOfMemory (a std::bad_alloc)
+    // naming the step when memory runs out. Committing twice is a no-op.
     void commit(const CommitOptions& options = {});
     bool committed() const noexcept;
 

@@ -8,8 +8,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace lanecast {
 
@@ -112,6 +114,17 @@ private:
     std::string file_;
     int line_, column_;
     std::string path_, message_;
+};
+
+// What commit() throws when memory runs out (a std::bad_alloc, so existing handlers catch it):
+// what() names the step, e.g. "out of memory while building the BVH (2093058 primitives)".
+class OutOfMemory : public std::bad_alloc {
+public:
+    explicit OutOfMemory(std::string what) : what_(std::move(what)) {}
+    const char* what() const noexcept override { return what_.c_str(); }
+
+private:
+    std::string what_;
 };
 
 }  // namespace lanecast

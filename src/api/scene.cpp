@@ -570,9 +570,20 @@ void Scene::commit(const CommitOptions& options) {
     // A scene built without materials gets one: Material{} (the JSON format requires them).
     if (d.description.materials.empty()) add_material(Material{});
     scene::validate(d.description);
-    CompiledScene compiled = scene::compile(d.description);
+    CompiledScene compiled;
+    try {
+        compiled = scene::compile(d.description);
+    } catch (const std::bad_alloc&) {
+        throw OutOfMemory("out of memory while compiling " + d.name);
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    in_arena(options.threads, [&] { prepare_for_rendering(compiled); });
+    try {
+        in_arena(options.threads, [&] { prepare_for_rendering(compiled); });
+    } catch (const std::bad_alloc&) {
+        std::size_t primitives = 0;
+        for_each_kind(compiled.tables, [&](auto, const auto& table) { primitives += table.count; });
+        throw OutOfMemory("out of memory while building the BVH (" + std::to_string(primitives) + " primitives)");
+    }
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     d.compiled = std::move(compiled);
     d.disabled_effects = d.description.render.disable_effects;
@@ -590,7 +601,7 @@ SceneInfo Scene::info() const {
     info.width = s.width, info.height = s.height;
     for_each_kind(s.tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
-        info.primitives.emplace_back(Kind::name, table.count);
+        info.primitives.push_back({Kind::name, table.count, Kind::bounded});
     });
     std::map<LightKind, int> lights;
     for (const Light& l : s.lights.lights) {

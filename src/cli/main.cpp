@@ -95,6 +95,8 @@ template <class Step>
 auto out_of_memory_as_error(const std::string& what, Step&& step) {
     try {
         return step();
+    } catch (const lc::OutOfMemory& e) {  // names its own step
+        throw std::runtime_error(std::string("error: ") + e.what());
     } catch (const std::bad_alloc&) {
         throw std::runtime_error("error: out of memory while " + what);
     }
@@ -347,8 +349,8 @@ int run_info(const std::string& path, const lc::scene::Limits& limits) {
     std::printf("primitives\n");
     std::size_t total = 0;
     for (const auto& kind : info.primitives) {
-        std::printf("  %-20s %zu\n", kind.first.c_str(), kind.second);
-        total += kind.second;
+        std::printf("  %-20s %zu%s\n", kind.kind.c_str(), kind.count, kind.bounded ? "" : " (unbounded)");
+        total += kind.count;
     }
     std::printf("  %-20s %zu\n", "total", total);
     int lights = 0;
