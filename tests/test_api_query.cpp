@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
@@ -523,13 +524,12 @@ TEST_CASE("query: a warmed scratch, and the thread-local one, never allocate") {
         CHECK(s4 == Status::ok);
         CHECK(g_allocations == 0);
     }
-    // The counter does count: a fresh scratch's first call allocates.
-    QueryScratch fresh;
+    // The counter does count: creating a scratch allocates (its private part).
     g_allocations = 0;
     g_counting = true;
-    const Status s = run(scene, rays, 10, h, Backend::simd, &fresh);
+    auto fresh = std::make_unique<QueryScratch>();
     g_counting = false;
-    CHECK(s == Status::ok);
+    CHECK(fresh != nullptr);
     CHECK(g_allocations > 0);
 }
 

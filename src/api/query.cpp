@@ -1,62 +1,39 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/api/query.cpp — the public ray-stream queries (lanecast/query.hpp) over the internal tracers.
 //
-// The caller's rays are copied, kChunkRays at a time, into the scratch's RaySoA (consecutive rays
-// stay consecutive, so the tracers' 8x8 tiles see the caller's coherence), traced with
-// trace_closest<V> / trace_occluded<V> (src/render/trace.hpp) and written back to the caller's
-// columns: hits are named through SceneData::row_object / row_primitive, and normals come from
-// src/api/hit_normals.hpp (for triangles the geometric normal, never the shading one). What must
-// stay true:
-//  * a chunk's hits are the internal tracer's hits on the same rays, bit for bit: the chunk
-//    holds the rays unchanged; rays the contract calls inactive (a NaN or infinite origin or
-//    direction component, a zero direction, a NaN bound, t_min > t_max) are stored as the
-//    RaySoA's empty segment, which no kernel can hit;
-//  * no allocation once a scratch has been warmed: columns are resized within the capacity
-//    reserved for kChunkRays, and padding lanes are rewritten as empty segments each chunk;
-//  * no exception leaves a query: the only allocation (warming) is caught as out_of_memory.
+// The caller's columns are traced in place: src/render/trace_stream.hpp's loops (those of
+// trace_closest / trace_occluded) run on a source that loads packets straight from the caller's
+// rays and a sink that writes each packet's results straight into the caller's hit columns, so
+// consecutive rays stay consecutive (the tracers' 8x8 tiles see the caller's coherence) and no
+// ray or hit is copied through an intermediate stream. What must stay true:
+//  * a packet holds the caller's rays unchanged, and the rays the contract calls inactive (a NaN
+//    or infinite origin or direction component, a zero direction, a NaN bound, t_min > t_max),
+//    as well as the lanes past the last ray, hold the RaySoA's empty segment, which no kernel can
+//    hit: exactly the packet trace_closest would load from a RaySoA filled with the same rays,
+//    so hits are the internal tracer's, bit for bit;
+//  * only lanes of real rays are written; hits are named per packet through SceneData's flat
+//    name columns, and normals come from src/api/hit_normals.hpp (for triangles the geometric
+//    normal, never the shading one);
+//  * nothing allocates and nothing throws: the working state is a few packets on the stack.
 // map_rows_to_objects (src/api/scene_data.hpp) lives here too: it builds the naming columns.
 #include "lanecast/query.hpp"
 
 #include "src/api/hit_normals.hpp"
 #include "src/api/scene_data.hpp"
 #include "src/render/trace.hpp"
+#include "src/render/trace_stream.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <limits>
-#include <new>
 #include <vector>
 
 namespace lanecast {
 
-namespace {
-
-// Rays per chunk: a multiple of the tracers' tile (8 packets of 8 lanes), large enough that the
-// per-chunk work (padding, dispatch) is small against tracing, small enough to stay in L1/L2.
-constexpr std::size_t kChunkRays = 256;
-
-}  // namespace
-
-struct QueryScratchData {
-    RaySoA rays;
-    HitSoA hits;
-    AlignedVector<std::int32_t> occluded;
-    bool warm = false;
-
-    // Reserves every column for a full chunk (the only allocation; throws std::bad_alloc).
-    void warm_up() {
-        if (warm) return;
-        const std::size_t p = padded_size(kChunkRays);
-        for (auto* c : {&rays.org_x, &rays.org_y, &rays.org_z, &rays.dir_x, &rays.dir_y, &rays.dir_z, &rays.t_min,
-                        &rays.t_max, &hits.t, &hits.u, &hits.v})
-            c->reserve(p);
-        hits.prim.reserve(p);
-        hits.kind.reserve(p);
-        occluded.reserve(p);
-        warm = true;
-    }
-};
+// Queries trace the caller's columns in place and need no working memory of their own; the
+// scratch object stays in the API so that a future query needing memory can keep its promise
+// (no allocation once a scratch has served a call).
+struct QueryScratchData {};
 
 QueryScratch::QueryScratch() : data_(std::make_unique<QueryScratchData>()) {}
 QueryScratch::~QueryScratch() = default;
@@ -102,159 +79,178 @@ void map_rows_to_objects(SceneData& data) {
             primitive[r] = (desc < data.first_primitive_of.size() ? data.first_primitive_of[desc] : 0u) + offset;
         }
     });
+    // The flat columns: entry 0 names a miss, then each kind's rows in kind order.
+    std::size_t total = 1;
+    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k) {
+        data.name_offset[k + 1] = static_cast<std::int32_t>(total);
+        total += data.row_object[k].size();
+    }
+    data.name_offset[0] = 0;
+    data.name_object.assign(1, kNoObject);
+    data.name_primitive.assign(1, kNoObject);
+    data.name_object.reserve(total);
+    data.name_primitive.reserve(total);
+    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k) {
+        data.name_object.insert(data.name_object.end(), data.row_object[k].begin(), data.row_object[k].end());
+        data.name_primitive.insert(data.name_primitive.end(), data.row_primitive[k].begin(), data.row_primitive[k].end());
+    }
 }
 
 namespace {
 
-bool finite3(float x, float y, float z) noexcept { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// The ray SoA's empty segment (soa/rays.hpp's lane invariant for padding and inactive rays).
-void store_inactive(RaySoA& r, std::size_t i) noexcept { r.set(i, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 1.0f, 0.0f); }
-
-template <class T>
-void resize_column(AlignedVector<T>& c, std::size_t n) noexcept {
-    c.resize(n);  // within the capacity warm_up reserved: never allocates, never throws
-}
-
-// Copies the caller's rays [first, first + n) into the chunk; padding lanes become empty
-// segments.
-void fill_chunk(const RayView& v, std::size_t first, std::size_t n, RaySoA& r) noexcept {
-    const std::size_t p = padded_size(n);
-    for (auto* c : {&r.org_x, &r.org_y, &r.org_z, &r.dir_x, &r.dir_y, &r.dir_z, &r.t_min, &r.t_max}) resize_column(*c, p);
-    r.count = n;
-    const std::size_t s = v.stride;
-    constexpr float kInfinity = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t at = (first + i) * s;
-        const float ox = v.org_x[at], oy = v.org_y[at], oz = v.org_z[at];
-        const float dx = v.dir_x[at], dy = v.dir_y[at], dz = v.dir_z[at];
-        const float t0 = v.t_min ? v.t_min[at] : 0.0f;
-        const float t1 = v.t_max ? v.t_max[at] : kInfinity;
-        // NaN bounds fail t0 <= t1, so they are inactive too.
-        const bool active = finite3(ox, oy, oz) && finite3(dx, dy, dz) && (dx != 0.0f || dy != 0.0f || dz != 0.0f) &&
-                            t0 <= t1;
-        if (active)
-            r.set(i, {ox, oy, oz}, {dx, dy, dz}, t0, t1);
-        else
-            store_inactive(r, i);
-    }
-    for (std::size_t i = n; i < p; ++i) store_inactive(r, i);
-}
-
-// The caller's t_max of ray i (what t reads where nothing was hit).
-float caller_t_max(const RayView& v, std::size_t i) noexcept {
-    return v.t_max ? v.t_max[i * v.stride] : std::numeric_limits<float>::infinity();
-}
-
+// Lanes [i, i + width) of a caller's column: one unaligned load where the packet is whole and
+// the stride 1, else lane by lane (lanes past `count` read nothing and hold 0).
 template <class V>
-void write_hits(const SceneData& scene, const RayView& rv, const HitView& hv, std::size_t first, const RaySoA& rays,
-                const HitSoA& hits) noexcept {
-    const std::size_t n = rays.count;
-    const std::size_t s = hv.stride;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t at = (first + i) * s;
-        const std::int32_t kind = hits.kind[i];
-        const bool hit = kind != kMissKind;
-        // Inactive rays were traced as empty segments: report the caller's own t_max.
-        if (hv.t) hv.t[at] = hit ? hits.t[i] : caller_t_max(rv, first + i);
-        if (hv.object || hv.primitive) {
-            const auto k = static_cast<std::size_t>(kind);
-            const auto row = static_cast<std::size_t>(hits.prim[i]);
-            if (hv.object) hv.object[at] = hit ? scene.row_object[k][row] : kNoObject;
-            if (hv.primitive) hv.primitive[at] = hit ? scene.row_primitive[k][row] : kNoObject;
-        }
-        if (hv.u) hv.u[at] = hits.u[i];
-        if (hv.v) hv.v[at] = hits.v[i];
-    }
-    if (!hv.ng_x && !hv.ng_y && !hv.ng_z) return;
+V load_column(const float* c, std::size_t i, std::size_t count, std::size_t stride) noexcept {
     constexpr std::size_t w = simd::width_v<V>;
-    for (std::size_t i = 0; i < n; i += w) {
-        const Vec3<V> ng = geometric_normals<V>(scene.compiled.tables, rays, hits, i);
-        for (std::size_t lane = 0; lane < w && i + lane < n; ++lane) {
-            const std::size_t at = (first + i + lane) * s;
-            if (hv.ng_x) hv.ng_x[at] = simd::get(ng.x, lane);
-            if (hv.ng_y) hv.ng_y[at] = simd::get(ng.y, lane);
-            if (hv.ng_z) hv.ng_z[at] = simd::get(ng.z, lane);
+    if (stride == 1 && i + w <= count) return simd::load_unaligned<V>(c + i);
+    alignas(64) float lane[w];
+    for (std::size_t l = 0; l < w; ++l) lane[l] = i + l < count ? c[(i + l) * stride] : 0.0f;
+    return simd::load<V>(lane);
+}
+
+// The caller's rays as a stream source (src/render/trace_stream.hpp). A packet is loaded from
+// the columns as given, then every lane that is inactive by the contract (or past the last ray)
+// becomes the empty segment (soa/rays.hpp): org 0, dir (0, 0, 1), t_min 1, t_max 0.
+template <class V>
+struct ViewSource {
+    const RayView& v;
+    std::size_t lanes() const noexcept {
+        constexpr std::size_t w = simd::width_v<V>;
+        return (v.count + w - 1) / w * w;
+    }
+    RayPacket<V> load(std::size_t i) const noexcept {
+        constexpr std::size_t w = simd::width_v<V>;
+        const std::size_t n = v.count, s = v.stride;
+        RayPacket<V> r{{load_column<V>(v.org_x, i, n, s), load_column<V>(v.org_y, i, n, s), load_column<V>(v.org_z, i, n, s)},
+                       {load_column<V>(v.dir_x, i, n, s), load_column<V>(v.dir_y, i, n, s), load_column<V>(v.dir_z, i, n, s)},
+                       v.t_min ? load_column<V>(v.t_min, i, n, s) : V(0.0f),
+                       v.t_max ? load_column<V>(v.t_max, i, n, s) : V(kInfinity)};
+        const V inf(kInfinity), zero(0.0f);
+        const auto finite = [&](const V& x) { return simd::abs(x) < inf; };
+        // NaN bounds fail t_min <= t_max, so they are inactive too.
+        simd::mask_t<V> active = finite(r.org.x) && finite(r.org.y) && finite(r.org.z) && finite(r.dir.x) &&
+                                 finite(r.dir.y) && finite(r.dir.z) &&
+                                 (r.dir.x != zero || r.dir.y != zero || r.dir.z != zero) && r.t_min <= r.t_max;
+        if (i + w > n) active = active && simd::lane_sequence<V>() < V(static_cast<float>(n - i));
+        if (simd::none(simd::mask_not(active))) return r;
+        r.org = select(active, r.org, Vec3<V>(zero, zero, zero));
+        r.dir = select(active, r.dir, Vec3<V>(zero, zero, V(1.0f)));
+        r.t_min = simd::select(active, r.t_min, V(1.0f));
+        r.t_max = simd::select(active, r.t_max, zero);
+        return r;
+    }
+};
+
+// Writes a packet's closest hits into the caller's columns (src/render/trace_stream.hpp sink).
+template <class V>
+struct ViewHits {
+    const SceneData& scene;
+    const RayView& rv;
+    const HitView& hv;
+
+    void operator()(std::size_t i, const RayPacket<V>& ray, const HitPacket<V>& hit) noexcept {
+        constexpr std::size_t w = simd::width_v<V>;
+        const std::size_t n = rv.count;
+        // Where a ray missed, t is its t_max: the packet's own for active rays, the caller's
+        // for the inactive ones (traced as empty segments).
+        V t = hit.t;
+        const simd::mask_t<V> active = active_lanes(ray);
+        if (!simd::none(simd::mask_not(active)))
+            t = simd::select(active, t, rv.t_max ? load_column<V>(rv.t_max, i, n, rv.stride) : V(kInfinity));
+        Vec3<V> ng(V(0.0f), V(0.0f), V(0.0f));
+        const bool normals = hv.ng_x || hv.ng_y || hv.ng_z;
+        if (normals) ng = geometric_normals<V>(scene.compiled.tables, ray, hit);
+        const std::size_t s = hv.stride;
+        if (s == 1 && i + w <= n) {
+            const auto put = [&](float* c, const V& x) {
+                if (c) simd::store_unaligned<V>(c + i, x);
+            };
+            put(hv.t, t), put(hv.u, hit.u), put(hv.v, hit.v);
+            put(hv.ng_x, ng.x), put(hv.ng_y, ng.y), put(hv.ng_z, ng.z);
+        } else {
+            alignas(64) float lane[6][w];
+            simd::store<V>(lane[0], t), simd::store<V>(lane[1], hit.u), simd::store<V>(lane[2], hit.v);
+            simd::store<V>(lane[3], ng.x), simd::store<V>(lane[4], ng.y), simd::store<V>(lane[5], ng.z);
+            float* const column[6] = {hv.t, hv.u, hv.v, hv.ng_x, hv.ng_y, hv.ng_z};
+            const std::size_t live = std::min(w, n - i);
+            for (std::size_t c = 0; c < 6; ++c)
+                if (column[c])
+                    for (std::size_t l = 0; l < live; ++l) column[c][(i + l) * s] = lane[c][l];
+        }
+        if (hv.object || hv.primitive) {
+            // Entry name_offset[kind + 1] + row of the flat name columns; a miss (kind -1, row 0)
+            // is entry 0, which names nothing.
+            alignas(64) std::int32_t kind[w], row[w];
+            simd::store_index<V>(kind, hit.kind);
+            simd::store_index<V>(row, hit.prim);
+            const std::size_t live = std::min(w, n - i);
+            const std::int32_t* offset = scene.name_offset.data() + 1;
+            for (std::size_t l = 0; l < live; ++l) {
+                const auto e = static_cast<std::size_t>(offset[kind[l]] + row[l]);
+                const std::size_t at = (i + l) * s;
+                if (hv.object) hv.object[at] = scene.name_object[e];
+                if (hv.primitive) hv.primitive[at] = scene.name_primitive[e];
+            }
         }
     }
-}
+};
 
+// Writes a packet's occlusion flags into the caller's column.
 template <class V>
-void intersect_chunks(const SceneData& scene, const RayView& rv, const HitView& hv, QueryScratchData& sd) noexcept {
-    for (std::size_t first = 0; first < rv.count; first += kChunkRays) {
-        const std::size_t n = std::min(kChunkRays, rv.count - first);
-        fill_chunk(rv, first, n, sd.rays);
-        const std::size_t p = sd.rays.padded();
-        for (auto* c : {&sd.hits.t, &sd.hits.u, &sd.hits.v}) resize_column(*c, p);
-        resize_column(sd.hits.prim, p);
-        resize_column(sd.hits.kind, p);
-        sd.hits.count = n;
-        trace_closest<V>(scene.compiled, sd.rays, sd.hits);
-        write_hits<V>(scene, rv, hv, first, sd.rays, sd.hits);
+struct ViewFlags {
+    const RayView& rv;
+    const OcclusionView& ov;
+    void operator()(std::size_t i, unsigned bits) noexcept {
+        const std::size_t live = std::min(simd::width_v<V>, rv.count - i);
+        for (std::size_t l = 0; l < live; ++l) ov.flags[(i + l) * ov.stride] = static_cast<std::uint8_t>((bits >> l) & 1u);
     }
-}
+};
 
-template <class V>
-void occluded_chunks(const SceneData& scene, const RayView& rv, const OcclusionView& ov, QueryScratchData& sd) noexcept {
-    for (std::size_t first = 0; first < rv.count; first += kChunkRays) {
-        const std::size_t n = std::min(kChunkRays, rv.count - first);
-        fill_chunk(rv, first, n, sd.rays);
-        resize_column(sd.occluded, sd.rays.padded());
-        trace_occluded<V>(scene.compiled, sd.rays, sd.occluded);
-        for (std::size_t i = 0; i < n; ++i) ov.flags[(first + i) * ov.stride] = static_cast<std::uint8_t>(sd.occluded[i] != 0);
-    }
-}
-
-// The checks both queries share, then the scratch to use (warmed). Status::ok or why not.
-Status prepare(const Scene& scene, const RayView& rays, bool out_ok, const QueryOptions& options,
-               QueryScratchData*& scratch) noexcept {
+// The checks both queries share. Status::ok or why not.
+Status prepare(const Scene& scene, const RayView& rays, bool out_ok, const QueryOptions& options) noexcept {
     if (rays.stride == 0 || !out_ok) return Status::invalid_argument;
     if (rays.count > 0 && (!rays.org_x || !rays.org_y || !rays.org_z || !rays.dir_x || !rays.dir_y || !rays.dir_z))
         return Status::invalid_argument;
     if (options.backend != Backend::simd && options.backend != Backend::scalar) return Status::invalid_argument;
     if (!scene.data().committed) return Status::not_committed;
     if (options.backend == Backend::simd && !simd_supported()) return Status::cpu_unsupported;
-    if (rays.count == 0) {
-        scratch = nullptr;
-        return Status::ok;
-    }
-    try {
-        if (options.scratch) {
-            scratch = &options.scratch->data();
-        } else {
-            thread_local QueryScratchData local;
-            scratch = &local;
-        }
-        scratch->warm_up();
-    } catch (const std::bad_alloc&) {
-        return Status::out_of_memory;
-    }
     return Status::ok;
+}
+
+template <class V>
+void intersect_stream(const SceneData& data, const RayView& rv, const HitView& hv) noexcept {
+    ViewHits<V> sink{data, rv, hv};
+    stream::trace_closest<V>(data.compiled, ViewSource<V>{rv}, sink, kClosestTraversal);
+}
+
+template <class V>
+void occluded_stream(const SceneData& data, const RayView& rv, const OcclusionView& ov) noexcept {
+    ViewFlags<V> sink{rv, ov};
+    stream::trace_occluded<V>(data.compiled, ViewSource<V>{rv}, sink, kOccludedTraversal);
 }
 
 }  // namespace
 
 Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options) noexcept {
-    QueryScratchData* sd = nullptr;
-    const Status st = prepare(scene, rays, hits.stride != 0, options, sd);
-    if (st != Status::ok || !sd) return st;
-    const SceneData& data = scene.data();
+    const Status st = prepare(scene, rays, hits.stride != 0, options);
+    if (st != Status::ok || rays.count == 0) return st;
     if (options.backend == Backend::simd)
-        intersect_chunks<simd::floatv>(data, rays, hits, *sd);
+        intersect_stream<simd::floatv>(scene.data(), rays, hits);
     else
-        intersect_chunks<float>(data, rays, hits, *sd);
+        intersect_stream<float>(scene.data(), rays, hits);
     return Status::ok;
 }
 
 Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out, const QueryOptions& options) noexcept {
-    QueryScratchData* sd = nullptr;
-    const Status st = prepare(scene, rays, out.stride != 0 && (out.flags || rays.count == 0), options, sd);
-    if (st != Status::ok || !sd) return st;
-    const SceneData& data = scene.data();
+    const Status st = prepare(scene, rays, out.stride != 0 && (out.flags || rays.count == 0), options);
+    if (st != Status::ok || rays.count == 0) return st;
     if (options.backend == Backend::simd)
-        occluded_chunks<simd::floatv>(data, rays, out, *sd);
+        occluded_stream<simd::floatv>(scene.data(), rays, out);
     else
-        occluded_chunks<float>(data, rays, out, *sd);
+        occluded_stream<float>(scene.data(), rays, out);
     return Status::ok;
 }
 

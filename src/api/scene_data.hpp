@@ -37,9 +37,15 @@ struct SceneData {
     // table (k = kind_id<Kind>).
     std::array<std::vector<ObjectId>, PrimitiveKinds::size> row_object;
     std::array<std::vector<std::uint32_t>, PrimitiveKinds::size> row_primitive;
+    // The same names as flat columns, for the queries' per-lane lookup: row r of kind k is entry
+    // name_offset[k + 1] + r of name_object / name_primitive; entry 0 (name_offset[0] = 0, the
+    // miss kind kMissKind = -1 with row 0) is kNoObject in both, so a miss needs no branch.
+    std::array<std::int32_t, PrimitiveKinds::size + 1> name_offset{};
+    std::vector<ObjectId> name_object;
+    std::vector<std::uint32_t> name_primitive;
 };
 
-// Fills row_object and row_primitive from compiled.row_owner (commit calls it after compile).
+// Fills row_object, row_primitive and the flat name columns from compiled.row_owner (commit calls it after compile).
 void map_rows_to_objects(SceneData& data);
 
 // A Scene whose description was filled elsewhere (the JSON loader): object i is ObjectId i.
