@@ -587,6 +587,21 @@ TEST_CASE("compile: row_owner names the object of every row of every kind") {
     CHECK(data.row_object[kind_id<TriangleKind>] == std::vector<ObjectId>{2, 2, 5});
     CHECK(data.row_primitive[kind_id<TriangleKind>] == V{0, 1, 0});
     CHECK(data.row_object[kind_id<CsgKind>] == std::vector<ObjectId>{6});
+    // The queries' arithmetic naming: spheres (0, 0), (0, 1) and the one CSG row are affine in
+    // the row, the triangles (2, 0), (2, 1), (5, 0) are not (they are looked up); the miss entry
+    // names nothing.
+    const SceneData::RowNames& spheres = data.row_names[kind_id<SphereKind> + 1];
+    CHECK(spheres.affine);
+    CHECK(spheres.object0 == 0u);
+    CHECK(spheres.object_step == 0u);
+    CHECK(spheres.primitive_step == 1u);
+    CHECK(data.row_names[kind_id<CsgKind> + 1].affine);
+    CHECK_FALSE(data.row_names[kind_id<TriangleKind> + 1].affine);
+    CHECK(data.row_names[0].affine);
+    CHECK(data.row_names[0].object0 == kNoObject);
+    CHECK(data.row_names[0].primitive0 == kNoObject);
+    CHECK(data.name_offset[0] == 0);
+    CHECK(data.name_object.at(static_cast<std::size_t>(data.name_offset[kind_id<TriangleKind> + 1]) + 2) == 5u);
 }
 
 TEST_CASE("compile: a mesh of caller buffers compiles as the same mesh in a Description") {

@@ -94,6 +94,24 @@ void map_rows_to_objects(SceneData& data) {
         data.name_object.insert(data.name_object.end(), data.row_object[k].begin(), data.row_object[k].end());
         data.name_primitive.insert(data.name_primitive.end(), data.row_primitive[k].begin(), data.row_primitive[k].end());
     }
+    data.row_names[0] = {true, kNoObject, 0, kNoObject, 0};
+    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k) {
+        const std::vector<ObjectId>& object = data.row_object[k];
+        const std::vector<std::uint32_t>& primitive = data.row_primitive[k];
+        SceneData::RowNames& names = data.row_names[k + 1];
+        names = {};
+        if (object.empty()) continue;
+        // Unsigned arithmetic wraps, so the steps and the check are exact for any values.
+        names.object0 = object[0], names.primitive0 = primitive[0];
+        names.object_step = object.size() > 1 ? object[1] - object[0] : 0u;
+        names.primitive_step = primitive.size() > 1 ? primitive[1] - primitive[0] : 0u;
+        names.affine = true;
+        for (std::size_t r = 0; r < object.size() && names.affine; ++r) {
+            const auto row = static_cast<std::uint32_t>(r);
+            names.affine = object[r] == names.object0 + row * names.object_step &&
+                           primitive[r] == names.primitive0 + row * names.primitive_step;
+        }
+    }
 }
 
 namespace {
@@ -181,18 +199,30 @@ struct ViewHits {
                     for (std::size_t l = 0; l < live; ++l) column[c][(i + l) * s] = lane[c][l];
         }
         if (hv.object || hv.primitive) {
-            // Entry name_offset[kind + 1] + row of the flat name columns; a miss (kind -1, row 0)
-            // is entry 0, which names nothing.
+            // By arithmetic for affine kinds and the miss (kind -1, row 0: kNoObject), else entry
+            // name_offset[kind + 1] + row of the flat name columns.
             alignas(64) std::int32_t kind[w], row[w];
             simd::store_index<V>(kind, hit.kind);
             simd::store_index<V>(row, hit.prim);
             const std::size_t live = std::min(w, n - i);
             const std::int32_t* offset = scene.name_offset.data() + 1;
+            const SceneData::RowNames* names = scene.row_names.data() + 1;
             for (std::size_t l = 0; l < live; ++l) {
-                const auto e = static_cast<std::size_t>(offset[kind[l]] + row[l]);
+                const SceneData::RowNames& rn = names[kind[l]];
+                const auto r = static_cast<std::uint32_t>(row[l]);
+                ObjectId object;
+                std::uint32_t primitive;
+                if (rn.affine) {
+                    object = rn.object0 + r * rn.object_step;
+                    primitive = rn.primitive0 + r * rn.primitive_step;
+                } else {
+                    const auto e = static_cast<std::size_t>(offset[kind[l]] + row[l]);
+                    object = scene.name_object[e];
+                    primitive = scene.name_primitive[e];
+                }
                 const std::size_t at = (i + l) * s;
-                if (hv.object) hv.object[at] = scene.name_object[e];
-                if (hv.primitive) hv.primitive[at] = scene.name_primitive[e];
+                if (hv.object) hv.object[at] = object;
+                if (hv.primitive) hv.primitive[at] = primitive;
             }
         }
     }

@@ -43,6 +43,15 @@ struct SceneData {
     std::array<std::int32_t, PrimitiveKinds::size + 1> name_offset{};
     std::vector<ObjectId> name_object;
     std::vector<std::uint32_t> name_primitive;
+    // A kind whose names are affine in the row (one object per row, or one object whose
+    // primitives are consecutive rows: the usual layouts) is named by arithmetic, without
+    // touching the columns above: object = object0 + row * object_step, primitive likewise.
+    // Entry k + 1 is kind k's; entry 0, the miss, is affine with kNoObject and steps 0.
+    struct RowNames {
+        bool affine = false;
+        std::uint32_t object0 = 0, object_step = 0, primitive0 = 0, primitive_step = 0;
+    };
+    std::array<RowNames, PrimitiveKinds::size + 1> row_names{};
 };
 
 // Fills row_object, row_primitive and the flat name columns from compiled.row_owner (commit calls it after compile).
