@@ -11,9 +11,9 @@
 // Contract of intersect() and occluded():
 //  * the scene must be committed; it is read only, so any number of threads may query one scene
 //    at once, each with its own QueryScratch;
-//  * they never throw, never start a thread, and never allocate when given a QueryScratch that
-//    has served a call before (the scratch grows to its fixed chunk once); without one they
-//    use a thread-local scratch (one allocation per thread, on its first call);
+//  * they never throw, never start a thread, and never allocate: the caller's columns are
+//    traced in place (a QueryScratch is accepted, and one that has served a call before will
+//    never make a later call allocate);
 //  * the CPU is checked once per process: on a CPU without the instruction set this build's
 //    SIMD kernels need, Backend::simd returns Status::cpu_unsupported (never SIGILL) and
 //    Backend::scalar still works;
@@ -73,8 +73,9 @@ struct OcclusionView {
 
 struct QueryScratchData;  // private
 // Working memory for queries, reused from call to call. One per thread: a scratch object must
-// not be used by two calls at once. Cheap to create; it allocates on its first use. A moved-from
-// scratch may only be destroyed or assigned to.
+// not be used by two calls at once. Cheap to create (one small allocation, here); the current
+// queries need no working memory and leave it untouched. A moved-from scratch may only be
+// destroyed or assigned to.
 class QueryScratch {
 public:
     QueryScratch();
@@ -91,7 +92,7 @@ private:
 
 struct QueryOptions {
     Backend backend = Backend::simd;
-    QueryScratch* scratch = nullptr;  // null: a thread-local one
+    QueryScratch* scratch = nullptr;  // optional (see QueryScratch)
 };
 
 // Closest hit of every ray. Status::invalid_argument when an origin or direction column is

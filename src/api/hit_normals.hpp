@@ -40,7 +40,7 @@ inline Vec3<V> geometric_normals(const PrimitiveTables& tables, const RayPacket<
     return n;
 }
 
-// The normals of the chunk's lanes [i, i + width).
+// The normals of lanes [i, i + width) of a traced RaySoA and its HitSoA.
 template <class V>
 inline Vec3<V> geometric_normals(const PrimitiveTables& tables, const RaySoA& rays, const HitSoA& hits,
                                  std::size_t i) noexcept {
