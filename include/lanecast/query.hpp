@@ -14,9 +14,10 @@
 //  * they never throw, never start a thread, and never allocate: the caller's columns are
 //    traced in place (a QueryScratch is accepted, and one that has served a call before will
 //    never make a later call allocate);
-//  * the CPU is checked once per process: on a CPU without the instruction set this build's
-//    SIMD kernels need, Backend::simd returns Status::cpu_unsupported (never SIGILL) and
-//    Backend::scalar still works;
+//  * the CPU is checked once per process: on a CPU without the instruction set the library
+//    was built for (x86-64-v3, AVX2 + FMA, by default; simd_isa() names it), both backends
+//    return Status::cpu_unsupported, as do the render calls, and Scene::commit() throws, so a
+//    caller never reaches the library's vector code there (simd_supported() asks up front);
 //  * Backend::simd and Backend::scalar return bit-identical hits.
 // A ray is the segment {org + t dir : t_min <= t <= t_max} (inclusive, as Embree); a ray with
 // t_min > t_max, a NaN bound, a NaN or infinite origin or direction component, or a zero
@@ -103,7 +104,8 @@ Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, c
 Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
                 const QueryOptions& options = {}) noexcept;
 
-// True where Backend::simd can run on this CPU (checked once per process).
+// True where this CPU has the instruction set the library was built for (checked once per
+// process); where it is false every query and render returns Status::cpu_unsupported.
 bool simd_supported() noexcept;
 // The instruction set the SIMD backend runs on this CPU ("avx2", "avx512", ...; "none").
 const char* simd_isa() noexcept;

@@ -246,7 +246,8 @@ Status prepare(const Scene& scene, const RayView& rays, bool out_ok, const Query
         return Status::invalid_argument;
     if (options.backend != Backend::simd && options.backend != Backend::scalar) return Status::invalid_argument;
     if (!scene.data().committed) return Status::not_committed;
-    if (options.backend == Backend::simd && !simd_supported()) return Status::cpu_unsupported;
+    // Both backends: the scalar instantiation is compiled for the same instruction set.
+    if (!simd_supported()) return Status::cpu_unsupported;
     return Status::ok;
 }
 

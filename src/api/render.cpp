@@ -10,6 +10,7 @@
 // headlight must follow that camera.
 // Nothing here throws: every failure is a Status (allocation failures are out_of_memory).
 #include "lanecast/render.hpp"
+#include "lanecast/query.hpp"
 
 #include "src/api/scene_data.hpp"
 #include "src/render/render_tile.hpp"
@@ -101,7 +102,8 @@ Status check_outputs(const Tile& tile, const ImageView& out, const PrimaryView& 
 Status check_scene(const Scene& scene, Backend backend) noexcept {
     if (!scene.committed()) return Status::not_committed;
     if (backend != Backend::simd && backend != Backend::scalar) return Status::invalid_argument;
-    if (backend == Backend::simd && !simd::cpu_supported()) return Status::cpu_unsupported;
+    // Both backends: the scalar instantiation is compiled for the same instruction set.
+    if (!simd_supported()) return Status::cpu_unsupported;
     return Status::ok;
 }
 

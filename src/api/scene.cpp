@@ -9,6 +9,8 @@
 // table row to its (ObjectId, primitive); until then nothing is checked, so add_* are cheap.
 #include "lanecast/scene.hpp"
 
+#include "lanecast/query.hpp"
+
 #include "src/accel/acceleration.hpp"
 #include "src/api/scene_data.hpp"
 #include "src/geometry/tessellate.hpp"
@@ -565,6 +567,9 @@ void in_arena(int threads, F&& f) {
 void Scene::commit(const CommitOptions& options) {
     SceneData& d = *data_;
     if (d.committed) return;
+    if (!simd_supported())
+        usage_error(d.name, std::string("this CPU lacks ") + simd::required_isa() +
+                                ", which this build of the library requires");
     if (options.threads < CommitOptions::kCallerArena)
         usage_error(d.name, "commit: threads must be >= 0 (or kCallerArena), got " + std::to_string(options.threads));
     // A scene built without materials gets one: Material{} (the JSON format requires them).
