@@ -137,6 +137,7 @@ add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random
 # ---- the command-line renderer --------------------------------------------------------------
 set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
+  src/cli/trace_rays.cpp
   src/accuracy/report.cpp
 )
 if(LANECAST_CLI_SOURCES)
@@ -180,6 +181,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_lanes.cpp
     tests/test_api_scene.cpp
     tests/test_api_render.cpp
+    tests/test_api_trace.cpp
+    src/cli/trace_rays.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)

@@ -4,7 +4,8 @@
 // render_tile() renders one rectangle on the caller's thread (embedders who schedule their own
 // threads call it per tile); render_image() renders the whole image on a thread count of the
 // caller's choosing. Every pixel's randomness (jitter, area-light samples) is a hash of the
-// pixel, so the image is bit-identical at any tiling, thread count and backend.
+// pixel, so the image is bit-identical at any tiling, thread count and backend. camera_rays()
+// hands out the primary rays themselves, for a caller who traces them with query.hpp.
 #pragma once
 
 #include "lanecast/scene.hpp"
@@ -99,5 +100,46 @@ Status render_image(const Scene& scene, const ImageView& out, const ImageOptions
 
 // Hardware threads available (what threads = 0 means).
 int hardware_threads() noexcept;
+
+// ---- camera rays: the primary rays the renderer casts, for the caller to trace -----------------
+
+// Where camera_rays() writes: one column per component, ray k of the tile at pointer[k * stride]
+// (a RayView over the same columns, stride and count reads them back). The origin and direction
+// columns are required; t_min (written 0), t_max (+infinity) and pixel (y * image width + x of
+// the ray's pixel) may be null and are then not written.
+struct RayOutView {
+    float* org_x = nullptr;
+    float* org_y = nullptr;
+    float* org_z = nullptr;
+    float* dir_x = nullptr;
+    float* dir_y = nullptr;
+    float* dir_z = nullptr;
+    float* t_min = nullptr;
+    float* t_max = nullptr;
+    std::uint32_t* pixel = nullptr;
+    std::size_t stride = 1;
+};
+
+// The order of a tile's rays. rows: row by row, left to right (ray k is pixel
+// (x0 + k % width, y0 + k / width)). packets: blocks of 4 x 2 pixels, the blocks row by row,
+// pixels row by row inside a block, blocks clipped at the tile's right and bottom edges; each
+// block of 8 becomes one SIMD packet when traced, which touches fewer BVH nodes than a row of 8.
+// The order changes how fast the rays trace, never a ray.
+enum class RayOrder { rows, packets };
+
+struct CameraRayOptions {
+    std::optional<Camera> camera;  // a camera instead of the scene's (the image size stays)
+    RayOrder order = RayOrder::rows;
+};
+
+// Writes the camera ray through the centre of every pixel of `tile` (inside the scene's
+// image): tile.width * tile.height rays, bit for bit the float rays the renderer casts at one
+// sample per pixel (origin float(eye), direction rounded to float once from double, t in
+// [0, +inf)). Never throws, never allocates, never starts a thread; safe from any number of
+// threads at once on one committed scene. The caller owns the columns. Status::not_committed,
+// or Status::invalid_argument for a tile outside the image, a null origin or direction column,
+// stride 0 or an invalid camera.
+Status camera_rays(const Scene& scene, const Tile& tile, const RayOutView& out,
+                   const CameraRayOptions& options = {}) noexcept;
 
 }  // namespace lanecast

@@ -269,8 +269,23 @@ struct SceneInfo {
     };
     std::vector<Primitives> primitives;  // every kind, in the renderer's order
     std::vector<std::pair<std::string, int>> lights;              // per light kind with at least one
+    // Every light as the renderer simulates it, in its light table's order (the order added;
+    // an area light simulated as its centre, or with area lights disabled, is a "point").
+    struct Light {
+        std::string kind;    // "point", "directional", "spot", "headlight", "rect" or "disc"
+        Double3 position;    // where it is (a headlight: the camera's eye; area lights: the
+                             // centre); float values, as the renderer holds them
+        Double3 direction;   // the way it shines (directional, spot, headlight), float values
+        bool shadows = true;
+    };
+    std::vector<Light> light_table;
     int shadowing_lights = 0;
     std::size_t materials = 0, objects = 0;
+    // object_primitives[id]: how many primitive numbers hits on object `id` can report
+    // (Hit::primitive is below it; 0 for an object that compiled to nothing, such as a height
+    // field wholly under water). Its prefix sums number every primitive of the scene in object
+    // order, as one Embree geometry holding all of them would.
+    std::vector<std::uint32_t> object_primitives;
     std::vector<std::string> effects;  // the effects the renderer simulates for this scene
     bool bounded = false;              // bounds_min/max are meaningful
     Double3 bounds_min, bounds_max;    // of the bounded primitives

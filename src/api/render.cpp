@@ -8,11 +8,15 @@
 // framebuffer gets. A camera given per call goes into the render's RenderView: the scene's
 // primitive tables are shared, only the light table is copied (into the scratch) when a
 // headlight must follow that camera.
+// camera_rays() writes the renderer's own camera rays (src/render/camera.hpp's make_camera and
+// primary_direction, which the integrator and trace_workload use too) into caller columns.
 // Nothing here throws: every failure is a Status (allocation failures are out_of_memory).
 #include "lanecast/render.hpp"
 
 #include "src/api/scene_data.hpp"
+#include "src/render/camera.hpp"
 #include "src/render/render_tile.hpp"
+#include "src/render/tile_order.hpp"
 #include "src/render/srgb.hpp"
 
 #include <oneapi/tbb/blocked_range.h>
@@ -24,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <vector>
 
@@ -251,6 +256,39 @@ Status render_image(const Scene& scene, const ImageView& out, const ImageOptions
     } catch (...) {  // std::bad_alloc (tile list, scratch), or an exception TBB carried out of a worker
         return Status::out_of_memory;
     }
+}
+
+Status camera_rays(const Scene& scene, const Tile& tile, const RayOutView& out, const CameraRayOptions& options) noexcept {
+    if (!scene.committed()) return Status::not_committed;
+    const CompiledScene& compiled = scene.data().compiled;
+    if (!tile_in_image(tile, compiled)) return Status::invalid_argument;
+    if (!out.org_x || !out.org_y || !out.org_z || !out.dir_x || !out.dir_y || !out.dir_z || out.stride == 0)
+        return Status::invalid_argument;
+    if (options.order != RayOrder::rows && options.order != RayOrder::packets) return Status::invalid_argument;
+    if (options.camera && !valid_camera(*options.camera)) return Status::invalid_argument;
+    const CameraBasis cam =
+        make_camera(options.camera ? spec_of(*options.camera) : compiled.camera, compiled.width, compiled.height);
+    const Vec3<float> org = camera_origin(cam);
+    std::size_t k = 0;
+    const auto write = [&](int dx, int dy) {
+        const int x = tile.x0 + dx, y = tile.y0 + dy;
+        const Vec3<float> d = primary_direction(cam, x, y);
+        const std::size_t at = k++ * out.stride;
+        out.org_x[at] = org.x, out.org_y[at] = org.y, out.org_z[at] = org.z;
+        out.dir_x[at] = d.x, out.dir_y[at] = d.y, out.dir_z[at] = d.z;
+        if (out.t_min) out.t_min[at] = 0.0f;
+        if (out.t_max) out.t_max[at] = std::numeric_limits<float>::infinity();
+        if (out.pixel)
+            out.pixel[at] = static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(compiled.width) +
+                            static_cast<std::uint32_t>(x);
+    };
+    if (options.order == RayOrder::packets) {
+        for_each_tile_pixel(tile.width, tile.height, write);
+    } else {
+        for (int dy = 0; dy < tile.height; ++dy)
+            for (int dx = 0; dx < tile.width; ++dx) write(dx, dy);
+    }
+    return Status::ok;
 }
 
 }  // namespace lanecast

@@ -609,8 +609,17 @@ SceneInfo Scene::info() const {
         info.shadowing_lights += l.casts_shadows ? 1 : 0;
     }
     for (const auto& [kind, n] : lights) info.lights.emplace_back(light_kind_name(kind), n);
+    for (const Light& l : s.lights.lights)
+        info.light_table.push_back({light_kind_name(l.kind), {l.position.x, l.position.y, l.position.z},
+                                    {l.direction.x, l.direction.y, l.direction.z}, l.casts_shadows});
     info.materials = s.material_names.size();
     info.objects = d.objects;
+    info.object_primitives.assign(d.objects, 0);
+    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k)
+        for (std::size_t r = 0; r < d.row_object[k].size(); ++r) {
+            const ObjectId id = d.row_object[k][r];
+            if (id < d.objects) info.object_primitives[id] = std::max(info.object_primitives[id], d.row_primitive[k][r] + 1);
+        }
     info.effects = s.effects.names();
     info.bounded = !s.bounds.empty();
     if (info.bounded) {

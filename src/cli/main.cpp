@@ -17,24 +17,22 @@
 // file. SIGINT, SIGTERM and SIGHUP remove the temporary files before the process dies of the
 // signal. NaN pixels are an error, +Inf is the format's brightest value, and the files carry no
 // wall-clock time (SOURCE_DATE_EPOCH sets one), so equal renders give equal bytes.
-// `render` and `info` use the public API only (lanecast/*.hpp); the accuracy spec parser names
-// the accuracy in force. `trace` and `accuracy` still reach into the library's internals.
+// `render`, `trace` (src/cli/trace_rays.hpp) and `info` use the public API only (lanecast/*.hpp);
+// the accuracy spec parser names the accuracy in force. `accuracy` still reaches into the
+// library's internals.
 #include <lanecast/io.hpp>
 #include <lanecast/query.hpp>
 #include <lanecast/render.hpp>
 #include <lanecast/scene_json.hpp>
 
-#include "src/accel/acceleration.hpp"
 #include "src/accuracy/report.hpp"
+#include "src/cli/trace_rays.hpp"
 #include "src/io/output_file.hpp"
 #include "src/render/statistics.hpp"
-#include "src/render/trace_workload.hpp"
-#include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
 
 #include <CLI/CLI.hpp>
-#include <oneapi/tbb/global_control.h>
 
 #include <chrono>
 #include <cmath>
@@ -78,17 +76,6 @@ struct CommonOptions {
     bool max_rays_given = false;
 };
 
-// --accuracy: a mode replaces the scene's setting, bare knob=value items apply on top of it.
-void apply_accuracy(lc::CompiledScene& scene, const std::string& spec) {
-    if (!spec.empty()) scene.accuracy = lc::parse_accuracy(spec, scene.accuracy);
-}
-
-// Loaded and compiled scene, with the phase timings.
-struct Prepared {
-    lc::CompiledScene scene;
-    double load_seconds = 0, build_seconds = 0;
-};
-
 // Runs `step`, turning std::bad_alloc into one line naming what was being built (the estimates
 // of src/scene/budget.hpp make this rare: the budget must be above what the system can give).
 template <class Step>
@@ -100,30 +87,6 @@ auto out_of_memory_as_error(const std::string& what, Step&& step) {
     } catch (const std::bad_alloc&) {
         throw std::runtime_error("error: out of memory while " + what);
     }
-}
-
-std::size_t primitive_total(const lc::CompiledScene& scene) {
-    std::size_t n = 0;
-    lc::for_each_kind(scene.tables, [&](auto, const auto& table) { n += table.count; });
-    return n;
-}
-
-// check_size sees the image size before anything is compiled, built or rendered.
-Prepared prepare(const std::string& path, const lc::scene::Limits& limits,
-                 const std::function<void(int, int)>& check_size = {}) {
-    Prepared p;
-    const auto t0 = Clock::now();
-    {  // the Description is freed before the BVH build: it is not needed past compile
-        lc::scene::Description d = out_of_memory_as_error("loading " + path, [&] { return lc::scene::load_scene(path, limits); });
-        if (check_size) check_size(d.image.width, d.image.height);
-        p.scene = out_of_memory_as_error("compiling " + path, [&] { return lc::scene::compile(d); });
-    }
-    p.load_seconds = seconds_since(t0);
-    const auto t1 = Clock::now();
-    out_of_memory_as_error("building the BVH (" + std::to_string(primitive_total(p.scene)) + " primitives)",
-                           [&] { lc::prepare_for_rendering(p.scene); });
-    p.build_seconds = seconds_since(t1);
-    return p;
 }
 
 // The outputs of a run, opened before any work; null where not asked for.
@@ -144,19 +107,6 @@ Outputs open_outputs(const std::string& image_path, const std::string& stats_pat
 }
 
 lc::Backend parse_backend(const std::string& b) { return b == "scalar" ? lc::Backend::scalar : lc::Backend::simd; }
-
-void fill_common(lc::RunStats& s, const lc::CompiledScene& scene, const CommonOptions& o, int threads) {
-    s.scene = o.scene;
-    s.backend = o.backend;
-    s.isa = o.backend == "simd" ? lc::simd::arch_name() : "scalar";
-    s.threads = threads;
-    s.width = scene.width;
-    s.height = scene.height;
-    s.samples_per_pixel = scene.samples_per_pixel;
-    s.effects = scene.effects.names();
-    s.accuracy = lc::accuracy_mode_name(scene.accuracy);
-    s.accel = lc::accel_stats(scene);
-}
 
 void report(const lc::RunStats& s, const CommonOptions& o, lc::io::OutputFile* stats_file) {
     if (stats_file) {
@@ -291,39 +241,42 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
 int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int width, int height) {
     const auto t_start = Clock::now();
     Outputs outputs = open_outputs("", o.stats_json);
-    lc::TraceOptions to;
+    lc::cli::TraceRunOptions to;
     to.backend = parse_backend(o.backend);
-    to.rays = kind == "shadow" ? lc::TraceRays::shadow : lc::TraceRays::primary;
+    to.shadow = kind == "shadow";
     to.threads = o.threads > 0 ? o.threads : 1;
-    const oneapi::tbb::global_control thread_limit(oneapi::tbb::global_control::max_allowed_parallelism,
-                                                   static_cast<std::size_t>(to.threads));
-    lc::scene::Limits limits = o.limits;
-    limits.width = width, limits.height = height;
+    to.repeat = repeat;
+    lc::LoadOptions lo = load_options(o, width, height);
     // trace casts one generation of primary or shadow rays, not a render: the render's ray
     // estimate applies only when --max-rays asks for it.
-    if (!o.max_rays_given) limits.max_rays = std::numeric_limits<std::uint64_t>::max();
-    Prepared p = prepare(o.scene, limits);
-    apply_accuracy(p.scene, o.accuracy);
-    to.repeat = repeat;
-    const lc::TraceResult r =
-        out_of_memory_as_error("tracing " + o.scene, [&] { return lc::trace_workload(p.scene, to); });
+    if (!o.max_rays_given) lo.max_rays = std::numeric_limits<std::uint64_t>::max();
+    lc::Scene scene = out_of_memory_as_error("loading " + o.scene, [&] { return lc::load_file(o.scene, lo); });
+    if (!o.accuracy.empty()) {
+        lc::RenderSettings settings = scene.render_settings();
+        settings.accuracy = accuracy_over(settings.accuracy, o.accuracy);
+        scene.set_render_settings(settings);
+    }
+    out_of_memory_as_error("compiling " + o.scene + " and building its BVH", [&] { scene.commit({to.threads}); });
+    const lc::SceneInfo info = scene.info();
+    const double load_seconds = seconds_since(t_start) - info.build_seconds;
+    const lc::cli::TraceRun r = out_of_memory_as_error("tracing " + o.scene, [&] { return lc::cli::trace_rays(scene, to); });
 
     lc::RunStats s;
     s.mode = "trace";
-    fill_common(s, p.scene, o, to.threads);
+    fill_from_scene(s, scene, info, o, to.threads);
     s.ray_kind = kind;
     s.repeat = repeat;
-    if (to.rays == lc::TraceRays::primary)
-        s.rays.primary = r.rays;
-    else
+    if (to.shadow)
         s.rays.shadow = r.rays;
+    else
+        s.rays.primary = r.rays;
     s.primary_hits = r.hits;
     s.primary_sum_t = r.sum_t;
     s.sum_prim = r.sum_prim;
     s.occluded = r.occluded;
     s.repeat_seconds = r.seconds;
     const double median = r.median_seconds();
-    s.seconds = {p.load_seconds, p.build_seconds, median, 0.0, seconds_since(t_start)};
+    s.seconds = {load_seconds, info.build_seconds, median, 0.0, seconds_since(t_start)};
     s.mrays_per_second = median > 0 ? double(r.rays) / median * 1e-6 : 0.0;
     report(s, o, outputs.stats.get());
     if (!o.quiet)
@@ -331,9 +284,7 @@ int run_trace(const CommonOptions& o, const std::string& kind, int repeat, int w
                     o.scene.c_str(), kind.c_str(), static_cast<unsigned long long>(r.rays), median, repeat,
                     s.mrays_per_second, static_cast<unsigned long long>(r.hits), r.sum_t,
                     static_cast<unsigned long long>(r.sum_prim),
-                    to.rays == lc::TraceRays::shadow
-                        ? (", occluded " + std::to_string(r.occluded)).c_str()
-                        : "");
+                    to.shadow ? (", occluded " + std::to_string(r.occluded)).c_str() : "");
     return 0;
 }
 
@@ -458,9 +409,6 @@ int main(int argc, char** argv) {
         if (*info) return run_info(info_scene, common.limits);
         if (*accuracy) return lc::run_accuracy_report(accuracy_report);
     } catch (const lc::Error& e) {  // already "FILE:LINE:COLUMN: error: ..."
-        std::fprintf(stderr, "%s\n", e.what());
-        return 1;
-    } catch (const lc::scene::SceneError& e) {  // trace's internal loader
         std::fprintf(stderr, "%s\n", e.what());
         return 1;
     } catch (const lc::io::OutputError& e) {  // already "PATH: error: ..."
