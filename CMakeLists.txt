@@ -1,16 +1,29 @@
 # SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
+# The build type when none is given: Release, on the first configure of a top-level build only
+# (a project that embeds lanecast with add_subdirectory has created the cache entry already).
+set(CMAKE_BUILD_TYPE_INIT Release)
+# The one place the version is defined: include/lanecast/version.hpp and lanecast.pc come from it.
 project(lanecast VERSION 0.1.0 DESCRIPTION "A data-oriented SIMD ray caster" LANGUAGES CXX)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/LanecastDependencyFixes.cmake)
+
+# lanecast's own targets: C++20 without extensions. Consumers get cxx_std_20 through
+# target_compile_features(lanecast PUBLIC) and keep their own standard otherwise.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
 
-option(LANECAST_BUILD_TESTS "Build the doctest suite" ON)
-option(LANECAST_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BUILD_SHARED_LIBS "Build lanecast, lanecast_io and lanecast_scene_json as shared libraries" OFF)
+# Everything beyond the libraries defaults to ON only when lanecast is the top-level project, so
+# a project that embeds it builds none of it.
+option(LANECAST_BUILD_CLI "Build the lanecast command-line renderer" ${PROJECT_IS_TOP_LEVEL})
+option(LANECAST_BUILD_TESTS "Build the doctest suite and the ctest tests" ${PROJECT_IS_TOP_LEVEL})
+option(LANECAST_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(LANECAST_BUILD_GENERATORS "Build the scene generators and the benchmark scenes" ${PROJECT_IS_TOP_LEVEL})
+option(LANECAST_INSTALL "Install the libraries, headers, package files (and the CLI)" ${PROJECT_IS_TOP_LEVEL})
 # The libFuzzer harnesses (tests/fuzz/README.md). Clang only: every target of the build, the
 # library and the tests included, then carries coverage, AddressSanitizer and UBSan.
 option(LANECAST_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang only)" OFF)
@@ -21,30 +34,22 @@ if(LANECAST_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The tests and benchmarks exercise internals (src/, soa/); the bench scenes come from a generator.
+if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
+  set(LANECAST_BUILD_GENERATORS ON)
+endif()
 
 # ---- dependencies: Debian 12 packages (README: set-up) ---------------------------------------
+# The core needs xsimd (headers, internal only) and oneTBB; io OpenImageIO and assimp; the JSON
+# loader JsonCpp; the CLI CLI11; tests doctest, benchmarks Google Benchmark.
+# cmake/LanecastDependencyFixes.cmake repairs Debian's xsimd and OpenImageIO packages.
 find_package(xsimd 8.1 REQUIRED CONFIG)
-# Debian 12's libxsimd-dev exports INTERFACE_LINK_LIBRARIES "xtl" but does not depend on xtl-dev,
-# so linking `xsimd` fails with "cannot find -lxtl". xsimd is header-only and we do not enable
-# XSIMD_ENABLE_XTL_COMPLEX: drop the bogus link item.
-if(TARGET xsimd AND NOT TARGET xtl)
-  set_property(TARGET xsimd PROPERTY INTERFACE_LINK_LIBRARIES "")
-endif()
-find_package(OpenImageIO REQUIRED CONFIG)
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 among its include directories without
-# depending on libopencv-dev; CMake refuses non-existent include paths, so keep only the real ones.
-get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-set(_oiio_existing "")
-foreach(_dir IN LISTS _oiio_includes)
-  if(EXISTS "${_dir}")
-    list(APPEND _oiio_existing "${_dir}")
-  endif()
-endforeach()
-set_property(TARGET OpenImageIO::OpenImageIO PROPERTY INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
-find_package(jsoncpp REQUIRED CONFIG)
+lanecast_fix_xsimd()
 find_package(TBB REQUIRED CONFIG)
-find_package(CLI11 REQUIRED CONFIG)
+find_package(OpenImageIO REQUIRED CONFIG)
+lanecast_fix_openimageio()
 find_package(assimp REQUIRED CONFIG)  # mesh import (src/io/mesh_import.cpp)
+find_package(jsoncpp REQUIRED CONFIG)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
 # LANECAST_ARCH=x86-64-v4 is the optional AVX-512 build: the same 8-lane renderer plus 16-lane
@@ -54,70 +59,123 @@ set_property(CACHE LANECAST_ARCH PROPERTY STRINGS x86-64-v3 x86-64-v4)
 if(NOT LANECAST_ARCH MATCHES "^x86-64-v[34]$")
   message(FATAL_ERROR "LANECAST_ARCH must be x86-64-v3 or x86-64-v4, not '${LANECAST_ARCH}'")
 endif()
-add_library(lanecast_options INTERFACE)
-target_compile_options(lanecast_options INTERFACE
-  -march=${LANECAST_ARCH}  # never -march=native; the default batches stay fma3<avx2> either way
-  -ffp-contract=off     # no silent a*b+c fusion: scalar and SIMD lanes round identically
-  -Wall -Wextra -Wpedantic -Wshadow)
-
-# ---- soa/: the data layer, header-only ------------------------------------------------------
-add_library(lanecast_soa INTERFACE)
-add_library(lanecast::soa ALIAS lanecast_soa)
-target_include_directories(lanecast_soa INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lanecast_soa INTERFACE xsimd lanecast_options)
-
-# ---- src/: the library tools embed ----------------------------------------------------------
-set(LANECAST_SOURCES
-  src/accuracy/config.cpp
-  src/scene/effects.cpp
-  src/scene/load_scene.cpp
-  src/scene/compile.cpp
-  src/scene/budget.cpp
-  src/accel/acceleration.cpp
-  src/accel/bvh_build.cpp
-  src/io/mesh_import.cpp
-  src/io/image_input.cpp
-  src/geometry/tessellate.cpp
-  src/geometry/torus_kernels.cpp
-  src/render/camera.cpp
-  src/render/trace.cpp
-  src/render/trace_workload.cpp
-  src/render/statistics.cpp
-  src/io/image_output.cpp
-  src/io/output_file.cpp
-  src/render/render_tile.cpp
-  src/render/render_tile_local.cpp
-  src/render/render_tile_extras_simd.cpp
-  src/render/render_tile_extras_scalar.cpp
-  src/render/render_image.cpp
-)
-add_library(lanecast STATIC ${LANECAST_SOURCES})
-# The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
-# GCC's flags; Clang's scheduler has no such switch and the TU builds without it.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
-endif()
-add_library(lanecast::lanecast ALIAS lanecast)
-target_link_libraries(lanecast
-  PUBLIC lanecast::soa TBB::tbb
-  PRIVATE OpenImageIO::OpenImageIO JsonCpp::JsonCpp)
 # Effects compiled in (src/scene/effects.hpp): "all", or "local" (Phong, shadows, spot cones
 # only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
 # reference for measuring that an effect a scene does not use costs nothing.
 set(LANECAST_EFFECTS "all" CACHE STRING "Effects compiled in: all or local")
 set_property(CACHE LANECAST_EFFECTS PROPERTY STRINGS all local)
-if(LANECAST_EFFECTS STREQUAL "local")
-  target_compile_definitions(lanecast PUBLIC LANECAST_EFFECTS_LOCAL=1)
-endif()
-target_link_libraries(lanecast PRIVATE assimp::assimp)
 
+# lanecast_internal: what lanecast's own sources, tests, benchmarks and generators compile
+# with: the repository root on the include path (soa/, src/), the ISA and floating-point
+# flags, warnings, xsimd. Never installed and never reaches a consumer: the libraries link it
+# PRIVATE through $<BUILD_INTERFACE>, so a consumer's sources keep their own flags.
+add_library(lanecast_internal INTERFACE)
+target_include_directories(lanecast_internal INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_BINARY_DIR}/include)
+target_compile_options(lanecast_internal INTERFACE
+  -march=${LANECAST_ARCH}  # never -march=native; the default batches stay fma3<avx2> either way
+  -ffp-contract=off     # no silent a*b+c fusion: scalar and SIMD lanes round identically
+  -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_features(lanecast_internal INTERFACE cxx_std_20)
+target_link_libraries(lanecast_internal INTERFACE xsimd TBB::tbb)
+if(LANECAST_EFFECTS STREQUAL "local")
+  target_compile_definitions(lanecast_internal INTERFACE LANECAST_EFFECTS_LOCAL=1)
+endif()
+
+# The generated public header: the version (project(VERSION) above).
+configure_file(include/lanecast/version.hpp.in ${PROJECT_BINARY_DIR}/include/lanecast/version.hpp @ONLY)
+
+# ---- the libraries: lanecast (core), lanecast_io, lanecast_scene_json --------------------------
+# Each is compiled once, as an OBJECT library with hidden visibility (only LANECAST_API,
+# include/lanecast/export.hpp, is exported from a shared build). The installed library is made
+# of those objects; lanecast's own tests, CLI, benchmarks and fuzzers link the objects directly
+# (lanecast_link_internal below), as they use internals a shared library does not export.
+function(lanecast_add_component name alias)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;PUBLIC;PRIVATE")
+  add_library(${name}_objects OBJECT ${arg_SOURCES})
+  set_target_properties(${name}_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+  # The objects see the other components' headers through lanecast_internal; their own
+  # third-party dependencies pass on to whatever links the objects.
+  set(_third_party ${arg_PUBLIC} ${arg_PRIVATE})
+  list(FILTER _third_party EXCLUDE REGEX "^lanecast::")
+  target_link_libraries(${name}_objects PUBLIC lanecast_internal ${_third_party})
+  add_library(${name} $<TARGET_OBJECTS:${name}_objects>)
+  add_library(${alias} ALIAS ${name})
+  string(REPLACE "lanecast::" "" _export_name "${alias}")
+  set_target_properties(${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    EXPORT_NAME ${_export_name})
+  target_compile_features(${name} PUBLIC cxx_std_20)
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+endfunction()
+
+# The core: every src/api/*.cpp but the JSON loader's, and no OpenImageIO, assimp, JsonCpp or
+# CLI11. It links oneTBB privately (a static lanecast passes it on to the final link only).
+file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
+list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
+set(LANECAST_SOURCES
+  src/accuracy/config.cpp
+  src/scene/effects.cpp
+  src/scene/compile.cpp
+  src/scene/budget.cpp
+  src/accel/acceleration.cpp
+  src/accel/bvh_build.cpp
+  src/geometry/tessellate.cpp
+  src/geometry/torus_kernels.cpp
+  src/render/camera.cpp
+  src/render/trace.cpp
+  src/render/trace_workload.cpp
+  src/render/render_tile.cpp
+  src/render/render_tile_local.cpp
+  src/render/render_tile_extras_simd.cpp
+  src/render/render_tile_extras_scalar.cpp
+  src/render/render_image.cpp
+  ${LANECAST_API_SOURCES}
+)
+lanecast_add_component(lanecast lanecast::lanecast SOURCES ${LANECAST_SOURCES} PRIVATE TBB::tbb)
+# The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
+# GCC's flags; Clang's scheduler has no such switch and the TU builds without it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
+endif()
+
+# Images and meshes: reading and writing files.
+set(LANECAST_IO_SOURCES
+  src/io/mesh_import.cpp
+  src/io/image_input.cpp
+  src/io/image_output.cpp
+  src/io/output_file.cpp
+)
+lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
+  PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
+
+# The JSON scene format.
+set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp)
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
+  list(APPEND LANECAST_SCENE_JSON_SOURCES src/api/scene_json.cpp)
+endif()
+lanecast_add_component(lanecast_scene_json lanecast::scene_json SOURCES ${LANECAST_SCENE_JSON_SOURCES}
+  PUBLIC lanecast::lanecast PRIVATE lanecast::io JsonCpp::JsonCpp)
+
+# lanecast_link_internal(TARGET): TARGET is one of lanecast's own programs (tests, CLI,
+# benchmarks, fuzzers): it links every component's objects and the internal flags.
+function(lanecast_link_internal target)
+  target_link_libraries(${target} PRIVATE lanecast_internal lanecast_objects lanecast_io_objects
+    lanecast_scene_json_objects)
+endfunction()
+
+if(LANECAST_BUILD_GENERATORS)
 # ---- the height map of scenes/heightfield.json: `build/make_terrain scenes/terrain.pgm` rewrites it ----
 add_executable(make_terrain scenes/generators/make_terrain.cpp scenes/generators/terrain.cpp)
-target_link_libraries(make_terrain PRIVATE lanecast::soa)
+target_link_libraries(make_terrain PRIVATE lanecast_internal)
 
 # ---- generated benchmark scenes (WORKLOADS.md W2, W3) into the build tree: scenes/bench/ ----
 add_executable(make_workloads scenes/generators/make_workloads.cpp scenes/generators/workload_geometry.cpp)
-target_link_libraries(make_workloads PRIVATE lanecast::soa)
+target_link_libraries(make_workloads PRIVATE lanecast_internal)
 set(LANECAST_WORKLOAD_DIR ${PROJECT_BINARY_DIR}/scenes/bench)
 add_custom_command(
   OUTPUT ${LANECAST_WORKLOAD_DIR}/w2-random-spheres-64k.json ${LANECAST_WORKLOAD_DIR}/w3-icosphere.ply
@@ -127,16 +185,21 @@ add_custom_command(
   COMMENT "Generating the W2 and W3 benchmark scenes")
 add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random-spheres-64k.json
   ${LANECAST_WORKLOAD_DIR}/w3-icosphere.ply ${LANECAST_WORKLOAD_DIR}/w3-icosphere-1.3M.json)
+endif()
 
 # ---- the command-line renderer --------------------------------------------------------------
+# The statistics (src/render/statistics.cpp: RunStats as JSON) belong to the CLI, not the core.
 set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
   src/accuracy/report.cpp
+  src/render/statistics.cpp
 )
-if(LANECAST_CLI_SOURCES)
+if(LANECAST_BUILD_CLI)
+  find_package(CLI11 REQUIRED CONFIG)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})
   set_target_properties(lanecast_cli PROPERTIES OUTPUT_NAME lanecast)
-  target_link_libraries(lanecast_cli PRIVATE lanecast::lanecast CLI11::CLI11 JsonCpp::JsonCpp)
+  lanecast_link_internal(lanecast_cli)
+  target_link_libraries(lanecast_cli PRIVATE CLI11::CLI11 JsonCpp::JsonCpp)
 endif()
 
 # ---- tests ----------------------------------------------------------------------------------
@@ -172,7 +235,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_lanes.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
-  target_link_libraries(lanecast_tests PRIVATE lanecast::lanecast doctest::doctest)
+  lanecast_link_internal(lanecast_tests)
+  target_link_libraries(lanecast_tests PRIVATE doctest::doctest)
   target_compile_definitions(lanecast_tests PRIVATE
     LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(doctest)
@@ -193,6 +257,22 @@ if(LANECAST_BUILD_TESTS)
     set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
+  add_test(NAME license.spdx_lines COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_spdx.sh ${PROJECT_SOURCE_DIR})
+  # The installed package from outside (tests/consumer/run.sh): every public header alone
+  # without AVX flags, and tests/consumer/main.cpp built with find_package and with pkg-config
+  # by this build's compiler. A sanitizer build's static libraries need its flags at that link.
+  if(LANECAST_INSTALL)
+    set(_consumer_flags "")
+    if(LANECAST_FUZZ)
+      set(_consumer_flags "-fsanitize=address,undefined")
+    endif()
+    foreach(_mode headers find_package pkg_config)
+      add_test(NAME consumer.${_mode}
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/consumer/run.sh ${_mode} ${PROJECT_BINARY_DIR}
+                       ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} "${_consumer_flags}")
+      set_tests_properties(consumer.${_mode} PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
+    endforeach()
+  endif()
 endif()
 
 # ---- hard-case accuracy suite (issue 5): ctest -L hard runs it alone --------------------------
@@ -207,7 +287,8 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_quadric_torus.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
-  target_link_libraries(lanecast_hard_tests PRIVATE lanecast::lanecast doctest::doctest)
+  lanecast_link_internal(lanecast_hard_tests)
+  target_link_libraries(lanecast_hard_tests PRIVATE doctest::doctest)
   target_compile_definitions(lanecast_hard_tests PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   doctest_discover_tests(lanecast_hard_tests TEST_PREFIX "hard: " PROPERTIES LABELS hard)
 endif()
@@ -217,7 +298,8 @@ if(LANECAST_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
   # BVH build and traversal on W1-W4 (bench/bench_bvh.cpp).
   add_executable(bench_bvh bench/bench_bvh.cpp)
-  target_link_libraries(bench_bvh PRIVATE lanecast::lanecast benchmark::benchmark)
+  lanecast_link_internal(bench_bvh)
+  target_link_libraries(bench_bvh PRIVATE benchmark::benchmark)
   target_compile_definitions(bench_bvh PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
   add_dependencies(bench_bvh workload_scenes)
@@ -225,24 +307,28 @@ if(LANECAST_BUILD_BENCH)
   find_package(embree 3 CONFIG QUIET)
   if(embree_FOUND)
     add_executable(bench_embree bench/bench_embree.cpp)
-    target_link_libraries(bench_embree PRIVATE lanecast::lanecast embree)
+    lanecast_link_internal(bench_embree)
+    target_link_libraries(bench_embree PRIVATE embree)
     target_compile_definitions(bench_embree PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
     add_dependencies(bench_embree workload_scenes)
   endif()
   add_executable(bench_frames bench/bench_frames.cpp)
-  target_link_libraries(bench_frames PRIVATE lanecast::lanecast benchmark::benchmark)
+  lanecast_link_internal(bench_frames)
+  target_link_libraries(bench_frames PRIVATE benchmark::benchmark)
   target_compile_definitions(bench_frames PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(LANECAST_BENCH_KERNEL_SOURCES
     bench/bench_kernels.cpp
   )
   if(LANECAST_BENCH_KERNEL_SOURCES)
     add_executable(bench_kernels ${LANECAST_BENCH_KERNEL_SOURCES})
-    target_link_libraries(bench_kernels PRIVATE lanecast::lanecast benchmark::benchmark)
+    lanecast_link_internal(bench_kernels)
+    target_link_libraries(bench_kernels PRIVATE benchmark::benchmark)
   endif()
   # bench_shapes: quadric, torus, polygon and prism kernels, scalar vs SIMD, each quartic solver (own main).
   add_executable(bench_shapes bench/bench_quadric.cpp)
-  target_link_libraries(bench_shapes PRIVATE lanecast::lanecast benchmark::benchmark)
+  lanecast_link_internal(bench_shapes)
+  target_link_libraries(bench_shapes PRIVATE benchmark::benchmark)
   # bench_shapes instantiates every kernel for float, double and floatv in one translation unit.
   # With GCC's default unit-growth limit that TU runs out of inlining budget, and which helpers
   # stay out of line then depends on the size and order of everything else in it: on 2026-12-17
@@ -260,7 +346,56 @@ endif()
 if(LANECAST_FUZZ)
   foreach(_harness fuzz_scene fuzz_mesh fuzz_height_map)
     add_executable(${_harness} tests/fuzz/${_harness}.cpp)
-    target_link_libraries(${_harness} PRIVATE lanecast::lanecast)
+    lanecast_link_internal(${_harness})
     target_link_options(${_harness} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
+# ---- install and package: headers, libraries, the CLI, CMake config and pkg-config files -------
+# find_package(lanecast CONFIG [COMPONENTS scene_json io]) or pkg-config lanecast
+# [lanecast-scene_json lanecast-io]; tests/consumer/ builds a program both ways.
+if(LANECAST_INSTALL)
+  set(LANECAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)
+  install(DIRECTORY include/lanecast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+  install(FILES ${PROJECT_BINARY_DIR}/include/lanecast/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lanecast)
+  foreach(_component lanecast lanecast_io lanecast_scene_json)
+    install(TARGETS ${_component} EXPORT ${_component}Targets
+      ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+      INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    install(EXPORT ${_component}Targets NAMESPACE lanecast:: DESTINATION ${LANECAST_CMAKE_DIR})
+  endforeach()
+  if(TARGET lanecast_cli)
+    install(TARGETS lanecast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  configure_package_config_file(cmake/lanecastConfig.cmake.in ${PROJECT_BINARY_DIR}/lanecastConfig.cmake
+    INSTALL_DESTINATION ${LANECAST_CMAKE_DIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/lanecastConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/lanecastConfig.cmake ${PROJECT_BINARY_DIR}/lanecastConfigVersion.cmake
+    cmake/LanecastDependencyFixes.cmake DESTINATION ${LANECAST_CMAKE_DIR})
+
+  # pkg-config: lanecast.pc, lanecast-io.pc, lanecast-scene_json.pc, relocatable (${pcfiledir}).
+  # A static library's dependencies are in Requires (a plain `pkg-config --libs` links it); a
+  # shared one's in Requires.private (only `--static` needs them).
+  file(RELATIVE_PATH LANECAST_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+  string(REGEX REPLACE "/$" "" LANECAST_PC_TO_PREFIX "${LANECAST_PC_TO_PREFIX}")
+  foreach(_pc "lanecast|lanecast|The lanecast ray caster: scenes in code, ray-stream queries, rendering||tbb"
+              "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|OpenImageIO assimp"
+              "lanecast-scene_json|lanecast_scene_json|lanecast JSON scene loader|lanecast lanecast-io|jsoncpp")
+    string(REPLACE "|" ";" _pc "${_pc}")
+    list(GET _pc 0 LANECAST_PC_NAME)
+    list(GET _pc 1 LANECAST_PC_LIB)
+    list(GET _pc 2 LANECAST_PC_DESCRIPTION)
+    list(GET _pc 3 _requires)
+    list(GET _pc 4 _deps)
+    if(BUILD_SHARED_LIBS)
+      set(LANECAST_PC_REQUIRES "Requires: ${_requires}\nRequires.private: ${_deps}")
+    else()
+      set(LANECAST_PC_REQUIRES "Requires: ${_requires} ${_deps}")
+    endif()
+    configure_file(cmake/lanecast.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${LANECAST_PC_NAME}.pc @ONLY)
+    install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${LANECAST_PC_NAME}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
   endforeach()
 endif()
