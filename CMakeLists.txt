@@ -122,6 +122,7 @@ set(LANECAST_SOURCES
   src/scene/effects.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
+  src/scene/validate.cpp
   src/accel/acceleration.cpp
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
