@@ -111,6 +111,12 @@ function(lanecast_add_component name alias)
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${name} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  # A shared library must resolve every symbol it uses, so a missing export (LANECAST_API,
+  # LANECAST_INTERNAL_API) fails here, not in a consumer's link. (Sanitizer runtimes resolve
+  # their symbols only in the executable.)
+  if(BUILD_SHARED_LIBS AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT LANECAST_FUZZ)
+    target_link_options(${name} PRIVATE LINKER:--no-undefined)
+  endif()
 endfunction()
 
 # The core: every src/api/*.cpp but the JSON loader's, and no OpenImageIO, assimp, JsonCpp or

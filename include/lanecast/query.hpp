@@ -22,6 +22,7 @@
 // t_min > t_max (or any NaN component) is inactive and never hits. Directions need not be unit.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/scene.hpp"
 #include "lanecast/types.hpp"
 
@@ -72,7 +73,7 @@ struct OcclusionView {
 struct QueryScratchData;  // private
 // Working memory for queries, reused from call to call. One per thread: a scratch object must
 // not be used by two calls at once. Cheap to create; it allocates on its first use.
-class QueryScratch {
+class LANECAST_API QueryScratch {
 public:
     QueryScratch();
     ~QueryScratch();
@@ -93,15 +94,15 @@ struct QueryOptions {
 
 // Closest hit of every ray. Status::invalid_argument when an origin or direction column is
 // null (with count > 0) or stride is 0.
-Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options = {}) noexcept;
+LANECAST_API Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options = {}) noexcept;
 
 // Any hit of every ray (shadow rays): stops at the first blocker.
-Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
+LANECAST_API Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
                 const QueryOptions& options = {}) noexcept;
 
 // True where Backend::simd can run on this CPU (checked once per process).
-bool simd_supported() noexcept;
+LANECAST_API bool simd_supported() noexcept;
 // The instruction set the SIMD backend runs on this CPU ("avx2", "avx512", ...; "none").
-const char* simd_isa() noexcept;
+LANECAST_API const char* simd_isa() noexcept;
 
 }  // namespace lanecast

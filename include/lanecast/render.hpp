@@ -7,6 +7,7 @@
 // pixel, so the image is bit-identical at any tiling, thread count and backend.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/scene.hpp"
 #include "lanecast/types.hpp"
 
@@ -25,7 +26,7 @@ enum class PixelFormat {
     rgb8_srgb,   // 3 bytes, sRGB-encoded, clamped to [0, 1] (as the PNG output)
     rgba8_srgb,  // 4 bytes, alpha 255 where the primary ray hit, 0 where it missed
 };
-std::size_t bytes_per_pixel(PixelFormat f) noexcept;
+LANECAST_API std::size_t bytes_per_pixel(PixelFormat f) noexcept;
 
 // The caller's pixels: pixel (x, y) of the image lives at
 //   data + (y - origin_y) * row_stride + (x - origin_x) * bytes_per_pixel(format).
@@ -51,7 +52,7 @@ struct PrimaryView {
 struct RenderScratchData;  // private
 // Working memory of render_tile, reused from tile to tile (one per thread; about a megabyte,
 // independent of the image size). It allocates on first use.
-class RenderScratch {
+class LANECAST_API RenderScratch {
 public:
     RenderScratch();
     ~RenderScratch();
@@ -76,7 +77,7 @@ struct TileOptions {
 // Renders `tile` (inside the scene's image) into `out` on the caller's thread. Never throws,
 // never starts a thread, and allocates nothing once `scratch` has rendered a tile. Returns
 // Status::invalid_argument for a tile outside the image or a null buffer.
-Status render_tile(const Scene& scene, const Tile& tile, const ImageView& out, RenderScratch& scratch,
+LANECAST_API Status render_tile(const Scene& scene, const Tile& tile, const ImageView& out, RenderScratch& scratch,
                    const TileOptions& options = {}) noexcept;
 
 struct ImageOptions {
@@ -94,10 +95,10 @@ struct ImageOptions {
 
 // Renders the whole image (the scene's width x height) into `out`; adds the rays to *rays when
 // given. Never throws. Status::out_of_memory when the per-thread scratch cannot be allocated.
-Status render_image(const Scene& scene, const ImageView& out, const ImageOptions& options = {},
+LANECAST_API Status render_image(const Scene& scene, const ImageView& out, const ImageOptions& options = {},
                     RayCounts* rays = nullptr) noexcept;
 
 // Hardware threads available (what threads = 0 means).
-int hardware_threads() noexcept;
+LANECAST_API int hardware_threads() noexcept;
 
 }  // namespace lanecast

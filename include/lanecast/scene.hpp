@@ -11,6 +11,7 @@
 // without breaking callers.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/types.hpp"
 
 #include <cstddef>
@@ -174,7 +175,7 @@ struct Csg {
     CsgOp op = CsgOp::union_;
     std::vector<CsgChild> children;
 };
-struct CsgChild {
+struct LANECAST_API CsgChild {
     enum class Kind { sphere, quadric, plane, box, torus, csg } kind = Kind::sphere;
     Sphere sphere;
     Quadric quadric;
@@ -289,7 +290,7 @@ struct SceneData;  // private
 // committed scene is immutable and every const member and every query/render call on it is
 // safe from any number of threads at once. Every add_* and set_* throws Error (Kind::usage)
 // on a committed scene; values are validated by commit(), not by add_*.
-class Scene {
+class LANECAST_API Scene {
 public:
     explicit Scene(std::string name = "scene");
     ~Scene();
@@ -350,6 +351,6 @@ private:
 };
 
 // The library version, "MAJOR.MINOR.PATCH" (lanecast/version.hpp has it at compile time).
-const char* version() noexcept;
+LANECAST_API const char* version() noexcept;
 
 }  // namespace lanecast

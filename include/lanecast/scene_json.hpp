@@ -7,6 +7,7 @@
 // JSON path of the offending value.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/scene.hpp"
 
 #include <cstdint>
@@ -27,9 +28,9 @@ struct LoadOptions {
 
 // Reads the scene file at `path` (a regular file of at most 64 MiB); relative file names in it
 // are relative to its directory. Thread-safe (no shared state).
-Scene load_file(const std::string& path, const LoadOptions& options = {});
+LANECAST_API Scene load_file(const std::string& path, const LoadOptions& options = {});
 
 // Parses scene text; `name` stands for the file in messages and resolves relative file names.
-Scene load_json(std::string_view text, const std::string& name, const LoadOptions& options = {});
+LANECAST_API Scene load_json(std::string_view text, const std::string& name, const LoadOptions& options = {});
 
 }  // namespace lanecast

@@ -6,6 +6,8 @@
 // other) target; lanecast picks its own instruction set at run time behind these declarations.
 #pragma once
 
+#include "lanecast/export.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -27,7 +29,7 @@ inline constexpr ObjectId kNoObject = 0xFFFFFFFFu;  // Hit::object of a ray that
 
 // An affine map object -> world: 3 rows of [linear part | translation], row-major, in double.
 // Steps compose left to right: translate(t).then(scale(2)) translates, then scales.
-struct Transform {
+struct LANECAST_API Transform {
     double m[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
 
     static Transform identity() noexcept { return {}; }
@@ -57,7 +59,7 @@ enum class Status {
     out_of_memory,     // a call without a scratch object could not allocate its working memory
     cancelled,         // render_image: the cancel flag was raised; the image is incomplete
 };
-const char* status_name(Status s) noexcept;
+LANECAST_API const char* status_name(Status s) noexcept;
 
 // Rays traced by a render, by kind.
 struct RayCounts {
@@ -90,7 +92,7 @@ struct Tile {
 // "objects[3].radius". what() is one printable line:
 //   FILE:LINE:COLUMN: error: MESSAGE (at PATH)     (JSON)
 //   SCENE: error: MESSAGE (at PATH)                (built in code; SCENE is Scene's name)
-class Error : public std::runtime_error {
+class LANECAST_API Error : public std::runtime_error {
 public:
     enum class Kind {
         io,       // a file could not be read

@@ -41,6 +41,7 @@
 // robust (compensated, watertight, exact, relative, isolate, stable).
 #pragma once
 
+#include "src/internal_api.hpp"
 #include "soa/lanes.hpp"
 
 #include <cstdint>
@@ -122,7 +123,7 @@ struct RuntimeAccuracy {
 // robust. Throws std::invalid_argument with a message naming the bad token and the valid choices.
 // With `base`, a spec of only knob=value items applies on top of base (command-line overrides of
 // the scene's setting); a spec starting with a mode name ignores base.
-AccuracyConfig parse_accuracy(const std::string& spec);
+LANECAST_INTERNAL_API AccuracyConfig parse_accuracy(const std::string& spec);
 AccuracyConfig parse_accuracy(const std::string& spec, const AccuracyConfig& base);
 // The canonical spelling "sphere=...,triangle=...,division=...,offset=...,quadric=...,torus=...".
 std::string format_accuracy(const AccuracyConfig& c);

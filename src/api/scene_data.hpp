@@ -9,6 +9,7 @@
 #pragma once
 
 #include "lanecast/scene.hpp"
+#include "src/internal_api.hpp"
 #include "src/scene/compiled_scene.hpp"
 #include "src/scene/description.hpp"
 
@@ -43,6 +44,6 @@ struct SceneData {
 void map_rows_to_objects(SceneData& data);
 
 // A Scene whose description was filled elsewhere (the JSON loader): object i is ObjectId i.
-Scene scene_from_description(scene::Description description);
+LANECAST_INTERNAL_API Scene scene_from_description(scene::Description description);
 
 }  // namespace lanecast

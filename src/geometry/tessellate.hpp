@@ -18,6 +18,7 @@
 // All of it is double precision at scene load; the results go through compile like any mesh.
 #pragma once
 
+#include "src/internal_api.hpp"
 #include "soa/vec3.hpp"
 
 #include <array>
@@ -33,7 +34,7 @@ using Face = std::array<std::int32_t, 3>;
 // around each vertex), unit length; vertices at exactly the same position share their normal
 // (meshes from STL or unwelded files repeat a vertex per face). A vertex whose faces cancel (or
 // that no face uses) gets the zero vector, which the triangle kernel's shading treats as flat.
-std::vector<Vec3<double>> smooth_vertex_normals(const std::vector<Vec3<double>>& vertices,
+LANECAST_INTERNAL_API std::vector<Vec3<double>> smooth_vertex_normals(const std::vector<Vec3<double>>& vertices,
                                                 const std::vector<Face>& faces);
 
 // A triangle mesh with optional per-vertex normals (empty = flat).
@@ -49,7 +50,7 @@ struct TessellatedMesh {
 // wound so that cross(v1 - v0, v2 - v0) points up (+y); a cell whose four corners all lie below
 // water_level is left out (POV-Ray's water_level). smooth: vertex normals (area-weighted).
 // Throws std::invalid_argument unless width, depth >= 2 and every height is finite.
-TessellatedMesh height_field_mesh(const std::vector<double>& heights, int width, int depth, double water_level,
+LANECAST_INTERNAL_API TessellatedMesh height_field_mesh(const std::vector<double>& heights, int width, int depth, double water_level,
                                   bool smooth);
 
 // A bicubic Bezier patch: points[4 * j + i] = P[i][j], i the u index and j the v index (four
@@ -65,13 +66,13 @@ double bezier_patch_error_bound(const PatchPoints& p, int nu, int nv) noexcept;
 // The smallest grid (nu, nv), each in [1, max_cells], whose error bound is <= tolerance: each
 // of the three terms gets a third. Throws std::invalid_argument if tolerance <= 0 or the grid
 // would need more than max_cells along u or v.
-std::array<int, 2> bezier_patch_grid(const PatchPoints& p, double tolerance, int max_cells);
+LANECAST_INTERNAL_API std::array<int, 2> bezier_patch_grid(const PatchPoints& p, double tolerance, int max_cells);
 
 // The patch on an nu x nv grid (vertex (a, b) at u = a / nu, v = b / nv), two triangles per
 // cell wound so that cross(v1 - v0, v2 - v0) points along S_u x S_v. smooth: the vertex normals
 // are the patch's own, S_u x S_v normalised (where that vanishes, at a collapsed edge or corner,
 // the mesh's area-weighted normal is used instead). Degenerate triangles (a collapsed edge
 // makes some) are dropped.
-TessellatedMesh bezier_patch_mesh(const PatchPoints& p, int nu, int nv, bool smooth);
+LANECAST_INTERNAL_API TessellatedMesh bezier_patch_mesh(const PatchPoints& p, int nu, int nv, bool smooth);
 
 }  // namespace lanecast

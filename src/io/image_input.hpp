@@ -7,6 +7,8 @@
 // give their first channel; colour images their Rec. 709 luma 0.2126 R + 0.7152 G + 0.0722 B.
 #pragma once
 
+#include "src/internal_api.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,10 +29,10 @@ struct HeightImage {
 struct ImageSize {
     int width = 0, height = 0, channels = 0;
 };
-ImageSize read_image_size(const std::string& path);
+LANECAST_INTERNAL_API ImageSize read_image_size(const std::string& path);
 
 // Throws ImageInputError with OpenImageIO's reason when the file is missing or unreadable, or
 // when the image is larger than max_side pixels along either axis.
-HeightImage read_height_image(const std::string& path, int max_side);
+LANECAST_INTERNAL_API HeightImage read_height_image(const std::string& path, int max_side);
 
 }  // namespace lanecast

@@ -17,6 +17,7 @@
 // crash), and every face index is checked against the vertex count after the import.
 #pragma once
 
+#include "src/internal_api.hpp"
 #include "soa/vec3.hpp"
 
 #include <array>
@@ -50,11 +51,11 @@ struct MeshFileInfo {
 // Throws MeshImportError when the file is missing or not a regular file, or when a PLY or OFF
 // header's counts need more data than the file holds (PLY binary: count x row size bytes; ASCII:
 // at least 2 bytes per value; OFF: 6 bytes per vertex, 2 per face).
-MeshFileInfo inspect_mesh_file(const std::string& path);
+LANECAST_INTERNAL_API MeshFileInfo inspect_mesh_file(const std::string& path);
 
 // Reads the mesh file at `path`. Throws MeshImportError with assimp's reason when the file is
 // missing, unreadable, or holds no triangles, and naming the face when a face index is not below
 // the vertex count.
-TriangleMesh import_mesh(const std::string& path);
+LANECAST_INTERNAL_API TriangleMesh import_mesh(const std::string& path);
 
 }  // namespace lanecast

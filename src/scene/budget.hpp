@@ -15,6 +15,8 @@
 // bad-scene corpus sees what a user sees.
 #pragma once
 
+#include "src/internal_api.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,16 +45,16 @@ struct Limits {
 // valid, otherwise half of the physical memory (sysconf(_SC_PHYS_PAGES)).
 std::uint64_t default_max_memory();
 // {default_max_memory(), kDefaultMaxRays, 0, 0}.
-Limits default_limits();
+LANECAST_INTERNAL_API Limits default_limits();
 
 // "123" (bytes), "512K", "512M", "4G", "1T" (binary multiples, optional trailing "B" or "iB",
 // fractions allowed: "1.5G"); nullopt for anything else, zero or overflow.
 std::optional<std::uint64_t> parse_size(std::string_view text);
 // "812 bytes", "3.4 MiB", "2.1 GiB": three significant digits.
-std::string format_bytes(double bytes);
+LANECAST_INTERNAL_API std::string format_bytes(double bytes);
 
 // A running total of estimated bytes against a limit.
-class MemoryLedger {
+class LANECAST_INTERNAL_API MemoryLedger {
 public:
     explicit MemoryLedger(std::uint64_t limit) noexcept : limit_(limit) {}
     // Adds `bytes` for `what` (e.g. "this height field ... (2048 x 2048 heights)"). Returns the
@@ -74,7 +76,7 @@ private:
 // for the whole load, so the object parsers charge the same running total without it being
 // threaded through the JSON walker. With none installed (parse_scene called directly), each
 // element is checked alone against default_max_memory().
-class LedgerScope {
+class LANECAST_INTERNAL_API LedgerScope {
 public:
     explicit LedgerScope(MemoryLedger& ledger) noexcept;
     ~LedgerScope();
@@ -87,23 +89,23 @@ private:
 // Charges `bytes` to the active ledger; `compiled_part` of them is the element's share of
 // compiled_scene_bytes() (mesh_compiled_bytes()), remembered so the whole-scene charge at the
 // end of load_scene does not count it twice.
-std::string charge_memory(double bytes, const std::string& what, double compiled_part = 0);
+LANECAST_INTERNAL_API std::string charge_memory(double bytes, const std::string& what, double compiled_part = 0);
 
 // ---- estimates (bytes at peak, summed over the copies alive together) ----------------------
 
 // A tessellated surface (height field or patch) of `vertices` grid points and `faces`
 // triangles, from its parser through Description; `smooth`: with vertex normals.
-double tessellated_mesh_bytes(double vertices, double faces, bool smooth);
+LANECAST_INTERNAL_API double tessellated_mesh_bytes(double vertices, double faces, bool smooth);
 // A height map image of width x height pixels with `channels` channels, while it is read.
-double height_image_bytes(double pixels, int channels);
+LANECAST_INTERNAL_API double height_image_bytes(double pixels, int channels);
 // A mesh file's triangles from assimp's scene through Description.
-double imported_mesh_bytes(double vertices, double faces, bool smooth);
+LANECAST_INTERNAL_API double imported_mesh_bytes(double vertices, double faces, bool smooth);
 // A mesh's share of compiled_scene_bytes(): its triangles in the table, in the BVH's reordered
 // copy and in the BVH (`normals`: with shading-normal columns).
-double mesh_compiled_bytes(double faces, bool normals);
+LANECAST_INTERNAL_API double mesh_compiled_bytes(double faces, bool normals);
 // What compile, the BVH build and the render add for the whole scene: triangle tables, other
 // primitives, the BVH and the framebuffer of the (possibly overridden) image size.
-double compiled_scene_bytes(const Description& d, int width, int height);
+LANECAST_INTERNAL_API double compiled_scene_bytes(const Description& d, int width, int height);
 
 // The rays a render of `d` at width x height traces at most: camera rays x (1 + the shadow rays
 // of one shading point, summed over the lights: 1 per shadowing light, `samples` per area
@@ -116,6 +118,6 @@ struct RayEstimate {
     double shadow_per_hit = 0;    // shadow rays per shading point
     double generations = 1;       // the depth factor
 };
-RayEstimate estimated_rays(const Description& d, int width, int height);
+LANECAST_INTERNAL_API RayEstimate estimated_rays(const Description& d, int width, int height);
 
 }  // namespace lanecast::scene

@@ -16,6 +16,8 @@
 // local Phong effects out (kBuildEffects below), and compile() drops the others from the plan.
 #pragma once
 
+#include "src/internal_api.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -70,8 +72,8 @@ struct EffectSet {
 // Whether this build has the code of effect e (constant: dead branches fold away).
 constexpr bool effect_built(Effect e) noexcept { return (kBuildEffectBits & static_cast<std::uint32_t>(e)) != 0; }
 
-const char* effect_name(Effect e) noexcept;
+LANECAST_INTERNAL_API const char* effect_name(Effect e) noexcept;
 // The effect of a name as effect_name() spells it; nullopt for an unknown name.
-std::optional<Effect> effect_from_name(std::string_view name) noexcept;
+LANECAST_INTERNAL_API std::optional<Effect> effect_from_name(std::string_view name) noexcept;
 
 }  // namespace lanecast
