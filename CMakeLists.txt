@@ -156,6 +156,7 @@ set(LANECAST_IO_SOURCES
   src/io/image_input.cpp
   src/io/image_output.cpp
   src/io/output_file.cpp
+  src/io/io.cpp
 )
 lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
   PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
@@ -230,9 +231,11 @@ if(LANECAST_BUILD_TESTS)
     tests/test_image_output.cpp
     tests/test_mesh_import.cpp
     tests/test_workloads.cpp
+    tests/test_api_query.cpp
     scenes/generators/workload_geometry.cpp
     scenes/generators/terrain.cpp
     tests/test_scene.cpp
+    tests/test_validate.cpp
     tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
@@ -240,6 +243,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_phong.cpp
     tests/test_lights.cpp
     tests/test_lanes.cpp
+    tests/test_api_scene.cpp
+    tests/test_api_render.cpp
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   lanecast_link_internal(lanecast_tests)
@@ -320,6 +325,17 @@ if(LANECAST_BUILD_BENCH)
       LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
     add_dependencies(bench_embree workload_scenes)
   endif()
+  # The public stream queries vs the internal tracers, and Embree's stream API where found.
+  add_executable(bench_stream bench/bench_stream.cpp)
+  lanecast_link_internal(bench_stream)
+  target_link_libraries(bench_stream PRIVATE benchmark::benchmark)
+  target_compile_definitions(bench_stream PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LANECAST_WORKLOAD_DIR="${LANECAST_WORKLOAD_DIR}")
+  if(embree_FOUND)
+    target_link_libraries(bench_stream PRIVATE embree)
+    target_compile_definitions(bench_stream PRIVATE LANECAST_HAVE_EMBREE=1)
+  endif()
+  add_dependencies(bench_stream workload_scenes)
   add_executable(bench_frames bench/bench_frames.cpp)
   lanecast_link_internal(bench_frames)
   target_link_libraries(bench_frames PRIVATE benchmark::benchmark)

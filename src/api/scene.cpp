@@ -419,9 +419,10 @@ ObjectId Scene::add(const HeightField& h, const ObjectOptions& o) {
     const auto fail = [&](const std::string& message) -> void {
         throw scene::SceneError(data_->name, scene::SceneErrorKind::invalid, {0, 0, path}, message);
     };
-    if (h.width < 2 || h.depth < 2 || h.width > 65536 || h.depth > 65536)
-        fail("a height field needs 2..65536 heights along x and z, got " + std::to_string(h.width) + " x " +
-             std::to_string(h.depth));
+    constexpr int kMaxSide = 2048;  // as the JSON loader's "heights"
+    if (h.width < 2 || h.depth < 2 || h.width > kMaxSide || h.depth > kMaxSide)
+        fail("a height field needs 2.." + std::to_string(kMaxSide) + " heights along x and z, got " +
+             std::to_string(h.width) + " x " + std::to_string(h.depth));
     if (h.heights == nullptr) fail("a height field needs its heights");
     std::vector<double> heights(static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.depth));
     for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = h.heights[i];
@@ -431,6 +432,7 @@ ObjectId Scene::add(const HeightField& h, const ObjectOptions& o) {
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
+    if (t.faces.empty()) fail("the whole height field lies below water_level");
     return add_object(*data_, mesh_of(std::move(t)), o);
 }
 
@@ -568,9 +570,20 @@ void Scene::commit(const CommitOptions& options) {
     // A scene built without materials gets one: Material{} (the JSON format requires them).
     if (d.description.materials.empty()) add_material(Material{});
     scene::validate(d.description);
-    CompiledScene compiled = scene::compile(d.description);
+    CompiledScene compiled;
+    try {
+        compiled = scene::compile(d.description);
+    } catch (const std::bad_alloc&) {
+        throw OutOfMemory("out of memory while compiling " + d.name);
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    in_arena(options.threads, [&] { prepare_for_rendering(compiled); });
+    try {
+        in_arena(options.threads, [&] { prepare_for_rendering(compiled); });
+    } catch (const std::bad_alloc&) {
+        std::size_t primitives = 0;
+        for_each_kind(compiled.tables, [&](auto, const auto& table) { primitives += table.count; });
+        throw OutOfMemory("out of memory while building the BVH (" + std::to_string(primitives) + " primitives)");
+    }
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     d.compiled = std::move(compiled);
     d.disabled_effects = d.description.render.disable_effects;
@@ -588,7 +601,7 @@ SceneInfo Scene::info() const {
     info.width = s.width, info.height = s.height;
     for_each_kind(s.tables, [&](auto kind, const auto& table) {
         using Kind = decltype(kind);
-        info.primitives.emplace_back(Kind::name, table.count);
+        info.primitives.push_back({Kind::name, table.count, Kind::bounded});
     });
     std::map<LightKind, int> lights;
     for (const Light& l : s.lights.lights) {
@@ -610,25 +623,6 @@ SceneInfo Scene::info() const {
     info.bvh_bytes = a.memory_bytes;
     info.build_seconds = a.present ? a.build_seconds : 0.0;
     return info;
-}
-
-void map_rows_to_objects(SceneData& d) {
-    const CompiledScene& s = d.compiled;
-    for (std::size_t k = 0; k < PrimitiveKinds::size; ++k) {
-        const std::vector<std::uint32_t>& owner = s.row_owner[k];
-        std::vector<ObjectId>& object = d.row_object[k];
-        std::vector<std::uint32_t>& primitive = d.row_primitive[k];
-        object.resize(owner.size());
-        primitive.resize(owner.size());
-        // Rows of one description object are consecutive within a kind's table, in the order
-        // compile made them: the first row of each run is its primitive first_primitive_of.
-        std::size_t run_start = 0;
-        for (std::size_t r = 0; r < owner.size(); ++r) {
-            if (r == 0 || owner[r] != owner[r - 1]) run_start = r;
-            object[r] = d.object_of[owner[r]];
-            primitive[r] = d.first_primitive_of[owner[r]] + static_cast<std::uint32_t>(r - run_start);
-        }
-    }
 }
 
 Scene scene_from_description(scene::Description description) {
