@@ -376,7 +376,7 @@ endif()
 
 # ---- install and package: headers, libraries, the CLI, CMake config and pkg-config files -------
 # find_package(lanecast CONFIG [COMPONENTS scene_json io]) or pkg-config lanecast
-# [lanecast-scene_json lanecast-io]; tests/consumer/ builds a program both ways.
+# [lanecast-scene-json lanecast-io]; tests/consumer/ builds a program both ways.
 if(LANECAST_INSTALL)
   set(LANECAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lanecast)
   install(DIRECTORY include/lanecast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
@@ -399,14 +399,14 @@ if(LANECAST_INSTALL)
   install(FILES ${PROJECT_BINARY_DIR}/lanecastConfig.cmake ${PROJECT_BINARY_DIR}/lanecastConfigVersion.cmake
     cmake/LanecastDependencyFixes.cmake DESTINATION ${LANECAST_CMAKE_DIR})
 
-  # pkg-config: lanecast.pc, lanecast-io.pc, lanecast-scene_json.pc, relocatable (${pcfiledir}).
+  # pkg-config: lanecast.pc, lanecast-io.pc, lanecast-scene-json.pc, relocatable (${pcfiledir}).
   # A static library's dependencies are in Requires (a plain `pkg-config --libs` links it); a
   # shared one's in Requires.private (only `--static` needs them).
   file(RELATIVE_PATH LANECAST_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
   string(REGEX REPLACE "/$" "" LANECAST_PC_TO_PREFIX "${LANECAST_PC_TO_PREFIX}")
   foreach(_pc "lanecast|lanecast|The lanecast ray caster: scenes in code, ray-stream queries, rendering||tbb"
               "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|OpenImageIO assimp"
-              "lanecast-scene_json|lanecast_scene_json|lanecast JSON scene loader|lanecast lanecast-io|jsoncpp")
+              "lanecast-scene-json|lanecast_scene_json|lanecast JSON scene loader|lanecast lanecast-io|jsoncpp")
     string(REPLACE "|" ";" _pc "${_pc}")
     list(GET _pc 0 LANECAST_PC_NAME)
     list(GET _pc 1 LANECAST_PC_LIB)

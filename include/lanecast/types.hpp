@@ -120,7 +120,7 @@ private:
 
 // What commit() throws when memory runs out (a std::bad_alloc, so existing handlers catch it):
 // what() names the step, e.g. "out of memory while building the BVH (2093058 primitives)".
-class OutOfMemory : public std::bad_alloc {
+class LANECAST_API OutOfMemory : public std::bad_alloc {
 public:
     explicit OutOfMemory(std::string what) : what_(std::move(what)) {}
     const char* what() const noexcept override { return what_.c_str(); }

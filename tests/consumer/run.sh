@@ -47,7 +47,7 @@ find_package)
   ;;
 pkg_config)
   export PKG_CONFIG_PATH="$libdir/pkgconfig"
-  read -r -a pc_flags <<<"$(pkg-config --cflags --libs lanecast lanecast-scene_json)"
+  read -r -a pc_flags <<<"$(pkg-config --cflags --libs lanecast lanecast-scene-json)"
   "$cxx" -std=c++20 -O2 "${extra_flags[@]}" "$src/tests/consumer/main.cpp" "${pc_flags[@]}" -pthread \
     -o "$work/consumer"
   program="$work/consumer"
