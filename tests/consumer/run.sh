@@ -47,7 +47,8 @@ find_package)
   ;;
 pkg_config)
   export PKG_CONFIG_PATH="$libdir/pkgconfig"
-  read -r -a pc_flags <<<"$(pkg-config --cflags --libs lanecast lanecast-scene-json)"
+  flags="$(pkg-config --cflags --libs lanecast lanecast-scene-json)"  # fails on a missing .pc
+  read -r -a pc_flags <<<"$flags"
   "$cxx" -std=c++20 -O2 "${extra_flags[@]}" "$src/tests/consumer/main.cpp" "${pc_flags[@]}" -pthread \
     -o "$work/consumer"
   program="$work/consumer"
