@@ -25,6 +25,16 @@ headers)
   headers=("$prefix"/include/lanecast/*.hpp)
   [ "${#headers[@]}" -ge 7 ] || { echo "consumer: only ${#headers[@]} headers installed" >&2; exit 1; }
   status=0
+  # Only the standard library and lanecast's own headers (tbb.hpp, the oneTBB bridge, also TBB):
+  # a standard header's name has no '/' and no '.'.
+  for h in "${headers[@]}"; do
+    allowed='^#include ("lanecast/[a-z_]+\.hpp"|<[a-z_]+>)$'
+    [ "$(basename "$h")" = tbb.hpp ] && allowed='^#include ("lanecast/[a-z_]+\.hpp"|<[a-z_]+>|<oneapi/tbb/[a-z_]+\.h>)$'
+    if grep -E '^#include' "$h" | grep -Ev "$allowed"; then
+      echo "consumer: FAIL: $(basename "$h") includes a header beyond the standard library" >&2
+      status=1
+    fi
+  done
   for h in "${headers[@]}"; do
     name="lanecast/$(basename "$h")"
     printf '#include <%s>\n' "$name" >"$work/one.cpp"
