@@ -93,8 +93,10 @@ configure_file(include/lanecast/version.hpp.in ${PROJECT_BINARY_DIR}/include/lan
 function(lanecast_add_component name alias)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;PUBLIC;PRIVATE")
   add_library(${name}_objects OBJECT ${arg_SOURCES})
-  set_target_properties(${name}_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-    POSITION_INDEPENDENT_CODE ${BUILD_SHARED_LIBS})
+  set_target_properties(${name}_objects PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(BUILD_SHARED_LIBS)  # else CMAKE_POSITION_INDEPENDENT_CODE decides, as for any library
+    set_target_properties(${name}_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
   # The objects see the other components' headers through lanecast_internal; their own
   # third-party dependencies pass on to whatever links the objects.
   set(_third_party ${arg_PUBLIC} ${arg_PRIVATE})
