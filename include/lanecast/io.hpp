@@ -13,6 +13,8 @@
 // thread at a time.
 #pragma once
 
+#include "lanecast/export.hpp"
+
 #include <cstddef>
 #include <memory>
 #include <stdexcept>
@@ -23,11 +25,11 @@
 namespace lanecast::io {
 
 // Every error of this header; what() is one complete line, "PATH: error: ...".
-struct OutputError : std::runtime_error {
+struct LANECAST_API OutputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 // An image that cannot be encoded in the path's format (unknown format, size refused, NaN pixels).
-struct ImageError : OutputError {
+struct LANECAST_API ImageError : OutputError {
     using OutputError::OutputError;
 };
 
@@ -37,7 +39,7 @@ class OutputFileImpl;  // private
 // temporary file; commit() writes it. Destroying an OutputFile that was never committed leaves
 // the old target as it was. SIGINT, SIGTERM and SIGHUP remove pending temporary files before the
 // process dies of the signal.
-class OutputFile {
+class LANECAST_API OutputFile {
 public:
     // Throws OutputError when the path cannot be written.
     explicit OutputFile(std::string path);
@@ -60,19 +62,19 @@ private:
 
 // Throws ImageError unless the path's extension names a format that can be encoded into memory
 // (or when SOURCE_DATE_EPOCH is set but not a number of seconds). Needs only the path.
-void check_image_format(const std::string& path);
+LANECAST_API void check_image_format(const std::string& path);
 
 // Throws ImageError if the path's format refuses a width x height image (call it before
 // rendering, so a render is never thrown away at the end).
-void check_image_size(const std::string& path, int width, int height);
+LANECAST_API void check_image_size(const std::string& path, int width, int height);
 
 // The complete file, in the format of the path's extension, of `rgb`: width x height pixels of 3
 // linear floats, row-major from the top row, packed (the caller's buffer, only read). Throws
 // ImageError for NaN pixels ("N pixels are not a number (the first at x X, y Y)") or an encoder
 // failure.
-std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path);
+LANECAST_API std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path);
 
 // encode_image() into an OutputFile of `path`, committed.
-void write_image(const float* rgb, int width, int height, const std::string& path);
+LANECAST_API void write_image(const float* rgb, int width, int height, const std::string& path);
 
 }  // namespace lanecast::io

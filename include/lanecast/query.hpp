@@ -24,6 +24,7 @@
 // direction is inactive and never hits. Directions need not be unit.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/scene.hpp"
 #include "lanecast/types.hpp"
 
@@ -77,7 +78,7 @@ struct QueryScratchData;  // private
 // not be used by two calls at once. Cheap to create (one small allocation, here); the current
 // queries need no working memory and leave it untouched. A moved-from scratch may only be
 // destroyed or assigned to.
-class QueryScratch {
+class LANECAST_API QueryScratch {
 public:
     QueryScratch();
     ~QueryScratch();
@@ -98,16 +99,16 @@ struct QueryOptions {
 
 // Closest hit of every ray. Status::invalid_argument when an origin or direction column is
 // null (with count > 0) or stride is 0.
-Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options = {}) noexcept;
+LANECAST_API Status intersect(const Scene& scene, const RayView& rays, const HitView& hits, const QueryOptions& options = {}) noexcept;
 
 // Any hit of every ray (shadow rays): stops at the first blocker.
-Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
+LANECAST_API Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
                 const QueryOptions& options = {}) noexcept;
 
 // True where this CPU has the instruction set the library was built for (checked once per
 // process); where it is false every query and render returns Status::cpu_unsupported.
-bool simd_supported() noexcept;
+LANECAST_API bool simd_supported() noexcept;
 // The instruction set the SIMD backend runs on this CPU ("avx2", "avx512", ...; "none").
-const char* simd_isa() noexcept;
+LANECAST_API const char* simd_isa() noexcept;
 
 }  // namespace lanecast

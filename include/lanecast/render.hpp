@@ -8,6 +8,7 @@
 // hands out the primary rays themselves, for a caller who traces them with query.hpp.
 #pragma once
 
+#include "lanecast/export.hpp"
 #include "lanecast/scene.hpp"
 #include "lanecast/types.hpp"
 
@@ -26,7 +27,7 @@ enum class PixelFormat {
     rgb8_srgb,   // 3 bytes, sRGB-encoded, clamped to [0, 1] (as the PNG output)
     rgba8_srgb,  // 4 bytes, alpha 255 where the primary ray hit, 0 where it missed
 };
-std::size_t bytes_per_pixel(PixelFormat f) noexcept;
+LANECAST_API std::size_t bytes_per_pixel(PixelFormat f) noexcept;
 
 // The caller's pixels: pixel (x, y) of the image lives at
 //   data + (y - origin_y) * row_stride + (x - origin_x) * bytes_per_pixel(format).
@@ -52,7 +53,7 @@ struct PrimaryView {
 struct RenderScratchData;  // private
 // Working memory of render_tile, reused from tile to tile (one per thread; about a megabyte,
 // independent of the image size). It allocates on first use.
-class RenderScratch {
+class LANECAST_API RenderScratch {
 public:
     RenderScratch();
     ~RenderScratch();
@@ -77,7 +78,7 @@ struct TileOptions {
 // Renders `tile` (inside the scene's image) into `out` on the caller's thread. Never throws,
 // never starts a thread, and allocates nothing once `scratch` has rendered a tile. Returns
 // Status::invalid_argument for a tile outside the image or a null buffer.
-Status render_tile(const Scene& scene, const Tile& tile, const ImageView& out, RenderScratch& scratch,
+LANECAST_API Status render_tile(const Scene& scene, const Tile& tile, const ImageView& out, RenderScratch& scratch,
                    const TileOptions& options = {}) noexcept;
 
 struct ImageOptions {
@@ -95,11 +96,11 @@ struct ImageOptions {
 
 // Renders the whole image (the scene's width x height) into `out`; adds the rays to *rays when
 // given. Never throws. Status::out_of_memory when the per-thread scratch cannot be allocated.
-Status render_image(const Scene& scene, const ImageView& out, const ImageOptions& options = {},
+LANECAST_API Status render_image(const Scene& scene, const ImageView& out, const ImageOptions& options = {},
                     RayCounts* rays = nullptr) noexcept;
 
 // Hardware threads available (what threads = 0 means).
-int hardware_threads() noexcept;
+LANECAST_API int hardware_threads() noexcept;
 
 // ---- camera rays: the primary rays the renderer casts, for the caller to trace -----------------
 
@@ -139,7 +140,7 @@ struct CameraRayOptions {
 // threads at once on one committed scene. The caller owns the columns. Status::not_committed,
 // or Status::invalid_argument for a tile outside the image, a null origin or direction column,
 // stride 0 or an invalid camera.
-Status camera_rays(const Scene& scene, const Tile& tile, const RayOutView& out,
+LANECAST_API Status camera_rays(const Scene& scene, const Tile& tile, const RayOutView& out,
                    const CameraRayOptions& options = {}) noexcept;
 
 }  // namespace lanecast
