@@ -33,6 +33,8 @@
 
 #include <benchmark/benchmark.h>
 #if LANECAST_HAVE_EMBREE
+#include "bench/embree_scene.hpp"
+
 #include <embree3/rtcore.h>
 #endif
 
@@ -207,42 +209,7 @@ void internal_shadow(const Workload& w, std::size_t batch, InternalScratch& s, O
 }
 
 #if LANECAST_HAVE_EMBREE
-// The scene's spheres and triangles as one Embree geometry each (bench/bench_embree.cpp's layout).
-RTCScene embree_scene(RTCDevice device, const CompiledScene& scene) {
-    RTCScene s = rtcNewScene(device);
-    const SphereSoA& spheres = table_of<SphereKind>(scene.tables);
-    const TriangleSoA& tris = table_of<TriangleKind>(scene.tables);
-    if (spheres.count) {
-        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* v = static_cast<float*>(
-            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), spheres.count));
-        for (std::size_t i = 0; i < spheres.count; ++i) {
-            v[4 * i] = spheres.center_x[i], v[4 * i + 1] = spheres.center_y[i], v[4 * i + 2] = spheres.center_z[i];
-            v[4 * i + 3] = spheres.radius[i];
-        }
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(s, g);
-        rtcReleaseGeometry(g);
-    }
-    if (tris.count) {
-        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(
-            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * tris.count));
-        auto* idx = static_cast<unsigned*>(
-            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.count));
-        for (std::size_t i = 0; i < tris.count; ++i) {
-            const float p[9] = {tris.v0_x[i], tris.v0_y[i], tris.v0_z[i], tris.v1_x[i], tris.v1_y[i],
-                                tris.v1_z[i], tris.v2_x[i], tris.v2_y[i], tris.v2_z[i]};
-            std::memcpy(v + 9 * i, p, sizeof p);
-            idx[3 * i] = unsigned(3 * i), idx[3 * i + 1] = unsigned(3 * i + 1), idx[3 * i + 2] = unsigned(3 * i + 2);
-        }
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(s, g);
-        rtcReleaseGeometry(g);
-    }
-    rtcCommitScene(s);
-    return s;
-}
+using bench::embree_scene;
 
 struct EmbreeScratch {
     std::vector<RTCRayHit> hits;

@@ -9,6 +9,7 @@
 // must load and compile, so the documentation cannot drift from the parser.
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
+#include "src/scene/validate.hpp"
 #include "src/scene/suggest.hpp"
 
 #include <doctest/doctest.h>
@@ -502,7 +503,9 @@ TEST_CASE("load_scene: the examples of docs/scene-format.md and scenes/examples 
         at = end + 3;
         if (block.find("\"lanecast\"") == std::string::npos) continue;
         INFO("example:\n" << block);
-        CHECK_NOTHROW(compile(parse_scene(block, "docs/scene-format.md")));
+        const Description d = parse_scene(block, "docs/scene-format.md");
+        CHECK_NOTHROW(validate(d));  // what commit() checks for a scene built in code
+        CHECK_NOTHROW(compile(d));
         ++examples;
     }
     CHECK(examples >= 8);

@@ -16,12 +16,10 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -267,13 +265,6 @@ SceneError validation_error(const Description& d) {
     return e;
 }
 
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 }  // namespace
 
 TEST_CASE("validate: each value the loader refuses is refused with the loader's message and path") {
@@ -430,19 +421,4 @@ TEST_CASE("validate: every scene the repository ships, as the loader reads it, v
     }
     CHECK(validated >= 20);
 
-    // The examples of docs/scene-format.md.
-    const std::string doc = read_text(kSourceDir + "/docs/scene-format.md");
-    int examples = 0;
-    for (std::size_t at = doc.find("```json\n"); at != std::string::npos; at = doc.find("```json\n", at)) {
-        at += 8;
-        const std::size_t end = doc.find("```", at);
-        REQUIRE(end != std::string::npos);
-        const std::string block = doc.substr(at, end - at);
-        at = end + 3;
-        if (block.find("\"lanecast\"") == std::string::npos) continue;
-        INFO("example:\n" << block);
-        CHECK_NOTHROW(validate(parse_scene(block, "docs/scene-format.md")));
-        ++examples;
-    }
-    CHECK(examples >= 8);
 }

@@ -87,30 +87,27 @@ Error::Error(Kind kind, std::string file, int line, int column, std::string path
 
 const char* version() noexcept { return kVersionString; }
 
-CsgChild CsgChild::of(const Sphere& s, std::optional<Transform> t) {
+namespace {
+template <class Shape>
+CsgChild csg_child(CsgChild::Kind kind, Shape CsgChild::*member, const Shape& shape, std::optional<Transform> t) {
     CsgChild c;
-    c.kind = Kind::sphere, c.sphere = s, c.transform = t;
+    c.kind = kind;
+    c.*member = shape;
+    c.transform = t;
     return c;
+}
+}  // namespace
+
+CsgChild CsgChild::of(const Sphere& s, std::optional<Transform> t) {
+    return csg_child(Kind::sphere, &CsgChild::sphere, s, t);
 }
 CsgChild CsgChild::of(const Quadric& q, std::optional<Transform> t) {
-    CsgChild c;
-    c.kind = Kind::quadric, c.quadric = q, c.transform = t;
-    return c;
+    return csg_child(Kind::quadric, &CsgChild::quadric, q, t);
 }
-CsgChild CsgChild::of(const Plane& p, std::optional<Transform> t) {
-    CsgChild c;
-    c.kind = Kind::plane, c.plane = p, c.transform = t;
-    return c;
-}
-CsgChild CsgChild::of(const Box& b, std::optional<Transform> t) {
-    CsgChild c;
-    c.kind = Kind::box, c.box = b, c.transform = t;
-    return c;
-}
+CsgChild CsgChild::of(const Plane& p, std::optional<Transform> t) { return csg_child(Kind::plane, &CsgChild::plane, p, t); }
+CsgChild CsgChild::of(const Box& b, std::optional<Transform> t) { return csg_child(Kind::box, &CsgChild::box, b, t); }
 CsgChild CsgChild::of(const Torus& t, std::optional<Transform> tr) {
-    CsgChild c;
-    c.kind = Kind::torus, c.torus = t, c.transform = tr;
-    return c;
+    return csg_child(Kind::torus, &CsgChild::torus, t, tr);
 }
 CsgChild CsgChild::of(Csg csg, std::optional<Transform> t) {
     CsgChild c;
