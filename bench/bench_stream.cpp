@@ -286,6 +286,7 @@ Workload& load(const char* id, const std::string& path) {
 #if LANECAST_HAVE_EMBREE
     w->device = rtcNewDevice(nullptr);
     w->embree = embree_scene(w->device, cs);
+    rtcCommitScene(w->embree);
 #endif
     g_workloads.push_back(std::move(w));
     return *g_workloads.back();

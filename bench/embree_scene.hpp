@@ -3,8 +3,9 @@
 //
 // The layout WORKLOADS.md times Embree with: one RTC_GEOMETRY_TYPE_SPHERE_POINT geometry of all
 // spheres (primID = sphere row) and one triangle geometry of all triangles (primID = row), so
-// Embree's hits name the same primitives as lanecast's tables. Used by bench_embree and
-// bench_stream.
+// Embree's hits name the same primitives as lanecast's tables. The scene is returned
+// uncommitted: callers commit it (bench_embree times the commit as Embree's build). Used by
+// bench_embree and bench_stream.
 #pragma once
 
 #include "src/scene/compiled_scene.hpp"
