@@ -8,9 +8,10 @@
 // flag (shadow) into packed caller columns (and the hit's name: object and primitive, kind and
 // row, or geomID and primID):
 //   public   - lanecast::intersect / occluded (lanecast/query.hpp) with a warmed QueryScratch;
-//   internal - per batch a RaySoA filled from the columns, trace_closest / trace_occluded
-//              (src/render/trace.hpp), the same normals (src/api/hit_normals.hpp), results
-//              copied out: what the public call does minus its checks and naming;
+//   internal - the tracers as the renderer and `lanecast trace` call them: per batch a RaySoA
+//              filled from the columns, trace_closest / trace_occluded (src/render/trace.hpp),
+//              the same normals (src/api/hit_normals.hpp), results copied out (the public call
+//              traces packed columns in place, checks every ray and names every hit instead);
 //   embree   - (where Embree 3 is found) rtcIntersect1M / rtcOccluded1M on an RTCRayHit / RTCRay
 //              array filled from the same columns, coherent context, the same outputs.
 // One iteration = the whole stream; Google Benchmark's items/s is rays/s. After the run a table
