@@ -8,7 +8,7 @@
 // flag (shadow) into packed caller columns (and the hit's name: object and primitive, kind and
 // row, or geomID and primID):
 //   public   - lanecast::intersect / occluded (lanecast/query.hpp) with a warmed QueryScratch;
-//   internal - the tracers as the renderer and `lanecast trace` call them: per batch a RaySoA
+//   internal - the tracers as the renderer and trace_workload call them: per batch a RaySoA
 //              filled from the columns, trace_closest / trace_occluded (src/render/trace.hpp),
 //              the same normals (src/api/hit_normals.hpp), results copied out (the public call
 //              traces packed columns in place, checks every ray and names every hit instead);
