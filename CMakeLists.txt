@@ -198,12 +198,12 @@ add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random
 endif()
 
 # ---- the command-line renderer --------------------------------------------------------------
-# The statistics (src/render/statistics.cpp: RunStats as JSON) belong to the CLI, not the core.
+# The statistics (src/cli/statistics.cpp: RunStats as JSON) belong to the CLI, not the core.
 set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
   src/cli/trace_rays.cpp
   src/accuracy/report.cpp
-  src/render/statistics.cpp
+  src/cli/statistics.cpp
 )
 if(LANECAST_BUILD_CLI)
   find_package(CLI11 REQUIRED CONFIG)

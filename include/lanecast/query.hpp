@@ -75,9 +75,10 @@ struct OcclusionView {
 
 struct QueryScratchData;  // private
 // Working memory for queries, reused from call to call. One per thread: a scratch object must
-// not be used by two calls at once. Cheap to create (one small allocation, here); the current
-// queries need no working memory and leave it untouched. A moved-from scratch may only be
-// destroyed or assigned to.
+// not be used by two calls at once. intersect() and occluded() trace the caller's columns in
+// place and need none, so passing one is optional; it is part of the calls so that a backend
+// that needs memory can take it without an API change. Cheap to create (one small allocation).
+// A moved-from scratch may only be destroyed or assigned to.
 class LANECAST_API QueryScratch {
 public:
     QueryScratch();

@@ -6,7 +6,7 @@
 // and writing the image and the statistics. Exit status: 0 success, 1 bad input or failed output,
 // 2 bad command line.
 //
-// Outputs (src/io/output_file.hpp, src/io/image_output.hpp): every output is opened before the
+// Outputs (lanecast/io.hpp): every output is opened before the
 // scene is compiled and the image format is checked against the image size before the render,
 // so a path that cannot be written (missing or read-only directory, a directory, an unknown
 // format, a size the format refuses, the image and the statistics naming the same file) fails
@@ -27,8 +27,7 @@
 
 #include "src/accuracy/report.hpp"
 #include "src/cli/trace_rays.hpp"
-#include "src/io/output_file.hpp"
-#include "src/render/statistics.hpp"
+#include "src/cli/statistics.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
 

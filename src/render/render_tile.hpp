@@ -17,7 +17,6 @@
 #include "lanecast/types.hpp"
 #include "soa/rays.hpp"
 #include "src/render/framebuffer.hpp"
-#include "src/render/statistics.hpp"
 #include "src/scene/compiled_scene.hpp"
 
 #include <cstdint>

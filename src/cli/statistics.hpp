@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/render/statistics.hpp — what a render or a trace run reports (--stats, --stats-json).
+// src/cli/statistics.hpp — what a render or a trace run reports (--stats, --stats-json).
 //
 // Field names of the JSON are a stable interface (DESIGN.md §4): add, never rename. Every ray
 // kind the renderer traces has its own counter, so a scene's statistics prove which effects were

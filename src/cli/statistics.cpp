@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/render/statistics.cpp — statistics as JSON (JsonCpp) and as text.
-#include "src/render/statistics.hpp"
+// src/cli/statistics.cpp — statistics as JSON (JsonCpp) and as text.
+#include "src/cli/statistics.hpp"
 
 #include "src/version.hpp"
 
