@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# docs/gallery.sh — render the README gallery and print its table of render times.
+# docs/gallery.sh — render the gallery images (docs/gallery.md) and print a table of render times.
 #
 # Usage: docs/gallery.sh [BUILD_DIR]   (default: build; run ./setup.sh first)
 # Renders every gallery scene at its own size with the SIMD backend on all threads into
 # docs/images/NAME.png and prints a Markdown table (scene, image size, rays, render seconds,
-# Mrays/s) read from each run's statistics JSON. The README's gallery is this output.
+# Mrays/s) read from each run's statistics JSON.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"

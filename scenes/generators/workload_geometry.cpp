@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// scenes/generators/workload_geometry.cpp — W2 and W3 geometry, exactly as WORKLOADS.md.
+// scenes/generators/workload_geometry.cpp — W2 and W3 geometry, exactly as docs/workloads.md.
 #include "scenes/generators/workload_geometry.hpp"
 
 #include <cmath>

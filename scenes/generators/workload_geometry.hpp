@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// scenes/generators/workload_geometry.hpp — the generated geometry of WORKLOADS.md's W2 and W3.
+// scenes/generators/workload_geometry.hpp — the generated geometry of docs/workloads.md's W2 and W3.
 //
 // W2: 65,536 spheres of radius float(0.3), centres from Knuth's MMIX LCG (seed 1), three draws
 // per sphere, g(s) = float(-50 + 100 (s >> 40) / 2^24).
-// W3: an icosahedron (WORKLOADS.md's vertex and face order) subdivided 8 times, midpoints
+// W3: an icosahedron (docs/workloads.md's vertex and face order) subdivided 8 times, midpoints
 // normalize(v_a + v_b) in double shared per undirected edge and level, faces replaced by
 // (a, ab, ca) (ab, b, bc) (ca, bc, c) (ab, bc, ca); then every unit vertex displaced by
 // r = 1 + 0.05 sin(8x) sin(8y) sin(8z) and rounded to float. All arithmetic double without
