@@ -15,10 +15,12 @@
 // Embree's stream loop move data the same way: every field of every ray is written per tile,
 // directions and results are copied as runs of consecutive pixels (8 per row or 4 per block).
 //
-// Usage: bench_embree [--reps N] [--only W1,W3] [--embree-config "isa=avx2"]
+// Usage: bench_embree [--reps N] [--only W1,W3] [--embree-config "isa=avx2"] [--json FILE]
 //   --embree-config: Embree's device configuration string (rtcNewDevice); "isa=avx2" restricts
 //   Embree to the instruction set lanecast's default build uses (on an AVX-512 machine Embree
 //   otherwise picks its AVX-512 kernels). The default is Embree's own choice.
+//   --json: also write the results to FILE for bench/report.sh: per workload its rays and build
+//   times, per method its median Mrays/s, checksum (hits or occluded) and seconds per round.
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
 // lanecast-best / Embree-best per workload and ray kind.
 #include "src/accel/acceleration.hpp"
@@ -365,14 +367,15 @@ struct Method {
 
 int main(int argc, char** argv) {
     int reps = 5;
-    std::string only, embree_config;
+    std::string only, embree_config, json_path;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
         else if (a == "--only" && i + 1 < argc) only = argv[++i];
         else if (a == "--embree-config" && i + 1 < argc) embree_config = argv[++i];
+        else if (a == "--json" && i + 1 < argc) json_path = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4] [--embree-config STR]\n");
+            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4] [--embree-config STR] [--json FILE]\n");
             return 2;
         }
     }
@@ -391,6 +394,8 @@ int main(int argc, char** argv) {
         std::string text;
     };
     std::vector<std::string> table;
+    std::string json = "{\n  \"reps\": " + std::to_string(reps) + ",\n  \"embree_config\": \"" + embree_config +
+                       "\",\n  \"embree_version\": \"" RTC_VERSION_STRING "\",\n  \"workloads\": [";
     for (const Workload& w : workloads) {
         if (!only.empty() && only.find(w.id) == std::string::npos) continue;
         CompiledScene scene = scene::compile(scene::load_scene(w.path));
@@ -472,19 +477,39 @@ int main(int argc, char** argv) {
                     "Embree %.1f ms\n",
                     w.id, w.path.c_str(), bs.primitives, bs.build_seconds * 1e3, bs.nodes, bs.leaves,
                     double(bs.memory_bytes) / (1 << 20), bs.bytes_per_primitive(), embree_build * 1e3);
+        char head[512];
+        std::snprintf(head, sizeof head,
+                      "%s\n    {\"id\": \"%s\", \"primitives\": %zu, \"primary_rays\": %zu, \"shadow_rays\": %zu, "
+                      "\"lanecast_build_ms\": %.3f, \"embree_build_ms\": %.3f, \"methods\": [",
+                      json.back() == '[' ? "" : ",", w.id, bs.primitives, n, sh.pixel_of.size(), bs.build_seconds * 1e3,
+                      embree_build * 1e3);
+        json += head;
         for (std::size_t k = 0; k < methods.size(); ++k) {
             const Method& m = methods[k];
+            std::uint64_t hits = 0, occ = 0;
             if (!m.shadow) {
                 const Checksum c = primary_checksum(pout[std::size_t(m.out)]);
+                hits = c.hits;
                 std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", m.name,
                             static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
             } else {
-                std::uint64_t occ = 0;
                 for (std::uint8_t flag : sout[std::size_t(m.out)]) occ += flag;
                 std::printf("  %-26s shadow rays %zu occluded %llu\n", m.name, sh.pixel_of.size(),
                             static_cast<unsigned long long>(occ));
             }
+            const double rays = m.shadow ? double(sh.pixel_of.size()) : double(n);
+            std::string secs;
+            for (double s : m.seconds) secs += (secs.empty() ? "" : ", ") + std::to_string(s);
+            char row[512];
+            std::snprintf(row, sizeof row,
+                          "%s\n      {\"name\": \"%s\", \"lanecast\": %s, \"shadow\": %s, \"mrays_per_s\": %.4f, "
+                          "\"hits\": %llu, \"occluded\": %llu, \"seconds\": [",
+                          k == 0 ? "" : ",", m.name, m.lanecast ? "true" : "false", m.shadow ? "true" : "false",
+                          rays / median(m.seconds) / 1e6, static_cast<unsigned long long>(hits),
+                          static_cast<unsigned long long>(occ));
+            json += row + secs + "]}";
         }
+        json += "]}";
         for (int shadow = 0; shadow < 2; ++shadow) {
             const double rays = shadow ? double(sh.pixel_of.size()) : double(n);
             double best_lc = 0, best_em = 0;
@@ -507,6 +532,13 @@ int main(int argc, char** argv) {
     std::printf("\none thread, median of %d interleaved runs, Mrays/s (timed: fill rays + trace + store)\n", reps);
     std::printf("workload | rays | method | Mrays/s\n--- | --- | --- | ---\n");
     for (const std::string& line : table) std::printf("%s\n", line.c_str());
+    if (!json_path.empty()) {
+        std::FILE* f = std::fopen(json_path.c_str(), "w");
+        if (f == nullptr || std::fputs((json + "\n  ]\n}\n").c_str(), f) < 0 || std::fclose(f) != 0) {
+            std::fprintf(stderr, "bench_embree: cannot write %s\n", json_path.c_str());
+            return 1;
+        }
+    }
     rtcReleaseDevice(device);
     return 0;
 }
