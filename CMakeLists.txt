@@ -202,7 +202,7 @@ endif()
 set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
   src/cli/trace_rays.cpp
-  src/accuracy/report.cpp
+  tools/accuracy_report/report.cpp
   src/cli/statistics.cpp
 )
 if(LANECAST_BUILD_CLI)

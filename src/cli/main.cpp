@@ -25,11 +25,11 @@
 #include <lanecast/render.hpp>
 #include <lanecast/scene_json.hpp>
 
-#include "src/accuracy/report.hpp"
 #include "src/cli/trace_rays.hpp"
 #include "src/cli/statistics.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
+#include "tools/accuracy_report/report.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/report.cpp — the measurements behind `lanecast accuracy -o DIR` (report.hpp).
+// tools/accuracy_report/report.cpp — the measurements behind `lanecast accuracy -o DIR` (report.hpp).
 //
 // Method. Each ray set is a seeded list of (ray, primitive) pairs; every variant runs on exactly the
 // same float inputs. The oracle evaluates the same pairs in long double (64-bit significand: the
 // products of float inputs are exact, the rest carries ~2^-64 relative error), so "error" means the
 // kernel's own rounding, not the inputs'. Hit/miss disagreements are counted only outside a
 // silhouette band, the region where the answer is decided by less than the kernel's derived
-// error bound and either answer is acceptable (NUMERICS.md §8 "exempt band"):
+// error bound and either answer is acceptable (the "exempt band"):
 //   spheres    |rho / r - 1| <= 64 u (1 + |o - c| / r)   (rho: oracle distance of the line from c;
-//              the stable kernels' discriminant error is ~6 u |o - c| / r, NUMERICS.md §1.1)
+//              the stable kernels' discriminant error is ~6 u |o - c| / r)
 //   triangles  |min barycentric| <= 256 u (1 + |o - v0| / size) / |cos|   (cos: ray vs the plane's
 //              normal; a grazing ray's crossing point moves by its t error / |cos|)
 // Timing: one thread, 8-wide floatv (4-wide doublev, or one lane for the scalar rows), the kernel
 // plus its closest-hit acceptance (t >= t_min, the nearer valid root) summed into a sink so the
 // compiler keeps it; best of R repeats over the whole set, divided by the number of pairs.
-#include "src/accuracy/report.hpp"
+#include "tools/accuracy_report/report.hpp"
 
 #include "src/accel/acceleration.hpp"
 #include "src/accuracy/policy.hpp"
@@ -1114,41 +1114,145 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
              << r.hit_diff << "," << r.pixels << "," << (r.estimates ? "yes" : "no") << "\n";
     write_file(dir / "images.csv", icsv.str());
 
-    // Plots: one point per variant, labelled in the key; zero errors are drawn at the floor.
-    const double kFloor = 1e-7;
+    // Plots: one panel per kernel (per scene for images), every point labelled with its variant, the
+    // default drawn larger and red. Exact results (zero error) cannot sit on a log axis: they are
+    // drawn in a band below the stated floor, staggered so their labels do not stack.
     struct Point {
         double x, y;
         std::string label;
+        bool highlight;
     };
-    std::vector<Point> kpts, ipts;
+    struct Panel {
+        std::string title;
+        std::vector<Point> points;
+    };
+    std::vector<Panel> kpanels, ipanels;
+    const auto panel_of = [](std::vector<Panel>& panels, const std::string& title) -> Panel& {
+        for (Panel& p : panels)
+            if (p.title == title) return p;
+        panels.push_back({title, {}});
+        return panels.back();
+    };
     for (const Summary& s : sums)
-        kpts.push_back({s.ns_mean, std::max(s.worst_rate, kFloor), s.kernel + ": " + s.variant + " [" + s.lanes + "]"});
+        panel_of(kpanels, s.kernel)
+            .points.push_back({s.ns_mean, s.worst_rate,
+                               s.variant + (s.lanes == "float x8" ? std::string() : " [" + s.lanes + "]"), is_default(s)});
     for (const ImageRow& r : images)
-        if (r.mode != "robust") ipts.push_back({r.seconds, std::max(r.rmse, kFloor), r.scene + ": " + r.mode});
-    const auto gp = [&](const std::string& name, const std::vector<Point>& pts, const std::string& xlabel,
+        if (r.mode != "robust")
+            panel_of(ipanels, r.scene)
+                .points.push_back({r.seconds, r.rmse, r.mode.rfind("default,", 0) == 0 ? "+ " + r.mode.substr(8) : r.mode,
+                                   r.mode == "default"});
+    // The floor: a decade below the smallest non-zero value, so every measured point sits above it.
+    const auto floor_of = [](const std::vector<Panel>& panels) {
+        double lo = 1e-3;
+        for (const Panel& p : panels)
+            for (const Point& q : p.points)
+                if (q.y > 0) lo = std::min(lo, q.y);
+        return std::pow(10.0, std::floor(std::log10(lo)) - 1);
+    };
+    const auto gp = [&](const std::string& name, std::vector<Panel> panels, const std::string& xlabel,
                         const std::string& ylabel, const std::string& title) {
+        const double floor = floor_of(panels), band_lo = floor / 1000, zero_y = floor / 30;
+        const std::size_t cols = panels.size() <= 4 ? 2 : 3, rowsn = (panels.size() + cols - 1) / cols;
+        // Label placement works in the panel's pixels (the plot area is about 560 x 360 of each
+        // 700 x 520 panel; an 8-point character is about 5.5 x 12 px).
+        constexpr double kW = 560, kH = 360, kChar = 5.5, kLine = 12;
         std::ostringstream g;
-        g << "set terminal pngcairo size 1200,760 font ',10' noenhanced\n"
+        g << "set terminal pngcairo size " << 700 * cols << "," << 520 * rowsn + 60 << " font ',10' noenhanced\n"
           << "set output '" << name << ".png'\n"
-          << "set logscale xy\nset grid\nset key outside right top font ',9' spacing 1.0\n"
-          << "set yrange [" << kFloor / 2 << ":*]\n"
-          << "set title '" << title << "'\nset xlabel '" << xlabel << "'\nset ylabel '" << ylabel << "'\n"
-          << "plot ";
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            g << (i ? ", " : "") << "'-' using 1:2 with points pt " << (i % 14 + 1) << " ps 1.6 title \"" << pts[i].label << "\"";
-        g << "\n";
-        for (const Point& p : pts) g << fmt(p.x, "%.6g") << " " << fmt(p.y, "%.6g") << "\ne\n";
+          << "set multiplot layout " << rowsn << "," << cols << " title '" << title << "' font ',13'\n"
+          << "set logscale xy\nset grid\nunset key\nset format y '%.0e'\n"
+          << "set xtics (";
+        for (int e = -5, first = 1; e <= 4; ++e)
+            for (int m : {1, 2, 5}) g << (first ? "" : ", ") << m << "e" << e, first = 0;
+        g << ")\nset format x '%g'\n"
+          << "set xlabel '" << xlabel << "'\nset ylabel '" << ylabel << "'\n"
+          << "set yrange [" << band_lo << ":1]\n"
+          << "set ytics add ('exact (0)' " << zero_y << ")\n"
+          << "set arrow 1 from graph 0, first " << floor << " to graph 1, first " << floor << " nohead dt 2 lc rgb 'gray40'\n";
+        for (Panel& p : panels) {
+            std::sort(p.points.begin(), p.points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+            double xmin = p.points.front().x, xmax = p.points.front().x;
+            for (const Point& q : p.points) xmin = std::min(xmin, q.x), xmax = std::max(xmax, q.x);
+            // The x range leaves room right of every point for its label (width w px needs the point
+            // at most kW - 6 - w px from the left edge).
+            const double x0 = std::log10(xmin / 1.3);
+            double x1 = std::log10(xmin * 4);
+            for (const Point& q : p.points) {
+                const double w = std::min(kW - 60, kChar * double(q.label.size()));
+                x1 = std::max(x1, x0 + (std::log10(q.x * 1.1) - x0) * kW / (kW - 6 - w));
+            }
+            const double y0 = std::log10(band_lo), y1 = 0;
+            // Zero-error points: five levels inside the band, cycling in x order.
+            std::vector<double> ys;
+            int zeros = 0;
+            for (const Point& q : p.points)
+                ys.push_back(q.y > 0 ? std::max(q.y, floor) : zero_y * std::pow(10.0, 0.4 * double(zeros++ % 5) - 1.0));
+            // Greedy: each label takes the first of a few positions (right of its point, then
+            // shifted down or up by a line, then left of it) that overlaps no label placed so far.
+            struct Box {
+                double l, b, r, t;
+            };
+            std::vector<Box> placed;
+            for (std::size_t i = 0; i < p.points.size(); ++i) {
+                const double px = (std::log10(p.points[i].x) - x0) / (x1 - x0) * kW;
+                const double py = (std::log10(ys[i]) - y0) / (y1 - y0) * kH;
+                placed.push_back({px - 4, py - 4, px + 4, py + 4});
+            }
+            g << "unset label\nset label 1 'floor " << fmt(floor, "%.0e")
+              << ": points below it are exact (zero), staggered apart' at graph 0.02, first " << floor * 1.6
+              << " font ',8' tc rgb 'gray40'\n";
+            for (std::size_t i = 0; i < p.points.size(); ++i) {
+                const double px = (std::log10(p.points[i].x) - x0) / (x1 - x0) * kW;
+                const double py = (std::log10(ys[i]) - y0) / (y1 - y0) * kH;
+                const double w = kChar * double(p.points[i].label.size());
+                const std::pair<double, double> tries[] = {{1, 0},  {1, -1}, {1, 1},  {-1, 0}, {1, -2},  {1, 2},
+                                                           {-1, -1}, {-1, 1}, {1, -3}, {1, 3},  {-1, -2}, {-1, 2}};
+                double dx = 1, dy = 0;
+                bool have_fallback = false;
+                for (const auto& [sx, sy] : tries) {
+                    const double l = sx > 0 ? px + 6 : px - 6 - w, bb = py + sy * kLine - kLine / 2;
+                    const Box box{l, bb, l + w, bb + kLine};
+                    const bool fits = box.l >= 0 && box.r <= kW && box.b >= 0 && box.t <= kH;
+                    const bool clear = std::none_of(placed.begin(), placed.end(), [&](const Box& o) {
+                        return box.l < o.r && o.l < box.r && box.b < o.t && o.b < box.t;
+                    });
+                    if (fits && !have_fallback) dx = sx, dy = sy, have_fallback = true;  // in bounds, overlapping
+                    if (fits && clear) {
+                        dx = sx, dy = sy;
+                        break;
+                    }
+                }
+                const double l = dx > 0 ? px + 6 : px - 6 - w, bb = py + dy * kLine - kLine / 2;
+                placed.push_back({l, bb, l + w, bb + kLine});
+                g << "set label " << i + 2 << " \"" << p.points[i].label << "\" at first " << fmt(p.points[i].x, "%.6g")
+                  << ", first " << fmt(ys[i], "%.6g") << (dx > 0 ? " left" : " right") << " offset "
+                  << (dx > 0 ? 0.8 : -0.8) << "," << dy << " font ',8' tc rgb '" << (p.points[i].highlight ? "#b01010" : "gray10")
+                  << "'\n";
+            }
+            g << "set title '" << p.title << "' font ',12'\n"
+              << "set xrange [" << fmt(std::pow(10.0, x0), "%.6g") << ":" << fmt(std::pow(10.0, x1), "%.6g") << "]\n"
+              << "plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', "
+                 "'-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'\n";
+            for (int pass = 0; pass < 2; ++pass) {
+                for (std::size_t i = 0; i < p.points.size(); ++i)
+                    if (p.points[i].highlight == (pass == 1)) g << fmt(p.points[i].x, "%.6g") << " " << fmt(ys[i], "%.6g") << "\n";
+                if (std::none_of(p.points.begin(), p.points.end(), [&](const Point& q) { return q.highlight == (pass == 1); }))
+                    g << "1e30 1e30\n";
+                g << "e\n";
+            }
+        }
+        g << "unset multiplot\n";
         write_file(dir / (name + ".gp"), g.str());
         if (!options.plots) return false;
         const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + name + ".gp' 2>/dev/null";
         return std::system(cmd.c_str()) == 0;
     };
-    const bool plot1 = gp("kernel_error_vs_time", kpts, "ns per ray-primitive test (mean over the ray sets)",
-                          "worst hit/miss disagreement rate outside the band (floor 1e-7 = none)",
-                          "Kernels: error against time, one point per variant");
-    const bool plot2 = gp("image_error_vs_time", ipts, "seconds per frame (1 thread)",
-                          "RMSE against the robust render (floor 1e-7 = identical)",
-                          "Images: error against time, one point per scene and mode");
+    const bool plot1 = gp("kernel_error_vs_time", kpanels, "ns per ray-primitive test (mean over the ray sets)",
+                          "worst hit/miss disagreement rate",
+                          "Kernels: error against time, one point per variant (float x8 lanes unless named; red: the default)");
+    const bool plot2 = gp("image_error_vs_time", ipanels, "seconds per frame (1 thread)", "RMSE against the robust render",
+                          "Images: error against time, one point per accuracy mode or knob change (red: the default)");
 
     // The bars: the default's disagreement per set, and its cost against the fastest variant
     // (float lanes) whose worst disagreement is <= 1e-3.
@@ -1156,7 +1260,7 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     md << "# What accuracy costs in time\n\n"
        << "Generated by `lanecast accuracy -o " << options.output_dir << "`" << (options.quick ? " --quick" : "")
        << " on " << cpu_model() << " in " << fmt(total_seconds, "%.1f") << " s (kernels " << fmt(kernel_seconds, "%.1f")
-       << " s). Method and bands: src/accuracy/report.cpp; knobs: src/accuracy/policy.hpp. One thread; the machine "
+       << " s). Method and bands: tools/accuracy_report/report.cpp; knobs: src/accuracy/policy.hpp. One thread; the machine "
           "was shared, so timings carry a few per cent of noise.\n\n";
     md << "Regenerate from the repository root with `build/lanecast accuracy -o docs/accuracy` (add `--quick` for a "
           "smoke test). Select variants per scene with `\"render\": {\"accuracy\": \"robust\"}` or on the command "
@@ -1209,14 +1313,9 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
            << fmt(100.0 * overhead, "%+.1f") << "% " << (overhead <= 0.15 ? "(<= 15%: **met**)" : "(> 15%: **not met**)")
            << ".\n";
     }
-    md << "\nNoise: on the shared 2-core machine where this was generated, kernel timings moved by 10-25% between "
-          "runs; differences of that size (here: the division knob, exact vs reciprocal/newton/estimate, which decides "
-          "the triangle verdict, +0% to +29% over six runs) are not significant. What is: sphere textbook ~30% faster "
-          "but 15% disagreement on far spheres; Moller-Trumbore 1.6x (closed mesh) to 3x (per pair, set-up included) "
-          "faster than watertight but 4% of vertex/edge-aimed rays leak; torus ferrari is no faster than isolate "
-          "beyond the noise and misses 55% of thin-tube rays. The default's own cost: `lanecast trace "
-          "scenes/bench/w1-sphere-grid.json` executes 910,261,916 instructions with the knobs vs 910,262,159 before "
-          "them (callgrind), checksums identical.\n";
+    md << "\nNoise: every figure above comes from this one run on a shared machine; compare variants with each "
+          "other, not with another run, and read differences of a few tens of per cent between close variants as "
+          "noise.\n";
     md << "\n## Kernels: per variant (worst over the ray sets)\n\n"
        << "| kernel | variant | lanes | ns/test (uniform) | ns/test (mean) | worst disagreement | median rel. t error (uniform) | worst max rel. t error |\n"
        << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: |\n";

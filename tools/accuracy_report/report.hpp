@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/report.hpp — `lanecast accuracy -o DIR`: what each accuracy variant costs in time
+// tools/accuracy_report/report.hpp — `lanecast accuracy -o DIR`: what each accuracy variant costs in time
 // and buys in accuracy, measured, written as Markdown + CSV + gnuplot PNGs.
 //
 // Kernel level (per kernel and variant, on seeded ray sets uniform / grazing / far / large-scale /
