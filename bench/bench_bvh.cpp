@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// bench/bench_bvh.cpp — BVH build and traversal on WORKLOADS.md's W1-W4 (Google Benchmark).
+// bench/bench_bvh.cpp — BVH build and traversal on docs/workloads.md's W1-W4 (Google Benchmark).
 //
 // BM_closest / BM_occluded: the whole image's primary rays (closest hit) or shadow rays (any hit)
 // through trace_closest / trace_occluded in 8x8 tiles, templated over the lane type (float: the
@@ -31,7 +31,7 @@ struct Workload {
     CompiledScene scene;
     Vec3<float> org;
     std::vector<float> dx, dy, dz;  // primary directions, pixel order
-    // Shadow rays of the primary hits (WORKLOADS.md's formula), per pixel; has = 0 where missed.
+    // Shadow rays of the primary hits (docs/workloads.md's formula), per pixel; has = 0 where missed.
     std::vector<std::uint8_t> has;
     std::vector<float> sx, sy, sz, sdx, sdy, sdz, stmax;
     float eps = 0;

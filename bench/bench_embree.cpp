@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// bench/bench_embree.cpp — lanecast and Intel Embree 3 side by side on WORKLOADS.md's W1-W4.
+// bench/bench_embree.cpp — lanecast and Intel Embree 3 side by side on docs/workloads.md's W1-W4.
 //
 // For each workload: the same scene (loaded by lanecast, handed to Embree as one sphere-point or
 // triangle geometry), the same precomputed float primary rays, and the same shadow rays (made once
-// from lanecast's primary hits by WORKLOADS.md's formula). Each method traces the whole image on
+// from lanecast's primary hits by docs/workloads.md's formula). Each method traces the whole image on
 // this one thread; methods are interleaved round by round and each one's median is reported.
-// Timed region (WORKLOADS.md): filling the method's ray structures from the precomputed
+// Timed region (docs/workloads.md): filling the method's ray structures from the precomputed
 // directions, the trace call, and storing t, primID and Ng (primary) or the occlusion flag
 // (shadow) per pixel. Embree layouts: rtcIntersect1 / rtcOccluded1 per ray in scanline order;
 // rtcIntersect8 / rtcOccluded8 per 4x2 tile; rtcIntersectNp per 8x8 tile (coherent context), its
@@ -418,7 +418,7 @@ int main(int argc, char** argv) {
                 const std::size_t p = std::size_t(y) * std::size_t(img.width) + std::size_t(x);
                 img.dx[p] = d.x, img.dy[p] = d.y, img.dz[p] = d.z;
             }
-        // Shadow rays from lanecast's primary hits, WORKLOADS.md's formula.
+        // Shadow rays from lanecast's primary hits, docs/workloads.md's formula.
         PrimaryOut base(n);
         lanecast_primary(scene, img, base, Traversal::packet);
         ShadowIn sh;

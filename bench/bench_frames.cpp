@@ -5,7 +5,7 @@
 //
 // Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
-// WORKLOADS.md times them: fill the ray SoA per 8x8 tile, trace, store t/prim/normal), all rays
+// docs/workloads.md times them: fill the ray SoA per 8x8 tile, trace, store t/prim/normal), all rays
 // (primary + shadow) for the showcase render.
 #include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"

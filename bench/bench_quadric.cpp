@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/bench_quadric.cpp — the bench_shapes program: quadric, torus, polygon and prism kernels,
 // scalar float vs 8-wide SIMD, and each quartic solver. items/s = ray-primitive tests per second, so
-// 1e9 / (items/s) is the ns per test to compare with POV-Ray's micro-benchmarks
-// (reference/POVRAY.md §4: quadric ~19 ns, torus ~84 ns per ray-object pair, one thread).
+// 1e9 / (items/s) is the ns per test to compare with POV-Ray's cost per ray-object pair
+// (bench/povray_side_by_side.sh measures both in one run; docs/performance.md has the figures).
 //
 // Set-up mirrors POV-Ray's: rays aimed into the object's bounding box (bench_shapes_common.hpp:
 // a scattered set and a camera-image set, hit_rate counter), K copies of the object, every ray
@@ -11,7 +11,7 @@
 // (the kernels are included through the namespace alias K of bench_shapes_cases.hpp).
 //
 // `bench_shapes --write-pov DIR` runs no benchmark: it writes POV-Ray 3.7 scenes of the image set
-// instead (DIR/<shape>_K1.pov and DIR/<shape>_K<N>.pov, §4's method with N copies staggered as
+// instead (DIR/<shape>_K1.pov and DIR/<shape>_K<N>.pov: N copies staggered as
 // the benchmarks' (copy_shift; copies 16 and later repeat the first 16's shifts), no light,
 // ambient-only finish) and prints one line per shape, "<shape> <N> <benchmark prefix>", for
 // bench/povray_side_by_side.sh. The camera is image_window's (the same rays: POV's pixel (i, j)
@@ -218,7 +218,7 @@ void write_pov_scene(const std::filesystem::path& file, const PovCase& c, int co
     out << "// " << file.filename().string() << " — written by `bench_shapes --write-pov`: bench_shapes' \""
         << c.shape << "\" image set\n"
         << "// (bench_shapes_common.hpp image_window), K = " << copies
-        << " copies staggered as bench_shapes' (copy_shift), reference/POVRAY.md §4's method\n"
+        << " copies staggered as bench_shapes' (copy_shift), for bench/povray_side_by_side.sh\n"
         << "// (no light, ambient-only finish). Render: povray +I" << file.filename().string()
         << " -F -D +W512 +H512 -A -MB +WT1\n"
         << "#version 3.7;\n"

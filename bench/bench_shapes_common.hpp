@@ -3,7 +3,7 @@
 // (bench_shapes_cases.hpp, included by bench_quadric.cpp).
 //
 // Two ray sets per object, both aimed only where a BVH would send rays (the object's bounding box),
-// as POV-Ray's micro-benchmarks do (reference/POVRAY.md §4: ellipsoid 55%, torus 45% hits):
+// as POV-Ray's micro-benchmarks do:
 //   scattered: every ray from one eye to a random point of the box (incoherent packets: almost
 //              every packet mixes hits and misses, so no all-miss early-out ever helps);
 //   image:     a pinhole camera's 64 x 64 pixel grid over the box's projected rectangle, each

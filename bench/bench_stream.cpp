@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/bench_stream.cpp — the public ray-stream queries against the internal tracers and Embree.
 //
-// On WORKLOADS.md's W1-W4, for the primary rays of the whole 1920 x 1080 image (in the
+// On docs/workloads.md's W1-W4, for the primary rays of the whole 1920 x 1080 image (in the
 // renderer's packet order over 8 x 8 tiles) and one shadow ray per primary hit, each method
 // traces the whole stream on this thread in batches of B rays (64, 256, 4096, or the whole
 // stream in one call) and stores t, primitive and geometric normal (primary) or the occlusion
@@ -101,7 +101,7 @@ Columns primary_rays(const CompiledScene& s) {
     return c;
 }
 
-// WORKLOADS.md's shadow rays: from each primary hit toward the first light.
+// docs/workloads.md's shadow rays: from each primary hit toward the first light.
 Columns shadow_rays(const CompiledScene& s, const Columns& p, const std::vector<float>& t, const std::vector<ObjectId>& hit) {
     const Vec3<float> l = s.lights.lights.at(0).position;
     const float eps = static_cast<float>(1e-4 * s.bounds.diagonal());

@@ -2,11 +2,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # bench/effect_costs.sh — what each effect costs on the showcase, as a Markdown table.
 #
-# Usage: bench/effect_costs.sh [LANECAST] [SCENE] [THREADS] [REPEAT]
+# Usage: bench/effect_costs.sh [LANECAST] [SCENE] [THREADS] [REPEAT] [JSON_OUT]
 #   LANECAST  the lanecast binary (default build/lanecast)
 #   SCENE     default scenes/showcase.json
 #   THREADS   render threads (default 1: least noise on a shared machine)
 #   REPEAT    renders per row; the median render time is reported (default 3)
+#   JSON_OUT  also write the rows (name, render seconds per round, rays) there, for bench/report.sh
 #
 # Method: the baseline is the scene with every effect switched off (render.disable_effects)
 # except local diffuse + ambient shading; each row switches ONE more effect on and reports its
@@ -22,6 +23,7 @@ bin="${1:-$here/build/lanecast}"
 scene="${2:-$here/scenes/showcase.json}"
 threads="${3:-1}"
 repeat="${4:-3}"
+json_out="${5:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -76,6 +78,15 @@ for ((r = 0; r < repeat; ++r)); do
     rays[$k]="$n"
   done
 done
+
+if [ -n "$json_out" ]; then
+  for k in "${!rows[@]}"; do echo "${rows[$k]%%|*}|${times[$k]}|${rays[$k]}"; done |
+    python3 -c 'import json, sys
+rows = [dict(zip(("name", "seconds", "rays"), l.rstrip("\n").split("|"))) for l in sys.stdin]
+for r in rows: r["seconds"], r["rays"] = [float(x) for x in r["seconds"].split()], int(r["rays"])
+json.dump({"scene": sys.argv[2], "threads": int(sys.argv[3]), "repeat": int(sys.argv[4]), "version": sys.argv[5],
+           "rows": rows}, open(sys.argv[1], "w"), indent=1)' "$json_out" "$(basename "$scene")" "$threads" "$repeat" "$("$bin" --version)"
+fi
 
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/embree_scene.hpp — a compiled scene's spheres and triangles as an Embree scene.
 //
-// The layout WORKLOADS.md times Embree with: one RTC_GEOMETRY_TYPE_SPHERE_POINT geometry of all
+// The layout docs/workloads.md times Embree with: one RTC_GEOMETRY_TYPE_SPHERE_POINT geometry of all
 // spheres (primID = sphere row) and one triangle geometry of all triangles (primID = row), so
 // Embree's hits name the same primitives as lanecast's tables. The scene is returned
 // uncommitted: callers commit it (bench_embree times the commit as Embree's build). Used by

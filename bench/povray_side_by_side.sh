@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism and CSG kernels
-# against POV-Ray 3.7 in ONE run on this machine (its speed varies ~1.3x between days, so figures from
-# another day don't compare).
+# against POV-Ray 3.7 in ONE run on this machine (a shared machine's speed drifts, so only figures
+# measured interleaved in the same run compare).
 #
-# Usage: bench/povray_side_by_side.sh [BUILD_DIR] [ROUNDS]   (defaults: build, 3; BUILD_DIR relative
-#        to the repository root)
+# Usage: bench/povray_side_by_side.sh [BUILD_DIR] [ROUNDS] [JSON_OUT]   (defaults: build, 3; BUILD_DIR
+#        relative to the repository root; JSON_OUT: also write the figures there for bench/report.sh)
 #   Needs BUILD_DIR/bench_shapes (ninja -C BUILD_DIR bench_shapes), povray (Debian package
-#   `povray`, listed in setup.sh) and python3. Takes about 60 s per round.
+#   `povray`, listed in setup.sh) and python3. Takes about a minute per round.
 #
-# Method (reference/POVRAY.md §4): `bench_shapes --write-pov` writes, per shape, POV scenes of
+# Method (POV-Ray's own cost per ray-object pair, as its micro-benchmarks measure it: the trace time
+# of N copies minus that of one, over N - 1): `bench_shapes --write-pov` writes, per shape, POV scenes of
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
 # copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
 # Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
@@ -25,6 +26,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir="${1:-build}"
 rounds="${2:-3}"
+json_out="${3:-}"
 bench="$build_dir/bench_shapes"
 
 fail() { echo "povray_side_by_side: $*" >&2; exit 1; }
@@ -67,10 +69,11 @@ for ((r = 1; r <= rounds; ++r)); do
     done <"$tmp/manifest"
 done
 
-python3 - "$tmp" "$rounds" <<'EOF'
+python3 - "$tmp" "$rounds" "$json_out" <<'EOF'
 import json, os, re, statistics, sys
 
-tmp, rounds = sys.argv[1], int(sys.argv[2])
+tmp, rounds, json_out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+figures = []
 rays = 512 * 512
 
 def ppm_hit_fraction(path):
@@ -138,6 +141,10 @@ for line in open(os.path.join(tmp, "manifest")):
     log = os.path.join(tmp, f"{shape}_K{copies}_r1.log")
     counted = pov_tests(log, copies)  # nan for CSG: POV counts its children, not the object
     tests.append(f"{shape} {counted:.2f}" if counted == counted else f"{shape} n/a")
+    figures.append({"shape": shape, "copies": copies, "povray_ns": pov_ns, "povray_hit": pov_hit,
+                    "lanecast_hit": hit, "scalar_ns": scalar_ns,
+                    "simd_ns": {label: x for (_, label), x in zip(present, simd_ns)},
+                    "povray_tests_per_pair": counted if counted == counted else None})
 
 labels = [label for _, label in present]
 print("| shape | POV-Ray ns/pair | POV hit % | lanecast hit % | lanecast scalar ns/test | "
@@ -158,4 +165,7 @@ print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted test
       + ", ".join(tests) + ".")
 for n in notes:
     print(n)
+if json_out:
+    json.dump({"rounds": rounds, "repetitions": 3 * rounds, "rays": rays, "shapes": figures, "notes": notes},
+              open(json_out, "w"), indent=1)
 EOF
