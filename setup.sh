@@ -23,7 +23,7 @@ packages=(
   libbenchmark-dev                 # bench/
   libembree-dev                    # bench/: the comparison peer (optional for the build)
   povray                           # bench/povray_side_by_side.sh: the POV-Ray peer (bench only)
-  gnuplot-nox                      # the accuracy report's plot
+  gnuplot-nox                      # the plots of bench/report.sh and the accuracy report
   python3                          # bench/effect_costs.sh writes scene variants
 )
 missing=()
