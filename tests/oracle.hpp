@@ -5,12 +5,13 @@
 // or purely in float (the scalar oracle), so the two results can be compared bit for bit. In an
 // x86-64-v4 build (soa/lanes.hpp, LANECAST_HAS_LANES16) the packet checks run at 16 lanes too.
 //
-// Every generator is a pure function of its seed (SplitMix64, Steele, Lea & Flood, OOPSLA 2014),
+// Every generator is a pure function of its seed (tests/rng.hpp: SplitMix64, shared with the tools),
 // independent of the standard library's distributions, so a failing seed reproduces anywhere.
 #pragma once
 
 #include "soa/rays.hpp"
 #include "tests/lane_types.hpp"
+#include "tests/rng.hpp"
 
 #include <doctest/doctest.h>
 
@@ -31,36 +32,6 @@ inline std::uint32_t bits_of(float x) noexcept { return std::bit_cast<std::uint3
 inline std::uint64_t bits_of(double x) noexcept { return std::bit_cast<std::uint64_t>(x); }
 inline bool same_bits(float a, float b) noexcept { return bits_of(a) == bits_of(b); }
 inline bool same_bits(double a, double b) noexcept { return bits_of(a) == bits_of(b); }
-
-// SplitMix64.
-struct Rng {
-    std::uint64_t state;
-    explicit Rng(std::uint64_t seed) noexcept : state(seed) {}
-    std::uint64_t next() noexcept {
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    // Uniform in [0, 1) with 24 random bits.
-    float uniform() noexcept { return static_cast<float>(next() >> 40) * 0x1p-24f; }
-    float uniform(float lo, float hi) noexcept { return lo + (hi - lo) * uniform(); }
-    std::uint32_t below(std::uint32_t n) noexcept { return static_cast<std::uint32_t>(next() % n); }
-    bool coin() noexcept { return (next() >> 63) != 0; }
-    Vec3<float> in_box(float half) noexcept {
-        return {uniform(-half, half), uniform(-half, half), uniform(-half, half)};
-    }
-    // Uniform on the unit sphere (rejection from the cube).
-    Vec3<float> unit_vector() noexcept {
-        for (;;) {
-            const Vec3<float> v = in_box(1.0f);
-            const float l2 = dot(v, v);
-            if (l2 > 1e-4f && l2 <= 1.0f) return normalize(v);
-        }
-    }
-    // 10^k for k uniform in [lo, hi]: magnitudes over many decades.
-    float decades(float lo, float hi) noexcept { return std::pow(10.0f, uniform(lo, hi)); }
-};
 
 // Values that break naive kernels: signed zeros, extremes of the float range, non-finite values.
 inline const std::vector<float>& finite_specials() {
