@@ -13,7 +13,7 @@
 //    256 (the spilled-index path), one point light (sample_light + phong_light + ambient);
 //    items = shading points.
 //  * power: 4096 (x, q) pairs; items = powers.
-// Issue bars: SIMD >= 5x scalar for sphere and triangle, >= 4x for Phong with one light.
+// Targets: SIMD >= 5x scalar for sphere and triangle, >= 4x for Phong with one light.
 // Run: bench_kernels --benchmark_min_time=0.2
 #include "src/geometry/registry.hpp"
 #include "src/shading/lights.hpp"
