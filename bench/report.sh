@@ -6,8 +6,8 @@
 # block (between its performance markers; without them README is left alone, with a warning).
 #
 # Usage: [BUILD_DIR=DIR] bench/report.sh [--quick]
-#   BUILD_DIR  the build tree to use (default: build-bench); configured here in Release with the
-#              benchmarks on if it is not yet, and the targets the report runs are (re)built.
+#   BUILD_DIR  the build tree to use (default: build, setup.sh's); configured here (Release, the
+#              benchmarks on) if it is not yet, and the targets the report runs are (re)built.
 #   --quick    every section, fewer rounds and repetitions and smaller sets (~5 minutes on 2 cores,
 #              against ~20 for the full run): for development and CI smoke runs, not for quoting.
 # Needs what setup.sh installs (Google Benchmark, Embree, POV-Ray, gnuplot, python3).
@@ -27,7 +27,7 @@ for a in "$@"; do
     *) echo "report.sh: unknown argument '$a' (usage: [BUILD_DIR=DIR] bench/report.sh [--quick])" >&2; exit 2 ;;
     esac
 done
-build_dir="${BUILD_DIR:-build-bench}"
+build_dir="${BUILD_DIR:-build}"
 raw="$build_dir/report"
 fail() { echo "report.sh: $*" >&2; exit 1; }
 for tool in cmake python3 gnuplot povray git; do
@@ -50,8 +50,10 @@ step() { echo "report.sh [$(( $(date +%s) - start ))s] $*" >&2; }
 
 # ---- build -----------------------------------------------------------------------------------
 step "building in $build_dir"
-if [ ! -f "$build_dir/CMakeCache.txt" ] || ! grep -q '^LANECAST_BUILD_BENCH:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLANECAST_BUILD_BENCH=ON >/dev/null
+elif ! grep -q '^LANECAST_BUILD_BENCH:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+    cmake -S . -B "$build_dir" -DLANECAST_BUILD_BENCH=ON >/dev/null  # keeps the tree's other settings
 fi
 targets=(lanecast_cli bench_kernels bench_shapes bench_frames)
 [ ! -f "$build_dir/build.ninja" ] || grep -q '^build bench_embree:' "$build_dir/build.ninja" ||
