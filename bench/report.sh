@@ -8,8 +8,8 @@
 # Usage: [BUILD_DIR=DIR] bench/report.sh [--quick]
 #   BUILD_DIR  the build tree to use (default: build, setup.sh's); configured here (Release, the
 #              benchmarks on) if it is not yet, and the targets the report runs are (re)built.
-#   --quick    every section, fewer rounds and repetitions and smaller sets (~5 minutes on 2 cores,
-#              against ~20 for the full run): for development and CI smoke runs, not for quoting.
+#   --quick    every section, fewer rounds and repetitions and smaller sets (~4 minutes on 2 cores,
+#              against ~13 for the full run): for development and CI smoke runs, not for quoting.
 # Needs what setup.sh installs (Google Benchmark, Embree, POV-Ray, gnuplot, python3).
 #
 # Method: each section's peers run interleaved in one process or one loop (bench_embree's methods
@@ -108,7 +108,7 @@ json.dump({
     "date": "$(date -u '+%Y-%m-%d %H:%M UTC')",
     "mode": "$mode",
     "minutes": ($(date +%s) - $start) / 60,
-    "full_minutes_hint": 20,
+    "full_minutes_hint": 15,
     "command": "bench/report.sh$([ "$mode" = quick ] && echo ' --quick')",
     "cpu": """$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)""".strip(),
     "cores": $(nproc),

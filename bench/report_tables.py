@@ -62,7 +62,7 @@ w("")
 w("This page is generated: every table and plot below comes from one run of `bench/report.sh`; do not edit it by "
   "hand. Regenerate it from the repository root with `bench/report.sh` (the full run, about "
   f"{meta['full_minutes_hint']} minutes on 2 cores) or `bench/report.sh --quick` (every section, fewer rounds and "
-  "smaller sets, about 5 minutes: for development, not for quoting).")
+  "smaller sets, about 4 minutes: for development, not for quoting).")
 w("")
 for line in stamp_lines():
     w(line)

@@ -1173,7 +1173,10 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
         g << ")\nset format x '%g'\n"
           << "set xlabel '" << xlabel << "'\nset ylabel '" << ylabel << "'\n"
           << "set yrange [" << band_lo << ":1]\n"
-          << "set ytics add ('exact (0)' " << zero_y << ")\n"
+          << "set ytics (";
+        // Decades from the floor up, and one tick naming the band below it.
+        for (double y = floor; y <= 1.5; y *= 10) g << "'" << fmt(y, "%.0e") << "' " << fmt(y, "%.0e") << ", ";
+        g << "'exact (0)' " << zero_y << ")\n"
           << "set arrow 1 from graph 0, first " << floor << " to graph 1, first " << floor << " nohead dt 2 lc rgb 'gray40'\n";
         for (Panel& p : panels) {
             std::sort(p.points.begin(), p.points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
