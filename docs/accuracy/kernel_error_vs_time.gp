@@ -10,86 +10,86 @@ set format x '%g'
 set xlabel 'ns per ray-primitive test (mean over the ray sets)'
 set ylabel 'worst hit/miss disagreement rate'
 set yrange [1e-07:1]
-set ytics add ('exact (0)' 3.33333e-06)
+set ytics ('1e-04' 1e-04, '1e-03' 1e-03, '1e-02' 1e-02, '1e-01' 1e-01, '1e+00' 1e+00, 'exact (0)' 3.33333e-06)
 set arrow 1 from graph 0, first 0.0001 to graph 1, first 0.0001 nohead dt 2 lc rgb 'gray40'
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook + division=estimate (fast)" at first 0.738721, first 0.14922 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 3 "textbook" at first 0.787646, first 0.14922 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 4 "stable_fma + division=estimate" at first 1.07969, first 0.113091 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "stable_fma + division=reciprocal" at first 1.15308, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 6 "stable" at first 1.17554, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "stable_fma (default)" at first 1.18877, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 8 "stable_fma + division=newton" at first 1.26611, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "compensated (robust)" at first 1.47979, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "textbook [double x4]" at first 1.57666, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "stable_fma (default) [double x4]" at first 2.68726, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "stable_fma (default) [scalar float]" at first 9.85806, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "stable_fma (default) [scalar double]" at first 12.2606, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "textbook + division=estimate (fast)" at first 0.874826, first 0.146039 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 3 "textbook" at first 0.998776, first 0.146039 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 4 "stable_fma + division=estimate" at first 1.19661, first 0.104457 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "stable_fma + division=reciprocal" at first 1.27775, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 6 "stable" at first 1.30051, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "stable_fma (default)" at first 1.31808, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 8 "stable_fma + division=newton" at first 1.3929, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "compensated (robust)" at first 1.60818, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "textbook [double x4]" at first 1.77314, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "stable_fma (default) [double x4]" at first 3.1891, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "stable_fma (default) [scalar float]" at first 13.5787, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "stable_fma (default) [scalar double]" at first 14.4547, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'sphere' font ',12'
-set xrange [0.568247:82.8016]
+set xrange [0.672943:97.3686]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.738721 0.14922
-0.787646 0.14922
-1.07969 0.113091
-1.15308 3.33333e-07
-1.17554 8.37295e-07
-1.26611 5.28298e-06
-1.47979 1.32702e-05
-1.57666 3.33333e-07
-2.68726 8.37295e-07
-9.85806 2.10319e-06
-12.2606 5.28298e-06
+0.874826 0.146039
+0.998776 0.146039
+1.19661 0.104457
+1.27775 3.33333e-07
+1.30051 8.37295e-07
+1.3929 5.28298e-06
+1.60818 1.32702e-05
+1.77314 3.33333e-07
+3.1891 8.37295e-07
+13.5787 2.10319e-06
+14.4547 5.28298e-06
 e
-1.18877 2.10319e-06
+1.31808 2.10319e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "moller_trumbore + division=estimate (fast)" at first 0.910758, first 0.0488281 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 3 "moller_trumbore" at first 0.95229, first 0.0351562 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 4 "moller_trumbore + division=newton" at first 1.30181, first 0.0351562 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "watertight (default)" at first 2.3385, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 6 "watertight + division=reciprocal" at first 2.36578, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "watertight + division=newton" at first 2.49507, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "watertight + division=estimate" at first 2.64659, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "watertight (default) [double x4]" at first 5.10637, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "watertight (default) [scalar double]" at first 32.7164, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "watertight (default) [scalar float]" at first 36.5591, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "moller_trumbore + division=estimate (fast)" at first 1.14489, first 0.0759277 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "moller_trumbore" at first 1.24252, first 0.0400391 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "moller_trumbore + division=newton" at first 1.26228, first 0.0383301 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 5 "watertight + division=reciprocal" at first 2.5716, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "watertight + division=estimate" at first 2.61465, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "watertight + division=newton" at first 2.6551, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 8 "watertight (default)" at first 2.70179, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 9 "watertight (default) [double x4]" at first 5.69349, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "watertight (default) [scalar double]" at first 38.362, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "watertight (default) [scalar float]" at first 38.4731, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'triangle' font ',12'
-set xrange [0.700583:371.722]
+set xrange [0.880683:387.491]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.910758 0.0488281
-0.95229 0.0351562
-1.30181 0.0351562
-2.36578 8.37295e-07
-2.49507 2.10319e-06
-2.64659 5.28298e-06
-5.10637 1.32702e-05
-32.7164 3.33333e-07
-36.5591 8.37295e-07
+1.14489 0.0759277
+1.24252 0.0400391
+1.26228 0.0383301
+2.5716 3.33333e-07
+2.61465 8.37295e-07
+2.6551 2.10319e-06
+5.69349 1.32702e-05
+38.362 3.33333e-07
+38.4731 8.37295e-07
 e
-2.3385 3.33333e-07
+2.70179 5.28298e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook" at first 1.95193, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "stable (default)" at first 1.98296, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 2 "textbook" at first 1.3924, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "stable (default)" at first 1.40478, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
 set title 'quadric' font ',12'
-set xrange [1.50149:7.80773]
+set xrange [1.07107:5.56958]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.95193 3.33333e-07
+1.3924 3.33333e-07
 e
-1.98296 8.37295e-07
+1.40478 8.37295e-07
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "ferrari" at first 45.1938, first 0.523438 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "isolate (default)" at first 46.4062, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 2 "isolate (default)" at first 22.725, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 3 "ferrari" at first 26.1924, first 0.510742 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'torus' font ',12'
-set xrange [34.7645:180.775]
+set xrange [17.4808:90.8999]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-45.1938 0.523438
+26.1924 0.510742
 e
-46.4062 3.33333e-07
+22.725 3.33333e-07
 e
 unset multiplot
