@@ -127,6 +127,7 @@ file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*
 list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
 set(LANECAST_SOURCES
   src/accuracy/config.cpp
+  src/platform/cpu.cpp
   src/scene/effects.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp

@@ -30,9 +30,10 @@ template <class V>
 inline Vec3<V> operator-(const Vec3<V>& a, const Vec3<V>& b) noexcept {
     return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
+// A sign-bit flip per component (simd::neg): -(+0) is -0 in every lane type.
 template <class V>
 inline Vec3<V> operator-(const Vec3<V>& a) noexcept {
-    return {-a.x, -a.y, -a.z};
+    return {simd::neg(a.x), simd::neg(a.y), simd::neg(a.z)};
 }
 template <class V>
 inline Vec3<V> operator*(const Vec3<V>& a, const V& s) noexcept {

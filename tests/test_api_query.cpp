@@ -12,6 +12,7 @@
 #include "lanecast/scene_json.hpp"
 
 #include "src/api/scene_data.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/render/camera.hpp"
 #include "src/render/render_tile.hpp"
 #include "src/render/tile_order.hpp"
@@ -495,7 +496,7 @@ TEST_CASE("query: arguments and status") {
     only_object.object = h2.object.data();
     CHECK(intersect(scene, rv, only_object) == Status::ok);
     CHECK(h2.object == h.object);
-    CHECK(simd_supported() == simd::cpu_supported());
+    CHECK(simd_supported() == platform::cpu_supported());
     CHECK(std::string(simd_isa()) != "none");
 }
 

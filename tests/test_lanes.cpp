@@ -7,6 +7,7 @@
 // slots (soa/blocks.hpp), and the exact bit-level helpers split_exponent / pow2_int / round_even.
 #include "soa/blocks.hpp"
 #include "soa/lanes.hpp"
+#include "src/platform/cpu.hpp"
 #include "tests/oracle.hpp"
 
 #include <doctest/doctest.h>
@@ -93,12 +94,42 @@ TEST_CASE("simd::fma and friends: exactly rounded, equal in float and every pack
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::sqrt(x * y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::copysign(x, y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::abs(x) - y; }) == 0);
-    // -(+0) is -0 (a sign-bit flip, not 0 - x), strictly for -x: the edge values hold both zeros.
-    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return -(x * y); }) == 0);
-    CHECK(count_binary_mismatches(values, [](const auto& x, const auto&) { return -x; }, true) == 0);
+    // -(+0) is -0 (a sign-bit flip, not 0 - x), strictly for simd::neg: the edge values hold both zeros.
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::neg(x * y); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto&) { return simd::neg(x); }, true) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) {
               return simd::select(simd::is_finite(x * y), x, y);
           }, true) == 0);
+}
+
+// simd::neg is the one negation kernels use: a sign-bit flip in every lane type, so a signed zero
+// that reaches a division or a returned t has the scalar kernel's sign in every instantiation.
+template <class P>
+void check_negated_zeros() {
+    const P pz(0.0f), nz(-0.0f);
+    for (std::size_t k = 0; k < simd::width_v<P>; ++k) {
+        const float neg_pz = simd::get(simd::neg(pz), k), neg_nz = simd::get(simd::neg(nz), k);
+        CHECK(same_bits(neg_pz, simd::neg(0.0f)));
+        CHECK(same_bits(neg_pz, -0.0f));
+        CHECK(same_bits(neg_nz, simd::neg(-0.0f)));
+        CHECK(same_bits(neg_nz, 0.0f));
+    }
+}
+
+TEST_CASE("simd::neg: -(+0) is -0 and -(-0) is +0, bit for bit in float and every packet type") {
+    CHECK(same_bits(simd::neg(0.0f), -0.0f));
+    CHECK(same_bits(simd::neg(-0.0f), 0.0f));
+    CHECK(std::signbit(simd::neg(0.0)));
+    check_negated_zeros<floatv>();
+#if LANECAST_HAS_LANES16
+    check_negated_zeros<simd::floatv16>();
+#endif
+    for_each_packet_type([](auto packet) { check_negated_zeros<typename decltype(packet)::type>(); });
+    // Vec3's unary minus negates each component with simd::neg.
+    const Vec3<floatv> v = -Vec3<floatv>(floatv(0.0f), floatv(-0.0f), floatv(1.0f));
+    CHECK(same_bits(v.x.get(7), -0.0f));
+    CHECK(same_bits(v.y.get(0), 0.0f));
+    CHECK(v.z.get(3) == -1.0f);
 }
 
 TEST_CASE("simd::is_finite: false exactly for NaN and +-Inf") {
@@ -268,5 +299,5 @@ TEST_CASE("simd::load/store: aligned packets and scalars see the same column") {
     CHECK(out[0] == 42.0f);
     CHECK(out[15] == col[15]);
     CHECK(simd::get(simd::lane_sequence<simd::doublev>(), 3) == 3.0);
-    CHECK(simd::cpu_supported());
+    CHECK(platform::cpu_supported());
 }

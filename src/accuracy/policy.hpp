@@ -149,7 +149,7 @@ inline V reciprocal(const V& b) noexcept {
         return V(1) / b;
     } else if constexpr (D == DivisionMethod::newton) {
         const V r = simd::rcp_estimate(b);
-        return simd::fma(r, simd::fma(-b, r, V(1)), r);
+        return simd::fma(r, simd::fma(simd::neg(b), r, V(1)), r);
     } else {
         return simd::rcp_estimate(b);
     }

@@ -20,6 +20,7 @@
 
 #include "src/api/hit_normals.hpp"
 #include "src/api/scene_data.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/render/trace.hpp"
 #include "src/render/trace_stream.hpp"
 
@@ -41,7 +42,7 @@ QueryScratch::QueryScratch(QueryScratch&&) noexcept = default;
 QueryScratch& QueryScratch::operator=(QueryScratch&&) noexcept = default;
 
 bool simd_supported() noexcept {
-    static const bool supported = simd::cpu_supported();
+    static const bool supported = platform::cpu_supported();
     return supported;
 }
 

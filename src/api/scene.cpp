@@ -14,6 +14,7 @@
 #include "src/accel/acceleration.hpp"
 #include "src/api/scene_data.hpp"
 #include "src/geometry/tessellate.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/scene_error.hpp"
 #include "src/scene/validate.hpp"
@@ -565,7 +566,7 @@ void Scene::commit(const CommitOptions& options) {
     SceneData& d = *data_;
     if (d.committed) return;
     if (!simd_supported())
-        usage_error(d.name, std::string("this CPU lacks ") + simd::required_isa() +
+        usage_error(d.name, std::string("this CPU lacks ") + platform::required_isa() +
                                 ", which this build of the library requires");
     if (options.threads < CommitOptions::kCallerArena)
         usage_error(d.name, "commit: threads must be >= 0 (or kCallerArena), got " + std::to_string(options.threads));

@@ -28,6 +28,7 @@
 #include "src/accuracy/report.hpp"
 #include "src/cli/trace_rays.hpp"
 #include "src/cli/statistics.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
 
@@ -321,8 +322,8 @@ int run_info(const std::string& path, const lc::scene::Limits& limits) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (!lc::simd::cpu_supported()) {
-        std::fprintf(stderr, "lanecast: error: this CPU lacks %s, which this build requires\n", lc::simd::required_isa());
+    if (!lc::platform::cpu_supported()) {
+        std::fprintf(stderr, "lanecast: error: this CPU lacks %s, which this build requires\n", lc::platform::required_isa());
         return 1;
     }
     CLI::App app{"lanecast: a data-oriented SIMD ray caster", "lanecast"};

@@ -58,7 +58,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
     const std::int32_t base = s.comp_begin[i], n = s.comp_count[i];
     const V threshold = column_at<V>(s.threshold, i);
     V enter[kMaxBlobComponents], leave[kMaxBlobComponents];
-    V seg_lo = inf, seg_hi = -inf;  // the span of the positive components' spheres
+    V seg_lo = inf, seg_hi = simd::neg(inf);  // the span of the positive components' spheres
     const RayPacket<V> local{o, d, ray.t_min, t_max};
     for (std::int32_t k = 0; k < n; ++k) {
         const std::size_t c = static_cast<std::size_t>(base + k);
@@ -92,7 +92,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
         const Vec3<V> p0{simd::fma(t_cur, d.x, o.x), simd::fma(t_cur, d.y, o.y), simd::fma(t_cur, d.z, o.z)};
         const Vec3<V> D = d * len;
         const V dd = dot_fma(D, D);
-        V c4 = V(0.0f), c3 = V(0.0f), c2 = V(0.0f), c1 = V(0.0f), c0 = -threshold;
+        V c4 = V(0.0f), c3 = V(0.0f), c2 = V(0.0f), c1 = V(0.0f), c0 = simd::neg(threshold);
         V reach = V(0.0f);  // sum of s u_max^2 over active s > 0: F <= reach - threshold on the piece
         for (std::int32_t k = 0; k < n; ++k) {
             const std::size_t c = static_cast<std::size_t>(base + k);
@@ -101,8 +101,8 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             const V inv_r2 = V(1.0f / (s.comp_radius[c] * s.comp_radius[c]));
             const Vec3<V> f = p0 - Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)};
             // u(sigma) = 1 - |f + sigma D|^2 / r^2 = al sigma^2 + be sigma + ga; the field is s u^2.
-            const V al = -dd * inv_r2, be = V(-2.0f) * dot_fma(f, D) * inv_r2;
-            const V ga = simd::fma(-dot_fma(f, f), inv_r2, V(1.0f));
+            const V al = simd::neg(dd) * inv_r2, be = V(-2.0f) * dot_fma(f, D) * inv_r2;
+            const V ga = simd::fma(simd::neg(dot_fma(f, f)), inv_r2, V(1.0f));
             c4 = simd::fma(strength, al * al, c4);
             c3 = simd::fma(strength, V(2.0f) * al * be, c3);
             c2 = simd::fma(strength, simd::fma(be, be, V(2.0f) * al * ga), c2);
@@ -159,7 +159,7 @@ inline Vec3<V> blob_normal(const BlobSoA& s, const simd::index_t<V>& prim, const
                                       simd::gather<V>(s.comp_z.data(), c)};
         const V r = simd::gather<V>(s.comp_radius.data(), c);
         const V inv_r2 = V(1.0f) / (r * r);
-        const V u = simd::fma(-dot_fma(f, f), inv_r2, V(1.0f));
+        const V u = simd::fma(simd::neg(dot_fma(f, f)), inv_r2, V(1.0f));
         const V weight = simd::select(mine && (u > V(0.0f)), simd::gather<V>(s.comp_strength.data(), c) * u * inv_r2, V(0.0f));
         n = n + f * weight;
     }

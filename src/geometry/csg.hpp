@@ -125,7 +125,7 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
         const std::int32_t leaf_kind = s.leaf_kind[leaf];  // uniform: the same leaf in every lane
         if (leaf_kind == kCsgBox) {
             const TorusFrame<V> fr = csg_leaf_frame<V>(s, leaf);
-            V lo = -inf, hi = inf;
+            V lo = simd::neg(inf), hi = inf;
             for (const Vec3<V>* r : {&fr.l0, &fr.l1, &fr.l2}) {
                 const V o = simd::fma(r->x, f.x, simd::fma(r->y, f.y, r->z * f.z));
                 const V d = simd::fma(r->x, ray.dir.x, simd::fma(r->y, ray.dir.y, r->z * ray.dir.z));

@@ -72,7 +72,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     const V oo = simd::fma(o.x, o.x, o.z * o.z);
     {
         const V r_bound = column_at<V>(s.r_max, i) * lit<V>(1.000001);
-        const V c_bound = simd::fma(-r_bound, r_bound, oo);
+        const V c_bound = simd::fma(simd::neg(r_bound), r_bound, oo);
         c.found = c.found && (quadric_difference_of_products(od, od, dd, c_bound) >= V(0)) &&
                   ((dd > V(0)) || (c_bound <= V(0)));
         if (simd::none(c.found)) return c;
@@ -97,7 +97,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
             const V slope(s.seg_slope[e]);
             const V c0 = simd::fma(slope, o.y, V(s.seg_r_at0[e]));
             const V c1 = slope * d.y;
-            const RayQuadratic<V> q{simd::fma(-c1, c1, dd), simd::fma(-c0, c1, od), simd::fma(-c0, c0, oo)};
+            const RayQuadratic<V> q{simd::fma(simd::neg(c1), c1, dd), simd::fma(simd::neg(c0), c1, od), simd::fma(simd::neg(c0), c0, oo)};
             const RootCandidates<V> r = quadratic_candidates_stable(q);
             const V ya = simd::fma(r.t0, d.y, o.y), yb = simd::fma(r.t1, d.y, o.y);
             const simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min) && (ya >= y_min) && (ya <= y_max);

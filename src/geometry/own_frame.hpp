@@ -64,8 +64,8 @@ inline YSlab<V> y_slab(const Vec3<V>& o, const Vec3<V>& d, const V& y_lo, const 
     s.t_lo = (y_lo - o.y) * s.inv_dy, s.t_hi = (y_hi - o.y) * s.inv_dy;
     const simd::mask_t<V> flat = d.y == V(0);
     const simd::mask_t<V> inside = (o.y >= y_lo) && (o.y <= y_hi);
-    s.t0 = simd::select(flat, simd::select(inside, -inf, inf), simd::min(s.t_lo, s.t_hi));
-    s.t1 = simd::select(flat, simd::select(inside, inf, -inf), simd::max(s.t_lo, s.t_hi));
+    s.t0 = simd::select(flat, simd::select(inside, simd::neg(inf), inf), simd::min(s.t_lo, s.t_hi));
+    s.t1 = simd::select(flat, simd::select(inside, inf, simd::neg(inf)), simd::max(s.t_lo, s.t_hi));
     return s;
 }
 

@@ -76,8 +76,8 @@ struct QuadricCoeffs {
 template <class V>
 inline V quadric_difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
     const V w = c * d;
-    const V e = simd::fma(-c, d, w);
-    const V f = simd::fma(a, b, -w);
+    const V e = simd::fma(simd::neg(c), d, w);
+    const V f = simd::fma(a, b, simd::neg(w));
     return f + e;
 }
 
@@ -138,7 +138,7 @@ inline RootCandidates<V> quadratic_candidates_stable(const RayQuadratic<V>& e) n
     const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
     const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
     const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
-    const V q = -(e.b + simd::copysign(root, e.b));
+    const V q = simd::neg(e.b + simd::copysign(root, e.b));
     const V t_c = e.c / q;
     const V t_q = q / e.a;
     return {real && simd::is_finite(t_c), real && simd::is_finite(t_q), t_c, t_q};
@@ -154,9 +154,9 @@ inline RootCandidates<V> quadratic_candidates_textbook(const RayQuadratic<V>& e)
     const simd::mask_t<V> real = disc >= V(0.0f);
     const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
     const simd::mask_t<V> linear = e.a == V(0.0f);
-    const V t_lin = -e.c / (V(2.0f) * e.b);
-    const V t0 = simd::select(linear, t_lin, (-e.b - root) / e.a);
-    const V t1 = simd::select(linear, inf, (-e.b + root) / e.a);
+    const V t_lin = simd::neg(e.c) / (V(2.0f) * e.b);
+    const V t0 = simd::select(linear, t_lin, (simd::neg(e.b) - root) / e.a);
+    const V t1 = simd::select(linear, inf, (simd::neg(e.b) + root) / e.a);
     return {real && simd::is_finite(t0), real && simd::is_finite(t1), t0, t1};
 }
 
@@ -284,7 +284,7 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
         // is the same either way, and so is t0 wherever ok0 holds: the results are identical.
         V radicand = disc;
         if constexpr (!simd::is_simd_v<V>) radicand = simd::select(real, disc, V(0.0f));
-        const V qh = -(e.b + simd::copysign(simd::sqrt(radicand), e.b));
+        const V qh = simd::neg(e.b + simd::copysign(simd::sqrt(radicand), e.b));
         const V t0 = e.c / qh;
         simd::mask_t<V> ok0;
         if constexpr (simd::is_simd_v<V>) {

@@ -75,7 +75,7 @@ inline RootPair<V> monic_quadratic(const V& b, const V& c) noexcept {
     const V disc = b * b - c;
     const simd::mask_t<V> real = disc >= V(0);
     const V root = simd::sqrt(simd::select(real, disc, V(0)));
-    const V q = -(b + simd::copysign(root, b));
+    const V q = simd::neg(b + simd::copysign(root, b));
     const V r_c = c / q;
     return {real, q, simd::select(q == V(0), q, r_c)};  // q == 0: b == c == 0, double root 0
 }
@@ -97,17 +97,17 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     const V q = c1 - V(2) * c2 * bq + lit<V>(8) * bq2 * bq;
     const V r = c0 - c1 * bq + c2 * bq2 - V(3) * bq2 * bq2;
     // Resolvent m^3 + p m^2 + (p^2/4 - r) m - q^2/8 = 0; depressed by m = z - p/3.
-    const V a2 = p, a1 = p * p * lit<V>(0.25) - r, a0 = -(q * q) * lit<V>(0.125);
+    const V a2 = p, a1 = p * p * lit<V>(0.25) - r, a0 = simd::neg(q * q) * lit<V>(0.125);
     const V third = lit<V>(1.0 / 3.0);
     const V P = a1 - a2 * a2 * third;
     const V Q = lit<V>(2.0 / 27.0) * a2 * a2 * a2 - a2 * a1 * third + a0;
     const V disc = Q * Q * lit<V>(0.25) + P * P * P * lit<V>(1.0 / 27.0);
     const simd::mask_t<V> one_real = disc > V(0);
     // One real root: Cardano, stable sign choice.
-    const V u = -simd::copysign(exact_cbrt(simd::abs(Q) * lit<V>(0.5) + simd::sqrt(simd::select(one_real, disc, V(0)))), Q);
-    const V z_cardano = u + simd::select(u == V(0), V(0), -P / (V(3) * u));
+    const V u = simd::neg(simd::copysign(exact_cbrt(simd::abs(Q) * lit<V>(0.5) + simd::sqrt(simd::select(one_real, disc, V(0)))), Q));
+    const V z_cardano = u + simd::select(u == V(0), V(0), simd::neg(P) / (V(3) * u));
     // Three real roots (P < 0): Newton from the bound 2 sqrt(-P/3), monotone from the right.
-    V z = V(2) * simd::sqrt(simd::max(-P * third, V(0)));
+    V z = V(2) * simd::sqrt(simd::max(simd::neg(P) * third, V(0)));
     for (int it = 0; it < kResolventNewtonSteps; ++it) {
         const V fz = (z * z + P) * z + Q;
         const V dz = V(3) * z * z + P;
@@ -124,7 +124,7 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     const V s = simd::sqrt(m * V(2));
     const V half_q_over_s = simd::select(ferrari, q / (V(2) * simd::select(ferrari, s, V(1))), V(0));
     // y^2 -+ s y + (p/2 + m +- q/(2s)) = 0
-    const RootPair<V> r1 = monic_quadratic(-s * lit<V>(0.5), p * lit<V>(0.5) + m + half_q_over_s);
+    const RootPair<V> r1 = monic_quadratic(simd::neg(s) * lit<V>(0.5), p * lit<V>(0.5) + m + half_q_over_s);
     const RootPair<V> r2 = monic_quadratic(s * lit<V>(0.5), p * lit<V>(0.5) + m - half_q_over_s);
     // Biquadratic (m == 0, q == 0): y^2 = w with w^2 + p w + r = 0.
     const RootPair<V> w = monic_quadratic(p * lit<V>(0.5), r);
@@ -136,9 +136,9 @@ inline QuarticRoots<V> solve_quartic_ferrari(const V& c3, const V& c2, const V& 
     out.real[2] = (ferrari && r2.real) || (simd::mask_not(ferrari) && w1);
     out.real[3] = out.real[2];
     out.x[0] = simd::select(ferrari, r1.r0, sw0) - bq;
-    out.x[1] = simd::select(ferrari, r1.r1, -sw0) - bq;
+    out.x[1] = simd::select(ferrari, r1.r1, simd::neg(sw0)) - bq;
     out.x[2] = simd::select(ferrari, r2.r0, sw1) - bq;
-    out.x[3] = simd::select(ferrari, r2.r1, -sw1) - bq;
+    out.x[3] = simd::select(ferrari, r2.r1, simd::neg(sw1)) - bq;
     return out;
 }
 
@@ -261,7 +261,7 @@ template <int Steps, bool Inflections, int N, class V, class Fn>
             l[k] = simd::select(same, x[k], l[k]);
             r[k] = simd::select(same, r[k], x[k]);
             const V two_d1 = d1 + d1;
-            const V xn = x[k] - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
+            const V xn = x[k] - (fx * two_d1) / simd::fma(two_d1, d1, simd::neg(fx * d2));
             const simd::mask_t<V> inside = (xn >= l[k]) && (xn <= r[k]);  // NaN (0 / 0) is false
             const V next = simd::select(inside, xn, (l[k] + r[k]) * lit<V>(0.5));
             const V step = simd::abs(next - x[k]);
@@ -325,7 +325,7 @@ template <int Steps, class V, class D1Fn, class SignFn, class BoundFn>
         taken = taken || clear;
         if ((simd::bits(change) & ~simd::bits(taken)) == 0u) break;
         const V two_d1 = d1 + d1;
-        const V xn = x - (fx * two_d1) / simd::fma(two_d1, d1, -(fx * d2));
+        const V xn = x - (fx * two_d1) / simd::fma(two_d1, d1, simd::neg(fx * d2));
         x = simd::select((xn >= l) && (xn <= r), xn, (l + r) * lit<V>(0.5));
     }
     return {w, gw};
@@ -392,7 +392,7 @@ template <int N, class V, class SignFn>
     V x_lo;
     {
         const V f_lo = f.value(lo), two_d1 = d1_lo + d1_lo;
-        x_lo = lo - (f_lo * two_d1) / simd::fma(two_d1, d1_lo, -(f_lo * f.d2(lo)));
+        x_lo = lo - (f_lo * two_d1) / simd::fma(two_d1, d1_lo, simd::neg(f_lo * f.d2(lo)));
     }
     V g[5], w[3];
     {

@@ -50,10 +50,10 @@ inline void two_sum(const V& a, const V& b, V& s, V& e) noexcept {
 template <class V>
 inline V compensated_c(const Vec3<V>& f, const V& radius) noexcept {
     V s = f.x * f.x;
-    V err = simd::fma(f.x, f.x, -s);
+    V err = simd::fma(f.x, f.x, simd::neg(s));
     const auto add_product = [&](const V& a, const V& b) {
         const V h = a * b;
-        const V q = simd::fma(a, b, -h);
+        const V q = simd::fma(a, b, simd::neg(h));
         V sum, e;
         two_sum(s, h, sum, e);
         s = sum;
@@ -61,7 +61,7 @@ inline V compensated_c(const Vec3<V>& f, const V& radius) noexcept {
     };
     add_product(f.y, f.y);
     add_product(f.z, f.z);
-    add_product(-radius, radius);
+    add_product(simd::neg(radius), radius);
     return s + err;
 }
 }  // namespace detail
@@ -81,12 +81,12 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));
         V t0, t1;
         if constexpr (kDiv == DivisionMethod::exact) {
-            t0 = (-b - root) / a;
-            t1 = (-b + root) / a;
+            t0 = (simd::neg(b) - root) / a;
+            t1 = (simd::neg(b) + root) / a;
         } else {
             const V inv_a = reciprocal<kDiv>(a);
-            t0 = (-b - root) * inv_a;
-            t1 = (-b + root) * inv_a;
+            t0 = (simd::neg(b) - root) * inv_a;
+            t1 = (simd::neg(b) + root) * inv_a;
         }
         return {valid, simd::min(t0, t1), simd::max(t0, t1)};
     } else {
@@ -99,16 +99,16 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
         } else {
             // l and r^2 - l.l with one rounding per component (fma): the perpendicular is the small
             // difference of two vectors of size |f|, the term that decides grazing hits.
-            const Vec3<V> l(simd::fma(-t_closest, ray.dir.x, f.x), simd::fma(-t_closest, ray.dir.y, f.y),
-                            simd::fma(-t_closest, ray.dir.z, f.z));
-            disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
+            const Vec3<V> l(simd::fma(simd::neg(t_closest), ray.dir.x, f.x), simd::fma(simd::neg(t_closest), ray.dir.y, f.y),
+                            simd::fma(simd::neg(t_closest), ray.dir.z, f.z));
+            disc = a * simd::fma(simd::neg(l.x), l.x, simd::fma(simd::neg(l.y), l.y, simd::fma(simd::neg(l.z), l.z, r2)));
         }
         const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
         // A packet that misses (the common case for the spheres of a leaf its box test let
         // through) skips the square root and two divisions; the interval is unused then.
         if (simd::none(valid)) return {valid, V(0), V(0)};
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
-        const V q = -(b + simd::copysign(root, b));
+        const V q = simd::neg(b + simd::copysign(root, b));
         V c;
         if constexpr (P::sphere == SphereMethod::compensated) {
             c = detail::compensated_c(f, radius);

@@ -93,7 +93,7 @@ inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, 
     const V q = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
     const V qm = q - V(1);
     const V radial = simd::fma(x.x, D.x, x.z * D.z);
-    const V g = simd::fma(qm, qm, simd::fma(x.y, x.y, -rho2));
+    const V g = simd::fma(qm, qm, simd::fma(x.y, x.y, simd::neg(rho2)));
     step = (g * q) / (V(2) * simd::fma(q * x.y, D.y, qm * radial));
     return g;
 }
@@ -135,8 +135,8 @@ template <bool MoveOrigin, class V>
     // Entry and exit tc -+ h from the perpendicular l (no cancellation in h^2, RTG ch. 7); the
     // subtraction tc - h loses nothing either: both are accurate, and an error of an ulp of tc
     // only moves the entry along the ray (the origin move below uses the same value).
-    const Vec3<V> l{simd::fma(-tc, de.x, oe.x), simd::fma(-tc, de.y, oe.y), simd::fma(-tc, de.z, oe.z)};
-    const V h2 = inv_a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
+    const Vec3<V> l{simd::fma(simd::neg(tc), de.x, oe.x), simd::fma(simd::neg(tc), de.y, oe.y), simd::fma(simd::neg(tc), de.z, oe.z)};
+    const V h2 = inv_a * simd::fma(simd::neg(l.x), l.x, simd::fma(simd::neg(l.y), l.y, simd::fma(simd::neg(l.z), l.z, rb * rb)));
     const simd::mask_t<V> in_sphere = h2 >= V(0);
     TorusSetup<V> u;
     // Packets that miss the ellipsoid leave before the square root, the slab and the hole (a
@@ -146,15 +146,15 @@ template <bool MoveOrigin, class V>
         return u;
     }
     const V h = simd::sqrt(simd::select(in_sphere, h2, V(0)));
-    const V s0 = -(tc + h), s1 = h - tc;
+    const V s0 = simd::neg(tc + h), s1 = h - tc;
     // ... and the slab |y| <= rho (padded).
     const V ys = rho + pad;
     const simd::mask_t<V> flat = d.y == V(0);
     const simd::mask_t<V> in_slab = simd::abs(o.y) <= ys;
     const V inv_dy = V(1) / d.y;  // +-Inf where flat (those lanes take the `flat` selects)
-    const V ya = (-ys - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
-    const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
-    const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
+    const V ya = (simd::neg(ys) - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
+    const V slab_lo = simd::select(flat, simd::select(in_slab, simd::neg(inf), inf), simd::min(ya, yb));
+    const V slab_hi = simd::select(flat, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ya, yb));
     u.lo = simd::max(simd::max(s0, slab_lo), ray.t_min);
     const V exit = simd::min(s1, slab_hi);  // the bound's exit, whatever t_max is
     u.hi = simd::min(exit, t_max);
@@ -184,10 +184,10 @@ template <bool MoveOrigin, class V>
     // In fma, so the coefficients are ready sooner (they start the solver's latency chain) and
     // round less: k1 = P.P - (1 + rho^2), c2 = 2 k1 + 4 (k2^2 + Dy^2), c1 = 4 (k1 k2 + 2 Py Dy),
     // c0 = k1^2 + 4 (Py^2 - rho^2) (the factors 2 and 4 are exact).
-    const V k1 = simd::fma(u.P.x, u.P.x, simd::fma(u.P.y, u.P.y, simd::fma(u.P.z, u.P.z, -(V(1) + u.rho2))));
+    const V k1 = simd::fma(u.P.x, u.P.x, simd::fma(u.P.y, u.P.y, simd::fma(u.P.z, u.P.z, simd::neg(V(1) + u.rho2))));
     const V k2 = dot_fma(u.P, u.D);
     u.f = {V(4) * k2, simd::fma(V(4), simd::fma(k2, k2, u.D.y * u.D.y), k1 + k1),
-           V(4) * simd::fma(k1, k2, (u.P.y + u.P.y) * u.D.y), simd::fma(k1, k1, V(4) * simd::fma(u.P.y, u.P.y, -u.rho2))};
+           V(4) * simd::fma(k1, k2, (u.P.y + u.P.y) * u.D.y), simd::fma(k1, k1, V(4) * simd::fma(u.P.y, u.P.y, simd::neg(u.rho2)))};
     return u;
 }
 

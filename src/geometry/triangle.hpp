@@ -51,8 +51,8 @@ namespace lanecast {
 template <class V>
 [[gnu::always_inline]] inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
     const V w = c * d;
-    const V e = simd::fma(-c, d, w);
-    const V f = simd::fma(a, b, -w);
+    const V e = simd::fma(simd::neg(c), d, w);
+    const V f = simd::fma(a, b, simd::neg(w));
     return f + e;
 }
 
@@ -133,7 +133,7 @@ struct ShearedVertex {
 template <class V>
 [[gnu::always_inline]] inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& vertex) noexcept {
     const Vec3<V> a = permute_axes(p, vertex) - p.org;
-    return {simd::fma(-p.sx, a.z, a.x), simd::fma(-p.sy, a.z, a.y), a.z};
+    return {simd::fma(simd::neg(p.sx), a.z, a.x), simd::fma(simd::neg(p.sy), a.z, a.y), a.z};
 }
 
 // Woop's test in the lanes of the packet: the candidate and its acceptance mask.

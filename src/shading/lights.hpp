@@ -85,7 +85,7 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
         // Spot and headlight: cos of the angle between the axis and the light-to-point direction.
         const Vec3<float> axis_f = normalize(light.direction);
         const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
-        const V cos_axis = -dot(s.dir, axis);
+        const V cos_axis = simd::neg(dot(s.dir, axis));
         const simd::mask_t<V> in_cone = cos_axis >= V(S(light.cos_cone));
         const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
         factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));

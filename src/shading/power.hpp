@@ -79,9 +79,9 @@ inline V power(const V& x, const V& q) noexcept {
     const V big_r = r_poly * z;
     const V half_f = V(S(0.5)) * f;                       // exact
     const V hfsq = half_f * f;
-    const V hfsq_err = simd::fma(half_f, f, -hfsq);         // f^2/2 - hfsq, exact
+    const V hfsq_err = simd::fma(half_f, f, simd::neg(hfsq));         // f^2/2 - hfsq, exact
     V a_lo;
-    const V a_hi = detail::two_sum(f, -hfsq, a_lo);         // f - hfsq, exact as a pair
+    const V a_hi = detail::two_sum(f, simd::neg(hfsq), a_lo);         // f - hfsq, exact as a pair
     const V tail = (s * (hfsq + big_r) - hfsq_err) + a_lo;  // ln m = a_hi + tail
 
     // 3. ln m = ln_hi + ln_lo (TwoSum), then log2 x = e + ln m log2(e) as lg_hi + lg_lo, each
@@ -89,7 +89,7 @@ inline V power(const V& x, const V& q) noexcept {
     V ln_lo;
     const V ln_hi = detail::two_sum(a_hi, tail, ln_lo);
     const V p_hi = ln_hi * V(kLog2eHi);
-    const V p_err = simd::fma(ln_hi, V(kLog2eHi), -p_hi);
+    const V p_err = simd::fma(ln_hi, V(kLog2eHi), simd::neg(p_hi));
     const V p_lo = simd::fma(ln_lo, V(kLog2eHi), simd::fma(ln_hi, V(kLog2eLo), p_err));
     V sum_err;
     const V lg_hi = detail::two_sum(e, p_hi, sum_err);
@@ -97,7 +97,7 @@ inline V power(const V& x, const V& q) noexcept {
 
     // 4. y = q log2 x as y_hi + y_lo; n = nearest integer; r = the remaining fraction.
     const V y_hi = q * lg_hi;
-    const V y_lo = simd::fma(q, lg_hi, -y_hi) + q * lg_lo;
+    const V y_lo = simd::fma(q, lg_hi, simd::neg(y_hi)) + q * lg_lo;
     const V n = simd::round_even(y_hi);
     const V r = (y_hi - n) + y_lo;
 

@@ -24,7 +24,7 @@ namespace lanecast {
 template <class V>
 inline Vec3<V> reflect(const Vec3<V>& d, const Vec3<V>& n) noexcept {
     using S = simd::scalar_t<V>;
-    const V cos_i = -dot(n, d);
+    const V cos_i = simd::neg(dot(n, d));
     return d + n * (V(S(2)) * cos_i);
 }
 
@@ -38,7 +38,7 @@ struct Refraction {
 template <class V>
 inline Refraction<V> refract(const Vec3<V>& d, const Vec3<V>& n, const V& eta) noexcept {
     using S = simd::scalar_t<V>;
-    const V cos_i = simd::min(-dot(n, d), V(S(1)));
+    const V cos_i = simd::min(simd::neg(dot(n, d)), V(S(1)));
     const V sin2_i = simd::max(V(S(1)) - cos_i * cos_i, V(S(0)));
     const V k = V(S(1)) - (eta * eta) * sin2_i;
     const simd::mask_t<V> total = k < V(S(0));
