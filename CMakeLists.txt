@@ -293,7 +293,7 @@ if(LANECAST_BUILD_TESTS)
   endif()
 endif()
 
-# ---- hard-case accuracy suite (issue 5): ctest -L hard runs it alone --------------------------
+# ---- hard-case accuracy suite: ctest -L hard runs it alone ------------------------------------
 if(LANECAST_BUILD_TESTS)
   set(LANECAST_HARD_TEST_SOURCES
     tests/main.cpp
@@ -360,12 +360,10 @@ if(LANECAST_BUILD_BENCH)
   target_link_libraries(bench_shapes PRIVATE benchmark::benchmark)
   # bench_shapes instantiates every kernel for float, double and floatv in one translation unit.
   # With GCC's default unit-growth limit that TU runs out of inlining budget, and which helpers
-  # stay out of line then depends on the size and order of everything else in it: on 2026-12-17
-  # the scalar torus, prism and lathe kernels called their small helpers (torus_g, apply_rows,
-  # Quartic::d1) and ran 25-40 % slower than inlined, which inflated their SIMD/scalar ratios
-  # (the floatv instantiations were inlined). With a larger budget every instantiation is inlined
-  # as in a program that uses only that kernel; the floatv and quadric timings do not change.
-  # (bench_kernels is left at the default: there the larger budget made every entry slower.)
+  # stay out of line then depends on the size and order of everything else in it (the scalar
+  # torus, prism and lathe kernels can end up calling their small helpers, which skews their
+  # SIMD/scalar ratios). With a larger budget every instantiation is inlined as in a program that
+  # uses only that kernel. bench_kernels stays at the default (docs/performance.md, Kernels).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC's inliner parameters
     target_compile_options(bench_shapes PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
   endif()

@@ -249,9 +249,9 @@ void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
 }
 
-// Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2), floatv_x2
+// Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2), floatv_pair
 // (two floatv packets in lockstep) and, in an x86-64-v4 build, floatv16 (16 lanes, AVX-512) and
-// floatv16_x2 (soa/lanes.hpp).
+// floatv16_pair (soa/lanes.hpp).
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto lane_types = [&](const std::string& name, auto fn_of) {
@@ -260,10 +260,10 @@ void register_set(const std::string& tag, const std::string& set, const std::str
         };
         reg("float", fn_of(std::type_identity<float>{}));
         reg("floatv", fn_of(std::type_identity<simd::floatv>{}));
-        reg("floatv_x2", fn_of(std::type_identity<simd::floatv_x2>{}));
+        reg("floatv_pair", fn_of(std::type_identity<simd::floatv_pair>{}));
 #if LANECAST_HAS_LANES16
         reg("floatv16", fn_of(std::type_identity<simd::floatv16>{}));
-        reg("floatv16_x2", fn_of(std::type_identity<simd::floatv16_x2>{}));
+        reg("floatv16_pair", fn_of(std::type_identity<simd::floatv16_pair>{}));
 #endif
     };
     using K::QuarticSolver;

@@ -14,8 +14,8 @@
 # copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
 # Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
 # thread) and then bench_shapes' image entries at every lane type of the build (3 repetitions):
-# float, floatv and floatv_x2, and in an x86-64-v4 build (LANECAST_ARCH=x86-64-v4 ./setup.sh
-# build-v4, then BUILD_DIR = build-v4) floatv16 and floatv16_x2 too; interleaved so POV and
+# float, floatv and floatv_pair, and in an x86-64-v4 build (LANECAST_ARCH=x86-64-v4 ./setup.sh
+# build-v4, then BUILD_DIR = build-v4) floatv16 and floatv16_pair too; interleaved so POV and
 # lanecast see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
 # CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,
 # the median over all repetitions of all rounds. The hit rates are the check that both trace the
@@ -104,7 +104,7 @@ def pov_tests(log, copies):
     return float("nan")
 
 # The packet lane types, in column order, and how the table names them (soa/lanes.hpp).
-lane_types = [("floatv", "8"), ("floatv_x2", "8x2"), ("floatv16", "16"), ("floatv16_x2", "16x2")]
+lane_types = [("floatv", "8"), ("floatv_pair", "8x2"), ("floatv16", "16"), ("floatv16_pair", "16x2")]
 ns_rows, ratio_rows, notes, tests, counts = [], [], [], [], []
 present = []
 for line in open(os.path.join(tmp, "manifest")):
@@ -152,8 +152,8 @@ print("\n".join(ratio_rows))
 print()
 print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N: "
       + ", ".join(counts) + f"), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, "
-      "4096 rays x 16 copies. SIMD8: floatv, 8 lanes (AVX2); SIMD8x2: floatv_x2, two floatv packets in "
-      "lockstep; SIMD16 and SIMD16x2: floatv16 (AVX-512) and floatv16_x2, x86-64-v4 builds only.")
+      "4096 rays x 16 copies. SIMD8: floatv, 8 lanes (AVX2); SIMD8x2: floatv_pair, two floatv packets in "
+      "lockstep; SIMD16 and SIMD16x2: floatv16 (AVX-512) and floatv16_pair, x86-64-v4 builds only.")
 print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted tests per ray-object pair: "
       + ", ".join(tests) + ".")
 for n in notes:

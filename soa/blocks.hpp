@@ -6,7 +6,7 @@
 // (rays varying) reads all of that primitive's fields, and with one array per field it needs one
 // base pointer per field. A clipped quadric has 17 (centre, ten coefficients, a clip row): more
 // than x86-64's general registers hold beside the loop's own, so GCC reloads the pointers from the
-// stack on every call (seen in `perf annotate` of bench_shapes' clipped cylinder). In blocks,
+// stack on every call. In blocks,
 // field f of primitive i sits at a constant offset f * kBlockWidth from the primitive's slot, so
 // the kernel needs one pointer and one index. Inside a block the fields are still columns, so
 // width_v<V> consecutive primitives (any lane type up to 16 lanes) starting at a multiple of the
@@ -44,13 +44,13 @@ struct FieldBlocks {
 
     float& at(Fields f, std::size_t i) noexcept { return data[slot(i) + offset(f)]; }
     float at(Fields f, std::size_t i) const noexcept { return data[slot(i) + offset(f)]; }
-    // Primitive i's fields, read with field_of (one base pointer for all of them).
-    const float* fields_of(std::size_t i) const noexcept { return data.data() + slot(i); }
+    // Primitive i's fields, read with field_broadcast (one base pointer for all of them).
+    const float* field_base(std::size_t i) const noexcept { return data.data() + slot(i); }
 };
 
-// Field f of the primitive whose fields_of pointer is p, broadcast to every lane.
+// Field f of the primitive whose field_base pointer is p, broadcast to every lane.
 template <class V, class Fields>
-inline V field_of(const float* p, Fields f) noexcept {
+inline V field_broadcast(const float* p, Fields f) noexcept {
     return V(p[static_cast<std::size_t>(f) * kBlockWidth]);
 }
 

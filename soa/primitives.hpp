@@ -114,7 +114,7 @@ inline void set_stored_bounds(Table& s, std::size_t i, const Bounds3f& b) noexce
 // Load field columns at primitive index i as lanes: broadcast (uniform) for a scalar index,
 // consecutive entries for a packet index that is a multiple of the lane width.
 template <class V>
-inline V column_at(const AlignedVector<float>& column, std::size_t i) noexcept {
+inline V column_broadcast(const AlignedVector<float>& column, std::size_t i) noexcept {
     if constexpr (simd::is_simd_v<V>) {
         return V(column[i]);
     } else {
@@ -122,7 +122,7 @@ inline V column_at(const AlignedVector<float>& column, std::size_t i) noexcept {
     }
 }
 template <class V>
-inline V column_lanes(const AlignedVector<float>& column, std::size_t i) noexcept {
+inline V column_consecutive(const AlignedVector<float>& column, std::size_t i) noexcept {
     return simd::load<V>(&column[i]);
 }
 

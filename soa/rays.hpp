@@ -72,11 +72,11 @@ inline RayPacket<V> broadcast_ray(const RayPacket<float>& r) noexcept {
             V(r.t_min), V(r.t_max)};
 }
 
-// Two packets as one simd::Twin packet (a's lanes first, then b's), for kernels that run two
+// Two packets as one simd::Lockstep packet (a's lanes first, then b's), for kernels that run two
 // packets in lockstep (src/accel/traverse_tile.hpp); no lane changes.
 template <class V>
-inline RayPacket<simd::Twin<V>> pair_packets(const RayPacket<V>& a, const RayPacket<V>& b) noexcept {
-    using T = simd::Twin<V>;
+inline RayPacket<simd::Lockstep<V>> pair_packets(const RayPacket<V>& a, const RayPacket<V>& b) noexcept {
+    using T = simd::Lockstep<V>;
     return {{T(a.org.x, b.org.x), T(a.org.y, b.org.y), T(a.org.z, b.org.z)},
             {T(a.dir.x, b.dir.x), T(a.dir.y, b.dir.y), T(a.dir.z, b.dir.z)},
             T(a.t_min, b.t_min),
@@ -89,7 +89,14 @@ inline simd::mask_t<V> active_lanes(const RayPacket<V>& r) noexcept {
     return r.t_min <= r.t_max;
 }
 
-// Closest-hit records. u, v are the kind's surface parameters (barycentrics for triangles).
+// Closest-hit records. u, v are what the kind's normal() needs besides the hit point, per kind:
+//   triangle        barycentrics: u the weight of vertex 1, v of vertex 2 (src/geometry/triangle.hpp)
+//   polygon         the hit point's 2-D coordinates in the polygon's own (u, v) frame
+//   prism           the object-space wall normal (nx, nz); a cap is (0, -2) bottom, (0, 2) top
+//   lathe           the meridian normal: u its radial, v its axial component
+//   csg             u the hit leaf's global index (an integral float), v the sign (+1, -1) on its
+//                   outward normal
+//   sphere, plane, quadric, torus, blob: 0, 0 (the normal comes from the hit point alone)
 struct HitSoA {
     AlignedVector<float> t, u, v;
     AlignedVector<std::int32_t> prim, kind;
@@ -110,7 +117,7 @@ struct HitSoA {
 template <class V>
 struct HitPacket {
     V t;                     // closest accepted distance; ray.t_max where nothing was hit
-    V u, v;                  // surface parameters of the closest hit (0 where missed)
+    V u, v;                  // the hit kind's normal data (HitSoA above; 0 where missed)
     simd::index_t<V> prim;   // primitive index within its kind's table (0 where missed)
     simd::index_t<V> kind;   // primitive kind id, kMissKind where missed
 };
@@ -127,12 +134,12 @@ inline simd::mask_t<V> hit_lanes(const HitPacket<V>& h) noexcept {
 }
 
 template <class V>
-inline HitPacket<simd::Twin<V>> pair_packets(const HitPacket<V>& a, const HitPacket<V>& b) noexcept {
+inline HitPacket<simd::Lockstep<V>> pair_packets(const HitPacket<V>& a, const HitPacket<V>& b) noexcept {
     return {{a.t, b.t}, {a.u, b.u}, {a.v, b.v}, {a.prim, b.prim}, {a.kind, b.kind}};
 }
 // The two halves of a paired hit packet, back into a and b.
 template <class V>
-inline void split_packets(const HitPacket<simd::Twin<V>>& h, HitPacket<V>& a, HitPacket<V>& b) noexcept {
+inline void split_packets(const HitPacket<simd::Lockstep<V>>& h, HitPacket<V>& a, HitPacket<V>& b) noexcept {
     a = {h.t.lo, h.u.lo, h.v.lo, h.prim.lo, h.kind.lo};
     b = {h.t.hi, h.u.hi, h.v.hi, h.prim.hi, h.kind.hi};
 }
@@ -160,11 +167,11 @@ inline simd::mask_t<V> closer_than(const HitPacket<V>& h, const V& t, const simd
     return nearer || (tie && simd::to_float_mask(tie_wins));
 }
 
-// Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`.
-// Callers have already narrowed accept to t_min <= t and closer_than(...).
+// Accept a candidate (t, u, v) from primitive `prim` of kind `kind` in the lanes of `accept`:
+// five blends, always. Callers have already narrowed accept to t_min <= t and closer_than(...).
 template <class V>
-inline void record_hit_blend(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
-                             const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
+inline void blend_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
+                      const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
     h.t = simd::select(accept, t, h.t);
     h.u = simd::select(accept, u, h.u);
     h.v = simd::select(accept, v, h.v);
@@ -172,23 +179,20 @@ inline void record_hit_blend(HitPacket<V>& h, const simd::mask_t<V>& accept, con
     h.kind = simd::select(accept, simd::index_of<V>(kind), h.kind);
 }
 // The same, except that a packet in which no lane accepts leaves at once (the blends would leave
-// the record as it is too). Most tests in a closest-hit loop improve no lane, and the five blends
-// (the integer ones usually on the stack in 8-lane code) are then skipped: bench_shapes' 8-lane
-// quadrics 5-8 % faster (the clipped cylinder 5 %), bench_embree's W1 and W2 primary rays 4-5 %.
-// Triangles keep record_hit_blend: in W3 and W4's leaves (about two active lanes per packet) the
-// branch cost 2-5 %.
+// the record as it is too): most tests in a closest-hit loop improve no lane. Triangles call
+// blend_hit, as their leaves have few active lanes per packet and the branch costs more than it
+// saves (docs/performance.md, Kernels).
 template <class V>
-inline void record_hit(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
-                       const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
+inline void blend_hit_if_any(HitPacket<V>& h, const simd::mask_t<V>& accept, const V& t, const V& u,
+                             const V& v, const simd::index_t<V>& prim, std::int32_t kind) noexcept {
     if constexpr (simd::is_simd_v<V>) {
         if (simd::none(accept)) return;
     }
-    record_hit_blend(h, accept, t, u, v, prim, kind);
+    blend_hit(h, accept, t, u, v, prim, kind);
 }
 
 // A kernel's candidate hit before the closest-hit test: lanes `found` have a finite t in
-// [t_min, t_limit], and (u, v) are the kind's surface values for the hit record (polygons: the
-// point's frame coordinates; prisms and lathes: the surface's object-space normal data).
+// [t_min, t_limit], and (u, v) are the kind's normal data for the hit record (HitSoA, per kind).
 template <class V>
 struct HitCandidate {
     simd::mask_t<V> found;
@@ -198,7 +202,7 @@ struct HitCandidate {
 template <class V>
 inline void accept_candidate(HitPacket<V>& h, const HitCandidate<V>& c, std::size_t i, std::int32_t kind) noexcept {
     const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-    record_hit(h, c.found && closer_than(h, c.t, prim, kind), c.t, c.u, c.v, prim, kind);
+    blend_hit_if_any(h, c.found && closer_than(h, c.t, prim, kind), c.t, c.u, c.v, prim, kind);
 }
 
 template <class V>

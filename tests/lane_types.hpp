@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/lane_types.hpp — the lane types the kernel tests instantiate: the scalar oracle types
-// (float, double) and every packet type of this build (floatv and its Twin floatv_x2, plus
-// floatv16 and floatv16_x2 in an x86-64-v4 build, soa/lanes.hpp), as lists for doctest's
+// (float, double) and every packet type of this build (floatv and its Lockstep floatv_pair, plus
+// floatv16 and floatv16_pair in an x86-64-v4 build, soa/lanes.hpp), as lists for doctest's
 // TEST_CASE_TEMPLATE.
 #pragma once
 
@@ -10,9 +10,9 @@
 #include <type_traits>
 
 #if LANECAST_HAS_LANES16
-#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_x2, simd::floatv16, simd::floatv16_x2
+#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_pair, simd::floatv16, simd::floatv16_pair
 #else
-#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_x2
+#define LANECAST_TEST_PACKET_TYPES simd::floatv, simd::floatv_pair
 #endif
 #define LANECAST_TEST_LANE_TYPES float, double, LANECAST_TEST_PACKET_TYPES
 
@@ -22,10 +22,10 @@ namespace lanecast::test {
 template <class Fn>
 inline void for_each_packet_type(Fn&& fn) {
     fn(std::type_identity<simd::floatv>{});
-    fn(std::type_identity<simd::floatv_x2>{});
+    fn(std::type_identity<simd::floatv_pair>{});
 #if LANECAST_HAS_LANES16
     fn(std::type_identity<simd::floatv16>{});
-    fn(std::type_identity<simd::floatv16_x2>{});
+    fn(std::type_identity<simd::floatv16_pair>{});
 #endif
 }
 

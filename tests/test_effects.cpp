@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/test_effects.cpp — issue 6: effect planning, ray-kind counts, area lights, emission,
+// tests/test_effects.cpp — effects beyond local Phong shading: effect planning, ray-kind counts, area lights, emission,
 // attenuation, reflection/refraction (Snell, total internal reflection), anti-aliasing.
 //
 // Image-level tests render small versions of scenes/effects/*.json and the showcase; the kernel
@@ -123,7 +123,7 @@ TEST_CASE("render_image: switching on an effect the scene does not use leaves ev
     REQUIRE(!base.effects.has(Effect::area_lights));
     for (Backend backend : {Backend::simd, Backend::scalar}) {
         const Rendered plain = render(base, backend);
-        for (Effect e : {Effect::reflection, Effect::refraction, Effect::area_lights, Effect::emission, Effect::emitters,
+        for (Effect e : {Effect::reflection, Effect::refraction, Effect::area_lights, Effect::emissive_materials, Effect::visible_lights,
                          Effect::attenuation}) {
             CompiledScene forced = base;
             forced.effects.add(e);
@@ -153,11 +153,11 @@ TEST_CASE("compile: the plan of each effect scene names its effect") {
     const auto plan = [](const char* path) { return scene::compile(load_description(path, 8, 8)).effects; };
     CHECK(plan("scenes/effects/area-light.json").has(Effect::area_lights));
     CHECK(!plan("scenes/effects/area-light-center.json").has(Effect::area_lights));
-    CHECK(plan("scenes/effects/area-light-center.json").has(Effect::emitters));
+    CHECK(plan("scenes/effects/area-light-center.json").has(Effect::visible_lights));
     CHECK(plan("scenes/effects/reflection.json").has(Effect::reflection));
     CHECK(!plan("scenes/effects/reflection.json").has(Effect::refraction));
     CHECK(plan("scenes/effects/refraction.json").has(Effect::refraction));
-    CHECK(plan("scenes/effects/emission.json").has(Effect::emission));
+    CHECK(plan("scenes/effects/emission.json").has(Effect::emissive_materials));
     CHECK(plan("scenes/effects/lamp.json").has(Effect::spot_cones));
     CHECK(plan("scenes/effects/lamp.json").has(Effect::attenuation));
     CHECK(plan("scenes/effects/antialias.json").has(Effect::supersampling));

@@ -182,7 +182,7 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
     for (std::size_t i = 0; i < base.size(); ++i) base[i] = static_cast<float>(i) * 0.5f - 3.0f;
     const std::int32_t pattern[16] = {63, 0, 5, 5, 17, 1, 40, 2, 9, 62, 33, 8, 8, 21, 60, 3};
     alignas(64) std::int32_t idx[w] = {};
-    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];  // 32 lanes in floatv16_x2
+    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];  // 32 lanes in floatv16_pair
     const simd::index_t<P> iv = simd::load_index<P>(idx);
     const P g = simd::gather<P>(base.data(), iv);
     for (std::size_t k = 0; k < w; ++k) {
@@ -200,7 +200,7 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
 // A blocked table (soa/blocks.hpp) of 3 fields over 40 primitives, in blocks of 16.
 enum class TestField : std::uint8_t { a, b, c, count };
 
-TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
+TEST_CASE_TEMPLATE("FieldBlocks: at, field_broadcast and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
     constexpr std::size_t w = simd::width_v<P>;
     FieldBlocks<TestField> t;
     t.resize(40);
@@ -210,8 +210,8 @@ TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same 
     // The slots never overlap: every value written is read back.
     for (std::size_t i = 0; i < 40; ++i) {
         CHECK(t.at(TestField::c, i) == static_cast<float>(200 + i));
-        CHECK(field_of<float>(t.fields_of(i), TestField::b) == static_cast<float>(100 + i));
-        CHECK(same_bits(field_of<P>(t.fields_of(i), TestField::a).get(w - 1), static_cast<float>(i)));
+        CHECK(field_broadcast<float>(t.field_base(i), TestField::b) == static_cast<float>(100 + i));
+        CHECK(same_bits(field_broadcast<P>(t.field_base(i), TestField::a).get(w - 1), static_cast<float>(i)));
     }
     // Indices across block boundaries (15, 16, 31, 32, 39), as one lane each.
     const std::int32_t pattern[16] = {15, 16, 0, 39, 31, 32, 1, 17, 33, 14, 2, 30, 38, 18, 5, 20};

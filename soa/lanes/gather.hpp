@@ -58,7 +58,7 @@ inline void store_unaligned(scalar_t<V>* p, const V& v) noexcept {
 // instructions are used directly for the 8-lane types.)
 template <class V>
 inline V gather(const scalar_t<V>* base, const index_t<V>& index) noexcept {
-    if constexpr (is_twin_v<V>) {
+    if constexpr (is_lockstep_v<V>) {
         using H = decltype(V::lo);
         return {gather<H>(base, index.lo), gather<H>(base, index.hi)};
     } else if constexpr (std::is_same_v<V, floatv>) {
@@ -151,7 +151,7 @@ class TableGather {
 // Gather int32 base[index] per lane (material ids and other integer columns).
 template <class V>
 inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index) noexcept {
-    if constexpr (is_twin_v<V>) {
+    if constexpr (is_lockstep_v<V>) {
         using H = decltype(V::lo);
         return {gather_index<H>(base, index.lo), gather_index<H>(base, index.hi)};
     } else if constexpr (std::is_same_v<V, floatv>) {
@@ -177,7 +177,7 @@ template <std::int32_t W, std::int32_t Stride, class I>
 inline I block_slot(const I& i) noexcept {
     static_assert(W > 0 && (W & (W - 1)) == 0, "block widths are powers of two");
     constexpr int shift = std::countr_zero(static_cast<unsigned>(W));
-    if constexpr (is_twin_v<I>) {
+    if constexpr (is_lockstep_v<I>) {
         return {block_slot<W, Stride>(i.lo), block_slot<W, Stride>(i.hi)};
     } else {
         return ((i >> shift) * I(Stride)) + (i & I(W - 1));
@@ -186,7 +186,7 @@ inline I block_slot(const I& i) noexcept {
 // Integral float lanes (exact in float: |x| < 2^24) as index lanes (a CSG hit's leaf number).
 template <class V>
 inline index_t<V> index_from_float(const V& x) noexcept {
-    if constexpr (is_twin_v<V>) {
+    if constexpr (is_lockstep_v<V>) {
         using H = decltype(V::lo);
         return {index_from_float<H>(x.lo), index_from_float<H>(x.hi)};
     } else if constexpr (is_simd_v<V>) {
@@ -220,7 +220,7 @@ inline void store_index(std::int32_t* p, const index_t<V>& v) noexcept {
 template <class V>
 inline V lane_sequence() noexcept {
     // xsimd 8.1 has no 8-value batch constructor on fma3<avx2>: load the lanes from memory.
-    if constexpr (is_twin_v<V>) {
+    if constexpr (is_lockstep_v<V>) {
         using H = decltype(V::lo);
         const H lanes = lane_sequence<H>();
         return {lanes, lanes + H(static_cast<scalar_t<V>>(V::half))};

@@ -21,7 +21,7 @@ inline constexpr std::size_t kWidestNative = floatv16::size;
 #else
 inline constexpr std::size_t kWidestNative = kWidth;
 #endif
-// Columns are padded for the widest lane type, a Twin of the widest native batch (pair.hpp).
+// Columns are padded for the widest lane type, a Lockstep of the widest native batch (pair.hpp).
 inline constexpr std::size_t kPadWidth = 2 * kWidestNative;
 
 }  // namespace lanecast::simd

@@ -88,8 +88,8 @@ using LeafTables = detail::leaf_tables<PrimitiveKinds>::type;
 // reordered table copy of each kind (the scene's memory estimate, src/scene/budget.cpp): the
 // PrimRef array (32 bytes each, bvh_build.cpp), the fragments' nodes and leaves in their arenas
 // and again in the final arrays (~38 bytes each time: a 256-byte WideNode per ~7.6 primitives
-// and an 8-byte BvhLeaf per ~2 at max_leaf_size 3), and the leaf-table ids (4). Measured: the
-// finished BVH of a 2M-triangle height field is 82 bytes per primitive, 40 of them its table.
+// and an 8-byte BvhLeaf per ~2 at max_leaf_size 3), and the leaf-table ids (4). An estimate: it
+// must stay at or above what the build allocates, so the budget check refuses before the build does.
 inline constexpr std::size_t kBvhBuildBytesPerPrimitive = 32 + 2 * 38 + 4;
 
 struct BvhStats {
@@ -119,9 +119,8 @@ struct Bvh {
 struct BvhBuildOptions {
     int bins = 32;          // SAH bins per axis (2..32)
     // Ranges of at most this many primitives (of one kind) become leaves; the SAH counts leaf
-    // cost in blocks of this size. Measured (bench_bvh, tile traversal, Mrays/s CPU time) on
-    // W4 primary / shadow / build ms: 2 -> 49.9 / 18.4 / 81, 3 -> 48.0 / 17.6 / 69,
-    // 4 -> 45.4 / 16.4, 8 -> 38.1 / 12.8; W3 primary about equal for 2..4.
+    // cost in groups of this size. 3 trades traversal speed against build time
+    // (docs/performance.md, BVH).
     int max_leaf_size = 3;
 };
 

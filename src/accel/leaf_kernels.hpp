@@ -14,8 +14,8 @@
 // kind registered with bounded = true, only without the SIMD block.
 //
 // Uniform interface (Pre<V> is the kind's per-ray set-up, computed once per traversal):
-//   precalc<V>(ray); intersect / occluded (entry e broadcast); and, when kBlock,
-//   block_intersect / block_occluded (entries e .. e+width-1 as lanes).
+//   precalc<V>(ray); intersect / occluded (entry e broadcast); and, when kEntriesAsLanes,
+//   entries_intersect / entries_occluded (entries e .. e+width-1 as lanes).
 // Each kernel entry point takes the accuracy policy tag P last (src/accuracy/policy.hpp; default
 // DefaultAccuracy); the traversal picks P once per leaf with with_kernel_policy<Kind>.
 #pragma once
@@ -41,14 +41,14 @@ template <class V>
 // Entries [0, count) of a block as a lane mask (lane numbers from a constant column).
 alignas(64) inline constexpr float kLaneNumbers[kMaxLeafSize] = {0, 1, 2, 3, 4, 5, 6, 7};
 template <class V>
-[[gnu::always_inline]] inline simd::mask_t<V> block_lanes(int count) noexcept {
+[[gnu::always_inline]] inline simd::mask_t<V> leaf_entry_mask(int count) noexcept {
     static_assert(simd::width_v<V> <= std::size_t(kMaxLeafSize));
     return simd::load<V>(kLaneNumbers) < V(static_cast<float>(count));
 }
 
 // Consecutive entries e.. of three columns as lanes, or entry e broadcast.
 template <class V>
-[[gnu::always_inline]] inline Vec3<V> block_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
+[[gnu::always_inline]] inline Vec3<V> entries_vec3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
                           std::int32_t e) noexcept {
     return {simd::load_unaligned<V>(&x[e]), simd::load_unaligned<V>(&y[e]), simd::load_unaligned<V>(&z[e])};
 }
@@ -60,10 +60,9 @@ template <class V>
 
 // Kinds whose packet kernel is latency-bound opt in with `static constexpr bool lockstep_pairs =
 // true`: the tile traversal then runs two of a tile's packets in lockstep at their leaves, as one
-// simd::Twin packet (soa/lanes.hpp; same lanes, two dependency chains): the torus and, since the
-// twin's copies are member by member, the CSG solid, whose kernels are long dependency chains
-// that one packet leaves the core waiting on (bench_shapes' floatv and floatv_x2 entries measure
-// the difference).
+// simd::Lockstep packet (soa/lanes/pair.hpp; same lanes, two dependency chains): the torus and the
+// CSG solid, whose kernels are long dependency chains that one packet leaves the core waiting on
+// (docs/performance.md, Kernels).
 template <class Kind>
 inline constexpr bool lockstep_pairs_v = requires { requires Kind::lockstep_pairs; };
 
@@ -72,7 +71,7 @@ struct NoPrecalc {};
 
 template <class Kind>
 struct LeafOps {
-    static constexpr bool kBlock = false;
+    static constexpr bool kEntriesAsLanes = false;
     using Table = typename Kind::Table;
     template <class V>
     using Pre = NoPrecalc<V>;
@@ -97,7 +96,7 @@ struct LeafOps {
 
 template <>
 struct LeafOps<SphereKind> {
-    static constexpr bool kBlock = true;
+    static constexpr bool kEntriesAsLanes = true;
     using Table = SphereSoA;
     template <class V>
     using Pre = NoPrecalc<V>;
@@ -117,18 +116,18 @@ struct LeafOps<SphereKind> {
         return {};
     }
     template <class V, class P = DefaultAccuracy>
-    [[gnu::always_inline]] static void block_intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
+    [[gnu::always_inline]] static void entries_intersect(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
+        intersect_sphere<V, P>(ray, entries_vec3<V>(t.center_x, t.center_y, t.center_z, e),
                          simd::load_unaligned<V>(&t.radius[e]), load_leaf_ids<V>(leaf.ids, e), kind_id<SphereKind>,
                          hit);
     }
     template <class V, class P = DefaultAccuracy>
-    [[gnu::always_inline]] static simd::mask_t<V> block_occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&,
+    [[gnu::always_inline]] static simd::mask_t<V> entries_occluded(const LeafTable<SphereKind>& leaf, const Table&, const Pre<V>&,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_sphere<V, P>(ray, block_vec3<V>(t.center_x, t.center_y, t.center_z, e),
+        return occluded_sphere<V, P>(ray, entries_vec3<V>(t.center_x, t.center_y, t.center_z, e),
                                simd::load_unaligned<V>(&t.radius[e]));
     }
     template <class V, class P = DefaultAccuracy>
@@ -148,7 +147,7 @@ struct LeafOps<SphereKind> {
 
 template <>
 struct LeafOps<TriangleKind> {
-    static constexpr bool kBlock = true;
+    static constexpr bool kEntriesAsLanes = true;
     using Table = TriangleSoA;
     template <class V>
     using Pre = TrianglePrecalc<V>;
@@ -168,19 +167,19 @@ struct LeafOps<TriangleKind> {
         return triangle_precalc(ray);
     }
     template <class V, class P = DefaultAccuracy>
-    [[gnu::always_inline]] static void block_intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
+    [[gnu::always_inline]] static void entries_intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,
                                 const RayPacket<V>& ray, HitPacket<V>& hit) noexcept {
         const Table& t = leaf.table;
-        intersect_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
-                           block_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e), load_leaf_ids<V>(leaf.ids, e),
+        intersect_triangle<V, P>(pre, ray, entries_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e), entries_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e),
+                           entries_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e), load_leaf_ids<V>(leaf.ids, e),
                            kind_id<TriangleKind>, hit);
     }
     template <class V, class P = DefaultAccuracy>
-    [[gnu::always_inline]] static simd::mask_t<V> block_occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
+    [[gnu::always_inline]] static simd::mask_t<V> entries_occluded(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre,
                                           std::int32_t e, const RayPacket<V>& ray) noexcept {
         const Table& t = leaf.table;
-        return occluded_triangle<V, P>(pre, ray, block_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
-                                 block_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e), block_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e));
+        return occluded_triangle<V, P>(pre, ray, entries_vec3<V>(t.v0_x, t.v0_y, t.v0_z, e),
+                                 entries_vec3<V>(t.v1_x, t.v1_y, t.v1_z, e), entries_vec3<V>(t.v2_x, t.v2_y, t.v2_z, e));
     }
     template <class V, class P = DefaultAccuracy>
     [[gnu::always_inline]] static void intersect(const LeafTable<TriangleKind>& leaf, const Table&, const Pre<V>& pre, std::int32_t e,

@@ -187,13 +187,13 @@ template <class L, class Acc>
             using Ops = LeafOps<Kind>;
             const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
             const auto& table = std::get<kind_id<Kind>>(tables);
-            if constexpr (Ops::kBlock && simd::is_simd_v<L>) {
+            if constexpr (Ops::kEntriesAsLanes && simd::is_simd_v<L>) {
                 using I = simd::index_t<L>;
                 HitPacket<L> h{L(hit.t), L(hit.u), L(hit.v), I(hit.prim), I(hit.kind)};
-                Ops::template block_intersect<L, P>(lt, table, std::get<kind_id<Kind>>(pre), leaf.begin, lanes_ray, h);
+                Ops::template entries_intersect<L, P>(lt, table, std::get<kind_id<Kind>>(pre), leaf.begin, lanes_ray, h);
                 const simd::mask_t<L> accepted =
                     simd::to_float_mask((h.prim != I(hit.prim)) || (h.kind != I(hit.kind))) &&
-                    block_lanes<L>(leaf.count);
+                    leaf_entry_mask<L>(leaf.count);
                 unsigned bits = simd::bits(accepted);
                 if (bits == 0) return;
                 alignas(32) float t[kBvhWidth], u[kBvhWidth], v[kBvhWidth];
@@ -208,10 +208,10 @@ template <class L, class Acc>
                     if (precedes(t[i], kind_id<Kind>, prim[i], t[best], kind_id<Kind>, prim[best])) best = i;
                 }
                 hit = {t[best], u[best], v[best], prim[best], kind_id<Kind>};
-            } else if constexpr (Ops::kBlock) {
+            } else if constexpr (Ops::kEntriesAsLanes) {
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                    Ops::template block_intersect<float, P>(lt, table, p, e, ray, hit);
+                    Ops::template entries_intersect<float, P>(lt, table, p, e, ray, hit);
                 }
             } else {
                 const auto p = Ops::precalc(ray);
@@ -235,14 +235,14 @@ template <class L, class Acc>
             using Ops = LeafOps<Kind>;
             const auto& lt = std::get<kind_id<Kind>>(bvh.tables);
             const auto& table = std::get<kind_id<Kind>>(tables);
-            if constexpr (Ops::kBlock && simd::is_simd_v<L>) {
-                blocked = simd::any(Ops::template block_occluded<L, P>(lt, table, std::get<kind_id<Kind>>(pre),
+            if constexpr (Ops::kEntriesAsLanes && simd::is_simd_v<L>) {
+                blocked = simd::any(Ops::template entries_occluded<L, P>(lt, table, std::get<kind_id<Kind>>(pre),
                                                                         leaf.begin, lanes_ray) &&
-                                    block_lanes<L>(leaf.count));
-            } else if constexpr (Ops::kBlock) {
+                                    leaf_entry_mask<L>(leaf.count));
+            } else if constexpr (Ops::kEntriesAsLanes) {
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count && !blocked; ++e) {
-                    blocked = Ops::template block_occluded<float, P>(lt, table, p, e, ray);
+                    blocked = Ops::template entries_occluded<float, P>(lt, table, p, e, ray);
                 }
             } else {
                 const auto p = Ops::precalc(ray);

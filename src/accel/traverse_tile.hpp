@@ -11,7 +11,7 @@
 // that pass are tested per packet (8 rays as lanes, the child broadcast), which yields the mask of
 // packets that continue below it. Leaves test each primitive against each active packet, or, for
 // kinds that opt in (lockstep_pairs_v, src/accel/leaf_kernels.hpp), against two active packets at
-// a time as one simd::Twin packet: the same lanes, two dependency chains.
+// a time as one simd::Lockstep packet: the same lanes, two dependency chains.
 //
 // Exactness: rounding is monotonic, so the corner products of the rounded (b - o) bound every
 // ray's rounded slab distance, and the frustum passes whenever any ray's own test would (the far
@@ -22,7 +22,7 @@
 //
 // Set-up is lazy: the frustum comes from the rays' direction intervals (tile_frustum), and the
 // packets' reciprocal directions are computed only for tiles whose frustum enters the root's
-// children — in images where the model covers a small part, most tiles stop there (W4: -20 %).
+// children — in images where the model covers a small part, most tiles stop there.
 #pragma once
 
 #include "src/accel/traverse.hpp"
@@ -129,8 +129,7 @@ template <class V>
 }
 
 // True when no ray of the tile can enter the root's children: the tiles of an image that see
-// only background (72 % of W3's rays and 83 % of W4's miss the model) end here, before any
-// per-packet set-up.
+// only background (most of W3's and W4's, docs/workloads.md) end here, before any per-packet set-up.
 template <class V>
 inline bool tile_misses_root(const Bvh& bvh, const TileFrustum<V>& f) noexcept {
     if (bvh.root < 0) return false;  // a leaf root: its box is not stored, the packets test it
@@ -171,7 +170,7 @@ struct TileEntry {
 };
 
 // A lockstep_pairs kind's leaf (leaf_kernels.hpp): fn(p0, p1, ray2, pre2) for the packets of
-// `packets` two by two, lowest first, ray2 being packets p0 and p1 as one Twin packet and pre2
+// `packets` two by two, lowest first, ray2 being packets p0 and p1 as one Lockstep packet and pre2
 // the kind's set-up for it. Returns the packet left over (a mask of at most one), which the
 // caller runs alone.
 template <class Kind, class V, class Fn>
@@ -179,8 +178,8 @@ inline unsigned for_each_packet_pair(unsigned packets, const RayPacket<V>* rays,
     for (; std::popcount(packets) >= 2; packets &= packets - 1, packets &= packets - 1) {
         const int p0 = std::countr_zero(packets);
         const int p1 = std::countr_zero(packets & (packets - 1));
-        const RayPacket<simd::Twin<V>> ray2 = pair_packets(rays[p0], rays[p1]);
-        fn(p0, p1, ray2, LeafOps<Kind>::template precalc<simd::Twin<V>>(ray2));
+        const RayPacket<simd::Lockstep<V>> ray2 = pair_packets(rays[p0], rays[p1]);
+        fn(p0, p1, ray2, LeafOps<Kind>::template precalc<simd::Lockstep<V>>(ray2));
     }
     return packets;
 }
@@ -236,8 +235,8 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
                 for (unsigned b = packets; b; b &= b - 1) {
                     const int p = std::countr_zero(b);
                     V tn;
-                    // Branch-free: which packets pass is unpredictable, and a mispredicted branch per
-                    // packet test cost 14 % of W3's time (measured against the if-form).
+                    // Branch-free: which packets pass is unpredictable, so a branch here would be
+                    // mispredicted per packet test (docs/performance.md, BVH).
                     mask |= unsigned(simd::any(packet_child_hits(n, j, boxes[p], hits[p].t, tn))) << p;
                 }
                 if (mask == 0) continue;
@@ -271,7 +270,7 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
                     singles = for_each_packet_pair<Kind>(packets, rays, [&](int p0, int p1, const auto& ray2, const auto& pk) {
                         auto hit2 = pair_packets(hits[p0], hits[p1]);
                         for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                            LeafOps<Kind>::template intersect<simd::Twin<V>, P>(lt, table, pk, e, ray2, hit2);
+                            LeafOps<Kind>::template intersect<simd::Lockstep<V>, P>(lt, table, pk, e, ray2, hit2);
                         }
                         split_packets(hit2, hits[p0], hits[p1]);
                         for (const int p : {p0, p1}) {
@@ -351,7 +350,7 @@ inline void occluded_tile(const Bvh& bvh, const PrimitiveTables& tables, const R
                     unsigned singles = packets;
                     if constexpr (lockstep_pairs_v<Kind>) {
                         singles = for_each_packet_pair<Kind>(packets, rays, [&](int p0, int p1, const auto& ray2, const auto& pk) {
-                            using T = simd::Twin<V>;
+                            using T = simd::Lockstep<V>;
                             const simd::mask_t<T> active2{active[p0], active[p1]};
                             simd::mask_t<T> blocked2{blocked[p0], blocked[p1]};
                             for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {

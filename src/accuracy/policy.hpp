@@ -2,12 +2,11 @@
 // src/accuracy/policy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
 // run-time AccuracyConfig a scene or the command line selects.
 //
-// Mechanism (issue 5). Every kernel with alternatives takes a policy tag P as its LAST template
-// parameter, defaulting to DefaultAccuracy = today's behaviour, so existing calls compile and run
-// unchanged. The variant is chosen with `if constexpr` inside the kernel: no run-time branch per
+// Mechanism. Every kernel with alternatives takes a policy tag P as its LAST template parameter,
+// defaulting to DefaultAccuracy (the default kernels), so calls without a tag run the defaults. The variant is chosen with `if constexpr` inside the kernel: no run-time branch per
 // primitive or per lane. The tracers (src/render/trace.cpp) look at the scene's AccuracyConfig
 // once per stream: when every kernel knob has its default value they run the very same
-// instantiation as before (DefaultAccuracy all the way down: same code, same speed, same bits);
+// instantiation (DefaultAccuracy all the way down: same code, same speed, same bits);
 // otherwise they run the traversal once more instantiated with RuntimeAccuracy, which at each
 // leaf (a block of up to 8 primitives of one kind) and each brute-force table picks the kernel
 // instantiation for that kind from the config (src/accuracy/dispatch.hpp). That branch is uniform

@@ -52,11 +52,11 @@ template <class V>
 inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using M = simd::mask_t<V>;
     const V inf = V(std::numeric_limits<float>::infinity());
-    const TorusFrame<V> fr = own_frame_at<V>(s, i);
+    const ObjectFrame<V> fr = object_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
     const std::int32_t base = s.comp_begin[i], n = s.comp_count[i];
-    const V threshold = column_at<V>(s.threshold, i);
+    const V threshold = column_broadcast<V>(s.threshold, i);
     V enter[kMaxBlobComponents], leave[kMaxBlobComponents];
     V seg_lo = inf, seg_hi = simd::neg(inf);  // the span of the positive components' spheres
     const RayPacket<V> local{o, d, ray.t_min, t_max};
@@ -64,8 +64,8 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
         const std::size_t c = static_cast<std::size_t>(base + k);
         // The component's sphere by the sphere kernel's roots (a tangent gives an empty span).
         const SolidInterval<V> span = sphere_roots<V>(
-            local, Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)},
-            column_at<V>(s.comp_radius, c));
+            local, Vec3<V>{column_broadcast<V>(s.comp_x, c), column_broadcast<V>(s.comp_y, c), column_broadcast<V>(s.comp_z, c)},
+            column_broadcast<V>(s.comp_radius, c));
         const M ok = span.valid && simd::is_finite(span.t_enter) && simd::is_finite(span.t_exit);
         enter[k] = simd::select(ok, span.t_enter, inf);
         leave[k] = simd::select(ok, span.t_exit, inf);
@@ -99,7 +99,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
             const M on = active && (enter[k] <= t_cur) && (t_cur < leave[k]);
             const V strength = simd::select(on, V(s.comp_strength[c]), V(0.0f));
             const V inv_r2 = V(1.0f / (s.comp_radius[c] * s.comp_radius[c]));
-            const Vec3<V> f = p0 - Vec3<V>{column_at<V>(s.comp_x, c), column_at<V>(s.comp_y, c), column_at<V>(s.comp_z, c)};
+            const Vec3<V> f = p0 - Vec3<V>{column_broadcast<V>(s.comp_x, c), column_broadcast<V>(s.comp_y, c), column_broadcast<V>(s.comp_z, c)};
             // u(sigma) = 1 - |f + sigma D|^2 / r^2 = al sigma^2 + be sigma + ga; the field is s u^2.
             const V al = simd::neg(dd) * inv_r2, be = V(-2.0f) * dot_fma(f, D) * inv_r2;
             const V ga = simd::fma(simd::neg(dot_fma(f, f)), inv_r2, V(1.0f));
@@ -145,7 +145,7 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
 
 template <class V>
 inline Vec3<V> blob_normal(const BlobSoA& s, const simd::index_t<V>& prim, const Vec3<V>& p) noexcept {
-    const TorusFrame<V> rows = own_frame_rows_gather<V>(s, prim);
+    const ObjectFrame<V> rows = object_frame_rows_gather<V>(s, prim);
     const Vec3<V> center{simd::gather<V>(s.center_x.data(), prim), simd::gather<V>(s.center_y.data(), prim),
                          simd::gather<V>(s.center_z.data(), prim)};
     const Vec3<V> x = apply_rows(rows, p - center);
@@ -180,7 +180,7 @@ struct BlobKind {
                           HitPacket<V>& hit) noexcept {
         const BlobHit<V> h = blob_first_hit(s, i, ray, hit.t);
         const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-        record_hit(hit, h.found && closer_than(hit, h.t, prim, kind), h.t, V(0.0f), V(0.0f), prim, kind);
+        blend_hit_if_any(hit, h.found && closer_than(hit, h.t, prim, kind), h.t, V(0.0f), V(0.0f), prim, kind);
     }
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
@@ -250,7 +250,7 @@ inline BlobSoA blob_table(const std::vector<BlobPrimitive>& blobs, const std::ve
     std::size_t next = 0;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         const BlobPrimitive& b = blobs[i];
-        store_own_frame(s, i, b.center, b.to_object);
+        store_object_frame(s, i, b.center, b.to_object);
         s.threshold[i] = static_cast<float>(b.threshold);
         set_stored_bounds(s, i, b.bounds);
         s.comp_begin[i] = static_cast<std::int32_t>(next);

@@ -94,10 +94,10 @@ inline void csg_clip_to_bounds(const CsgSoA& s, std::size_t i, const RayPacket<V
 template <class V>
 inline TorusFrame<V> csg_leaf_frame(const CsgSoA& s, std::size_t leaf) noexcept {
     return {QuadricKind::center<V>(s.leaves, leaf),
-            {column_at<V>(s.frame_r0x, leaf), column_at<V>(s.frame_r0y, leaf), column_at<V>(s.frame_r0z, leaf)},
-            {column_at<V>(s.frame_r1x, leaf), column_at<V>(s.frame_r1y, leaf), column_at<V>(s.frame_r1z, leaf)},
-            {column_at<V>(s.frame_r2x, leaf), column_at<V>(s.frame_r2y, leaf), column_at<V>(s.frame_r2z, leaf)},
-            column_at<V>(s.torus_rho, leaf), column_at<V>(s.torus_y_scale, leaf)};
+            {column_broadcast<V>(s.frame_r0x, leaf), column_broadcast<V>(s.frame_r0y, leaf), column_broadcast<V>(s.frame_r0z, leaf)},
+            {column_broadcast<V>(s.frame_r1x, leaf), column_broadcast<V>(s.frame_r1y, leaf), column_broadcast<V>(s.frame_r1z, leaf)},
+            {column_broadcast<V>(s.frame_r2x, leaf), column_broadcast<V>(s.frame_r2y, leaf), column_broadcast<V>(s.frame_r2z, leaf)},
+            column_broadcast<V>(s.torus_rho, leaf), column_broadcast<V>(s.torus_y_scale, leaf)};
 }
 
 // Crossings: the most any leaf of the object has (2, or 4 with a torus leaf); the arrays and the
@@ -221,7 +221,7 @@ inline void intersect_csg(const CsgSoA& s, std::size_t i, std::int32_t kind, con
     const CsgHit<V> h = csg_first_crossing(s, i, ray, hit.t);
     const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
     const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
-    record_hit(hit, accept, h.t, h.leaf, h.sign, prim, kind);
+    blend_hit_if_any(hit, accept, h.t, h.leaf, h.sign, prim, kind);
 }
 
 struct CsgKind {
@@ -229,8 +229,8 @@ struct CsgKind {
     static constexpr const char* name = "csg";
     static constexpr bool bounded = true;
     static constexpr unsigned accuracy_knobs = 0;  // the stable quadric roots only
-    // Two packets in lockstep at BVH leaves (src/accel/leaf_kernels.hpp): bench_shapes' CSG demo
-    // at floatv_x2 took 18.51 ns per test against 20.01 at floatv in one side-by-side run.
+    // Two packets in lockstep at BVH leaves (src/accel/leaf_kernels.hpp): faster than one for the
+    // CSG kernels (docs/performance.md, Kernels).
     static constexpr bool lockstep_pairs = true;
 
     template <class V, class P = DefaultAccuracy>

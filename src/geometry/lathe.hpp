@@ -53,11 +53,11 @@ template <class V>
 inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& s, std::size_t i,
                                        const V& t_limit) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
-    const TorusFrame<V> fr = own_frame_at<V>(s, i);
+    const ObjectFrame<V> fr = object_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
     // 1. The slab of the profile's y range, as the prism's.
-    const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
+    const V y_lo = column_broadcast<V>(s.y_lo, i), y_hi = column_broadcast<V>(s.y_hi, i);
     const YSlab<V> slab = y_slab(o, d, y_lo, y_hi);
     const V inv_dy = slab.inv_dy, t0 = slab.t0, t1 = slab.t1;  // inv_dy: +-Inf (annuli: NaN t) where d.y == 0
     HitCandidate<V> c{(simd::max(t0, ray.t_min) <= simd::min(t1, t_limit)) && simd::is_finite(o.x) &&
@@ -71,7 +71,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     const V od = simd::fma(o.x, d.x, o.z * d.z);
     const V oo = simd::fma(o.x, o.x, o.z * o.z);
     {
-        const V r_bound = column_at<V>(s.r_max, i) * lit<V>(1.000001);
+        const V r_bound = column_broadcast<V>(s.r_max, i) * lit<V>(1.000001);
         const V c_bound = simd::fma(simd::neg(r_bound), r_bound, oo);
         c.found = c.found && (quadric_difference_of_products(od, od, dd, c_bound) >= V(0)) &&
                   ((dd > V(0)) || (c_bound <= V(0)));
@@ -130,7 +130,7 @@ inline simd::mask_t<V> occluded_lathe(const LatheSoA& s, std::size_t i, const Ra
 
 // Unit world-space normal at world point p from the hit record's meridian normal (u, v).
 template <class V>
-inline Vec3<V> lathe_normal(const TorusFrame<V>& rows, const Vec3<V>& center, const Vec3<V>& p, const V& u,
+inline Vec3<V> lathe_normal(const ObjectFrame<V>& rows, const Vec3<V>& center, const Vec3<V>& p, const V& u,
                             const V& v) noexcept {
     const Vec3<V> x = apply_rows(rows, p - center);
     const V rho = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
@@ -160,7 +160,7 @@ struct LatheKind {
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>& p, const V& u, const V& v) noexcept {
         const Vec3<V> center{simd::gather<V>(s.center_x.data(), prim), simd::gather<V>(s.center_y.data(), prim),
                              simd::gather<V>(s.center_z.data(), prim)};
-        return lathe_normal(own_frame_rows_gather<V>(s, prim), center, p, u, v);
+        return lathe_normal(object_frame_rows_gather<V>(s, prim), center, p, u, v);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -232,7 +232,7 @@ inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std
     std::size_t next = 0;
     for (std::size_t i = 0; i < lathes.size(); ++i) {
         const LathePrimitive& l = lathes[i];
-        store_own_frame(s, i, l.center, l.to_object);
+        store_object_frame(s, i, l.center, l.to_object);
         s.y_lo[i] = float(l.y_lo), s.y_hi[i] = float(l.y_hi), s.r_max[i] = float(l.r_max);
         s.bound_lo_x[i] = l.bounds.lo.x, s.bound_lo_y[i] = l.bounds.lo.y, s.bound_lo_z[i] = l.bounds.lo.z;
         s.bound_hi_x[i] = l.bounds.hi.x, s.bound_hi_y[i] = l.bounds.hi.y, s.bound_hi_z[i] = l.bounds.hi.z;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/geometry/own_frame.hpp — the object frame of kinds that keep one (prisms, lathes; tori
-// have their own TorusFrame with extra fields): x = L (w - center), L the inverse of the object
-// transform's linear part. A kernel maps the ray into the frame (t unchanged: the direction is
+// src/geometry/own_frame.hpp — ObjectFrame, the object frame of kinds that keep one (prisms,
+// lathes, blobs; torus.hpp's TorusFrame adds the tube radius): x = L (w - center), L the inverse
+// of the object transform's linear part. A kernel maps the ray into the frame (t unchanged: the direction is
 // mapped, not normalised) and normals come back by L^T ((T^-1)^T rule). Why a frame rather than
 // folding the transform into the data: an affinely transformed prism or lathe is no longer one in
 // world space (walls shear, circles become ellipses).
@@ -10,7 +10,6 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/transform.hpp"
-#include "src/geometry/torus.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,30 +17,45 @@
 
 namespace lanecast {
 
-// The object frame of entry i of a table with center_* and l0*..l2* columns (prisms, lathes),
-// broadcast, in the torus's TorusFrame (its rho fields unused); and its rows gathered per lane
-// (normals need only L).
+// The frame every lane of a kernel maps the ray into: x = L (w - center), L's rows l0, l1, l2.
+template <class V>
+struct ObjectFrame {
+    Vec3<V> center;
+    Vec3<V> l0, l1, l2;  // rows of the world-to-object linear map
+};
+
+// a . b in fma (three roundings instead of five).
+template <class V>
+inline V dot_fma(const Vec3<V>& a, const Vec3<V>& b) noexcept {
+    return simd::fma(a.x, b.x, simd::fma(a.y, b.y, a.z * b.z));
+}
+// L v, one dot_fma per row, for any frame with rows l0, l1, l2 (ObjectFrame, TorusFrame).
+template <class V, template <class> class Frame>
+inline Vec3<V> apply_rows(const Frame<V>& f, const Vec3<V>& v) noexcept {
+    return {dot_fma(f.l0, v), dot_fma(f.l1, v), dot_fma(f.l2, v)};
+}
+
+// The object frame of entry i of a table with center_* and l0*..l2* columns (prisms, lathes,
+// blobs), broadcast; and its rows gathered per lane (normals need only L).
 template <class V, class Table>
-inline TorusFrame<V> own_frame_at(const Table& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
-            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
-            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
-            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            V(0), V(0)};
+inline ObjectFrame<V> object_frame_at(const Table& s, std::size_t i) noexcept {
+    return {{column_broadcast<V>(s.center_x, i), column_broadcast<V>(s.center_y, i), column_broadcast<V>(s.center_z, i)},
+            {column_broadcast<V>(s.l0x, i), column_broadcast<V>(s.l0y, i), column_broadcast<V>(s.l0z, i)},
+            {column_broadcast<V>(s.l1x, i), column_broadcast<V>(s.l1y, i), column_broadcast<V>(s.l1z, i)},
+            {column_broadcast<V>(s.l2x, i), column_broadcast<V>(s.l2y, i), column_broadcast<V>(s.l2z, i)}};
 }
 template <class V, class Table>
-inline TorusFrame<V> own_frame_rows_gather(const Table& s, const simd::index_t<V>& prim) noexcept {
+inline ObjectFrame<V> object_frame_rows_gather(const Table& s, const simd::index_t<V>& prim) noexcept {
     using simd::gather;
     return {{V(0), V(0), V(0)},
             {gather<V>(s.l0x.data(), prim), gather<V>(s.l0y.data(), prim), gather<V>(s.l0z.data(), prim)},
             {gather<V>(s.l1x.data(), prim), gather<V>(s.l1y.data(), prim), gather<V>(s.l1z.data(), prim)},
-            {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)},
-            V(0), V(0)};
+            {gather<V>(s.l2x.data(), prim), gather<V>(s.l2y.data(), prim), gather<V>(s.l2z.data(), prim)}};
 }
 // A placed frame at compile time: center = the transform's translation, L = its linear part's
 // inverse, stored in a table's center_* and l* columns.
 template <class Table>
-inline void store_own_frame(Table& s, std::size_t i, const Vec3<double>& center, const Affine3& to_object) noexcept {
+inline void store_object_frame(Table& s, std::size_t i, const Vec3<double>& center, const Affine3& to_object) noexcept {
     const auto& m = to_object.m;
     s.center_x[i] = float(center.x), s.center_y[i] = float(center.y), s.center_z[i] = float(center.z);
     s.l0x[i] = float(m[0][0]), s.l0y[i] = float(m[0][1]), s.l0z[i] = float(m[0][2]);

@@ -31,7 +31,7 @@ inline void intersect_plane(const RayPacket<V>& ray, const Vec3<V>& normal, cons
                             const simd::index_t<V>& prim, std::int32_t kind, HitPacket<V>& hit) noexcept {
     const V t = plane_distance(ray, normal, offset);
     const simd::mask_t<V> accept = simd::is_finite(t) && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
-    record_hit(hit, accept, t, V(0), V(0), prim, kind);
+    blend_hit_if_any(hit, accept, t, V(0), V(0), prim, kind);
 }
 
 template <class V>
@@ -47,17 +47,17 @@ struct PlaneKind {
 
     template <class V>
     static Vec3<V> normal_at(const Table& s, std::size_t i) noexcept {
-        return {column_at<V>(s.normal_x, i), column_at<V>(s.normal_y, i), column_at<V>(s.normal_z, i)};
+        return {column_broadcast<V>(s.normal_x, i), column_broadcast<V>(s.normal_y, i), column_broadcast<V>(s.normal_z, i)};
     }
     template <class V>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_plane(ray, normal_at<V>(s, i), column_at<V>(s.offset, i),
+        intersect_plane(ray, normal_at<V>(s, i), column_broadcast<V>(s.offset, i),
                         simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
     template <class V>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_plane(ray, normal_at<V>(s, i), column_at<V>(s.offset, i));
+        return occluded_plane(ray, normal_at<V>(s, i), column_broadcast<V>(s.offset, i));
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V&, const V&) noexcept {

@@ -20,8 +20,8 @@
 //     counts it twice: test_polygon.cpp's "level with a vertex" case fails with it) and never
 //     counts a horizontal edge. The slope (x1 - x0) / (y1 - y0) is precomputed per edge, one fma
 //     per edge and lane instead of a division. The loop runs over the polygon's edges, the same
-//     count for every lane, and skips an edge that no lane's line meets (a packet-level branch:
-//     bench_kernels' stars, 1.4 % faster); there is no per-lane branch.
+//     count for every lane, and skips an edge that no lane's line meets (a packet-level branch
+//     that changes no lane's bits); there is no per-lane branch.
 // Normal: the plane's, uniform over the polygon; it points to the side from which the first loop
 // winds counter-clockwise. The hit record's u and v carry (a, b), the point's polygon-frame
 // coordinates.
@@ -63,20 +63,20 @@ namespace lanecast {
 template <class V>
 inline HitCandidate<V> polygon_candidate(const RayPacket<V>& ray, const PolygonSoA& s, std::size_t i,
                                          const V& t_limit) noexcept {
-    const Vec3<V> n{column_at<V>(s.normal_x, i), column_at<V>(s.normal_y, i), column_at<V>(s.normal_z, i)};
-    const V t = plane_distance(ray, n, column_at<V>(s.offset, i));
+    const Vec3<V> n{column_broadcast<V>(s.normal_x, i), column_broadcast<V>(s.normal_y, i), column_broadcast<V>(s.normal_z, i)};
+    const V t = plane_distance(ray, n, column_broadcast<V>(s.offset, i));
     HitCandidate<V> c{simd::is_finite(t) && (t >= ray.t_min) && (t <= t_limit), t, V(0), V(0)};
     if (simd::none(c.found)) return c;
-    const Vec3<V> origin{column_at<V>(s.origin_x, i), column_at<V>(s.origin_y, i), column_at<V>(s.origin_z, i)};
-    const Vec3<V> u{column_at<V>(s.u_x, i), column_at<V>(s.u_y, i), column_at<V>(s.u_z, i)};
-    const Vec3<V> v{column_at<V>(s.v_x, i), column_at<V>(s.v_y, i), column_at<V>(s.v_z, i)};
+    const Vec3<V> origin{column_broadcast<V>(s.origin_x, i), column_broadcast<V>(s.origin_y, i), column_broadcast<V>(s.origin_z, i)};
+    const Vec3<V> u{column_broadcast<V>(s.u_x, i), column_broadcast<V>(s.u_y, i), column_broadcast<V>(s.u_z, i)};
+    const Vec3<V> v{column_broadcast<V>(s.v_x, i), column_broadcast<V>(s.v_y, i), column_broadcast<V>(s.v_z, i)};
     const Vec3<V> rel = ray.org - origin;
     // Dead lanes may hold any t (NaN included): their a and b are never used as a hit.
     const V a = simd::fma(t, dot(ray.dir, u), dot(rel, u));
     const V b = simd::fma(t, dot(ray.dir, v), dot(rel, v));
     c.u = a, c.v = b;
-    c.found = c.found && (a >= column_at<V>(s.rect_lo_a, i)) && (a <= column_at<V>(s.rect_hi_a, i)) &&
-              (b >= column_at<V>(s.rect_lo_b, i)) && (b <= column_at<V>(s.rect_hi_b, i));
+    c.found = c.found && (a >= column_broadcast<V>(s.rect_lo_a, i)) && (a <= column_broadcast<V>(s.rect_hi_a, i)) &&
+              (b >= column_broadcast<V>(s.rect_lo_b, i)) && (b <= column_broadcast<V>(s.rect_hi_b, i));
     if (simd::none(c.found)) return c;
     simd::mask_t<V> odd = simd::mask_of<V>(false);
     const auto first = static_cast<std::size_t>(s.edge_begin[i]);

@@ -29,8 +29,7 @@
 // Construction (double): the profile's first loop must enclose an area, every loop needs 3
 // vertices, y_lo < y_hi; each wall's outward normal is the side of the edge that is outside the
 // filled profile (tested at the edge's midpoint by the even-odd rule in double: quadratic in the
-// edge count: 0.46 s for a 10,000-edge profile, measured once with a throwaway timing program,
-// where every ray test would read 10,000 edges anyway).
+// edge count, acceptable where every ray test reads every edge anyway).
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -58,10 +57,10 @@ template <class V>
 inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& s, std::size_t i,
                                        const V& t_limit) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
-    const TorusFrame<V> fr = own_frame_at<V>(s, i);
+    const ObjectFrame<V> fr = object_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
-    const V y_lo = column_at<V>(s.y_lo, i), y_hi = column_at<V>(s.y_hi, i);
+    const V y_lo = column_broadcast<V>(s.y_lo, i), y_hi = column_broadcast<V>(s.y_hi, i);
     // 1. The slab.
     const YSlab<V> slab = y_slab(o, d, y_lo, y_hi);
     const V t_bottom = slab.t_lo, t_top = slab.t_hi, t0 = slab.t0, t1 = slab.t1;
@@ -78,8 +77,8 @@ inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& 
         const V x_a = simd::fma(ta, d.x, o.x), z_a = simd::fma(ta, d.z, o.z);
         const V x_b = simd::fma(tb, d.x, o.x), z_b = simd::fma(tb, d.z, o.z);
         const simd::mask_t<V> outside =
-            (simd::max(x_a, x_b) < column_at<V>(s.rect_lo_x, i)) || (simd::min(x_a, x_b) > column_at<V>(s.rect_hi_x, i)) ||
-            (simd::max(z_a, z_b) < column_at<V>(s.rect_lo_z, i)) || (simd::min(z_a, z_b) > column_at<V>(s.rect_hi_z, i));
+            (simd::max(x_a, x_b) < column_broadcast<V>(s.rect_lo_x, i)) || (simd::min(x_a, x_b) > column_broadcast<V>(s.rect_hi_x, i)) ||
+            (simd::max(z_a, z_b) < column_broadcast<V>(s.rect_lo_z, i)) || (simd::min(z_a, z_b) > column_broadcast<V>(s.rect_hi_z, i));
         c.found = c.found && simd::mask_not(outside);
         if (simd::none(c.found)) return c;
     }
@@ -137,7 +136,7 @@ inline simd::mask_t<V> occluded_prism(const PrismSoA& s, std::size_t i, const Ra
 
 // Unit world-space normal from the hit record's (u, v) = the object-space (nx, nz) or a cap mark.
 template <class V>
-inline Vec3<V> prism_normal(const TorusFrame<V>& fr, const V& u, const V& v) noexcept {
+inline Vec3<V> prism_normal(const ObjectFrame<V>& fr, const V& u, const V& v) noexcept {
     const simd::mask_t<V> cap = simd::abs(v) > lit<V>(1.5);
     const Vec3<V> n{simd::select(cap, V(0), u), simd::select(cap, simd::select(v > V(0), V(1), V(-1)), V(0)),
                     simd::select(cap, V(0), v)};
@@ -160,7 +159,7 @@ struct PrismKind {
     }
     template <class V>
     static Vec3<V> normal(const Table& s, const simd::index_t<V>& prim, const Vec3<V>&, const V& u, const V& v) noexcept {
-        return prism_normal(own_frame_rows_gather<V>(s, prim), u, v);
+        return prism_normal(object_frame_rows_gather<V>(s, prim), u, v);
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -256,7 +255,7 @@ inline PrismSoA prism_table(const std::vector<PrismPrimitive>& prisms, const std
     std::size_t next = 0;
     for (std::size_t i = 0; i < prisms.size(); ++i) {
         const PrismPrimitive& p = prisms[i];
-        store_own_frame(s, i, p.center, p.to_object);
+        store_object_frame(s, i, p.center, p.to_object);
         s.y_lo[i] = float(p.y_lo), s.y_hi[i] = float(p.y_hi);
         s.rect_lo_x[i] = float(p.rect_lo_x), s.rect_lo_z[i] = float(p.rect_lo_z);
         s.rect_hi_x[i] = float(p.rect_hi_x), s.rect_hi_z[i] = float(p.rect_hi_z);

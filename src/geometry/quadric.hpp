@@ -46,8 +46,7 @@
 // a quadric left with one row (a cylinder or ellipsoid clipped at its ends, POV-Ray's finite
 // cylinder) is its own kind, SlabClippedQuadricKind, whose kernel tests that row only. A kind
 // rather than a per-primitive switch: kinds are chosen per BVH leaf, and a switch in every call
-// cost the one-row kernel 20 % (bench_shapes' clipped cylinder, 1.62 ns hard-wired against
-// 1.99 ns switched) by splitting the closest-hit loop into separate regions.
+// splits the closest-hit loop into separate regions (docs/performance.md, Kernels).
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -192,10 +191,10 @@ inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_at(const QuadricSoA& s, std::size_t i) noexcept {
     using F = QuadricField;
-    const float* p = s.fields.fields_of(i);
-    return {field_of<V>(p, F::xx), field_of<V>(p, F::yy), field_of<V>(p, F::zz), field_of<V>(p, F::xy),
-            field_of<V>(p, F::xz), field_of<V>(p, F::yz), field_of<V>(p, F::x),  field_of<V>(p, F::y),
-            field_of<V>(p, F::z),  field_of<V>(p, F::k)};
+    const float* p = s.fields.field_base(i);
+    return {field_broadcast<V>(p, F::xx), field_broadcast<V>(p, F::yy), field_broadcast<V>(p, F::zz), field_broadcast<V>(p, F::xy),
+            field_broadcast<V>(p, F::xz), field_broadcast<V>(p, F::yz), field_broadcast<V>(p, F::x),  field_broadcast<V>(p, F::y),
+            field_broadcast<V>(p, F::z),  field_broadcast<V>(p, F::k)};
 }
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
@@ -206,8 +205,8 @@ inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::i
 template <class V>
 inline Vec3<V> quadric_center_at(const QuadricSoA& s, std::size_t i) noexcept {
     using F = QuadricField;
-    const float* p = s.fields.fields_of(i);
-    return {field_of<V>(p, F::center_x), field_of<V>(p, F::center_y), field_of<V>(p, F::center_z)};
+    const float* p = s.fields.field_base(i);
+    return {field_broadcast<V>(p, F::center_x), field_broadcast<V>(p, F::center_y), field_broadcast<V>(p, F::center_z)};
 }
 template <class V>
 inline Vec3<V> quadric_center_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
@@ -248,10 +247,10 @@ inline simd::mask_t<V> clip_contains(const ClipRay<V, Rows>& c, const V& t) noex
 template <class V>
 inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
     using F = ClipField;
-    const float* p = s.clip.fields_of(i);
-    return {{field_of<V>(p, F::r0x), field_of<V>(p, F::r0y), field_of<V>(p, F::r0z), field_of<V>(p, F::r0w),
-             field_of<V>(p, F::r1x), field_of<V>(p, F::r1y), field_of<V>(p, F::r1z), field_of<V>(p, F::r1w),
-             field_of<V>(p, F::r2x), field_of<V>(p, F::r2y), field_of<V>(p, F::r2z), field_of<V>(p, F::r2w)}};
+    const float* p = s.clip.field_base(i);
+    return {{field_broadcast<V>(p, F::r0x), field_broadcast<V>(p, F::r0y), field_broadcast<V>(p, F::r0z), field_broadcast<V>(p, F::r0w),
+             field_broadcast<V>(p, F::r1x), field_broadcast<V>(p, F::r1y), field_broadcast<V>(p, F::r1z), field_broadcast<V>(p, F::r1w),
+             field_broadcast<V>(p, F::r2x), field_broadcast<V>(p, F::r2y), field_broadcast<V>(p, F::r2z), field_broadcast<V>(p, F::r2w)}};
 }
 
 // The first surface distance of one quadric at or after t_min (and, when Clipped, inside the clip
@@ -261,7 +260,7 @@ inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcep
 // because a c <= b^2 <= q^2), and it is returned without looking at t1; t1 = q / a (a division
 // and the second clip test) is computed only when some lane needs it, and nothing after the
 // discriminant when no lane has a real root (packet-level skips: every lane's result is the same
-// either way; on bench_shapes' image set the second makes the SIMD ellipsoid 13 % faster).
+// either way (docs/performance.md, Kernels)).
 template <class V>
 struct QuadricFirst {
     simd::mask_t<V> found;
@@ -341,7 +340,7 @@ inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, co
                               HitPacket<V>& hit) noexcept {
     const QuadricFirst<V> r = quadric_first_root<Clipped, V, P, ClipRows>(ray, center, q, clip);
     const simd::mask_t<V> accept = r.found && closer_than(hit, r.t, prim, kind);
-    record_hit(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
+    blend_hit_if_any(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
 }
 
 template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>

@@ -184,8 +184,7 @@ inline constexpr int kPolishSteps = 1;
 // that z0 and z1 clamp to l in every lane, so only the ends are compared, with the same result).
 // The secant point, the start before, fails where both ends sit near critical points (F flat
 // there: a bracket between a maximum and a minimum): it lands in a flat part and the steps creep
-// (0.2 % of generic torus hits were off by more than 1e-3 after 4 steps; test_torus.cpp,
-// "generic rays").
+// (test_torus.cpp, "generic rays", holds the hits it misses).
 // x_lo is the caller's Halley step from the segment start lo. In the lanes of use_lo where it
 // lies inside the bracket, it is the start instead, and where the bracket begins at lo that step
 // counts as the step before (last_step, below), so the lane may stop after one step in the loop.
@@ -202,23 +201,14 @@ inline constexpr int kPolishSteps = 1;
 // follows; slower lanes, the grazing hits, run every step. kHalleyStop is absolute, in the
 // solver's variable (for the torus, major radii along the ray from the moved origin: O(1)).
 // The loop ends when every active lane has stopped; a lane's point depends only on its own
-// iterates, so SIMD lanes still equal the scalar instantiation bit for bit. On bench_shapes'
-// torus image set 74 % of the hits stop after one step in the loop, 15 % after two and 9 % after
-// three (scalar lanes, counted once by a throwaway instrumented copy; before the x_lo start, 78 %
-// stopped after two steps and 20 % after three). A regula falsi start on the caller's sign
-// function stopped 95 % after two, but its extra division and evaluations cost more than the
-// saved step (README, "Measured figures").
+// iterates, so SIMD lanes still equal the scalar instantiation bit for bit. Most hits stop after
+// one step in the loop (docs/performance.md, Kernels).
 template <class V>
 inline constexpr double kHalleyStop = sizeof(simd::scalar_t<V>) == 8 ? 1e-7 : 1e-3;
-// Always inlined, as critical_point: with the convex path's second call site GCC kept both out
-// of line at the twin type, and bench_shapes' floatv_x2 torus ran 10.52 ns instead of 9.35
-// (image set, binaries run alternately; 9.76 ns before the convex path), and the renderer's torus
-// leaves (that type) ran 4-5 % slower. Since the twin copies member by member (soa/lanes.hpp)
-// the gap is smaller but still there: 8.16 ns without the forcing against 7.93 with it (image
-// set), 14.51 against 13.65 on scattered rays. The cost, while the accuracy report compiled its
-// own copy of the kernel: its 8-lane torus timing (src/accuracy/report.cpp) was 11-19 % slower
-// on three of its four ray sets than with GCC's choice (README, "Measured figures"; cause not
-// found). It now calls the one copy in src/geometry/torus_kernels.cpp (torus.hpp, TorusKernels).
+// Always inlined, as critical_point: with two call sites GCC keeps both out of line at the
+// lockstep type, which is slower for the torus (docs/performance.md, Kernels). The one compiled copy of the torus
+// kernels is src/geometry/torus_kernels.cpp (torus.hpp, TorusKernels); every caller, the accuracy
+// report included, calls it.
 template <int Steps, bool Inflections, int N, class V, class Fn>
 [[gnu::always_inline]] inline void bracketed_halley(V (&l)[N], V (&r)[N], const V (&fl)[N], const V& z0, const V& z1,
                                                     V (&x)[N], const simd::mask_t<V> (&active)[N], Fn&& fn,
@@ -287,8 +277,7 @@ template <int Steps, bool Inflections, int N, class V, class Fn>
 // of a minimum, where f'' > 0, so it lies above its tangent at x): then f > 0 on the whole piece,
 // and x with sign_fn(x) > 0 splits it into two pieces without a root whose end signs agree, as the
 // minimum would. Rays passing beside the tube (most of a packet's misses) stop after one or two
-// steps instead of running all of them (bench_shapes' torus at 16 lanes, binaries before and
-// after run alternately: 9.15 -> 8.52 ns on the image set, 17.5 -> 14.8 ns on scattered rays).
+// steps instead of running all of them.
 // Returns the point and sign_fn's value there (computed by the search anyway: the caller's sign
 // test of the point then costs nothing more on the latency chain).
 template <class V>
@@ -380,11 +369,9 @@ template <int N, class V, class SignFn>
     // every lane; this path only avoids work: it does not wait for the roots of f'' (nothing in
     // it depends on them), evaluates sign_fn and f' at lo and hi only (b1 and b2 equal lo), and
     // starts the refinement from the bracket's ends only (the inflection candidates clamp to l:
-    // bracketed_halley<.., false>). The common case on bench_shapes' torus image set: 83 % of the
-    // 8-lane packets that reach the solver, 79 % of the 16-lane ones; on its scattered rays 28 %
-    // and 6 % (counted once by a throwaway instrumented copy). Written out rather than as the
-    // general loop run over ends {lo, lo, lo, hi}: that shorter form was 7 % slower at floatv_x2
-    // and 2 % at floatv (image set, binaries run alternately).
+    // bracketed_halley<.., false>). It is the common case for packets that reach the solver from
+    // a camera; written out rather than as the general loop run over ends {lo, lo, lo, hi}, which
+    // is slower (docs/performance.md, Kernels).
     const bool convex = simd::all(b2 <= lo);
     // Halley's step from lo, the refinement's start where it falls inside the first root's piece
     // (bracketed_halley); it waits for nothing but the coefficients.

@@ -129,7 +129,7 @@ inline void intersect_sphere(const RayPacket<V>& ray, const Vec3<V>& center, con
     const simd::mask_t<V> near_ok = s.t_enter >= ray.t_min;
     const V t = simd::select(near_ok, s.t_enter, s.t_exit);
     const simd::mask_t<V> accept = s.valid && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
-    record_hit(hit, accept, t, V(0), V(0), prim, kind);
+    blend_hit_if_any(hit, accept, t, V(0), V(0), prim, kind);
 }
 
 // Any hit in [t_min, t_max].
@@ -156,18 +156,18 @@ struct SphereKind {
 
     template <class V>
     static Vec3<V> center(const Table& s, std::size_t i) noexcept {
-        return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
+        return {column_broadcast<V>(s.center_x, i), column_broadcast<V>(s.center_y, i), column_broadcast<V>(s.center_z, i)};
     }
     // Primitive i (uniform) against the packet's rays (varying).
     template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i),
+        intersect_sphere<V, P>(ray, center<V>(s, i), column_broadcast<V>(s.radius, i),
                          simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i));
+        return occluded_sphere<V, P>(ray, center<V>(s, i), column_broadcast<V>(s.radius, i));
     }
     // Unit geometric normal at the hit point p of each lane's primitive (prim gathered; lanes
     // not of this kind hold prim 0 and their result is discarded by the caller).

@@ -19,9 +19,8 @@
 //     entirely in the hole, sqrt(x^2 + z^2) < 1 - rho at both ends (x^2 + z^2 is convex along a
 //     line, so at every point between), cannot reach the tube either. Lanes outside are dead; if
 //     every lane is dead the kernel returns (the solver has its own packet-level skips,
-//     quartic.hpp). On bench_shapes' image set the ellipsoid and the hole take a fifth of the
-//     packets that passed the sphere and slab (358 -> 288 of 512, counted once by calling
-//     torus_setup on that set), all of them packets without a hit.
+//     quartic.hpp). The ellipsoid and the hole remove packets without a hit that passed the
+//     sphere and the slab.
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
 //     rounding per component (fma): after the move |P| <= 1 + rho (the ellipsoid lies in that
 //     sphere), so the quartic's coefficients are O(1) however far the torus is (the D/R = 1e4
@@ -46,6 +45,7 @@
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
 #include "src/accuracy/policy.hpp"
+#include "src/geometry/own_frame.hpp"
 #include "src/geometry/quartic.hpp"
 #include "src/geometry/sphere.hpp"
 
@@ -62,6 +62,7 @@ inline constexpr QuarticSolver kDefaultQuarticSolver = QuarticSolver::isolate;
 template <class P>
 inline constexpr QuarticSolver kSolverOf = P::torus == TorusMethod::ferrari ? QuarticSolver::ferrari : QuarticSolver::isolate;
 
+// An ObjectFrame (own_frame.hpp) plus the tube radius and the bound's stretch.
 template <class V>
 struct TorusFrame {
     Vec3<V> center;
@@ -73,16 +74,6 @@ struct TorusFrame {
 // k of step 1, at scene compile time.
 inline double torus_bound_y_scale(double rho) noexcept { return std::sqrt((1 + rho) / rho); }
 
-// a . b in fma (three roundings instead of five).
-template <class V>
-inline V dot_fma(const Vec3<V>& a, const Vec3<V>& b) noexcept {
-    return simd::fma(a.x, b.x, simd::fma(a.y, b.y, a.z * b.z));
-}
-// L v, one dot_fma per row.
-template <class V>
-inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
-    return {dot_fma(f.l0, v), dot_fma(f.l1, v), dot_fma(f.l2, v)};
-}
 
 // g at x = P + s D, and its Newton step along the unit direction D, step = g / g' with
 // g' = 2 (y Dy + (q - 1) radial / q), written as g q / (2 (q y Dy + (q - 1) radial)): one division
@@ -139,8 +130,7 @@ template <bool MoveOrigin, class V>
     const V h2 = inv_a * simd::fma(simd::neg(l.x), l.x, simd::fma(simd::neg(l.y), l.y, simd::fma(simd::neg(l.z), l.z, rb * rb)));
     const simd::mask_t<V> in_sphere = h2 >= V(0);
     TorusSetup<V> u;
-    // Packets that miss the ellipsoid leave before the square root, the slab and the hole (a
-    // third of bench_shapes' twin torus packets on its image set).
+    // Packets that miss the ellipsoid leave before the square root, the slab and the hole.
     if (simd::none(in_sphere)) {
         u.live = in_sphere;
         return u;
@@ -259,25 +249,22 @@ template <class V>
 // Torus i of s as the frame every lane tests (a broadcast of its columns).
 template <class V>
 inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
-            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
-            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
-            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            column_at<V>(s.rho, i), column_at<V>(s.bound_y_scale, i)};
+    return {{column_broadcast<V>(s.center_x, i), column_broadcast<V>(s.center_y, i), column_broadcast<V>(s.center_z, i)},
+            {column_broadcast<V>(s.l0x, i), column_broadcast<V>(s.l0y, i), column_broadcast<V>(s.l0z, i)},
+            {column_broadcast<V>(s.l1x, i), column_broadcast<V>(s.l1y, i), column_broadcast<V>(s.l1z, i)},
+            {column_broadcast<V>(s.l2x, i), column_broadcast<V>(s.l2y, i), column_broadcast<V>(s.l2z, i)},
+            column_broadcast<V>(s.rho, i), column_broadcast<V>(s.bound_y_scale, i)};
 }
 
 // The kernels out of line, once per lane type, against torus i of a TorusSoA. For the build's
 // lane types the instantiations are compiled in one translation unit,
 // src/geometry/torus_kernels.cpp, with GCC's register-pressure aware scheduling before allocation
 // (-fschedule-insns -fsched-pressure; CMakeLists.txt): the kernel's live values exceed the 16 ymm
-// registers, and the default order spills values this order keeps in registers. bench_shapes'
-// torus, binaries before and after run alternately on one core, image set, a slow phase of the
-// machine: floatv_x2 9.73-9.81 -> 8.98-9.23 ns, floatv 10.44-10.50 -> 10.02-10.28 ns (README,
-// "Measured figures"). The flags stay out of the other translation units: for every
-// target they made bench_embree's traversals 2-5 % slower (README, "Measured figures").
+// registers, and the default order spills values this order keeps in registers. The flags stay
+// out of the other translation units, whose traversals they slow down (docs/performance.md, Kernels).
 // The kernels take the table and the index rather than a TorusFrame: they broadcast the columns
-// themselves, so the twin's two halves share one register per field, where a frame passed in
-// would be two copies on the stack (floatv_x2 7.0 -> 6.7 ns, floatv 8.3 -> 7.9 ns, same method).
+// themselves, so a lockstep pair's two halves share one register per field, where a frame passed
+// in would be two copies on the stack.
 template <class V>
 struct TorusKernels {
     [[gnu::noinline]] static TorusHit<V> first_hit_isolate(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i,
@@ -295,10 +282,10 @@ struct TorusKernels {
 };
 extern template struct TorusKernels<float>;
 extern template struct TorusKernels<simd::floatv>;
-extern template struct TorusKernels<simd::floatv_x2>;
+extern template struct TorusKernels<simd::floatv_pair>;
 #if LANECAST_HAS_LANES16
 extern template struct TorusKernels<simd::floatv16>;
-extern template struct TorusKernels<simd::floatv16_x2>;
+extern template struct TorusKernels<simd::floatv16_pair>;
 #endif
 
 // The first hit of torus i of s in [t_min, t_max] (MoveOrigin = false: the naive variant the
@@ -323,7 +310,7 @@ inline void intersect_torus(const RayPacket<V>& ray, const TorusSoA& s, std::siz
     const TorusHit<V> h = torus_first_hit<Solver>(ray, s, i, hit.t);
     const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
     const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
-    record_hit(hit, accept, h.t, V(0), V(0), prim, kind);
+    blend_hit_if_any(hit, accept, h.t, V(0), V(0), prim, kind);
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>

@@ -1,18 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/geometry/torus_kernels.cpp — the torus kernels' instantiations for the build's lane types,
 // compiled here once with register-pressure aware scheduling (-fschedule-insns -fsched-pressure,
-// set for this file alone in CMakeLists.txt; torus.hpp, TorusKernels, says why and what it
-// measured). Every other translation unit calls these through the extern template declarations.
+// set for this file alone in CMakeLists.txt; torus.hpp, TorusKernels, says why). Every other translation unit calls these through the extern template declarations.
 #include "src/geometry/torus.hpp"
 
 namespace lanecast {
 
 template struct TorusKernels<float>;
 template struct TorusKernels<simd::floatv>;
-template struct TorusKernels<simd::floatv_x2>;
+template struct TorusKernels<simd::floatv_pair>;
 #if LANECAST_HAS_LANES16
 template struct TorusKernels<simd::floatv16>;
-template struct TorusKernels<simd::floatv16_x2>;
+template struct TorusKernels<simd::floatv16_pair>;
 #endif
 
 }  // namespace lanecast

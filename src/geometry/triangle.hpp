@@ -216,7 +216,7 @@ template <class V, class P = DefaultAccuracy>
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
     if (simd::none(c.inside)) return;  // the common miss path skips the hit bookkeeping
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
+    blend_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 template <class V, class P = DefaultAccuracy>
@@ -245,7 +245,7 @@ inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, co
     const TriangleCandidate<V> c = mt_candidate<V, P>(ray, v0, v1, v2);
     if (simd::none(c.inside)) return;
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
+    blend_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 // Unit geometric normal normalize(cross(v1 - v0, v2 - v0)) (the "outside" of TriangleSoA).
@@ -264,9 +264,9 @@ struct TriangleKind {
     template <class V>
     static Vec3<V> vertex(const Table& s, std::size_t i, int k) noexcept {
         switch (k) {
-            case 0: return {column_at<V>(s.v0_x, i), column_at<V>(s.v0_y, i), column_at<V>(s.v0_z, i)};
-            case 1: return {column_at<V>(s.v1_x, i), column_at<V>(s.v1_y, i), column_at<V>(s.v1_z, i)};
-            default: return {column_at<V>(s.v2_x, i), column_at<V>(s.v2_y, i), column_at<V>(s.v2_z, i)};
+            case 0: return {column_broadcast<V>(s.v0_x, i), column_broadcast<V>(s.v0_y, i), column_broadcast<V>(s.v0_z, i)};
+            case 1: return {column_broadcast<V>(s.v1_x, i), column_broadcast<V>(s.v1_y, i), column_broadcast<V>(s.v1_z, i)};
+            default: return {column_broadcast<V>(s.v2_x, i), column_broadcast<V>(s.v2_y, i), column_broadcast<V>(s.v2_z, i)};
         }
     }
     template <class V, class P = DefaultAccuracy>

@@ -3,14 +3,13 @@
 // effect features F (src/render/integrator_features.hpp); included only by the TUs that
 // instantiate it.
 //
-// Specialisation (measured with bench/compiled_out.sh and bench/effect_costs.sh): the
+// Specialisation (bench/compiled_out.sh and bench/effect_costs.sh measure it): the
 // expensive effects are template features — specular (power() per lane and light), area_lights
 // (N shadow-ray passes per light, hashed sample offsets) and secondary rays (a second
 // generation of streams, surface facing, Snell). The cheap ones (attenuation, emission, visible
-// emitters, anti-aliasing) are uniform branches inside instantiations with kExtras, and folded
-// away entirely without it: leaving them as runtime branches in every instantiation measured
-// 3-4% slower on a local-only scene than a build with them compiled out; with kExtras and one
-// TU per instantiation group the local code is the same machine code in both builds.
+// emitters, anti-aliasing) are uniform branches inside instantiations with kNonLocal, and folded
+// away entirely without it, so a local-only scene runs the machine code of a build with them
+// compiled out (one TU per instantiation group keeps it so; docs/performance.md, Effects).
 // Spot soft edges are a uniform branch per light (part of spot_cones, a local effect).
 //
 // Whitted ray tracing (Whitted 1980; see src/shading/secondary.hpp) over streams: a generation
@@ -159,7 +158,7 @@ class TileIntegrator {
     static constexpr bool kWithSpecular = (F & kSpecular) != 0;
     static constexpr bool kWithArea = (F & kArea) != 0;
     static constexpr bool kWithSecondary = (F & kSecondary) != 0;
-    static constexpr bool kWithExtras = (F & kExtras) != 0;
+    static constexpr bool kWithNonLocal = (F & kNonLocal) != 0;
 
 public:
     TileIntegrator(const CompiledScene& scene, const LightTable& lights, TileScratch& s, RayCounts& counts)
@@ -186,7 +185,7 @@ public:
 private:
     // The plan's effects, restricted to this build's (a constant false folds the branch away).
     bool on(Effect e) const noexcept {
-        const bool built = kWithExtras ? effect_built(e) : (kLocalEffectBits & static_cast<std::uint32_t>(e)) != 0;
+        const bool built = kWithNonLocal ? effect_built(e) : (kLocalEffectBits & static_cast<std::uint32_t>(e)) != 0;
         return built && sc_.effects.has(e);
     }
 
@@ -204,9 +203,9 @@ private:
                      s_.color_b, s_.material, s_.glow);
         // Emitters in front of the closest surface: the lane becomes a miss that sees the glow
         // (color_* holds the emitter's colour there, see the contribution pass).
-        const bool emitters = on(Effect::emitters);
+        const bool emitters = on(Effect::visible_lights);
         const bool any_ambient = on(Effect::ambient);
-        const bool any_emission = on(Effect::emission);
+        const bool any_emission = on(Effect::emissive_materials);
         bool any_hit = false;
         for (std::size_t i = 0; i < np; i += w) {
             const RayPacket<V> ray = load_rays<V>(rays, i);
@@ -271,7 +270,7 @@ private:
                 }
                 if (area) continue;  // not reached: compile turns area lights into points without the effect
                 add_light(st, light, counts_.shadow,
-                          [&](std::size_t, const Vec3<V>& p) { return sample_light<V, kWithExtras>(light, p); });
+                          [&](std::size_t, const Vec3<V>& p) { return sample_light<V, kWithNonLocal>(light, p); });
             }
         }
 
@@ -377,7 +376,7 @@ private:
         const std::size_t n = st.rays.count;
         const Vec3<V> background(V(sc_.background.x), V(sc_.background.y), V(sc_.background.z));
         const bool transparency = kWithSecondary && on(Effect::refraction);
-        const bool emitters = on(Effect::emitters);
+        const bool emitters = on(Effect::visible_lights);
         for (std::size_t i = 0; i < n; i += w) {
             const HitPacket<V> hit = load_hits<V>(st.hits, i);
             const simd::mask_t<V> hit_mask = hit_lanes(hit);
@@ -568,9 +567,9 @@ void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const
         fb.depth[pixel] = hit ? st.hits.t[k] : 0.0f;
     };
 
-    constexpr bool kWithExtras = (F & kExtras) != 0;
-    if (!(kWithExtras && effect_built(Effect::supersampling) && scene.effects.has(Effect::supersampling))) {
-        centre_stream<kWithExtras>(cam, scene, tile.x0, tile.y0, tile.width, tile.height, s.streams[0]);
+    constexpr bool kWithNonLocal = (F & kNonLocal) != 0;
+    if (!(kWithNonLocal && effect_built(Effect::supersampling) && scene.effects.has(Effect::supersampling))) {
+        centre_stream<kWithNonLocal>(cam, scene, tile.x0, tile.y0, tile.width, tile.height, s.streams[0]);
         counts.primary += npix;
         integrator.shade_all(npix);
         for (std::size_t k = 0; k < npix; ++k) {
@@ -597,7 +596,7 @@ void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const
         r /= count, g /= count, b /= count;
     };
 
-    if (!(kWithExtras && effect_built(Effect::adaptive_aa) && scene.effects.has(Effect::adaptive_aa))) {
+    if (!(kWithNonLocal && effect_built(Effect::adaptive_aa) && scene.effects.has(Effect::adaptive_aa))) {
         jittered_stream(cam, scene, npix, tile_pixel, s.streams[0]);
         counts.primary += npix * static_cast<std::size_t>(spp);
         integrator.shade_all(npix * static_cast<std::size_t>(spp));
@@ -617,7 +616,7 @@ void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const
     const int bx1 = std::min(tile.x0 + tile.width + 1, scene.width), by1 = std::min(tile.y0 + tile.height + 1, scene.height);
     const int bw = bx1 - bx0, bh = by1 - by0;
     const std::size_t nb = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
-    centre_stream<kWithExtras>(cam, scene, bx0, by0, bw, bh, s.streams[0]);
+    centre_stream<kWithNonLocal>(cam, scene, bx0, by0, bw, bh, s.streams[0]);
     counts.primary += nb;
     const auto border_index = [&](int x, int y) {
         return static_cast<std::size_t>(y - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(x - bx0);

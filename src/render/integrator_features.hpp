@@ -4,9 +4,8 @@
 // render_tile_local.cpp and render_tile_extras_{simd,scalar}.cpp, chosen by render_tile.cpp).
 //
 // Why the instantiations live in separate translation units: a local-only scene must run the
-// same machine code as a -DLANECAST_EFFECTS=local build. With all twenty instantiations in one
-// TU the full build measured 4-10% slower on scenes/effects/local-only.json (most likely other
-// inlining decisions in the larger TU); with one TU per group, render_tile_local.cpp compiles to
+// same machine code as a -DLANECAST_EFFECTS=local build, and one TU for all twenty instantiations
+// makes other inlining decisions; with one TU per group, render_tile_local.cpp compiles to
 // identical machine code in both builds (objdump -d of the two objects is the same).
 #pragma once
 
@@ -14,13 +13,13 @@
 
 namespace lanecast::integrator {
 
-// kSpecular: the (R.V)^q term. kExtras: some effect beyond local Phong shading is planned;
+// kSpecular: the (R.V)^q term. kNonLocal: some effect beyond local Phong shading is planned;
 // without it every non-local branch folds away at compile time, so a local-only scene runs the
 // very code of a -DLANECAST_EFFECTS=local build. kArea (area-light sampling) and kSecondary
-// (reflection/refraction streams) imply kExtras.
-inline constexpr unsigned kSpecular = 1u, kExtras = 2u, kArea = 4u, kSecondary = 8u;
+// (reflection/refraction streams) imply kNonLocal.
+inline constexpr unsigned kSpecular = 1u, kNonLocal = 2u, kArea = 4u, kSecondary = 8u;
 inline constexpr unsigned kBuildFeatures =
-    kBuildEffectBits == kLocalEffectBits ? kSpecular : (kSpecular | kExtras | kArea | kSecondary);
+    kBuildEffectBits == kLocalEffectBits ? kSpecular : (kSpecular | kNonLocal | kArea | kSecondary);
 
 template <class V, unsigned F>
 void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const Tile& tile, const PixelTarget& target,

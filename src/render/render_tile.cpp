@@ -20,9 +20,9 @@ using namespace integrator;
 unsigned features_of(const CompiledScene& scene) noexcept {
     unsigned f = 0;
     if (scene.effects.has(Effect::specular)) f |= kSpecular;
-    if ((scene.effects.bits & ~kLocalEffectBits) != 0) f |= kExtras;
-    if (scene.effects.has(Effect::area_lights)) f |= kArea | kExtras;
-    if (scene.effects.has(Effect::reflection) || scene.effects.has(Effect::refraction)) f |= kSecondary | kExtras;
+    if ((scene.effects.bits & ~kLocalEffectBits) != 0) f |= kNonLocal;
+    if (scene.effects.has(Effect::area_lights)) f |= kArea | kNonLocal;
+    if (scene.effects.has(Effect::reflection) || scene.effects.has(Effect::refraction)) f |= kSecondary | kNonLocal;
     return f & kBuildFeatures;
 }
 
@@ -40,18 +40,18 @@ void dispatch(unsigned f, const CompiledScene& scene, const RenderView& v, const
     const unsigned spec = f & kSpecular;
     switch (f & ~kSpecular) {
         case 0: return spec ? run<V, kSpecular>(scene, v, tile, fb, s, counts) : run<V, 0>(scene, v, tile, fb, s, counts);
-        case kExtras:
-            return spec ? run<V, kSpecular | kExtras>(scene, v, tile, fb, s, counts)
-                        : run<V, kExtras>(scene, v, tile, fb, s, counts);
-        case kExtras | kArea:
-            return spec ? run<V, kSpecular | kExtras | kArea>(scene, v, tile, fb, s, counts)
-                        : run<V, kExtras | kArea>(scene, v, tile, fb, s, counts);
-        case kExtras | kSecondary:
-            return spec ? run<V, kSpecular | kExtras | kSecondary>(scene, v, tile, fb, s, counts)
-                        : run<V, kExtras | kSecondary>(scene, v, tile, fb, s, counts);
+        case kNonLocal:
+            return spec ? run<V, kSpecular | kNonLocal>(scene, v, tile, fb, s, counts)
+                        : run<V, kNonLocal>(scene, v, tile, fb, s, counts);
+        case kNonLocal | kArea:
+            return spec ? run<V, kSpecular | kNonLocal | kArea>(scene, v, tile, fb, s, counts)
+                        : run<V, kNonLocal | kArea>(scene, v, tile, fb, s, counts);
+        case kNonLocal | kSecondary:
+            return spec ? run<V, kSpecular | kNonLocal | kSecondary>(scene, v, tile, fb, s, counts)
+                        : run<V, kNonLocal | kSecondary>(scene, v, tile, fb, s, counts);
         default:
-            return spec ? run<V, kSpecular | kExtras | kArea | kSecondary>(scene, v, tile, fb, s, counts)
-                        : run<V, kExtras | kArea | kSecondary>(scene, v, tile, fb, s, counts);
+            return spec ? run<V, kSpecular | kNonLocal | kArea | kSecondary>(scene, v, tile, fb, s, counts)
+                        : run<V, kNonLocal | kArea | kSecondary>(scene, v, tile, fb, s, counts);
     }
 }
 

@@ -1,27 +1,27 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile_extras_scalar.cpp — the integrator's instantiations with effects beyond
-// local Phong shading (kExtras, with or without area lights and secondary rays), scalar backend.
+// local Phong shading (kNonLocal, with or without area lights and secondary rays), scalar backend.
 // A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp never asks for them).
 #include "src/render/integrator.hpp"
 
 namespace lanecast::integrator {
 
 #if !defined(LANECAST_EFFECTS_LOCAL)
-template void render_tile_lanes<float, kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kSpecular | kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kSpecular | kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kSpecular | kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<float, kSpecular | kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<float, kSpecular | kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
 #endif
 

@@ -1,27 +1,27 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile_extras_simd.cpp — the integrator's instantiations with effects beyond
-// local Phong shading (kExtras, with or without area lights and secondary rays), simd backend.
+// local Phong shading (kNonLocal, with or without area lights and secondary rays), simd backend.
 // A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp never asks for them).
 #include "src/render/integrator.hpp"
 
 namespace lanecast::integrator {
 
 #if !defined(LANECAST_EFFECTS_LOCAL)
-template void render_tile_lanes<simd::floatv, kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kExtras>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kExtras | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kExtras | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kExtras | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
 #endif
 

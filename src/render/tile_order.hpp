@@ -7,8 +7,8 @@
 // about (w + b)(h + b) for a w x h packet, smallest when w and h are close). Pixels are therefore
 // listed in blocks of 4 x 2 (one packet of 8 lanes), blocks row by row inside the tile; an 8 x 8
 // tile becomes 8 packets of 4 x 2, the shape Embree's 8-wide packet API documents as well.
-// Measured on W3 (1.3 M triangles, 8 x 8 tiles): leaf visits per tile -23 % and packet-box tests
-// -10 % against 8 x 1 rows. Partial tiles at the image border keep the same order, blocks clipped.
+// Fewer leaf visits and packet-box tests per tile than 8 x 1 rows (docs/performance.md, BVH).
+// Partial tiles at the image border keep the same order, blocks clipped.
 // Every ray is the pixel's own camera ray: the order changes speed, never a result.
 #pragma once
 

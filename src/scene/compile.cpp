@@ -291,9 +291,9 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
             return l.kind == LightKind::rect || l.kind == LightKind::disc;
         }))
         e.add(Effect::area_lights);
-    if (any_emission) e.add(Effect::emission);
+    if (any_emission) e.add(Effect::emissive_materials);
     if (std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) { return l.visible; }))
-        e.add(Effect::emitters);
+        e.add(Effect::visible_lights);
     if (any_kr && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::reflection);
     if (any_kt && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::refraction);
     if (d.render.samples_per_pixel > 1) e.add(Effect::supersampling);
@@ -318,7 +318,7 @@ void switch_off(EffectSet off, CompiledScene& s) {
             l.samples = 1;
         }
         if (off.has(Effect::attenuation)) l.attenuated = false;
-        if (off.has(Effect::emitters)) l.visible = false;
+        if (off.has(Effect::visible_lights)) l.visible = false;
         if (off.has(Effect::shadows)) l.casts_shadows = false;
     }
     MaterialSoA& m = s.materials;
@@ -326,7 +326,7 @@ void switch_off(EffectSet off, CompiledScene& s) {
     if (off.has(Effect::diffuse)) zero(m.kd);
     if (off.has(Effect::specular)) zero(m.ks);
     if (off.has(Effect::ambient)) zero(m.ka);
-    if (off.has(Effect::emission)) zero(m.emission_r), zero(m.emission_g), zero(m.emission_b);
+    if (off.has(Effect::emissive_materials)) zero(m.emission_r), zero(m.emission_g), zero(m.emission_b);
     if (off.has(Effect::reflection)) zero(m.reflectivity);
     if (off.has(Effect::refraction)) zero(m.transparency);
     if (off.has(Effect::supersampling)) s.samples_per_pixel = 1;

@@ -14,8 +14,8 @@ const char* effect_name(Effect e) noexcept {
         case Effect::ambient: return "ambient";
         case Effect::attenuation: return "attenuation";
         case Effect::area_lights: return "area_lights";
-        case Effect::emission: return "emission";
-        case Effect::emitters: return "emitters";
+        case Effect::emissive_materials: return "emission";
+        case Effect::visible_lights: return "emitters";
         case Effect::reflection: return "reflection";
         case Effect::refraction: return "refraction";
         case Effect::supersampling: return "supersampling";

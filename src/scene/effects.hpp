@@ -34,18 +34,20 @@ enum class Effect : std::uint32_t {
     ambient = 1u << 4,        // ambient light and ka > 0 somewhere
     attenuation = 1u << 5,    // a light with distance attenuation other than (1, 0, 0)
     area_lights = 1u << 6,    // a rect or disc light sampled at N points (soft shadows)
-    emission = 1u << 7,       // a material with emission > 0 (surfaces lit by themselves)
-    emitters = 1u << 8,       // a visible light: rays see its glowing shape
+    emissive_materials = 1u << 7,  // a material with emission > 0 (surfaces lit by themselves); "emission"
+    visible_lights = 1u << 8,      // a visible light: rays see its glowing shape; "emitters"
     reflection = 1u << 9,     // a material with reflectivity > 0 and render.max_depth > 0
     refraction = 1u << 10,    // a material with transparency > 0 and render.max_depth > 0
     supersampling = 1u << 11, // samples_per_pixel > 1: stratified jittered samples in every pixel
     adaptive_aa = 1u << 12,   // samples only where neighbouring pixels differ (needs samples > 1)
 };
 
-inline constexpr Effect kAllEffects[] = {Effect::shadows,     Effect::spot_cones,  Effect::specular,
-                                         Effect::diffuse,     Effect::ambient,     Effect::attenuation,
-                                         Effect::area_lights, Effect::emission,    Effect::emitters,
-                                         Effect::reflection,  Effect::refraction,  Effect::supersampling,
+inline constexpr Effect kAllEffects[] = {Effect::shadows,        Effect::spot_cones,
+                                         Effect::specular,       Effect::diffuse,
+                                         Effect::ambient,        Effect::attenuation,
+                                         Effect::area_lights,    Effect::emissive_materials,
+                                         Effect::visible_lights, Effect::reflection,
+                                         Effect::refraction,     Effect::supersampling,
                                          Effect::adaptive_aa};
 
 // The local Phong effects: what a -DLANECAST_EFFECTS=local build still has.
