@@ -59,7 +59,7 @@ set_property(CACHE LANECAST_ARCH PROPERTY STRINGS x86-64-v3 x86-64-v4)
 if(NOT LANECAST_ARCH MATCHES "^x86-64-v[34]$")
   message(FATAL_ERROR "LANECAST_ARCH must be x86-64-v3 or x86-64-v4, not '${LANECAST_ARCH}'")
 endif()
-# Effects compiled in (src/scene/effects.hpp): "all", or "local" (Phong, shadows, spot cones
+# Effects compiled in (src/shading/effects.hpp): "all", or "local" (Phong, shadows, spot cones
 # only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
 # reference for measuring that an effect a scene does not use costs nothing.
 set(LANECAST_EFFECTS "all" CACHE STRING "Effects compiled in: all or local")
@@ -126,13 +126,13 @@ endfunction()
 file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
 list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
 set(LANECAST_SOURCES
-  src/accuracy/config.cpp
+  src/geometry/accuracy.cpp
   src/platform/cpu.cpp
-  src/scene/effects.cpp
+  src/shading/effects.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
   src/scene/validate.cpp
-  src/accel/acceleration.cpp
+  src/scene/acceleration.cpp
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
   src/geometry/torus_kernels.cpp
@@ -276,6 +276,8 @@ if(LANECAST_BUILD_TESTS)
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
   add_test(NAME license.spdx_lines COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_spdx.sh ${PROJECT_SOURCE_DIR})
+  # Includes flow one way through the layers (the table in tests/check_includes.sh).
+  add_test(NAME layers.includes_flow_one_way COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_includes.sh ${PROJECT_SOURCE_DIR})
   # The installed package from outside (tests/consumer/run.sh): every public header alone
   # without AVX flags, and tests/consumer/main.cpp built with find_package and with pkg-config
   # by this build's compiler. A sanitizer build's static libraries need its flags at that link.

@@ -7,10 +7,10 @@
 // (0 tile, 1 packet, 2 single ray; the scalar backend always runs single rays). Items/s = rays/s. BM_build: build_bvh on each workload's primitives
 // (in the caller's TBB arena, i.e. all hardware threads). Scenes are loaded once per process.
 // The W2/W3 scene files are generated into the build tree (target workload_scenes).
-#include "src/accel/acceleration.hpp"
 #include "src/accel/bvh.hpp"
 #include "src/render/camera.hpp"
 #include "src/render/trace.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 

@@ -21,12 +21,12 @@
 //   otherwise picks its AVX-512 kernels). The default is Embree's own choice.
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
 // lanecast-best / Embree-best per workload and ray kind.
-#include "src/accel/acceleration.hpp"
 #include "src/accel/bvh.hpp"
 #include "src/render/camera.hpp"
 #include "src/render/surface.hpp"
 #include "src/render/tile_order.hpp"
 #include "src/render/trace.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 

@@ -7,9 +7,9 @@
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
 // WORKLOADS.md times them: fill the ray SoA per 8x8 tile, trace, store t/prim/normal), all rays
 // (primary + shadow) for the showcase render.
-#include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"
 #include "src/render/trace_workload.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 

@@ -12,8 +12,8 @@
 #include "src/api/scene_data.hpp"
 #include "src/io/image_input.hpp"
 #include "src/io/image_output.hpp"
+#include "src/io/srgb.hpp"
 #include "src/render/render_image.hpp"
-#include "src/render/srgb.hpp"
 #include "tests/render_fixture.hpp"
 
 #include <doctest/doctest.h>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_budget.cpp — the resource budgets of src/scene/budget.hpp: sizes as the command line
 // reads them, and the ray estimate an upper bound of what a render really traces.
-#include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/budget.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"

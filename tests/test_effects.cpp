@@ -4,8 +4,8 @@
 //
 // Image-level tests render small versions of scenes/effects/*.json and the showcase; the kernel
 // tests check refract()/reflect() against closed-form answers in double.
-#include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/shading/lights.hpp"

@@ -5,9 +5,9 @@
 // double-precision point-in-polygon oracle; SIMD == scalar float bit for bit with the hit-record
 // contract on adversarial rays; transformed polygons; construction errors; and the polygon scene
 // rendered bit-identically by both backends.
-#include "src/accel/acceleration.hpp"
 #include "src/geometry/registry.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/oracle.hpp"

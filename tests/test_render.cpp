@@ -3,7 +3,7 @@
 // for bit, no NaN in pixels, and W1's primary checksum equal to WORKLOADS.md.
 #include "src/render/render_image.hpp"
 #include "src/render/trace_workload.hpp"
-#include "src/accel/acceleration.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/render_fixture.hpp"

@@ -9,8 +9,8 @@
 // different surface), and lanecast's kernel is watertight (src/geometry/triangle.hpp), so the
 // triangle workloads are held to 3e-6 (measured: W3 2.5e-6, W4 5.9e-8). Occluded counts: 0.01 %
 // for spheres, 0.03 % for triangles (the shadow rays start from the hit points of these t).
-#include "src/accel/acceleration.hpp"
 #include "src/render/trace_workload.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 

@@ -5,10 +5,10 @@
 // bounding volume can hold. Rays are varying, each primitive is uniform (broadcast). With the total
 // hit order of closer_than(), the result does not depend on the order primitives are visited in.
 // `acc` (last, default DefaultAccuracy{}) picks each kind's kernel instantiation once per table
-// (src/accuracy/dispatch.hpp).
+// (src/accel/accuracy_dispatch.hpp).
 #pragma once
 
-#include "src/accuracy/dispatch.hpp"
+#include "src/accel/accuracy_dispatch.hpp"
 #include "src/geometry/registry.hpp"
 
 namespace lanecast {

@@ -16,12 +16,12 @@
 // Uniform interface (Pre<V> is the kind's per-ray set-up, computed once per traversal):
 //   precalc<V>(ray); intersect / occluded (entry e broadcast); and, when kEntriesAsLanes,
 //   entries_intersect / entries_occluded (entries e .. e+width-1 as lanes).
-// Each kernel entry point takes the accuracy policy tag P last (src/accuracy/policy.hpp; default
+// Each kernel entry point takes the accuracy policy tag P last (src/geometry/accuracy.hpp; default
 // DefaultAccuracy); the traversal picks P once per leaf with with_kernel_policy<Kind>.
 #pragma once
 
+#include "src/accel/accuracy_dispatch.hpp"
 #include "src/accel/bvh.hpp"
-#include "src/accuracy/dispatch.hpp"
 #include "src/geometry/registry.hpp"
 
 #include <cstdint>

@@ -24,7 +24,7 @@
 // Culling is conservative, and hits are chosen by closer_than()'s total order, so the result is
 // exactly the brute-force closest hit whatever the visiting order.
 //
-// Accuracy (src/accuracy/policy.hpp): every traversal takes an accuracy tag `acc` last (default
+// Accuracy (src/geometry/accuracy.hpp): every traversal takes an accuracy tag `acc` last (default
 // DefaultAccuracy{}, i.e. today's kernels). A static tag fixes the kernels at compile time; a
 // RuntimeAccuracy picks each leaf's kernel instantiation from the config once per leaf
 // (with_kernel_policy), never per primitive. Box tests do not depend on it.

@@ -11,14 +11,14 @@
 // camera_rays() writes the renderer's own camera rays (src/render/camera.hpp's make_camera and
 // primary_direction, which the integrator and trace_workload use too) into caller columns.
 // Nothing here throws: every failure is a Status (allocation failures are out_of_memory).
-#include "lanecast/render.hpp"
 #include "lanecast/query.hpp"
+#include "lanecast/render.hpp"
 
 #include "src/api/scene_data.hpp"
+#include "src/io/srgb.hpp"
 #include "src/render/camera.hpp"
 #include "src/render/render_tile.hpp"
 #include "src/render/tile_order.hpp"
-#include "src/render/srgb.hpp"
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/enumerable_thread_specific.h>

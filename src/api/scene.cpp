@@ -11,7 +11,7 @@
 
 #include "lanecast/query.hpp"
 
-#include "src/accel/acceleration.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/api/scene_data.hpp"
 #include "src/geometry/tessellate.hpp"
 #include "src/platform/cpu.hpp"

@@ -26,8 +26,8 @@
 #include <lanecast/scene_json.hpp>
 
 #include "src/accuracy/report.hpp"
-#include "src/cli/trace_rays.hpp"
 #include "src/cli/statistics.hpp"
+#include "src/cli/trace_rays.hpp"
 #include "src/platform/cpu.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
@@ -71,7 +71,7 @@ struct CommonOptions {
     std::string stats_json;
     bool stats = false;
     bool quiet = false;
-    std::string accuracy;  // --accuracy SPEC (src/accuracy/policy.hpp); empty: the scene's setting
+    std::string accuracy;  // --accuracy SPEC (src/geometry/accuracy.hpp); empty: the scene's setting
     lc::scene::Limits limits = lc::scene::default_limits();  // --max-memory, --max-rays
     bool max_rays_given = false;
 };

@@ -6,7 +6,7 @@
 // simulated (a scene without shadow-casting lights shows "shadow": 0).
 #pragma once
 
-#include "src/accel/acceleration.hpp"
+#include "src/scene/acceleration.hpp"
 
 #include "lanecast/types.hpp"
 

@@ -20,7 +20,7 @@
 //   and skip the far root q / a in packets where every lane's near root c / q is known to be first.
 //
 // Normal: grad Q at the hit point, normalised (outward: Q grows outside).
-// Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
+// Accuracy knob (src/geometry/accuracy.hpp): P::quadric = stable (the above, default) or textbook
 // (solve_quadratic_textbook), for every quadric kind (Kind::accuracy_knobs = kKnobQuadric).
 //
 // Construction (double, at scene compile time): a quadric is the symmetric 4x4 matrix S with
@@ -333,7 +333,7 @@ inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<
     return r;
 }
 
-// P: the accuracy policy (src/accuracy/policy.hpp); P::quadric picks the quadratic solver.
+// P: the accuracy policy (src/geometry/accuracy.hpp); P::quadric picks the quadratic solver.
 template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>
 inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                               const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,

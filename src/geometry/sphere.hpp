@@ -13,7 +13,7 @@
 // broadcast against width_v<V> spheres. sphere_roots() returns the entry/exit interval (CSG);
 // intersect_sphere() narrows a closest-hit packet; occluded_sphere() is the any-hit test.
 //
-// Accuracy variants (policy tag P, src/accuracy/policy.hpp; the default P is the form above):
+// Accuracy variants (policy tag P, src/geometry/accuracy.hpp; the default P is the form above):
 //   textbook     disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a (RTG ch. 7 method 0: fails for far
 //                tiny spheres and near roots of huge spheres, NUMERICS.md T-S1/T-S2);
 //   stable       the form above with plain multiply/subtract for l and r^2 - l.l;
@@ -27,7 +27,7 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 namespace lanecast {
 

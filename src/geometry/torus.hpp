@@ -44,7 +44,7 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 #include "src/geometry/own_frame.hpp"
 #include "src/geometry/quartic.hpp"
 #include "src/geometry/sphere.hpp"
@@ -58,7 +58,7 @@ namespace lanecast {
 
 enum class QuarticSolver { isolate, ferrari };
 inline constexpr QuarticSolver kDefaultQuarticSolver = QuarticSolver::isolate;
-// The accuracy knob torus = isolate | ferrari (src/accuracy/policy.hpp) picks the solver.
+// The accuracy knob torus = isolate | ferrari (src/geometry/accuracy.hpp) picks the solver.
 template <class P>
 inline constexpr QuarticSolver kSolverOf = P::torus == TorusMethod::ferrari ? QuarticSolver::ferrari : QuarticSolver::isolate;
 

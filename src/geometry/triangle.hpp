@@ -32,7 +32,7 @@
 // JGT 2(1), 1997, with the same signature: the faster-to-set-up, not watertight alternative for the
 // accuracy knob (tests show rays leaking through shared edges with it, and not with the kernel above).
 //
-// Accuracy variants (policy tag P, src/accuracy/policy.hpp, default = the watertight kernel with
+// Accuracy variants (policy tag P, src/geometry/accuracy.hpp, default = the watertight kernel with
 // exact divisions): P::triangle picks watertight or Möller-Trumbore (triangle_candidate), and
 // P::division exact quotients or one reciprocal of det (estimate + Newton, or the raw estimate).
 #pragma once
@@ -40,7 +40,7 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 #include <limits>
 

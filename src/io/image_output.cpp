@@ -3,7 +3,7 @@
 #include "src/io/image_output.hpp"
 
 #include "src/io/muted_stderr.hpp"
-#include "src/render/srgb.hpp"
+#include "src/io/srgb.hpp"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>

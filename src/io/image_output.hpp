@@ -26,8 +26,8 @@
 //   is then written as DateTime.
 #pragma once
 
+#include "soa/framebuffer.hpp"
 #include "src/io/output_file.hpp"
-#include "src/render/framebuffer.hpp"
 
 #include <string>
 #include <vector>

@@ -18,23 +18,15 @@
 // carries the accumulator slot of its pixel sample and its throughput (w kr or w kt). Radiance
 // I = (1 - kt) local + kr R + kt T is thus summed per slot, generation by generation, in ray
 // order: the same order in both backends. Shadow rays ignore transparency (opaque shadows).
-//
-// Anti-aliasing: samples_per_pixel stratified jittered camera rays per pixel (a grid of
-// ceil(sqrt(n)) columns, one jittered sample per cell), averaged; or, adaptively (POV-Ray's +A),
-// one centre ray per pixel of the tile and its one-pixel border first, then the stratified
-// samples only for pixels whose colour differs from a 4-neighbour by more than the threshold in
-// some channel (their colour is the mean of those samples). The border's centre rays are
-// recomputed by each tile, so the decision depends on the pixel alone, not on the tiling.
-//
-// Random numbers: lowbias32 (C. Wellons, "Prospecting for Hash Functions", 2018), an integer
-// hash; the top 24 bits of a hash give an exact float in [0, 1). Keys: pixel index and sample
-// number for camera rays, chained per bounce and branch, then (light, light sample).
+// Camera streams and anti-aliasing: src/render/streams.hpp; random numbers: sampling.hpp.
 #pragma once
 
 #include "src/render/integrator_features.hpp"
 
 #include "src/render/camera.hpp"
+#include "src/render/emitters.hpp"
 #include "src/render/spawn.hpp"
+#include "src/render/streams.hpp"
 #include "src/render/surface.hpp"
 #include "src/render/trace.hpp"
 #include "src/shading/lights.hpp"
@@ -47,56 +39,6 @@
 
 namespace lanecast::integrator {
 
-inline std::uint32_t mix32(std::uint32_t x) noexcept {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
-inline std::uint32_t hash2(std::uint32_t a, std::uint32_t b) noexcept { return mix32(a ^ mix32(b + 0x9e3779b9u)); }
-// The top 24 bits as a float in [0, 1): exact (an integer < 2^24 times a power of two).
-inline float unit_float(std::uint32_t h) noexcept { return static_cast<float>(h >> 8) * 0x1p-24f; }
-
-// Sample k of n in a stratified grid of ceil(sqrt(n)) columns, jittered by (u, v): a point of
-// [0, 1)^2 (computed in double, rounded once).
-inline void stratified(int k, int n, float u, float v, double& x, double& y) noexcept {
-    const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
-    const int rows = (n + cols - 1) / cols;
-    x = (static_cast<double>(k % cols) + u) / cols;
-    y = (static_cast<double>(k / cols) + v) / rows;
-}
-
-// The camera ray through (px + ox, py + oy), ox, oy in [0, 1): camera.hpp's formula with the
-// pixel centre's 0.5 replaced by the jitter (in double, rounded to float once).
-inline Vec3<float> jittered_direction(const CameraBasis& cam, int px, int py, double ox, double oy) noexcept {
-    const double aspect = static_cast<double>(cam.width) / static_cast<double>(cam.height);
-    const double sx = (2.0 * (px + ox) / cam.width - 1.0) * cam.tan_half_fov * aspect;
-    const double sy = (1.0 - 2.0 * (py + oy) / cam.height) * cam.tan_half_fov;
-    const Vec3<double> d = (cam.forward + cam.right * sx) + cam.up * sy;
-    const Vec3<double> u = d * (1.0 / std::sqrt(dot(d, d)));
-    return {static_cast<float>(u.x), static_cast<float>(u.y), static_cast<float>(u.z)};
-}
-
-template <class... Columns>
-void size_columns(std::size_t n, Columns&... c) {
-    (c.resize(n), ...);
-}
-
-template <class V>
-Vec3<V> load3(const AlignedVector<float>& x, const AlignedVector<float>& y, const AlignedVector<float>& z,
-              std::size_t i) noexcept {
-    return {simd::load<V>(&x[i]), simd::load<V>(&y[i]), simd::load<V>(&z[i])};
-}
-template <class V>
-void store3(AlignedVector<float>& x, AlignedVector<float>& y, AlignedVector<float>& z, std::size_t i,
-            const Vec3<V>& v) noexcept {
-    simd::store<V>(&x[i], v.x);
-    simd::store<V>(&y[i], v.y);
-    simd::store<V>(&z[i], v.z);
-}
-
 // Lanes the light sends something to (outside a spot's cone it sends nothing: no shadow ray).
 template <class V>
 simd::mask_t<V> reaches(const LightSample<V>& ls) noexcept {
@@ -107,49 +49,6 @@ simd::mask_t<V> reaches(const LightSample<V>& ls) noexcept {
 template <class V>
 V finite_or_zero(const V& x) noexcept {
     return simd::select(simd::is_finite(x), x, V(0));
-}
-
-// Distance along the ray to a visible emitter (rect or disc of a light), +Inf where missed.
-// The emitter {position + a u + b v}: t from the plane, (a, b) from cross products with
-// n = u x v (exact for any parallelogram, orthogonality not needed).
-template <class V>
-V emitter_distance(const Light& light, const RayPacket<V>& ray) noexcept {
-    const Vec3<float> nf = cross(light.edge_u, light.edge_v);
-    const float inv_nn = 1.0f / dot(nf, nf);
-    const Vec3<V> n(V(nf.x), V(nf.y), V(nf.z));
-    const Vec3<V> pos(V(light.position.x), V(light.position.y), V(light.position.z));
-    const Vec3<V> eu(V(light.edge_u.x), V(light.edge_u.y), V(light.edge_u.z));
-    const Vec3<V> ev(V(light.edge_v.x), V(light.edge_v.y), V(light.edge_v.z));
-    const V denom = dot(ray.dir, n);
-    const simd::mask_t<V> crosses = denom != V(0);
-    const V t = dot(pos - ray.org, n) / simd::select(crosses, denom, V(1));
-    const Vec3<V> rel = point_at(ray.org, ray.dir, t) - pos;
-    const V a = dot(cross(rel, ev), n) * V(inv_nn);
-    const V b = dot(cross(eu, rel), n) * V(inv_nn);
-    const simd::mask_t<V> inside = light.shape == LightKind::disc
-                                       ? (a * a + b * b <= V(1))
-                                       : (simd::abs(a) <= V(1)) && (simd::abs(b) <= V(1));
-    const simd::mask_t<V> valid = crosses && inside && (t >= ray.t_min) && (t <= ray.t_max);
-    return simd::select(valid, t, V(std::numeric_limits<float>::infinity()));
-}
-
-// Shrink a stream filled with m rays (its columns were sized for more, all inactive beyond m).
-inline void shrink_stream(RayStream& st, std::size_t m) {
-    const std::size_t p = padded_size(m);
-    st.rays.count = m;
-    size_columns(p, st.rays.org_x, st.rays.org_y, st.rays.org_z, st.rays.dir_x, st.rays.dir_y, st.rays.dir_z,
-                 st.rays.t_min, st.rays.t_max, st.slot, st.key, st.weight_r, st.weight_g, st.weight_b);
-}
-
-// Size a stream for up to n rays, every ray inactive, unit weights, slot 0.
-inline void reset_stream(RayStream& st, std::size_t n) {
-    st.rays.resize(n);
-    const std::size_t p = padded_size(n);
-    st.slot.assign(p, 0);
-    st.key.assign(p, 0);
-    st.weight_r.assign(p, 1.0f);
-    st.weight_g.assign(p, 1.0f);
-    st.weight_b.assign(p, 1.0f);
 }
 
 template <class V, unsigned F>
@@ -491,57 +390,6 @@ private:
     TileScratch& s_;
     RayCounts& counts_;
 };
-
-// Camera rays of the pixels of a rectangle (centres, exactly camera.hpp's rays), slot = index.
-// Keys and unit weights only with Extras (nothing else reads them).
-template <bool Extras>
-void centre_stream(const CameraBasis& cam, const CompiledScene& scene, int x0, int y0, int width, int height,
-                   RayStream& st) {
-    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    generate_primary_rays(cam, x0, y0, width, height, st.rays);
-    const std::size_t p = st.rays.padded();
-    st.slot.resize(p);
-    for (std::size_t k = 0; k < n; ++k) st.slot[k] = static_cast<std::int32_t>(k);
-    if constexpr (Extras) {
-        st.key.assign(p, 0);
-        st.weight_r.assign(p, 1.0f);
-        st.weight_g.assign(p, 1.0f);
-        st.weight_b.assign(p, 1.0f);
-        for (std::size_t k = 0; k < n; ++k) {
-            const int x = x0 + static_cast<int>(k % static_cast<std::size_t>(width));
-            const int y = y0 + static_cast<int>(k / static_cast<std::size_t>(width));
-            st.key[k] = hash2(static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
-                                  static_cast<std::uint32_t>(x),
-                              0xffffffffu);
-        }
-    }
-}
-
-// spp stratified jittered camera rays for each listed pixel, sample-major within a pixel:
-// ray j * spp + k is sample k of pixel j, slot = ray index.
-template <class PixelOf>
-void jittered_stream(const CameraBasis& cam, const CompiledScene& scene, std::size_t pixels, const PixelOf& pixel_of,
-                     RayStream& st) {
-    const int spp = scene.samples_per_pixel;
-    const std::size_t n = pixels * static_cast<std::size_t>(spp);
-    reset_stream(st, n);
-    const Vec3<float> org = camera_origin(cam);
-    std::size_t r = 0;
-    for (std::size_t j = 0; j < pixels; ++j) {
-        int x = 0, y = 0;
-        pixel_of(j, x, y);
-        const std::uint32_t pixel = static_cast<std::uint32_t>(y) * static_cast<std::uint32_t>(scene.width) +
-                                    static_cast<std::uint32_t>(x);
-        for (int k = 0; k < spp; ++k, ++r) {
-            const std::uint32_t h = hash2(pixel, static_cast<std::uint32_t>(k));
-            double ox, oy;
-            stratified(k, spp, unit_float(mix32(h ^ 0x68e31da4u)), unit_float(mix32(h ^ 0xb5297a4du)), ox, oy);
-            st.rays.set(r, org, jittered_direction(cam, x, y, ox, oy), 0.0f, std::numeric_limits<float>::infinity());
-            st.slot[r] = static_cast<std::int32_t>(r);
-            st.key[r] = h;
-        }
-    }
-}
 
 template <class V, unsigned F>
 void render_tile_lanes(const CompiledScene& scene, const RenderView& view, const Tile& tile, const PixelTarget& fb,

@@ -7,7 +7,7 @@
 // accumulation -> (Whitted secondary rays, compacted into the next RaySoA stream, repeated up to
 // max_depth) -> pixels. Packets are width_v<V> consecutive rays of a stream; V = simd::floatv is
 // the SIMD backend, V = float the scalar backend, and both produce bit-identical pixels.
-// The integrator is specialised for the scene's EffectSet (src/scene/effects.hpp): see
+// The integrator is specialised for the scene's EffectSet (src/shading/effects.hpp): see
 // render_tile.cpp for which effects are template parameters and which are uniform branches.
 // Randomness (pixel jitter, area-light samples) is an integer hash of (pixel, sample, path,
 // light, light sample): the same at any thread count and in both backends.
@@ -15,8 +15,8 @@
 #pragma once
 
 #include "lanecast/types.hpp"
+#include "soa/framebuffer.hpp"
 #include "soa/rays.hpp"
-#include "src/render/framebuffer.hpp"
 #include "src/scene/compiled_scene.hpp"
 
 #include <cstdint>
@@ -26,7 +26,6 @@ namespace lanecast {
 const char* backend_name(Backend b) noexcept;
 
 
-inline constexpr int kTileSize = 8;  // 8 x 8 pixels: 8 packets of one row each
 
 // A stream of rays of one generation (camera rays, or the secondary rays of one bounce), with
 // what each ray carries: the accumulator slot it adds to, its random key and its throughput.

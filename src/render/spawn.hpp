@@ -11,7 +11,7 @@
 #pragma once
 
 #include "soa/vec3.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 namespace lanecast {
 
@@ -22,7 +22,7 @@ inline Vec3<V> offset_origin(const Vec3<V>& p, const Vec3<V>& n, const Vec3<V>& 
     return p + n * (rel * scale);
 }
 
-// The shadow-ray origin of the accuracy knob `offset` (src/accuracy/policy.hpp): `relative` is
+// The shadow-ray origin of the accuracy knob `offset` (src/geometry/accuracy.hpp): `relative` is
 // offset_origin() above; `fixed` moves p by the constant kFixedShadowEpsilon along n, the classic
 // scene-scale epsilon (POV-Ray's DEPTH_TOLERANCE), which re-hits its own surface once ulp(|p|)
 // exceeds it (acne at |p| ~ 1e3 and beyond) and skips real contact shadows of gaps below it

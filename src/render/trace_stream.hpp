@@ -104,7 +104,7 @@ void occluded(const CompiledScene& scene, const Source& rays, Sink& sink, Traver
     }
 }
 
-// Accuracy dispatch (src/accuracy/policy.hpp), once per stream, on scene.accuracy: with every
+// Accuracy dispatch (src/geometry/accuracy.hpp), once per stream, on scene.accuracy: with every
 // kernel knob at its default the DefaultAccuracy instantiation (the kernels fixed at compile
 // time, exactly as without knobs); otherwise the RuntimeAccuracy one, which picks each kind's
 // kernel instantiation once per BVH leaf or brute-force table.

@@ -12,7 +12,7 @@
 //     24 + 24 per vertex, 12 per face), plus the weld map when "smooth" has to compute normals.
 //   compiled scene: the triangle table and the BVH per triangle (soa/primitives.hpp,
 //     src/accel/bvh.hpp), a flat allowance per other primitive, the framebuffer per pixel
-//     (src/render/framebuffer.hpp).
+//     (soa/framebuffer.hpp).
 // Measured against peak RSS less the ~140 MB the program and its libraries take at start
 // (`/usr/bin/time -v lanecast render`, 2 threads): height fields of 1024 x 1024 and 2048 x 2048,
 // flat and smooth, a 1024 x 1024 patch, W2's 64k spheres and the 1.3M-triangle PLY of W3: the
@@ -22,10 +22,9 @@
 
 #include "soa/primitives.hpp"
 #include "src/accel/bvh.hpp"
-#include "src/render/framebuffer.hpp"
-#include "src/render/render_tile.hpp"
+#include "soa/framebuffer.hpp"
 #include "src/scene/description.hpp"
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 
 #include <unistd.h>
 

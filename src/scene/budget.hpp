@@ -7,7 +7,7 @@
 //  * memory: a running total of estimated bytes over the scene text, every mesh, height field
 //    and patch (in every copy the pipeline makes), the compiled tables, the BVH and the
 //    framebuffer. The per-element constants live next to the data structures they describe
-//    (soa/primitives.hpp, src/accel/bvh.hpp, src/render/framebuffer.hpp, the tessellation and
+//    (soa/primitives.hpp, src/accel/bvh.hpp, soa/framebuffer.hpp, the tessellation and
 //    mesh import costs in budget.cpp); each estimate is kept within a small factor of the
 //    measured peak resident memory.
 //  * work: the number of rays a render traces at most (estimated_rays()).

@@ -7,10 +7,11 @@
 #pragma once
 
 #include "soa/bounds.hpp"
+#include "soa/lights.hpp"
 #include "soa/materials.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 #include "src/geometry/registry.hpp"
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 
 #include <array>
 #include <cstdint>
@@ -50,11 +51,11 @@ struct CompiledScene {
     int max_depth = 5;
     int samples_per_pixel = 1;
     float adaptive_threshold = -1.0f;
-    // Which kernel variants the tracers run and how shadow rays are offset (src/accuracy/
-    // policy.hpp): the scene's "render": {"accuracy": ...}, or the command line's --accuracy.
+    // Which kernel variants the tracers run and how shadow rays are offset
+    // (src/geometry/accuracy.hpp): the scene's "render": {"accuracy": ...}, or the command line's --accuracy.
     AccuracyConfig accuracy;
-    // The BVH over the bounded primitives, built by prepare_for_rendering() (src/accel/
-    // acceleration.hpp); null until then, and the tracers fall back to brute force.
+    // The BVH over the bounded primitives, built by prepare_for_rendering()
+    // (src/scene/acceleration.hpp); null until then, and the tracers fall back to brute force.
     std::shared_ptr<const Bvh> bvh;
     // row_owner[kind_id<Kind>][r]: the index in Description::objects of the object that made row
     // r of Kind's table (the public API names hits by it).

@@ -13,7 +13,7 @@
 
 #include "soa/transform.hpp"
 #include "soa/vec3.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 #include "src/scene/scene_error.hpp"
 #include "src/geometry/blob.hpp"
 #include "src/geometry/lathe.hpp"
@@ -232,11 +232,11 @@ struct ObjectDesc {
 
 struct RenderDesc {
     double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset
-    AccuracyConfig accuracy;         // "accuracy": "MODE[,knob=value...]" (src/accuracy/policy.hpp)
+    AccuracyConfig accuracy;         // "accuracy": "MODE[,knob=value...]" (src/geometry/accuracy.hpp)
     int max_depth = 5;               // 0..16: reflection/refraction bounces
     int samples_per_pixel = 1;       // 1..256: stratified jittered samples per pixel
     double adaptive_threshold = -1;  // >= 0: supersample only where neighbours differ; < 0 off
-    std::vector<std::string> disable_effects;  // effect names (src/scene/effects.hpp) switched off
+    std::vector<std::string> disable_effects;  // effect names (src/shading/effects.hpp) switched off
     SourceLocation where;            // the "render" object (line 0 when the scene has none)
 };
 

@@ -19,7 +19,7 @@
 #include "src/geometry/tessellate.hpp"
 #include "src/io/image_input.hpp"
 #include "src/io/mesh_import.hpp"
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 #include "src/scene/suggest.hpp"
 #include "src/scene/value_checks.hpp"
 

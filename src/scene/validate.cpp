@@ -8,7 +8,7 @@
 // the two on one case per check.
 #include "src/scene/validate.hpp"
 
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 #include "src/scene/suggest.hpp"
 #include "src/scene/value_checks.hpp"
 

@@ -24,8 +24,9 @@
 // classic point-light approximation.
 #pragma once
 
+#include "soa/lights.hpp"
 #include "soa/materials.hpp"
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 #include "src/shading/power.hpp"
 
 #include <limits>

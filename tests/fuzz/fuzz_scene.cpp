@@ -8,8 +8,8 @@
 // short whatever the input asks for; the loader and compile still see the input as written.
 // SceneError is the documented outcome for a bad scene. A finding is a crash, a sanitizer report,
 // any other exception, or a non-finite value in the framebuffer (colour or depth).
-#include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/fuzz/fuzz_input_file.hpp"

@@ -9,7 +9,7 @@
 #pragma once
 
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 #include "tests/oracle.hpp"
 
 #include <cmath>

@@ -9,8 +9,8 @@
 //
 // Modes with hardware estimates (division=newton|estimate) differ between the backends by
 // design (simd::rcp_estimate is exact in the scalar instantiation): they are held to tolerances.
-#include "src/accel/acceleration.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/render_fixture.hpp"

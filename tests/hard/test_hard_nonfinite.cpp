@@ -6,10 +6,10 @@
 // Teeth: the detector is first run on a naive acceptance test written negatively
 // (!(t < t_min) && !(t > t_max)), the usual way NaN slips into a hit record, and must catch it;
 // the raw reciprocal estimate must fail T-R1's 2^-21 bound that estimate + Newton meets.
-#include "src/accel/acceleration.hpp"
 #include "src/geometry/sphere.hpp"
 #include "src/geometry/triangle.hpp"
 #include "src/render/render_image.hpp"
+#include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/hard/hard_common.hpp"

@@ -2,7 +2,7 @@
 // tests/hard/test_hard_quadric_torus.cpp — the quadric and torus knobs' hard cases (NUMERICS.md §8
 // T-Q1, T-Q2 d), run through the knob itself: the quadric solver chosen by QuadricMethod, and the
 // torus solver chosen by the scene's AccuracyConfig through the stream tracer (brute force, so
-// the per-kind dispatch of src/accuracy/dispatch.hpp is what selects the kernel). The quadric and
+// the per-kind dispatch of src/accel/accuracy_dispatch.hpp is what selects the kernel). The quadric and
 // torus helpers' own suites (tests/test_quadric.cpp, tests/test_torus.cpp) cover the kernels in
 // depth; these show that the naive variant behind each knob fails and the default does not.
 #include "src/geometry/quadric.hpp"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/scene/effects.hpp — the set of effects a scene needs, derived by scene::compile.
+// src/shading/effects.hpp — the set of effects a scene needs, derived by scene::compile.
 //
 // The renderer is specialised for this set: an effect that no object or light uses is never
 // computed, and the statistics list exactly these names. Add effects at the end (names are a

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/config.cpp — parsing and printing of accuracy specifications ("robust",
+// src/geometry/accuracy.cpp — parsing and printing of accuracy specifications ("robust",
 // "default,sphere=textbook,triangle=moller_trumbore"), shared by the scene loader and the CLI.
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 #include <array>
 #include <stdexcept>

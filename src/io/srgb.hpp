@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/render/srgb.hpp — linear radiance to sRGB, as the image files and 8-bit renders get it.
+// src/io/srgb.hpp — linear radiance to sRGB, as the image files and 8-bit renders get it.
 //
 // What must stay true: srgb8() gives the byte the PNG (and every 8-bit) output writes for the
 // same linear value. The image writer (src/io/image_output.cpp) applies srgb_encode() and hands

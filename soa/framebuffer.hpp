@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/render/framebuffer.hpp — the rendered image plus per-pixel primary-hit data.
+// soa/framebuffer.hpp — the rendered image plus per-pixel primary-hit data.
 //
 // Linear RGB floats, row 0 at the top. `depth` keeps each pixel's primary closest-hit distance
 // (0 where the primary ray missed) and `hit` whether it hit, so the statistics' primary checksum
@@ -19,6 +19,10 @@
 #include <vector>
 
 namespace lanecast {
+
+// The renderer fills the framebuffer in square tiles of kTileSize pixels (src/render/render_tile.hpp);
+// the memory budget (src/scene/budget.cpp) counts them. 8 x 8 pixels: 8 packets of one row each.
+inline constexpr int kTileSize = 8;
 
 // Large buffers are first touched by the page-fault handler, which on virtual machines costs
 // ~10 us per 4 KiB page: value-initialising a 1080p framebuffer (46 MB) took ~90 ms on ONE

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/policy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
+// src/geometry/accuracy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
 // run-time AccuracyConfig a scene or the command line selects.
 //
 // Mechanism. Every kernel with alternatives takes a policy tag P as its LAST template parameter,
@@ -9,7 +9,7 @@
 // instantiation (DefaultAccuracy all the way down: same code, same speed, same bits);
 // otherwise they run the traversal once more instantiated with RuntimeAccuracy, which at each
 // leaf (a block of up to 8 primitives of one kind) and each brute-force table picks the kernel
-// instantiation for that kind from the config (src/accuracy/dispatch.hpp). That branch is uniform
+// instantiation for that kind from the config (src/accel/accuracy_dispatch.hpp). That branch is uniform
 // for the whole frame, so it is perfectly predicted, and it only multiplies the code by the
 // variants of the knobs each kind declares relevant (Kind::accuracy_knobs), not by the product of
 // all knobs.
@@ -40,8 +40,8 @@
 // robust (compensated, watertight, exact, relative, isolate, stable).
 #pragma once
 
-#include "src/internal_api.hpp"
 #include "soa/lanes.hpp"
+#include "src/internal_api.hpp"
 
 #include <cstdint>
 #include <string>

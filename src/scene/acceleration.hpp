@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accel/acceleration.hpp — the "build" phase: acceleration structures for a compiled scene.
+// src/scene/acceleration.hpp — the "build" phase: acceleration structures for a compiled scene.
 //
 // prepare_for_rendering() builds what the tracers use (the BVH over bounded primitives once it
 // exists) and is the only step between scene::compile and rendering; its time is the statistics'

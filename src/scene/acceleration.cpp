@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accel/acceleration.cpp — the build phase: the BVH over the scene's bounded primitives.
+// src/scene/acceleration.cpp — the build phase: the BVH over the scene's bounded primitives.
 //
 // prepare_for_rendering() builds the 8-wide BVH (src/accel/bvh.hpp) over every bounded kind of
 // the compiled scene's tables; unbounded kinds (planes) stay outside and the tracers test them by
 // brute force. The build runs on the caller's thread and in tbb tasks of the caller's arena.
-#include "src/accel/acceleration.hpp"
+#include "src/scene/acceleration.hpp"
 
 #include "src/accel/bvh.hpp"
 #include "src/scene/compiled_scene.hpp"

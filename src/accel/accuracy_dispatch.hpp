@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/dispatch.hpp — from a run-time AccuracyConfig to a kernel's compile-time policy.
+// src/accel/accuracy_dispatch.hpp — from a run-time AccuracyConfig to a kernel's compile-time policy.
 //
 // with_kernel_policy<Kind>(acc, f) calls f(P{}) with the policy tag P the kernels of Kind must be
 // instantiated with:
@@ -13,7 +13,7 @@
 #pragma once
 
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 #include <cstddef>
 #include <cstdint>

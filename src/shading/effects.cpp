@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/scene/effects.cpp — names of the effects (the statistics JSON, `lanecast info` and the
+// src/shading/effects.cpp — names of the effects (the statistics JSON, `lanecast info` and the
 // scene's render.disable_effects).
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 
 namespace lanecast {
 
