@@ -62,7 +62,7 @@ for ((r = 1; r <= rounds; ++r)); do
             [ -n "$cpu" ] || fail "no trace CPU time in $log"
             echo "$cpu" >>"$tmp/${shape}_K${k}.cpu"
         done
-        "$bench" --benchmark_filter="^${prefix}/float(|v|v_x2|v16|v16_x2)/image/now\$" --benchmark_repetitions=3 \
+        "$bench" --benchmark_filter="^${prefix}/float(|v|v_pair|v16|v16_pair)/image/now\$" --benchmark_repetitions=3 \
             --benchmark_format=json >"$tmp/${shape}_r${r}.json" 2>/dev/null || fail "$bench failed for $shape"
     done <"$tmp/manifest"
 done
