@@ -59,7 +59,7 @@ set_property(CACHE LANECAST_ARCH PROPERTY STRINGS x86-64-v3 x86-64-v4)
 if(NOT LANECAST_ARCH MATCHES "^x86-64-v[34]$")
   message(FATAL_ERROR "LANECAST_ARCH must be x86-64-v3 or x86-64-v4, not '${LANECAST_ARCH}'")
 endif()
-# Effects compiled in (src/scene/effects.hpp): "all", or "local" (Phong, shadows, spot cones
+# Effects compiled in (src/shading/effects.hpp): "all", or "local" (Phong, shadows, spot cones
 # only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
 # reference for measuring that an effect a scene does not use costs nothing.
 set(LANECAST_EFFECTS "all" CACHE STRING "Effects compiled in: all or local")
@@ -126,12 +126,13 @@ endfunction()
 file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
 list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
 set(LANECAST_SOURCES
-  src/accuracy/config.cpp
-  src/scene/effects.cpp
+  src/geometry/accuracy.cpp
+  src/platform/cpu.cpp
+  src/shading/effects.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp
   src/scene/validate.cpp
-  src/accel/acceleration.cpp
+  src/scene/acceleration.cpp
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
   src/geometry/torus_kernels.cpp
@@ -275,6 +276,8 @@ if(LANECAST_BUILD_TESTS)
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
   add_test(NAME license.spdx_lines COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_spdx.sh ${PROJECT_SOURCE_DIR})
+  # Includes flow one way through the layers (the table in tests/check_includes.sh).
+  add_test(NAME layers.includes_flow_one_way COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_includes.sh ${PROJECT_SOURCE_DIR})
   # The installed package from outside (tests/consumer/run.sh): every public header alone
   # without AVX flags, and tests/consumer/main.cpp built with find_package and with pkg-config
   # by this build's compiler. A sanitizer build's static libraries need its flags at that link.
@@ -292,7 +295,7 @@ if(LANECAST_BUILD_TESTS)
   endif()
 endif()
 
-# ---- hard-case accuracy suite (issue 5): ctest -L hard runs it alone --------------------------
+# ---- hard-case accuracy suite: ctest -L hard runs it alone ------------------------------------
 if(LANECAST_BUILD_TESTS)
   set(LANECAST_HARD_TEST_SOURCES
     tests/main.cpp
@@ -357,10 +360,12 @@ if(LANECAST_BUILD_BENCH)
   add_executable(bench_shapes bench/bench_quadric.cpp)
   lanecast_link_internal(bench_shapes)
   target_link_libraries(bench_shapes PRIVATE benchmark::benchmark)
-  # bench_shapes instantiates every kernel for float, double and floatv in one translation unit: a
-  # larger GCC inlining budget keeps every instantiation inlined as in a program that uses only that
-  # kernel (with the default, which helpers stay out of line depends on the unit's size and order,
-  # and the scalar timings, hence the SIMD/scalar ratios, with it). bench_kernels keeps the default.
+  # bench_shapes instantiates every kernel for float, double and floatv in one translation unit.
+  # With GCC's default unit-growth limit that TU runs out of inlining budget, and which helpers
+  # stay out of line then depends on the size and order of everything else in it (the scalar
+  # torus, prism and lathe kernels can end up calling their small helpers, which skews their
+  # SIMD/scalar ratios). With a larger budget every instantiation is inlined as in a program that
+  # uses only that kernel. bench_kernels stays at the default (docs/performance.md, Kernels).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC's inliner parameters
     target_compile_options(bench_shapes PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
   endif()

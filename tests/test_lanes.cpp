@@ -7,6 +7,7 @@
 // slots (soa/blocks.hpp), and the exact bit-level helpers split_exponent / pow2_int / round_even.
 #include "soa/blocks.hpp"
 #include "soa/lanes.hpp"
+#include "src/platform/cpu.hpp"
 #include "tests/oracle.hpp"
 
 #include <doctest/doctest.h>
@@ -93,12 +94,42 @@ TEST_CASE("simd::fma and friends: exactly rounded, equal in float and every pack
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::sqrt(x * y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::copysign(x, y); }) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::abs(x) - y; }) == 0);
-    // -(+0) is -0 (a sign-bit flip, not 0 - x), strictly for -x: the edge values hold both zeros.
-    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return -(x * y); }) == 0);
-    CHECK(count_binary_mismatches(values, [](const auto& x, const auto&) { return -x; }, true) == 0);
+    // -(+0) is -0 (a sign-bit flip, not 0 - x), strictly for simd::neg: the edge values hold both zeros.
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) { return simd::neg(x * y); }) == 0);
+    CHECK(count_binary_mismatches(values, [](const auto& x, const auto&) { return simd::neg(x); }, true) == 0);
     CHECK(count_binary_mismatches(values, [](const auto& x, const auto& y) {
               return simd::select(simd::is_finite(x * y), x, y);
           }, true) == 0);
+}
+
+// simd::neg is the one negation kernels use: a sign-bit flip in every lane type, so a signed zero
+// that reaches a division or a returned t has the scalar kernel's sign in every instantiation.
+template <class P>
+void check_negated_zeros() {
+    const P pz(0.0f), nz(-0.0f);
+    for (std::size_t k = 0; k < simd::width_v<P>; ++k) {
+        const float neg_pz = simd::get(simd::neg(pz), k), neg_nz = simd::get(simd::neg(nz), k);
+        CHECK(same_bits(neg_pz, simd::neg(0.0f)));
+        CHECK(same_bits(neg_pz, -0.0f));
+        CHECK(same_bits(neg_nz, simd::neg(-0.0f)));
+        CHECK(same_bits(neg_nz, 0.0f));
+    }
+}
+
+TEST_CASE("simd::neg: -(+0) is -0 and -(-0) is +0, bit for bit in float and every packet type") {
+    CHECK(same_bits(simd::neg(0.0f), -0.0f));
+    CHECK(same_bits(simd::neg(-0.0f), 0.0f));
+    CHECK(std::signbit(simd::neg(0.0)));
+    check_negated_zeros<floatv>();
+#if LANECAST_HAS_LANES16
+    check_negated_zeros<simd::floatv16>();
+#endif
+    for_each_packet_type([](auto packet) { check_negated_zeros<typename decltype(packet)::type>(); });
+    // Vec3's unary minus negates each component with simd::neg.
+    const Vec3<floatv> v = -Vec3<floatv>(floatv(0.0f), floatv(-0.0f), floatv(1.0f));
+    CHECK(same_bits(v.x.get(7), -0.0f));
+    CHECK(same_bits(v.y.get(0), 0.0f));
+    CHECK(v.z.get(3) == -1.0f);
 }
 
 TEST_CASE("simd::is_finite: false exactly for NaN and +-Inf") {
@@ -151,7 +182,7 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
     for (std::size_t i = 0; i < base.size(); ++i) base[i] = static_cast<float>(i) * 0.5f - 3.0f;
     const std::int32_t pattern[16] = {63, 0, 5, 5, 17, 1, 40, 2, 9, 62, 33, 8, 8, 21, 60, 3};
     alignas(64) std::int32_t idx[w] = {};
-    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];  // 32 lanes in floatv16_x2
+    for (std::size_t k = 0; k < w; ++k) idx[k] = pattern[k % 16];  // 32 lanes in floatv16_pair
     const simd::index_t<P> iv = simd::load_index<P>(idx);
     const P g = simd::gather<P>(base.data(), iv);
     for (std::size_t k = 0; k < w; ++k) {
@@ -169,7 +200,7 @@ TEST_CASE_TEMPLATE("simd::gather and index lanes: lane k reads base[index[k]]", 
 // A blocked table (soa/blocks.hpp) of 3 fields over 40 primitives, in blocks of 16.
 enum class TestField : std::uint8_t { a, b, c, count };
 
-TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
+TEST_CASE_TEMPLATE("FieldBlocks: at, field_broadcast and gather_field address the same slot", P, LANECAST_TEST_PACKET_TYPES) {
     constexpr std::size_t w = simd::width_v<P>;
     FieldBlocks<TestField> t;
     t.resize(40);
@@ -179,8 +210,8 @@ TEST_CASE_TEMPLATE("FieldBlocks: at, field_of and gather_field address the same 
     // The slots never overlap: every value written is read back.
     for (std::size_t i = 0; i < 40; ++i) {
         CHECK(t.at(TestField::c, i) == static_cast<float>(200 + i));
-        CHECK(field_of<float>(t.fields_of(i), TestField::b) == static_cast<float>(100 + i));
-        CHECK(same_bits(field_of<P>(t.fields_of(i), TestField::a).get(w - 1), static_cast<float>(i)));
+        CHECK(field_broadcast<float>(t.field_base(i), TestField::b) == static_cast<float>(100 + i));
+        CHECK(same_bits(field_broadcast<P>(t.field_base(i), TestField::a).get(w - 1), static_cast<float>(i)));
     }
     // Indices across block boundaries (15, 16, 31, 32, 39), as one lane each.
     const std::int32_t pattern[16] = {15, 16, 0, 39, 31, 32, 1, 17, 33, 14, 2, 30, 38, 18, 5, 20};
@@ -268,5 +299,5 @@ TEST_CASE("simd::load/store: aligned packets and scalars see the same column") {
     CHECK(out[0] == 42.0f);
     CHECK(out[15] == col[15]);
     CHECK(simd::get(simd::lane_sequence<simd::doublev>(), 3) == 3.0);
-    CHECK(simd::cpu_supported());
+    CHECK(platform::cpu_supported());
 }

@@ -25,8 +25,9 @@
 #include <lanecast/render.hpp>
 #include <lanecast/scene_json.hpp>
 
-#include "src/cli/trace_rays.hpp"
 #include "src/cli/statistics.hpp"
+#include "src/cli/trace_rays.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
 #include "tools/accuracy_report/report.hpp"
@@ -70,7 +71,7 @@ struct CommonOptions {
     std::string stats_json;
     bool stats = false;
     bool quiet = false;
-    std::string accuracy;  // --accuracy SPEC (src/accuracy/policy.hpp); empty: the scene's setting
+    std::string accuracy;  // --accuracy SPEC (src/geometry/accuracy.hpp); empty: the scene's setting
     lc::scene::Limits limits = lc::scene::default_limits();  // --max-memory, --max-rays
     bool max_rays_given = false;
 };
@@ -321,8 +322,8 @@ int run_info(const std::string& path, const lc::scene::Limits& limits) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (!lc::simd::cpu_supported()) {
-        std::fprintf(stderr, "lanecast: error: this CPU lacks %s, which this build requires\n", lc::simd::required_isa());
+    if (!lc::platform::cpu_supported()) {
+        std::fprintf(stderr, "lanecast: error: this CPU lacks %s, which this build requires\n", lc::platform::required_isa());
         return 1;
     }
     CLI::App app{"lanecast: a data-oriented SIMD ray caster", "lanecast"};

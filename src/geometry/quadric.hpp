@@ -20,7 +20,7 @@
 //   and skip the far root q / a in packets where every lane's near root c / q is known to be first.
 //
 // Normal: grad Q at the hit point, normalised (outward: Q grows outside).
-// Accuracy knob (src/accuracy/policy.hpp): P::quadric = stable (the above, default) or textbook
+// Accuracy knob (src/geometry/accuracy.hpp): P::quadric = stable (the above, default) or textbook
 // (solve_quadratic_textbook), for every quadric kind (Kind::accuracy_knobs = kKnobQuadric).
 //
 // Construction (double, at scene compile time): a quadric is the symmetric 4x4 matrix S with
@@ -46,8 +46,7 @@
 // a quadric left with one row (a cylinder or ellipsoid clipped at its ends, POV-Ray's finite
 // cylinder) is its own kind, SlabClippedQuadricKind, whose kernel tests that row only. A kind
 // rather than a per-primitive switch: kinds are chosen per BVH leaf, and a switch in every call
-// cost the one-row kernel 20 % (bench_shapes' clipped cylinder, 1.62 ns hard-wired against
-// 1.99 ns switched) by splitting the closest-hit loop into separate regions.
+// splits the closest-hit loop into separate regions (docs/performance.md, Kernels).
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -76,8 +75,8 @@ struct QuadricCoeffs {
 template <class V>
 inline V quadric_difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
     const V w = c * d;
-    const V e = simd::fma(-c, d, w);
-    const V f = simd::fma(a, b, -w);
+    const V e = simd::fma(simd::neg(c), d, w);
+    const V f = simd::fma(a, b, simd::neg(w));
     return f + e;
 }
 
@@ -138,7 +137,7 @@ inline RootCandidates<V> quadratic_candidates_stable(const RayQuadratic<V>& e) n
     const V disc = quadric_difference_of_products(e.b, e.b, e.a, e.c);
     const simd::mask_t<V> real = disc >= V(0.0f);  // NaN compares false
     const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
-    const V q = -(e.b + simd::copysign(root, e.b));
+    const V q = simd::neg(e.b + simd::copysign(root, e.b));
     const V t_c = e.c / q;
     const V t_q = q / e.a;
     return {real && simd::is_finite(t_c), real && simd::is_finite(t_q), t_c, t_q};
@@ -154,9 +153,9 @@ inline RootCandidates<V> quadratic_candidates_textbook(const RayQuadratic<V>& e)
     const simd::mask_t<V> real = disc >= V(0.0f);
     const V root = simd::sqrt(simd::select(real, disc, V(0.0f)));
     const simd::mask_t<V> linear = e.a == V(0.0f);
-    const V t_lin = -e.c / (V(2.0f) * e.b);
-    const V t0 = simd::select(linear, t_lin, (-e.b - root) / e.a);
-    const V t1 = simd::select(linear, inf, (-e.b + root) / e.a);
+    const V t_lin = simd::neg(e.c) / (V(2.0f) * e.b);
+    const V t0 = simd::select(linear, t_lin, (simd::neg(e.b) - root) / e.a);
+    const V t1 = simd::select(linear, inf, (simd::neg(e.b) + root) / e.a);
     return {real && simd::is_finite(t0), real && simd::is_finite(t1), t0, t1};
 }
 
@@ -192,10 +191,10 @@ inline QuadraticRoots<V> solve_quadratic(const RayQuadratic<V>& e) noexcept {
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_at(const QuadricSoA& s, std::size_t i) noexcept {
     using F = QuadricField;
-    const float* p = s.fields.fields_of(i);
-    return {field_of<V>(p, F::xx), field_of<V>(p, F::yy), field_of<V>(p, F::zz), field_of<V>(p, F::xy),
-            field_of<V>(p, F::xz), field_of<V>(p, F::yz), field_of<V>(p, F::x),  field_of<V>(p, F::y),
-            field_of<V>(p, F::z),  field_of<V>(p, F::k)};
+    const float* p = s.fields.field_base(i);
+    return {field_broadcast<V>(p, F::xx), field_broadcast<V>(p, F::yy), field_broadcast<V>(p, F::zz), field_broadcast<V>(p, F::xy),
+            field_broadcast<V>(p, F::xz), field_broadcast<V>(p, F::yz), field_broadcast<V>(p, F::x),  field_broadcast<V>(p, F::y),
+            field_broadcast<V>(p, F::z),  field_broadcast<V>(p, F::k)};
 }
 template <class V>
 inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
@@ -206,8 +205,8 @@ inline QuadricCoeffs<V> quadric_coeffs_gather(const QuadricSoA& s, const simd::i
 template <class V>
 inline Vec3<V> quadric_center_at(const QuadricSoA& s, std::size_t i) noexcept {
     using F = QuadricField;
-    const float* p = s.fields.fields_of(i);
-    return {field_of<V>(p, F::center_x), field_of<V>(p, F::center_y), field_of<V>(p, F::center_z)};
+    const float* p = s.fields.field_base(i);
+    return {field_broadcast<V>(p, F::center_x), field_broadcast<V>(p, F::center_y), field_broadcast<V>(p, F::center_z)};
 }
 template <class V>
 inline Vec3<V> quadric_center_gather(const QuadricSoA& s, const simd::index_t<V>& i) noexcept {
@@ -248,10 +247,10 @@ inline simd::mask_t<V> clip_contains(const ClipRay<V, Rows>& c, const V& t) noex
 template <class V>
 inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcept {
     using F = ClipField;
-    const float* p = s.clip.fields_of(i);
-    return {{field_of<V>(p, F::r0x), field_of<V>(p, F::r0y), field_of<V>(p, F::r0z), field_of<V>(p, F::r0w),
-             field_of<V>(p, F::r1x), field_of<V>(p, F::r1y), field_of<V>(p, F::r1z), field_of<V>(p, F::r1w),
-             field_of<V>(p, F::r2x), field_of<V>(p, F::r2y), field_of<V>(p, F::r2z), field_of<V>(p, F::r2w)}};
+    const float* p = s.clip.field_base(i);
+    return {{field_broadcast<V>(p, F::r0x), field_broadcast<V>(p, F::r0y), field_broadcast<V>(p, F::r0z), field_broadcast<V>(p, F::r0w),
+             field_broadcast<V>(p, F::r1x), field_broadcast<V>(p, F::r1y), field_broadcast<V>(p, F::r1z), field_broadcast<V>(p, F::r1w),
+             field_broadcast<V>(p, F::r2x), field_broadcast<V>(p, F::r2y), field_broadcast<V>(p, F::r2z), field_broadcast<V>(p, F::r2w)}};
 }
 
 // The first surface distance of one quadric at or after t_min (and, when Clipped, inside the clip
@@ -261,7 +260,7 @@ inline ClipBox<V> clip_box_at(const ClippedQuadricSoA& s, std::size_t i) noexcep
 // because a c <= b^2 <= q^2), and it is returned without looking at t1; t1 = q / a (a division
 // and the second clip test) is computed only when some lane needs it, and nothing after the
 // discriminant when no lane has a real root (packet-level skips: every lane's result is the same
-// either way; on bench_shapes' image set the second makes the SIMD ellipsoid 13 % faster).
+// either way (docs/performance.md, Kernels)).
 template <class V>
 struct QuadricFirst {
     simd::mask_t<V> found;
@@ -284,7 +283,7 @@ inline QuadricFirst<V> quadric_first_root(const RayPacket<V>& ray, const Vec3<V>
         // is the same either way, and so is t0 wherever ok0 holds: the results are identical.
         V radicand = disc;
         if constexpr (!simd::is_simd_v<V>) radicand = simd::select(real, disc, V(0.0f));
-        const V qh = -(e.b + simd::copysign(simd::sqrt(radicand), e.b));
+        const V qh = simd::neg(e.b + simd::copysign(simd::sqrt(radicand), e.b));
         const V t0 = e.c / qh;
         simd::mask_t<V> ok0;
         if constexpr (simd::is_simd_v<V>) {
@@ -334,14 +333,14 @@ inline QuadraticRoots<V> quadric_candidates(const RayPacket<V>& ray, const Vec3<
     return r;
 }
 
-// P: the accuracy policy (src/accuracy/policy.hpp); P::quadric picks the quadratic solver.
+// P: the accuracy policy (src/geometry/accuracy.hpp); P::quadric picks the quadratic solver.
 template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>
 inline void intersect_quadric(const RayPacket<V>& ray, const Vec3<V>& center, const QuadricCoeffs<V>& q,
                               const ClipBox<V>* clip, const simd::index_t<V>& prim, std::int32_t kind,
                               HitPacket<V>& hit) noexcept {
     const QuadricFirst<V> r = quadric_first_root<Clipped, V, P, ClipRows>(ray, center, q, clip);
     const simd::mask_t<V> accept = r.found && closer_than(hit, r.t, prim, kind);
-    record_hit(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
+    blend_hit_if_any(hit, accept, r.t, V(0.0f), V(0.0f), prim, kind);
 }
 
 template <bool Clipped, class V, class P = DefaultAccuracy, int ClipRows = 3>

@@ -13,7 +13,7 @@
 // broadcast against width_v<V> spheres. sphere_roots() returns the entry/exit interval (CSG);
 // intersect_sphere() narrows a closest-hit packet; occluded_sphere() is the any-hit test.
 //
-// Accuracy variants (policy tag P, src/accuracy/policy.hpp; the default P is the form above):
+// Accuracy variants (policy tag P, src/geometry/accuracy.hpp; the default P is the form above):
 //   textbook     disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a (RTG ch. 7 method 0: fails for far
 //                tiny spheres and near roots of huge spheres, NUMERICS.md T-S1/T-S2);
 //   stable       the form above with plain multiply/subtract for l and r^2 - l.l;
@@ -27,7 +27,7 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 namespace lanecast {
 
@@ -50,10 +50,10 @@ inline void two_sum(const V& a, const V& b, V& s, V& e) noexcept {
 template <class V>
 inline V compensated_c(const Vec3<V>& f, const V& radius) noexcept {
     V s = f.x * f.x;
-    V err = simd::fma(f.x, f.x, -s);
+    V err = simd::fma(f.x, f.x, simd::neg(s));
     const auto add_product = [&](const V& a, const V& b) {
         const V h = a * b;
-        const V q = simd::fma(a, b, -h);
+        const V q = simd::fma(a, b, simd::neg(h));
         V sum, e;
         two_sum(s, h, sum, e);
         s = sum;
@@ -61,7 +61,7 @@ inline V compensated_c(const Vec3<V>& f, const V& radius) noexcept {
     };
     add_product(f.y, f.y);
     add_product(f.z, f.z);
-    add_product(-radius, radius);
+    add_product(simd::neg(radius), radius);
     return s + err;
 }
 }  // namespace detail
@@ -81,12 +81,12 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));
         V t0, t1;
         if constexpr (kDiv == DivisionMethod::exact) {
-            t0 = (-b - root) / a;
-            t1 = (-b + root) / a;
+            t0 = (simd::neg(b) - root) / a;
+            t1 = (simd::neg(b) + root) / a;
         } else {
             const V inv_a = reciprocal<kDiv>(a);
-            t0 = (-b - root) * inv_a;
-            t1 = (-b + root) * inv_a;
+            t0 = (simd::neg(b) - root) * inv_a;
+            t1 = (simd::neg(b) + root) * inv_a;
         }
         return {valid, simd::min(t0, t1), simd::max(t0, t1)};
     } else {
@@ -99,16 +99,16 @@ inline SolidInterval<V> sphere_roots(const RayPacket<V>& ray, const Vec3<V>& cen
         } else {
             // l and r^2 - l.l with one rounding per component (fma): the perpendicular is the small
             // difference of two vectors of size |f|, the term that decides grazing hits.
-            const Vec3<V> l(simd::fma(-t_closest, ray.dir.x, f.x), simd::fma(-t_closest, ray.dir.y, f.y),
-                            simd::fma(-t_closest, ray.dir.z, f.z));
-            disc = a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, r2)));
+            const Vec3<V> l(simd::fma(simd::neg(t_closest), ray.dir.x, f.x), simd::fma(simd::neg(t_closest), ray.dir.y, f.y),
+                            simd::fma(simd::neg(t_closest), ray.dir.z, f.z));
+            disc = a * simd::fma(simd::neg(l.x), l.x, simd::fma(simd::neg(l.y), l.y, simd::fma(simd::neg(l.z), l.z, r2)));
         }
         const simd::mask_t<V> valid = disc >= V(0);  // NaN-aware: NaN inputs compare false
         // A packet that misses (the common case for the spheres of a leaf its box test let
         // through) skips the square root and two divisions; the interval is unused then.
         if (simd::none(valid)) return {valid, V(0), V(0)};
         const V root = simd::sqrt(simd::select(valid, disc, V(0)));  // dead lanes: sqrt(0), never NaN
-        const V q = -(b + simd::copysign(root, b));
+        const V q = simd::neg(b + simd::copysign(root, b));
         V c;
         if constexpr (P::sphere == SphereMethod::compensated) {
             c = detail::compensated_c(f, radius);
@@ -129,7 +129,7 @@ inline void intersect_sphere(const RayPacket<V>& ray, const Vec3<V>& center, con
     const simd::mask_t<V> near_ok = s.t_enter >= ray.t_min;
     const V t = simd::select(near_ok, s.t_enter, s.t_exit);
     const simd::mask_t<V> accept = s.valid && (t >= ray.t_min) && closer_than(hit, t, prim, kind);
-    record_hit(hit, accept, t, V(0), V(0), prim, kind);
+    blend_hit_if_any(hit, accept, t, V(0), V(0), prim, kind);
 }
 
 // Any hit in [t_min, t_max].
@@ -156,18 +156,18 @@ struct SphereKind {
 
     template <class V>
     static Vec3<V> center(const Table& s, std::size_t i) noexcept {
-        return {column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)};
+        return {column_broadcast<V>(s.center_x, i), column_broadcast<V>(s.center_y, i), column_broadcast<V>(s.center_z, i)};
     }
     // Primitive i (uniform) against the packet's rays (varying).
     template <class V, class P = DefaultAccuracy>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        intersect_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i),
+        intersect_sphere<V, P>(ray, center<V>(s, i), column_broadcast<V>(s.radius, i),
                          simd::index_of<V>(static_cast<std::int32_t>(i)), kind, hit);
     }
     template <class V, class P = DefaultAccuracy>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return occluded_sphere<V, P>(ray, center<V>(s, i), column_at<V>(s.radius, i));
+        return occluded_sphere<V, P>(ray, center<V>(s, i), column_broadcast<V>(s.radius, i));
     }
     // Unit geometric normal at the hit point p of each lane's primitive (prim gathered; lanes
     // not of this kind hold prim 0 and their result is discarded by the caller).

@@ -19,9 +19,8 @@
 //     entirely in the hole, sqrt(x^2 + z^2) < 1 - rho at both ends (x^2 + z^2 is convex along a
 //     line, so at every point between), cannot reach the tube either. Lanes outside are dead; if
 //     every lane is dead the kernel returns (the solver has its own packet-level skips,
-//     quartic.hpp). On bench_shapes' image set the ellipsoid and the hole take a fifth of the
-//     packets that passed the sphere and slab (358 -> 288 of 512, counted once by calling
-//     torus_setup on that set), all of them packets without a hit.
+//     quartic.hpp). The ellipsoid and the hole remove packets without a hit that passed the
+//     sphere and the slab.
 //  2. The origin is moved to the segment's entry (POV-Ray's "Closer"), P = o + t_entry d with one
 //     rounding per component (fma): after the move |P| <= 1 + rho (the ellipsoid lies in that
 //     sphere), so the quartic's coefficients are O(1) however far the torus is (the D/R = 1e4
@@ -45,7 +44,8 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
+#include "src/geometry/own_frame.hpp"
 #include "src/geometry/quartic.hpp"
 #include "src/geometry/sphere.hpp"
 
@@ -58,10 +58,11 @@ namespace lanecast {
 
 enum class QuarticSolver { isolate, ferrari };
 inline constexpr QuarticSolver kDefaultQuarticSolver = QuarticSolver::isolate;
-// The accuracy knob torus = isolate | ferrari (src/accuracy/policy.hpp) picks the solver.
+// The accuracy knob torus = isolate | ferrari (src/geometry/accuracy.hpp) picks the solver.
 template <class P>
 inline constexpr QuarticSolver kSolverOf = P::torus == TorusMethod::ferrari ? QuarticSolver::ferrari : QuarticSolver::isolate;
 
+// An ObjectFrame (own_frame.hpp) plus the tube radius and the bound's stretch.
 template <class V>
 struct TorusFrame {
     Vec3<V> center;
@@ -73,16 +74,6 @@ struct TorusFrame {
 // k of step 1, at scene compile time.
 inline double torus_bound_y_scale(double rho) noexcept { return std::sqrt((1 + rho) / rho); }
 
-// a . b in fma (three roundings instead of five).
-template <class V>
-inline V dot_fma(const Vec3<V>& a, const Vec3<V>& b) noexcept {
-    return simd::fma(a.x, b.x, simd::fma(a.y, b.y, a.z * b.z));
-}
-// L v, one dot_fma per row.
-template <class V>
-inline Vec3<V> apply_rows(const TorusFrame<V>& f, const Vec3<V>& v) noexcept {
-    return {dot_fma(f.l0, v), dot_fma(f.l1, v), dot_fma(f.l2, v)};
-}
 
 // g at x = P + s D, and its Newton step along the unit direction D, step = g / g' with
 // g' = 2 (y Dy + (q - 1) radial / q), written as g q / (2 (q y Dy + (q - 1) radial)): one division
@@ -93,7 +84,7 @@ inline V torus_g(const Vec3<V>& P, const Vec3<V>& D, const V& rho2, const V& s, 
     const V q = simd::sqrt(simd::fma(x.x, x.x, x.z * x.z));
     const V qm = q - V(1);
     const V radial = simd::fma(x.x, D.x, x.z * D.z);
-    const V g = simd::fma(qm, qm, simd::fma(x.y, x.y, -rho2));
+    const V g = simd::fma(qm, qm, simd::fma(x.y, x.y, simd::neg(rho2)));
     step = (g * q) / (V(2) * simd::fma(q * x.y, D.y, qm * radial));
     return g;
 }
@@ -135,26 +126,25 @@ template <bool MoveOrigin, class V>
     // Entry and exit tc -+ h from the perpendicular l (no cancellation in h^2, RTG ch. 7); the
     // subtraction tc - h loses nothing either: both are accurate, and an error of an ulp of tc
     // only moves the entry along the ray (the origin move below uses the same value).
-    const Vec3<V> l{simd::fma(-tc, de.x, oe.x), simd::fma(-tc, de.y, oe.y), simd::fma(-tc, de.z, oe.z)};
-    const V h2 = inv_a * simd::fma(-l.x, l.x, simd::fma(-l.y, l.y, simd::fma(-l.z, l.z, rb * rb)));
+    const Vec3<V> l{simd::fma(simd::neg(tc), de.x, oe.x), simd::fma(simd::neg(tc), de.y, oe.y), simd::fma(simd::neg(tc), de.z, oe.z)};
+    const V h2 = inv_a * simd::fma(simd::neg(l.x), l.x, simd::fma(simd::neg(l.y), l.y, simd::fma(simd::neg(l.z), l.z, rb * rb)));
     const simd::mask_t<V> in_sphere = h2 >= V(0);
     TorusSetup<V> u;
-    // Packets that miss the ellipsoid leave before the square root, the slab and the hole (a
-    // third of bench_shapes' twin torus packets on its image set).
+    // Packets that miss the ellipsoid leave before the square root, the slab and the hole.
     if (simd::none(in_sphere)) {
         u.live = in_sphere;
         return u;
     }
     const V h = simd::sqrt(simd::select(in_sphere, h2, V(0)));
-    const V s0 = -(tc + h), s1 = h - tc;
+    const V s0 = simd::neg(tc + h), s1 = h - tc;
     // ... and the slab |y| <= rho (padded).
     const V ys = rho + pad;
     const simd::mask_t<V> flat = d.y == V(0);
     const simd::mask_t<V> in_slab = simd::abs(o.y) <= ys;
     const V inv_dy = V(1) / d.y;  // +-Inf where flat (those lanes take the `flat` selects)
-    const V ya = (-ys - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
-    const V slab_lo = simd::select(flat, simd::select(in_slab, -inf, inf), simd::min(ya, yb));
-    const V slab_hi = simd::select(flat, simd::select(in_slab, inf, -inf), simd::max(ya, yb));
+    const V ya = (simd::neg(ys) - o.y) * inv_dy, yb = (ys - o.y) * inv_dy;
+    const V slab_lo = simd::select(flat, simd::select(in_slab, simd::neg(inf), inf), simd::min(ya, yb));
+    const V slab_hi = simd::select(flat, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ya, yb));
     u.lo = simd::max(simd::max(s0, slab_lo), ray.t_min);
     const V exit = simd::min(s1, slab_hi);  // the bound's exit, whatever t_max is
     u.hi = simd::min(exit, t_max);
@@ -184,10 +174,10 @@ template <bool MoveOrigin, class V>
     // In fma, so the coefficients are ready sooner (they start the solver's latency chain) and
     // round less: k1 = P.P - (1 + rho^2), c2 = 2 k1 + 4 (k2^2 + Dy^2), c1 = 4 (k1 k2 + 2 Py Dy),
     // c0 = k1^2 + 4 (Py^2 - rho^2) (the factors 2 and 4 are exact).
-    const V k1 = simd::fma(u.P.x, u.P.x, simd::fma(u.P.y, u.P.y, simd::fma(u.P.z, u.P.z, -(V(1) + u.rho2))));
+    const V k1 = simd::fma(u.P.x, u.P.x, simd::fma(u.P.y, u.P.y, simd::fma(u.P.z, u.P.z, simd::neg(V(1) + u.rho2))));
     const V k2 = dot_fma(u.P, u.D);
     u.f = {V(4) * k2, simd::fma(V(4), simd::fma(k2, k2, u.D.y * u.D.y), k1 + k1),
-           V(4) * simd::fma(k1, k2, (u.P.y + u.P.y) * u.D.y), simd::fma(k1, k1, V(4) * simd::fma(u.P.y, u.P.y, -u.rho2))};
+           V(4) * simd::fma(k1, k2, (u.P.y + u.P.y) * u.D.y), simd::fma(k1, k1, V(4) * simd::fma(u.P.y, u.P.y, simd::neg(u.rho2)))};
     return u;
 }
 
@@ -259,25 +249,22 @@ template <class V>
 // Torus i of s as the frame every lane tests (a broadcast of its columns).
 template <class V>
 inline TorusFrame<V> torus_frame_at(const TorusSoA& s, std::size_t i) noexcept {
-    return {{column_at<V>(s.center_x, i), column_at<V>(s.center_y, i), column_at<V>(s.center_z, i)},
-            {column_at<V>(s.l0x, i), column_at<V>(s.l0y, i), column_at<V>(s.l0z, i)},
-            {column_at<V>(s.l1x, i), column_at<V>(s.l1y, i), column_at<V>(s.l1z, i)},
-            {column_at<V>(s.l2x, i), column_at<V>(s.l2y, i), column_at<V>(s.l2z, i)},
-            column_at<V>(s.rho, i), column_at<V>(s.bound_y_scale, i)};
+    return {{column_broadcast<V>(s.center_x, i), column_broadcast<V>(s.center_y, i), column_broadcast<V>(s.center_z, i)},
+            {column_broadcast<V>(s.l0x, i), column_broadcast<V>(s.l0y, i), column_broadcast<V>(s.l0z, i)},
+            {column_broadcast<V>(s.l1x, i), column_broadcast<V>(s.l1y, i), column_broadcast<V>(s.l1z, i)},
+            {column_broadcast<V>(s.l2x, i), column_broadcast<V>(s.l2y, i), column_broadcast<V>(s.l2z, i)},
+            column_broadcast<V>(s.rho, i), column_broadcast<V>(s.bound_y_scale, i)};
 }
 
 // The kernels out of line, once per lane type, against torus i of a TorusSoA. For the build's
 // lane types the instantiations are compiled in one translation unit,
 // src/geometry/torus_kernels.cpp, with GCC's register-pressure aware scheduling before allocation
 // (-fschedule-insns -fsched-pressure; CMakeLists.txt): the kernel's live values exceed the 16 ymm
-// registers, and the default order spills values this order keeps in registers. bench_shapes'
-// torus, binaries before and after run alternately on one core, image set, a slow phase of the
-// machine: floatv_x2 9.73-9.81 -> 8.98-9.23 ns, floatv 10.44-10.50 -> 10.02-10.28 ns (README,
-// "Measured figures"). The flags stay out of the other translation units: for every
-// target they made bench_embree's traversals 2-5 % slower (README, "Measured figures").
+// registers, and the default order spills values this order keeps in registers. The flags stay
+// out of the other translation units, whose traversals they slow down (docs/performance.md, Kernels).
 // The kernels take the table and the index rather than a TorusFrame: they broadcast the columns
-// themselves, so the twin's two halves share one register per field, where a frame passed in
-// would be two copies on the stack (floatv_x2 7.0 -> 6.7 ns, floatv 8.3 -> 7.9 ns, same method).
+// themselves, so a lockstep pair's two halves share one register per field, where a frame passed
+// in would be two copies on the stack.
 template <class V>
 struct TorusKernels {
     [[gnu::noinline]] static TorusHit<V> first_hit_isolate(const RayPacket<V>& ray, const TorusSoA& s, std::size_t i,
@@ -295,10 +282,10 @@ struct TorusKernels {
 };
 extern template struct TorusKernels<float>;
 extern template struct TorusKernels<simd::floatv>;
-extern template struct TorusKernels<simd::floatv_x2>;
+extern template struct TorusKernels<simd::floatv_pair>;
 #if LANECAST_HAS_LANES16
 extern template struct TorusKernels<simd::floatv16>;
-extern template struct TorusKernels<simd::floatv16_x2>;
+extern template struct TorusKernels<simd::floatv16_pair>;
 #endif
 
 // The first hit of torus i of s in [t_min, t_max] (MoveOrigin = false: the naive variant the
@@ -323,7 +310,7 @@ inline void intersect_torus(const RayPacket<V>& ray, const TorusSoA& s, std::siz
     const TorusHit<V> h = torus_first_hit<Solver>(ray, s, i, hit.t);
     const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
     const simd::mask_t<V> accept = h.found && closer_than(hit, h.t, prim, kind);
-    record_hit(hit, accept, h.t, V(0), V(0), prim, kind);
+    blend_hit_if_any(hit, accept, h.t, V(0), V(0), prim, kind);
 }
 
 template <QuarticSolver Solver = kDefaultQuarticSolver, class V>

@@ -32,7 +32,7 @@
 // JGT 2(1), 1997, with the same signature: the faster-to-set-up, not watertight alternative for the
 // accuracy knob (tests show rays leaking through shared edges with it, and not with the kernel above).
 //
-// Accuracy variants (policy tag P, src/accuracy/policy.hpp, default = the watertight kernel with
+// Accuracy variants (policy tag P, src/geometry/accuracy.hpp, default = the watertight kernel with
 // exact divisions): P::triangle picks watertight or Möller-Trumbore (triangle_candidate), and
 // P::division exact quotients or one reciprocal of det (estimate + Newton, or the raw estimate).
 #pragma once
@@ -40,7 +40,7 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
-#include "src/accuracy/policy.hpp"
+#include "src/geometry/accuracy.hpp"
 
 #include <limits>
 
@@ -51,8 +51,8 @@ namespace lanecast {
 template <class V>
 [[gnu::always_inline]] inline V difference_of_products(const V& a, const V& b, const V& c, const V& d) noexcept {
     const V w = c * d;
-    const V e = simd::fma(-c, d, w);
-    const V f = simd::fma(a, b, -w);
+    const V e = simd::fma(simd::neg(c), d, w);
+    const V f = simd::fma(a, b, simd::neg(w));
     return f + e;
 }
 
@@ -133,7 +133,7 @@ struct ShearedVertex {
 template <class V>
 [[gnu::always_inline]] inline ShearedVertex<V> shear_vertex(const TrianglePrecalc<V>& p, const Vec3<V>& vertex) noexcept {
     const Vec3<V> a = permute_axes(p, vertex) - p.org;
-    return {simd::fma(-p.sx, a.z, a.x), simd::fma(-p.sy, a.z, a.y), a.z};
+    return {simd::fma(simd::neg(p.sx), a.z, a.x), simd::fma(simd::neg(p.sy), a.z, a.y), a.z};
 }
 
 // Woop's test in the lanes of the packet: the candidate and its acceptance mask.
@@ -216,7 +216,7 @@ template <class V, class P = DefaultAccuracy>
     const TriangleCandidate<V> c = triangle_candidate<V, P>(p, ray, v0, v1, v2);
     if (simd::none(c.inside)) return;  // the common miss path skips the hit bookkeeping
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
+    blend_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 template <class V, class P = DefaultAccuracy>
@@ -245,7 +245,7 @@ inline void intersect_triangle_mt(const RayPacket<V>& ray, const Vec3<V>& v0, co
     const TriangleCandidate<V> c = mt_candidate<V, P>(ray, v0, v1, v2);
     if (simd::none(c.inside)) return;
     const simd::mask_t<V> accept = c.inside && (c.t >= ray.t_min) && closer_than(hit, c.t, prim, kind);
-    record_hit_blend(hit, accept, c.t, c.u, c.v, prim, kind);
+    blend_hit(hit, accept, c.t, c.u, c.v, prim, kind);
 }
 
 // Unit geometric normal normalize(cross(v1 - v0, v2 - v0)) (the "outside" of TriangleSoA).
@@ -264,9 +264,9 @@ struct TriangleKind {
     template <class V>
     static Vec3<V> vertex(const Table& s, std::size_t i, int k) noexcept {
         switch (k) {
-            case 0: return {column_at<V>(s.v0_x, i), column_at<V>(s.v0_y, i), column_at<V>(s.v0_z, i)};
-            case 1: return {column_at<V>(s.v1_x, i), column_at<V>(s.v1_y, i), column_at<V>(s.v1_z, i)};
-            default: return {column_at<V>(s.v2_x, i), column_at<V>(s.v2_y, i), column_at<V>(s.v2_z, i)};
+            case 0: return {column_broadcast<V>(s.v0_x, i), column_broadcast<V>(s.v0_y, i), column_broadcast<V>(s.v0_z, i)};
+            case 1: return {column_broadcast<V>(s.v1_x, i), column_broadcast<V>(s.v1_y, i), column_broadcast<V>(s.v1_z, i)};
+            default: return {column_broadcast<V>(s.v2_x, i), column_broadcast<V>(s.v2_y, i), column_broadcast<V>(s.v2_z, i)};
         }
     }
     template <class V, class P = DefaultAccuracy>

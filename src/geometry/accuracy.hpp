@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/accuracy/policy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
+// src/geometry/accuracy.hpp — the accuracy knobs: compile-time policy tags for the kernels and the
 // run-time AccuracyConfig a scene or the command line selects.
 //
-// Mechanism (issue 5). Every kernel with alternatives takes a policy tag P as its LAST template
-// parameter, defaulting to DefaultAccuracy = today's behaviour, so existing calls compile and run
-// unchanged. The variant is chosen with `if constexpr` inside the kernel: no run-time branch per
+// Mechanism. Every kernel with alternatives takes a policy tag P as its LAST template parameter,
+// defaulting to DefaultAccuracy (the default kernels), so calls without a tag run the defaults. The variant is chosen with `if constexpr` inside the kernel: no run-time branch per
 // primitive or per lane. The tracers (src/render/trace.cpp) look at the scene's AccuracyConfig
 // once per stream: when every kernel knob has its default value they run the very same
-// instantiation as before (DefaultAccuracy all the way down: same code, same speed, same bits);
+// instantiation (DefaultAccuracy all the way down: same code, same speed, same bits);
 // otherwise they run the traversal once more instantiated with RuntimeAccuracy, which at each
 // leaf (a block of up to 8 primitives of one kind) and each brute-force table picks the kernel
-// instantiation for that kind from the config (src/accuracy/dispatch.hpp). That branch is uniform
+// instantiation for that kind from the config (src/accel/accuracy_dispatch.hpp). That branch is uniform
 // for the whole frame, so it is perfectly predicted, and it only multiplies the code by the
 // variants of the knobs each kind declares relevant (Kind::accuracy_knobs), not by the product of
 // all knobs.
@@ -35,14 +34,14 @@
 //   quadric   textbook | stable (the default) — see src/geometry/quadric.hpp
 //   torus     isolate (the default) | ferrari — see src/geometry/torus.hpp
 // Lane precision (float lanes, double lanes, the scalar double oracle) is measured at kernel level
-// by `lanecast accuracy` (src/accuracy/report.cpp); the tracers always run float lanes.
+// by `lanecast accuracy` (tools/accuracy_report/report.cpp); the tracers always run float lanes.
 //
 // Named modes: fast (textbook, moller_trumbore, estimate, fixed, ferrari, textbook), default,
 // robust (compensated, watertight, exact, relative, isolate, stable).
 #pragma once
 
-#include "src/internal_api.hpp"
 #include "soa/lanes.hpp"
+#include "src/internal_api.hpp"
 
 #include <cstdint>
 #include <string>
@@ -149,7 +148,7 @@ inline V reciprocal(const V& b) noexcept {
         return V(1) / b;
     } else if constexpr (D == DivisionMethod::newton) {
         const V r = simd::rcp_estimate(b);
-        return simd::fma(r, simd::fma(-b, r, V(1)), r);
+        return simd::fma(r, simd::fma(simd::neg(b), r, V(1)), r);
     } else {
         return simd::rcp_estimate(b);
     }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/scene/effects.cpp — names of the effects (the statistics JSON, `lanecast info` and the
+// src/shading/effects.cpp — names of the effects (the statistics JSON, `lanecast info` and the
 // scene's render.disable_effects).
-#include "src/scene/effects.hpp"
+#include "src/shading/effects.hpp"
 
 namespace lanecast {
 
@@ -14,8 +14,8 @@ const char* effect_name(Effect e) noexcept {
         case Effect::ambient: return "ambient";
         case Effect::attenuation: return "attenuation";
         case Effect::area_lights: return "area_lights";
-        case Effect::emission: return "emission";
-        case Effect::emitters: return "emitters";
+        case Effect::emissive_materials: return "emission";
+        case Effect::visible_lights: return "emitters";
         case Effect::reflection: return "reflection";
         case Effect::refraction: return "refraction";
         case Effect::supersampling: return "supersampling";
