@@ -274,6 +274,18 @@ if(LANECAST_BUILD_TESTS)
     set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
+  # The Kind contract (src/geometry/kind.hpp): a kind missing a member does not register, and the
+  # build error names the member; missing_0 is the complete kind, which must build.
+  foreach(_missing 0 1 2 3)
+    add_library(kind_contract_${_missing} OBJECT EXCLUDE_FROM_ALL tests/compile_fail/kind_contract.cpp)
+    target_link_libraries(kind_contract_${_missing} PRIVATE lanecast_internal)
+    target_compile_definitions(kind_contract_${_missing} PRIVATE LANECAST_KIND_MISSING=${_missing})
+    add_test(NAME kind_contract.missing_${_missing}
+             COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target kind_contract_${_missing})
+  endforeach()
+  set_tests_properties(kind_contract.missing_1 PROPERTIES PASS_REGULAR_EXPRESSION "primitive kind: needs .using Table")
+  set_tests_properties(kind_contract.missing_2 PROPERTIES PASS_REGULAR_EXPRESSION "static Vec3<V> normal")
+  set_tests_properties(kind_contract.missing_3 PROPERTIES PASS_REGULAR_EXPRESSION "bounded = true needs .static Bounds3f bounds")
   add_test(NAME license.spdx_lines COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_spdx.sh ${PROJECT_SOURCE_DIR})
   # The installed package from outside (tests/consumer/run.sh): every public header alone
   # without AVX flags, and tests/consumer/main.cpp built with find_package and with pkg-config

@@ -2,11 +2,13 @@
 // src/geometry/registry.hpp — the list of primitive kinds: the one place a new kind registers.
 //
 // A kind is a struct with a `Table` (its SoA table in soa/primitives.hpp), a `name`, `bounded`,
-// and static kernels intersect<V>/occluded<V>/normal<V> (and bounds() when bounded). The scene
+// and static kernels intersect<V>/occluded<V>/normal<V> (and bounds() when bounded): the
+// PrimitiveKind concept of src/geometry/kind.hpp, asserted for every kind listed. The scene
 // holds one table per kind (PrimitiveTables); the tracing loops and the BVH iterate over this
 // list at compile time, so adding a kind here is all the rest of the code needs.
 #pragma once
 
+#include "src/geometry/kind.hpp"
 #include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
@@ -24,8 +26,11 @@
 
 namespace lanecast {
 
+// A list of primitive kinds; every kind in it must hold the Kind contract (src/geometry/kind.hpp),
+// checked here so a missing member is reported at the registration.
 template <class... Kinds>
 struct KindList {
+    static_assert((kind_contract_holds<Kinds>() && ...), "a registered primitive kind breaks the Kind contract");
     static constexpr std::size_t size = sizeof...(Kinds);
     using Tables = std::tuple<typename Kinds::Table...>;
 };
