@@ -125,6 +125,12 @@ endfunction()
 # CLI11. It links oneTBB privately (a static lanecast passes it on to the final link only).
 file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
 list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
+# The shape bindings (src/shapes/binding.hpp): checks and compile steps in the core, the
+# scene-format parsers (*_format.cpp) in the JSON component; a new shape needs no line here.
+file(GLOB LANECAST_SHAPE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/shapes/*.cpp)
+set(LANECAST_SHAPE_FORMAT_SOURCES ${LANECAST_SHAPE_SOURCES})
+list(FILTER LANECAST_SHAPE_SOURCES EXCLUDE REGEX "_format\\.cpp$")
+list(FILTER LANECAST_SHAPE_FORMAT_SOURCES INCLUDE REGEX "_format\\.cpp$")
 set(LANECAST_SOURCES
   src/accuracy/config.cpp
   src/scene/effects.cpp
@@ -144,6 +150,7 @@ set(LANECAST_SOURCES
   src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
   ${LANECAST_API_SOURCES}
+  ${LANECAST_SHAPE_SOURCES}
 )
 lanecast_add_component(lanecast lanecast::lanecast SOURCES ${LANECAST_SOURCES} PRIVATE TBB::tbb)
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
@@ -164,7 +171,7 @@ lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
   PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
 
 # The JSON scene format.
-set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp)
+set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp src/scene/object_types.cpp ${LANECAST_SHAPE_FORMAT_SOURCES})
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
   list(APPEND LANECAST_SCENE_JSON_SOURCES src/api/scene_json.cpp)
 endif()

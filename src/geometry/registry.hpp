@@ -5,10 +5,12 @@
 // and static kernels intersect<V>/occluded<V>/normal<V> (and bounds() when bounded): the
 // PrimitiveKind concept of src/geometry/kind.hpp, asserted for every kind listed. The scene
 // holds one table per kind (PrimitiveTables); the tracing loops and the BVH iterate over this
-// list at compile time, so adding a kind here is all the rest of the code needs.
+// list at compile time. The list is the pinned kinds below and then the kinds the shape
+// bindings emit (src/shapes/shape_list.hpp).
 #pragma once
 
 #include "src/geometry/kind.hpp"
+#include "src/geometry/kind_list.hpp"
 #include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
@@ -19,6 +21,7 @@
 #include "src/geometry/sphere.hpp"
 #include "src/geometry/torus.hpp"
 #include "src/geometry/triangle.hpp"
+#include "src/shapes/shape_list.hpp"
 
 #include <cstdint>
 #include <tuple>
@@ -26,20 +29,15 @@
 
 namespace lanecast {
 
-// A list of primitive kinds; every kind in it must hold the Kind contract (src/geometry/kind.hpp),
-// checked here so a missing member is reported at the registration.
-template <class... Kinds>
-struct KindList {
-    static_assert((kind_contract_holds<Kinds>() && ...), "a registered primitive kind breaks the Kind contract");
-    static constexpr std::size_t size = sizeof...(Kinds);
-    using Tables = std::tuple<typename Kinds::Table...>;
-};
-
-// Kind ids are positions in this list; they are stored in HitSoA::kind. Append new kinds at the
-// end so existing ids (and statistics) stay stable.
-using PrimitiveKinds =
-    KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind, ClosedQuadricKind, PolygonKind,
-             PrismKind, LatheKind, SlabClippedQuadricKind, CsgKind, BlobKind>;
+// Kind ids are positions in this list; they are stored in HitSoA::kind and in statistics, and the
+// tracing loops visit kinds in id order, which settles hits at exactly equal t. The kinds below
+// keep their ids; a kind that a shape binding emits (src/shapes/binding.hpp, `Primitives`) and
+// that is not among them is appended, in shape-list order (src/shapes/shape_list.hpp), so a new
+// kind registers with its shape and nothing here changes.
+using PinnedKinds = KindList<SphereKind, PlaneKind, TriangleKind, QuadricKind, ClippedQuadricKind, TorusKind,
+                             ClosedQuadricKind, PolygonKind, PrismKind, LatheKind, SlabClippedQuadricKind, CsgKind,
+                             BlobKind>;
+using PrimitiveKinds = kind_union<PinnedKinds, scene::ShapeList::Primitives>;
 using PrimitiveTables = PrimitiveKinds::Tables;
 
 namespace detail {

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/scene/compile.cpp — scene::Description -> CompiledScene.
 //
-// Counts primitives per kind, sizes each SoA table once (resize, then set by index), converts
-// double-precision description values to float columns (directions normalised in double first:
-// scaled by their largest component so tiny or huge vectors neither underflow nor overflow),
+// Hands every object to its shape's binding (src/shapes/), which adds rows to its kinds' SoA
+// tables in object order (src/shapes/row_sink.hpp), converts double-precision description
+// values to float columns (directions normalised in double first: scaled by their largest
+// component so tiny or huge vectors neither underflow nor overflow),
 // and derives the EffectSet from what the scene really uses: an effect that cannot change a
 // pixel is left out, so the renderer never computes it.
 #include "src/scene/compile.hpp"
 
-#include "src/scene/compile_shapes.hpp"
+#include "src/shapes/row_sink.hpp"
+#include "src/shapes/shape_list.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,37 +23,14 @@
 
 namespace lanecast::scene {
 
-namespace {
-
-Vec3<float> to_float(const Vec3d& v) noexcept {
-    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-}
-
-// Unit vector along a non-zero d: divide by the largest |component| first, then normalise.
-Vec3d unit(const Vec3d& d) noexcept {
-    const double m = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-    return normalize(d * (1.0 / m));
-}
-
-}  // namespace
-
 void aim_headlight(Light& light, const Vec3d& eye, const Vec3d& target) noexcept {
     light.position = to_float(eye);
-    light.direction = to_float(unit(target - eye));
+    light.direction = to_float(unit_vector(target - eye));
 }
 
 namespace {
 
 double cos_degrees(double degrees) noexcept { return std::cos(degrees * (std::numbers::pi / 180.0)); }
-
-std::size_t triangle_count(const Description& d) {
-    std::size_t n = 0;
-    for (const ObjectDesc& o : d.objects) {
-        if (std::holds_alternative<TriangleDesc>(o.shape)) n += 1;
-        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) n += m->face_count();
-    }
-    return n;
-}
 
 void fill_materials(const Description& d, CompiledScene& s) {
     s.materials.resize(d.materials.size());
@@ -97,12 +76,12 @@ void fill_area(const LightDesc& l, Light& out) {
     if (l.type == LightType::rect) {
         out.edge_u = to_float(l.edge_u * 0.5);
         out.edge_v = to_float(l.edge_v * 0.5);
-        out.direction = to_float(unit(cross(l.edge_u, l.edge_v)));
+        out.direction = to_float(unit_vector(cross(l.edge_u, l.edge_v)));
     } else {
-        const Vec3d n = unit(l.direction);
+        const Vec3d n = unit_vector(l.direction);
         const Vec3d helper = std::abs(n.x) < 0.9 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0};
-        const Vec3d a = unit(cross(n, helper));
-        const Vec3d b = unit(cross(n, a));
+        const Vec3d a = unit_vector(cross(n, helper));
+        const Vec3d b = unit_vector(cross(n, a));
         out.edge_u = to_float(a * l.radius);
         out.edge_v = to_float(b * l.radius);
         out.direction = to_float(n);
@@ -128,12 +107,12 @@ void fill_lights(const Description& d, CompiledScene& s) {
                 break;
             case LightType::directional:
                 out.kind = LightKind::directional;
-                out.direction = to_float(unit(l.direction));
+                out.direction = to_float(unit_vector(l.direction));
                 break;
             case LightType::spot:
                 out.kind = LightKind::spot;
                 out.position = to_float(l.position);
-                out.direction = to_float(unit(l.direction));
+                out.direction = to_float(unit_vector(l.direction));
                 fill_cone(l, out);
                 break;
             case LightType::headlight:  // a spot at the eye, pointing along the view
@@ -151,93 +130,34 @@ void fill_lights(const Description& d, CompiledScene& s) {
     }
 }
 
+// Each object through its shape's binding (src/shapes/binding.hpp), in object order: the reserve
+// pass sizes the tables written in place, the compile pass adds every row. A construction error
+// the loader could not see (std::invalid_argument from a make_* of src/geometry/) becomes a
+// SceneError at the object.
 void fill_primitives(const Description& d, CompiledScene& s) {
-    std::size_t spheres = 0, planes = 0;
-    for (const ObjectDesc& o : d.objects) {
-        spheres += std::holds_alternative<SphereDesc>(o.shape) && !sphere_is_quadric(o);
-        planes += std::holds_alternative<PlaneDesc>(o.shape);
-    }
-    SphereSoA& sphere_table = table_of<SphereKind>(s.tables);
-    PlaneSoA& plane_table = table_of<PlaneKind>(s.tables);
-    sphere_table.resize(spheres);
-    plane_table.resize(planes);
-    TriangleSoA& triangle_table = table_of<TriangleKind>(s.tables);
-    triangle_table.resize(triangle_count(d));
-    if (std::any_of(d.objects.begin(), d.objects.end(), [](const ObjectDesc& o) {
-            const auto* m = std::get_if<MeshDesc>(&o.shape);
-            return m && m->has_normals();
-        }))
-        triangle_table.enable_shading_normals();
-    std::vector<std::uint32_t>& sphere_owner = s.row_owner[kind_id<SphereKind>];
-    std::vector<std::uint32_t>& plane_owner = s.row_owner[kind_id<PlaneKind>];
-    std::vector<std::uint32_t>& triangle_owner = s.row_owner[kind_id<TriangleKind>];
-    sphere_owner.resize(spheres);
-    plane_owner.resize(planes);
-    triangle_owner.resize(triangle_table.count);
-
-    std::size_t next_sphere = 0, next_plane = 0, next_triangle = 0;
+    RowSink sink(d, s);
     for (std::size_t index = 0; index < d.objects.size(); ++index) {
         const ObjectDesc& o = d.objects[index];
-        const std::int32_t mat = o.material;
-        const auto owner = static_cast<std::uint32_t>(index);
+        sink.set_object(index);
         std::visit(
             [&](const auto& shape) {
-                using T = std::decay_t<decltype(shape)>;
-                // Transforms are applied here (placed_*: src/scene/compile_shapes.hpp).
-                if constexpr (std::is_same_v<T, SphereDesc>) {
-                    if (sphere_is_quadric(o)) return;  // an ellipsoid: fill_quadrics_and_tori
-                    const SphereDesc sp = placed_sphere(o, shape);
-                    sphere_owner[next_sphere] = owner;
-                    sphere_table.set(next_sphere++, to_float(sp.center), static_cast<float>(sp.radius), mat);
-                } else if constexpr (std::is_same_v<T, PlaneDesc>) {
-                    // {p : n.p = offset} through the given point, offset computed in double.
-                    const PlaneDesc pl = placed_plane(o, shape);
-                    const Vec3d n = unit(pl.normal);
-                    plane_owner[next_plane] = owner;
-                    plane_table.set(next_plane++, to_float(n), static_cast<float>(dot(n, pl.point)), mat);
-                } else if constexpr (std::is_same_v<T, TriangleDesc>) {
-                    triangle_owner[next_triangle] = owner;
-                    triangle_table.set(next_triangle++, to_float(placed_point(o, shape.vertices[0])),
-                                       to_float(placed_point(o, shape.vertices[1])),
-                                       to_float(placed_point(o, shape.vertices[2])), mat);
-                } else if constexpr (std::is_same_v<T, MeshDesc>) {
-                    // Read through MeshDesc's accessors, so a mesh of caller buffers (float) compiles
-                    // exactly as a JSON mesh whose vertices are the same float values.
-                    // Shading normals by (T^-1)^T, renormalised (zero normals stay zero: flat).
-                    const Affine3 inverse = o.transformed ? o.transform.inverse() : Affine3{};
-                    const auto placed_normal = [&](std::int32_t k) {
-                        const Vec3d given = shape.normal(static_cast<std::size_t>(k));
-                        const Vec3d n = o.transformed ? inverse.transposed_vector(given) : given;
-                        const double len = std::sqrt(dot(n, n));
-                        return to_float(len > 0 ? n * (1 / len) : n);
-                    };
-                    const auto placed_vertex = [&](std::int32_t k) {
-                        return to_float(placed_point(o, shape.vertex(static_cast<std::size_t>(k))));
-                    };
-                    const bool normals = shape.has_normals();
-                    const std::size_t faces = shape.face_count();
-                    for (std::size_t k = 0; k < faces; ++k) {  // indices checked by check_references
-                        const std::array<std::int32_t, 3> f = shape.face(k);
-                        if (normals)
-                            triangle_table.set_shading_normals(next_triangle, placed_normal(f[0]), placed_normal(f[1]),
-                                                               placed_normal(f[2]));
-                        triangle_owner[next_triangle] = owner;
-                        triangle_table.set(next_triangle++, placed_vertex(f[0]), placed_vertex(f[1]), placed_vertex(f[2]),
-                                           mat);
-                    }
-                } else {
-                    static_assert(std::is_same_v<T, QuadricDesc> || std::is_same_v<T, TorusDesc> ||
-                                      std::is_same_v<T, PolygonDesc> || std::is_same_v<T, PrismDesc> ||
-                                      std::is_same_v<T, LatheDesc> || std::is_same_v<T, BoxDesc> ||
-                                      std::is_same_v<T, CsgDesc> || std::is_same_v<T, BlobDesc>,
-                                  "every Shape alternative needs a compile step");
-                }
+                using Binding = binding_of<std::decay_t<decltype(shape)>>;
+                if constexpr (has_reserve_pass<Binding>) Binding::reserve(o, shape, sink);
             },
             o.shape);
     }
-    fill_quadrics_and_tori(d, s);
-    fill_polygons_prisms_lathes(d, s);
-    fill_csg(d, s);
+    sink.begin();
+    for (std::size_t index = 0; index < d.objects.size(); ++index) {
+        const ObjectDesc& o = d.objects[index];
+        sink.set_object(index);
+        try {
+            std::visit([&](const auto& shape) { binding_of<std::decay_t<decltype(shape)>>::compile(o, shape, sink); },
+                       o.shape);
+        } catch (const std::invalid_argument& e) {
+            throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
+        }
+    }
+    sink.finish();
 }
 
 void fill_bounds(CompiledScene& s) {
@@ -337,31 +257,14 @@ void switch_off(EffectSet off, CompiledScene& s) {
 }
 
 // The invariants compile relies on, for Descriptions built in code rather than by load_scene
-// (generators, benchmarks): references must be in range. Values are not re-validated.
+// (generators, benchmarks): references must be in range (a mesh's own: MeshBinding::reserve).
+// Values are not re-validated.
 void check_references(const Description& d) {
     for (const ObjectDesc& o : d.objects) {
         if (o.material < 0 || static_cast<std::size_t>(o.material) >= d.materials.size())
             throw std::out_of_range("scene::compile: object " + o.where.path + " has material index " +
                                     std::to_string(o.material) + " but the scene has " +
                                     std::to_string(d.materials.size()) + " materials");
-        if (const auto* m = std::get_if<MeshDesc>(&o.shape)) {
-            // Caller buffers hold one normal per vertex by construction; their indices are
-            // unsigned, and one of 2^31 or more reads as negative through face() and is refused.
-            if (!m->buffers && !m->normals.empty() && m->normals.size() != m->vertices.size())
-                throw std::out_of_range("scene::compile: object " + o.where.path + " has " +
-                                        std::to_string(m->normals.size()) + " normals for " +
-                                        std::to_string(m->vertices.size()) + " vertices");
-            if (m->buffers && m->face_count() > 0 && (!m->buffers->indices || !m->buffers->vertices))
-                throw std::out_of_range("scene::compile: object " + o.where.path + " has a null vertex or index buffer");
-            const std::size_t vertices = m->vertex_count(), faces = m->face_count();
-            for (std::size_t k = 0; k < faces; ++k)
-                for (std::int32_t i : m->face(k))
-                    if (i < 0 || static_cast<std::size_t>(i) >= vertices)
-                        throw std::out_of_range("scene::compile: face index " +
-                                                (m->buffers ? std::to_string(static_cast<std::uint32_t>(i))
-                                                            : std::to_string(i)) +
-                                                " out of range in object " + o.where.path);
-        }
     }
 }
 

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: Apache-2.0
+// src/shapes/lathe.hpp — the "lathe" shape: description, parser, checks, compile step.
+//
+// A lathe (LatheKind) in its own frame.
+// The binding contract: src/shapes/binding.hpp; the parser: lathe_format.cpp; checks and compile
+// step: lathe.cpp.
+#pragma once
+
+#include "src/shapes/binding.hpp"
+#include "src/geometry/lathe.hpp"
+
+#include <utility>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lanecast::scene {
+
+// A lathe (src/geometry/lathe.hpp): a polyline profile of (r, y) points (r >= 0, at least 2)
+// turned about the object's y axis.
+struct LatheDesc {
+    std::vector<std::pair<double, double>> profile;
+};
+
+struct LatheBinding {
+    using Description = LatheDesc;
+    using Primitives = KindList<LatheKind>;
+    static constexpr std::string_view format_name = "lathe";
+    static std::vector<ObjectType<LatheDesc>> object_types();
+    static void check(const Checker& c, const std::string& path, const LatheDesc& shape);
+    static void compile(const ObjectDesc& o, const LatheDesc& shape, RowSink& sink);
+};
+
+}  // namespace lanecast::scene

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: Apache-2.0
+// src/shapes/prism_format.cpp — PrismBinding's scene-format types: accepted keys and parsers.
+//
+// Part of the JSON component (lanecast_scene_json); the loader (src/scene/load_scene.cpp) reads
+// every registered type through object_types() (src/scene/object_types.hpp). Each parser sees
+// its object's keys already checked (Fields) and fails at the offending value.
+#include "src/shapes/prism.hpp"
+
+#include "src/scene/json_walker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lanecast::scene {
+
+namespace {
+
+// {"type": "prism", "profile": [[x, z], ...] (one loop) or "loops": [[[x, z], ...], ...],
+// "height": [y_lo, y_hi]}: the profile (in the object's xz plane, even-odd filled) swept along
+// y from y_lo to y_hi, a closed solid (walls and caps).
+PrismDesc parse_prism(const Fields& f) {
+    const Walker& w = f.walker();
+    const auto loops_node = f.find("loops");
+    if (loops_node && f.find("profile")) w.fail(*loops_node, "a prism takes \"profile\" (one loop) or \"loops\", not both");
+    const Node where = loops_node ? *loops_node : f.get("profile");
+    const std::vector<Node> loop_nodes = loops_node ? w.array(where) : std::vector<Node>{where};
+    if (loop_nodes.empty()) w.fail(where, "a prism needs at least one profile loop");
+    PrismDesc p;
+    for (const Node& loop : loop_nodes) {
+        const std::vector<Node> vertices = w.array(loop);
+        if (vertices.size() < 3)
+            w.fail(loop, "a prism profile loop needs at least 3 vertices, got " + std::to_string(vertices.size()));
+        p.loops.emplace_back();
+        for (const Node& v : vertices) {
+            const auto [x, z] = two_numbers(w, v, "a profile vertex is [x, z]");
+            p.loops.back().push_back({w.number(x), w.number(z)});
+        }
+    }
+    const Node height = f.get("height");
+    const auto [lo, hi] = two_numbers(w, height, "height is [y_lo, y_hi]");
+    p.y_lo = w.number(lo);
+    p.y_hi = w.number(hi);
+    if (!(p.y_lo < p.y_hi)) w.fail(height, "height needs y_lo < y_hi, got " + w.literal(height));
+    try {
+        make_prism(p.loops, p.y_lo, p.y_hi, Affine3::identity());
+    } catch (const std::invalid_argument& e) {
+        w.fail(where, e.what());
+    }
+    return p;
+}
+
+}  // namespace
+
+std::vector<ObjectType<PrismDesc>> PrismBinding::object_types() {
+    return {{"prism", {"profile", "loops", "height"}, parse_prism}};
+}
+
+}  // namespace lanecast::scene
