@@ -41,8 +41,23 @@ struct ShapeTypes {
     }
 };
 
-using ShapeList = ShapeTypes<SphereBinding, PlaneBinding, TriangleBinding, MeshBinding, QuadricBinding, TorusBinding,
-                             PolygonBinding, PrismBinding, LatheBinding, BoxBinding, CsgBinding, BlobBinding>;
+// One binding a line, comma first, so that a shape registers with one line here (and its include).
+// clang-format off
+using ShapeList = ShapeTypes<
+      SphereBinding
+    , PlaneBinding
+    , TriangleBinding
+    , MeshBinding
+    , QuadricBinding
+    , TorusBinding
+    , PolygonBinding
+    , PrismBinding
+    , LatheBinding
+    , BoxBinding
+    , CsgBinding
+    , BlobBinding
+    >;
+// clang-format on
 
 namespace detail {
 template <class Desc, class... Bindings>
