@@ -249,6 +249,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
+    tests/test_disc.cpp
     tests/test_triangle.cpp
     tests/test_phong.cpp
     tests/test_lights.cpp

@@ -11,6 +11,7 @@
 #include "src/shapes/blob.hpp"
 #include "src/shapes/box.hpp"
 #include "src/shapes/csg.hpp"
+#include "src/shapes/disc.hpp"
 #include "src/shapes/lathe.hpp"
 #include "src/shapes/mesh.hpp"
 #include "src/shapes/plane.hpp"
@@ -56,6 +57,7 @@ using ShapeList = ShapeTypes<
     , BoxBinding
     , CsgBinding
     , BlobBinding
+    , DiscBinding
     >;
 // clang-format on
 
