@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/geometry/registry.hpp — the list of primitive kinds: the one place a new kind registers.
+// src/geometry/registry.hpp — the list of primitive kinds (PrimitiveKinds) and its compile-time iteration.
 //
 // A kind is a struct with a `Table` (its SoA table in soa/primitives.hpp), a `name`, `bounded`,
 // and static kernels intersect<V>/occluded<V>/normal<V> (and bounds() when bounded): the
