@@ -171,7 +171,8 @@ lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
   PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
 
 # The JSON scene format.
-set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp src/scene/object_types.cpp ${LANECAST_SHAPE_FORMAT_SOURCES})
+set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp src/scene/object_types.cpp src/scene/json_strict_scan.cpp
+  src/scene/scene_lights.cpp src/scene/scene_sections.cpp ${LANECAST_SHAPE_FORMAT_SOURCES})
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
   list(APPEND LANECAST_SCENE_JSON_SOURCES src/api/scene_json.cpp)
 endif()

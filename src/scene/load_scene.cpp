@@ -19,6 +19,7 @@
 #include "src/scene/effects.hpp"
 #include "src/scene/json_walker.hpp"
 #include "src/scene/object_types.hpp"
+#include "src/scene/scene_sections.hpp"
 #include "src/scene/suggest.hpp"
 #include "src/scene/value_checks.hpp"
 
@@ -47,196 +48,7 @@ namespace {
 
 // kFloatMax, kMaxRadiance, kMaxReflectance and the integer limits: src/scene/value_checks.hpp.
 
-
-// ---- lights ---------------------------------------------------------------------------------
-
-void parse_cone(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    if (auto n = f.find("cone_angle")) l.cone_angle_degrees = w.in_open_range(*n, 0.0, 90.0, true, "cone_angle");
-    if (auto n = f.find("falloff")) l.falloff = w.at_least(*n, 0.0, true, "falloff");
-    if (auto n = f.find("soft_edge")) {
-        l.soft_edge_degrees = w.at_least(*n, 0.0, true, "soft_edge");
-        if (l.soft_edge_degrees > l.cone_angle_degrees)
-            w.fail(*n, "soft_edge must be <= cone_angle (" + Walker::shortest(l.cone_angle_degrees) + "), got " +
-                           w.literal(*n));
-    }
-}
-
-// "attenuation": [c, l, q], the light falling off as 1 / (c + l d + q d^2).
-void parse_attenuation(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    const auto n = f.find("attenuation");
-    if (!n) return;
-    const Vec3d a = w.vec3(*n);
-    for (const Node& c : w.array(*n))
-        if (w.number(c) < 0) w.fail(c, "attenuation coefficients must be >= 0, got " + w.literal(c));
-    if (a.x == 0 && a.y == 0 && a.z == 0) w.fail(*n, "attenuation [c, l, q] must not be all zero");
-    l.attenuation = a;
-}
-
-void parse_point(const Fields& f, LightDesc& l) {
-    l.position = f.walker().vec3(f.get("position"));
-    parse_attenuation(f, l);
-}
-
-// The keys every area light (rect, disc) shares: samples, sampling, visible, attenuation.
-void parse_area(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    l.position = w.vec3(f.get("position"));
-    if (auto n = f.find("samples")) l.samples = static_cast<int>(w.integer(*n, 1, kMaxAreaLightSamples, "samples"));
-    if (auto n = f.find("sampling")) {
-        const std::string s = w.string(*n);
-        if (s == "area")
-            l.sampling = AreaSampling::area;
-        else if (s == "center")
-            l.sampling = AreaSampling::center;
-        else
-            w.fail(*n, "sampling must be 'area' or 'center', got '" + shortened(s) + "'" +
-                           suggestion(s, std::vector<std::string_view>{"area", "center"}));
-    }
-    if (auto n = f.find("visible")) l.visible = w.boolean(*n);
-    parse_attenuation(f, l);
-}
-
-void parse_rect(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    parse_area(f, l);
-    l.edge_u = w.direction(f.get("u"), "u");
-    const Node v = f.get("v");
-    l.edge_v = w.direction(v, "v");
-    const Vec3d n = cross(normalize(l.edge_u), normalize(l.edge_v));
-    if (!(length(n) > 1.0e-6)) w.fail(v, "the rect's edges u and v must not be parallel");
-}
-
-void parse_disc(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    parse_area(f, l);
-    l.direction = w.direction(f.get("normal"), "normal");
-    l.radius = w.at_least(f.get("radius"), 0.0, false, "radius");
-}
-
-void parse_directional(const Fields& f, LightDesc& l) {
-    l.direction = f.walker().direction(f.get("direction"), "direction");
-}
-
-void parse_spot(const Fields& f, LightDesc& l) {
-    const Walker& w = f.walker();
-    l.position = w.vec3(f.get("position"));
-    const auto direction = f.find("direction");
-    const auto target = f.find("target");
-    if (direction && target) w.fail(*target, "give either 'direction' or 'target', not both");
-    if (direction) {
-        l.direction = w.direction(*direction, "direction");
-    } else if (target) {
-        const Vec3d t = w.vec3(*target);
-        if (t.x == l.position.x && t.y == l.position.y && t.z == l.position.z)
-            w.fail(*target, "target must differ from position");
-        l.direction = t - l.position;
-    } else {
-        w.fail(f.node(), "missing required key 'direction' (or 'target')");
-    }
-    parse_cone(f, l);
-    parse_attenuation(f, l);
-}
-
-void parse_headlight(const Fields& f, LightDesc& l) {
-    parse_cone(f, l);
-    parse_attenuation(f, l);
-}
-
-struct LightParser {
-    std::string_view name;                // the "type" value
-    LightType type;
-    std::vector<std::string_view> keys;   // every key the light accepts
-    void (*parse)(const Fields&, LightDesc&);
-};
-
-const LightParser kLightTypes[] = {
-    {"point", LightType::point, {"type", "color", "intensity", "shadows", "position", "attenuation"}, parse_point},
-    {"directional", LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
-     parse_directional},
-    {"spot", LightType::spot,
-     {"type", "color", "intensity", "shadows", "position", "direction", "target", "cone_angle", "falloff",
-      "soft_edge", "attenuation"},
-     parse_spot},
-    {"headlight", LightType::headlight,
-     {"type", "color", "intensity", "shadows", "cone_angle", "falloff", "soft_edge", "attenuation"}, parse_headlight},
-    {"rect", LightType::rect,
-     {"type", "color", "intensity", "shadows", "position", "u", "v", "samples", "sampling", "visible", "attenuation"},
-     parse_rect},
-    {"disc", LightType::disc,
-     {"type", "color", "intensity", "shadows", "position", "normal", "radius", "samples", "sampling", "visible",
-      "attenuation"},
-     parse_disc},
-};
-
-
 // ---- top level ------------------------------------------------------------------------------
-
-MaterialDesc parse_material(const Walker& w, const std::string& name, const Node& node) {
-    const Fields f(w, node,
-                   {"color", "specular_color", "ka", "kd", "ks", "shininess", "emission", "reflectivity",
-                    "transparency", "ior"},
-                   "a material");
-    MaterialDesc m;
-    m.name = name;
-    m.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
-    m.color = w.color(f.get("color"));
-    m.specular_color = f.color_or("specular_color", m.specular_color);
-    if (auto n = f.find("ka")) m.ka = w.at_least(*n, 0.0, true, "ka");
-    if (auto n = f.find("kd")) m.kd = w.at_least(*n, 0.0, true, "kd");
-    if (auto n = f.find("ks")) m.ks = w.at_least(*n, 0.0, true, "ks");
-    if (auto n = f.find("shininess")) m.shininess = w.at_least(*n, 0.0, true, "shininess");
-    m.emission = f.color_or("emission", m.emission);
-    const auto unit_interval = [&](const char* key, double& out) {
-        if (auto n = f.find(key)) {
-            out = w.number(*n);
-            if (!(out >= 0 && out <= 1)) w.fail(*n, std::string(key) + " must be in [0, 1], got " + w.literal(*n));
-        }
-    };
-    unit_interval("reflectivity", m.reflectivity);
-    unit_interval("transparency", m.transparency);
-    if (auto n = f.find("ior")) m.ior = w.at_least(*n, 0.0, false, "ior");
-    if (auto n = f.find("emission")) {
-        const std::vector<Node> e = w.array(*n);
-        for (const Node& c : e)
-            if (w.number(c) > kMaxRadiance)
-                w.fail(c, "emission " + w.literal(c) + " is over the radiance limit of " + Walker::shortest(kMaxRadiance));
-    }
-    // Each reflection coefficient times its colour, reported at the coefficient (or the colour
-    // when the coefficient is the default).
-    const auto reflectance = [&](const char* key, double k, const char* colour_key, const Vec3d& colour) {
-        const double most = k * std::max({colour.x, colour.y, colour.z});
-        if (!(most > kMaxReflectance)) return;
-        const auto at = f.find(key);
-        w.fail(at ? *at : f.get(colour_key), std::string(key) + " * " + colour_key + " = " + Walker::shortest(most) +
-                                                 " is over the reflectance limit of " + Walker::shortest(kMaxReflectance));
-    };
-    reflectance("ka", m.ka, "color", m.color);
-    reflectance("kd", m.kd, "color", m.color);
-    reflectance("ks", m.ks, f.find("specular_color") ? "specular_color" : "color", m.specular_color);
-    return m;
-}
-
-LightDesc parse_light(const Walker& w, const Node& node) {
-    const LightParser& type = lookup_type(w, node, kLightTypes, "light");
-    const Fields f(w, node, type.keys, "a light");
-    LightDesc l;
-    l.type = type.type;
-    l.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
-    l.color = f.color_or("color", l.color);
-    if (auto n = f.find("intensity")) l.intensity = w.at_least(*n, 0.0, true, "intensity");
-    if (auto n = f.find("shadows")) l.shadows = w.boolean(*n);
-    type.parse(f, l);
-    const double brightest = l.intensity * std::max({l.color.x, l.color.y, l.color.z});
-    if (brightest > kMaxRadiance)
-        w.fail(f.find("intensity").value_or(f.find("color").value_or(node)),
-               "color * intensity = " + Walker::shortest(brightest) + " is over the radiance limit of " +
-                   Walker::shortest(kMaxRadiance));
-    if (l.visible && std::max({l.color.x, l.color.y, l.color.z}) > kMaxRadiance)
-        w.fail(f.get("color"), "a visible area light's color is over the radiance limit of " + Walker::shortest(kMaxRadiance));
-    return l;
-}
 
 ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<MaterialDesc>& materials) {
     const ObjectParser& type = lookup_type(w, node, object_parsers(), "object");
@@ -259,65 +71,6 @@ ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<Mat
         o.transformed = true;
     }
     return o;
-}
-
-CameraDesc parse_camera(const Walker& w, const Node& node) {
-    const Fields f(w, node, {"eye", "target", "up", "fov"}, "the camera");
-    CameraDesc c;
-    c.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
-    c.eye = w.vec3(f.get("eye"));
-    const Node target = f.get("target");
-    c.target = w.vec3(target);
-    if (auto n = f.find("up")) c.up = w.direction(*n, "up");
-    if (auto n = f.find("fov")) c.fov_y_degrees = w.in_open_range(*n, 0.0, 180.0, false, "fov");
-    // The basis of WORKLOADS.md: f = normalize(target - eye), r = normalize(cross(up, f)).
-    const Vec3d view = c.target - c.eye;
-    if (view.x == 0 && view.y == 0 && view.z == 0) w.fail(target, "camera target must differ from eye");
-    const Vec3d fw = normalize(view), up = normalize(c.up);
-    const Vec3d side = cross(up, fw);
-    // sin of the angle between up and the view direction; below 1e-6 the basis is meaningless.
-    if (!(length(side) > 1.0e-6))
-        w.fail(f.find("up") ? *f.find("up") : f.node(), "camera up is parallel to the view direction (target - eye)");
-    return c;
-}
-
-ImageDesc parse_image(const Walker& w, const Node& node) {
-    const Fields f(w, node, {"width", "height"}, "the image size");
-    ImageDesc im;
-    if (auto n = f.find("width")) im.width = static_cast<int>(w.integer(*n, 1, kMaxImageSize, "width"));
-    if (auto n = f.find("height")) im.height = static_cast<int>(w.integer(*n, 1, kMaxImageSize, "height"));
-    return im;
-}
-
-RenderDesc parse_render(const Walker& w, const Node& node) {
-    const Fields f(w, node,
-                   {"shadow_offset", "max_depth", "samples_per_pixel", "adaptive_threshold", "disable_effects",
-                    "accuracy"},
-                   "render settings");
-    RenderDesc r;
-    r.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
-    if (auto n = f.find("shadow_offset")) r.shadow_offset = w.at_least(*n, 0.0, true, "shadow_offset");
-    if (auto n = f.find("accuracy")) {
-        try {
-            r.accuracy = parse_accuracy(w.string(*n));
-        } catch (const std::invalid_argument& e) {
-            w.fail(*n, e.what());
-        }
-    }
-    if (auto n = f.find("max_depth")) r.max_depth = static_cast<int>(w.integer(*n, 0, kMaxRenderDepth, "max_depth"));
-    if (auto n = f.find("samples_per_pixel"))
-        r.samples_per_pixel = static_cast<int>(w.integer(*n, 1, kMaxSamplesPerPixel, "samples_per_pixel"));
-    if (auto n = f.find("adaptive_threshold")) r.adaptive_threshold = w.at_least(*n, 0.0, true, "adaptive_threshold");
-    if (auto n = f.find("disable_effects")) {
-        std::vector<std::string_view> known;
-        for (Effect e : kAllEffects) known.push_back(effect_name(e));
-        for (const Node& e : w.array(*n)) {
-            const std::string name = w.string(e);
-            if (!effect_from_name(name)) w.fail(e, "unknown effect '" + shortened(name) + "'" + suggestion(name, known));
-            r.disable_effects.push_back(name);
-        }
-    }
-    return r;
 }
 
 Description parse_root(const Walker& w, const Json::Value& root, const std::string& name) {
@@ -379,131 +132,6 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
     return d;
 }
 
-// ---- the strict pre-pass --------------------------------------------------------------------
-
-inline constexpr int kMaxNesting = 64;  // arrays and objects nested deeper are refused
-
-// What JsonCpp lets through although RFC 8259 forbids it, refused before JsonCpp sees the text,
-// each at the offending character: a number that does not match RFC 8259 section 6,
-//   -? (0 | [1-9][0-9]*) (\.[0-9]+)? ([eE][+-]?[0-9]+)?
-// (JsonCpp takes "+1", "01", "1.", "1.e3", "-" and calls "1e" not finite); a NUL byte anywhere
-// (JsonCpp stops reading at one, so text after it was silently ignored); a raw control character
-// U+0000-U+001F inside a string (section 7: they must be escaped); and nesting deeper than
-// kMaxNesting, reported at the bracket that goes past it (JsonCpp's own stack limit throws
-// without a position). One linear scan that steps over strings and comments (comments are the
-// format's documented extension); everything else (structure, keys, escapes, literals) is left
-// to JsonCpp, which also rejects what this scan passes over unchecked, such as an unterminated
-// string or comment.
-class StrictJsonScan {
-public:
-    explicit StrictJsonScan(const Source& src) : src_(src), t_(src.text()) {}
-
-    void run() {
-        while (i_ < t_.size()) {
-            const char c = t_[i_];
-            if (c == '\0') fail(i_, "a NUL byte is not allowed in a scene file");
-            if (c == '"') {
-                string();
-            } else if (c == '/' && i_ + 1 < t_.size() && (t_[i_ + 1] == '/' || t_[i_ + 1] == '*')) {
-                comment();
-            } else if (c == '[' || c == '{') {
-                if (++depth_ > kMaxNesting)
-                    fail(i_, "arrays and objects are nested more than " + std::to_string(kMaxNesting) + " deep");
-                ++i_;
-            } else if (c == ']' || c == '}') {
-                if (depth_ > 0) --depth_;
-                ++i_;
-            } else if (c == '-' || c == '+' || c == '.' || is_digit(c)) {
-                number();
-            } else if (is_word(c)) {
-                while (i_ < t_.size() && is_word(t_[i_])) ++i_;  // true, false, null or an error for JsonCpp
-            } else {
-                ++i_;
-            }
-        }
-    }
-
-private:
-    static bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
-    static bool is_word(char c) noexcept {
-        return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-    }
-
-    [[noreturn]] void fail(std::size_t at, const std::string& message) const {
-        throw SceneError(src_.name(), SceneErrorKind::syntax, src_.at(at, ""), "invalid JSON: " + message);
-    }
-
-    void string() {
-        for (++i_; i_ < t_.size(); ++i_) {
-            const auto c = static_cast<unsigned char>(t_[i_]);
-            if (c == '"') {
-                ++i_;
-                return;
-            }
-            if (c < 0x20) fail(i_, control_message(c));
-            if (c == '\\' && i_ + 1 < t_.size()) {
-                ++i_;  // the escaped character; a control character there is refused too
-                if (static_cast<unsigned char>(t_[i_]) < 0x20) fail(i_, control_message(static_cast<unsigned char>(t_[i_])));
-            }
-        }
-    }
-    static std::string control_message(unsigned char c) {
-        static constexpr char kHex[] = "0123456789ABCDEF";
-        if (c == 0) return "a NUL byte is not allowed in a scene file";
-        return std::string("a string must not contain the control character U+00") + kHex[c >> 4] + kHex[c & 0xF] +
-               " (write it as an escape such as \\n or \\u00XX)";
-    }
-
-    void comment() {
-        const bool line = t_[i_ + 1] == '/';
-        for (i_ += 2; i_ < t_.size(); ++i_) {
-            if (t_[i_] == '\0') fail(i_, "a NUL byte is not allowed in a scene file");
-            if (line && (t_[i_] == '\n' || t_[i_] == '\r')) return;
-            if (!line && t_[i_] == '*' && i_ + 1 < t_.size() && t_[i_ + 1] == '/') {
-                i_ += 2;
-                return;
-            }
-        }
-    }
-
-    // A number token: the run of characters that can continue one, checked against the grammar.
-    void number() {
-        const std::size_t start = i_;
-        std::size_t end = i_;
-        while (end < t_.size() && (is_word(t_[end]) || t_[end] == '.' || t_[end] == '+' || t_[end] == '-')) ++end;
-        const std::string_view token = t_.substr(start, end - start);
-        const auto quoted = [&] { return ": '" + shortened(token) + "'"; };
-        std::size_t p = start;
-        const auto digits = [&] {
-            const std::size_t from = p;
-            while (p < end && is_digit(t_[p])) ++p;
-            return p - from;
-        };
-        if (t_[p] == '+') fail(p, "a number must not start with '+'" + quoted());
-        if (t_[p] == '.') fail(p, "a number needs a digit before the decimal point" + quoted());
-        if (t_[p] == '-') ++p;
-        if (p == end || !is_digit(t_[p])) fail(p, "a number needs a digit after '-'" + quoted());
-        if (t_[p] == '0' && p + 1 < end && is_digit(t_[p + 1])) fail(p + 1, "a number must not have a leading zero" + quoted());
-        digits();
-        if (p < end && t_[p] == '.') {
-            ++p;
-            if (digits() == 0) fail(p, "a number needs a digit after the decimal point" + quoted());
-        }
-        if (p < end && (t_[p] == 'e' || t_[p] == 'E')) {
-            ++p;
-            if (p < end && (t_[p] == '+' || t_[p] == '-')) ++p;
-            if (digits() == 0) fail(p, "a number needs a digit in its exponent" + quoted());
-        }
-        if (p < end) fail(p, "unexpected '" + std::string(1, t_[p]) + "' in the number" + quoted());
-        i_ = end;
-    }
-
-    const Source& src_;
-    std::string_view t_;
-    std::size_t i_ = 0;
-    int depth_ = 0;
-};
-
 // JsonCpp's "* Line L, Column C\n  MESSAGE\n..." -> (line, column, message) of the first error.
 SceneError syntax_error(const Source& src, const std::string& errors) {
     int line = 1, column = 1;
@@ -544,7 +172,7 @@ static Description parse_text(std::string_view text, const std::string& name) {
     if (text.starts_with(bom)) text.remove_prefix(bom.size());
     const Source src(text, name);
 
-    StrictJsonScan(src).run();
+    strict_json_scan(src);
 
     Json::CharReaderBuilder builder;
     builder["collectComments"] = false;
@@ -558,7 +186,7 @@ static Description parse_text(std::string_view text, const std::string& name) {
     builder["rejectDupKeys"] = true;
     builder["allowSpecialFloats"] = false;
     builder["skipBom"] = false;
-    builder["stackLimit"] = 4 * kMaxNesting;  // never reached: the pre-pass refuses deeper nesting first
+    builder["stackLimit"] = 4 * kMaxJsonNesting;  // never reached: the pre-pass refuses deeper nesting first
     const std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
     Json::Value root;
     std::string errors;
