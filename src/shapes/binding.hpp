@@ -15,7 +15,10 @@
 //   static void reserve(const ObjectDesc&, const XDesc&, RowSink&);   a pass before compile
 //                                         that sizes tables written in place (triangles)
 //   static CsgNode csg_node(const XDesc&, const Affine3& object_to_world);   as a CSG child.
-// The parsers live in the JSON component (lanecast_scene_json) and the rest in the core, so the
+// A binding's header declares the kinds it names and includes a kernel header only where its
+// description needs a type from it (QuadricShape, BlobComponent) or the kind is not one of the
+// pinned kinds registry.hpp includes (a new kind registers through its binding alone), so the
+// scene description sees no kernel it does not use. The parsers live in the JSON component (lanecast_scene_json) and the rest in the core, so the
 // core never links JsonCpp. The shape list makes the Shape variant of description.hpp, the
 // loader's type table, validate()'s and compile()'s dispatch and (with the kinds whose ids are
 // pinned) PrimitiveKinds from these members.

@@ -5,6 +5,7 @@
 // Description built in code fails where and as a file would.
 #include "src/shapes/csg.hpp"
 
+#include "src/geometry/csg.hpp"
 #include "src/scene/checker.hpp"
 #include "src/shapes/row_sink.hpp"
 #include "src/shapes/shape_list.hpp"

@@ -8,11 +8,14 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/csg.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct CsgKind;  // src/geometry/csg.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -6,6 +6,7 @@
 // its object's keys already checked (Fields) and fails at the offending value.
 #include "src/shapes/csg.hpp"
 
+#include "src/geometry/csg.hpp"
 #include "src/scene/json_walker.hpp"
 #include "src/scene/object_types.hpp"
 

@@ -5,6 +5,7 @@
 // Description built in code fails where and as a file would.
 #include "src/shapes/lathe.hpp"
 
+#include "src/geometry/lathe.hpp"
 #include "src/scene/checker.hpp"
 #include "src/shapes/row_sink.hpp"
 

@@ -7,12 +7,15 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/lathe.hpp"
 
 #include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct LatheKind;  // src/geometry/lathe.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -5,6 +5,7 @@
 // Description built in code fails where and as a file would.
 #include "src/shapes/mesh.hpp"
 
+#include "src/geometry/triangle.hpp"
 #include "src/scene/checker.hpp"
 #include "src/shapes/row_sink.hpp"
 

@@ -10,7 +10,6 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/triangle.hpp"
 
 #include <array>
 #include <cstddef>
@@ -19,6 +18,10 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct TriangleKind;  // src/geometry/triangle.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

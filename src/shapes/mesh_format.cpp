@@ -6,6 +6,7 @@
 // its object's keys already checked (Fields) and fails at the offending value.
 #include "src/shapes/mesh.hpp"
 
+#include "src/geometry/triangle.hpp"
 #include "src/scene/json_walker.hpp"
 #include "src/geometry/tessellate.hpp"
 #include "src/io/image_input.hpp"

@@ -8,11 +8,14 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/plane.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct PlaneKind;  // src/geometry/plane.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

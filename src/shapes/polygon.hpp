@@ -7,11 +7,14 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/polygon.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct PolygonKind;  // src/geometry/polygon.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -7,12 +7,15 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/prism.hpp"
 
 #include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct PrismKind;  // src/geometry/prism.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -5,6 +5,8 @@
 // Description built in code fails where and as a file would.
 #include "src/shapes/sphere.hpp"
 
+#include "src/geometry/quadric.hpp"
+#include "src/geometry/sphere.hpp"
 #include "src/scene/checker.hpp"
 #include "src/shapes/row_sink.hpp"
 #include "src/geometry/csg.hpp"

@@ -8,12 +8,15 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/quadric.hpp"
-#include "src/geometry/sphere.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct SphereKind;  // src/geometry/sphere.hpp
+struct ClosedQuadricKind;  // src/geometry/quadric.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -6,6 +6,8 @@
 // its object's keys already checked (Fields) and fails at the offending value.
 #include "src/shapes/sphere.hpp"
 
+#include "src/geometry/quadric.hpp"
+#include "src/geometry/sphere.hpp"
 #include "src/scene/json_walker.hpp"
 
 #include <algorithm>

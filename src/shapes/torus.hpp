@@ -7,11 +7,14 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/torus.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct TorusKind;  // src/geometry/torus.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 

@@ -7,12 +7,15 @@
 #pragma once
 
 #include "src/shapes/binding.hpp"
-#include "src/geometry/triangle.hpp"
 
 #include <array>
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace lanecast {
+struct TriangleKind;  // src/geometry/triangle.hpp
+}  // namespace lanecast
 
 namespace lanecast::scene {
 
