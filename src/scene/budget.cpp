@@ -59,18 +59,6 @@ constexpr double kImportedFaceBytes = 12 + 12;
 // BVH share and its leaf-table copy, generously.
 constexpr double kOtherPrimitiveBytes = 512;
 
-std::size_t primitive_estimate(const ObjectDesc& o);
-
-std::size_t primitive_estimate(const Shape& shape) {
-    if (const auto* m = std::get_if<MeshDesc>(&shape)) return m->face_count();
-    if (const auto* c = std::get_if<CsgDesc>(&shape)) {
-        std::size_t n = 1;
-        for (const ObjectDesc& child : c->children) n += primitive_estimate(child);
-        return n;
-    }
-    return 1;
-}
-std::size_t primitive_estimate(const ObjectDesc& o) { return primitive_estimate(o.shape); }
 
 }  // namespace
 
@@ -175,20 +163,19 @@ double mesh_compiled_bytes(double faces, bool normals) {
     return faces * (2 * row + kBvhBuildBytesPerPrimitive);
 }
 
+// Each object's share through its binding (src/shapes/binding.hpp: estimate, by default one
+// primitive that is not a triangle).
 double compiled_scene_bytes(const Description& d, int width, int height) {
-    double triangles = 0, others = 0;
-    bool normals = false;
-    for (const ObjectDesc& o : d.objects) {
-        if (std::holds_alternative<TriangleDesc>(o.shape)) {
-            triangles += 1;
-        } else if (const auto* m = std::get_if<MeshDesc>(&o.shape)) {
-            triangles += static_cast<double>(m->face_count());
-            normals = normals || m->has_normals();
-        } else {
-            others += static_cast<double>(primitive_estimate(o));
-        }
-    }
-    return mesh_compiled_bytes(triangles, normals) + others * (kOtherPrimitiveBytes + kBvhBuildBytesPerPrimitive) +
+    PrimitiveEstimate e;
+    for (const ObjectDesc& o : d.objects)
+        std::visit(
+            [&](const auto& shape) {
+                using Binding = binding_of<std::decay_t<decltype(shape)>>;
+                if constexpr (has_estimate<Binding>) Binding::estimate(shape, e);
+                else e.others += 1;
+            },
+            o.shape);
+    return mesh_compiled_bytes(e.triangles, e.shading_normals) + e.others * (kOtherPrimitiveBytes + kBvhBuildBytesPerPrimitive) +
            static_cast<double>(width) * static_cast<double>(height) * Framebuffer::kBytesPerPixel;
 }
 

@@ -14,7 +14,10 @@
 // and optionally
 //   static void reserve(const ObjectDesc&, const XDesc&, RowSink&);   a pass before compile
 //                                         that sizes tables written in place (triangles)
-//   static CsgNode csg_node(const XDesc&, const Affine3& object_to_world);   as a CSG child.
+//   static CsgNode csg_node(const XDesc&, const Affine3& object_to_world);   as a CSG child
+//   static void estimate(const XDesc&, PrimitiveEstimate&);   its share of the compiled scene's
+//                                         memory estimate (src/scene/budget.cpp); without it, one
+//                                         primitive that is not a triangle.
 // A binding's header declares the kinds it names and includes a kernel header only where its
 // description needs a type from it (QuadricShape, BlobComponent) or the kind is not one of the
 // pinned kinds registry.hpp includes (a new kind registers through its binding alone), so the
@@ -74,6 +77,17 @@ concept ShapeBinding = requires(const Checker& c, const std::string& path, const
     B::check(c, path, desc);
     B::compile(o, desc, sink);
 };
+
+// How many rows an object adds to the compiled scene, for the memory budget: triangles (with
+// their shading normals or not) cost what the triangle table and BVH take per row, any other
+// primitive a flat allowance (src/scene/budget.cpp).
+struct PrimitiveEstimate {
+    double triangles = 0, others = 0;
+    bool shading_normals = false;
+};
+
+template <class B>
+concept has_estimate = requires(const typename B::Description& desc, PrimitiveEstimate& e) { B::estimate(desc, e); };
 
 template <class B>
 concept has_reserve_pass = requires(const ObjectDesc& o, const typename B::Description& desc, RowSink& sink) {

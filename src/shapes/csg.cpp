@@ -95,4 +95,18 @@ void add_csg_row(const ObjectDesc& o, RowSink& sink) {
 
 void CsgBinding::compile(const ObjectDesc& o, const CsgDesc&, RowSink& sink) { add_csg_row(o, sink); }
 
+// One row, and the flat allowance for each node of its expression (its children's counts).
+void CsgBinding::estimate(const CsgDesc& c, PrimitiveEstimate& e) {
+    PrimitiveEstimate children;
+    for (const ObjectDesc& child : c.children)
+        std::visit(
+            [&](const auto& shape) {
+                using Binding = binding_of<std::decay_t<decltype(shape)>>;
+                if constexpr (has_estimate<Binding>) Binding::estimate(shape, children);
+                else children.others += 1;
+            },
+            child.shape);
+    e.others += 1 + children.triangles + children.others;
+}
+
 }  // namespace lanecast::scene

@@ -43,6 +43,7 @@ struct CsgBinding {
     static std::vector<ObjectType<CsgDesc>> object_types();
     static void check(const Checker& c, const std::string& path, const CsgDesc& shape);
     static void compile(const ObjectDesc& o, const CsgDesc& shape, RowSink& sink);
+    static void estimate(const CsgDesc& shape, PrimitiveEstimate& e);
 };
 
 // The CSG expression of an object (a CSG solid, or a shape with a csg_node() step) placed by

@@ -130,4 +130,9 @@ void MeshBinding::compile(const ObjectDesc& o, const MeshDesc& shape, RowSink& s
     }
 }
 
+void MeshBinding::estimate(const MeshDesc& m, PrimitiveEstimate& e) {
+    e.triangles += static_cast<double>(m.face_count());
+    e.shading_normals = e.shading_normals || m.has_normals();
+}
+
 }  // namespace lanecast::scene

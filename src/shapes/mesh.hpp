@@ -91,6 +91,7 @@ struct MeshBinding {
     static std::vector<ObjectType<MeshDesc>> object_types();
     static void check(const Checker& c, const std::string& path, const MeshDesc& shape);
     static void compile(const ObjectDesc& o, const MeshDesc& shape, RowSink& sink);
+    static void estimate(const MeshDesc& shape, PrimitiveEstimate& e);
     static void reserve(const ObjectDesc& o, const MeshDesc& m, RowSink& sink);
 };
 

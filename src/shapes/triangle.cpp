@@ -33,4 +33,6 @@ void TriangleBinding::compile(const ObjectDesc& o, const TriangleDesc& t, RowSin
                                   to_float(placed_point(o, t.vertices[2])), sink.material(), sink.owner());
 }
 
+void TriangleBinding::estimate(const TriangleDesc&, PrimitiveEstimate& e) { e.triangles += 1; }
+
 }  // namespace lanecast::scene

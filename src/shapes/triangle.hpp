@@ -30,6 +30,7 @@ struct TriangleBinding {
     static std::vector<ObjectType<TriangleDesc>> object_types();
     static void check(const Checker& c, const std::string& path, const TriangleDesc& shape);
     static void compile(const ObjectDesc& o, const TriangleDesc& shape, RowSink& sink);
+    static void estimate(const TriangleDesc& shape, PrimitiveEstimate& e);
     static void reserve(const ObjectDesc& o, const TriangleDesc& t, RowSink& sink);
 };
 
