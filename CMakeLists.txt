@@ -125,6 +125,12 @@ endfunction()
 # CLI11. It links oneTBB privately (a static lanecast passes it on to the final link only).
 file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
 list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
+# The shape bindings (src/shapes/binding.hpp): checks and compile steps in the core, the
+# scene-format parsers (*_format.cpp) in the JSON component; a new shape needs no line here.
+file(GLOB LANECAST_SHAPE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/shapes/*.cpp)
+set(LANECAST_SHAPE_FORMAT_SOURCES ${LANECAST_SHAPE_SOURCES})
+list(FILTER LANECAST_SHAPE_SOURCES EXCLUDE REGEX "_format\\.cpp$")
+list(FILTER LANECAST_SHAPE_FORMAT_SOURCES INCLUDE REGEX "_format\\.cpp$")
 set(LANECAST_SOURCES
   src/geometry/accuracy.cpp
   src/platform/cpu.cpp
@@ -145,6 +151,7 @@ set(LANECAST_SOURCES
   src/render/render_tile_extras_scalar.cpp
   src/render/render_image.cpp
   ${LANECAST_API_SOURCES}
+  ${LANECAST_SHAPE_SOURCES}
 )
 lanecast_add_component(lanecast lanecast::lanecast SOURCES ${LANECAST_SOURCES} PRIVATE TBB::tbb)
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
@@ -165,7 +172,8 @@ lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
   PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
 
 # The JSON scene format.
-set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp)
+set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp src/scene/object_types.cpp src/scene/json_strict_scan.cpp
+  src/scene/scene_lights.cpp src/scene/scene_sections.cpp ${LANECAST_SHAPE_FORMAT_SOURCES})
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
   list(APPEND LANECAST_SCENE_JSON_SOURCES src/api/scene_json.cpp)
 endif()
@@ -243,6 +251,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_budget.cpp
     tests/test_sphere.cpp
     tests/test_plane.cpp
+    tests/test_disc.cpp
     tests/test_triangle.cpp
     tests/test_phong.cpp
     tests/test_lights.cpp
@@ -275,6 +284,18 @@ if(LANECAST_BUILD_TESTS)
     set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
+  # The Kind contract (src/geometry/kind.hpp): a kind missing a member does not register, and the
+  # build error names the member; missing_0 is the complete kind, which must build.
+  foreach(_missing 0 1 2 3)
+    add_library(kind_contract_${_missing} OBJECT EXCLUDE_FROM_ALL tests/compile_fail/kind_contract.cpp)
+    target_link_libraries(kind_contract_${_missing} PRIVATE lanecast_internal)
+    target_compile_definitions(kind_contract_${_missing} PRIVATE LANECAST_KIND_MISSING=${_missing})
+    add_test(NAME kind_contract.missing_${_missing}
+             COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target kind_contract_${_missing})
+  endforeach()
+  set_tests_properties(kind_contract.missing_1 PROPERTIES PASS_REGULAR_EXPRESSION "primitive kind: needs .using Table")
+  set_tests_properties(kind_contract.missing_2 PROPERTIES PASS_REGULAR_EXPRESSION "static Vec3<V> normal")
+  set_tests_properties(kind_contract.missing_3 PROPERTIES PASS_REGULAR_EXPRESSION "bounded = true needs .static Bounds3f bounds")
   add_test(NAME license.spdx_lines COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_spdx.sh ${PROJECT_SOURCE_DIR})
   # Includes flow one way through the layers (the table in tests/check_includes.sh).
   add_test(NAME layers.includes_flow_one_way COMMAND bash ${PROJECT_SOURCE_DIR}/tests/check_includes.sh ${PROJECT_SOURCE_DIR})

@@ -74,7 +74,7 @@ const Workload& workload(int id) {
     slot = std::make_unique<Workload>();
     Workload& w = *slot;
     w.scene = scene::compile(scene::load_scene(workload_path(id)));
-    prepare_for_rendering(w.scene);
+    build_bvh_into(w.scene);
     const CameraBasis cam = make_camera(w.scene.camera, w.scene.width, w.scene.height);
     w.org = camera_origin(cam);
     const std::size_t n = std::size_t(w.scene.width) * std::size_t(w.scene.height);

@@ -399,7 +399,7 @@ int main(int argc, char** argv) {
     for (const Workload& w : workloads) {
         if (!only.empty() && only.find(w.id) == std::string::npos) continue;
         CompiledScene scene = scene::compile(scene::load_scene(w.path));
-        prepare_for_rendering(scene);
+        build_bvh_into(scene);
         const BvhStats& bs = scene.bvh->stats;
         RTCScene es = embree_scene(device, scene);
         const auto e0 = Clock::now();

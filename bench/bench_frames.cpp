@@ -23,7 +23,7 @@ namespace {
 
 CompiledScene load(const char* relative) {
     CompiledScene s = scene::compile(scene::load_scene(std::string(LANECAST_SOURCE_DIR) + "/" + relative));
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     return s;
 }
 

@@ -164,7 +164,7 @@ void shapes_ellipsoid(benchmark::State& state) {
     for (std::size_t k = 0; k < kCopies; ++k) K::store_closed_quadric(table, k, case_copy(ellipsoid_case, k, C).prim, 0);
     const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 1);
     run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
-        K::ClosedQuadricKind::intersect(table, k, 4, ray, hit);
+        K::EllipsoidKind::intersect(table, k, 4, ray, hit);
     });
 }
 

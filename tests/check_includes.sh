@@ -4,8 +4,11 @@
 # kernels -> acceleration -> shading -> scene description/compile -> render -> API -> CLI. A
 # file of the library (soa/, src/, include/) may include a header of its own layer or of a layer
 # below it, never one above: a kernel that included the renderer could not be tested, reused or
-# reasoned about without it. The layers are the table below (first matching prefix wins); a file
+# reasoned about without it. The layers are the table below (the first line with a matching prefix wins); a file
 # under no prefix of the table fails too, so a new directory gets a layer before it gets code.
+# A shape's binding header (src/shapes/<shape>.hpp: its description struct and the kinds it
+# emits) sits with the kernels, because the kind list the tracers iterate is assembled from the
+# bindings; the bindings' parsers and compile steps (src/shapes/*.cpp) sit with the scene.
 # Tests, benchmarks, generators and tools sit above every layer and are not checked.
 #
 # Usage: check_includes.sh SOURCE_DIR
@@ -16,10 +19,11 @@ cd "$1"
 layers='
 0 data       soa/ include/lanecast/ src/internal_api.hpp src/version.hpp
 1 platform   src/platform/ src/io/
-2 kernels    src/geometry/
+5 scene      src/shapes/row_sink.hpp
+2 kernels    src/geometry/ src/shapes/*.hpp
 3 accel      src/accel/
 4 shading    src/shading/
-5 scene      src/scene/
+5 scene      src/scene/ src/shapes/
 6 render     src/render/
 7 api        src/api/
 8 cli        src/cli/
@@ -31,7 +35,8 @@ rank_of() {
   while read -r rank name prefixes; do
     [ -n "$rank" ] || continue
     for p in $prefixes; do
-      case "$path" in "$p"*) echo "$rank $name"; return ;; esac
+      # shellcheck disable=SC2254  # a prefix may be a glob (src/shapes/*.hpp)
+      case "$path" in $p*) echo "$rank $name"; return ;; esac
     done
   done <<<"$layers"
 }

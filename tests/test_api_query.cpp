@@ -570,7 +570,7 @@ TEST_CASE("compile: row_owner names the object of every row of every kind") {
     CHECK(s.row_owner[kind_id<SphereKind>] == V{0, 9});
     CHECK(s.row_owner[kind_id<PlaneKind>] == V{1});
     CHECK(s.row_owner[kind_id<TriangleKind>] == V{2, 2, 5});
-    CHECK(s.row_owner[kind_id<ClosedQuadricKind>] == V{3});
+    CHECK(s.row_owner[kind_id<EllipsoidKind>] == V{3});
     CHECK(s.row_owner[kind_id<TorusKind>] == V{4});
     CHECK(s.row_owner[kind_id<CsgKind>] == V{6});
     CHECK(s.row_owner[kind_id<QuadricKind>] == V{7});

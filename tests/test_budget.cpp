@@ -47,7 +47,7 @@ TEST_CASE("estimated_rays: never below the rays a render traces (every effect sc
         const scene::Description d = scene::load_scene(path.string(), limits);
         const scene::RayEstimate estimate = scene::estimated_rays(d, d.image.width, d.image.height);
         CompiledScene s = scene::compile(d);
-        prepare_for_rendering(s);
+        build_bvh_into(s);
         Framebuffer fb;
         const RayCounts counts = render_image(s, RenderOptions{}, fb);
         CHECK(static_cast<double>(counts.total()) <= estimate.rays);

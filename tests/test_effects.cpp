@@ -33,7 +33,7 @@ scene::Description load_description(const std::string& relative, int width, int 
 
 CompiledScene prepared(const scene::Description& d) {
     CompiledScene s = scene::compile(d);
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     return s;
 }
 

@@ -270,7 +270,7 @@ TEST_CASE("render_image: the polygon scene is bit-identical with the scalar and 
     d.image.width = 200;
     d.image.height = 113;
     CompiledScene s = scene::compile(d);
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     CHECK(table_of<PolygonKind>(s.tables).count == 5);
     const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
     const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 1);

@@ -248,7 +248,7 @@ TEST_CASE("make_quadric: singular or non-finite transforms and bad input are rej
     CHECK_NOTHROW(named(QuadricShape::ellipsoid, {1, 1, 1}, Affine3::scale({1e-6, 1e-6, 1e-6})));
 }
 
-TEST_CASE("ClosedQuadricKind: ellipsoid bounds are tight and conservative") {
+TEST_CASE("EllipsoidKind: ellipsoid bounds are tight and conservative") {
     const QuadricPrimitive e = named(QuadricShape::ellipsoid, {2, 1, 0.5}, Affine3::translate({1, 2, 3}));
     REQUIRE(e.closed);
     REQUIRE_FALSE(e.clipped);
@@ -306,8 +306,8 @@ TEST_CASE_TEMPLATE("intersect_quadric: SIMD lanes equal the scalar float kernel 
             ClippedQuadricKind::intersect(clipped, k, 6, rp, hv);
             occ_v = occ_v || ClippedQuadricKind::occluded(clipped, k, rp);
         }
-        ClosedQuadricKind::intersect(closed, 0, 7, rp, hv);
-        occ_v = occ_v || ClosedQuadricKind::occluded(closed, 0, rp);
+        EllipsoidKind::intersect(closed, 0, 7, rp, hv);
+        occ_v = occ_v || EllipsoidKind::occluded(closed, 0, rp);
         const Vec3<P> pv = point_at(rp.org, rp.dir, hv.t);
         const Vec3<P> nv = QuadricKind::normal(open, hv.prim, pv, hv.u, hv.v);
         for (std::size_t l = 0; l < simd::width_v<P> && base + l < n; ++l) {
@@ -322,8 +322,8 @@ TEST_CASE_TEMPLATE("intersect_quadric: SIMD lanes equal the scalar float kernel 
                 ClippedQuadricKind::intersect(clipped, k, 6, rs, hs);
                 occ_s = occ_s || ClippedQuadricKind::occluded(clipped, k, rs);
             }
-            ClosedQuadricKind::intersect(closed, 0, 7, rs, hs);
-            occ_s = occ_s || ClosedQuadricKind::occluded(closed, 0, rs);
+            EllipsoidKind::intersect(closed, 0, 7, rs, hs);
+            occ_s = occ_s || EllipsoidKind::occluded(closed, 0, rs);
             const Vec3<float> ps = point_at(rs.org, rs.dir, hs.t);
             const Vec3<float> ns = QuadricKind::normal(open, hs.prim, ps, hs.u, hs.v);
             const auto bits = [](float x) { return std::bit_cast<std::uint32_t>(x); };

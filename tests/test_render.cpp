@@ -24,7 +24,7 @@ CompiledScene load_compiled(const std::string& relative, int width = 0, int heig
     if (width > 0) d.image.width = width;
     if (height > 0) d.image.height = height;
     CompiledScene s = scene::compile(d);
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     return s;
 }
 

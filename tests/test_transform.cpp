@@ -82,7 +82,7 @@ TEST_CASE("transform_plane: the normal stays perpendicular to the transformed pl
 }
 
 // The (T^-1)^T rule, through the float kernels: a sphere squashed to 1 x 3 x 0.2 and rotated.
-TEST_CASE("ClosedQuadricKind::normal: a non-uniformly scaled sphere has normals perpendicular to its surface") {
+TEST_CASE("EllipsoidKind::normal: a non-uniformly scaled sphere has normals perpendicular to its surface") {
     ClosedQuadricSoA table;
     table.resize(1);
     store_closed_quadric(table, 0, sphere_as_quadric({0, 0, 0}, 1.0, kSquash), 0);
@@ -97,11 +97,11 @@ TEST_CASE("ClosedQuadricKind::normal: a non-uniformly scaled sphere has normals 
         const Vec3<float> target{0.5f + u(rng), -1 + 2 * u(rng), 2 + 0.5f * u(rng)};
         const RayPacket<float> ray{o, target - o, 0.0f, 1e30f};
         HitPacket<float> h = no_hit(ray);
-        ClosedQuadricKind::intersect(table, 0, 6, ray, h);
+        EllipsoidKind::intersect(table, 0, 6, ray, h);
         if (h.kind == kMissKind) continue;
         ++hits;
         const Vec3<float> pf = point_at(ray.org, ray.dir, h.t);
-        const Vec3<float> nf = ClosedQuadricKind::normal(table, 0, pf, h.u, h.v);
+        const Vec3<float> nf = EllipsoidKind::normal(table, 0, pf, h.u, h.v);
         const Vec3<double> n{nf.x, nf.y, nf.z};
         const Vec3<double> x = unit(inv.point({pf.x, pf.y, pf.z}));  // object-space point = its normal
         Vec3<double> t1, t2;
@@ -204,7 +204,7 @@ TEST_CASE("compile: quadrics, tori and transformed objects land in the right kin
     ])"), "shapes.json");
     const CompiledScene s = scene::compile(d);
     CHECK(table_of<QuadricKind>(s.tables).count == 2);         // cylinder, raw paraboloid
-    CHECK(table_of<ClosedQuadricKind>(s.tables).count == 2);   // ellipsoid, the squashed sphere
+    CHECK(table_of<EllipsoidKind>(s.tables).count == 2);   // ellipsoid, the squashed sphere
     CHECK(table_of<ClippedQuadricKind>(s.tables).count == 1);  // cone
     CHECK(table_of<SlabClippedQuadricKind>(s.tables).count == 1);  // the cylinder: only its y slab cuts it
     CHECK(table_of<TorusKind>(s.tables).count == 1);

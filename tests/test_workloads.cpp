@@ -36,7 +36,7 @@ struct Expected {
 void check_workload(const Expected& e) {
     INFO(e.id << " " << e.path);
     CompiledScene scene = scene::compile(scene::load_scene(e.path));
-    prepare_for_rendering(scene);
+    build_bvh_into(scene);
     TraceOptions opt;
     opt.repeat = 1;
     opt.threads = 1;

@@ -581,7 +581,7 @@ void Scene::commit(const CommitOptions& options) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        in_arena(options.threads, [&] { prepare_for_rendering(compiled); });
+        in_arena(options.threads, [&] { build_bvh_into(compiled); });
     } catch (const std::bad_alloc&) {
         std::size_t primitives = 0;
         for_each_kind(compiled.tables, [&](auto, const auto& table) { primitives += table.count; });

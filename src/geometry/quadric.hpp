@@ -31,7 +31,7 @@
 //
 // Kinds (bounded is a per-kind constant, so the three cases are three kinds over one kernel):
 //   QuadricKind ("quadric"): unbounded, tested against every ray like planes;
-//   ClosedQuadricKind ("closed_quadric"): ellipsoids (and transformed spheres), bounded by their
+//   EllipsoidKind ("closed_quadric"): ellipsoids (and transformed spheres), bounded by their
 //     analytic box, in the BVH, no clip test;
 //   ClippedQuadricKind ("clipped_quadric"): any quadric clipped by a box given in object space
 //     (transformed with the object), bounded by the clipped part, in the BVH;
@@ -396,7 +396,7 @@ struct QuadricKind {
     }
 };
 
-struct ClosedQuadricKind {
+struct EllipsoidKind {
     using Table = ClosedQuadricSoA;
     static constexpr const char* name = "closed_quadric";
     static constexpr bool bounded = true;
@@ -448,7 +448,7 @@ struct ClippedQuadricKindOf {
                           const V& v) noexcept {
         return QuadricKind::normal<V>(s, prim, p, u, v);
     }
-    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return ClosedQuadricKind::bounds(s, i); }
+    static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return EllipsoidKind::bounds(s, i); }
 };
 // Any clipped quadric (three rows; a primitive with two keeps a zero row).
 struct ClippedQuadricKind : ClippedQuadricKindOf<3> {
@@ -526,7 +526,7 @@ inline QuadricForm transform_quadric(const QuadricForm& q, const Affine3& inv) n
 struct QuadricPrimitive {
     Vec3<double> center{0, 0, 0};
     QuadricForm form{};
-    bool closed = false;            // an ellipsoid, no clip: ClosedQuadricKind
+    bool closed = false;            // an ellipsoid, no clip: EllipsoidKind
     bool clipped = false;           // ClippedQuadricKind, or SlabClippedQuadricKind if clip_rows == 1
     std::array<double, 12> clip{};  // rows (x, y, z, w) over local (world - center) points: the box
     // The rows the kernels test, first the clip_rows rows the surface does not imply, then zeros

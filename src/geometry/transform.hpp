@@ -3,7 +3,7 @@
 //
 // lanecast never keeps a per-object matrix for a kernel to multiply by when the transform can be
 // folded into the primitive's own SoA data, because that is cheaper per ray:
-//   * sphere  -> an ellipsoid quadric (ClosedQuadricKind) unless the transform is a translation
+//   * sphere  -> an ellipsoid quadric (EllipsoidKind) unless the transform is a translation
 //                plus uniform scale, which stays a sphere (new centre and radius);
 //   * quadric -> a quadric: Q' = M^-T Q M^-1 in 4x4 form (transform_quadric, quadric.hpp), the
 //                translation kept as the quadric's centre;

@@ -16,7 +16,7 @@
 namespace lanecast {
 
 //
-// With a BVH (scene.bvh, built by prepare_for_rendering), bounded kinds are found through it and
+// With a BVH (scene.bvh, built by build_bvh_into), bounded kinds are found through it and
 // unbounded kinds (planes) by brute force; without one, everything by brute force. `mode` picks
 // the SIMD backend's BVH traversal (src/accel/traverse.hpp, traverse_tile.hpp); the defaults were
 // chosen by measurement on WORKLOADS.md's W1-W4 (bench/bench_embree.cpp, one thread, Mrays/s):

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/scene/acceleration.cpp — the build phase: the BVH over the scene's bounded primitives.
 //
-// prepare_for_rendering() builds the 8-wide BVH (src/accel/bvh.hpp) over every bounded kind of
+// build_bvh_into() builds the 8-wide BVH (src/accel/bvh.hpp) over every bounded kind of
 // the compiled scene's tables; unbounded kinds (planes) stay outside and the tracers test them by
 // brute force. The build runs on the caller's thread and in tbb tasks of the caller's arena.
 #include "src/scene/acceleration.hpp"
@@ -11,7 +11,7 @@
 
 namespace lanecast {
 
-void prepare_for_rendering(CompiledScene& scene) {
+void build_bvh_into(CompiledScene& scene) {
     scene.bvh = std::make_shared<const Bvh>(build_bvh(scene.tables));
 }
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/scene/acceleration.hpp — the "build" phase: acceleration structures for a compiled scene.
 //
-// prepare_for_rendering() builds what the tracers use (the BVH over bounded primitives once it
-// exists) and is the only step between scene::compile and rendering; its time is the statistics'
+// build_bvh_into() builds what the tracers use (the BVH over bounded primitives, when there are any)
+// and is the only step between scene::compile and rendering; its time is the statistics'
 // seconds.build. accel_stats() reports the structure's size for the statistics.
 #pragma once
 
@@ -21,7 +21,7 @@ struct AccelStats {
     std::uint64_t memory_bytes = 0;
 };
 
-void prepare_for_rendering(CompiledScene& scene);
+void build_bvh_into(CompiledScene& scene);
 AccelStats accel_stats(const CompiledScene& scene);
 
 }  // namespace lanecast

@@ -54,7 +54,7 @@ struct CompiledScene {
     // Which kernel variants the tracers run and how shadow rays are offset
     // (src/geometry/accuracy.hpp): the scene's "render": {"accuracy": ...}, or the command line's --accuracy.
     AccuracyConfig accuracy;
-    // The BVH over the bounded primitives, built by prepare_for_rendering()
+    // The BVH over the bounded primitives, built by build_bvh_into()
     // (src/scene/acceleration.hpp); null until then, and the tracers fall back to brute force.
     std::shared_ptr<const Bvh> bvh;
     // row_owner[kind_id<Kind>][r]: the index in Description::objects of the object that made row

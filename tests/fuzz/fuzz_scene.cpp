@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/fuzz/fuzz_scene.cpp — libFuzzer harness: bytes -> lanecast::scene::parse_scene ->
-// compile -> prepare_for_rendering -> a tiny render.
+// compile -> build_bvh_into -> a tiny render.
 //
 // The scene is named "fuzz.json", so the files it references (meshes, height maps) resolve
 // against the working directory (.ci/fuzz.sh runs it in scenes/). Before rendering, the image is
@@ -29,7 +29,7 @@ void render_tiny(lanecast::CompiledScene& scene) {
     scene.height = std::clamp(scene.height, 1, kMaxSide);
     scene.samples_per_pixel = 1;
     for (lanecast::Light& light : scene.lights.lights) light.samples = std::clamp(light.samples, 1, kMaxLightSamples);
-    lanecast::prepare_for_rendering(scene);
+    lanecast::build_bvh_into(scene);
     lanecast::RenderOptions options;
     options.threads = 1;
     lanecast::Framebuffer fb;

@@ -46,7 +46,7 @@ CompiledScene load_small(const std::string& path, const std::string& accuracy = 
     d.image.height = std::max(1, std::min(60, static_cast<int>(std::lround(d.image.width * aspect))));
     CompiledScene s = scene::compile(d);
     if (!accuracy.empty()) s.accuracy = parse_accuracy(accuracy, s.accuracy);
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     return s;
 }
 

@@ -971,7 +971,7 @@ CompiledScene load_scene_capped(const std::string& path, int max_width) {
         d.image.width = max_width;
     }
     CompiledScene s = scene::compile(d);
-    prepare_for_rendering(s);
+    build_bvh_into(s);
     return s;
 }
 
