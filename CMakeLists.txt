@@ -39,7 +39,7 @@ if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
   set(LANECAST_BUILD_GENERATORS ON)
 endif()
 
-# ---- dependencies: Debian 12 packages (README: set-up) ---------------------------------------
+# ---- dependencies: Debian 12 packages (setup.sh installs them) ------------------------------------
 # The core needs xsimd (headers, internal only) and oneTBB; io OpenImageIO and assimp; the JSON
 # loader JsonCpp; the CLI CLI11; tests doctest, benchmarks Google Benchmark.
 # cmake/LanecastDependencyFixes.cmake repairs Debian's xsimd and OpenImageIO packages.
@@ -192,7 +192,7 @@ if(LANECAST_BUILD_GENERATORS)
 add_executable(make_terrain scenes/generators/make_terrain.cpp scenes/generators/terrain.cpp)
 target_link_libraries(make_terrain PRIVATE lanecast_internal)
 
-# ---- generated benchmark scenes (WORKLOADS.md W2, W3) into the build tree: scenes/bench/ ----
+# ---- generated benchmark scenes (docs/workloads.md W2, W3) into the build tree: scenes/bench/ ----
 add_executable(make_workloads scenes/generators/make_workloads.cpp scenes/generators/workload_geometry.cpp)
 target_link_libraries(make_workloads PRIVATE lanecast_internal)
 set(LANECAST_WORKLOAD_DIR ${PROJECT_BINARY_DIR}/scenes/bench)

@@ -35,7 +35,7 @@ struct Bounds3f {
         const Vec3<float> e = extent();
         return e.x * e.y + e.y * e.z + e.z * e.x;
     }
-    // Length of the diagonal, computed in double (WORKLOADS.md's eps = 1e-4 * |bmax - bmin|).
+    // Length of the diagonal, computed in double (docs/workloads.md's eps = 1e-4 * |bmax - bmin|).
     double diagonal() const noexcept {
         if (empty()) return 0.0;
         const double dx = double(hi.x) - lo.x, dy = double(hi.y) - lo.y, dz = double(hi.z) - lo.z;

@@ -4,7 +4,7 @@
 // With V = float or double it is an ordinary vector; with V = simd::floatv it is 8 vectors in
 // SoA registers (one register per component). Every operation uses a fixed association and only
 // exactly rounded operations, so lane i of a floatv result equals the float result bit for bit.
-// dot() is plain multiply-add (no fusion) to match WORKLOADS.md's construction arithmetic.
+// dot() is plain multiply-add (no fusion) to match docs/workloads.md's construction arithmetic.
 #pragma once
 
 #include "soa/lanes.hpp"
@@ -66,7 +66,7 @@ template <class V>
 inline V length(const Vec3<V>& a) noexcept {
     return simd::sqrt(dot(a, a));
 }
-// a * (1 / |a|), as WORKLOADS.md defines normalize. Zero vectors give NaN: callers guard.
+// a * (1 / |a|), as docs/workloads.md defines normalize. Zero vectors give NaN: callers guard.
 template <class V>
 inline Vec3<V> normalize(const Vec3<V>& a) noexcept {
     return a * (V(1) / simd::sqrt(dot(a, a)));

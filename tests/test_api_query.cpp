@@ -94,7 +94,7 @@ struct Hits {
     HitView view() { return {t.data(), object.data(), primitive.data(), u.data(), v.data(), nx.data(), ny.data(), nz.data(), 1}; }
 };
 
-// The scene's primary rays (WORKLOADS.md: eye, per-pixel directions, [0, inf)) on every
+// The scene's primary rays (docs/workloads.md: eye, per-pixel directions, [0, inf)) on every
 // `step`-th pixel in x and y, in the renderer's packet order over 8 x 8 tiles of that grid.
 Rays primary_rays(const CompiledScene& scene, int step) {
     const CameraBasis cam = make_camera(scene.camera, scene.width, scene.height);
@@ -133,7 +133,7 @@ std::vector<std::int32_t> internal_occluded(const CompiledScene& scene, const Ra
     return {occ.begin(), occ.begin() + static_cast<std::ptrdiff_t>(r.size())};
 }
 
-// One shadow ray per primary hit toward the scene's first light (WORKLOADS.md's construction).
+// One shadow ray per primary hit toward the scene's first light (docs/workloads.md's construction).
 Rays shadow_rays(const CompiledScene& scene, const Rays& primary, const HitSoA& hits) {
     const Vec3<float> l = scene.lights.lights.at(0).position;
     const float eps = static_cast<float>(1e-4 * scene.bounds.diagonal());

@@ -225,7 +225,7 @@ TEST_CASE("api trace: the public-API trace gives trace_workload's W1 checksums e
     o.backend = Backend::scalar;
     const cli::TraceRun scalar = cli::trace_rays(committed(kSource + "/scenes/bench/w1-sphere-grid.json"), o);
     CHECK(scalar.hits == 1123680u);
-    CHECK(scalar.sum_prim == 570955566u);  // WORKLOADS.md's primID = k, sphere k = object k
+    CHECK(scalar.sum_prim == 570955566u);  // docs/workloads.md's primID = k, sphere k = object k
 }
 
 TEST_CASE("api trace: the public-API trace gives trace_workload's W2 checksums exactly") {

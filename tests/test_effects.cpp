@@ -108,7 +108,7 @@ TEST_CASE("render_image: 1 sample per pixel and no area light cast one primary r
 }
 
 TEST_CASE("render_image: switching on an effect the scene does not use leaves every bit unchanged") {
-    // The pre-issue-6 showcase content: only local effects are planned.
+    // Only local effects in the scene: only local effects are planned.
     scene::Description d = load_description("scenes/showcase.json", 120, 68);
     d.lights.erase(std::remove_if(d.lights.begin(), d.lights.end(),
                                   [](const scene::LightDesc& l) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_mesh_import.cpp — import_mesh(): counts, order and node transforms.
 //
-// The W4 glTF file must give WORKLOADS.md's exact triangle list (counts and the first and last
+// The W4 glTF file must give docs/workloads.md's exact triangle list (counts and the first and last
 // triangles to the bit). A small glTF written here checks the scene-graph walk: parent x child
 // matrices, depth-first order, instanced meshes duplicated. The W3 PLY written by the generator
 // must read back as the generator's own triangles. Missing and unreadable files throw.
@@ -27,7 +27,7 @@ std::string temp_path(const char* name) {
 
 }  // namespace
 
-TEST_CASE("import_mesh: W4 2CylinderEngine.glb gives WORKLOADS.md's triangle list") {
+TEST_CASE("import_mesh: W4 2CylinderEngine.glb gives docs/workloads.md's triangle list") {
     const std::string path = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
     if (!std::filesystem::exists(path)) {
         MESSAGE("assimp-testmodels not installed: skipped");
@@ -136,7 +136,7 @@ TEST_CASE("import_mesh: missing and unreadable files throw MeshImportError") {
     std::filesystem::remove(path);
 }
 
-TEST_CASE("w3_icosphere: WORKLOADS.md's counts and verification triangles") {
+TEST_CASE("w3_icosphere: docs/workloads.md's counts and verification triangles") {
     const workloads::IndexedMesh m = workloads::w3_icosphere();
     REQUIRE(m.faces.size() == 1310720);
     CHECK(m.vertices.size() == 655362);

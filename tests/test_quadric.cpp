@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_quadric.cpp — general quadric kernel: known answers for every named surface, the
-// degenerate cases of NUMERICS.md T-Q1 (a -> 0, a == 0, asymptote-parallel rays, double roots),
+// degenerate cases of docs/testing.md T-Q1 (a -> 0, a == 0, asymptote-parallel rays, double roots),
 // clip boxes, construction (transform folding, errors), and the bitwise SIMD == scalar contract.
 #include "src/geometry/quadric.hpp"
 #include "tests/lane_types.hpp"

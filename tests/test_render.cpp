@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_render.cpp — image-level contracts: scalar == SIMD bit for bit, 1 == 2 threads bit
-// for bit, no NaN in pixels, and W1's primary checksum equal to WORKLOADS.md.
+// for bit, no NaN in pixels, and W1's primary checksum equal to docs/workloads.md.
 #include "src/render/render_image.hpp"
 #include "src/render/trace_workload.hpp"
 #include "src/scene/acceleration.hpp"
@@ -76,7 +76,7 @@ TEST_CASE("render_image: every pixel of the showcase is finite and non-negative,
     CHECK(hi - lo > 0.5f);
 }
 
-TEST_CASE("trace_workload: W1 primary rays reproduce WORKLOADS.md's checksum") {
+TEST_CASE("trace_workload: W1 primary rays reproduce docs/workloads.md's checksum") {
     const CompiledScene s = load_compiled("scenes/bench/w1-sphere-grid.json");
     REQUIRE(s.width == 1920);
     REQUIRE(s.height == 1080);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_torus.cpp — ray/torus kernel: known answers (both solvers, every lane type), bitwise
-// SIMD == scalar, and the hard cases of NUMERICS.md T-Q2 against the double oracle (the same
+// SIMD == scalar, and the hard cases of docs/testing.md T-Q2 against the double oracle (the same
 // kernel with the isolating solver instantiated on double, fed the same float inputs): the axis
 // ray, grazing the tube, tori far away (with and without the origin move), thin tubes; and the
 // bound (ellipsoid, slab, hole) against an oracle that knows nothing of the quartic.

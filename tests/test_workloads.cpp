@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/test_workloads.cpp — `lanecast trace` checksums of WORKLOADS.md's W1-W4.
+// tests/test_workloads.cpp — `lanecast trace` checksums of docs/workloads.md's W1-W4.
 //
 // Each workload's scene file is loaded, compiled and given its BVH exactly as the CLI does, and
 // the primary and shadow rays of the whole 1920 x 1080 image are traced (SIMD backend, 1 thread).
-// Expected values are WORKLOADS.md's (Embree 3.13.5, rtcIntersect1). Hits must match exactly.
-// Sums of t: 1e-6 relative for spheres; for triangles WORKLOADS.md measured up to ~3e-6 between
+// Expected values are docs/workloads.md's (Embree 3.13.5, rtcIntersect1). Hits must match exactly.
+// Sums of t: 1e-6 relative for spheres; for triangles docs/workloads.md measured up to ~3e-6 between
 // Embree's default (Moller-Trumbore) and watertight kernels (a few pixels at shared edges reach a
 // different surface), and lanecast's kernel is watertight (src/geometry/triangle.hpp), so the
-// triangle workloads are held to 3e-6 (measured: W3 2.5e-6, W4 5.9e-8). Occluded counts: 0.01 %
+// triangle workloads are held to 3e-6. Occluded counts: 0.01 %
 // for spheres, 0.03 % for triangles (the shadow rays start from the hit points of these t).
 #include "src/render/trace_workload.hpp"
 #include "src/scene/acceleration.hpp"

@@ -3,8 +3,7 @@
 // xsimd::avx512bw, for a build configured with -DLANECAST_ARCH=x86-64-v4 only.
 //
 // Kernels, their tests and bench_shapes instantiate floatv16 beside floatv; the renderer, the
-// BVH and the tiles stay on floatv (DESIGN.md §3: "a 16-wide build (x86-64-v4) is welcome as an
-// option"). xsimd 8.1's AVX-512 negation is 0 - x (-(+0) = +0), so kernels negate with
+// BVH and the tiles stay on floatv (docs/design.md, "Known limits"). xsimd 8.1's AVX-512 negation is 0 - x (-(+0) = +0), so kernels negate with
 // simd::neg (batch.hpp), never with operator-.
 #pragma once
 

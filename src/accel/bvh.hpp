@@ -120,7 +120,7 @@ struct BvhBuildOptions {
     int bins = 32;          // SAH bins per axis (2..32)
     // Ranges of at most this many primitives (of one kind) become leaves; the SAH counts leaf
     // cost in groups of this size. 3 trades traversal speed against build time
-    // (docs/performance.md, BVH).
+    // (bench/bench_bvh.cpp measures both).
     int max_leaf_size = 3;
 };
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/accel/leaf_kernels.hpp — how BVH leaves run a primitive kind's kernels.
 //
-// Two shapes of one kernel (DESIGN.md §3):
+// Two shapes of one kernel (docs/design.md, "One kernel template over the lane type"):
 //  * block: one ray broadcast to every lane, up to 8 consecutive entries of a LeafTable as lanes
 //    (single-ray traversal); lanes past the leaf's count are masked off by the caller;
 //  * broadcast: one leaf entry broadcast, the rays of a packet varying (packet traversal).

@@ -236,7 +236,7 @@ inline void intersect_tile(const Bvh& bvh, const PrimitiveTables& tables, const 
                     const int p = std::countr_zero(b);
                     V tn;
                     // Branch-free: which packets pass is unpredictable, so a branch here would be
-                    // mispredicted per packet test (docs/performance.md, BVH).
+                    // mispredicted per packet test.
                     mask |= unsigned(simd::any(packet_child_hits(n, j, boxes[p], hits[p].t, tn))) << p;
                 }
                 if (mask == 0) continue;

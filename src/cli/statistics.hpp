@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/cli/statistics.hpp — what a render or a trace run reports (--stats, --stats-json).
 //
-// Field names of the JSON are a stable interface (DESIGN.md §4): add, never rename. Every ray
+// Field names of the JSON are a stable interface (docs/design.md, "Errors and outputs"): add, never rename. Every ray
 // kind the renderer traces has its own counter, so a scene's statistics prove which effects were
 // simulated (a scene without shadow-casting lights shows "shadow": 0).
 #pragma once

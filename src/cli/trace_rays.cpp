@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/cli/trace_rays.cpp — the timed primary/shadow ray casting of `lanecast trace` (see the header).
 //
-// What must stay true: every ray is bit for bit the ray WORKLOADS.md defines (camera_rays() is
+// What must stay true: every ray is bit for bit the ray docs/workloads.md defines (camera_rays() is
 // the renderer's own ray generation; the shadow rays are built here in double exactly as the
 // definition says), each query call sees one tile's rays in packet order as the renderer's
 // tracers do, and the checksums are summed in pixel order in double, so hits, sum t, sum prim
@@ -162,7 +162,7 @@ TraceRun trace_rays(const Scene& scene, const TraceRunOptions& opt) {
                 break;
             }
         if (!light) throw std::invalid_argument("trace --rays shadow needs a point, spot or headlight in the scene");
-        double diagonal = 0;  // of the float bounds, in double (WORKLOADS.md's |bmax - bmin|)
+        double diagonal = 0;  // of the float bounds, in double (docs/workloads.md's |bmax - bmin|)
         if (info.bounded) {
             const double dx = info.bounds_max.x - info.bounds_min.x, dy = info.bounds_max.y - info.bounds_min.y,
                          dz = info.bounds_max.z - info.bounds_min.z;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/cli/trace_rays.hpp — `lanecast trace` on the public API: WORKLOADS.md's rays, timed.
+// src/cli/trace_rays.hpp — `lanecast trace` on the public API: docs/workloads.md's rays, timed.
 //
 // Casts the camera's primary rays (closest hit with t, object, primitive and geometric normal),
 // or one shadow ray per primary hit toward the scene's first point-like light (any hit), as
-// ../shared/WORKLOADS.md defines them:
+// docs/workloads.md defines them:
 //   P = float(org + t dir) in double, toL = L - P, dir = float(toL / |toL|),
 //   t in [eps, float(|toL|)], eps = float(1e-4 * |bounds diagonal|).
 // Only <lanecast/...> is used: camera_rays() makes the rays (in packet order, per 8 x 8 tile,
@@ -34,7 +34,7 @@ struct TraceRun {
     double sum_t = 0;             // sum of primary hit t, double, pixel order
     // Sum over primary hits of the scene-wide primitive number: the object's base (the prefix
     // sum of SceneInfo::object_primitives over the objects before it) plus the primitive within
-    // it. WORKLOADS.md's primID: sphere k of W1/W2 is object k (base k, primitive 0), and W3/W4
+    // it. docs/workloads.md's primID: sphere k of W1/W2 is object k (base k, primitive 0), and W3/W4
     // are one mesh object (base 0, primitive = triangle index).
     std::uint64_t sum_prim = 0;
     std::uint64_t occluded = 0;   // shadow rays blocked (shadow mode)

@@ -14,12 +14,12 @@
 // variants of the knobs each kind declares relevant (Kind::accuracy_knobs), not by the product of
 // all knobs.
 //
-// Knobs and their variants (NUMERICS.md §1-4, §9):
+// Knobs and their variants (docs/accuracy/README.md):
 //   sphere    textbook (b^2 - ac, (-b +- sqrt)/a) | stable (Hearn-Baker perpendicular + Press
 //             "citardauq", plain multiply/subtract) | stable_fma (the same with fma perpendicular
 //             and discriminant: the default) | compensated (stable_fma plus c = |f|^2 - r^2 by a
 //             compensated dot product, Ogita, Rump & Oishi 2005 "Dot2": accurate near roots for
-//             huge spheres seen from just above the surface, NUMERICS.md T-S2)
+//             huge spheres seen from just above the surface, docs/testing.md T-S2)
 //   triangle  moller_trumbore | watertight (Woop, Benthin & Wald 2013: the default)
 //   division  exact (the default) | newton (hardware reciprocal estimate + one Newton step, Embree's
 //             rcp) | estimate (the raw ~12-bit estimate) | reciprocal (one exactly rounded 1/x

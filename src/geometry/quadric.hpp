@@ -11,7 +11,7 @@
 //     q = -(b + sign(b) sqrt(disc)), t = c / q and t = q / a.
 //   c / q tends to the linear root -c / (2 b) as a -> 0 (rays parallel to a cylinder or
 //   paraboloid axis, or to a cone or hyperboloid asymptote) where the textbook (-b + sqrt)/a
-//   cancels catastrophically (NUMERICS.md §4.1, test T-Q1); a == 0 exactly takes the linear path
+//   cancels catastrophically (Press et al., Numerical Recipes, §5.6, test T-Q1); a == 0 exactly takes the linear path
 //   (q / a is dropped), and a double root (disc == 0) returns the same t twice.
 //   No branches: every case is a mask. NaN or Inf never becomes a hit (roots must be finite).
 //   Cost: a, b and c are nested Horner forms in fma (one rounding per coefficient, about half
@@ -143,7 +143,7 @@ inline RootCandidates<V> quadratic_candidates_stable(const RayQuadratic<V>& e) n
     return {real && simd::is_finite(t_c), real && simd::is_finite(t_q), t_c, t_q};
 }
 
-// The textbook form (the accuracy knob quadric=textbook, NUMERICS.md T-Q1's failing reference):
+// The textbook form (the accuracy knob quadric=textbook, docs/testing.md T-Q1's failing reference):
 // disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a, and the linear root -c / (2 b) where a == 0
 // (POV-Ray quadric.cpp's structure). Cancels catastrophically for the near root as a -> 0.
 template <class V>

@@ -12,7 +12,7 @@
 //    cubic for its largest real root m (Cardano with exact_cbrt when it has one real root;
 //    Newton from the upper root bound 2 sqrt(-P/3) when it has three, then 2 Newton polish steps),
 //    and split into two quadratics solved by Citardauq. All four roots are returned with their
-//    "real" masks. As NUMERICS.md §4.2 says, this loses digits near double roots, with
+//    "real" masks. As Yuksel (2022, below) notes, this loses digits near double roots, with
 //    coefficient spread and when the depressed cubic term is noise (q ~ 0 on a torus's axis,
 //    where spurious real roots appear); callers polish and verify the roots.
 //

@@ -15,12 +15,12 @@
 //
 // Accuracy variants (policy tag P, src/geometry/accuracy.hpp; the default P is the form above):
 //   textbook     disc = b^2 - a c, t = (-b -+ sqrt(disc)) / a (RTG ch. 7 method 0: fails for far
-//                tiny spheres and near roots of huge spheres, NUMERICS.md T-S1/T-S2);
+//                tiny spheres and near roots of huge spheres, docs/testing.md T-S1/T-S2);
 //   stable       the form above with plain multiply/subtract for l and r^2 - l.l;
 //   stable_fma   the form above (the default);
 //   compensated  stable_fma with c = f.f - r^2 by Ogita-Rump-Oishi Dot2 (error-free products by
 //                fma, sums by TwoSum): c keeps its relative accuracy when the origin is just above
-//                a huge sphere, so the near root c / q does too (NUMERICS.md T-S2 variant iii).
+//                a huge sphere, so the near root c / q does too (docs/testing.md T-S2 variant iii).
 // P::division picks exact quotients or a shared reciprocal of a (and of q) by estimate.
 #pragma once
 

@@ -3,7 +3,7 @@
 //
 // Each torus lives in its own unit frame (TorusSoA): x = L (w - center), where the torus is
 // (sqrt(x^2 + z^2) - 1)^2 + y^2 = rho^2 (major radius 1, axis y, rho = r/R < 1). Any affine
-// transform (and the 1/R rescale, NUMERICS.md §4.2 "rescale t by R") is folded into L at compile
+// transform (and the 1/R rescale of t) is folded into L at compile
 // time; the ray direction is not normalised, so t is the caller's ray parameter throughout.
 // Rays are varying and the torus uniform (or one ray against width_v<V> tori).
 //
@@ -35,8 +35,8 @@
 //         but no cancellation for thin tubes (g ~ 2 rho * distance, not R^2 r^2 out of R^4).
 //       * ferrari: the closed form, each real root polished by 2 Newton steps on g and kept only
 //         if inside [0, s_max] with a small residual |g| (rejects the spurious roots near the
-//         axis). Fails some hard cases (tests document which); no longer the faster one either
-//         (bench_shapes: the isolating solver skips work per packet, this one cannot).
+//         axis). Fails some hard cases (tests document which), and is not faster: the
+//         isolating solver skips work per packet, this one cannot (docs/performance.md, Kernels).
 //  Normal: grad g at the hit (no cancellation), mapped to world space by L^T ((T^-1)^T rule).
 #pragma once
 

@@ -2,7 +2,7 @@
 // src/io/mesh_import.hpp — triangle meshes from files (OBJ, PLY, STL, glTF/GLB, ...) via assimp.
 //
 // One flat triangle list in world space: the scene graph is walked from the root, depth first,
-// children in order (for glTF: the default scene's root nodes, as WORKLOADS.md's W4 defines);
+// children in order (for glTF: the default scene's root nodes, as docs/workloads.md's W4 defines);
 // each node's world matrix is parent world x node matrix, multiplied in double; each mesh of a
 // node appends its vertices transformed to world space (double, rounded to float once) and its
 // faces with indices offset by the vertices already appended, and its vertex normals (if the

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/render/camera.hpp — the pinhole camera and its primary rays, exactly as WORKLOADS.md.
+// src/render/camera.hpp — the pinhole camera and its primary rays, exactly as docs/workloads.md.
 //
 // Left-handed (+x right, +y up, looking along +z, as POV-Ray and pbrt). The basis and each pixel's
 // direction are computed in double without contraction and rounded to float once at the end:

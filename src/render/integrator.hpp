@@ -9,7 +9,7 @@
 // generation of streams, surface facing, Snell). The cheap ones (attenuation, emission, visible
 // emitters, anti-aliasing) are uniform branches inside instantiations with kNonLocal, and folded
 // away entirely without it, so a local-only scene runs the machine code of a build with them
-// compiled out (one TU per instantiation group keeps it so; docs/performance.md, Effects).
+// compiled out (one TU per instantiation group keeps it so; bench/compiled_out.sh checks it).
 // Spot soft edges are a uniform branch per light (part of spot_cones, a local effect).
 //
 // Whitted ray tracing (Whitted 1980; see src/shading/secondary.hpp) over streams: a generation

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile.hpp — render one tile of the image on the caller's thread.
 //
-// The pipeline of DESIGN.md §2 for one tile: camera rays (RaySoA) -> trace_closest -> surface
+// The pipeline (docs/design.md, "Data in structure-of-arrays") for one tile: camera rays (RaySoA) -> trace_closest -> surface
 // (point, face-forward normal, material) -> per light: light sample(s), shadow rays for the lanes
 // that the light can reach (only if the light casts shadows), trace_occluded -> Phong
 // accumulation -> (Whitted secondary rays, compacted into the next RaySoA stream, repeated up to

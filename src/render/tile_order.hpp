@@ -7,7 +7,7 @@
 // about (w + b)(h + b) for a w x h packet, smallest when w and h are close). Pixels are therefore
 // listed in blocks of 4 x 2 (one packet of 8 lanes), blocks row by row inside the tile; an 8 x 8
 // tile becomes 8 packets of 4 x 2, the shape Embree's 8-wide packet API documents as well.
-// Fewer leaf visits and packet-box tests per tile than 8 x 1 rows (docs/performance.md, BVH).
+// A 4 x 2 block spans less of the image than an 8 x 1 row, so its packet box is tighter.
 // Partial tiles at the image border keep the same order, blocks clipped.
 // Every ray is the pixel's own camera ray: the order changes speed, never a result.
 #pragma once

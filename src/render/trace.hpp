@@ -18,11 +18,9 @@ namespace lanecast {
 //
 // With a BVH (scene.bvh, built by build_bvh_into), bounded kinds are found through it and
 // unbounded kinds (planes) by brute force; without one, everything by brute force. `mode` picks
-// the SIMD backend's BVH traversal (src/accel/traverse.hpp, traverse_tile.hpp); the defaults were
-// chosen by measurement on WORKLOADS.md's W1-W4 (bench/bench_embree.cpp, one thread, Mrays/s):
-// tiles (up to 8 packets of 8 consecutive rays behind one frustum test) for primary rays (W4 22.9
-// vs 20.7 for 8-ray packets and 7.6 single-ray; W1 20.5 / 20.2 / 4.9) and for shadow rays
-// (W4 10.4 / 9.1 / 4.2; W1 17.0 / 17.0 / 4.5). Tiles whose rays are not coherent (mixed direction
+// the SIMD backend's BVH traversal (src/accel/traverse.hpp, traverse_tile.hpp); the defaults are
+// tiles (up to 8 packets of 8 consecutive rays behind one frustum test) for primary and shadow
+// rays, the fastest layout on W1-W4 (docs/performance.md, "Workloads W1-W4 with Embree"). Tiles whose rays are not coherent (mixed direction
 // signs) run packet by packet. The scalar backend always runs one ray at a time; every mode
 // returns identical hits.
 inline constexpr Traversal kClosestTraversal = Traversal::tile;

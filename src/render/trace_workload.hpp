@@ -2,7 +2,7 @@
 // src/render/trace_workload.hpp — `lanecast trace`: the benchmark mode, rays only, no shading.
 //
 // Casts the camera's primary rays (closest hit: t, primitive, geometric normal), or one shadow ray
-// per primary hit toward the scene's first light (any hit), exactly as WORKLOADS.md defines them:
+// per primary hit toward the scene's first light (any hit), exactly as docs/workloads.md defines them:
 //   P = float(org + t dir) in double, toL = L - P, dir = float(toL / |toL|),
 //   t in [eps, float(|toL|)], eps = float(1e-4 * |bounds diagonal|).
 // The timed region matches how Embree was timed there: per 8x8 tile, filling the ray SoA from the

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/scene/compile.hpp — Description -> CompiledScene (DESIGN.md §2's second arrow).
+// src/scene/compile.hpp — Description -> CompiledScene (the second stage of docs/design.md, "Data in structure-of-arrays").
 //
 // Fills one SoA table per primitive kind (through table_of<Kind>), the material and light
 // tables, the camera and image parameters, the bounds of the bounded primitives and the

@@ -3,7 +3,7 @@
 //
 // Plain SoA tables (one per primitive kind), materials, lights, the camera and the EffectSet.
 // Nothing here refers back to the scene description: the data flow runs one way
-// (DESIGN.md §2: Description -> compile -> CompiledScene -> render_tile -> framebuffer).
+// (docs/design.md, "Data in structure-of-arrays": Description -> compile -> CompiledScene -> render_tile -> framebuffer).
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -23,7 +23,7 @@ namespace lanecast {
 
 struct Bvh;  // src/accel/bvh.hpp
 
-// Pinhole camera, WORKLOADS.md's definition: eye, target, up, vertical field of view.
+// Pinhole camera, docs/workloads.md's definition: eye, target, up, vertical field of view.
 struct CameraSpec {
     Vec3<double> eye{0, 0, -5};
     Vec3<double> target{0, 0, 0};
@@ -46,7 +46,7 @@ struct CompiledScene {
     // shadow_offset * (max |p_i| + scale), a distance relative to the coordinates' magnitude
     // (their rounding error), not a fixed epsilon; see src/render/spawn.hpp.
     float shadow_offset = 1.0e-5f;
-    // Issue 6 render settings: reflection/refraction bounces, pixel samples (stratified jitter)
+    // Render settings: reflection/refraction bounces, pixel samples (stratified jitter)
     // and the adaptive threshold (>= 0: supersample only pixels whose neighbours differ more).
     int max_depth = 5;
     int samples_per_pixel = 1;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/scene/description.hpp — scene::Description: a validated scene file as plain structs.
 //
-// The first stage of the data flow (DESIGN.md §2): scene file -> Description -> compile ->
+// The first stage of the data flow (docs/design.md, "Data in structure-of-arrays"): scene file -> Description -> compile ->
 // CompiledScene. Values are kept as written (double precision, directions not yet normalised,
 // materials by name and index) together with the SourceLocation of every object, light and
 // material, so later stages can still point at the file. load_scene() guarantees every
@@ -33,7 +33,7 @@ struct ImageDesc {
     int width = 640, height = 480;   // 1..kMaxImageSize
 };
 
-// Pinhole camera (WORKLOADS.md): eye != target, up not parallel to target - eye, 0 < fov < 180.
+// Pinhole camera (docs/workloads.md): eye != target, up not parallel to target - eye, 0 < fov < 180.
 struct CameraDesc {
     Vec3d eye{0, 0, -5};
     Vec3d target{0, 0, 0};

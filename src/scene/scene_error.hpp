@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/scene/scene_error.hpp — the one exception type for bad scene input.
 //
-// DESIGN.md §4 (errors): bad input gives one clear line naming the file, line and column and the
+// docs/design.md, "Errors and outputs": bad input gives one clear line naming the file, line and column and the
 // JSON path of the offending value, in the compiler-style form editors and terminals understand:
 //   FILE:LINE:COLUMN: error: MESSAGE (at JSON.PATH)
 // JSON syntax errors have a position but no value to name, so no "(at ...)" part; a file that

@@ -68,7 +68,7 @@ CameraDesc parse_camera(const Walker& w, const Node& node) {
     c.target = w.vec3(target);
     if (auto n = f.find("up")) c.up = w.direction(*n, "up");
     if (auto n = f.find("fov")) c.fov_y_degrees = w.in_open_range(*n, 0.0, 180.0, false, "fov");
-    // The basis of WORKLOADS.md: f = normalize(target - eye), r = normalize(cross(up, f)).
+    // The basis of docs/workloads.md: f = normalize(target - eye), r = normalize(cross(up, f)).
     const Vec3d view = c.target - c.eye;
     if (view.x == 0 && view.y == 0 && view.z == 0) w.fail(target, "camera target must differ from eye");
     const Vec3d fw = normalize(view), up = normalize(c.up);

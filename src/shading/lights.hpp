@@ -15,7 +15,7 @@
 // normalised here once, in float, then broadcast. LightKind::headlight is a spot at the eye along
 // the view direction (scene::compile fills it in) and is treated exactly like a spot.
 //
-// Issue 6 additions, each a uniform branch on the light (never taken for lights without them, so
+// Optional terms, each a uniform branch on the light (never taken for lights without them, so
 // those keep their exact bits): a spot's soft edge (smoothstep in cos between cos_cone and
 // cos_inner, multiplying the cos^falloff concentration), distance attenuation 1 / (c + l d + q d^2)
 // (OpenGL's fixed-function lights), and sample_area_light() for one point of a rect or disc

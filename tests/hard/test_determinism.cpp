@@ -73,7 +73,7 @@ TEST_CASE("render_image: non-default modes without estimates are bit-identical s
     // scenes/hard/far-and-grazing.json: its discriminant error (~3u (D/r)^2 r^2 at D/r = 3e3) puts
     // phantom hits outside the sphere's bounding box, and whether a traversal tests that sphere for
     // such a ray differs between the scalar (single-ray) and the SIMD (packet) traversal, so a few
-    // pixels differ. That is the textbook kernel's defect, not the traversal's (measured: 2 pixels).
+    // pixels differ. That is the textbook kernel's defect, not the traversal's.
     for (const char* scene : {"/scenes/showcase.json", "/scenes/hard/far-and-grazing.json"}) {
         for (const char* mode : {"default,division=reciprocal", "robust", "default,triangle=moller_trumbore"}) {
             INFO("scene ", std::string(scene), ", mode ", std::string(mode));

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/hard/test_hard_nonfinite.cpp — NaN and Inf in ray or primitive data never produce NaN in
 // hits (every kernel variant of every knob) or in pixels (a rendered scene whose sphere table was
-// poisoned after compilation), and the reciprocal knob's accuracy (NUMERICS.md §8 T-R1).
+// poisoned after compilation), and the reciprocal knob's accuracy (docs/testing.md, T-R1).
 //
 // Teeth: the detector is first run on a naive acceptance test written negatively
 // (!(t < t_min) && !(t > t_max)), the usual way NaN slips into a hit record, and must catch it;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/hard/test_hard_offset.cpp — spawned shadow rays at scales 1e-3 .. 1e5 (NUMERICS.md §8
+// tests/hard/test_hard_offset.cpp — spawned shadow rays at scales 1e-3 .. 1e5 (docs/testing.md,
 // T-S4, T-O1): with the scale-relative origin offset (the default, src/render/spawn.hpp) no shadow
 // ray re-hits its own surface (no acne) and a blocker at a gap of 1e-3 of the scale still casts
 // its contact shadow; the fixed epsilon (offset=fixed) must show acne at large scales and lose the

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/hard/test_hard_quadric_torus.cpp — the quadric and torus knobs' hard cases (NUMERICS.md §8
+// tests/hard/test_hard_quadric_torus.cpp — the quadric and torus knobs' hard cases (docs/testing.md,
 // T-Q1, T-Q2 d), run through the knob itself: the quadric solver chosen by QuadricMethod, and the
 // torus solver chosen by the scene's AccuracyConfig through the stream tracer (brute force, so
 // the per-kind dispatch of src/accel/accuracy_dispatch.hpp is what selects the kernel). The quadric and

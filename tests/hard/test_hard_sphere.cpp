@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/hard/test_hard_sphere.cpp — ray/sphere hard cases (NUMERICS.md §8 T-S1, T-S2, T-S3), each
+// tests/hard/test_hard_sphere.cpp — ray/sphere hard cases (docs/testing.md, T-S1, T-S2, T-S3), each
 // run with the naive textbook quadratic (which must show the failure) and with the default
 // (stable_fma) kernel or, for the near root of a huge sphere, the robust (compensated) one.
 // Kernels run 8-wide (simd::floatv), as in the renderer; the oracle is long double on the same
@@ -80,7 +80,7 @@ TEST_CASE("sphere_roots: a tiny sphere far away keeps its silhouette (textbook b
         int checked = 0;
         const int naive = silhouette_errors<Textbook>(rays, 1e3f, 0.01, checked);
         INFO("D = 1e3, rays outside the 1% band: ", checked, ", textbook wrong: ", naive);
-        CHECK(naive > 0);  // the naive kernel really fails (measured 17 rays with this seed)
+        CHECK(naive > 0);  // the naive kernel really fails on this seed's rays
         CHECK(silhouette_errors<DefaultAccuracy>(rays, 1e3f, 0.01, checked) == 0);
         CHECK(silhouette_errors<StablePlain>(rays, 1e3f, 0.01, checked) == 0);
     }
@@ -159,7 +159,7 @@ TEST_CASE("sphere_roots: the near root of a huge sphere seen from just above its
             CHECK(robust.non_positive == 0);
             // The naive c = |f|^2 - R^2 and -b - sqrt(disc) both cancel: the textbook near root is
             // off by ~20% at k = 4 and ~1% at k = 64; Press' c / q in the default roughly thirds it
-            // (c itself still cancels, NUMERICS.md T-S2); only the compensated c meets the relative
+            // (c itself still cancels, docs/testing.md T-S2); only the compensated c meets the relative
             // bound, at every height and tilt.
             if (k == 4) {
                 CHECK(naive.max_rel > 0.15);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// tests/hard/test_hard_triangle.cpp — ray/triangle hard cases (NUMERICS.md §8 T-T1, T-T2, T-T3):
+// tests/hard/test_hard_triangle.cpp — ray/triangle hard cases (docs/testing.md, T-T1, T-T2, T-T3):
 // a closed mesh near and far from the origin, rays aimed exactly at shared vertices and edges,
 // zero-area and needle triangles. Each runs with Möller-Trumbore (triangle=moller_trumbore), which
 // must show the leak or the phantom hit, and with the default watertight kernel, which must not.
