@@ -14,118 +14,118 @@ set ytics ('1e-09' 1e-09, '1e-08' 1e-08, '1e-07' 1e-07, '1e-06' 1e-06, '1e-05' 1
 set arrow 1 from graph 0, first 1e-09 to graph 1, first 1e-09 nohead dt 2 lc rgb 'gray40'
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ offset=fixed" at first 0.170817, first 0.000317243 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ sphere=textbook" at first 0.172631, first 1.48724e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 4 "default" at first 0.173459, first 1.50825e-07 left offset 0.8,-1 font ',8' tc rgb '#b01010'
-set label 5 "+ division=newton" at first 0.174297, first 7.48196e-07 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 6 "+ division=reciprocal" at first 0.175142, first 5.89182e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "+ sphere=stable" at first 0.175496, first 1.90956e-07 left offset 0.8,-3 font ',8' tc rgb 'gray10'
-set label 8 "+ torus=ferrari" at first 0.175579, first 1.51012e-07 right offset -0.8,-1 font ',8' tc rgb 'gray10'
-set label 9 "+ quadric=textbook" at first 0.17696, first 7.37874e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "+ triangle=moller_trumbore" at first 0.177418, first 1.56368e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "fast" at first 0.204256, first 0.083769 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "+ division=estimate" at first 0.274439, first 0.0849007 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "+ sphere=textbook" at first 0.108603, first 1.48724e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ sphere=stable" at first 0.109564, first 1.90956e-07 right offset -0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "+ offset=fixed" at first 0.11032, first 0.000317243 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "+ triangle=moller_trumbore" at first 0.110814, first 1.56368e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 6 "+ division=newton" at first 0.111083, first 7.48196e-07 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 7 "default" at first 0.11125, first 1.50825e-07 left offset 0.8,-2 font ',8' tc rgb '#b01010'
+set label 8 "+ division=reciprocal" at first 0.111491, first 5.89182e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 9 "+ torus=ferrari" at first 0.111919, first 1.51012e-07 right offset -0.8,-1 font ',8' tc rgb 'gray10'
+set label 10 "+ quadric=textbook" at first 0.112234, first 7.37874e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "fast" at first 0.128647, first 0.083769 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ division=estimate" at first 0.177979, first 0.0849007 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'showcase.json' font ',12'
-set xrange [0.131398:0.683268]
+set xrange [0.0835408:0.434412]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.170817 0.000317243
-0.172631 1.48724e-05
-0.174297 7.48196e-07
-0.175142 5.89182e-07
-0.175496 1.90956e-07
-0.175579 1.51012e-07
-0.17696 7.37874e-07
-0.177418 1.56368e-07
-0.204256 0.083769
-0.274439 0.0849007
+0.108603 1.48724e-05
+0.109564 1.90956e-07
+0.11032 0.000317243
+0.110814 1.56368e-07
+0.111083 7.48196e-07
+0.111491 5.89182e-07
+0.111919 1.51012e-07
+0.112234 7.37874e-07
+0.128647 0.083769
+0.177979 0.0849007
 e
-0.173459 1.50825e-07
+0.11125 1.50825e-07
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ division=newton" at first 0.00255193, first 3.33333e-12 left offset 0.8,3 font ',8' tc rgb 'gray10'
-set label 3 "+ torus=ferrari" at first 0.00256167, first 8.37295e-12 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 4 "+ triangle=moller_trumbore" at first 0.00256405, first 2.10319e-11 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 5 "+ sphere=stable" at first 0.00256653, first 5.28298e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 6 "+ sphere=textbook" at first 0.00256725, first 1.32702e-10 left offset 0.8,2 font ',8' tc rgb 'gray10'
-set label 7 "+ offset=fixed" at first 0.00256797, first 0.00121314 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 8 "+ division=estimate" at first 0.00257021, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "+ division=reciprocal" at first 0.00257854, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "fast" at first 0.00259826, first 0.00197102 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "default" at first 0.00259994, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 12 "+ quadric=textbook" at first 0.00262375, first 3.27192e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "+ sphere=textbook" at first 0.00249272, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ division=newton" at first 0.00249862, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "+ triangle=moller_trumbore" at first 0.0024996, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "+ sphere=stable" at first 0.00249961, first 5.28298e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "default" at first 0.00250518, first 1.32702e-10 left offset 0.8,1 font ',8' tc rgb '#b01010'
+set label 7 "+ division=reciprocal" at first 0.00250568, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 8 "+ torus=ferrari" at first 0.00250702, first 8.37295e-12 right offset -0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "+ division=estimate" at first 0.00250908, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "+ offset=fixed" at first 0.0025154, first 0.00121314 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 11 "fast" at first 0.00254002, first 0.00197102 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ quadric=textbook" at first 0.0025532, first 3.27192e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'quadrics.json' font ',12'
-set xrange [0.00196303:0.0102077]
+set xrange [0.00191748:0.00997089]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.00255193 3.33333e-12
-0.00256167 8.37295e-12
-0.00256405 2.10319e-11
-0.00256653 5.28298e-11
-0.00256725 1.32702e-10
-0.00256797 0.00121314
-0.00257021 3.33333e-12
-0.00257854 8.37295e-12
-0.00259826 0.00197102
-0.00262375 3.27192e-06
+0.00249272 3.33333e-12
+0.00249862 8.37295e-12
+0.0024996 2.10319e-11
+0.00249961 5.28298e-11
+0.00250568 3.33333e-12
+0.00250702 8.37295e-12
+0.00250908 2.10319e-11
+0.0025154 0.00121314
+0.00254002 0.00197102
+0.0025532 3.27192e-06
 e
-0.00259994 2.10319e-11
+0.00250518 1.32702e-10
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ division=newton" at first 0.00254969, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ quadric=textbook" at first 0.0025926, first 8.37295e-12 left offset 0.8,2 font ',8' tc rgb 'gray10'
-set label 4 "default" at first 0.00259523, first 2.10319e-11 right offset -0.8,0 font ',8' tc rgb '#b01010'
-set label 5 "+ sphere=textbook" at first 0.00259705, first 5.28298e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 6 "+ sphere=stable" at first 0.00260084, first 1.32702e-10 right offset -0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "+ triangle=moller_trumbore" at first 0.00261481, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "+ offset=fixed" at first 0.00262267, first 0.0255463 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 9 "+ division=estimate" at first 0.00271422, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "fast" at first 0.00278778, first 0.0255463 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "+ torus=ferrari" at first 0.00278946, first 7.78221e-08 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "+ division=reciprocal" at first 0.00314092, first 2.10319e-11 left offset 0.8,3 font ',8' tc rgb 'gray10'
+set label 2 "+ sphere=stable" at first 0.00248277, first 3.33333e-12 right offset -0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ division=newton" at first 0.00248507, first 8.37295e-12 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 4 "+ sphere=textbook" at first 0.00248809, first 2.10319e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 5 "+ division=reciprocal" at first 0.0024903, first 5.28298e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 6 "+ triangle=moller_trumbore" at first 0.00249198, first 1.32702e-10 left offset 0.8,2 font ',8' tc rgb 'gray10'
+set label 7 "+ quadric=textbook" at first 0.00249849, first 3.33333e-12 left offset 0.8,2 font ',8' tc rgb 'gray10'
+set label 8 "default" at first 0.00251089, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 9 "+ division=estimate" at first 0.00251166, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "+ offset=fixed" at first 0.00251425, first 0.0255463 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 11 "fast" at first 0.00269392, first 0.0255463 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ torus=ferrari" at first 0.00270305, first 7.78221e-08 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'tori.json' font ',12'
-set xrange [0.0019613:0.0101988]
+set xrange [0.00190983:0.00993109]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.00254969 3.33333e-12
-0.0025926 8.37295e-12
-0.00259705 5.28298e-11
-0.00260084 1.32702e-10
-0.00261481 3.33333e-12
-0.00262267 0.0255463
-0.00271422 8.37295e-12
-0.00278778 0.0255463
-0.00278946 7.78221e-08
-0.00314092 2.10319e-11
+0.00248277 3.33333e-12
+0.00248507 8.37295e-12
+0.00248809 2.10319e-11
+0.0024903 5.28298e-11
+0.00249198 1.32702e-10
+0.00249849 3.33333e-12
+0.00251166 2.10319e-11
+0.00251425 0.0255463
+0.00269392 0.0255463
+0.00270305 7.78221e-08
 e
-0.00259523 2.10319e-11
+0.00251089 8.37295e-12
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "fast" at first 0.00199949, first 0.128897 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 3 "+ division=estimate" at first 0.00204277, first 0.0303038 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 4 "+ sphere=textbook" at first 0.00204345, first 0.0246184 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 5 "default" at first 0.00204619, first 6.25825e-05 left offset 0.8,-1 font ',8' tc rgb '#b01010'
-set label 6 "+ triangle=moller_trumbore" at first 0.00205331, first 6.25825e-05 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 7 "+ sphere=stable" at first 0.00205353, first 6.25931e-05 right offset -0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "+ torus=ferrari" at first 0.00205494, first 6.25825e-05 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 9 "+ offset=fixed" at first 0.00205684, first 0.133782 right offset -0.8,1 font ',8' tc rgb 'gray10'
-set label 10 "+ division=reciprocal" at first 0.00206968, first 6.49424e-05 left offset 0.8,2 font ',8' tc rgb 'gray10'
-set label 11 "+ division=newton" at first 0.00206982, first 6.55451e-05 right offset -0.8,1 font ',8' tc rgb 'gray10'
-set label 12 "+ quadric=textbook" at first 0.00208339, first 6.25825e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "fast" at first 0.00198494, first 0.128897 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ offset=fixed" at first 0.00199421, first 0.133782 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 4 "+ division=estimate" at first 0.00200563, first 0.0303038 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "+ sphere=textbook" at first 0.00201439, first 0.0246184 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 6 "default" at first 0.0020149, first 6.25825e-05 left offset 0.8,-1 font ',8' tc rgb '#b01010'
+set label 7 "+ division=newton" at first 0.00202338, first 6.55451e-05 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 8 "+ torus=ferrari" at first 0.00202784, first 6.25825e-05 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 9 "+ quadric=textbook" at first 0.00202801, first 6.25825e-05 left offset 0.8,-3 font ',8' tc rgb 'gray10'
+set label 10 "+ division=reciprocal" at first 0.00203001, first 6.49424e-05 left offset 0.8,3 font ',8' tc rgb 'gray10'
+set label 11 "+ triangle=moller_trumbore" at first 0.00205252, first 6.25825e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ sphere=stable" at first 0.00205357, first 6.25931e-05 right offset -0.8,-1 font ',8' tc rgb 'gray10'
 set title 'far-and-grazing.json' font ',12'
-set xrange [0.00153807:0.00799794]
+set xrange [0.00152687:0.00793975]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.00199949 0.128897
-0.00204277 0.0303038
-0.00204345 0.0246184
-0.00205331 6.25825e-05
-0.00205353 6.25931e-05
-0.00205494 6.25825e-05
-0.00205684 0.133782
-0.00206968 6.49424e-05
-0.00206982 6.55451e-05
-0.00208339 6.25825e-05
+0.00198494 0.128897
+0.00199421 0.133782
+0.00200563 0.0303038
+0.00201439 0.0246184
+0.00202338 6.55451e-05
+0.00202784 6.25825e-05
+0.00202801 6.25825e-05
+0.00203001 6.49424e-05
+0.00205252 6.25825e-05
+0.00205357 6.25931e-05
 e
-0.00204619 6.25825e-05
+0.0020149 6.25825e-05
 e
 unset multiplot
