@@ -92,7 +92,7 @@ const Workload& workload(int id) {
     w.eps = static_cast<float>(1e-4 * w.scene.bounds.diagonal());
     const Light* light = nullptr;
     for (const Light& l : w.scene.lights.lights)
-        if (l.kind != LightKind::directional) {
+        if (l.type != LightType::directional) {
             light = &l;
             break;
         }

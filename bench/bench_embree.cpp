@@ -427,7 +427,7 @@ int main(int argc, char** argv) {
         for (auto* c : {&sh.ox, &sh.oy, &sh.oz, &sh.dx, &sh.dy, &sh.dz, &sh.tmax}) c->assign(n, 0.0f);
         const Light* light = nullptr;
         for (const Light& l : scene.lights.lights)
-            if (l.kind != LightKind::directional) {
+            if (l.type != LightType::directional) {
                 light = &l;
                 break;
             }

@@ -274,7 +274,7 @@ template <class V>
 void BM_phong_one_light(benchmark::State& state) {
     const ShadingData d = shading_data(static_cast<std::size_t>(state.range(0)));
     Light light;
-    light.kind = LightKind::point;
+    light.type = LightType::point;
     light.position = {-5.0f, 8.0f, -10.0f};
     light.color = {0.9f, 0.9f, 0.8f};
     const Vec3<float> ambient{0.2f, 0.2f, 0.2f};

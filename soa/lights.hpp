@@ -13,18 +13,18 @@
 
 namespace lanecast {
 
-enum class LightKind : std::int32_t { point = 0, directional = 1, spot = 2, headlight = 3, rect = 4, disc = 5 };
+enum class LightType : std::int32_t { point = 0, directional = 1, spot = 2, headlight = 3, rect = 4, disc = 5 };
 
-// The kind's name as a scene file spells its "type". Every enumerator has a case and there is
-// no default, so -Wswitch flags a kind added without a name.
-constexpr const char* light_kind_name(LightKind kind) noexcept {
-    switch (kind) {
-        case LightKind::point: return "point";
-        case LightKind::directional: return "directional";
-        case LightKind::spot: return "spot";
-        case LightKind::headlight: return "headlight";
-        case LightKind::rect: return "rect";
-        case LightKind::disc: return "disc";
+// The type's name as a scene file spells it. Every enumerator has a case and there is no
+// default, so -Wswitch flags a type added without a name.
+constexpr const char* light_type_name(LightType type) noexcept {
+    switch (type) {
+        case LightType::point: return "point";
+        case LightType::directional: return "directional";
+        case LightType::spot: return "spot";
+        case LightType::headlight: return "headlight";
+        case LightType::rect: return "rect";
+        case LightType::disc: return "disc";
     }
     return "unknown";  // a value outside the enumeration
 }
@@ -33,7 +33,7 @@ constexpr const char* light_kind_name(LightKind kind) noexcept {
 // use `position`; spots (and headlights, spots at the eye along the view) also use `direction`,
 // cos_cone (light is zero outside the cone) and falloff (cos^falloff inside it).
 struct Light {
-    LightKind kind = LightKind::point;
+    LightType type = LightType::point;
     Vec3<float> position{0, 0, 0};
     Vec3<float> direction{0, 0, 1};
     Vec3<float> color{1, 1, 1};      // colour times intensity (Im)
@@ -55,7 +55,7 @@ struct Light {
     // the area light is simulated as its centre point.
     Vec3<float> edge_u{0, 0, 0}, edge_v{0, 0, 0};
     Vec3<float> glow{0, 0, 0};
-    LightKind shape = LightKind::point;  // rect or disc for a visible emitter, else point
+    LightType shape = LightType::point;  // rect or disc for a visible emitter, else point
     int samples = 1;
     bool visible = false;
     // A headlight: position and direction are the camera's eye and view direction, set by

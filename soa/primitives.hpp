@@ -314,7 +314,7 @@ struct LatheSoA {
 };
 
 // CSG solids (src/geometry/csg.hpp): each object is a Boolean expression over leaf solids, by
-// leaf_kind: kCsgQuadric, a general quadric solid {Q <= 0} (spheres, the named quadrics and
+// leaf_solid: kCsgQuadric, a general quadric solid {Q <= 0} (spheres, the named quadrics and
 // half-spaces all are; QuadricSoA's coefficient layout, relative to the leaf's centre);
 // kCsgBox, a box {|u_a| <= 1 for a = 0, 1, 2} with u = R (w - centre), R's rows frame_r0*,
 // frame_r1*, frame_r2* (the box's own frame scaled to [-1, 1]^3); kCsgTorus, a solid torus in its
@@ -330,7 +330,7 @@ struct CsgSoA {
     AlignedVector<std::int32_t> leaf_begin, leaf_count, program_begin, program_count, crossings, material;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     QuadricSoA leaves;  // material unused; the centre of every leaf kind
-    AlignedVector<std::int32_t> leaf_kind;
+    AlignedVector<std::int32_t> leaf_solid;
     AlignedVector<float> frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x, frame_r2y,
         frame_r2z, torus_rho, torus_y_scale;
     std::vector<std::int32_t> program;  // read as one uniform sequence per object, never per lane
@@ -343,7 +343,7 @@ struct CsgSoA {
     }
     void resize_leaves(std::size_t n) {
         leaves.resize(n);
-        resize_columns(n, leaf_kind, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
+        resize_columns(n, leaf_solid, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
                        frame_r2y, frame_r2z, torus_rho, torus_y_scale);
     }
 };

@@ -80,8 +80,8 @@ std::vector<LeafD> stored_leaves(const CsgSoA& s) {
         for (std::size_t k = 0; k < 10; ++k) out[i].c[k] = c[k];
         const Vec3<float> center = q.center(i);
         out[i].center = {center.x, center.y, center.z};
-        out[i].box = s.leaf_kind[i] == kCsgBox;
-        out[i].torus = s.leaf_kind[i] == kCsgTorus;
+        out[i].box = s.leaf_solid[i] == kCsgBox;
+        out[i].torus = s.leaf_solid[i] == kCsgTorus;
         out[i].rho = s.torus_rho[i];
         const float r[9] = {s.frame_r0x[i], s.frame_r0y[i], s.frame_r0z[i], s.frame_r1x[i], s.frame_r1y[i],
                             s.frame_r1z[i], s.frame_r2x[i], s.frame_r2y[i], s.frame_r2z[i]};

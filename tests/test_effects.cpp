@@ -101,7 +101,7 @@ TEST_CASE("render_image: 1 sample per pixel and no area light cast one primary r
     d.render.samples_per_pixel = 1;
     d.render.adaptive_threshold = -1;
     for (scene::LightDesc& l : d.lights)
-        if (l.type == scene::LightType::rect || l.type == scene::LightType::disc) l.sampling = scene::AreaSampling::center;
+        if (l.type == LightType::rect || l.type == LightType::disc) l.sampling = scene::AreaSampling::center;
     const Rendered r = render(prepared(d));
     CHECK(r.rays.primary == 96u * 54u);
     CHECK(r.rays.area_shadow == 0);
@@ -112,7 +112,7 @@ TEST_CASE("render_image: switching on an effect the scene does not use leaves ev
     scene::Description d = load_description("scenes/showcase.json", 120, 68);
     d.lights.erase(std::remove_if(d.lights.begin(), d.lights.end(),
                                   [](const scene::LightDesc& l) {
-                                      return l.type == scene::LightType::rect || l.type == scene::LightType::disc;
+                                      return l.type == LightType::rect || l.type == LightType::disc;
                                   }),
                    d.lights.end());
     for (scene::LightDesc& l : d.lights) l.attenuation = {1, 0, 0};
@@ -272,14 +272,14 @@ TEST_CASE("refract: total internal reflection starts at the critical angle") {
 
 TEST_CASE("sample_light: attenuation is 1 / (c + l d + q d^2) and the soft edge ramps inside the cone") {
     Light l;
-    l.kind = LightKind::point;
+    l.type = LightType::point;
     l.position = {0, 4, 0};
     l.attenuation = {0.5f, 0.25f, 0.125f};
     l.attenuated = true;
     const LightSample<float> s = sample_light(l, Vec3<float>{0, 0, 0});
     CHECK(s.radiance.x == doctest::Approx(1.0 / (0.5 + 0.25 * 4 + 0.125 * 16)).epsilon(1e-6));
     Light spot;
-    spot.kind = LightKind::spot;
+    spot.type = LightType::spot;
     spot.position = {0, 1, 0};
     spot.direction = {0, -1, 0};
     spot.cos_cone = static_cast<float>(std::cos(30 * std::numbers::pi / 180));

@@ -17,9 +17,9 @@ namespace {
 
 constexpr std::size_t kPoints = 100'003;  // not a multiple of 8
 
-Light make_light(LightKind kind) {
+Light make_light(LightType kind) {
     Light l;
-    l.kind = kind;
+    l.type = kind;
     l.position = {1.0f, 8.0f, -2.0f};
     l.direction = normalize(Vec3<float>{-0.1f, -1.0f, 0.2f});
     l.color = {0.9f, 0.8f, 0.7f};
@@ -82,7 +82,7 @@ TEST_CASE_TEMPLATE("sample_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
     l.color = {0.5f, 1.0f, 2.0f};
     l.position = {0.0f, 10.0f, 0.0f};
     // Point: direction to the light, its distance, its full colour.
-    l.kind = LightKind::point;
+    l.type = LightType::point;
     LightSample<V> s = sample_light(l, point<V>(0, 2, 0));
     CHECK(first(s.dir).y == 1.0);
     CHECK(first(s.dir).x == 0.0);
@@ -93,16 +93,16 @@ TEST_CASE_TEMPLATE("sample_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
     CHECK(first(s.dir).x == doctest::Approx(-0.6).epsilon(1e-6));
     CHECK(first(s.dir).y == doctest::Approx(0.8).epsilon(1e-6));
     // Directional: Light::direction is where the light travels; the light is at -direction, at +Inf.
-    l.kind = LightKind::directional;
+    l.type = LightType::directional;
     l.direction = {0.0f, -1.0f, 0.0f};
     s = sample_light(l, point<V>(5, -3, 7));
     CHECK(first(s.dir).y == 1.0);
     CHECK(std::isinf(double(simd::get(s.distance, 0))));
     CHECK(first(s.radiance).x == 0.5);
     // Spot pointing down, cone of 60 degrees (cos 0.5), falloff 2: cos^2 inside, 0 outside.
-    for (const LightKind kind : {LightKind::spot, LightKind::headlight}) {
+    for (const LightType kind : {LightType::spot, LightType::headlight}) {
         INFO("kind " << static_cast<int>(kind));
-        l.kind = kind;
+        l.type = kind;
         l.cos_cone = 0.5f;
         l.falloff = 2.0f;
         s = sample_light(l, point<V>(0, 0, 0));  // on the axis: factor 1
@@ -118,13 +118,13 @@ TEST_CASE_TEMPLATE("sample_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
         CHECK(first(s.dir).y == -1.0);
     }
     // A spot without a cone and falloff 0 is a point light.
-    l.kind = LightKind::spot;
+    l.type = LightType::spot;
     l.cos_cone = -1.0f;
     l.falloff = 0.0f;
     s = sample_light(l, point<V>(0, 20, 0));
     CHECK(first(s.radiance).z == 2.0);
     // A point light at the shading point: no direction, no light, no NaN.
-    l.kind = LightKind::point;
+    l.type = LightType::point;
     s = sample_light(l, point<V>(0, 10, 0));
     CHECK(first(s.dir).x == 0.0);
     CHECK(first(s.dir).y == 0.0);
@@ -133,7 +133,7 @@ TEST_CASE_TEMPLATE("sample_light: known answers", V, LANECAST_TEST_LANE_TYPES) {
 }
 
 TEST_CASE("sample_light: SIMD equals scalar float bit for bit") {
-    for (const LightKind kind : {LightKind::point, LightKind::directional, LightKind::spot, LightKind::headlight}) {
+    for (const LightType kind : {LightType::point, LightType::directional, LightType::spot, LightType::headlight}) {
         const std::uint64_t seed = 41 + static_cast<std::uint64_t>(kind);
         INFO("kind " << static_cast<int>(kind) << ", seed = " << seed);
         const Light l = make_light(kind);
@@ -156,9 +156,9 @@ TEST_CASE("sample_light: a headlight is exactly a spot") {
     const std::uint64_t seed = 45;
     INFO("seed = " << seed);
     AlignedVector<float> px, py, pz;
-    random_points(seed, make_light(LightKind::spot), px, py, pz);
-    const Samples a = sample_all(make_light(LightKind::spot), px, py, pz, true);
-    const Samples b = sample_all(make_light(LightKind::headlight), px, py, pz, true);
+    random_points(seed, make_light(LightType::spot), px, py, pz);
+    const Samples a = sample_all(make_light(LightType::spot), px, py, pz, true);
+    const Samples b = sample_all(make_light(LightType::headlight), px, py, pz, true);
     std::size_t diffs = 0;
     for (std::size_t k = 0; k < 7; ++k)
         for (std::size_t i = 0; i < kPoints; ++i) diffs += !same_bits(a[k][i], b[k][i]);
@@ -169,7 +169,7 @@ TEST_CASE("sample_light: float within a stated bound of double") {
     // Direction: unit within 4 * 2^-24 per component; distance within 4 * 2^-24 relative;
     // radiance within 1e-5 relative to |color| (power's 2e-6 and the cos rounding amplified by the
     // falloff 3.5), except within 1e-6 of the cone edge, where the cut-off may fall either way.
-    for (const LightKind kind : {LightKind::point, LightKind::directional, LightKind::spot}) {
+    for (const LightType kind : {LightType::point, LightType::directional, LightType::spot}) {
         const std::uint64_t seed = 46 + static_cast<std::uint64_t>(kind);
         INFO("kind " << static_cast<int>(kind) << ", seed = " << seed);
         const Light l = make_light(kind);
@@ -181,7 +181,7 @@ TEST_CASE("sample_light: float within a stated bound of double") {
             const Vec3<double> p{px[i], py[i], pz[i]};
             const LightSample<double> d = sample_light(l, p);
             const double cos_axis = -dot(d.dir, Vec3<double>(normalize(l.direction)));
-            if (kind == LightKind::spot && std::fabs(cos_axis - l.cos_cone) < 1e-6) continue;
+            if (kind == LightType::spot && std::fabs(cos_axis - l.cos_cone) < 1e-6) continue;
             worst_dir = std::max({worst_dir, std::fabs(d.dir.x - f[0][i]), std::fabs(d.dir.y - f[1][i]), std::fabs(d.dir.z - f[2][i])});
             if (std::isfinite(d.distance) && d.distance > 0)
                 worst_dist = std::max(worst_dist, std::fabs(d.distance - f[3][i]) / d.distance);

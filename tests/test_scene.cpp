@@ -207,7 +207,7 @@ TEST_CASE("compile: lights carry colour times intensity, unit directions and con
     REQUIRE(l.size() == 4);
     CHECK(s.lights.ambient.x == 0.05f);
 
-    CHECK(l[0].kind == LightKind::point);
+    CHECK(l[0].type == LightType::point);
     CHECK(l[0].position.y == 8.0f);
     CHECK(l[0].color.x == 2.0f);
     CHECK(l[0].color.y == 1.0f);
@@ -215,18 +215,18 @@ TEST_CASE("compile: lights carry colour times intensity, unit directions and con
     CHECK(l[0].cos_cone == -1.0f);
     CHECK(l[0].casts_shadows);
 
-    CHECK(l[1].kind == LightKind::directional);
+    CHECK(l[1].type == LightType::directional);
     CHECK(l[1].direction.y == doctest::Approx(-0.6));
     CHECK(l[1].direction.z == doctest::Approx(0.8));
     CHECK_FALSE(l[1].casts_shadows);
 
-    CHECK(l[2].kind == LightKind::spot);
+    CHECK(l[2].type == LightType::spot);
     CHECK(l[2].direction.y == -1.0f);  // target - position, normalised
     CHECK(l[2].cos_cone == doctest::Approx(0.5));
     CHECK(l[2].falloff == 3.0f);
 
     // Headlight: a spot at the eye along the view direction.
-    CHECK(l[3].kind == LightKind::headlight);
+    CHECK(l[3].type == LightType::headlight);
     CHECK(l[3].position.y == 2.0f);
     CHECK(l[3].position.z == -6.0f);
     const double len = std::sqrt(1.5 * 1.5 + 6.0 * 6.0);

@@ -202,7 +202,7 @@ scene::CsgDesc desc_of(const Csg& c, const std::string& path) {
     return d;
 }
 
-scene::LightDesc light_base(scene::LightType type, const LightBase& l) {
+scene::LightDesc light_base(LightType type, const LightBase& l) {
     scene::LightDesc d;
     d.type = type;
     d.color = vec(l.color);
@@ -357,18 +357,18 @@ std::uint32_t add_light_desc(SceneData& d, scene::LightDesc l) {
 }  // namespace
 
 std::uint32_t Scene::add_light(const PointLight& l) {
-    scene::LightDesc d = light_base(scene::LightType::point, l);
+    scene::LightDesc d = light_base(LightType::point, l);
     d.position = vec(l.position);
     d.attenuation = attenuation_of(l.attenuation);
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const DirectionalLight& l) {
-    scene::LightDesc d = light_base(scene::LightType::directional, l);
+    scene::LightDesc d = light_base(LightType::directional, l);
     d.direction = vec(l.direction);
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const SpotLight& l) {
-    scene::LightDesc d = light_base(scene::LightType::spot, l);
+    scene::LightDesc d = light_base(LightType::spot, l);
     d.position = vec(l.position);
     d.direction = vec(l.direction);
     set_cone(d, l.cone);
@@ -376,20 +376,20 @@ std::uint32_t Scene::add_light(const SpotLight& l) {
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const Headlight& l) {
-    scene::LightDesc d = light_base(scene::LightType::headlight, l);
+    scene::LightDesc d = light_base(LightType::headlight, l);
     set_cone(d, l.cone);
     d.attenuation = attenuation_of(l.attenuation);
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const RectLight& l) {
-    scene::LightDesc d = light_base(scene::LightType::rect, l);
+    scene::LightDesc d = light_base(LightType::rect, l);
     set_area(d, l);
     d.edge_u = vec(l.edge_u);
     d.edge_v = vec(l.edge_v);
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const DiscLight& l) {
-    scene::LightDesc d = light_base(scene::LightType::disc, l);
+    scene::LightDesc d = light_base(LightType::disc, l);
     set_area(d, l);
     d.direction = vec(l.normal);
     d.radius = l.radius;
@@ -606,14 +606,14 @@ SceneInfo Scene::info() const {
         using Kind = decltype(kind);
         info.primitives.push_back({Kind::name, table.count, Kind::bounded});
     });
-    std::map<LightKind, int> lights;
+    std::map<LightType, int> lights;
     for (const Light& l : s.lights.lights) {
-        ++lights[l.kind];
+        ++lights[l.type];
         info.shadowing_lights += l.casts_shadows ? 1 : 0;
     }
-    for (const auto& [kind, n] : lights) info.lights.emplace_back(light_kind_name(kind), n);
+    for (const auto& [kind, n] : lights) info.lights.emplace_back(light_type_name(kind), n);
     for (const Light& l : s.lights.lights)
-        info.light_table.push_back({light_kind_name(l.kind), {l.position.x, l.position.y, l.position.z},
+        info.light_table.push_back({light_type_name(l.type), {l.position.x, l.position.y, l.position.z},
                                     {l.direction.x, l.direction.y, l.direction.z}, l.casts_shadows});
     info.materials = s.material_names.size();
     info.objects = d.objects;

@@ -122,8 +122,8 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
         const Vec3<V> f = ray.org - QuadricKind::center<V>(s.leaves, leaf);
         V x[Crossings];
         for (int j = 0; j < Crossings; ++j) x[j] = inf;
-        const std::int32_t leaf_kind = s.leaf_kind[leaf];  // uniform: the same leaf in every lane
-        if (leaf_kind == kCsgBox) {
+        const std::int32_t leaf_solid = s.leaf_solid[leaf];  // uniform: the same leaf in every lane
+        if (leaf_solid == kCsgBox) {
             const TorusFrame<V> fr = csg_leaf_frame<V>(s, leaf);
             V lo = simd::neg(inf), hi = inf;
             for (const Vec3<V>* r : {&fr.l0, &fr.l1, &fr.l2}) {
@@ -138,7 +138,7 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
             inside[k] = box && (lo <= tl) && (tl < hi);
             x[0] = simd::select(box, lo, inf);
             x[1] = simd::select(box, hi, inf);
-        } else if (leaf_kind == kCsgTorus) {
+        } else if (leaf_solid == kCsgTorus) {
             if constexpr (Crossings == 4) {
                 // The torus kernel's bound, origin move and isolating solver (torus.hpp) on the cut
                 // segment: up to four roots, and the state at tl from the distance-like g there.
@@ -262,9 +262,9 @@ struct CsgKind {
         const V along = simd::select(pick0, u0, simd::select(pick1, u1, u2));
         const Vec3<V> n_box = normalize(row * simd::copysign(V(1.0f), along));
         const Vec3<V> n_torus = torus_normal(fr, p);
-        const simd::index_t<V> kind = simd::gather_index<V>(s.leaf_kind.data(), leaf);
-        const simd::mask_t<V> box = simd::to_float_mask(kind == simd::index_of<V>(kCsgBox));
-        const simd::mask_t<V> torus = simd::to_float_mask(kind == simd::index_of<V>(kCsgTorus));
+        const simd::index_t<V> solid = simd::gather_index<V>(s.leaf_solid.data(), leaf);
+        const simd::mask_t<V> box = simd::to_float_mask(solid == simd::index_of<V>(kCsgBox));
+        const simd::mask_t<V> torus = simd::to_float_mask(solid == simd::index_of<V>(kCsgTorus));
         return select(box, n_box, select(torus, n_torus, n_quadric)) * v;
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
@@ -277,7 +277,7 @@ using CsgBounds = std::optional<std::pair<Vec3<double>, Vec3<double>>>;
 
 // One leaf solid: a quadric {Q <= 0}, a box (u = rows (w - center) in [-1, 1]^3) or a torus.
 struct CsgLeaf {
-    std::int32_t kind = kCsgQuadric;
+    std::int32_t solid = kCsgQuadric;
     QuadricPrimitive quadric;                 // kCsgQuadric
     Vec3<double> center{0, 0, 0};             // kCsgBox
     std::array<double, 9> rows{};             // kCsgBox: row-major 3 x 3
@@ -322,7 +322,7 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
     if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) throw std::invalid_argument("a box needs min < max on every axis");
     CsgNode n;
-    n.leaf.kind = kCsgBox;
+    n.leaf.solid = kCsgBox;
     const Vec3<double> mid = (lo + hi) * 0.5, half = (hi - lo) * 0.5;
     n.leaf.center = object_to_world.point(mid);
     const Affine3 inv = object_to_world.inverse();
@@ -348,7 +348,7 @@ inline CsgNode csg_box(const Vec3<double>& lo, const Vec3<double>& hi, const Aff
 // The solid torus of major radius R and minor radius r about the object's y axis (make_torus).
 inline CsgNode csg_torus(double major, double minor, const Affine3& object_to_world) {
     CsgNode n;
-    n.leaf.kind = kCsgTorus;
+    n.leaf.solid = kCsgTorus;
     n.leaf.torus = make_torus(major, minor, object_to_world);
     const Bounds3f& b = n.leaf.torus.bounds;
     n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
@@ -444,17 +444,17 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
         for (const CsgLeaf& leaf : o.leaves) {
             AlignedVector<float>* rows[9] = {&s.frame_r0x, &s.frame_r0y, &s.frame_r0z, &s.frame_r1x, &s.frame_r1y,
                                              &s.frame_r1z, &s.frame_r2x, &s.frame_r2y, &s.frame_r2z};
-            s.leaf_kind[next] = leaf.kind;
-            if (leaf.kind == kCsgQuadric) {
+            s.leaf_solid[next] = leaf.solid;
+            if (leaf.solid == kCsgQuadric) {
                 store_quadric(s.leaves, next, leaf.quadric, 0);
             } else {
                 QuadricPrimitive centre_only;  // zero coefficients: only the centre is used
-                centre_only.center = leaf.kind == kCsgBox ? leaf.center : leaf.torus.center;
+                centre_only.center = leaf.solid == kCsgBox ? leaf.center : leaf.torus.center;
                 store_quadric(s.leaves, next, centre_only, 0);
                 for (std::size_t k = 0; k < 9; ++k)
-                    (*rows[k])[next] = static_cast<float>(leaf.kind == kCsgBox ? leaf.rows[k] : leaf.torus.to_unit.m[k / 3][k % 3]);
+                    (*rows[k])[next] = static_cast<float>(leaf.solid == kCsgBox ? leaf.rows[k] : leaf.torus.to_unit.m[k / 3][k % 3]);
             }
-            if (leaf.kind == kCsgTorus) {
+            if (leaf.solid == kCsgTorus) {
                 s.torus_rho[next] = static_cast<float>(leaf.torus.rho);
                 s.torus_y_scale[next] = static_cast<float>(torus_bound_y_scale(leaf.torus.rho));
                 s.crossings[i] = 4;

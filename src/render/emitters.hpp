@@ -27,7 +27,7 @@ V emitter_distance(const Light& light, const RayPacket<V>& ray) noexcept {
     const Vec3<V> rel = point_at(ray.org, ray.dir, t) - pos;
     const V a = dot(cross(rel, ev), n) * V(inv_nn);
     const V b = dot(cross(eu, rel), n) * V(inv_nn);
-    const simd::mask_t<V> inside = light.shape == LightKind::disc
+    const simd::mask_t<V> inside = light.shape == LightType::disc
                                        ? (a * a + b * b <= V(1))
                                        : (simd::abs(a) <= V(1)) && (simd::abs(b) <= V(1));
     const simd::mask_t<V> valid = crosses && inside && (t >= ray.t_min) && (t <= ray.t_max);

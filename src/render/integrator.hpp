@@ -154,7 +154,7 @@ private:
         if (any_hit && lighting) {
             for (std::size_t li = 0; li < lights_.lights.size(); ++li) {
                 const Light& light = lights_.lights[li];
-                const bool area = light.kind == LightKind::rect || light.kind == LightKind::disc;
+                const bool area = light.type == LightType::rect || light.type == LightType::disc;
                 if constexpr (kWithArea) {
                     if (area) {
                         for (int k = 0; k < light.samples; ++k) {
@@ -195,7 +195,7 @@ private:
             double x, y;
             stratified(k, light.samples, unit_float(h), unit_float(mix32(h)), x, y);
             double a = 2.0 * x - 1.0, b = 2.0 * y - 1.0;
-            if (light.kind == LightKind::disc) {  // Shirley & Chiu's concentric square-to-disc map
+            if (light.type == LightType::disc) {  // Shirley & Chiu's concentric square-to-disc map
                 double r = 0, phi = 0;
                 if (a * a > b * b) {
                     r = a;

@@ -172,7 +172,7 @@ TraceResult trace_lanes(const CompiledScene& scene, const TraceOptions& opt) {
         run_primary();
         const Light* light = nullptr;
         for (const Light& l : scene.lights.lights)
-            if (l.kind != LightKind::directional) {
+            if (l.type != LightType::directional) {
                 light = &l;
                 break;
             }

@@ -67,8 +67,8 @@ void fill_cone(const LightDesc& l, Light& out) {
 // Area lights: half-edge vectors of the rect, or an orthogonal radius-length pair spanning the
 // disc (perpendicular to its normal, built in double).
 void fill_area(const LightDesc& l, Light& out) {
-    out.kind = l.type == LightType::rect ? LightKind::rect : LightKind::disc;
-    out.shape = out.kind;
+    out.type = l.type == LightType::rect ? LightType::rect : LightType::disc;
+    out.shape = out.type;
     out.position = to_float(l.position);
     out.samples = l.samples;
     out.visible = l.visible;
@@ -87,7 +87,7 @@ void fill_area(const LightDesc& l, Light& out) {
         out.direction = to_float(n);
     }
     if (l.sampling == AreaSampling::center) {  // the cheap approximation: a point at the centre
-        out.kind = LightKind::point;
+        out.type = LightType::point;
         out.samples = 1;
     }
 }
@@ -102,21 +102,21 @@ void fill_lights(const Description& d, CompiledScene& s) {
         out.attenuated = !(l.attenuation.x == 1 && l.attenuation.y == 0 && l.attenuation.z == 0);
         switch (l.type) {
             case LightType::point:
-                out.kind = LightKind::point;
+                out.type = LightType::point;
                 out.position = to_float(l.position);
                 break;
             case LightType::directional:
-                out.kind = LightKind::directional;
+                out.type = LightType::directional;
                 out.direction = to_float(unit_vector(l.direction));
                 break;
             case LightType::spot:
-                out.kind = LightKind::spot;
+                out.type = LightType::spot;
                 out.position = to_float(l.position);
                 out.direction = to_float(unit_vector(l.direction));
                 fill_cone(l, out);
                 break;
             case LightType::headlight:  // a spot at the eye, pointing along the view
-                out.kind = LightKind::headlight;
+                out.type = LightType::headlight;
                 out.follows_camera = true;
                 aim_headlight(out, d.camera.eye, d.camera.target);
                 fill_cone(l, out);
@@ -208,7 +208,7 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     if (lighting && std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) { return l.attenuated; }))
         e.add(Effect::attenuation);
     if (lighting && std::any_of(s.lights.lights.begin(), s.lights.lights.end(), [](const Light& l) {
-            return l.kind == LightKind::rect || l.kind == LightKind::disc;
+            return l.type == LightType::rect || l.type == LightType::disc;
         }))
         e.add(Effect::area_lights);
     if (any_emission) e.add(Effect::emissive_materials);
@@ -229,12 +229,12 @@ void switch_off(EffectSet off, CompiledScene& s) {
     for (Effect e : kAllEffects)
         if (off.has(e)) s.effects.remove(e);
     for (Light& l : s.lights.lights) {
-        if (off.has(Effect::spot_cones) && (l.kind == LightKind::spot || l.kind == LightKind::headlight)) {
-            l.kind = LightKind::point;
+        if (off.has(Effect::spot_cones) && (l.type == LightType::spot || l.type == LightType::headlight)) {
+            l.type = LightType::point;
             l.cos_cone = l.cos_inner = -1.0f;
         }
-        if (off.has(Effect::area_lights) && (l.kind == LightKind::rect || l.kind == LightKind::disc)) {
-            l.kind = LightKind::point;
+        if (off.has(Effect::area_lights) && (l.type == LightType::rect || l.type == LightType::disc)) {
+            l.type = LightType::point;
             l.samples = 1;
         }
         if (off.has(Effect::attenuation)) l.attenuated = false;

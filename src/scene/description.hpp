@@ -11,6 +11,7 @@
 // (src/shapes/<shape>.hpp, docs/adding-a-shape.md); Shape is the variant of them.
 #pragma once
 
+#include "soa/lights.hpp"
 #include "soa/transform.hpp"
 #include "soa/vec3.hpp"
 #include "src/geometry/accuracy.hpp"
@@ -54,8 +55,6 @@ struct MaterialDesc {
     double ior = 1.0;                // > 0: index of refraction (inside / outside)
     SourceLocation where;
 };
-
-enum class LightType { point, directional, spot, headlight, rect, disc };
 
 // How an area light (rect, disc) is simulated: `samples` points (soft shadows), or the classic
 // cheap approximation, one point light at its centre (hard shadows, same total intensity).

@@ -12,7 +12,7 @@
 // is uniform, not per lane); p varies per lane. A shading point exactly at a point light's
 // position gets direction (0, 0, 0) and radiance 0 (no NaN). Light::direction is the direction
 // the light travels (for directional lights and the spot axis) and must be non-zero; it is
-// normalised here once, in float, then broadcast. LightKind::headlight is a spot at the eye along
+// normalised here once, in float, then broadcast. LightType::headlight is a spot at the eye along
 // the view direction (scene::compile fills it in) and is treated exactly like a spot.
 //
 // Optional terms, each a uniform branch on the light (never taken for lights without them, so
@@ -65,7 +65,7 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
     // One named result (NRVO): with a braced return per kind GCC assembled the 7-register struct
     // through the stack in 64-bit pieces, a third of BM_phong_one_light's SIMD time.
     LightSample<V> s;
-    if (light.kind == LightKind::directional) {
+    if (light.type == LightType::directional) {
         const Vec3<float> axis_f = normalize(light.direction);
         s.dir = Vec3<V>(V(S(-axis_f.x)), V(S(-axis_f.y)), V(S(-axis_f.z)));
         s.distance = V(std::numeric_limits<S>::infinity());
@@ -82,7 +82,7 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
     s.dir = to_light * inv;
 
     V factor = V(S(1));
-    if (light.kind != LightKind::point) {
+    if (light.type != LightType::point) {
         // Spot and headlight: cos of the angle between the axis and the light-to-point direction.
         const Vec3<float> axis_f = normalize(light.direction);
         const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
