@@ -212,8 +212,18 @@ set(LANECAST_CLI_SOURCES
   src/cli/main.cpp
   src/cli/trace_rays.cpp
   tools/accuracy_report/report.cpp
+  tools/accuracy_report/kernel_rows.cpp
+  tools/accuracy_report/quadric_torus_rows.cpp
+  tools/accuracy_report/image_rows.cpp
   src/cli/statistics.cpp
 )
+# The accuracy report's ray sets round every value to float once (`double(float(x))`) so the float
+# and double kernels see the same rays; GCC 12's basic-block vectorizer drops some of those
+# roundings, so these sources are built without it (the report checks its sets and stops if a
+# rounding is lost: tools/accuracy_report/common.hpp, require_widened).
+set_source_files_properties(tools/accuracy_report/report.cpp tools/accuracy_report/kernel_rows.cpp
+  tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/image_rows.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>")
 if(LANECAST_BUILD_CLI)
   find_package(CLI11 REQUIRED CONFIG)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})
