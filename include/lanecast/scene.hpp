@@ -156,6 +156,14 @@ struct Lathe {
 struct Box {
     Double3 min{-1, -1, -1}, max{1, 1, 1};  // min < max
 };
+// A flat disc of `radius` about `center`, facing `normal` (non-zero), with an optional hole:
+// 0 <= hole_radius < radius. Two-sided, like a plane.
+struct Disc {
+    Double3 center{0, 0, 0};
+    Double3 normal{0, 1, 0};
+    double radius = 1.0;
+    double hole_radius = 0.0;
+};
 // POV-Ray's polynomial soft objects: threshold > 0, 1..32 components.
 struct Blob {
     struct Component {
@@ -349,6 +357,7 @@ public:
     ObjectId add(const Csg& c, const ObjectOptions& o = {});
     ObjectId add(const HeightField& h, const ObjectOptions& o = {});
     ObjectId add(const BicubicPatch& p, const ObjectOptions& o = {});
+    ObjectId add(const Disc& d, const ObjectOptions& o = {});
     // Caller arrays (see Sharing for who owns them).
     ObjectId add_spheres(const SpheresView& spheres, const ObjectOptions& o = {});
     ObjectId add_mesh(const MeshView& mesh, const ObjectOptions& o = {}, Sharing sharing = Sharing::copy);

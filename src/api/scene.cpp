@@ -141,6 +141,7 @@ static_assert(static_cast<int>(QuadricType::raw) == static_cast<int>(QuadricShap
                   static_cast<int>(QuadricType::ellipsoid) == static_cast<int>(QuadricShape::ellipsoid),
               "QuadricType lists the shapes in QuadricShape's order");
 scene::TorusDesc desc_of(const Torus& t) { return {t.major, t.minor}; }
+scene::DiscDesc desc_of(const Disc& d) { return {vec(d.center), vec(d.normal), d.radius, d.hole_radius}; }
 scene::PolygonDesc desc_of(const Polygon& p) {
     scene::PolygonDesc d;
     for (const auto& loop : p.loops) {
@@ -406,6 +407,7 @@ ObjectId Scene::add(const Prism& p, const ObjectOptions& o) { return add_object(
 ObjectId Scene::add(const Lathe& l, const ObjectOptions& o) { return add_object(*data_, desc_of(l), o); }
 ObjectId Scene::add(const Box& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Blob& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
+ObjectId Scene::add(const Disc& d, const ObjectOptions& o) { return add_object(*data_, desc_of(d), o); }
 ObjectId Scene::add(const Csg& c, const ObjectOptions& o) {
     require_open(*data_, "add");
     return add_object(*data_, desc_of(c, "objects[" + std::to_string(data_->objects) + "]"), o);

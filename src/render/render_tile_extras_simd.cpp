@@ -2,7 +2,7 @@
 // src/render/render_tile_extras_simd.cpp — the integrator's instantiations with effects beyond
 // local Phong shading (kNonLocal, with or without area lights and secondary rays), simd backend.
 // A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp never asks for them).
-#include "src/render/integrator.hpp"
+#include "src/render/tile_pixels.hpp"
 
 namespace lanecast::integrator {
 

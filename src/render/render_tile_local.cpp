@@ -2,7 +2,7 @@
 // src/render/render_tile_local.cpp — the integrator's local instantiations (Phong, shadows,
 // spot cones; with and without specular), for both backends: the same TU in the full and the
 // -DLANECAST_EFFECTS=local build (see integrator_features.hpp).
-#include "src/render/integrator.hpp"
+#include "src/render/tile_pixels.hpp"
 
 namespace lanecast::integrator {
 
