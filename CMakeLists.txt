@@ -40,8 +40,9 @@ if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
 endif()
 
 # ---- dependencies: Debian 12 packages (setup.sh installs them) ------------------------------------
-# The core needs xsimd (headers, internal only) and oneTBB; io OpenImageIO and assimp; the JSON
-# loader JsonCpp; the CLI CLI11; tests doctest, benchmarks Google Benchmark.
+# The core needs xsimd (headers, internal only) and oneTBB; io libpng and assimp, and its module
+# liblanecast_oiio.so OpenImageIO (src/io/oiio_module.hpp: loaded on first use); the JSON loader
+# JsonCpp; the CLI CLI11; tests doctest, benchmarks Google Benchmark.
 # cmake/LanecastDependencyFixes.cmake repairs Debian's xsimd and OpenImageIO packages.
 find_package(xsimd 8.1 REQUIRED CONFIG)
 lanecast_fix_xsimd()
@@ -49,6 +50,7 @@ find_package(TBB REQUIRED CONFIG)
 find_package(OpenImageIO REQUIRED CONFIG)
 lanecast_fix_openimageio()
 find_package(assimp REQUIRED CONFIG)  # mesh import (src/io/mesh_import.cpp)
+find_package(PNG REQUIRED)            # PNG output (src/io/png_output.cpp)
 find_package(jsoncpp REQUIRED CONFIG)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
@@ -160,16 +162,27 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/geometry/torus_kernels.cpp PROPERTIES COMPILE_OPTIONS "-fschedule-insns;-fsched-pressure")
 endif()
 
-# Images and meshes: reading and writing files.
+# Images and meshes: reading and writing files. PNG output is libpng's; every other image format
+# is OpenImageIO's, in the module liblanecast_oiio.so that lanecast_io opens on first use
+# (src/io/oiio_module.hpp), so a program that writes PNG never loads OpenImageIO's ~260 libraries.
 set(LANECAST_IO_SOURCES
   src/io/mesh_import.cpp
   src/io/image_input.cpp
   src/io/image_output.cpp
+  src/io/png_output.cpp
+  src/io/oiio_loader.cpp
   src/io/output_file.cpp
   src/io/io.cpp
 )
 lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
-  PUBLIC lanecast::lanecast PRIVATE OpenImageIO::OpenImageIO assimp::assimp)
+  PUBLIC lanecast::lanecast PRIVATE PNG::PNG assimp::assimp ${CMAKE_DL_LIBS})
+add_library(lanecast_oiio MODULE src/io/oiio_module.cpp)
+target_link_libraries(lanecast_oiio PRIVATE lanecast_internal OpenImageIO::OpenImageIO)
+set_target_properties(lanecast_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # beside the programs and libraries that load it
+set_source_files_properties(src/io/oiio_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LANECAST_OIIO_MODULE_NAME=\"$<TARGET_FILE_NAME:lanecast_oiio>\";LANECAST_INSTALL_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";LANECAST_INSTALL_FULL_LIBDIR=\"${CMAKE_INSTALL_FULL_LIBDIR}\"")
+add_dependencies(lanecast_io_objects lanecast_oiio)
 
 # The JSON scene format.
 set(LANECAST_SCENE_JSON_SOURCES src/scene/load_scene.cpp src/scene/object_types.cpp src/scene/json_strict_scan.cpp
@@ -262,6 +275,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_disc.cpp
+    tests/test_png.cpp
     tests/test_triangle.cpp
     tests/test_phong.cpp
     tests/test_lights.cpp
@@ -273,7 +287,7 @@ if(LANECAST_BUILD_TESTS)
   )
   add_executable(lanecast_tests ${LANECAST_TEST_SOURCES})
   lanecast_link_internal(lanecast_tests)
-  target_link_libraries(lanecast_tests PRIVATE doctest::doctest)
+  target_link_libraries(lanecast_tests PRIVATE doctest::doctest PNG::PNG)
   target_compile_definitions(lanecast_tests PRIVATE
     LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(doctest)
@@ -426,6 +440,7 @@ if(LANECAST_INSTALL)
       INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
     install(EXPORT ${_component}Targets NAMESPACE lanecast:: DESTINATION ${LANECAST_CMAKE_DIR})
   endforeach()
+  install(TARGETS lanecast_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lanecast)
   if(TARGET lanecast_cli)
     install(TARGETS lanecast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
@@ -442,7 +457,7 @@ if(LANECAST_INSTALL)
   file(RELATIVE_PATH LANECAST_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
   string(REGEX REPLACE "/$" "" LANECAST_PC_TO_PREFIX "${LANECAST_PC_TO_PREFIX}")
   foreach(_pc "lanecast|lanecast|The lanecast ray caster: scenes in code, ray-stream queries, rendering||tbb"
-              "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|OpenImageIO assimp"
+              "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|libpng assimp"
               "lanecast-scene-json|lanecast_scene_json|lanecast JSON scene loader|lanecast lanecast-io|jsoncpp")
     string(REPLACE "|" ";" _pc "${_pc}")
     list(GET _pc 0 LANECAST_PC_NAME)

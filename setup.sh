@@ -14,7 +14,8 @@ arch="${LANECAST_ARCH:-x86-64-v3}"
 packages=(
   g++ cmake ninja-build pkg-config
   libxsimd-dev                     # SIMD lanes (soa/lanes.hpp only)
-  libopenimageio-dev openimageio-tools  # image output; idiff
+  libpng-dev                       # PNG output
+  libopenimageio-dev openimageio-tools  # every other image format (a module loaded on first use); idiff
   libjsoncpp-dev                   # scene files with per-value source positions
   libtbb-dev                       # tile scheduling
   libcli11-dev                     # the command line

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
-// map; scenes/patches.json: 11 bicubic patches).
+// map; scenes/patches.json: 11 bicubic patches), and the PNG encoding of a W1 frame at
+// 1920 x 1080 per zlib level and row filter (counter `bytes`: the file's size), from which
+// src/io/png_output.hpp's kPngCompression is chosen.
 //
 // Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
 // docs/workloads.md times them: fill the ray SoA per 8x8 tile, trace, store t/prim/normal), all rays
 // (primary + shadow) for the showcase render.
+#include "src/io/png_output.hpp"
 #include "src/render/render_image.hpp"
 #include "src/render/trace_workload.hpp"
 #include "src/scene/acceleration.hpp"
@@ -74,6 +77,29 @@ void BM_RenderPatches(benchmark::State& state) {
     render_rays(state, scene, B);
 }
 
+// Args: zlib level, row filter (PngFilter: 0 none, 1 sub, 2 up, 3 paeth, 4 adaptive).
+void BM_EncodePngW1Frame(benchmark::State& state) {
+    static const Framebuffer frame = [] {
+        CompiledScene scene = load("scenes/bench/w1-sphere-grid.json");
+        scene.width = 1920, scene.height = 1080;
+        RenderOptions o;
+        o.threads = 1;
+        Framebuffer fb;
+        render_image(scene, o, fb);
+        return fb;
+    }();
+    const PngCompression compression{static_cast<int>(state.range(0)), static_cast<PngFilter>(state.range(1))};
+    std::size_t bytes = 0;
+    for (auto _ : state) {
+        const std::vector<unsigned char> png =
+            encode_png(frame.rgb.data(), frame.width, frame.height, "w1.png", std::nullopt, compression);
+        bytes = png.size();
+        benchmark::DoNotOptimize(png.data());
+    }
+    state.counters["bytes"] = static_cast<double>(bytes);
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * frame.width * frame.height * 3);
+}
+
 }  // namespace
 
 // W1: the timed region is the tracing itself (the rays' set-up is outside, as for Embree).
@@ -85,5 +111,7 @@ BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::scalar)->Unit(benchmark::kMill
 BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

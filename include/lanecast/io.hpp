@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // lanecast/io.hpp — writing images and files the way the lanecast CLI does (lanecast::io).
 //
-// Component lanecast::io (links OpenImageIO). An output is opened before the work, so a path that
+// Component lanecast::io (links libpng and assimp; every image format but PNG output goes through
+// OpenImageIO in the module LIBDIR/lanecast/liblanecast_oiio.so, opened on first use, so a
+// program that writes only PNG never loads OpenImageIO; LANECAST_OIIO_MODULE may name the
+// module's file). An output is opened before the work, so a path that
 // cannot be written is refused before anything is rendered, and then committed whole or not at
 // all: a regular file is replaced atomically (a temporary file in its directory, checked
 // writes, fsync, rename), FIFOs, devices and the standard streams ("-", /dev/stdout) are written

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/io/image_input.cpp — height maps read with OpenImageIO (see image_input.hpp).
+// src/io/image_input.cpp — height maps read through the OpenImageIO module (see image_input.hpp).
 #include "src/io/image_input.hpp"
 
-#include "src/io/muted_stderr.hpp"
-
-#include <OpenImageIO/imageio.h>
+#include "src/io/oiio_loader.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -17,7 +15,7 @@ namespace lanecast {
 
 namespace {
 
-// OpenImageIO's reason for a failure on one line (it chains the library's own lines with "\n").
+// A chunk type on one line, as the message prints it.
 std::string one_line(std::string why, const char* otherwise) {
     while (!why.empty() && why.back() == '\n') why.pop_back();
     for (std::size_t at = why.find('\n'); at != std::string::npos; at = why.find('\n', at)) why.replace(at, 1, "; ");
@@ -55,44 +53,42 @@ void check_png_chunks(const std::string& path) {
     }
 }
 
-// The reader for `path`, after the checks every read needs (a regular file; PNG chunk lengths).
-// Callers hold a MutedStderr over the whole read.
-std::unique_ptr<OIIO::ImageInput> open_checked(const std::string& path) {
+// The module, after the checks every read needs (a regular file; PNG chunk lengths).
+const oiio_module::Table& checked_module(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw ImageInputError("no such image file");
     check_png_chunks(path);
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw ImageInputError(one_line(OIIO::geterror(), "cannot open the image"));
-    return in;
+    try {
+        return oiio_module_table();
+    } catch (const std::runtime_error& e) {
+        throw ImageInputError(e.what());
+    }
 }
 
 }  // namespace
 
 ImageSize read_image_size(const std::string& path) {
-    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
-    const auto in = open_checked(path);
-    const OIIO::ImageSpec& spec = in->spec();
-    return {spec.width, spec.height, spec.nchannels};
+    oiio_module::Image header;
+    std::string error;
+    if (!checked_module(path).read_size(path, header, error)) throw ImageInputError(error);
+    return {header.width, header.height, header.channels};
 }
 
 HeightImage read_height_image(const std::string& path, int max_side) {
-    const MutedStderr muted;  // the image libraries' own prints (libpng); the reason comes from geterror()
-    const auto in = open_checked(path);
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width > max_side || spec.height > max_side)
-        throw ImageInputError("the image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+    const ImageSize size = read_image_size(path);
+    if (size.width > max_side || size.height > max_side)
+        throw ImageInputError("the image is " + std::to_string(size.width) + " x " + std::to_string(size.height) +
                               " pixels; a height map may have at most " + std::to_string(max_side) + " per side");
-    const int channels = spec.nchannels;
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-        throw ImageInputError(one_line(in->geterror(), "cannot read the pixels"));
-    }
+    oiio_module::Image image;
+    std::string error;
+    if (!checked_module(path).read(path, image, error)) throw ImageInputError(error);
+    const int channels = image.channels;
     HeightImage out;
-    out.width = spec.width;
-    out.height = spec.height;
-    out.values.resize(static_cast<std::size_t>(spec.width) * spec.height);
+    out.width = image.width;
+    out.height = image.height;
+    out.values.resize(static_cast<std::size_t>(image.width) * image.height);
     for (std::size_t p = 0; p < out.values.size(); ++p) {
-        const float* px = &pixels[p * channels];
+        const float* px = &image.pixels[p * channels];
         out.values[p] = channels >= 3 ? 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2] : double(px[0]);
     }
     return out;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/io/image_input.hpp — reading a height map through OpenImageIO (height fields).
+// src/io/image_input.hpp — reading a height map through OpenImageIO (height fields), in the
+// module loaded on first use (src/io/oiio_module.hpp).
 //
 // Any format OpenImageIO reads (png, tif, exr, pgm, ...). Values are the stored pixel values,
 // integer formats scaled to [0, 1] (OpenImageIO's conversion to float; no transfer curve is

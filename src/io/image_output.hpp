@@ -1,29 +1,28 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/io/image_output.hpp — encoding a framebuffer through OpenImageIO and writing it safely.
+// src/io/image_output.hpp — encoding a framebuffer into an image file and writing it safely.
 //
-// The format follows the file extension (png, exr, tif, jpg, and the other formats OpenImageIO
-// writes into memory). Float formats (exr, hdr) get linear values in half floats; 8- and 16-bit
-// formats get the sRGB transfer curve applied and are clamped; tif is 16-bit.
+// The format follows the file extension: png with libpng (src/io/png_output.hpp), every other
+// format (exr, tif, jpg, and the rest OpenImageIO writes into memory) through the OpenImageIO
+// module, loaded on first use (src/io/oiio_module.hpp). Float formats (exr, hdr) get linear
+// values in half floats; 8- and 16-bit formats get the sRGB transfer curve applied and are
+// clamped; tif is 16-bit.
 //
 // What must stay true:
-// - The image is encoded completely in memory first (OpenImageIO's ImageOutput on an
-//   IOVecOutput proxy): no encoder ever writes to the file system, because some of them (PNG)
-//   ignore failed writes. The bytes then go through an OutputFile (src/io/output_file.hpp):
-//   checked writes, fsync, rename over the target, fsync of the directory; FIFOs, devices and
-//   the standard streams are written through. A format whose writer cannot encode into memory
-//   (OpenImageIO's supports("ioproxy") is false: ico, sgi, rla, fits, heif, zfile, term) is
-//   refused rather than written unchecked.
+// - The image is encoded completely in memory first: no encoder ever writes to the file system,
+//   because some of them ignore failed writes. The bytes then go through an OutputFile
+//   (src/io/output_file.hpp): checked writes, fsync, rename over the target, fsync of the
+//   directory; FIFOs, devices and the standard streams are written through. A format whose
+//   OpenImageIO writer cannot encode into memory is refused rather than written unchecked.
 // - Formats and sizes are checked before the render: check_image_format() needs only the path,
-//   check_image_size() opens the writer for the real size on a scratch proxy (some formats
-//   refuse sizes: IFF above 8192 pixels a side), so a render is never thrown away at the end.
+//   check_image_size() asks the format for the real size (some refuse sizes: IFF above 8192
+//   pixels a side, PNG above 1,000,000), so a render is never thrown away at the end.
 // - Non-finite pixels: +Inf (and any value above the format's range) becomes the format's
 //   largest value (white in 8- and 16-bit formats, 65504, the largest half, in EXR and HDR);
 //   negative values and -Inf become 0. NaN is an error: encode_image() throws "N pixels are not
 //   a number (the first at x X, y Y)" and nothing is written. A pixel never turns silently black.
 // - The files are deterministic: two renders of the same scene give identical bytes. No
-//   wall-clock time is written (OpenImageIO's TIFF and EXR writers would add one): DateTime is
-//   empty unless the environment sets SOURCE_DATE_EPOCH (seconds since 1970, UTC), whose time
-//   is then written as DateTime.
+//   wall-clock time is written: the time (PNG's tIME, OpenImageIO's DateTime) is left out unless
+//   the environment sets SOURCE_DATE_EPOCH (seconds since 1970, UTC), whose time is then written.
 #pragma once
 
 #include "soa/framebuffer.hpp"
@@ -37,8 +36,9 @@ namespace lanecast {
 // what() is a complete message: "PATH: error: ..." (the public type, lanecast/io.hpp).
 using ImageError = io::ImageError;
 
-// Throws ImageError if the path's extension names no format OpenImageIO can encode into memory,
-// or if SOURCE_DATE_EPOCH is set but not a number of seconds.
+// Throws ImageError if the path's extension names no format that can be encoded into memory (or
+// the OpenImageIO module a non-PNG format needs cannot be loaded), or if SOURCE_DATE_EPOCH is set
+// but not a number of seconds.
 void check_image_format(const std::string& path);
 
 // Throws ImageError if the format refuses a width x height image.

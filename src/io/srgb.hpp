@@ -2,17 +2,17 @@
 // src/io/srgb.hpp — linear radiance to sRGB, as the image files and 8-bit renders get it.
 //
 // What must stay true: srgb8() gives the byte the PNG (and every 8-bit) output writes for the
-// same linear value. The image writer (src/io/image_output.cpp) applies srgb_encode() and hands
-// the floats to OpenImageIO, whose float -> uint8 conversion rounds v * 255 to the nearest
-// integer (its 4-wide path, which converts all but the last n mod 4 values of a buffer) and
-// clamps to [0, 255]; srgb8() does the same. (Its scalar tail computes v * 255 + 0.5 in float
-// and truncates, which differs only where that sum rounds up to the next integer, within an ulp
-// of a code boundary.) tests/test_api_render.cpp checks srgb8 against decoded PNG files.
+// same linear value: the PNG writer (src/io/png_output.cpp) and render_tile's 8-bit pixels use
+// it, through Srgb8Table, which equals it for every float. The formats written through
+// OpenImageIO (src/io/oiio_module.cpp) get srgb_encode()'s floats, which OpenImageIO rounds to
+// the nearest integer in its 4-wide path (all but the last n mod 4 values of a buffer) and by
+// v * 255 + 0.5 truncated in its scalar tail (different only within an ulp of a code boundary).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace lanecast {
 
@@ -27,5 +27,60 @@ inline std::uint8_t srgb8(float linear) noexcept {
     const float s = std::round(srgb_encode(linear) * 255.0f);
     return s > 0.0f ? static_cast<std::uint8_t>(std::min(s, 255.0f)) : std::uint8_t{0};
 }
+
+// srgb8() by table, for whole images: equal to srgb8() for every float (srgb8 is monotone in
+// its argument, so code k begins at the smallest float whose srgb8 is k; tests/test_png.cpp
+// checks every boundary and a sweep of [0, 1]). thresholds[k] is that float; bucket[i] is the
+// code at the first float of bucket i, a bucket being the 2^15 floats that share their top 17
+// bits; a lookup is one bucket read and at most a few steps up the thresholds (a bucket spans
+// less than two codes). Built once, on first use, from srgb8 itself.
+class Srgb8Table {
+public:
+    static const Srgb8Table& get() {
+        static const Srgb8Table table;
+        return table;
+    }
+    std::uint8_t operator()(float linear) const noexcept {
+        if (!(linear > 0.0f)) return 0;  // NaN, negative, zero
+        if (linear >= 1.0f) return 255;
+        std::uint32_t code = bucket_[bits(linear) >> kShift];
+        while (code < 255 && linear >= thresholds_[code + 1]) ++code;
+        return static_cast<std::uint8_t>(code);
+    }
+
+private:
+    static constexpr int kShift = 15;
+    static constexpr std::uint32_t kOneBits = 0x3f800000u;  // 1.0f
+    static std::uint32_t bits(float x) noexcept {
+        std::uint32_t b;
+        std::memcpy(&b, &x, sizeof b);
+        return b;
+    }
+    static float from_bits(std::uint32_t b) noexcept {
+        float x;
+        std::memcpy(&x, &b, sizeof x);
+        return x;
+    }
+    Srgb8Table() {
+        thresholds_[0] = 0.0f;
+        for (std::uint32_t k = 1; k < 256; ++k) {  // the first float in [0, 1] with srgb8 >= k
+            std::uint32_t lo = 0, hi = kOneBits;   // srgb8(lo) < k <= srgb8(hi)
+            while (hi - lo > 1) {
+                const std::uint32_t mid = lo + (hi - lo) / 2;
+                (srgb8(from_bits(mid)) >= k ? hi : lo) = mid;
+            }
+            thresholds_[k] = from_bits(hi);
+        }
+        std::uint32_t code = 0;
+        for (std::uint32_t i = 0; i < kBuckets; ++i) {
+            const float first = from_bits(i << kShift);
+            while (code < 255 && first >= thresholds_[code + 1]) ++code;
+            bucket_[i] = static_cast<std::uint8_t>(code);
+        }
+    }
+    static constexpr std::uint32_t kBuckets = kOneBits >> kShift;
+    float thresholds_[256];
+    std::uint8_t bucket_[kBuckets];
+};
 
 }  // namespace lanecast
