@@ -136,6 +136,7 @@ list(FILTER LANECAST_SHAPE_FORMAT_SOURCES INCLUDE REGEX "_format\\.cpp$")
 set(LANECAST_SOURCES
   src/geometry/accuracy.cpp
   src/platform/cpu.cpp
+  src/platform/page_buffer.cpp
   src/shading/effects.cpp
   src/scene/compile.cpp
   src/scene/budget.cpp

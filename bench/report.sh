@@ -91,6 +91,9 @@ for ((r = 1; r <= cli_rounds; ++r)); do
     done
 done
 
+step "whole processes against POV-Ray (bench/process_cpu.sh, $cli_rounds round(s))"
+bench/process_cpu.sh "$bin" "$cli_rounds" "$raw/process.json" >/dev/null
+
 # ---- effect costs ----------------------------------------------------------------------------
 step "effect costs ($effect_rounds round(s))"
 bench/effect_costs.sh "$bin" scenes/showcase.json 1 "$effect_rounds" "$raw/effects.json" >"$raw/effects.md"

@@ -268,6 +268,17 @@ if cli:
           f"{med['load']:.3f} | {med['build']:.3f} | {med['render']:.3f} | {med['write']:.3f} | {med['total']:.3f} | "
           f"{r0['rays']['total'] / med['render'] / 1e6:.1f} |")
     w("")
+process = load("process.json")
+if process:
+    w(f"bench/process_cpu.sh: the whole process, start-up to PNG file, of `lanecast render --threads 1` and of "
+      f"POV-Ray 3.7 (`+WT1`) on scenes/pov/*.json and the .pov beside each (the same scene), 640 x 480, "
+      f"user + sys CPU seconds, the minimum of {process['rounds']} interleaved round(s).")
+    w("")
+    w("| scene | lanecast CPU s | POV-Ray CPU s | POV-Ray / lanecast |")
+    w("| --- | ---: | ---: | ---: |")
+    for r in process["rows"]:
+        w(f"| {r['scene']} | {r['lanecast']['cpu']:.3f} | {r['povray']['cpu']:.3f} | {r['ratio']:.1f}x |")
+    w("")
 if not frames and not cli:
     w("(no frame measurements ran.)")
     w("")

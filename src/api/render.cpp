@@ -120,6 +120,7 @@ char* pixel_address(void* data, std::size_t row_stride, int origin_x, int origin
 // The scratch's tile-local pixels of `t` (row = t.width) into the caller's views.
 void deliver(const RenderScratchData& s, const Tile& t, const ImageView& out, const PrimaryView& primary) noexcept {
     const std::size_t bpp = bytes_per_pixel(out.format);
+    const Srgb8Table& srgb = Srgb8Table::get();
     for (int j = 0; j < t.height; ++j) {
         const int y = t.y0 + j;
         char* row = pixel_address(out.data, out.row_stride, out.origin_x, out.origin_y, t.x0, y, bpp);
@@ -136,7 +137,7 @@ void deliver(const RenderScratchData& s, const Tile& t, const ImageView& out, co
                 }
                 case PixelFormat::rgb8_srgb:
                 case PixelFormat::rgba8_srgb: {
-                    const std::uint8_t px[4] = {srgb8(rgb[0]), srgb8(rgb[1]), srgb8(rgb[2]),
+                    const std::uint8_t px[4] = {srgb(rgb[0]), srgb(rgb[1]), srgb(rgb[2]),
                                                 static_cast<std::uint8_t>(s.hit[k] ? 255 : 0)};
                     std::memcpy(p, px, bpp);
                     break;

@@ -28,6 +28,7 @@
 #include "src/cli/statistics.hpp"
 #include "src/cli/trace_rays.hpp"
 #include "src/platform/cpu.hpp"
+#include "src/platform/page_buffer.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/version.hpp"
 #include "tools/accuracy_report/report.hpp"
@@ -196,9 +197,10 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     // Pixels and primary data, first touched by the rendering threads (no serial zeroing).
     const std::size_t pixels = static_cast<std::size_t>(info.width) * static_cast<std::size_t>(info.height);
     const std::string rendering = "rendering " + std::to_string(info.width) + " x " + std::to_string(info.height) + " pixels";
-    auto rgb = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<float[]>(3 * pixels); });
-    auto depth = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<float[]>(pixels); });
-    auto hit = out_of_memory_as_error(rendering, [&] { return std::make_unique_for_overwrite<std::uint8_t[]>(pixels); });
+    // On huge pages where the kernel allows (src/platform/page_buffer.hpp): far fewer page faults.
+    auto rgb = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<float>(3 * pixels); });
+    auto depth = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<float>(pixels); });
+    auto hit = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<std::uint8_t>(pixels); });
     lc::ImageOptions ro;
     ro.backend = parse_backend(o.backend);
     ro.threads = threads;

@@ -4,6 +4,7 @@
 
 #include "src/io/image_output.hpp"
 #include "src/io/srgb.hpp"
+#include "src/platform/page_buffer.hpp"
 
 #include <png.h>
 
@@ -90,11 +91,12 @@ std::vector<unsigned char> encode_png(const float* rgb, int width, int height, c
                          std::to_string(height) + " image: libpng writes 1 to " + std::to_string(kPngMaxSide) +
                          " pixels a side");
     const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
-    std::vector<unsigned char> pixels(row_bytes * static_cast<std::size_t>(height));
+    const std::size_t count = row_bytes * static_cast<std::size_t>(height);
+    const platform::PageBuffer<unsigned char> pixels = platform::make_page_buffer<unsigned char>(count);
     const Srgb8Table& srgb = Srgb8Table::get();
-    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = srgb(rgb[i]);
+    for (std::size_t i = 0; i < count; ++i) pixels[i] = srgb(rgb[i]);
     std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row_bytes;
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.get() + y * row_bytes;
     png_time stamp{};
     if (time) {
         std::tm utc{};
@@ -102,7 +104,7 @@ std::vector<unsigned char> encode_png(const float* rgb, int width, int height, c
         png_convert_from_struct_tm(&stamp, &utc);
     }
     std::vector<unsigned char> bytes;
-    bytes.reserve(pixels.size() / 2 + 1024);
+    bytes.reserve(count / 4 + 1024);
     ErrorSink sink;
     if (!encode_rows(bytes, rows, width, height, time ? &stamp : nullptr, compression, sink))
         throw ImageError(path + ": error: cannot encode: " + sink.message);
