@@ -91,13 +91,7 @@ void check_image_format(const std::string& path) {
 }
 
 void check_image_size(const std::string& path, int width, int height) {
-    if (is_png_path(path)) {
-        if (width < 1 || height < 1 || width > kPngMaxSide || height > kPngMaxSide)
-            throw ImageError(path + ": error: the png format cannot take a " + std::to_string(width) + " x " +
-                             std::to_string(height) + " image: libpng writes 1 to " + std::to_string(kPngMaxSide) +
-                             " pixels a side");
-        return;
-    }
+    if (is_png_path(path)) return check_png_size(path, width, height);
     std::string error;
     if (!module_for(path).check_size(path, width, height, error)) throw ImageError(error);
 }

@@ -19,13 +19,25 @@ namespace lanecast {
 
 namespace {
 
-// The directory of the file holding this code: the executable, or liblanecast_io.so.
-std::filesystem::path own_directory() {
+// The directories the module may sit beside: that of the file holding this code (liblanecast_io.so,
+// or the executable it is linked into) and that of the running executable. dladdr names a shared
+// library by its path but the main program only by what it was started as, so the executable's
+// own path comes from /proc/self/exe.
+std::vector<std::filesystem::path> own_directories() {
+    std::vector<std::filesystem::path> dirs;
+    const auto add = [&](const std::filesystem::path& file) {
+        std::error_code ec;
+        const std::filesystem::path self = std::filesystem::canonical(file, ec);
+        if (ec || self.empty()) return;
+        for (const auto& d : dirs)
+            if (d == self.parent_path()) return;
+        dirs.push_back(self.parent_path());
+    };
     Dl_info info{};
-    if (::dladdr(reinterpret_cast<const void*>(&oiio_module_table), &info) == 0 || !info.dli_fname) return {};
-    std::error_code ec;
-    const std::filesystem::path self = std::filesystem::canonical(info.dli_fname, ec);
-    return ec ? std::filesystem::path() : self.parent_path();
+    if (::dladdr(reinterpret_cast<const void*>(&oiio_module_table), &info) != 0 && info.dli_fname && *info.dli_fname)
+        add(info.dli_fname);
+    add("/proc/self/exe");
+    return dirs;
 }
 
 std::vector<std::string> candidates() {
@@ -34,8 +46,7 @@ std::vector<std::string> candidates() {
         paths.emplace_back(chosen);  // only this one: a user who names a file means it
         return paths;
     }
-    const std::filesystem::path dir = own_directory();
-    if (!dir.empty()) {
+    for (const std::filesystem::path& dir : own_directories()) {
         paths.push_back((dir / LANECAST_OIIO_MODULE_NAME).string());
         paths.push_back((dir / "lanecast" / LANECAST_OIIO_MODULE_NAME).string());
         paths.push_back((dir / ".." / LANECAST_INSTALL_LIBDIR / "lanecast" / LANECAST_OIIO_MODULE_NAME).string());

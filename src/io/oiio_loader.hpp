@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/io/oiio_loader.hpp — finding and opening liblanecast_oiio.so once (src/io/oiio_module.hpp).
 //
-// Where it looks, first match wins: the file LANECAST_OIIO_MODULE names; beside the code that
-// loads it (the executable, or liblanecast_io.so) and in its lanecast/ subdirectory; in
-// ../LIBDIR/lanecast/ from there (an installed executable in bin/); in the install prefix's
-// LIBDIR/lanecast/ (a static lanecast_io linked into a program elsewhere).
+// Where it looks, first match wins: only the file LANECAST_OIIO_MODULE names, when set; else
+// beside the code that loads it (liblanecast_io.so, or the executable) and beside the running
+// executable, in their lanecast/ subdirectories, and in ../LIBDIR/lanecast/ from them (an
+// installed executable in bin/); last in the install prefix's LIBDIR/lanecast/.
 #pragma once
 
 #include "src/io/oiio_module.hpp"

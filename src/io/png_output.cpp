@@ -84,12 +84,16 @@ bool is_png_path(const std::string& path) {
     return ext == ".png";
 }
 
-std::vector<unsigned char> encode_png(const float* rgb, int width, int height, const std::string& path,
-                                      std::optional<std::time_t> time, PngCompression compression) {
+void check_png_size(const std::string& path, int width, int height) {
     if (width < 1 || height < 1 || width > kPngMaxSide || height > kPngMaxSide)
         throw ImageError(path + ": error: the png format cannot take a " + std::to_string(width) + " x " +
                          std::to_string(height) + " image: libpng writes 1 to " + std::to_string(kPngMaxSide) +
                          " pixels a side");
+}
+
+std::vector<unsigned char> encode_png(const float* rgb, int width, int height, const std::string& path,
+                                      std::optional<std::time_t> time, PngCompression compression) {
+    check_png_size(path, width, height);
     const std::size_t row_bytes = 3 * static_cast<std::size_t>(width);
     const std::size_t count = row_bytes * static_cast<std::size_t>(height);
     const platform::PageBuffer<unsigned char> pixels = platform::make_page_buffer<unsigned char>(count);

@@ -31,6 +31,9 @@ bool is_png_path(const std::string& path);
 // The largest side libpng writes (its default user limit); 0 is refused too.
 inline constexpr int kPngMaxSide = 1000000;
 
+// Throws ImageError unless libpng writes a width x height image (each side 1..kPngMaxSide).
+void check_png_size(const std::string& path, int width, int height);
+
 // The bytes of the PNG file of width x height packed linear RGB floats; `time` is written as
 // tIME when given. Throws ImageError when libpng refuses (a side outside 1..kPngMaxSide).
 // The pixels must be free of NaN (the caller checks: encode_image).

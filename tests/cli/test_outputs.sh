@@ -11,7 +11,8 @@
 # - the same path for image and statistics, a directory as the output, a read-only directory and
 #   an image size the format refuses all exit 1 before anything is rendered;
 # - SIGTERM in the write phase and SIGINT during the render leave no temporary file;
-# - two renders of the same scene give byte-identical png, exr and tif files.
+# - two renders of the same scene give byte-identical png, exr and tif files;
+# - without the OpenImageIO module, a non-PNG output is refused before the render and PNG works.
 # Cases that need root (mounting a tmpfs) are skipped with a message where that is impossible;
 # skipped cases are counted apart, never as passed.
 set -u
@@ -183,6 +184,22 @@ grep -q "cannot take a 8193 x 2 image" "$work/stderr" && pass || fail "size refu
 run 1 "a GIF too large for its writer" render "$scene" --width 4200 --height 4200 --max-rays 1e12 -o "$out/big.gif"
 grep -q "gif format cannot take a 4200 x 4200 image" "$work/stderr" && pass || fail "gif size: message: $(cat "$work/stderr")"
 [ ! -e "$out/big.gif" ] && pass || fail "gif size refused: file written"
+
+# Formats other than PNG output need the OpenImageIO module (src/io/oiio_module.hpp): without it
+# such an output is refused before the render, by name, and PNG is written as ever.
+LANECAST_OIIO_MODULE="$work/no-such-module.so" run 1 "an EXR without the OpenImageIO module" \
+    render "$scene" "${small[@]}" -o "$out/no-module.exr"
+grep -q "cannot load the OpenImageIO module" "$work/stderr" && pass || fail "no module: message: $(cat "$work/stderr")"
+[ ! -e "$out/no-module.exr" ] && pass || fail "no module: a file was written"
+LANECAST_OIIO_MODULE="$work/no-such-module.so" run 0 "a PNG without the OpenImageIO module" \
+    render "$scene" "${small[@]}" -q -o "$out/no-module.png"
+[ -s "$out/no-module.png" ] && pass || fail "no module: the PNG was not written"
+# A file that is not the module is refused the same way.
+echo "not a shared object" >"$work/not-a-module.so"
+LANECAST_OIIO_MODULE="$work/not-a-module.so" run 1 "a non-module as the OpenImageIO module" \
+    render "$scene" "${small[@]}" -o "$out/bad-module.tif"
+grep -q "cannot load the OpenImageIO module $work/not-a-module.so" "$work/stderr" && pass ||
+    fail "bad module: message: $(cat "$work/stderr")"
 
 readonly_dir="$work/readonly"
 mkdir -p "$readonly_dir"
