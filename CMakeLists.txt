@@ -223,6 +223,7 @@ endif()
 # ---- the command-line renderer --------------------------------------------------------------
 # The statistics (src/cli/statistics.cpp: RunStats as JSON) belong to the CLI, not the core.
 set(LANECAST_CLI_SOURCES
+  src/cli/cpu_guard.cpp
   src/cli/main.cpp
   src/cli/trace_rays.cpp
   tools/accuracy_report/report.cpp
@@ -238,6 +239,10 @@ set(LANECAST_CLI_SOURCES
 set_source_files_properties(tools/accuracy_report/report.cpp tools/accuracy_report/kernel_rows.cpp
   tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/image_rows.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>")
+# The CPU check runs before any code compiled for LANECAST_ARCH, so it is compiled for baseline
+# x86-64 (the last -march wins).
+set_source_files_properties(src/cli/cpu_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64"
+  COMPILE_DEFINITIONS "$<$<STREQUAL:${LANECAST_ARCH},x86-64-v4>:LANECAST_REQUIRES_AVX512>")
 if(LANECAST_BUILD_CLI)
   find_package(CLI11 REQUIRED CONFIG)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})
@@ -306,7 +311,10 @@ if(LANECAST_BUILD_TESTS)
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_outputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
     add_test(NAME cli.bounded_inputs
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_inputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs
+    add_test(NAME cli.older_cpus
+             COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cpu_levels.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR}
+                     ${LANECAST_ARCH})
+    set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs cli.older_cpus
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
   # The Kind contract (src/geometry/kind.hpp): a kind missing a member does not register, and the

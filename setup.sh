@@ -24,6 +24,7 @@ packages=(
   libbenchmark-dev                 # bench/
   libembree-dev                    # bench/: the comparison peer (optional for the build)
   povray                           # bench/povray_side_by_side.sh: the POV-Ray peer (bench only)
+  qemu-user                        # tests/cli/test_cpu_levels.sh: the CLI on emulated older CPUs
   gnuplot-nox                      # the plots of bench/report.sh and the accuracy report
   python3                          # bench/effect_costs.sh writes scene variants
 )

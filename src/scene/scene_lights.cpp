@@ -120,7 +120,11 @@ struct LightParser {
     void (*parse)(const Fields&, LightDesc&);
 };
 
-const LightParser kLightTypes[] = {
+// A function-local table, built on first use: a namespace-scope one would be built by a static
+// initialiser when the library loads, in code compiled for LANECAST_ARCH, before any caller could
+// check the CPU.
+const std::vector<LightParser>& light_types() {
+    static const std::vector<LightParser> table = {
     {"point", LightType::point, {"type", "color", "intensity", "shadows", "position", "attenuation"}, parse_point},
     {"directional", LightType::directional, {"type", "color", "intensity", "shadows", "direction"},
      parse_directional},
@@ -137,12 +141,14 @@ const LightParser kLightTypes[] = {
      {"type", "color", "intensity", "shadows", "position", "normal", "radius", "samples", "sampling", "visible",
       "attenuation"},
      parse_disc},
-};
+    };
+    return table;
+}
 
 }  // namespace
 
 LightDesc parse_light(const Walker& w, const Node& node) {
-    const LightParser& type = lookup_type(w, node, kLightTypes, "light");
+    const LightParser& type = lookup_type(w, node, light_types(), "light");
     const Fields f(w, node, type.keys, "a light");
     LightDesc l;
     l.type = type.type;
