@@ -114,8 +114,10 @@ inline V gather(const scalar_t<V>* base, const IndexSpill<V>& index) noexcept {
 // Gathers from a small table with one index per lane, for several columns of the same table
 // (the ten fields of a material). The column holds `count` entries padded to kPadWidth (soa/aligned.hpp).
 // Up to 16 entries the lanes are picked from the loaded table with vpermps (two permutes and a
-// blend above 8); larger tables use the index spill above. Every path moves the same floats, so
-// the result is bit-identical to gather(base, index) and to the scalar base[index].
+// blend above 8); larger tables use the index spill above. The 16-lane packet picks from up to
+// 16 entries with one vpermps, up to 32 with one vpermt2ps, and gathers beyond. Every path moves
+// the same floats, so the result is bit-identical to gather(base, index) and to the scalar
+// base[index].
 template <class V>
 class TableGather {
   public:
@@ -123,6 +125,9 @@ class TableGather {
         if constexpr (std::is_same_v<V, floatv>) {
             upper_ = _mm256_castsi256_ps(_mm256_cmpgt_epi32(index, _mm256_set1_epi32(7)));
             if (count_ > 16) spill_ = spill_index<V>(index);
+#if LANECAST_HAS_LANES16
+        } else if constexpr (std::is_same_v<V, floatv16>) {
+#endif
         } else {
             static_assert(!is_simd_v<V>, "table gathers are for float, double and floatv lanes");
         }
@@ -136,6 +141,14 @@ class TableGather {
                 return floatv(_mm256_blendv_ps(lo, hi, upper_));
             }
             return gather<V>(base, spill_);
+#if LANECAST_HAS_LANES16
+        } else if constexpr (std::is_same_v<V, floatv16>) {
+            // The table is 64-byte aligned and padded to kPadWidth (32 in an AVX-512 build).
+            if (count_ <= 16) return floatv16(_mm512_permutexvar_ps(index_, _mm512_load_ps(base)));
+            if (count_ <= 32)
+                return floatv16(_mm512_permutex2var_ps(_mm512_load_ps(base), index_, _mm512_load_ps(base + 16)));
+            return gather<V>(base, index_);
+#endif
         } else {
             return base[index_];
         }

@@ -46,8 +46,8 @@ namespace lanecast {
 inline constexpr float kFarScale = 1.0f + 4.0f * 0x1p-23f;  // >= 1 + 2 gamma(3) (Ize 2013)
 inline constexpr int kTraversalStack = 1024;                  // >= 7 * kMaxDepth + 8
 // Alignment of a node's per-child distance array (float t_near[kBvhWidth]): the child lanes are
-// one floatv (32 bytes, 8 lanes, in every build: the x86-64-v4 build keeps the traversal on
-// floatv), written with an aligned store (frustum_hits), so every such array is declared
+// one floatv (32 bytes, 8 lanes, in every build: a node has eight children whatever the packet
+// width), written with an aligned store (frustum_hits), so every such array is declared
 // alignas(kChildLanesAlignment). Without it the store's alignment is undefined behaviour, and a
 // frame laid out differently faults.
 inline constexpr std::size_t kChildLanesAlignment = alignof(simd::floatv);
@@ -61,6 +61,11 @@ enum class Traversal : std::uint8_t {
 };
 
 namespace detail {
+
+// The lanes a single ray's leaf test spreads a leaf's entries over: the packet type, but never
+// wider than a leaf (kMaxLeafSize entries: one floatv), so 16-lane packets use floatv there.
+template <class V>
+using LeafLanes = std::conditional_t<(simd::width_v<V> > std::size_t(kMaxLeafSize)), simd::floatv, V>;
 
 // Call f(Kind{}) for the kind whose id is `kind`.
 template <class F>
@@ -518,8 +523,8 @@ inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const R
         intersect_packet(bvh, tables, ray, hit, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
-        alignas(32) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], ht[w], hu[w], hv[w];
-        alignas(32) std::int32_t hp[w], hk[w];
+        alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], ht[w], hu[w], hv[w];
+        alignas(64) std::int32_t hp[w], hk[w];
         simd::store<V>(ox, ray.org.x), simd::store<V>(oy, ray.org.y), simd::store<V>(oz, ray.org.z);
         simd::store<V>(dx, ray.dir.x), simd::store<V>(dy, ray.dir.y), simd::store<V>(dz, ray.dir.z);
         simd::store<V>(t0, ray.t_min), simd::store<V>(t1, ray.t_max);
@@ -528,7 +533,7 @@ inline void intersect_bvh(const Bvh& bvh, const PrimitiveTables& tables, const R
         for (std::size_t i = 0; i < w; ++i) {
             const RayPacket<float> r{{ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i]};
             HitPacket<float> h{ht[i], hu[i], hv[i], hp[i], hk[i]};
-            intersect_single<V>(bvh, tables, r, h, acc);
+            intersect_single<detail::LeafLanes<V>>(bvh, tables, r, h, acc);
             ht[i] = h.t, hu[i] = h.u, hv[i] = h.v, hp[i] = h.prim, hk[i] = h.kind;
         }
         hit = {simd::load<V>(ht), simd::load<V>(hu), simd::load<V>(hv), simd::load_index<V>(hp),
@@ -547,14 +552,14 @@ inline simd::mask_t<V> occluded_bvh(const Bvh& bvh, const PrimitiveTables& table
         return occluded_packet(bvh, tables, ray, active, acc);
     } else {
         constexpr std::size_t w = simd::width_v<V>;
-        alignas(32) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], out[w];
+        alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], t0[w], t1[w], out[w];
         simd::store<V>(ox, ray.org.x), simd::store<V>(oy, ray.org.y), simd::store<V>(oz, ray.org.z);
         simd::store<V>(dx, ray.dir.x), simd::store<V>(dy, ray.dir.y), simd::store<V>(dz, ray.dir.z);
         simd::store<V>(t0, ray.t_min), simd::store<V>(t1, ray.t_max);
         const unsigned act = simd::bits(active);
         for (std::size_t i = 0; i < w; ++i) {
             const RayPacket<float> r{{ox[i], oy[i], oz[i]}, {dx[i], dy[i], dz[i]}, t0[i], t1[i]};
-            out[i] = ((act >> i) & 1u) && occluded_single<V>(bvh, tables, r, acc) ? 1.0f : 0.0f;
+            out[i] = ((act >> i) & 1u) && occluded_single<detail::LeafLanes<V>>(bvh, tables, r, acc) ? 1.0f : 0.0f;
         }
         return simd::load<V>(out) != V(0);
     }

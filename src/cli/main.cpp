@@ -352,7 +352,7 @@ int main(int argc, char** argv) {
         sub->add_option("scene", common.scene, "scene file (JSON, see docs/scene-format.md)")->required();
         sub->add_option("--threads", common.threads, "threads to use (0: all hardware threads; trace: 1)")
             ->check(CLI::Range(0, 1024));
-        sub->add_option("--backend", common.backend, "simd (8 lanes) or scalar (the same kernels on float)")
+        sub->add_option("--backend", common.backend, "simd (8 lanes, 16 in an x86-64-v4 build's renders) or scalar (the same kernels on float)")
             ->check(CLI::IsMember({"simd", "scalar"}));
         sub->add_option("--accuracy", common.accuracy,
                         "kernel variants: fast|default|robust[,knob=value...] (docs/accuracy/README.md)")

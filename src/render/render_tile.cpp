@@ -76,7 +76,7 @@ void render_tile(const CompiledScene& scene, const RenderView& view, Backend bac
                  const PixelTarget& target, TileScratch& scratch, RayCounts& rays) {
     const unsigned f = features_of(scene);
     if (backend == Backend::simd)
-        dispatch<simd::floatv>(f, scene, view, tile, target, scratch, rays);
+        dispatch<simd::render_floatv>(f, scene, view, tile, target, scratch, rays);
     else
         dispatch<float>(f, scene, view, tile, target, scratch, rays);
 }

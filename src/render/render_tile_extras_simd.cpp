@@ -7,21 +7,21 @@
 namespace lanecast::integrator {
 
 #if !defined(LANECAST_EFFECTS_LOCAL)
-template void render_tile_lanes<simd::floatv, kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kSpecular | kNonLocal>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kSpecular | kNonLocal | kArea>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kSpecular | kNonLocal | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular | kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
+template void render_tile_lanes<simd::render_floatv, kSpecular | kNonLocal | kArea | kSecondary>(const CompiledScene&, const RenderView&, const Tile&,
                                                    const PixelTarget&, TileScratch&, RayCounts&);
 #endif
 

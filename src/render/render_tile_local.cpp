@@ -6,8 +6,8 @@
 
 namespace lanecast::integrator {
 
-template void render_tile_lanes<simd::floatv, 0>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
-template void render_tile_lanes<simd::floatv, kSpecular>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&,
+template void render_tile_lanes<simd::render_floatv, 0>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
+template void render_tile_lanes<simd::render_floatv, kSpecular>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&,
                                                          RayCounts&);
 template void render_tile_lanes<float, 0>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);
 template void render_tile_lanes<float, kSpecular>(const CompiledScene&, const RenderView&, const Tile&, const PixelTarget&, TileScratch&, RayCounts&);

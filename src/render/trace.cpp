@@ -55,5 +55,10 @@ template void trace_occluded<float>(const CompiledScene&, const RaySoA&, Aligned
                                     Traversal) noexcept;
 template void trace_occluded<simd::floatv>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
                                            Traversal) noexcept;
+#if LANECAST_HAS_LANES16  // the tile renderer's packet (simd::render_floatv)
+template void trace_closest<simd::floatv16>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
+template void trace_occluded<simd::floatv16>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
+                                             Traversal) noexcept;
+#endif
 
 }  // namespace lanecast
