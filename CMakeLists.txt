@@ -311,9 +311,10 @@ if(LANECAST_BUILD_TESTS)
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_outputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
     add_test(NAME cli.bounded_inputs
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_inputs.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR})
+    # A sanitizer build is not emulated: an AddressSanitizer binary does not run under qemu-user.
     add_test(NAME cli.older_cpus
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cpu_levels.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR}
-                     ${LANECAST_ARCH})
+                     ${LANECAST_ARCH} $<$<BOOL:${LANECAST_FUZZ}>:--no-emulation>)
     set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs cli.older_cpus
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()

@@ -253,6 +253,31 @@ TEST_CASE("simd::TableGather and IndexSpill: equal to gather for every table siz
     }
 }
 
+#if LANECAST_HAS_LANES16
+TEST_CASE("simd::TableGather at 16 lanes: equal to gather and to the scalar load for every table size") {
+    // Both sides of the vpermps (<= 16) and vpermt2ps (<= 32) paths and the gather beyond.
+    Rng rng(54);
+    INFO("seed = 54");
+    for (const std::size_t count : {1u, 7u, 16u, 17u, 31u, 32u, 33u, 70u}) {
+        INFO("count = " << count);
+        AlignedVector<float> column(padded_size(count), -7.0f);
+        for (std::size_t i = 0; i < count; ++i) column[i] = rng.uniform(-1.0f, 1.0f) * rng.decades(-20.0f, 20.0f);
+        std::size_t bad = 0;
+        for (int trial = 0; trial < 200; ++trial) {
+            alignas(64) std::int32_t idx[simd::floatv16::size];
+            for (auto& i : idx) i = static_cast<std::int32_t>(rng.below(static_cast<std::uint32_t>(count)));
+            const simd::intv16 iv = simd::load_index<simd::floatv16>(idx);
+            const simd::floatv16 t = simd::TableGather<simd::floatv16>(iv, count)(column.data());
+            const simd::floatv16 g = simd::gather<simd::floatv16>(column.data(), iv);
+            for (std::size_t k = 0; k < simd::floatv16::size; ++k)
+                bad += !same_bits(t.get(k), column[static_cast<std::size_t>(idx[k])]) ||
+                       !same_bits(g.get(k), column[static_cast<std::size_t>(idx[k])]);
+        }
+        CHECK(bad == 0);
+    }
+}
+#endif
+
 TEST_CASE_TEMPLATE("simd::split_exponent / pow2_int / round_even: exact, equal in float and every packet type", P,
                    LANECAST_TEST_PACKET_TYPES) {
     Rng rng(52);

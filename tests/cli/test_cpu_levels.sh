@@ -4,7 +4,9 @@
 # ctest): under Debian's qemu-user (qemu-x86_64 -cpu MODEL, TCG emulation of that CPU's
 # instruction set), and by disassembly.
 #
-# Usage: test_cpu_levels.sh LANECAST_BINARY SOURCE_DIR ARCH   (ARCH: x86-64-v3 or x86-64-v4)
+# Usage: test_cpu_levels.sh LANECAST_BINARY SOURCE_DIR ARCH [--no-emulation]
+#   ARCH: x86-64-v3 or x86-64-v4. --no-emulation: the disassembly check only (a sanitizer build:
+#   an AddressSanitizer binary does not run under qemu-user).
 # - Haswell (AVX2 + FMA, no AVX-512): an x86-64-v3 build renders the showcase to the same bytes
 #   as on this machine, with "isa": "avx2" in its statistics; an x86-64-v4 build refuses with
 #   one line naming what it requires and exit 1, never SIGILL, and writes nothing.
@@ -16,6 +18,7 @@ set -u
 bin="$(realpath "$1")"
 src="$(realpath "$2")"
 arch="$3"
+emulation="${4:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -50,6 +53,12 @@ else
 fi
 
 # ---- emulated CPUs -----------------------------------------------------------------------------
+if [ "$emulation" = --no-emulation ]; then
+    skip "--no-emulation: no emulated CPU"
+    echo "$checks passed, $failures failed, $skipped skipped"
+    [ "$failures" -eq 0 ]
+    exit
+fi
 if ! command -v qemu-x86_64 >/dev/null; then
     skip "qemu-x86_64 missing (apt-get install qemu-user): no emulated CPU"
     echo "$checks passed, $failures failed, $skipped skipped"
