@@ -3,7 +3,9 @@
 // (src/io/srgb.hpp): the table equals srgb8 at every code boundary and over a sweep of [0, 1]
 // and at the special values; a written file decodes (libpng) to srgb8 of every value, carries
 // sRGB, Software and tIME exactly when SOURCE_DATE_EPOCH gives a time, and is the same bytes
-// for the same pixels; sizes libpng refuses are refused before encoding, by name.
+// for the same pixels; sizes libpng refuses are refused before encoding, by name; a height map
+// read back through the OpenImageIO module is refused by its size, and read whole within it.
+#include "src/io/image_input.hpp"
 #include "src/io/image_output.hpp"
 #include "src/io/png_output.hpp"
 #include "src/io/srgb.hpp"
@@ -16,9 +18,12 @@
 #include <cmath>
 #include <ctime>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace lanecast;
 
@@ -119,4 +124,21 @@ TEST_CASE("png: sizes libpng refuses are refused by name, before encoding") {
                          ImageError);
     CHECK_NOTHROW(check_image_size("ok.PNG", 4096, 4096));
     CHECK_NOTHROW(check_image_format("any.png"));
+}
+
+TEST_CASE("png: a height map over the side limit is refused by its size, through the module") {
+    const int w = 40, h = 9;
+    std::vector<float> rgb(3 * w * h, 0.5f);
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("lanecast-png-" + std::to_string(::getpid()) + ".png")).string();
+    write_image(rgb.data(), w, h, path);
+    CHECK_THROWS_WITH_AS(read_height_image(path, 32),
+                         "the image is 40 x 9 pixels; a height map may have at most 32 per side", ImageInputError);
+    const HeightImage fits = read_height_image(path, 40);
+    CHECK(fits.width == w);
+    CHECK(fits.height == h);
+    CHECK(fits.values.size() == std::size_t(w * h));
+    const ImageSize size = read_image_size(path);
+    CHECK(size.channels == 3);
+    std::remove(path.c_str());
 }

@@ -75,13 +75,12 @@ ImageSize read_image_size(const std::string& path) {
 }
 
 HeightImage read_height_image(const std::string& path, int max_side) {
-    const ImageSize size = read_image_size(path);
-    if (size.width > max_side || size.height > max_side)
-        throw ImageInputError("the image is " + std::to_string(size.width) + " x " + std::to_string(size.height) +
-                              " pixels; a height map may have at most " + std::to_string(max_side) + " per side");
     oiio_module::Image image;
     std::string error;
-    if (!checked_module(path).read(path, image, error)) throw ImageInputError(error);
+    if (!checked_module(path).read(path, max_side, image, error)) throw ImageInputError(error);
+    if (image.width > max_side || image.height > max_side)
+        throw ImageInputError("the image is " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                              " pixels; a height map may have at most " + std::to_string(max_side) + " per side");
     const int channels = image.channels;
     HeightImage out;
     out.width = image.width;

@@ -157,12 +157,14 @@ bool read_size(const std::string& path, Image& header, std::string& error) noexc
     return false;
 }
 
-bool read(const std::string& path, Image& image, std::string& error) noexcept try {
+bool read(const std::string& path, int max_side, Image& image, std::string& error) noexcept try {
     const MutedStderr muted;
     const auto in = open_reader(path, error);
     if (!in) return false;
     const OIIO::ImageSpec& spec = in->spec();
     image.width = spec.width, image.height = spec.height, image.channels = spec.nchannels;
+    image.pixels.clear();
+    if (spec.width > max_side || spec.height > max_side) return true;
     image.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels, 0.0f);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
         error = one_line(in->geterror(), "cannot read the pixels");

@@ -47,8 +47,9 @@ struct Table {
                    std::vector<unsigned char>& bytes, std::string& error) noexcept;
     // The image's size and channel count from its header alone.
     bool (*read_size)(const std::string& path, Image& header, std::string& error) noexcept;
-    // The whole image.
-    bool (*read)(const std::string& path, Image& image, std::string& error) noexcept;
+    // The whole image, from one open of the file; when a side exceeds max_side only its size
+    // (no pixels are read or allocated: the caller refuses it).
+    bool (*read)(const std::string& path, int max_side, Image& image, std::string& error) noexcept;
 };
 
 }  // namespace lanecast::oiio_module
