@@ -30,10 +30,12 @@ skip() { echo "skipped: $*"; skipped=$((skipped + 1)); }
 small=(--width 64 --height 36)
 
 # evex_count FILE: the number of EVEX-encoded instructions (first opcode byte 0x62, which in
-# 64-bit mode is only the EVEX prefix; 0x67 and segment prefixes may precede it).
+# 64-bit mode is only the EVEX prefix; 0x67 and segment prefixes may precede it). Bytes objdump
+# cannot decode ("(bad)": data embedded in code, such as UBSan's function signatures) are not
+# instructions.
 evex_count() {
     objdump -d --insn-width=16 "$1" |
-        awk -F'\t' 'NF >= 3 && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 / { n++ } END { print n + 0 }'
+        awk -F'\t' 'NF >= 3 && $3 !~ /^\(bad\)/ && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 / { n++ } END { print n + 0 }'
 }
 
 # ---- disassembly -----------------------------------------------------------------------------
