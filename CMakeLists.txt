@@ -54,13 +54,10 @@ find_package(PNG REQUIRED)            # PNG output (src/io/png_output.cpp)
 find_package(jsoncpp REQUIRED CONFIG)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
-# LANECAST_ARCH=x86-64-v4 is the optional AVX-512 build: the same 8-lane renderer plus 16-lane
-# kernels (simd::floatv16, soa/lanes.hpp) that the kernel tests and bench_shapes also run.
-set(LANECAST_ARCH "x86-64-v3" CACHE STRING "target ISA level: x86-64-v3 (default, AVX2 + FMA) or x86-64-v4 (adds 16-lane kernels)")
-set_property(CACHE LANECAST_ARCH PROPERTY STRINGS x86-64-v3 x86-64-v4)
-if(NOT LANECAST_ARCH MATCHES "^x86-64-v[34]$")
-  message(FATAL_ERROR "LANECAST_ARCH must be x86-64-v3 or x86-64-v4, not '${LANECAST_ARCH}'")
-endif()
+# The baseline is x86-64-v3 (AVX2 + FMA, 8 lanes). LANECAST_TARGET_SOURCES (below) are compiled
+# once more for x86-64-v4 (AVX-512, 16 lanes) in namespace lanecast::avx512, and the process picks
+# its copy at run time (src/platform/cpu.hpp); LANECAST_AVX512=OFF builds the baseline alone.
+option(LANECAST_AVX512 "Also compile the kernels, traversal and tile renderer for AVX-512, chosen at run time" ON)
 # Effects compiled in (src/shading/effects.hpp): "all", or "local" (Phong, shadows, spot cones
 # only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
 # reference for measuring that an effect a scene does not use costs nothing.
@@ -71,15 +68,21 @@ set_property(CACHE LANECAST_EFFECTS PROPERTY STRINGS all local)
 # with: the repository root on the include path (soa/, src/), the ISA and floating-point
 # flags, warnings, xsimd. Never installed and never reaches a consumer: the libraries link it
 # PRIVATE through $<BUILD_INTERFACE>, so a consumer's sources keep their own flags.
+# A target with the property LANECAST_AVX512_COPY is compiled for x86-64-v4 with
+# LANECAST_TARGET=avx512 (src/platform/target.hpp), every other for the baseline with avx2.
 add_library(lanecast_internal INTERFACE)
 target_include_directories(lanecast_internal INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_BINARY_DIR}/include)
 target_compile_options(lanecast_internal INTERFACE
-  -march=${LANECAST_ARCH}  # never -march=native; the default batches stay fma3<avx2> either way
+  # never -march=native: the instruction sets are chosen at run time, not by the build machine
+  -march=$<IF:$<BOOL:$<TARGET_PROPERTY:LANECAST_AVX512_COPY>>,x86-64-v4,x86-64-v3>
   -ffp-contract=off     # no silent a*b+c fusion: scalar and SIMD lanes round identically
   -Wall -Wextra -Wpedantic -Wshadow)
 target_compile_features(lanecast_internal INTERFACE cxx_std_20)
 target_link_libraries(lanecast_internal INTERFACE xsimd TBB::tbb)
+target_compile_definitions(lanecast_internal INTERFACE
+  LANECAST_TARGET=$<IF:$<BOOL:$<TARGET_PROPERTY:LANECAST_AVX512_COPY>>,avx512,avx2>
+  $<$<BOOL:${LANECAST_AVX512}>:LANECAST_AVX512_TARGET=1>)
 if(LANECAST_EFFECTS STREQUAL "local")
   target_compile_definitions(lanecast_internal INTERFACE LANECAST_EFFECTS_LOCAL=1)
 endif()
@@ -126,14 +129,29 @@ endfunction()
 # The core: every src/api/*.cpp but the JSON loader's, and no OpenImageIO, assimp, JsonCpp or
 # CLI11. It links oneTBB privately (a static lanecast passes it on to the final link only).
 file(GLOB LANECAST_API_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/api/*.cpp)
-list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp)
+list(REMOVE_ITEM LANECAST_API_SOURCES ${PROJECT_SOURCE_DIR}/src/api/scene_json.cpp
+  ${PROJECT_SOURCE_DIR}/src/api/query_kernels.cpp)
 # The shape bindings (src/shapes/binding.hpp): checks and compile steps in the core, the
 # scene-format parsers (*_format.cpp) in the JSON component; a new shape needs no line here.
 file(GLOB LANECAST_SHAPE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/shapes/*.cpp)
 set(LANECAST_SHAPE_FORMAT_SOURCES ${LANECAST_SHAPE_SOURCES})
 list(FILTER LANECAST_SHAPE_SOURCES EXCLUDE REGEX "_format\\.cpp$")
 list(FILTER LANECAST_SHAPE_FORMAT_SOURCES INCLUDE REGEX "_format\\.cpp$")
+# The per-target sources: the kernels' out-of-line instances, the stream tracers, the tile
+# renderer's SIMD instantiations and the dispatch tables (src/render/render_kernels.hpp,
+# src/api/query_kernels.hpp). Each is compiled for the baseline into lanecast::avx2 and, with
+# LANECAST_AVX512, for x86-64-v4 into lanecast::avx512 (docs/design.md, "One binary, two
+# instruction sets").
+set(LANECAST_TARGET_SOURCES
+  src/geometry/torus_kernels.cpp
+  src/render/trace.cpp
+  src/render/render_tile_local.cpp
+  src/render/render_tile_extras_simd.cpp
+  src/render/render_kernels.cpp
+  src/api/query_kernels.cpp
+)
 set(LANECAST_SOURCES
+  ${LANECAST_TARGET_SOURCES}
   src/geometry/accuracy.cpp
   src/platform/cpu.cpp
   src/platform/page_buffer.cpp
@@ -144,19 +162,37 @@ set(LANECAST_SOURCES
   src/scene/acceleration.cpp
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
-  src/geometry/torus_kernels.cpp
   src/render/camera.cpp
-  src/render/trace.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp
-  src/render/render_tile_local.cpp
-  src/render/render_tile_extras_simd.cpp
-  src/render/render_tile_extras_scalar.cpp
+  src/render/render_tile_scalar.cpp
   src/render/render_image.cpp
   ${LANECAST_API_SOURCES}
   ${LANECAST_SHAPE_SOURCES}
 )
+# The avx512 copy of the per-target sources, made into one object whose every symbol outside
+# lanecast::avx512 is renamed (cmake/isolate_target.sh says why): the library and every program
+# of the build link it (LANECAST_TARGET_OBJECTS), never the raw objects.
+set(LANECAST_TARGET_OBJECTS "")
+if(LANECAST_AVX512)
+  add_library(lanecast_avx512_objects OBJECT ${LANECAST_TARGET_SOURCES})
+  set_target_properties(lanecast_avx512_objects PROPERTIES LANECAST_AVX512_COPY ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(BUILD_SHARED_LIBS)
+    set_target_properties(lanecast_avx512_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+  target_link_libraries(lanecast_avx512_objects PRIVATE lanecast_internal)
+  set(LANECAST_TARGET_OBJECTS ${PROJECT_BINARY_DIR}/lanecast_avx512.o)
+  add_custom_command(OUTPUT ${LANECAST_TARGET_OBJECTS}
+    COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/isolate_target.sh ${LANECAST_TARGET_OBJECTS} avx512
+            ${CMAKE_LINKER} ${CMAKE_NM} ${CMAKE_OBJCOPY} ${CMAKE_OBJDUMP} ${CMAKE_READELF} $<TARGET_OBJECTS:lanecast_avx512_objects>
+    DEPENDS lanecast_avx512_objects $<TARGET_OBJECTS:lanecast_avx512_objects> ${PROJECT_SOURCE_DIR}/cmake/isolate_target.sh
+    COMMAND_EXPAND_LISTS
+    COMMENT "Isolating the avx512 copy of the per-target sources")
+  set_source_files_properties(${LANECAST_TARGET_OBJECTS} PROPERTIES EXTERNAL_OBJECT ON GENERATED ON)
+endif()
 lanecast_add_component(lanecast lanecast::lanecast SOURCES ${LANECAST_SOURCES} PRIVATE TBB::tbb)
+target_sources(lanecast PRIVATE ${LANECAST_TARGET_OBJECTS})
 # The torus kernels alone get the pre-allocation scheduler (src/geometry/torus.hpp, TorusKernels).
 # GCC's flags; Clang's scheduler has no such switch and the TU builds without it.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -199,6 +235,7 @@ lanecast_add_component(lanecast_scene_json lanecast::scene_json SOURCES ${LANECA
 function(lanecast_link_internal target)
   target_link_libraries(${target} PRIVATE lanecast_internal lanecast_objects lanecast_io_objects
     lanecast_scene_json_objects)
+  target_sources(${target} PRIVATE ${LANECAST_TARGET_OBJECTS})
 endfunction()
 
 if(LANECAST_BUILD_GENERATORS)
@@ -239,10 +276,9 @@ set(LANECAST_CLI_SOURCES
 set_source_files_properties(tools/accuracy_report/report.cpp tools/accuracy_report/kernel_rows.cpp
   tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/image_rows.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>")
-# The CPU check runs before any code compiled for LANECAST_ARCH, so it is compiled for baseline
+# The CPU check runs before any code compiled for the baseline (x86-64-v3), so it is compiled for
 # x86-64 (the last -march wins).
-set_source_files_properties(src/cli/cpu_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64"
-  COMPILE_DEFINITIONS "$<$<STREQUAL:${LANECAST_ARCH},x86-64-v4>:LANECAST_REQUIRES_AVX512>")
+set_source_files_properties(src/cli/cpu_guard.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64")
 if(LANECAST_BUILD_CLI)
   find_package(CLI11 REQUIRED CONFIG)
   add_executable(lanecast_cli ${LANECAST_CLI_SOURCES})
@@ -314,7 +350,7 @@ if(LANECAST_BUILD_TESTS)
     # A sanitizer build is not emulated: an AddressSanitizer binary does not run under qemu-user.
     add_test(NAME cli.older_cpus
              COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cpu_levels.sh $<TARGET_FILE:lanecast_cli> ${PROJECT_SOURCE_DIR}
-                     ${LANECAST_ARCH} $<$<BOOL:${LANECAST_FUZZ}>:--no-emulation>)
+                     $<$<BOOL:${LANECAST_FUZZ}>:--no-emulation>)
     set_tests_properties(cli.errors_outputs_and_statistics cli.outputs_never_lose_data cli.bounded_inputs cli.older_cpus
                          PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
   endif()
@@ -347,6 +383,32 @@ if(LANECAST_BUILD_TESTS)
                        ${PROJECT_SOURCE_DIR} ${CMAKE_CXX_COMPILER} "${_consumer_flags}")
       set_tests_properties(consumer.${_mode} PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
     endforeach()
+  endif()
+endif()
+
+# ---- the kernel tests at 16 lanes: the avx512 copy of the per-target sources, tested raw ------
+# The kernel tests once more, compiled for x86-64-v4, so every lane-typed test also runs at 16
+# lanes (tests/lane_types.hpp: floatv16, floatv16_pair). They link the avx512 objects as compiled
+# (not isolated: their own 16-lane calls must reach the avx512 instances), so the program runs
+# only on an AVX-512 CPU: it is built where the build machine has one (ctest: "avx512: ...").
+if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx512f\") &&
+    __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"avx512dq\") &&
+    __builtin_cpu_supports(\"avx512vl\") ? 0 : 1; }" LANECAST_BUILD_MACHINE_HAS_AVX512)
+  if(LANECAST_BUILD_MACHINE_HAS_AVX512)
+    add_executable(lanecast_tests_avx512 tests/main.cpp
+      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_triangle.cpp
+      tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_lathe.cpp
+      tests/test_csg.cpp tests/test_blob.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
+      tests/test_lights.cpp scenes/generators/terrain.cpp)
+    set_target_properties(lanecast_tests_avx512 PROPERTIES LANECAST_AVX512_COPY ON)
+    target_link_libraries(lanecast_tests_avx512 PRIVATE lanecast_internal lanecast_objects lanecast_io_objects
+      lanecast_scene_json_objects lanecast_avx512_objects doctest::doctest)
+    target_compile_definitions(lanecast_tests_avx512 PRIVATE LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    doctest_discover_tests(lanecast_tests_avx512 TEST_PREFIX "avx512: " PROPERTIES ENVIRONMENT "${LANECAST_TEST_ENVIRONMENT}")
+  else()
+    message(STATUS "lanecast: this machine has no AVX-512: the 16-lane kernel tests are not built")
   endif()
 endif()
 

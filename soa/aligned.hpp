@@ -2,7 +2,7 @@
 // soa/aligned.hpp — 64-byte aligned column storage padded to the lane width.
 //
 // Every SoA column is an AlignedVector whose length is padded_size(count): a multiple of
-// simd::kPadWidth (16, or 32 in an x86-64-v4 build: twice the widest batch, for simd::Lockstep), so
+// simd::kPadWidth (32: twice the widest batch of any target, for simd::Lockstep), so
 // a packet load of any lane type at any multiple of its width is aligned and in bounds. What the
 // padding lanes hold is each table's business (rays: an empty interval; primitives: a degenerate
 // record that can never be hit). The allocator is written here, not taken from xsimd, because

@@ -18,6 +18,7 @@
 #include "src/render/tile_order.hpp"
 #include "src/render/trace.hpp"
 #include "src/scene/compile.hpp"
+#include "tests/isa.hpp"
 
 #include <doctest/doctest.h>
 
@@ -231,6 +232,12 @@ void workload_closest(const Workload& w, bool spheres_are_objects) {
     check_against_internal(simd_hits, ref_simd, n, expect);
     check_against_internal(scalar_hits, ref_scalar, n, expect);
     check_same(simd_hits, scalar_hits);
+    // Every ISA's copy of the query kernels (8 and 16 lanes) gives the scalar hits bit for bit.
+    test::for_each_isa([&](platform::Isa) {
+        Hits isa_hits(n);
+        REQUIRE(run(scene, rays, n, isa_hits, Backend::simd) == Status::ok);
+        check_same(isa_hits, scalar_hits);
+    });
 
     // Geometric normals: unit, and for triangles exactly triangle_normal of the table's vertices.
     std::size_t hit_count = 0, bad_normal = 0;
@@ -498,6 +505,20 @@ TEST_CASE("query: arguments and status") {
     CHECK(h2.object == h.object);
     CHECK(simd_supported() == platform::cpu_supported());
     CHECK(std::string(simd_isa()) != "none");
+}
+
+TEST_CASE("query: select_simd_isa picks the instruction set simd_isa() names, and refuses what cannot run") {
+    const std::string before = simd_isa();
+    CHECK(select_simd_isa("avx1024") == Status::invalid_argument);
+    CHECK(select_simd_isa(nullptr) == Status::invalid_argument);
+    CHECK(simd_isa() == before);
+    CHECK(select_simd_isa("avx2") == Status::ok);
+    CHECK(std::string(simd_isa()) == "avx2");
+    CHECK(select_simd_isa("scalar") == Status::ok);
+    CHECK(std::string(simd_isa()) == "scalar");
+    CHECK(select_simd_isa("avx512") == (platform::isa_runs(platform::Isa::avx512) ? Status::ok : Status::cpu_unsupported));
+    CHECK(select_simd_isa("auto") == Status::ok);
+    CHECK(std::string(simd_isa()) == platform::isa_name(platform::best_isa()));
 }
 
 TEST_CASE("query: a warmed scratch, and the thread-local one, never allocate") {

@@ -17,6 +17,7 @@
 #include "src/render/camera.hpp"
 #include "src/render/tile_order.hpp"
 #include "src/render/trace_workload.hpp"
+#include "tests/isa.hpp"
 
 #include <doctest/doctest.h>
 
@@ -193,6 +194,7 @@ namespace {
 void compare_with_trace_workload(const std::string& path, bool exact_prim) {
     INFO(path);
     const Scene scene = committed(path);
+    test::for_each_isa([&](platform::Isa) {
     for (const bool shadow : {false, true})
         for (const int threads : {1, 3}) {
             INFO("shadow " << shadow << " threads " << threads);
@@ -214,6 +216,7 @@ void compare_with_trace_workload(const std::string& path, bool exact_prim) {
             CHECK(got.shadow_eps == want.shadow_eps);
             CHECK(got.seconds.size() == 2);
         }
+    });
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "src/scene/load_scene.hpp"
 #include "src/shading/lights.hpp"
 #include "src/shading/secondary.hpp"
+#include "tests/isa.hpp"
 
 #include <doctest/doctest.h>
 
@@ -135,17 +136,19 @@ TEST_CASE("render_image: switching on an effect the scene does not use leaves ev
     }
 }
 
-TEST_CASE("render_image: every effect scene is bit-identical scalar vs SIMD and at 1 and 2 threads") {
+TEST_CASE("render_image: every effect scene is bit-identical scalar vs SIMD (every ISA) and at 1 and 2 threads") {
     for (const char* path : kEffectScenes) {
         const CompiledScene s = prepared(load_description(path, 72, 40));
-        const Rendered simd2 = render(s, Backend::simd, 2);
         const Rendered scalar1 = render(s, Backend::scalar, 1);
-        const Rendered simd1 = render(s, Backend::simd, 1);
         INFO(path);
-        CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
-        CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
-        CHECK(simd2.rays.total() == scalar1.rays.total());
-        for (float v : simd2.fb.rgb) REQUIRE(std::isfinite(v));
+        test::for_each_isa([&](platform::Isa) {
+            const Rendered simd2 = render(s, Backend::simd, 2);
+            const Rendered simd1 = render(s, Backend::simd, 1);
+            CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
+            CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
+            CHECK(simd2.rays.total() == scalar1.rays.total());
+            for (float v : simd2.fb.rgb) REQUIRE(std::isfinite(v));
+        });
     }
 }
 

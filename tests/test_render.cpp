@@ -7,6 +7,7 @@
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "tests/render_fixture.hpp"
+#include "tests/isa.hpp"
 
 #include <doctest/doctest.h>
 
@@ -37,14 +38,30 @@ std::size_t count_different(const A& a, const B& b) {
 
 }  // namespace
 
-TEST_CASE("render_image: the showcase is bit-identical with the scalar and the SIMD backend") {
+TEST_CASE("render_image: the showcase is bit-identical with the scalar and the SIMD backend, every ISA") {
     const CompiledScene s = load_compiled("scenes/showcase.json");
-    const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
     const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 2);
-    INFO("differing channel values: ", count_different(simd_fb.rgb, scalar_fb.rgb));
-    CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
-    CHECK(same_bits(simd_fb.depth, scalar_fb.depth));
-    CHECK(simd_fb.hit == scalar_fb.hit);
+    test::for_each_isa([&](platform::Isa) {
+        const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
+        INFO("differing channel values: ", count_different(simd_fb.rgb, scalar_fb.rgb));
+        CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
+        CHECK(same_bits(simd_fb.depth, scalar_fb.depth));
+        CHECK(simd_fb.hit == scalar_fb.hit);
+    });
+}
+
+TEST_CASE("render_image: the scalar ISA renders with the scalar kernels, and an unknown ISA changes nothing") {
+    const CompiledScene s = load_compiled("scenes/showcase.json", 61, 37);
+    const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 1);
+    const platform::Isa before = platform::active_isa();
+    CHECK(platform::select_isa("avx1024") == platform::IsaChoice::unknown);
+    CHECK(platform::active_isa() == before);
+    REQUIRE(platform::select_isa("scalar") == platform::IsaChoice::ok);
+    const Framebuffer fb = testing::render_frame(s, Backend::simd, 1);
+    CHECK(same_bits(fb.rgb, scalar_fb.rgb));
+    CHECK(platform::select_isa("auto") == platform::IsaChoice::ok);
+    CHECK(platform::active_isa() == platform::best_isa());
+    CHECK(platform::best_isa() == (platform::isa_runs(platform::Isa::avx512) ? platform::Isa::avx512 : platform::Isa::avx2));
 }
 
 TEST_CASE("render_image: the showcase is bit-identical at 1 and 2 threads") {
@@ -55,12 +72,14 @@ TEST_CASE("render_image: the showcase is bit-identical at 1 and 2 threads") {
     CHECK(same_bits(one.depth, two.depth));
 }
 
-TEST_CASE("render_image: odd image sizes (partial tiles and packets) match between backends") {
+TEST_CASE("render_image: odd image sizes (partial tiles and packets) match between backends, every ISA") {
     const CompiledScene s = load_compiled("scenes/showcase.json", 61, 37);
-    const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
     const Framebuffer scalar_fb = testing::render_frame(s, Backend::scalar, 1);
-    CHECK(simd_fb.width == 61);
-    CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
+    test::for_each_isa([&](platform::Isa) {
+        const Framebuffer simd_fb = testing::render_frame(s, Backend::simd, 2);
+        CHECK(simd_fb.width == 61);
+        CHECK(same_bits(simd_fb.rgb, scalar_fb.rgb));
+    });
 }
 
 TEST_CASE("render_image: every pixel of the showcase is finite and non-negative, and shading is not flat") {

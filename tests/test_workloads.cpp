@@ -13,6 +13,7 @@
 #include "src/scene/acceleration.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
+#include "tests/isa.hpp"
 
 #include <doctest/doctest.h>
 
@@ -41,12 +42,23 @@ void check_workload(const Expected& e) {
     opt.repeat = 1;
     opt.threads = 1;
     opt.rays = TraceRays::shadow;  // traces the primary rays first, then the shadow rays
-    const TraceResult r = trace_workload(scene, opt);
-    INFO("hits " << r.hits << " sum t " << r.sum_t << " occluded " << r.occluded);
-    CHECK(r.hits == e.hits);
-    CHECK(std::abs(r.sum_t - e.sum_t) <= e.t_tolerance * e.sum_t);
-    CHECK(r.rays == e.hits);  // one shadow ray per primary hit
-    CHECK(std::abs(double(r.occluded) - double(e.occluded)) <= e.occluded_tolerance * double(e.hits));
+    // Every ISA: the documented checksums, and exactly the same sums as each other.
+    std::vector<TraceResult> results;
+    test::for_each_isa([&](platform::Isa) {
+        const TraceResult r = trace_workload(scene, opt);
+        INFO("hits " << r.hits << " sum t " << r.sum_t << " occluded " << r.occluded);
+        CHECK(r.hits == e.hits);
+        CHECK(std::abs(r.sum_t - e.sum_t) <= e.t_tolerance * e.sum_t);
+        CHECK(r.rays == e.hits);  // one shadow ray per primary hit
+        CHECK(std::abs(double(r.occluded) - double(e.occluded)) <= e.occluded_tolerance * double(e.hits));
+        results.push_back(r);
+    });
+    for (const TraceResult& r : results) {
+        CHECK(r.hits == results.front().hits);
+        CHECK(r.sum_t == results.front().sum_t);
+        CHECK(r.sum_prim == results.front().sum_prim);
+        CHECK(r.occluded == results.front().occluded);
+    }
 }
 
 const std::string kSource = LANECAST_SOURCE_DIR;

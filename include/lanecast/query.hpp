@@ -14,8 +14,8 @@
 //  * they never throw, never start a thread, and never allocate: the caller's columns are
 //    traced in place (a QueryScratch is accepted, and one that has served a call before will
 //    never make a later call allocate);
-//  * the CPU is checked once per process: on a CPU without the instruction set the library
-//    was built for (x86-64-v3, AVX2 + FMA, by default; simd_isa() names it), both backends
+//  * the CPU is checked once per process: on a CPU without the library's baseline instruction
+//    set (x86-64-v3, AVX2 + FMA; simd_isa() names the one in use), both backends
 //    return Status::cpu_unsupported, as do the render calls, and Scene::commit() throws, so a
 //    caller never reaches the library's vector code there (simd_supported() asks up front);
 //  * Backend::simd and Backend::scalar return bit-identical hits.
@@ -106,10 +106,19 @@ LANECAST_API Status intersect(const Scene& scene, const RayView& rays, const Hit
 LANECAST_API Status occluded(const Scene& scene, const RayView& rays, const OcclusionView& out,
                 const QueryOptions& options = {}) noexcept;
 
-// True where this CPU has the instruction set the library was built for (checked once per
+// True where this CPU has the library's baseline instruction set, AVX2 + FMA (checked once per
 // process); where it is false every query and render returns Status::cpu_unsupported.
 LANECAST_API bool simd_supported() noexcept;
-// The instruction set the SIMD backend runs on this CPU ("avx2", "avx512", ...; "none").
+// The instruction set Backend::simd runs in this process: "avx512" (16 lanes) where the CPU has
+// AVX-512 F/BW/DQ/VL, else "avx2" (8 lanes); "scalar" if selected; "none" where
+// simd_supported() is false. The first call of any query, render or of this function picks it:
+// $LANECAST_ISA (auto, avx512, avx2 or scalar) where this CPU runs it, else the widest.
+// Every choice gives bit-identical hits and images.
 LANECAST_API const char* simd_isa() noexcept;
+// Selects the instruction set of Backend::simd for the process: "auto", "avx512", "avx2" or
+// "scalar". Status::invalid_argument for another name, Status::cpu_unsupported where this CPU
+// (or this build, configured with LANECAST_AVX512=OFF) cannot run it; the choice is unchanged then.
+// Calls already running keep the instruction set they started with.
+LANECAST_API Status select_simd_isa(const char* name) noexcept;
 
 }  // namespace lanecast

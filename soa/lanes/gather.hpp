@@ -143,7 +143,7 @@ class TableGather {
             return gather<V>(base, spill_);
 #if LANECAST_HAS_LANES16
         } else if constexpr (std::is_same_v<V, floatv16>) {
-            // The table is 64-byte aligned and padded to kPadWidth (32 in an AVX-512 build).
+            // The table is 64-byte aligned and padded to kPadWidth (32).
             if (count_ <= 16) return floatv16(_mm512_permutexvar_ps(index_, _mm512_load_ps(base)));
             if (count_ <= 32)
                 return floatv16(_mm512_permutex2var_ps(_mm512_load_ps(base), index_, _mm512_load_ps(base + 16)));

@@ -109,6 +109,26 @@ Outputs open_outputs(const std::string& image_path, const std::string& stats_pat
 
 lc::Backend parse_backend(const std::string& b) { return b == "scalar" ? lc::Backend::scalar : lc::Backend::simd; }
 
+// Makes --isa (or, without it, $LANECAST_ISA) the process's instruction set: 0, or the exit
+// status after one line saying why not (2: not a name; 1: this CPU cannot run it).
+int select_isa(const std::string& option) {
+    const char* env = std::getenv("LANECAST_ISA");
+    const bool from_option = !option.empty();
+    const std::string name = from_option ? option : env ? env : "auto";
+    const std::string what = from_option ? "--isa " + name : "LANECAST_ISA=" + name;
+    switch (lc::select_simd_isa(name.c_str())) {
+        case lc::Status::ok: return 0;
+        case lc::Status::cpu_unsupported:
+            std::fprintf(stderr, "lanecast: error: %s: %s\n", what.c_str(),
+                         name == "avx512" ? "this CPU lacks AVX-512 F, BW, DQ and VL (or this build has no avx512 target)"
+                                          : "this CPU cannot run it");
+            return 1;
+        default:
+            std::fprintf(stderr, "lanecast: error: %s: expected auto, avx512, avx2 or scalar\n", what.c_str());
+            return 2;
+    }
+}
+
 void report(const lc::RunStats& s, const CommonOptions& o, lc::io::OutputFile* stats_file) {
     if (stats_file) {
         std::cout.flush();  // the JSON may go to stdout too ("-"): keep the order
@@ -299,6 +319,7 @@ int run_info(const std::string& path, const lc::scene::Limits& limits) {
     const lc::SceneInfo info = scene.info();
     std::printf("scene      %s\n", path.c_str());
     std::printf("image      %d x %d\n", info.width, info.height);
+    std::printf("isa        %s\n", lc::simd_isa());
     std::printf("primitives\n");
     std::size_t total = 0;
     for (const auto& kind : info.primitives) {
@@ -352,7 +373,7 @@ int main(int argc, char** argv) {
         sub->add_option("scene", common.scene, "scene file (JSON, see docs/scene-format.md)")->required();
         sub->add_option("--threads", common.threads, "threads to use (0: all hardware threads; trace: 1)")
             ->check(CLI::Range(0, 1024));
-        sub->add_option("--backend", common.backend, "simd (8 lanes, 16 in an x86-64-v4 build's renders) or scalar (the same kernels on float)")
+        sub->add_option("--backend", common.backend, "simd (the lanes of --isa: 16 with avx512, 8 with avx2) or scalar (the same kernels on float)")
             ->check(CLI::IsMember({"simd", "scalar"}));
         sub->add_option("--accuracy", common.accuracy,
                         "kernel variants: fast|default|robust[,knob=value...] (docs/accuracy/README.md)")
@@ -386,6 +407,11 @@ int main(int argc, char** argv) {
     CLI::App* info = app.add_subcommand("info", "count primitives and lights and list the effects a scene needs");
     info->add_option("scene", info_scene, "scene file")->required();
     add_limits(info);
+    // --isa on render, trace and info; without it $LANECAST_ISA, else auto (src/platform/cpu.hpp).
+    std::string isa;
+    for (CLI::App* sub : {render, trace, info})
+        sub->add_option("--isa", isa, "instruction set of the simd backend: auto (the widest this CPU runs), avx512, avx2 or scalar")
+            ->check(CLI::IsMember({"auto", "avx512", "avx2", "scalar"}));
 
     lc::AccuracyReportOptions accuracy_report;
     CLI::App* accuracy = app.add_subcommand(
@@ -402,6 +428,7 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 2;
     }
 
+    if (const int status = select_isa(isa); status != 0) return status;
     if (!max_memory.empty()) common.limits.max_memory = *lc::scene::parse_size(max_memory);
     if (!max_rays.empty()) common.limits.max_rays = *parse_ray_count(max_rays);
     common.max_rays_given = trace->count("--max-rays") > 0;

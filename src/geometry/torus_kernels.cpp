@@ -6,12 +6,15 @@
 
 namespace lanecast {
 
-template struct TorusKernels<float>;
-template struct TorusKernels<simd::floatv>;
-template struct TorusKernels<simd::floatv_pair>;
+// A per-target source (CMakeLists.txt): the baseline copy instantiates the scalar and 8-lane
+// kernels, the avx512 copy the 16-lane ones.
 #if LANECAST_HAS_LANES16
 template struct TorusKernels<simd::floatv16>;
 template struct TorusKernels<simd::floatv16_pair>;
+#else
+template struct TorusKernels<float>;
+template struct TorusKernels<simd::floatv>;
+template struct TorusKernels<simd::floatv_pair>;
 #endif
 
 }  // namespace lanecast

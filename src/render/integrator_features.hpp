@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/render/integrator_features.hpp — the template features of the tile integrator and the
 // declaration of its instantiations (defined in src/render/integrator.hpp, instantiated in
-// render_tile_local.cpp and render_tile_extras_{simd,scalar}.cpp, chosen by render_tile.cpp).
+// render_tile_scalar.cpp, and per target in render_tile_local.cpp and render_tile_extras_simd.cpp;
+// chosen by render_dispatch.hpp).
 //
 // Why the instantiations live in separate translation units: a local-only scene must run the
 // same machine code as a -DLANECAST_EFFECTS=local build, and one TU for all twenty instantiations

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/render/render_tile_extras_simd.cpp — the integrator's instantiations with effects beyond
-// local Phong shading (kNonLocal, with or without area lights and secondary rays), simd backend.
-// A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp never asks for them).
+// local Phong shading (kNonLocal, with or without area lights and secondary rays), SIMD backend at
+// the target's packet width. A -DLANECAST_EFFECTS=local build compiles them out (render_tile.cpp
+// never asks for them). A per-target source (CMakeLists.txt).
 #include "src/render/tile_pixels.hpp"
 
 namespace lanecast::integrator {

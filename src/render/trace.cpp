@@ -49,16 +49,19 @@ void trace_occluded(const CompiledScene& scene, const RaySoA& rays, AlignedVecto
     stream::trace_occluded<V>(scene, SoASource<V>{rays}, sink, mode);
 }
 
+// A per-target source (CMakeLists.txt): the baseline copy instantiates the scalar backend and the
+// 8-lane packet, the avx512 copy the 16-lane one (the tile renderer's packet there).
+#if LANECAST_HAS_LANES16
+template void trace_closest<simd::floatv16>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
+template void trace_occluded<simd::floatv16>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
+                                             Traversal) noexcept;
+#else
 template void trace_closest<float>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
 template void trace_closest<simd::floatv>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
 template void trace_occluded<float>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
                                     Traversal) noexcept;
 template void trace_occluded<simd::floatv>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
                                            Traversal) noexcept;
-#if LANECAST_HAS_LANES16  // the tile renderer's packet (simd::render_floatv)
-template void trace_closest<simd::floatv16>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
-template void trace_occluded<simd::floatv16>(const CompiledScene&, const RaySoA&, AlignedVector<std::int32_t>&,
-                                             Traversal) noexcept;
 #endif
 
 }  // namespace lanecast

@@ -41,5 +41,10 @@ extern template void trace_occluded<float>(const CompiledScene&, const RaySoA&, 
                                            Traversal) noexcept;
 extern template void trace_occluded<simd::floatv>(const CompiledScene&, const RaySoA&,
                                                   AlignedVector<std::int32_t>&, Traversal) noexcept;
+#if LANECAST_HAS_LANES16  // in the avx512 copy of the per-target sources (render_kernels.hpp)
+extern template void trace_closest<simd::floatv16>(const CompiledScene&, const RaySoA&, HitSoA&, Traversal) noexcept;
+extern template void trace_occluded<simd::floatv16>(const CompiledScene&, const RaySoA&,
+                                                    AlignedVector<std::int32_t>&, Traversal) noexcept;
+#endif
 
 }  // namespace lanecast

@@ -4,21 +4,23 @@
 # ctest): under Debian's qemu-user (qemu-x86_64 -cpu MODEL, TCG emulation of that CPU's
 # instruction set), and by disassembly.
 #
-# Usage: test_cpu_levels.sh LANECAST_BINARY SOURCE_DIR ARCH [--no-emulation]
-#   ARCH: x86-64-v3 or x86-64-v4. --no-emulation: the disassembly check only (a sanitizer build:
-#   an AddressSanitizer binary does not run under qemu-user).
-# - Haswell (AVX2 + FMA, no AVX-512): an x86-64-v3 build renders the showcase to the same bytes
-#   as on this machine, with "isa": "avx2" in its statistics; an x86-64-v4 build refuses with
-#   one line naming what it requires and exit 1, never SIGILL, and writes nothing.
-# - Nehalem (no AVX): every build refuses the same way.
-# - The x86-64-v3 binary holds no EVEX-encoded (AVX-512) instruction at all (objdump); the
-#   detector is first shown an object compiled with -mavx512f, where it must find them.
+# Usage: test_cpu_levels.sh LANECAST_BINARY SOURCE_DIR [--no-emulation]
+#   --no-emulation: the disassembly check only (a sanitizer build: an AddressSanitizer binary
+#   does not run under qemu-user).
+# - Haswell (AVX2 + FMA, no AVX-512): the binary picks avx2 ("isa": "avx2" in its statistics,
+#   "isa avx2" in info) and renders the showcase to the same bytes as on this machine, whatever
+#   instruction set it picks here; `--isa avx512` is refused with one line and exit 1, never
+#   SIGILL, and nothing is written.
+# - Nehalem (no AVX): the binary refuses the same way, naming AVX2.
+# - Every EVEX-encoded (AVX-512) instruction of the binary lies in a function of the avx512 copy
+#   of the per-target sources (named lanecast::avx512::... or "... [clone .avx512]",
+#   cmake/isolate_target.sh), and a build with that copy has some (objdump); the detector is
+#   first shown an object compiled with -mavx512f, where it must find them.
 # Without qemu-x86_64 (setup.sh installs qemu-user) the emulated cases are skipped, counted apart.
 set -u
 bin="$(realpath "$1")"
 src="$(realpath "$2")"
-arch="$3"
-emulation="${4:-}"
+emulation="${3:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -33,9 +35,15 @@ small=(--width 64 --height 36)
 # 64-bit mode is only the EVEX prefix; 0x67 and segment prefixes may precede it). Bytes objdump
 # cannot decode ("(bad)": data embedded in code, such as UBSan's function signatures) are not
 # instructions.
+evex_awk='NF >= 3 && $3 !~ /^\(bad\)/ && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 /'
 evex_count() {
+    objdump -d --insn-width=16 "$1" | awk -F'\t' "$evex_awk { n++ } END { print n + 0 }"
+}
+# evex_by_function FILE: "COUNT FUNCTION" for every function holding EVEX instructions.
+evex_by_function() {
     objdump -d --insn-width=16 "$1" |
-        awk -F'\t' 'NF >= 3 && $3 !~ /^\(bad\)/ && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 / { n++ } END { print n + 0 }'
+        awk -F'\t' "/^[0-9a-f]+ <.*>:\$/ { fn = \$0; sub(/^[0-9a-f]+ </, \"\", fn); sub(/>:\$/, \"\", fn); next }
+                    $evex_awk { n[fn]++ } END { for (f in n) print n[f], f }"
 }
 
 # ---- disassembly -----------------------------------------------------------------------------
@@ -46,9 +54,12 @@ if command -v objdump >/dev/null && command -v c++ >/dev/null; then
     else
         fail "cannot compile the EVEX probe: $(cat "$work/cc.err")"
     fi
-    if [ "$arch" = x86-64-v3 ]; then
-        n="$(evex_count "$bin")"
-        [ "$n" -eq 0 ] && pass || fail "the x86-64-v3 binary holds $n EVEX-encoded instructions"
+    evex_by_function "$bin" >"$work/evex.txt"
+    grep -Ev ' (_ZN[KVRO]*8lanecast6avx512.*|.*\.avx512)$' "$work/evex.txt" >"$work/evex-outside.txt" || true
+    [ ! -s "$work/evex-outside.txt" ] && pass ||
+        fail "EVEX instructions outside the avx512 copy: $(head -5 "$work/evex-outside.txt" | c++filt)"
+    if nm "$bin" | grep -q ' _ZN8lanecast6avx51214render_kernelsEv$'; then
+        [ -s "$work/evex.txt" ] && pass || fail "the binary has an avx512 copy without EVEX instructions"
     fi
 else
     skip "objdump or c++ missing: no disassembly check"
@@ -83,15 +94,20 @@ refuses() {  # refuses MODEL WHAT: one line naming the requirement, exit 1, no i
 }
 
 "$bin" render "$src/scenes/showcase.json" "${small[@]}" -q -o "$work/native.png" || fail "native render failed"
-if [ "$arch" = x86-64-v3 ]; then
-    emulate Haswell render "$src/scenes/showcase.json" "${small[@]}" -q -o "$work/haswell.png" --stats-json "$work/haswell.json"
-    [ "$got" -eq 0 ] && pass || fail "Haswell: exit status $got: $(head -c 300 "$work/stderr")"
-    cmp -s "$work/native.png" "$work/haswell.png" && pass || fail "Haswell: the image differs from this machine's"
-    grep -q '"isa" : "avx2"' "$work/haswell.json" && pass || fail "Haswell: isa: $(grep isa "$work/haswell.json")"
-else
-    refuses Haswell "AVX-512"
-fi
-refuses Nehalem "$([ "$arch" = x86-64-v3 ] && echo AVX2 || echo AVX-512)"
+emulate Haswell render "$src/scenes/showcase.json" "${small[@]}" -q -o "$work/haswell.png" --stats-json "$work/haswell.json"
+[ "$got" -eq 0 ] && pass || fail "Haswell: exit status $got: $(head -c 300 "$work/stderr")"
+cmp -s "$work/native.png" "$work/haswell.png" && pass || fail "Haswell: the image differs from this machine's"
+grep -q '"isa" : "avx2"' "$work/haswell.json" && pass || fail "Haswell: isa: $(grep isa "$work/haswell.json")"
+emulate Haswell info "$src/scenes/showcase.json"
+grep -q '^isa  *avx2$' "$work/stdout" && pass || fail "Haswell: info: $(grep isa "$work/stdout")"
+# Asked for AVX-512 where there is none: one line, exit 1, no image.
+emulate Haswell render "$src/scenes/showcase.json" "${small[@]}" -q --isa avx512 -o "$work/refused-avx512.png"
+[ "$got" -eq 1 ] && pass || fail "Haswell --isa avx512: exit status $got (132 is SIGILL), expected 1"
+grep -q "^lanecast: error: --isa avx512: this CPU lacks AVX-512" "$work/stderr" && pass ||
+    fail "Haswell --isa avx512: message: $(cat "$work/stderr")"
+[ "$(wc -l <"$work/stderr")" -eq 1 ] && pass || fail "Haswell --isa avx512: expected one line on stderr"
+[ ! -e "$work/refused-avx512.png" ] && pass || fail "Haswell --isa avx512: an image was written"
+refuses Nehalem "AVX2"
 
 echo "$checks passed, $failures failed, $skipped skipped"
 [ "$failures" -eq 0 ]
