@@ -58,6 +58,14 @@ find_package(jsoncpp REQUIRED CONFIG)
 # once more for x86-64-v4 (AVX-512, 16 lanes) in namespace lanecast::avx512, and the process picks
 # its copy at run time (src/platform/cpu.hpp); LANECAST_AVX512=OFF builds the baseline alone.
 option(LANECAST_AVX512 "Also compile the kernels, traversal and tile renderer for AVX-512, chosen at run time" ON)
+# Programs compiled wholly for x86-64-v4 (the 16-lane kernel tests and benchmarks) are built only
+# where the build machine runs them.
+if(LANECAST_AVX512 AND (LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH))
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx512f\") &&
+    __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"avx512dq\") &&
+    __builtin_cpu_supports(\"avx512vl\") ? 0 : 1; }" LANECAST_BUILD_MACHINE_HAS_AVX512)
+endif()
 # Effects compiled in (src/shading/effects.hpp): "all", or "local" (Phong, shadows, spot cones
 # only: area lights, emission, reflection/refraction and anti-aliasing are compiled out), the
 # reference for measuring that an effect a scene does not use costs nothing.
@@ -392,10 +400,6 @@ endif()
 # (not isolated: their own 16-lane calls must reach the avx512 instances), so the program runs
 # only on an AVX-512 CPU: it is built where the build machine has one (ctest: "avx512: ...").
 if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
-  include(CheckCXXSourceRuns)
-  check_cxx_source_runs("int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx512f\") &&
-    __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"avx512dq\") &&
-    __builtin_cpu_supports(\"avx512vl\") ? 0 : 1; }" LANECAST_BUILD_MACHINE_HAS_AVX512)
   if(LANECAST_BUILD_MACHINE_HAS_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
       tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_triangle.cpp
@@ -485,6 +489,17 @@ if(LANECAST_BUILD_BENCH)
   # uses only that kernel. bench_kernels stays at the default (docs/performance.md, Kernels).
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC's inliner parameters
     target_compile_options(bench_shapes PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
+  endif()
+  # The same benchmarks compiled for x86-64-v4, with the 16-lane entries (floatv16, floatv16_pair)
+  # beside the others: linked as the 16-lane kernel tests are (see there), run only on AVX-512.
+  if(LANECAST_AVX512 AND LANECAST_BUILD_MACHINE_HAS_AVX512)
+    add_executable(bench_shapes_avx512 bench/bench_quadric.cpp)
+    set_target_properties(bench_shapes_avx512 PROPERTIES LANECAST_AVX512_COPY ON)
+    target_link_libraries(bench_shapes_avx512 PRIVATE lanecast_internal lanecast_objects lanecast_io_objects
+      lanecast_scene_json_objects lanecast_avx512_objects benchmark::benchmark)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(bench_shapes_avx512 PRIVATE --param=inline-unit-growth=300 --param=large-function-growth=300)
+    endif()
   endif()
 endif()
 

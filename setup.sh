@@ -2,14 +2,13 @@
 # SPDX-License-Identifier: Apache-2.0
 # setup.sh — install what lanecast needs (Debian 12 packages) and build it in Release.
 #
-# Usage: [LANECAST_ARCH=x86-64-v4] ./setup.sh [BUILD_DIR]   (default: build)
+# Usage: ./setup.sh [BUILD_DIR]   (default: build)
 # Installs only missing packages (apt-get, as root or through sudo), then configures with CMake
 # and builds every target. run.sh and test.sh call this first; .ci/run calls test.sh.
-# LANECAST_ARCH=x86-64-v4 configures the optional AVX-512 build (16-lane kernels; CMakeLists.txt).
+# The build holds AVX2 and AVX-512 code and picks one at run time (docs/design.md).
 set -euo pipefail
 cd "$(dirname "$0")"
 build_dir="${1:-build}"
-arch="${LANECAST_ARCH:-x86-64-v3}"
 
 packages=(
   g++ cmake ninja-build pkg-config
@@ -40,5 +39,5 @@ if [ "${#missing[@]}" -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DLANECAST_ARCH="$arch" >/dev/null
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"

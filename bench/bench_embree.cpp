@@ -15,16 +15,22 @@
 // Embree's stream loop move data the same way: every field of every ray is written per tile,
 // directions and results are copied as runs of consecutive pixels (8 per row or 4 per block).
 //
-// Usage: bench_embree [--reps N] [--only W1,W3] [--embree-config "isa=avx2"] [--json FILE]
-//   --embree-config: Embree's device configuration string (rtcNewDevice); "isa=avx2" restricts
-//   Embree to the instruction set lanecast's default build uses (on an AVX-512 machine Embree
-//   otherwise picks its AVX-512 kernels). The default is Embree's own choice.
+// Each method runs at two instruction-set levels, interleaved in the same rounds: "auto" (lanecast
+// at its run-time choice, src/platform/cpu.hpp; Embree at its own, rtcNewDevice(nullptr)) and
+// "avx2" (lanecast's avx2 kernels; Embree's device with "isa=avx2"). lanecast traces through the
+// level's RenderKernels table, as the renderer does; its ray fill and result stores are the
+// benchmark's own 8-lane code at both levels, as Embree's are.
+//
+// Usage: bench_embree [--reps N] [--only W1,W3] [--levels auto,avx2] [--json FILE]
+//   --levels: the levels to run (default both; on a CPU without AVX-512 they are the same).
 //   --json: also write the results to FILE for bench/report.sh: per workload its rays and build
-//   times, per method its median Mrays/s, checksum (hits or occluded) and seconds per round.
+//   times, per method its level, median Mrays/s, checksum (hits or occluded) and seconds per round.
 // Prints a checksum line per method (they must agree) and the table of Mrays/s with the ratio
-// lanecast-best / Embree-best per workload and ray kind.
+// lanecast-best / Embree-best per workload, ray kind and level.
 #include "src/accel/bvh.hpp"
+#include "src/platform/cpu.hpp"
 #include "src/render/camera.hpp"
+#include "src/render/render_kernels.hpp"
 #include "src/render/surface.hpp"
 #include "src/render/tile_order.hpp"
 #include "src/render/trace.hpp"
@@ -113,7 +119,8 @@ const TileLanes kBlockLanes(true), kRowLanes(false);
 
 // ---- lanecast ----------------------------------------------------------------------------------
 
-double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut& out, Traversal mode) {
+double lanecast_primary(const CompiledScene& scene, const RenderKernels& kernels, const Image& img, PrimaryOut& out,
+                        Traversal mode) {
     static_assert(kPacketBlockWidth == 4 && kPacketBlockHeight == 2 && simd::kWidth == 8);
     RaySoA rays;
     HitSoA hits;
@@ -138,7 +145,7 @@ double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut
                     rays.org_z[std::size_t(k)] = img.org.z, rays.t_min[std::size_t(k)] = 0.0f, rays.t_max[std::size_t(k)] = kInf;
                 }
             }
-            trace_closest<V>(scene, rays, hits, mode);
+            kernels.trace_closest(scene, rays, hits, mode);
             // Packet i is a 4x2 block: lanes 0-3 are 4 consecutive pixels of one row, lanes 4-7
             // of the next, so each result column is stored as two runs of 4 floats.
             for (int i = 0; i < 64; i += 8) {
@@ -165,8 +172,8 @@ double lanecast_primary(const CompiledScene& scene, const Image& img, PrimaryOut
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double lanecast_shadow(const CompiledScene& scene, const Image& img, const ShadowIn& sh, std::vector<std::uint8_t>& occ,
-                       Traversal mode) {
+double lanecast_shadow(const CompiledScene& scene, const RenderKernels& kernels, const Image& img, const ShadowIn& sh,
+                       std::vector<std::uint8_t>& occ, Traversal mode) {
     RaySoA rays;
     AlignedVector<std::int32_t> flags(64);
     std::size_t lane_pixel[64];
@@ -184,7 +191,7 @@ double lanecast_shadow(const CompiledScene& scene, const Image& img, const Shado
                 const std::size_t p = lane_pixel[k];
                 rays.set(k, {sh.ox[p], sh.oy[p], sh.oz[p]}, {sh.dx[p], sh.dy[p], sh.dz[p]}, sh.eps, sh.tmax[p]);
             }
-            trace_occluded<simd::floatv>(scene, rays, flags, mode);
+            kernels.trace_occluded(scene, rays, flags, mode);
             for (std::size_t k = 0; k < n; ++k) occ[lane_pixel[k]] = static_cast<std::uint8_t>(flags[k]);
         }
     return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -355,7 +362,8 @@ double median(std::vector<double> v) {
 }
 
 struct Method {
-    const char* name;
+    std::string name;
+    std::string level;
     bool lanecast;
     bool shadow;
     int out;  // index into the primary (pout) or shadow (sout) results
@@ -365,17 +373,43 @@ struct Method {
 
 }  // namespace
 
+// One instruction-set level: lanecast's kernels and Embree's device.
+struct Level {
+    std::string name;           // "auto" or "avx2"
+    platform::Isa isa;          // lanecast's
+    std::string embree_config;  // rtcNewDevice's
+    RTCDevice device = nullptr;
+};
+
 int main(int argc, char** argv) {
     int reps = 5;
-    std::string only, embree_config, json_path;
+    std::string only, json_path, levels_arg = "auto,avx2";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--reps" && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
         else if (a == "--only" && i + 1 < argc) only = argv[++i];
-        else if (a == "--embree-config" && i + 1 < argc) embree_config = argv[++i];
+        else if (a == "--levels" && i + 1 < argc) levels_arg = argv[++i];
         else if (a == "--json" && i + 1 < argc) json_path = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4] [--embree-config STR] [--json FILE]\n");
+            std::fprintf(stderr, "usage: bench_embree [--reps N] [--only W1,W2,W3,W4] [--levels auto,avx2] [--json FILE]\n");
+            return 2;
+        }
+    }
+    if (!platform::cpu_supported()) {
+        std::fprintf(stderr, "bench_embree: this CPU lacks %s\n", platform::required_isa());
+        return 1;
+    }
+    std::vector<Level> levels;
+    if (levels_arg.find("auto") != std::string::npos) levels.push_back({"auto", platform::best_isa(), ""});
+    if (levels_arg.find("avx2") != std::string::npos) levels.push_back({"avx2", platform::Isa::avx2, "isa=avx2"});
+    if (levels.empty()) {
+        std::fprintf(stderr, "bench_embree: --levels takes auto, avx2 or both\n");
+        return 2;
+    }
+    for (Level& l : levels) {
+        l.device = rtcNewDevice(l.embree_config.empty() ? nullptr : l.embree_config.c_str());
+        if (l.device == nullptr) {
+            std::fprintf(stderr, "bench_embree: Embree rejected the device configuration \"%s\"\n", l.embree_config.c_str());
             return 2;
         }
     }
@@ -385,26 +419,29 @@ int main(int argc, char** argv) {
         {"W3", std::string(LANECAST_WORKLOAD_DIR) + "/w3-icosphere-1.3M.json"},
         {"W4", std::string(LANECAST_SOURCE_DIR) + "/scenes/bench/w4-2cylinder-engine.json"},
     };
-    RTCDevice device = rtcNewDevice(embree_config.empty() ? nullptr : embree_config.c_str());
-    if (device == nullptr) {
-        std::fprintf(stderr, "bench_embree: Embree rejected the device configuration \"%s\"\n", embree_config.c_str());
-        return 2;
-    }
     struct Row {
         std::string text;
     };
     std::vector<std::string> table;
-    std::string json = "{\n  \"reps\": " + std::to_string(reps) + ",\n  \"embree_config\": \"" + embree_config +
-                       "\",\n  \"embree_version\": \"" RTC_VERSION_STRING "\",\n  \"workloads\": [";
+    std::string levels_json;
+    for (const Level& l : levels)
+        levels_json += std::string(levels_json.empty() ? "" : ", ") + "{\"name\": \"" + l.name + "\", \"lanecast_isa\": \"" +
+                       platform::isa_name(l.isa) + "\", \"embree_config\": \"" + l.embree_config + "\"}";
+    std::string json = "{\n  \"reps\": " + std::to_string(reps) + ",\n  \"levels\": [" + levels_json +
+                       "],\n  \"embree_version\": \"" RTC_VERSION_STRING "\",\n  \"workloads\": [";
     for (const Workload& w : workloads) {
         if (!only.empty() && only.find(w.id) == std::string::npos) continue;
         CompiledScene scene = scene::compile(scene::load_scene(w.path));
         build_bvh_into(scene);
         const BvhStats& bs = scene.bvh->stats;
-        RTCScene es = embree_scene(device, scene);
-        const auto e0 = Clock::now();
-        rtcCommitScene(es);
-        const double embree_build = std::chrono::duration<double>(Clock::now() - e0).count();
+        std::vector<RTCScene> embree_scenes;
+        double embree_build = 0;  // the first level's
+        for (const Level& l : levels) {
+            embree_scenes.push_back(embree_scene(l.device, scene));
+            const auto e0 = Clock::now();
+            rtcCommitScene(embree_scenes.back());
+            if (embree_scenes.size() == 1) embree_build = std::chrono::duration<double>(Clock::now() - e0).count();
+        }
 
         Image img;
         img.width = scene.width, img.height = scene.height;
@@ -420,7 +457,7 @@ int main(int argc, char** argv) {
             }
         // Shadow rays from lanecast's primary hits, docs/workloads.md's formula.
         PrimaryOut base(n);
-        lanecast_primary(scene, img, base, Traversal::packet);
+        lanecast_primary(scene, render_kernels_for(platform::Isa::avx2), img, base, Traversal::packet);
         ShadowIn sh;
         sh.eps = static_cast<float>(1e-4 * scene.bounds.diagonal());
         sh.has.assign(n, 0);
@@ -447,29 +484,31 @@ int main(int argc, char** argv) {
             sh.tmax[p] = float(dist);
         }
 
-        std::vector<PrimaryOut> pout(7, PrimaryOut(n));
-        std::vector<std::vector<std::uint8_t>> sout(5, std::vector<std::uint8_t>(n, 0));
+        const std::size_t nl = levels.size();
+        std::vector<PrimaryOut> pout(7 * nl, PrimaryOut(n));
+        std::vector<std::vector<std::uint8_t>> sout(5 * nl, std::vector<std::uint8_t>(n, 0));
         std::vector<Method> methods;
-        methods.push_back({"lanecast tile 8x8", true, false, 0,
-                           [&] { return lanecast_primary(scene, img, pout[0], Traversal::tile); }, {}});
-        methods.push_back({"lanecast packet8", true, false, 1,
-                           [&] { return lanecast_primary(scene, img, pout[1], Traversal::packet); }, {}});
-        methods.push_back({"lanecast single", true, false, 2,
-                           [&] { return lanecast_primary(scene, img, pout[2], Traversal::single); }, {}});
-        methods.push_back({"rtcIntersect1", false, false, 3, [&] { return embree_i1(es, img, pout[3]); }, {}});
-        methods.push_back({"rtcIntersect8 (4x2)", false, false, 4, [&] { return embree_i8(es, img, pout[4]); }, {}});
-        methods.push_back({"rtcIntersectNp (8x8 rows)", false, false, 5,
-                           [&] { return embree_np(es, img, pout[5], kRowLanes); }, {}});
-        methods.push_back({"rtcIntersectNp (8x8 4x2)", false, false, 6,
-                           [&] { return embree_np(es, img, pout[6], kBlockLanes); }, {}});
-        methods.push_back({"lanecast occluded tile 8x8", true, true, 0,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[0], Traversal::tile); }, {}});
-        methods.push_back({"lanecast occluded single", true, true, 1,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[1], Traversal::single); }, {}});
-        methods.push_back({"lanecast occluded packet8", true, true, 2,
-                           [&] { return lanecast_shadow(scene, img, sh, sout[2], Traversal::packet); }, {}});
-        methods.push_back({"rtcOccluded1", false, true, 3, [&] { return embree_o1(es, sh, sout[3]); }, {}});
-        methods.push_back({"rtcOccluded8 (4x2)", false, true, 4, [&] { return embree_o8(es, img, sh, sout[4]); }, {}});
+        for (std::size_t li = 0; li < nl; ++li) {
+            const Level& l = levels[li];
+            const RenderKernels& k = render_kernels_for(l.isa);
+            RTCScene es = embree_scenes[li];
+            const int p = int(7 * li), q = int(5 * li);
+            const auto add = [&](const char* name, bool lanecast, bool shadow, int out, std::function<double()> run) {
+                methods.push_back({name, l.name, lanecast, shadow, out, std::move(run), {}});
+            };
+            add("lanecast tile 8x8", true, false, p + 0, [&, p] { return lanecast_primary(scene, k, img, pout[p + 0], Traversal::tile); });
+            add("lanecast packet", true, false, p + 1, [&, p] { return lanecast_primary(scene, k, img, pout[p + 1], Traversal::packet); });
+            add("lanecast single", true, false, p + 2, [&, p] { return lanecast_primary(scene, k, img, pout[p + 2], Traversal::single); });
+            add("rtcIntersect1", false, false, p + 3, [&, p, es] { return embree_i1(es, img, pout[p + 3]); });
+            add("rtcIntersect8 (4x2)", false, false, p + 4, [&, p, es] { return embree_i8(es, img, pout[p + 4]); });
+            add("rtcIntersectNp (8x8 rows)", false, false, p + 5, [&, p, es] { return embree_np(es, img, pout[p + 5], kRowLanes); });
+            add("rtcIntersectNp (8x8 4x2)", false, false, p + 6, [&, p, es] { return embree_np(es, img, pout[p + 6], kBlockLanes); });
+            add("lanecast occluded tile 8x8", true, true, q + 0, [&, q] { return lanecast_shadow(scene, k, img, sh, sout[q + 0], Traversal::tile); });
+            add("lanecast occluded single", true, true, q + 1, [&, q] { return lanecast_shadow(scene, k, img, sh, sout[q + 1], Traversal::single); });
+            add("lanecast occluded packet", true, true, q + 2, [&, q] { return lanecast_shadow(scene, k, img, sh, sout[q + 2], Traversal::packet); });
+            add("rtcOccluded1", false, true, q + 3, [&, q, es] { return embree_o1(es, sh, sout[q + 3]); });
+            add("rtcOccluded8 (4x2)", false, true, q + 4, [&, q, es] { return embree_o8(es, img, sh, sout[q + 4]); });
+        }
         for (int r = 0; r < reps; ++r)
             for (Method& m : methods) m.seconds.push_back(m.run());
 
@@ -490,11 +529,11 @@ int main(int argc, char** argv) {
             if (!m.shadow) {
                 const Checksum c = primary_checksum(pout[std::size_t(m.out)]);
                 hits = c.hits;
-                std::printf("  %-26s hits %llu sum t %.9f sum prim %llu\n", m.name,
+                std::printf("  %-26s [%s] hits %llu sum t %.9f sum prim %llu\n", m.name.c_str(), m.level.c_str(),
                             static_cast<unsigned long long>(c.hits), c.sum_t, static_cast<unsigned long long>(c.sum_prim));
             } else {
                 for (std::uint8_t flag : sout[std::size_t(m.out)]) occ += flag;
-                std::printf("  %-26s shadow rays %zu occluded %llu\n", m.name, sh.pixel_of.size(),
+                std::printf("  %-26s [%s] shadow rays %zu occluded %llu\n", m.name.c_str(), m.level.c_str(), sh.pixel_of.size(),
                             static_cast<unsigned long long>(occ));
             }
             const double rays = m.shadow ? double(sh.pixel_of.size()) : double(n);
@@ -502,35 +541,37 @@ int main(int argc, char** argv) {
             for (double s : m.seconds) secs += (secs.empty() ? "" : ", ") + std::to_string(s);
             char row[512];
             std::snprintf(row, sizeof row,
-                          "%s\n      {\"name\": \"%s\", \"lanecast\": %s, \"shadow\": %s, \"mrays_per_s\": %.4f, "
-                          "\"hits\": %llu, \"occluded\": %llu, \"seconds\": [",
-                          k == 0 ? "" : ",", m.name, m.lanecast ? "true" : "false", m.shadow ? "true" : "false",
+                          "%s\n      {\"name\": \"%s\", \"level\": \"%s\", \"lanecast\": %s, \"shadow\": %s, "
+                          "\"mrays_per_s\": %.4f, \"hits\": %llu, \"occluded\": %llu, \"seconds\": [",
+                          k == 0 ? "" : ",", m.name.c_str(), m.level.c_str(), m.lanecast ? "true" : "false", m.shadow ? "true" : "false",
                           rays / median(m.seconds) / 1e6, static_cast<unsigned long long>(hits),
                           static_cast<unsigned long long>(occ));
             json += row + secs + "]}";
         }
         json += "]}";
-        for (int shadow = 0; shadow < 2; ++shadow) {
-            const double rays = shadow ? double(sh.pixel_of.size()) : double(n);
-            double best_lc = 0, best_em = 0;
-            std::string best_lc_name, best_em_name;
-            for (const Method& m : methods) {
-                if (m.shadow != bool(shadow)) continue;
-                const double mrays = rays / median(m.seconds) / 1e6;
-                table.push_back(std::string(w.id) + " | " + (shadow ? "shadow " : "primary") + " | " + m.name + " | " +
-                                std::to_string(mrays).substr(0, std::to_string(mrays).find('.') + 3));
-                if (m.lanecast && mrays > best_lc) best_lc = mrays, best_lc_name = m.name;
-                if (!m.lanecast && mrays > best_em) best_em = mrays, best_em_name = m.name;
+        for (const Level& l : levels)
+            for (int shadow = 0; shadow < 2; ++shadow) {
+                const double rays = shadow ? double(sh.pixel_of.size()) : double(n);
+                double best_lc = 0, best_em = 0;
+                std::string best_lc_name, best_em_name;
+                for (const Method& m : methods) {
+                    if (m.shadow != bool(shadow) || m.level != l.name) continue;
+                    const double mrays = rays / median(m.seconds) / 1e6;
+                    table.push_back(std::string(w.id) + " | " + (shadow ? "shadow " : "primary") + " | " + l.name + " | " +
+                                    m.name + " | " + std::to_string(mrays).substr(0, std::to_string(mrays).find('.') + 3));
+                    if (m.lanecast && mrays > best_lc) best_lc = mrays, best_lc_name = m.name;
+                    if (!m.lanecast && mrays > best_em) best_em = mrays, best_em_name = m.name;
+                }
+                char buf[320];
+                std::snprintf(buf, sizeof buf, "%s | %s | %s | ratio lanecast best (%s, %s) / Embree best (%s) | %.2fx", w.id,
+                              shadow ? "shadow " : "primary", l.name.c_str(), platform::isa_name(l.isa),
+                              best_lc_name.c_str(), best_em_name.c_str(), best_lc / best_em);
+                table.push_back(buf);
             }
-            char buf[256];
-            std::snprintf(buf, sizeof buf, "%s | %s | ratio lanecast best (%s) / Embree best (%s) | %.2fx", w.id,
-                          shadow ? "shadow " : "primary", best_lc_name.c_str(), best_em_name.c_str(), best_lc / best_em);
-            table.push_back(buf);
-        }
-        rtcReleaseScene(es);
+        for (RTCScene es : embree_scenes) rtcReleaseScene(es);
     }
     std::printf("\none thread, median of %d interleaved runs, Mrays/s (timed: fill rays + trace + store)\n", reps);
-    std::printf("workload | rays | method | Mrays/s\n--- | --- | --- | ---\n");
+    std::printf("workload | rays | level | method | Mrays/s\n--- | --- | --- | --- | ---\n");
     for (const std::string& line : table) std::printf("%s\n", line.c_str());
     if (!json_path.empty()) {
         std::FILE* f = std::fopen(json_path.c_str(), "w");
@@ -539,6 +580,6 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    rtcReleaseDevice(device);
+    for (const Level& l : levels) rtcReleaseDevice(l.device);
     return 0;
 }

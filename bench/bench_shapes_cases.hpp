@@ -250,8 +250,8 @@ void shapes_blob(benchmark::State& state) {
 }
 
 // Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2), floatv_pair
-// (two floatv packets in lockstep) and, in an x86-64-v4 build, floatv16 (16 lanes, AVX-512) and
-// floatv16_pair (soa/lanes.hpp).
+// (two floatv packets in lockstep) and, compiled for x86-64-v4 (bench_shapes_avx512), floatv16
+// (16 lanes, AVX-512) and floatv16_pair (soa/lanes.hpp).
 template <RaySet S, Copies C>
 void register_set(const std::string& tag, const std::string& set, const std::string& suffix) {
     const auto lane_types = [&](const std::string& name, auto fn_of) {

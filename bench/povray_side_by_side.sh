@@ -15,8 +15,8 @@
 # copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
 # Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
 # thread) and then bench_shapes' image entries at every lane type of the build (3 repetitions):
-# float, floatv and floatv_pair, and in an x86-64-v4 build (LANECAST_ARCH=x86-64-v4 ./setup.sh
-# build-v4, then BUILD_DIR = build-v4) floatv16 and floatv16_pair too; interleaved so POV and
+# float, floatv and floatv_pair, and where the build has BUILD_DIR/bench_shapes_avx512 (an
+# AVX-512 build machine) that program's floatv16 and floatv16_pair too; interleaved so POV and
 # lanecast see the same machine state. POV ns per ray-object pair = (CPU(N) - CPU(1)) / (262144 (N - 1)), each
 # CPU POV's trace CPU-seconds, the min over rounds; lanecast ns per test = 1e9 / items_per_second,
 # the median over all repetitions of all rounds. The hit rates are the check that both trace the
@@ -28,6 +28,7 @@ build_dir="${1:-build}"
 rounds="${2:-3}"
 json_out="${3:-}"
 bench="$build_dir/bench_shapes"
+[ ! -x "$build_dir/bench_shapes_avx512" ] || bench="$build_dir/bench_shapes_avx512"
 
 fail() { echo "povray_side_by_side: $*" >&2; exit 1; }
 command -v povray >/dev/null || fail "povray not found: apt-get install povray (setup.sh lists it)"
@@ -160,7 +161,7 @@ print()
 print(f"{rounds} round(s), interleaved. POV-Ray 3.7: min trace CPU of K = 1 and K = N copies (N: "
       + ", ".join(counts) + f"), 512x512 rays, -MB, 1 thread. lanecast: median of {3 * rounds} repetitions, "
       "4096 rays x 16 copies. SIMD8: floatv, 8 lanes (AVX2); SIMD8x2: floatv_pair, two floatv packets in "
-      "lockstep; SIMD16 and SIMD16x2: floatv16 (AVX-512) and floatv16_pair, x86-64-v4 builds only.")
+      "lockstep; SIMD16 and SIMD16x2: floatv16 (AVX-512) and floatv16_pair, bench_shapes_avx512 only.")
 print("POV hit % from a 64x64 render (lanecast's exact rays). POV's counted tests per ray-object pair: "
       + ", ".join(tests) + ".")
 for n in notes:

@@ -59,6 +59,9 @@ targets=(lanecast_cli bench_kernels bench_shapes bench_frames)
 [ ! -f "$build_dir/build.ninja" ] || grep -q '^build bench_embree:' "$build_dir/build.ninja" ||
     fail "bench_embree is not configured: Embree 3 not found (apt-get install libembree-dev, then rerun)"
 targets+=(bench_embree)
+# The 16-lane kernel entries, where the build machine has AVX-512 (CMakeLists.txt).
+[ ! -f "$build_dir/build.ninja" ] || ! grep -q '^build bench_shapes_avx512:' "$build_dir/build.ninja" ||
+    targets+=(bench_shapes_avx512)
 nice cmake --build "$build_dir" --target "${targets[@]}" -- -j"$(nproc)" >"$build_dir/report-build.log" 2>&1 ||
     { tail -30 "$build_dir/report-build.log" >&2; fail "build failed (log: $build_dir/report-build.log)"; }
 bin="$build_dir/lanecast"
@@ -118,7 +121,8 @@ json.dump({
     "kernel": "$(uname -r)",
     "compiler": """$("${compiler_path:-c++}" --version | head -1)""".strip(),
     "build_type": "$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build_dir/CMakeCache.txt")",
-    "arch": "$(sed -n 's/^LANECAST_ARCH:[A-Z]*=//p' "$build_dir/CMakeCache.txt")",
+    "avx512_target": "$(sed -n 's/^LANECAST_AVX512:[A-Z]*=//p' "$build_dir/CMakeCache.txt")",
+    "isa": "$("$build_dir/lanecast" info "$root/scenes/showcase.json" | sed -n 's/^isa  *//p')",
     "commit": "$commit",
     "kernel_repetitions": $kernel_reps,
     "kernel_min_time": $kernel_min_time,

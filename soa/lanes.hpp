@@ -4,7 +4,7 @@
 //
 // A kernel is a template over a lane type V: `float` or `double` (the scalar fallback and the
 // oracle, soa/lanes/scalar.hpp), `simd::floatv` (8 x float on xsimd::fma3<xsimd::avx2>) and
-// `simd::doublev` (4 x double, soa/lanes/avx2.hpp), in the optional x86-64-v4 build
+// `simd::doublev` (4 x double, soa/lanes/avx2.hpp), in TUs compiled for x86-64-v4
 // `simd::floatv16` (16 x float on xsimd::avx512bw, soa/lanes/avx512.hpp), and `simd::Lockstep<V>`
 // (two packets of V in lockstep: floatv_pair, floatv16_pair, soa/lanes/pair.hpp) for latency-bound
 // kernels. Kernels spell every operation `simd::op(...)`, qualified: with xsimd arguments an

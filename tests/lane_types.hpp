@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/lane_types.hpp — the lane types the kernel tests instantiate: the scalar oracle types
 // (float, double) and every packet type of this build (floatv and its Lockstep floatv_pair, plus
-// floatv16 and floatv16_pair in an x86-64-v4 build, soa/lanes.hpp), as lists for doctest's
+// floatv16 and floatv16_pair compiled for x86-64-v4, lanecast_tests_avx512), as lists for doctest's
 // TEST_CASE_TEMPLATE.
 #pragma once
 

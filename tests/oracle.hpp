@@ -2,8 +2,9 @@
 // tests/oracle.hpp — shared helpers for the kernel tests: bit comparison, a portable seeded RNG,
 // seeded random and adversarial ray sets in RaySoA form, and drivers that run one kernel the way
 // the renderer does (floatv packets, the tail of a ray count that is not a multiple of 8 in float)
-// or purely in float (the scalar oracle), so the two results can be compared bit for bit. In an
-// x86-64-v4 build (soa/lanes.hpp, LANECAST_HAS_LANES16) the packet checks run at 16 lanes too.
+// or purely in float (the scalar oracle), so the two results can be compared bit for bit.
+// Compiled for x86-64-v4 (lanecast_tests_avx512, LANECAST_HAS_LANES16) the packet checks run at
+// 16 lanes too.
 //
 // Every generator is a pure function of its seed (tests/rng.hpp: SplitMix64, shared with the tools),
 // independent of the standard library's distributions, so a failing seed reproduces anywhere.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_lanes.cpp — the lane vocabulary of soa/lanes.hpp: every operation a kernel relies on
 // gives the same bits in the scalar float instantiation and in each lane of every packet type of
-// the build (floatv; floatv16 in an x86-64-v4 build): min/max with NaN and signed zeros, select,
+// the TU's target (floatv; floatv16 in lanecast_tests_avx512): min/max with NaN and signed zeros, select,
 // fma's single rounding, negation's signed zero, sqrt, abs, copysign, is_finite; plus the mask
 // helpers (any/all/none/count/bits, mask_not, mask_eq), gathers and index lanes, blocked tables'
 // slots (soa/blocks.hpp), and the exact bit-level helpers split_exponent / pow2_int / round_even.

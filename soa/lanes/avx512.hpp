@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// soa/lanes/avx512.hpp — the optional 16-lane packet type: 16 x float (simd::floatv16) on
-// xsimd::avx512bw, for a build configured with -DLANECAST_ARCH=x86-64-v4 only.
+// soa/lanes/avx512.hpp — the 16-lane packet type: 16 x float (simd::floatv16) on
+// xsimd::avx512bw, in translation units compiled for x86-64-v4 only (the avx512 copy of the
+// per-target sources, lanecast_tests_avx512, bench_shapes_avx512: CMakeLists.txt).
 //
-// Kernels, their tests and bench_shapes instantiate floatv16 beside floatv, and the tile renderer
-// shades and traces 16-lane packets (simd::render_floatv, native.hpp); BVH nodes, a single ray's
-// leaf lanes, `trace` and the query API stay on floatv (docs/design.md, "Known limits"). xsimd 8.1's AVX-512 negation is 0 - x (-(+0) = +0), so kernels negate with
+// Kernels, their tests and bench_shapes_avx512 instantiate floatv16 beside floatv; the tile
+// renderer, the stream tracers, `trace` and the queries run 16-lane packets there
+// (simd::render_floatv, native.hpp); BVH nodes and a single ray's leaf lanes stay 8 wide
+// (docs/design.md, "Known limits"). xsimd 8.1's AVX-512 negation is 0 - x (-(+0) = +0), so kernels negate with
 // simd::neg (batch.hpp), never with operator-.
 #pragma once
 

@@ -121,8 +121,8 @@ struct LightParser {
 };
 
 // A function-local table, built on first use: a namespace-scope one would be built by a static
-// initialiser when the library loads, in code compiled for LANECAST_ARCH, before any caller could
-// check the CPU.
+// initialiser when the library loads, in code compiled for the baseline (AVX2), before any caller
+// could check the CPU.
 const std::vector<LightParser>& light_types() {
     static const std::vector<LightParser> table = {
     {"point", LightType::point, {"type", "color", "intensity", "shadows", "position", "attenuation"}, parse_point},
