@@ -40,7 +40,7 @@ if(LANECAST_BUILD_TESTS OR LANECAST_BUILD_BENCH)
 endif()
 
 # ---- dependencies: Debian 12 packages (setup.sh installs them) ------------------------------------
-# The core needs xsimd (headers, internal only) and oneTBB; io libpng and assimp, and its module
+# The core needs xsimd (headers, internal only) and oneTBB; io libpng, libdeflate and assimp, and its module
 # liblanecast_oiio.so OpenImageIO (src/io/oiio_module.hpp: loaded on first use); the JSON loader
 # JsonCpp; the CLI CLI11; tests doctest, benchmarks Google Benchmark.
 # cmake/LanecastDependencyFixes.cmake repairs Debian's xsimd and OpenImageIO packages.
@@ -51,6 +51,8 @@ find_package(OpenImageIO REQUIRED CONFIG)
 lanecast_fix_openimageio()
 find_package(assimp REQUIRED CONFIG)  # mesh import (src/io/mesh_import.cpp)
 find_package(PNG REQUIRED)            # PNG output (src/io/png_output.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG's deflate stream
 find_package(jsoncpp REQUIRED CONFIG)
 
 # ---- the flags the bitwise scalar == SIMD contract depends on ---------------------------------
@@ -190,10 +192,18 @@ if(LANECAST_AVX512)
     set_target_properties(lanecast_avx512_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
   target_link_libraries(lanecast_avx512_objects PRIVATE lanecast_internal)
+  # GNU binutils whatever the compiler (lld has no --force-group-allocation; the script reads
+  # GNU readelf's and nm's output formats).
+  find_program(LANECAST_LD_BFD NAMES ld.bfd REQUIRED)
+  foreach(_tool nm objcopy objdump readelf)
+    string(TOUPPER ${_tool} _var)
+    find_program(LANECAST_GNU_${_var} NAMES x86_64-linux-gnu-${_tool} ${_tool} REQUIRED)
+  endforeach()
   set(LANECAST_TARGET_OBJECTS ${PROJECT_BINARY_DIR}/lanecast_avx512.o)
   add_custom_command(OUTPUT ${LANECAST_TARGET_OBJECTS}
     COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/isolate_target.sh ${LANECAST_TARGET_OBJECTS} avx512
-            ${CMAKE_LINKER} ${CMAKE_NM} ${CMAKE_OBJCOPY} ${CMAKE_OBJDUMP} ${CMAKE_READELF} $<TARGET_OBJECTS:lanecast_avx512_objects>
+            ${LANECAST_LD_BFD} ${LANECAST_GNU_NM} ${LANECAST_GNU_OBJCOPY} ${LANECAST_GNU_OBJDUMP} ${LANECAST_GNU_READELF}
+            $<TARGET_OBJECTS:lanecast_avx512_objects>
     DEPENDS lanecast_avx512_objects $<TARGET_OBJECTS:lanecast_avx512_objects> ${PROJECT_SOURCE_DIR}/cmake/isolate_target.sh
     COMMAND_EXPAND_LISTS
     COMMENT "Isolating the avx512 copy of the per-target sources")
@@ -220,7 +230,7 @@ set(LANECAST_IO_SOURCES
   src/io/io.cpp
 )
 lanecast_add_component(lanecast_io lanecast::io SOURCES ${LANECAST_IO_SOURCES}
-  PUBLIC lanecast::lanecast PRIVATE PNG::PNG assimp::assimp ${CMAKE_DL_LIBS})
+  PUBLIC lanecast::lanecast PRIVATE PNG::PNG PkgConfig::LIBDEFLATE assimp::assimp ${CMAKE_DL_LIBS})
 add_library(lanecast_oiio MODULE src/io/oiio_module.cpp)
 target_link_libraries(lanecast_oiio PRIVATE lanecast_internal OpenImageIO::OpenImageIO)
 set_target_properties(lanecast_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
@@ -544,7 +554,7 @@ if(LANECAST_INSTALL)
   file(RELATIVE_PATH LANECAST_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
   string(REGEX REPLACE "/$" "" LANECAST_PC_TO_PREFIX "${LANECAST_PC_TO_PREFIX}")
   foreach(_pc "lanecast|lanecast|The lanecast ray caster: scenes in code, ray-stream queries, rendering||tbb"
-              "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|libpng assimp"
+              "lanecast-io|lanecast_io|lanecast image and mesh files|lanecast|libpng libdeflate assimp"
               "lanecast-scene-json|lanecast_scene_json|lanecast JSON scene loader|lanecast lanecast-io|jsoncpp")
     string(REPLACE "|" ";" _pc "${_pc}")
     list(GET _pc 0 LANECAST_PC_NAME)

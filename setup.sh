@@ -13,7 +13,7 @@ build_dir="${1:-build}"
 packages=(
   g++ cmake ninja-build pkg-config
   libxsimd-dev                     # SIMD lanes (soa/lanes.hpp only)
-  libpng-dev                       # PNG output
+  libpng-dev libdeflate-dev        # PNG output
   libopenimageio-dev openimageio-tools  # every other image format (a module loaded on first use); idiff
   libjsoncpp-dev                   # scene files with per-value source positions
   libtbb-dev                       # tile scheduling

@@ -3,7 +3,7 @@
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
 // map; scenes/patches.json: 11 bicubic patches), and the PNG encoding of a W1 frame at
 // 1920 x 1080 per zlib level and row filter (counter `bytes`: the file's size), from which
-// src/io/png_output.hpp's kPngCompression is chosen.
+// src/io/png_output.hpp's kPngCompression is chosen (encoder, level and filter).
 //
 // Google Benchmark over the two backends (the same kernels at float and at simd::floatv), one
 // thread, on the committed scene files. items/s = rays/s: primary rays for the W1 trace (as
@@ -77,7 +77,8 @@ void BM_RenderPatches(benchmark::State& state) {
     render_rays(state, scene, B);
 }
 
-// Args: zlib level, row filter (PngFilter: 0 none, 1 sub, 2 up, 3 paeth, 4 adaptive).
+// Args: encoder (PngDeflater: 0 libdeflate, 1 zlib through libpng), level, row filter (PngFilter:
+// 0 none, 1 sub, 2 up, 3 paeth, 4 adaptive).
 void BM_EncodePngW1Frame(benchmark::State& state) {
     static const Framebuffer frame = [] {
         CompiledScene scene = load("scenes/bench/w1-sphere-grid.json");
@@ -88,7 +89,8 @@ void BM_EncodePngW1Frame(benchmark::State& state) {
         render_image(scene, o, fb);
         return fb;
     }();
-    const PngCompression compression{static_cast<int>(state.range(0)), static_cast<PngFilter>(state.range(1))};
+    const PngCompression compression{static_cast<int>(state.range(1)), static_cast<PngFilter>(state.range(2)),
+                                     static_cast<PngDeflater>(state.range(0))};
     std::size_t bytes = 0;
     for (auto _ : state) {
         const std::vector<unsigned char> png =
@@ -112,6 +114,7 @@ BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillis
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
 
-BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1}, {1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{0}, {1, 2, 4, 6}, {0, 2, 3}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -243,20 +243,21 @@ if frames:
     w("")
     png = {}
     for n, b in rows.items():
-        m = re.match(r"BM_EncodePngW1Frame/(\d+)/(\d+)", n)
+        m = re.match(r"BM_EncodePngW1Frame/(\d+)/(\d+)/(\d+)", n)
         if m:
-            png[(int(m.group(1)), int(m.group(2)))] = b
+            png[(int(m.group(1)), int(m.group(2)), int(m.group(3)))] = b
     if png:
         filters = ["none", "sub", "up", "paeth", "adaptive"]
-        w("PNG encoding of a W1 frame at 1920 x 1080 (`BM_EncodePngW1Frame`: srgb8 by table, then libpng into "
-          "memory), per zlib level and row filter; the writer uses level 2 with the up filter "
-          "(src/io/png_output.hpp, kPngCompression).")
+        encoders = ["libdeflate", "zlib (libpng)"]
+        w("PNG encoding of a W1 frame at 1920 x 1080 (`BM_EncodePngW1Frame`: srgb8 by table, the row filter and "
+          "the deflate stream, into memory), per encoder, level and row filter; the writer uses libdeflate at "
+          "level 1 with the up filter (src/io/png_output.hpp, kPngCompression).")
         w("")
-        w("| zlib level | filter | ms | bytes |")
-        w("| ---: | --- | ---: | ---: |")
-        for (level, f), b in sorted(png.items()):
+        w("| encoder | level | filter | ms | bytes |")
+        w("| --- | ---: | --- | ---: | ---: |")
+        for (enc, level, f), b in sorted(png.items()):
             ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
-            w(f"| {level} | {filters[f]} | {ms:.1f} | {int(b['bytes']):,} |")
+            w(f"| {encoders[enc]} | {level} | {filters[f]} | {ms:.1f} | {int(b['bytes']):,} |")
         w("")
 cli = sorted(glob.glob(os.path.join(raw, "cli", "*.json")))
 if cli:

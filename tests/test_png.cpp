@@ -104,10 +104,28 @@ TEST_CASE("png: a written file decodes to srgb8 of every value, with its chunks"
     const std::vector<unsigned char> stamped = encode_png(rgb.data(), w, h, "t.png", std::time_t{1700000000});
     CHECK(std::find(chunk_types(stamped).begin(), chunk_types(stamped).end(), "tIME") != chunk_types(stamped).end());
     CHECK(encode_png(rgb.data(), w, h, "t.png", std::nullopt) == png);  // deterministic
-    // Every zlib level and filter decodes to the same pixels.
+    // Every encoder, level and filter decodes to the same pixels, with the same chunks.
+    const std::vector<unsigned char> by_libpng =
+        encode_png(rgb.data(), w, h, "t.png", std::time_t{1700000000}, {2, PngFilter::up, PngDeflater::zlib});
+    const auto sorted_types = [&](const std::vector<unsigned char>& file) {
+        std::vector<std::string> t = chunk_types(file);
+        std::sort(t.begin(), t.end());
+        return t;
+    };
+    CHECK(sorted_types(by_libpng) == sorted_types(stamped));
+    std::vector<PngCompression> settings;
     for (int level : {0, 1, 9})
         for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::paeth, PngFilter::adaptive}) {
-            const std::vector<unsigned char> other = encode_png(rgb.data(), w, h, "t.png", std::nullopt, {level, f});
+            settings.push_back({level, f, PngDeflater::zlib});
+            if (f != PngFilter::adaptive) settings.push_back({level, f, PngDeflater::libdeflate});
+        }
+    settings.push_back({12, PngFilter::up, PngDeflater::libdeflate});
+    CHECK_THROWS_AS(encode_png(rgb.data(), w, h, "t.png", std::nullopt, {1, PngFilter::adaptive, PngDeflater::libdeflate}),
+                    ImageError);
+    for (const PngCompression& c : settings) {
+        INFO("level ", c.level, " filter ", int(c.filter), " zlib ", c.deflater == PngDeflater::zlib);
+        {
+            const std::vector<unsigned char> other = encode_png(rgb.data(), w, h, "t.png", std::nullopt, c);
             png_image again{};
             again.version = PNG_IMAGE_VERSION;
             REQUIRE(png_image_begin_read_from_memory(&again, other.data(), other.size()));
@@ -116,6 +134,7 @@ TEST_CASE("png: a written file decodes to srgb8 of every value, with its chunks"
             REQUIRE(png_image_finish_read(&again, nullptr, pixels.data(), 0, nullptr));
             CHECK(pixels == decoded);
         }
+    }
 }
 
 TEST_CASE("png: sizes libpng refuses are refused by name, before encoding") {
@@ -141,4 +160,19 @@ TEST_CASE("png: a height map over the side limit is refused by its size, through
     const ImageSize size = read_image_size(path);
     CHECK(size.channels == 3);
     std::remove(path.c_str());
+}
+
+TEST_CASE("png: the file encoded from sRGB bytes is the file encoded from the floats, byte for byte") {
+    const int w = 53, h = 17;
+    std::vector<float> rgb(3 * w * h);
+    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = float((i * 7919) % 1013) / 900.0f - 0.05f;
+    std::vector<unsigned char> bytes(rgb.size());
+    for (std::size_t i = 0; i < rgb.size(); ++i) bytes[i] = srgb8(rgb[i]);
+    CHECK(takes_srgb8("a.png"));
+    CHECK(takes_srgb8("A.PNG"));
+    CHECK_FALSE(takes_srgb8("a.exr"));
+    CHECK(encode_image_srgb8(bytes.data(), w, h, "a.png") == encode_image(rgb.data(), w, h, "a.png"));
+    for (const PngCompression c : {PngCompression{2, PngFilter::up, PngDeflater::zlib}, PngCompression{1, PngFilter::paeth}})
+        CHECK(encode_png_srgb8(bytes.data(), w, h, "a.png", std::nullopt, c) == encode_png(rgb.data(), w, h, "a.png", std::nullopt, c));
+    CHECK_THROWS_AS(encode_image_srgb8(bytes.data(), w, h, "a.exr"), ImageError);
 }

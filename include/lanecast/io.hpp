@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // lanecast/io.hpp — writing images and files the way the lanecast CLI does (lanecast::io).
 //
-// Component lanecast::io (links libpng and assimp; every image format but PNG output goes through
+// Component lanecast::io (links libpng, libdeflate and assimp; every image format but PNG output goes through
 // OpenImageIO in the module LIBDIR/lanecast/liblanecast_oiio.so, opened on first use, so a
 // program that writes only PNG never loads OpenImageIO; LANECAST_OIIO_MODULE may name the
 // module's file). An output is opened before the work, so a path that
@@ -76,6 +76,15 @@ LANECAST_API void check_image_size(const std::string& path, int width, int heigh
 // ImageError for NaN pixels ("N pixels are not a number (the first at x X, y Y)") or an encoder
 // failure.
 LANECAST_API std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path);
+
+// True when the path's format is 8-bit sRGB (png): encode_image_srgb8() then encodes the same file
+// as encode_image() from the bytes render_image writes as PixelFormat::rgb8_srgb, so a caller can
+// render straight into a quarter of the memory.
+LANECAST_API bool takes_srgb8(const std::string& path);
+// The complete file of `rgb8`: width x height pixels of 3 sRGB bytes (PixelFormat::rgb8_srgb),
+// packed, row-major from the top row. Throws ImageError unless takes_srgb8(path).
+LANECAST_API std::vector<unsigned char> encode_image_srgb8(const unsigned char* rgb8, int width, int height,
+                                                           const std::string& path);
 
 // encode_image() into an OutputFile of `path`, committed.
 LANECAST_API void write_image(const float* rgb, int width, int height, const std::string& path);

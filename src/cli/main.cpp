@@ -218,7 +218,11 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
     const std::size_t pixels = static_cast<std::size_t>(info.width) * static_cast<std::size_t>(info.height);
     const std::string rendering = "rendering " + std::to_string(info.width) + " x " + std::to_string(info.height) + " pixels";
     // On huge pages where the kernel allows (src/platform/page_buffer.hpp): far fewer page faults.
-    auto rgb = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<float>(3 * pixels); });
+    // PNG is encoded from the sRGB bytes themselves: rendered straight into them, a quarter of
+    // the floats' memory to fault in.
+    const bool srgb8 = lc::io::takes_srgb8(output);
+    auto rgb = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<float>(srgb8 ? 0 : 3 * pixels); });
+    auto rgb8 = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<unsigned char>(srgb8 ? 3 * pixels : 0); });
     auto depth = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<float>(pixels); });
     auto hit = out_of_memory_as_error(rendering, [&] { return lc::platform::make_page_buffer<std::uint8_t>(pixels); });
     lc::ImageOptions ro;
@@ -228,7 +232,9 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
                   static_cast<std::size_t>(info.width), 0, 0};
     Progress progress(!o.quiet);
     ro.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
-    const lc::ImageView view{rgb.get(), static_cast<std::size_t>(info.width) * 3 * sizeof(float), lc::PixelFormat::rgb_f32, 0, 0};
+    const lc::ImageView view = srgb8 ? lc::ImageView{rgb8.get(), static_cast<std::size_t>(info.width) * 3, lc::PixelFormat::rgb8_srgb, 0, 0}
+                                     : lc::ImageView{rgb.get(), static_cast<std::size_t>(info.width) * 3 * sizeof(float),
+                                                     lc::PixelFormat::rgb_f32, 0, 0};
     lc::RayCounts rays;
     const auto t_render = Clock::now();
     const lc::Status status = lc::render_image(scene, view, ro, &rays);
@@ -238,7 +244,10 @@ int run_render(const CommonOptions& o, std::string output, int width, int height
 
     const auto t_write = Clock::now();
     const std::vector<unsigned char> image = out_of_memory_as_error(
-        "encoding " + output, [&] { return lc::io::encode_image(rgb.get(), info.width, info.height, output); });
+        "encoding " + output, [&] {
+            return srgb8 ? lc::io::encode_image_srgb8(rgb8.get(), info.width, info.height, output)
+                         : lc::io::encode_image(rgb.get(), info.width, info.height, output);
+        });
     outputs.image->commit({reinterpret_cast<const char*>(image.data()), image.size()});
     const double write_seconds = seconds_since(t_write);
 

@@ -111,6 +111,13 @@ std::vector<unsigned char> encode_image(const float* rgb, int width, int height,
     return bytes;
 }
 
+bool takes_srgb8(const std::string& path) { return is_png_path(path); }
+
+std::vector<unsigned char> encode_image_srgb8(const unsigned char* rgb8, int width, int height, const std::string& path) {
+    if (!takes_srgb8(path)) throw ImageError(path + ": error: only png is encoded from sRGB bytes; encode the floats");
+    return encode_png_srgb8(rgb8, width, height, path, source_date(path));
+}
+
 void write_image(const float* rgb, int width, int height, const std::string& path) {
     OutputFile file(path);
     const std::vector<unsigned char> bytes = encode_image(rgb, width, height, path);

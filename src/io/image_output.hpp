@@ -47,6 +47,10 @@ void check_image_size(const std::string& path, int width, int height);
 // The complete file, in the format of the path's extension, of width x height packed pixels of
 // 3 linear floats. Throws ImageError (NaN pixels, encoder failure).
 std::vector<unsigned char> encode_image(const float* rgb, int width, int height, const std::string& path);
+// True for the formats encoded from the sRGB bytes themselves (png); encode_image_srgb8() takes
+// 3 bytes per pixel (PixelFormat::rgb8_srgb) and gives encode_image()'s file of the same image.
+bool takes_srgb8(const std::string& path);
+std::vector<unsigned char> encode_image_srgb8(const unsigned char* rgb8, int width, int height, const std::string& path);
 inline std::vector<unsigned char> encode_image(const Framebuffer& fb, const std::string& path) {
     return encode_image(fb.rgb.data(), fb.width, fb.height, path);
 }

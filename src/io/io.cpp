@@ -34,6 +34,12 @@ std::vector<unsigned char> encode_image(const float* rgb, int width, int height,
     return lanecast::encode_image(rgb, width, height, path);
 }
 
+bool takes_srgb8(const std::string& path) { return lanecast::takes_srgb8(path); }
+
+std::vector<unsigned char> encode_image_srgb8(const unsigned char* rgb8, int width, int height, const std::string& path) {
+    return lanecast::encode_image_srgb8(rgb8, width, height, path);
+}
+
 void write_image(const float* rgb, int width, int height, const std::string& path) {
     lanecast::write_image(rgb, width, height, path);
 }

@@ -60,6 +60,10 @@ run_expect 2 "no subcommand"
 run_expect 2 "unknown option" render "$good" --frobnicate -o "$work/out/a.png"
 run_expect 2 "width 0" render "$good" --width 0 -o "$work/out/a.png"
 run_expect 2 "unknown backend" render "$good" --backend gpu -o "$work/out/a.png"
+run_expect 2 "unknown --isa" render "$good" --isa avx1024 -o "$work/out/a.png"
+LANECAST_ISA=avx1024 run_expect 2 "unknown LANECAST_ISA" render "$good" -o "$work/out/a.png"
+grep -q "^lanecast: error: LANECAST_ISA=avx1024: expected auto, avx512, avx2 or scalar$" "$work/stderr" && pass ||
+    fail "unknown LANECAST_ISA: message: $(cat "$work/stderr")"
 run_expect 1 "missing scene file" render "$work/does-not-exist.json" -o "$work/out/a.png"
 run_expect 1 "unknown image extension" render "$good" -o "$work/out/a.notaformat" -q
 run_expect 1 "missing output directory" render "$good" -o "$work/out/missing/a.png" -q
@@ -69,6 +73,14 @@ run_expect 1 "missing statistics directory" render "$good" -o "$work/out/a.png" 
 rm -rf "$work/out" && mkdir -p "$work/out"
 if "$bin" render "$good" --width 160 --height 90 -o "$work/out/showcase.png" --stats-json "$work/out/stats.json" -q; then pass
 else fail "good render failed"; fi
+# Every instruction set renders the same bytes, and the statistics name the one used
+# (LANECAST_ISA, then --isa over it).
+for isa in avx2 scalar; do
+    LANECAST_ISA=avx512 "$bin" render "$good" --width 160 --height 90 --isa "$isa" -o "$work/isa-$isa.png" \
+        --stats-json "$work/isa-$isa.json" -q 2>/dev/null
+    cmp -s "$work/out/showcase.png" "$work/isa-$isa.png" && pass || fail "--isa $isa: the image differs"
+    grep -q "\"isa\" : \"$isa\"" "$work/isa-$isa.json" && pass || fail "--isa $isa: $(grep isa "$work/isa-$isa.json")"
+done
 [ -s "$work/out/showcase.png" ] && pass || fail "no image written"
 for field in '"version"' '"scene"' '"backend"' '"threads"' '"width"' '"height"' '"samples_per_pixel"' '"effects"' \
              '"rays"' '"primary"' '"shadow"' '"primary_checksum"' '"hits"' '"sum_t"' '"seconds"' '"load"' '"build"' \
