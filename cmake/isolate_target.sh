@@ -27,16 +27,17 @@ symbols="$out.symbols"
 initialisers=$("$readelf" -W -r "$partial" |
     awk '/^Relocation section .*\.(init_array|ctors)/ { on = 1; next } /^Relocation section/ { on = 0 }
          on && NF >= 5 && $1 ~ /^[0-9a-f]+$/ { print $5 }' |
-    grep -Ev '^(asan|sancov|ubsan|msan|tsan)\.module_ctor' || true)
+    grep -Ev '^(\.text\.)?(asan|sancov|ubsan|msan|tsan)\.module_ctor' || true)
 if [ -n "$initialisers" ]; then
     echo "isolate_target.sh: the $target copy of the per-target sources has static initialisers:" >&2
     echo "$initialisers" >&2
     exit 1
 fi
 # Renaming gives the target its own copy of every object it defines too: harmless for constants
-# (typeinfo, tables), wrong for mutable state, which must live in baseline sources.
+# (typeinfo, tables), wrong for mutable state, which must live in baseline sources. (Exempt: the
+# personality pointer, and what sanitizer instrumentation adds to every object.)
 mutable=$("$objdump" -t "$partial" | awk '$3 != "d" && $4 ~ /^\.(data|bss|tdata|tbss)($|\.)/ && $4 !~ /^\.data\.rel\.ro/ { print $NF }' |
-    grep -v '^DW\.ref\.' || true)
+    grep -Ev '^(DW\.ref\.|__sancov_gen_|__unnamed_[0-9]+$|_{2,3}asan_gen_)' || true)
 if [ -n "$mutable" ]; then
     echo "isolate_target.sh: the $target copy of the per-target sources defines mutable objects:" >&2
     echo "$mutable" >&2

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/io/image_output.cpp — images encoded into memory (PNG with libpng, every other format
+// src/io/image_output.cpp — images encoded into memory (PNG by src/io/png_output.cpp, every other format
 // through the OpenImageIO module), then written through an OutputFile.
 #include "src/io/image_output.hpp"
 

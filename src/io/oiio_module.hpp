@@ -3,7 +3,7 @@
 //
 // Debian's OpenImageIO pulls in some 260 shared libraries (OpenCV, FFmpeg, OpenVDB, DCMTK, ...)
 // whose loading and static initialisers cost about 0.3 s of wall-clock time before main(). So
-// lanecast_io does not link it: PNG, the default output, is written with libpng
+// lanecast_io does not link it: PNG, the default output, is written with libdeflate
 // (src/io/png_output.cpp), and every other format goes through liblanecast_oiio.so, a module
 // (src/io/oiio_module.cpp) that src/io/oiio_loader.cpp opens with dlopen the first time such a
 // format is checked, read or written. A process that never touches one never loads OpenImageIO.
