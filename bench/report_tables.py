@@ -283,13 +283,14 @@ if cli:
 process = load("process.json")
 if process:
     w(f"bench/process_cpu.sh: the whole process, start-up to PNG file, of `lanecast render --threads 1` and of "
-      f"POV-Ray 3.7 (`+WT1`) on scenes/pov/*.json and the .pov beside each (the same scene), 640 x 480, "
-      f"user + sys CPU seconds, the minimum of {process['rounds']} interleaved round(s).")
+      f"POV-Ray 3.7 (`+WT1`) on the same scenes (scenes/pov/*.pov beside scenes/pov/*.json, and beside W1), "
+      f"user + sys CPU seconds and wall seconds, the minimum of {process['rounds']} interleaved round(s).")
     w("")
-    w("| scene | lanecast CPU s | POV-Ray CPU s | POV-Ray / lanecast |")
-    w("| --- | ---: | ---: | ---: |")
+    w("| scene | image | lanecast CPU s | POV-Ray CPU s | POV-Ray / lanecast | lanecast wall s | POV-Ray wall s |")
+    w("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
     for r in process["rows"]:
-        w(f"| {r['scene']} | {r['lanecast']['cpu']:.3f} | {r['povray']['cpu']:.3f} | {r['ratio']:.1f}x |")
+        w(f"| {r['scene']} | {r.get('width', 640)} x {r.get('height', 480)} | {r['lanecast']['cpu']:.3f} | "
+          f"{r['povray']['cpu']:.3f} | {r['ratio']:.1f}x | {r['lanecast']['wall']:.3f} | {r['povray']['wall']:.3f} |")
     w("")
 if not frames and not cli:
     w("(no frame measurements ran.)")
