@@ -32,8 +32,10 @@ inline std::uint8_t srgb8(float linear) noexcept {
 // its argument, so code k begins at the smallest float whose srgb8 is k; tests/test_png.cpp
 // checks every boundary and a sweep of [0, 1]). thresholds[k] is that float; bucket[i] is the
 // code at the first float of bucket i, a bucket being the 2^15 floats that share their top 17
-// bits; a lookup is one bucket read and at most a few steps up the thresholds (a bucket spans
-// less than two codes). Built once, on first use, from srgb8 itself.
+// bits; a lookup is one bucket read and at most one step up the thresholds, taken without a
+// branch: a bucket spans at most two codes (a bucket is 1/256 of an octave, and one code of the
+// curve is never narrower than that: tests/test_png.cpp checks the table against srgb8 on both
+// sides of every code boundary). Built once, on first use, from srgb8 itself.
 class Srgb8Table {
 public:
     static const Srgb8Table& get() {
@@ -43,9 +45,8 @@ public:
     std::uint8_t operator()(float linear) const noexcept {
         if (!(linear > 0.0f)) return 0;  // NaN, negative, zero
         if (linear >= 1.0f) return 255;
-        std::uint32_t code = bucket_[bits(linear) >> kShift];
-        while (code < 255 && linear >= thresholds_[code + 1]) ++code;
-        return static_cast<std::uint8_t>(code);
+        const std::uint32_t code = bucket_[bits(linear) >> kShift];
+        return static_cast<std::uint8_t>(code + (linear >= thresholds_[code + 1] ? 1u : 0u));
     }
 
 private:
@@ -71,6 +72,7 @@ private:
             }
             thresholds_[k] = from_bits(hi);
         }
+        thresholds_[256] = 2.0f;  // above every value looked up (they are below 1)
         std::uint32_t code = 0;
         for (std::uint32_t i = 0; i < kBuckets; ++i) {
             const float first = from_bits(i << kShift);
@@ -79,7 +81,7 @@ private:
         }
     }
     static constexpr std::uint32_t kBuckets = kOneBits >> kShift;
-    float thresholds_[256];
+    float thresholds_[257];
     std::uint8_t bucket_[kBuckets];
 };
 
