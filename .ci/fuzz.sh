@@ -36,7 +36,10 @@ step "building with Clang in $build_dir"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" -DLANECAST_BUILD_BENCH=OFF -DLANECAST_FUZZ=ON >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
+# intercept_tls_get_addr=0: Clang 14's runtime misreads glibc 2.36's dynamic TLS vector once the
+# OpenImageIO module's libraries take dynamic TLS blocks (LeakSanitizer's tracer then dies of
+# SIGSEGV at exit, "DTLS 7 at 0x29af-..."); static TLS and every stack and heap are still scanned.
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:intercept_tls_get_addr=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Leaks inside system libraries' error paths are suppressed (the file names each library and why).
 export LSAN_OPTIONS="suppressions=$src/tests/fuzz/lsan.supp"
