@@ -118,7 +118,7 @@ LANECAST_API const char* simd_isa() noexcept;
 // Selects the instruction set of Backend::simd for the process: "auto", "avx512", "avx2" or
 // "scalar". Status::invalid_argument for another name, Status::cpu_unsupported where this CPU
 // (or this build, configured with LANECAST_AVX512=OFF) cannot run it; the choice is unchanged then.
-// Calls already running keep the instruction set they started with.
+// A render already running takes the new choice from its next tile on; the bits are the same.
 LANECAST_API Status select_simd_isa(const char* name) noexcept;
 
 }  // namespace lanecast

@@ -40,7 +40,8 @@ enum class IsaChoice { ok, unknown, unsupported };
 // Parses "auto", "avx512", "avx2" or "scalar" ("auto": best_isa()) into `isa`.
 IsaChoice parse_isa(std::string_view name, Isa& isa) noexcept;
 // Makes `name` the active instruction set (what parse_isa accepts); nothing changes unless ok.
-// Safe to call from any thread, but a render or query already running keeps the one it started with.
+// Safe to call from any thread; a render already running takes the new one from its next tile on
+// (every instruction set gives the same bits).
 IsaChoice select_isa(std::string_view name) noexcept;
 
 }  // namespace lanecast::platform
