@@ -21,12 +21,19 @@ struct MaterialSoA {
     // reflectivity kr and transparency kt in [0, 1], index of refraction (> 0; 1 = none).
     AlignedVector<float> emission_r, emission_g, emission_b;
     AlignedVector<float> reflectivity, transparency, ior;
+    // Transparency kt is the total light a surface passes (POV-Ray's transmit + filter); the
+    // transmitted colour transmit_* = transmit + filter * color is what a refracted or shadow ray
+    // crossing the surface is multiplied by (each component <= kt). absorb_* >= 0: Beer-Lambert
+    // coefficients per unit length inside the solid (0 = clear).
+    AlignedVector<float> transmit_r, transmit_g, transmit_b;
+    AlignedVector<float> absorb_r, absorb_g, absorb_b;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
         for (auto* c : {&color_r, &color_g, &color_b, &specular_r, &specular_g, &specular_b, &ka, &kd,
-                        &ks, &shininess, &emission_r, &emission_g, &emission_b, &reflectivity, &transparency})
+                        &ks, &shininess, &emission_r, &emission_g, &emission_b, &reflectivity, &transparency,
+                        &transmit_r, &transmit_g, &transmit_b, &absorb_r, &absorb_g, &absorb_b})
             c->assign(padded_size(n), 0.0f);
         ior.assign(padded_size(n), 1.0f);
     }

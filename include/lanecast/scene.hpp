@@ -35,8 +35,12 @@ struct Material {
     double ka = 0.1, kd = 0.9, ks = 0.0, shininess = 32.0;
     Double3 emission{0, 0, 0};        // light the surface emits (seen lit by itself)
     double reflectivity = 0.0;        // 0..1
-    double transparency = 0.0;        // 0..1
+    double transparency = 0.0;        // 0..1: light passed untinted (POV-Ray's transmit)
+    double filter = 0.0;              // 0..1: light passed tinted by color (POV-Ray's filter);
+                                      // transparency + filter <= 1
     double ior = 1.0;                 // > 0: index of refraction (inside / outside)
+    Double3 absorption{0, 0, 0};      // >= 0 per unit length: Beer-Lambert exp(-absorption d)
+                                      // over the distance d travelled inside the solid
 };
 
 // Pinhole camera: eye != target, up not parallel to target - eye, 0 < fov_y_degrees < 180.
@@ -108,6 +112,7 @@ struct RenderSettings {
     double shadow_offset = 1.0e-5;   // >= 0, relative to the coordinates' magnitude
     std::string accuracy = "default";  // "fast|default|robust[,knob=value...]" (docs/accuracy)
     int max_depth = 5;               // 0..16 reflection/refraction bounces
+    double min_weight = 1.0 / 255;   // 0..1: secondary rays whose weight is below it are not traced
     int samples_per_pixel = 1;       // 1..256
     double adaptive_threshold = -1;  // >= 0: supersample only where neighbours differ; < 0 off
     std::vector<std::string> disable_effects;  // effect names (docs/scene-format.md)

@@ -71,6 +71,8 @@ struct RayCounts {
     std::uint64_t reflection = 0;   // mirror rays of materials with reflectivity > 0
     std::uint64_t refraction = 0;   // transmitted rays of transparent materials (total internal
                                     // reflections included: they carry the transmitted share)
+    std::uint64_t transmitted_shadow = 0;  // shadow rays continued past a transparent surface
+    std::uint64_t pruned = 0;       // secondary rays not traced: weight below min_weight (not in total)
 
     RayCounts& operator+=(const RayCounts& o) noexcept {
         primary += o.primary;
@@ -78,9 +80,13 @@ struct RayCounts {
         area_shadow += o.area_shadow;
         reflection += o.reflection;
         refraction += o.refraction;
+        transmitted_shadow += o.transmitted_shadow;
+        pruned += o.pruned;
         return *this;
     }
-    std::uint64_t total() const noexcept { return primary + shadow + area_shadow + reflection + refraction; }
+    std::uint64_t total() const noexcept {
+        return primary + shadow + area_shadow + reflection + refraction + transmitted_shadow;
+    }
 };
 
 // A rectangle of pixels [x0, x0 + width) x [y0, y0 + height), row 0 at the top of the image.

@@ -281,7 +281,9 @@ MaterialId Scene::add_material(const Material& m) {
     d.emission = vec(m.emission);
     d.reflectivity = m.reflectivity;
     d.transparency = m.transparency;
+    d.filter = m.filter;
     d.ior = m.ior;
+    d.absorption = vec(m.absorption);
     d.where.path = "materials." + d.name;
     data_->description.materials.push_back(std::move(d));
     return id;
@@ -315,6 +317,7 @@ void Scene::set_render_settings(const RenderSettings& r) {
         throw scene::SceneError(d.name, scene::SceneErrorKind::invalid, {0, 0, "render.accuracy"}, e.what());
     }
     d.render.max_depth = r.max_depth;
+    d.render.min_weight = r.min_weight;
     d.render.samples_per_pixel = r.samples_per_pixel;
     d.render.adaptive_threshold = r.adaptive_threshold;
     d.render.disable_effects = r.disable_effects;
@@ -330,6 +333,7 @@ RenderSettings Scene::render_settings() const {
         r.shadow_offset = c.shadow_offset;
         r.accuracy = accuracy_mode_name(c.accuracy);
         r.max_depth = c.max_depth;
+        r.min_weight = c.min_weight;
         r.samples_per_pixel = c.samples_per_pixel;
         r.adaptive_threshold = c.adaptive_threshold;
         r.disable_effects = data_->disabled_effects;
@@ -341,6 +345,7 @@ RenderSettings Scene::render_settings() const {
     r.shadow_offset = d.render.shadow_offset;
     r.accuracy = accuracy_mode_name(d.render.accuracy);
     r.max_depth = d.render.max_depth;
+    r.min_weight = d.render.min_weight;
     r.samples_per_pixel = d.render.samples_per_pixel;
     r.adaptive_threshold = d.render.adaptive_threshold;
     r.disable_effects = d.render.disable_effects;

@@ -38,6 +38,8 @@ std::string stats_to_json(const RunStats& s) {
     rays["area_shadow"] = u64(s.rays.area_shadow);
     rays["reflection"] = u64(s.rays.reflection);
     rays["refraction"] = u64(s.rays.refraction);
+    rays["transmitted_shadow"] = u64(s.rays.transmitted_shadow);
+    rays["pruned"] = u64(s.rays.pruned);
     rays["total"] = u64(s.rays.total());
     root["rays"] = rays;
     Json::Value checksum(Json::objectValue);
@@ -94,10 +96,14 @@ std::string stats_to_text(const RunStats& s) {
     for (const auto& e : s.effects) o << " " << e;
     if (s.effects.empty()) o << " (none)";
     o << "\n";
-    std::snprintf(line, sizeof line, "  rays       primary %llu, shadow %llu, area shadow %llu, reflection %llu, refraction %llu\n",
+    std::snprintf(line, sizeof line,
+                  "  rays       primary %llu, shadow %llu, area shadow %llu, reflection %llu, refraction %llu, "
+                  "through glass %llu (pruned %llu)\n",
                   static_cast<unsigned long long>(s.rays.primary), static_cast<unsigned long long>(s.rays.shadow),
                   static_cast<unsigned long long>(s.rays.area_shadow), static_cast<unsigned long long>(s.rays.reflection),
-                  static_cast<unsigned long long>(s.rays.refraction));
+                  static_cast<unsigned long long>(s.rays.refraction),
+                  static_cast<unsigned long long>(s.rays.transmitted_shadow),
+                  static_cast<unsigned long long>(s.rays.pruned));
     o << line;
     std::snprintf(line, sizeof line, "  checksum   hits %llu, sum t %.9f\n", static_cast<unsigned long long>(s.primary_hits),
                   s.primary_sum_t);

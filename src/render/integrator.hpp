@@ -17,8 +17,12 @@
 // of rays is traced and shaded as SoA packets; every lane with reflectivity or transparency adds
 // a child ray to the next stream (compacted, so packets of the next generation are full), which
 // carries the accumulator slot of its pixel sample and its throughput (w kr or w kt). Radiance
-// I = (1 - kt) local + kr R + kt T is thus summed per slot, generation by generation, in ray
-// order: the same order in both backends. Shadow rays ignore transparency (opaque shadows).
+// I = (1 - kt) local + kr R + T_c T is thus summed per slot, generation by generation, in ray
+// order: the same order in both backends (T_c: the transmitted colour, transmit + filter *
+// color; Beer-Lambert absorption multiplies a ray whose segment ends on a back face). Adaptive
+// depth (Hall & Greenberg 1983; POV-Ray's adc_bailout): a child whose weight's largest component
+// is below the scene's min_weight is not traced (RayCounts::pruned counts it). Shadow rays pass
+// transparent surfaces multiplied by their transmitted colour (light_through_glass.hpp).
 // A tile's pixels and anti-aliasing: src/render/tile_pixels.hpp; camera streams:
 // src/render/streams.hpp; random numbers: sampling.hpp.
 #pragma once
@@ -27,6 +31,7 @@
 
 #include "src/render/camera.hpp"
 #include "src/render/emitters.hpp"
+#include "src/render/light_through_glass.hpp"
 #include "src/render/spawn.hpp"
 #include "src/render/streams.hpp"
 #include "src/render/surface.hpp"
@@ -107,6 +112,8 @@ private:
         const bool emitters = on(Effect::visible_lights);
         const bool any_ambient = on(Effect::ambient);
         const bool any_emission = on(Effect::emissive_materials);
+        const bool glass = kWithSecondary && on(Effect::refraction);
+        if (glass) s_.front.resize(padded);
         bool any_hit = false;
         for (std::size_t i = 0; i < np; i += w) {
             const RayPacket<V> ray = load_rays<V>(rays, i);
@@ -133,6 +140,8 @@ private:
             store3(s_.pos_x, s_.pos_y, s_.pos_z, i, surf.position);
             store3(s_.nrm_x, s_.nrm_y, s_.nrm_z, i, surf.normal);
             simd::store_index<V>(&s_.material[i], surf.material);
+            if (glass)
+                simd::store_index<V>(&s_.front[i], simd::select(surf.front, simd::index_of<V>(1), simd::index_of<V>(0)));
             Vec3<V> color(V(0), V(0), V(0));
             if (any_ambient || any_emission) {
                 const MaterialPacket<V> mat = gather_material<V>(sc_.materials, surf.material);
@@ -151,6 +160,8 @@ private:
             store3(s_.color_r, s_.color_g, s_.color_b, i, color);
             any_hit = any_hit || simd::any(hit_lanes(hit));
         }
+
+        if (glass && any_hit && on(Effect::absorption)) absorb(st);
 
         const bool lighting = on(Effect::diffuse) || on(Effect::specular);
         if (any_hit && lighting) {
@@ -183,6 +194,24 @@ private:
             }
         }
         return false;
+    }
+
+    // Beer-Lambert: a ray whose segment ends on the back face of a transparent solid ran inside
+    // it for t; its weight (so its local term and its children) is multiplied by exp(-sigma t).
+    void absorb(RayStream& st) {
+        const std::size_t n = st.rays.count;
+        const MaterialSoA& mats = sc_.materials;
+        for (std::size_t i = 0; i < n; i += w) {
+            const HitPacket<V> hit = load_hits<V>(st.hits, i);
+            const simd::index_t<V> mat = simd::load_index<V>(&s_.material[i]);
+            const simd::mask_t<V> front = simd::to_float_mask(simd::load_index<V>(&s_.front[i]) != simd::index_of<V>(0));
+            const V kt = simd::gather<V>(mats.transparency.data(), mat);
+            const simd::mask_t<V> leaving = hit_lanes(hit) && simd::mask_not(front) && (kt > V(0));
+            if (simd::none(leaving)) continue;
+            const Vec3<V> sigma = gather3<V>(mats.absorb_r, mats.absorb_g, mats.absorb_b, mat);
+            const Vec3<V> weight = load3<V>(st.weight_r, st.weight_g, st.weight_b, i);
+            store3(st.weight_r, st.weight_g, st.weight_b, i, select(leaving, mul(weight, beer_lambert(sigma, hit.t)), weight));
+        }
     }
 
     // Offsets (a, b) of sample k of an area light for every ray of the stream: stratified over
@@ -252,6 +281,10 @@ private:
             s_.occluded.assign(padded, 0);
             if (active > 0) trace_occluded<V>(sc_, s_.shadow_rays, s_.occluded);
         }
+        const bool through_glass = kWithSecondary && shadows && on(Effect::transmitted_shadows);
+        if (through_glass)
+            counts_.transmitted_shadow += light_through_glass<V>(sc_, s_.shadow_rays, s_.occluded, on(Effect::absorption),
+                                                                 s_.glass, s_.light_r, s_.light_g, s_.light_b);
         for (std::size_t i = 0; i < np; i += w) {
             const RayPacket<V> ray = load_rays<V>(rays, i);
             const HitPacket<V> hit = load_hits<V>(hits, i);
@@ -261,11 +294,17 @@ private:
             const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
             const LightSample<V> ls = sample(i, p);
             simd::mask_t<V> lit = hit_mask && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
-            if (shadows) lit = lit && simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) == simd::index_of<V>(0));
+            Vec3<V> radiance = ls.radiance;
+            if (through_glass) {
+                radiance = mul(radiance, load3<V>(s_.light_r, s_.light_g, s_.light_b, i));
+                lit = lit && reaches(LightSample<V>{ls.dir, ls.distance, radiance});
+            } else if (shadows) {
+                lit = lit && simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) == simd::index_of<V>(0));
+            }
             if (simd::none(lit)) continue;
             const MaterialPacket<V> mat = gather_material<V>(sc_.materials, simd::load_index<V>(&s_.material[i]));
             const Vec3<V> to_eye = -ray.dir;
-            const Vec3<V> f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), ls.radiance);
+            const Vec3<V> f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), radiance);
             const Vec3<V> c = load3<V>(s_.color_r, s_.color_g, s_.color_b, i);
             store3(s_.color_r, s_.color_g, s_.color_b, i, select(lit, c + f, c));
         }
@@ -278,6 +317,7 @@ private:
         const Vec3<V> background(V(sc_.background.x), V(sc_.background.y), V(sc_.background.z));
         const bool transparency = kWithSecondary && on(Effect::refraction);
         const bool emitters = on(Effect::visible_lights);
+        const bool weighted = depth > 0 || (transparency && on(Effect::absorption));
         for (std::size_t i = 0; i < n; i += w) {
             const HitPacket<V> hit = load_hits<V>(st.hits, i);
             const simd::mask_t<V> hit_mask = hit_lanes(hit);
@@ -294,8 +334,7 @@ private:
             }
             Vec3<V> c = select(hit_mask, local, miss);
             c = Vec3<V>(finite_or_zero(c.x), finite_or_zero(c.y), finite_or_zero(c.z));
-            if (depth > 0)
-                c = mul(c, load3<V>(st.weight_r, st.weight_g, st.weight_b, i));
+            if (weighted) c = mul(c, load3<V>(st.weight_r, st.weight_g, st.weight_b, i));
             store3(s_.color_r, s_.color_g, s_.color_b, i, c);
         }
         for (std::size_t k = 0; k < n; ++k) {
@@ -313,8 +352,9 @@ private:
     }
 
     // The next generation: a reflection ray for every hit lane with kr > 0, a refraction ray
-    // (or, past the critical angle, a totally reflected one) for every lane with kt > 0,
-    // compacted into `next` in ray order. Packets where no lane needs one are skipped.
+    // (or, past the critical angle, a totally reflected one) for every lane with kt > 0, each
+    // only if its weight reaches min_weight, compacted into `next` in ray order. Packets where
+    // no lane needs one are skipped.
     void spawn(const RayStream& st, RayStream& next) {
         const std::size_t n = st.rays.count;
         const std::size_t np = simd::is_simd_v<V> ? st.rays.padded() : n;
@@ -324,6 +364,8 @@ private:
         const MaterialSoA& mats = sc_.materials;
         const bool reflection = on(Effect::reflection);
         const bool refraction = on(Effect::refraction);
+        const V floor(sc_.min_weight);
+        const auto heavy = [&](const Vec3<V>& wt) { return simd::max(wt.x, simd::max(wt.y, wt.z)) >= floor; };
         alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], wr[w], wg[w], wb[w];
         alignas(64) float tx[w], ty[w], tz[w], ex[w], ey[w], ez[w], vr[w], vg[w], vb[w];
         for (std::size_t i = 0; i < np; i += w) {
@@ -334,17 +376,24 @@ private:
             const simd::index_t<V> mat = simd::load_index<V>(&s_.material[i]);
             const V kr = reflection ? simd::gather<V>(mats.reflectivity.data(), mat) : V(0);
             const V kt = refraction ? simd::gather<V>(mats.transparency.data(), mat) : V(0);
-            const simd::mask_t<V> mirror = hit_mask && (kr > V(0));
-            const simd::mask_t<V> glass = hit_mask && (kt > V(0));
-            if (simd::none(mirror || glass)) continue;
+            const simd::mask_t<V> mirror_wanted = hit_mask && (kr > V(0));
+            const simd::mask_t<V> glass_wanted = hit_mask && (kt > V(0));
+            if (simd::none(mirror_wanted || glass_wanted)) continue;
             const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
             const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
             const Vec3<V> weight = load3<V>(st.weight_r, st.weight_g, st.weight_b, i);
+            const Vec3<V> mirror_weight = weight * kr;
+            const Vec3<V> glass_weight =
+                refraction ? mul(weight, gather3<V>(mats.transmit_r, mats.transmit_g, mats.transmit_b, mat)) : weight * kt;
+            const simd::mask_t<V> mirror = mirror_wanted && heavy(mirror_weight);
+            const simd::mask_t<V> glass = glass_wanted && heavy(glass_weight);
+            counts_.pruned += static_cast<std::uint64_t>(simd::count(mirror_wanted && simd::mask_not(mirror)) +
+                                                         simd::count(glass_wanted && simd::mask_not(glass)));
             const unsigned mirror_bits = simd::bits(mirror);
             if (mirror_bits != 0) {
                 const Vec3<V> org = offset_origin(p, nrm, ray.org, hit.t, rel);
                 const Vec3<V> dir = reflect(ray.dir, nrm);
-                const Vec3<V> wt = weight * kr;
+                const Vec3<V> wt = mirror_weight;
                 simd::store<V>(ox, org.x), simd::store<V>(oy, org.y), simd::store<V>(oz, org.z);
                 simd::store<V>(dx, dir.x), simd::store<V>(dy, dir.y), simd::store<V>(dz, dir.z);
                 simd::store<V>(wr, wt.x), simd::store<V>(wg, wt.y), simd::store<V>(wb, wt.z);
@@ -352,13 +401,14 @@ private:
             const unsigned glass_bits = simd::bits(glass);
             if (glass_bits != 0) {
                 const V ior = simd::gather<V>(mats.ior.data(), mat);
-                const simd::mask_t<V> entering = front_facing(sc_.tables, ray, hit, p);
+                const simd::mask_t<V> entering =
+                    simd::to_float_mask(simd::load_index<V>(&s_.front[i]) != simd::index_of<V>(0));
                 const V eta = simd::select(entering, V(1) / ior, ior);
                 const Refraction<V> r = refract(ray.dir, nrm, eta);
                 // The refracted ray starts on the far side; a totally reflected one on this side.
                 const Vec3<V> side = select(r.total, nrm, -nrm);
                 const Vec3<V> org = offset_origin(p, side, ray.org, hit.t, rel);
-                const Vec3<V> wt = weight * kt;
+                const Vec3<V> wt = glass_weight;
                 simd::store<V>(tx, org.x), simd::store<V>(ty, org.y), simd::store<V>(tz, org.z);
                 simd::store<V>(ex, r.dir.x), simd::store<V>(ey, r.dir.y), simd::store<V>(ez, r.dir.z);
                 simd::store<V>(vr, wt.x), simd::store<V>(vg, wt.y), simd::store<V>(vb, wt.z);

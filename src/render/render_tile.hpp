@@ -37,11 +37,24 @@ struct RayStream {
     AlignedVector<float> weight_r, weight_g, weight_b;
 };
 
+// The shadow rays that walk through transparent surfaces (src/render/light_through_glass.hpp),
+// and what each carries between passes.
+struct GlassWalk {
+    RaySoA rays;
+    HitSoA hits;
+    AlignedVector<std::int32_t> index;               // the shadow ray it continues
+    AlignedVector<float> light_r, light_g, light_b;  // the light still arriving
+    AlignedVector<float> entered;                    // t of the previous crossing (absorption length)
+};
+
 // Per-thread working memory reused from tile to tile (no allocation once warmed up).
 struct TileScratch {
     RayStream streams[3];  // generation 0, then generations 1, 2, ... alternating in 1 and 2
     RaySoA shadow_rays;
     AlignedVector<std::int32_t> occluded;
+    GlassWalk glass;                                  // transmitted shadows
+    AlignedVector<float> light_r, light_g, light_b;   // transmitted shadows: light per shadow ray
+    AlignedVector<std::int32_t> front;                // 1 where the ray meets the outside of its surface
     AlignedVector<float> pos_x, pos_y, pos_z, nrm_x, nrm_y, nrm_z, color_r, color_g, color_b;
     AlignedVector<std::int32_t> material;
     AlignedVector<std::int32_t> glow;                 // 1 where the ray sees a visible emitter

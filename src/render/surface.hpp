@@ -15,6 +15,7 @@ struct SurfacePacket {
     Vec3<V> position;           // org + t dir
     Vec3<V> normal;             // unit geometric normal, facing the incoming ray
     simd::index_t<V> material;  // material index (0 in lanes without a hit)
+    simd::mask_t<V> front;      // the ray meets the outside of its primitive (as front_facing())
 };
 
 template <class V>
@@ -36,6 +37,7 @@ inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacke
     const simd::mask_t<V> back = dot(n, ray.dir) > V(0);
     s.normal = select(back, -n, n);
     s.material = material;
+    s.front = simd::mask_not(back);
     return s;
 }
 

@@ -193,7 +193,7 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
         const MaterialDesc& m = d.materials[i];
         lit_material = lit_material || (m.kd > 0 && enabled(Effect::diffuse)) || (m.ks > 0 && enabled(Effect::specular));
         const bool kr = m.reflectivity > 0 && enabled(Effect::reflection);
-        const bool kt = m.transparency > 0 && enabled(Effect::refraction);
+        const bool kt = m.kt() > 0 && enabled(Effect::refraction);
         mirror = mirror || kr;
         glass = glass || kt;
         both = both || (kr && kt);

@@ -51,7 +51,13 @@ void fill_materials(const Description& d, CompiledScene& s) {
         t.emission_g[i] = static_cast<float>(m.emission.y);
         t.emission_b[i] = static_cast<float>(m.emission.z);
         t.reflectivity[i] = static_cast<float>(m.reflectivity);
-        t.transparency[i] = static_cast<float>(m.transparency);
+        t.transparency[i] = static_cast<float>(m.kt());
+        t.transmit_r[i] = static_cast<float>(m.transparency + m.filter * m.color.x);
+        t.transmit_g[i] = static_cast<float>(m.transparency + m.filter * m.color.y);
+        t.transmit_b[i] = static_cast<float>(m.transparency + m.filter * m.color.z);
+        t.absorb_r[i] = static_cast<float>(m.absorption.x);
+        t.absorb_g[i] = static_cast<float>(m.absorption.y);
+        t.absorb_b[i] = static_cast<float>(m.absorption.z);
         t.ior[i] = static_cast<float>(m.ior);
         s.material_names.push_back(m.name);
     }
@@ -179,6 +185,7 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     std::vector<bool> used(d.materials.size(), false);
     for (const ObjectDesc& o : d.objects) used[static_cast<std::size_t>(o.material)] = true;
     bool any_ka = false, any_kd = false, any_ks = false, any_emission = false, any_kr = false, any_kt = false;
+    bool any_absorption = false;
     for (std::size_t i = 0; i < d.materials.size(); ++i) {
         if (!used[i]) continue;
         const MaterialDesc& m = d.materials[i];
@@ -187,7 +194,9 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
         any_ks = any_ks || m.ks > 0;
         any_emission = any_emission || m.emission.x > 0 || m.emission.y > 0 || m.emission.z > 0;
         any_kr = any_kr || m.reflectivity > 0;
-        any_kt = any_kt || m.transparency > 0;
+        any_kt = any_kt || m.kt() > 0;
+        any_absorption = any_absorption ||
+                         (m.kt() > 0 && (m.absorption.x > 0 || m.absorption.y > 0 || m.absorption.z > 0));
     }
     const bool lit = !d.lights.empty();
     const bool any_shadows = std::any_of(d.lights.begin(), d.lights.end(), [](const LightDesc& l) { return l.shadows; });
@@ -216,6 +225,8 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
         e.add(Effect::visible_lights);
     if (any_kr && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::reflection);
     if (any_kt && d.render.max_depth > 0 && primitive_count(s) > 0) e.add(Effect::refraction);
+    if (e.has(Effect::refraction) && e.has(Effect::shadows)) e.add(Effect::transmitted_shadows);
+    if (e.has(Effect::refraction) && any_absorption) e.add(Effect::absorption);
     if (d.render.samples_per_pixel > 1) e.add(Effect::supersampling);
     if (d.render.samples_per_pixel > 1 && d.render.adaptive_threshold >= 0) e.add(Effect::adaptive_aa);
     return e;
@@ -248,7 +259,15 @@ void switch_off(EffectSet off, CompiledScene& s) {
     if (off.has(Effect::ambient)) zero(m.ka);
     if (off.has(Effect::emissive_materials)) zero(m.emission_r), zero(m.emission_g), zero(m.emission_b);
     if (off.has(Effect::reflection)) zero(m.reflectivity);
-    if (off.has(Effect::refraction)) zero(m.transparency);
+    if (off.has(Effect::refraction)) {
+        s.effects.remove(Effect::transmitted_shadows);
+        s.effects.remove(Effect::absorption);
+    }
+    if (off.has(Effect::shadows)) s.effects.remove(Effect::transmitted_shadows);
+    if (off.has(Effect::absorption)) zero(m.absorb_r), zero(m.absorb_g), zero(m.absorb_b);
+    if (off.has(Effect::refraction))
+        for (auto* c : {&m.transparency, &m.transmit_r, &m.transmit_g, &m.transmit_b, &m.absorb_r, &m.absorb_g, &m.absorb_b})
+            zero(*c);
     if (off.has(Effect::supersampling)) s.samples_per_pixel = 1;
     if (off.has(Effect::supersampling) || off.has(Effect::adaptive_aa)) {
         s.adaptive_threshold = -1.0f;
@@ -284,6 +303,7 @@ CompiledScene compile(const Description& d) {
     s.shadow_offset = static_cast<float>(d.render.shadow_offset);
     s.accuracy = d.render.accuracy;
     s.max_depth = d.render.max_depth;
+    s.min_weight = static_cast<float>(d.render.min_weight);
     s.samples_per_pixel = d.render.samples_per_pixel;
     s.adaptive_threshold = static_cast<float>(d.render.adaptive_threshold);
     fill_materials(d, s);

@@ -49,6 +49,10 @@ struct CompiledScene {
     // Render settings: reflection/refraction bounces, pixel samples (stratified jitter)
     // and the adaptive threshold (>= 0: supersample only pixels whose neighbours differ more).
     int max_depth = 5;
+    // Adaptive depth (POV-Ray's adc_bailout): a reflected or refracted ray whose throughput's
+    // largest component is below min_weight is not traced, and light through transparent
+    // surfaces below it counts as blocked. 0 traces every branch to max_depth.
+    float min_weight = 1.0f / 255.0f;
     int samples_per_pixel = 1;
     float adaptive_threshold = -1.0f;
     // Which kernel variants the tracers run and how shadow rays are offset

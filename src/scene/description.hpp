@@ -51,8 +51,14 @@ struct MaterialDesc {
     double ka = 0.1, kd = 0.9, ks = 0.0, shininess = 32.0;
     Vec3d emission{0, 0, 0};         // >= 0: light the surface emits (seen lit by itself)
     double reflectivity = 0.0;       // 0..1: Whitted mirror coefficient kr
-    double transparency = 0.0;       // 0..1: Whitted transmission coefficient kt
+    double transparency = 0.0;       // 0..1: untinted transmission (POV-Ray's transmit)
+    double filter = 0.0;             // 0..1: transmission tinted by color (POV-Ray's filter);
+                                     // kt = transparency + filter <= 1, transmitted colour
+                                     // transparency + filter * color
     double ior = 1.0;                // > 0: index of refraction (inside / outside)
+    Vec3d absorption{0, 0, 0};       // >= 0 per unit length: Beer-Lambert inside the solid
+
+    double kt() const noexcept { return transparency + filter; }
     SourceLocation where;
 };
 
@@ -99,6 +105,8 @@ struct RenderDesc {
     double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset
     AccuracyConfig accuracy;         // "accuracy": "MODE[,knob=value...]" (src/geometry/accuracy.hpp)
     int max_depth = 5;               // 0..16: reflection/refraction bounces
+    double min_weight = 1.0 / 255;   // 0..1: a secondary ray (or light through glass) whose weight's
+                                     // largest component is below it is not traced (adaptive depth)
     int samples_per_pixel = 1;       // 1..256: stratified jittered samples per pixel
     double adaptive_threshold = -1;  // >= 0: supersample only where neighbours differ; < 0 off
     std::vector<std::string> disable_effects;  // effect names (src/shading/effects.hpp) switched off

@@ -17,7 +17,7 @@ namespace lanecast::scene {
 MaterialDesc parse_material(const Walker& w, const std::string& name, const Node& node) {
     const Fields f(w, node,
                    {"color", "specular_color", "ka", "kd", "ks", "shininess", "emission", "reflectivity",
-                    "transparency", "ior"},
+                    "transparency", "filter", "ior", "absorption"},
                    "a material");
     MaterialDesc m;
     m.name = name;
@@ -37,7 +37,13 @@ MaterialDesc parse_material(const Walker& w, const std::string& name, const Node
     };
     unit_interval("reflectivity", m.reflectivity);
     unit_interval("transparency", m.transparency);
+    unit_interval("filter", m.filter);
+    if (m.kt() > 1) {
+        const Node at = f.find("filter") ? *f.find("filter") : f.get("transparency");
+        w.fail(at, "transparency + filter = " + Walker::shortest(m.kt()) + " is over 1 (the light a surface passes)");
+    }
     if (auto n = f.find("ior")) m.ior = w.at_least(*n, 0.0, false, "ior");
+    m.absorption = f.color_or("absorption", m.absorption);
     if (auto n = f.find("emission")) {
         const std::vector<Node> e = w.array(*n);
         for (const Node& c : e)
@@ -89,7 +95,7 @@ ImageDesc parse_image(const Walker& w, const Node& node) {
 
 RenderDesc parse_render(const Walker& w, const Node& node) {
     const Fields f(w, node,
-                   {"shadow_offset", "max_depth", "samples_per_pixel", "adaptive_threshold", "disable_effects",
+                   {"shadow_offset", "max_depth", "min_weight", "samples_per_pixel", "adaptive_threshold", "disable_effects",
                     "accuracy"},
                    "render settings");
     RenderDesc r;
@@ -103,6 +109,10 @@ RenderDesc parse_render(const Walker& w, const Node& node) {
         }
     }
     if (auto n = f.find("max_depth")) r.max_depth = static_cast<int>(w.integer(*n, 0, kMaxRenderDepth, "max_depth"));
+    if (auto n = f.find("min_weight")) {
+        r.min_weight = w.number(*n);
+        if (!(r.min_weight >= 0 && r.min_weight <= 1)) w.fail(*n, "min_weight must be in [0, 1], got " + w.literal(*n));
+    }
     if (auto n = f.find("samples_per_pixel"))
         r.samples_per_pixel = static_cast<int>(w.integer(*n, 1, kMaxSamplesPerPixel, "samples_per_pixel"));
     if (auto n = f.find("adaptive_threshold")) r.adaptive_threshold = w.at_least(*n, 0.0, true, "adaptive_threshold");

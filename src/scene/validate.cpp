@@ -71,7 +71,12 @@ void check_material(const Checker& c, const std::vector<MaterialDesc>& all, std:
     };
     unit_interval("reflectivity", m.reflectivity);
     unit_interval("transparency", m.transparency);
+    unit_interval("filter", m.filter);
+    if (m.kt() > 1)
+        c.fail(key_path(p, "filter"), "transparency + filter = " + format_number(m.kt()) +
+                                          " is over 1 (the light a surface passes)");
     c.at_least(key_path(p, "ior"), m.ior, 0.0, false, "ior");
+    c.color(key_path(p, "absorption"), m.absorption);
     const double e[3] = {m.emission.x, m.emission.y, m.emission.z};
     for (std::size_t k = 0; k < 3; ++k)
         if (e[k] > kMaxRadiance)
@@ -177,6 +182,9 @@ void check_object(const Checker& c, const ObjectDesc& o, std::size_t i) {
 void check_render(const Checker& c, const RenderDesc& r) {
     c.at_least("render.shadow_offset", r.shadow_offset, 0.0, true, "shadow_offset");
     c.integer("render.max_depth", r.max_depth, 0, kMaxRenderDepth, "max_depth");
+    c.number("render.min_weight", r.min_weight);
+    if (!(r.min_weight >= 0 && r.min_weight <= 1))
+        c.fail("render.min_weight", "min_weight must be in [0, 1], got " + format_number(r.min_weight));
     c.integer("render.samples_per_pixel", r.samples_per_pixel, 1, kMaxSamplesPerPixel, "samples_per_pixel");
     c.number("render.adaptive_threshold", r.adaptive_threshold);  // < 0: off (a file writes none)
     std::vector<std::string_view> known;

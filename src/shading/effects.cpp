@@ -20,6 +20,8 @@ const char* effect_name(Effect e) noexcept {
         case Effect::refraction: return "refraction";
         case Effect::supersampling: return "supersampling";
         case Effect::adaptive_aa: return "adaptive_aa";
+        case Effect::transmitted_shadows: return "transmitted_shadows";
+        case Effect::absorption: return "absorption";
     }
     return "unknown";
 }

@@ -40,6 +40,9 @@ enum class Effect : std::uint32_t {
     refraction = 1u << 10,    // a material with transparency > 0 and render.max_depth > 0
     supersampling = 1u << 11, // samples_per_pixel > 1: stratified jittered samples in every pixel
     adaptive_aa = 1u << 12,   // samples only where neighbouring pixels differ (needs samples > 1)
+    transmitted_shadows = 1u << 13,  // refraction and shadows: shadow rays pass transparent surfaces,
+                                     // multiplied by their transmitted colour
+    absorption = 1u << 14,    // refraction and a transparent material with absorption > 0 (Beer-Lambert)
 };
 
 inline constexpr Effect kAllEffects[] = {Effect::shadows,        Effect::spot_cones,
@@ -48,7 +51,8 @@ inline constexpr Effect kAllEffects[] = {Effect::shadows,        Effect::spot_co
                                          Effect::area_lights,    Effect::emissive_materials,
                                          Effect::visible_lights, Effect::reflection,
                                          Effect::refraction,     Effect::supersampling,
-                                         Effect::adaptive_aa};
+                                         Effect::adaptive_aa,    Effect::transmitted_shadows,
+                                         Effect::absorption};
 
 // The local Phong effects: what a -DLANECAST_EFFECTS=local build still has.
 inline constexpr std::uint32_t kLocalEffectBits =
