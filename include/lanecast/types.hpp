@@ -72,6 +72,7 @@ struct RayCounts {
     std::uint64_t refraction = 0;   // transmitted rays of transparent materials (total internal
                                     // reflections included: they carry the transmitted share)
     std::uint64_t transmitted_shadow = 0;  // shadow rays continued past a transparent surface
+    std::uint64_t interface_probe = 0;  // short rays past glass hits: is another surface at the joint?
     std::uint64_t pruned = 0;       // secondary rays not traced: weight below min_weight (not in total)
 
     RayCounts& operator+=(const RayCounts& o) noexcept {
@@ -81,11 +82,12 @@ struct RayCounts {
         reflection += o.reflection;
         refraction += o.refraction;
         transmitted_shadow += o.transmitted_shadow;
+        interface_probe += o.interface_probe;
         pruned += o.pruned;
         return *this;
     }
     std::uint64_t total() const noexcept {
-        return primary + shadow + area_shadow + reflection + refraction + transmitted_shadow;
+        return primary + shadow + area_shadow + reflection + refraction + transmitted_shadow + interface_probe;
     }
 };
 

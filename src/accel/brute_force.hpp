@@ -9,6 +9,7 @@
 #pragma once
 
 #include "src/accel/accuracy_dispatch.hpp"
+#include "src/accel/exclusion.hpp"
 #include "src/geometry/registry.hpp"
 
 namespace lanecast {
@@ -46,6 +47,21 @@ inline simd::mask_t<V> occluded_brute_force(const PrimitiveTables& tables, const
         });
     });
     return blocked;
+}
+
+// closest_brute_force over one scalar ray that skips one primitive (intersect_single's `ex`).
+template <class Filter, class Acc, class Ex>
+inline void closest_brute_force_excluding(const PrimitiveTables& tables, const RayPacket<float>& ray,
+                                          HitPacket<float>& hit, Filter filter, const Acc& acc, const Ex& ex) noexcept {
+    for_each_kind(tables, [&](auto kind, const auto& table) {
+        using Kind = decltype(kind);
+        if (!filter(kind) || table.count == 0) return;
+        with_kernel_policy<Kind>(acc, [&](auto policy) {
+            using P = decltype(policy);
+            for (std::size_t i = 0; i < table.count; ++i)
+                detail::excluding(ex, hit, [&] { kind_intersect<Kind, P>(table, i, kind_id<Kind>, ray, hit); });
+        });
+    });
 }
 
 inline constexpr auto kAllKinds = [](auto) { return true; };

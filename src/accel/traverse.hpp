@@ -31,6 +31,7 @@
 #pragma once
 
 #include "src/accel/bvh.hpp"
+#include "src/accel/exclusion.hpp"
 #include "src/accel/leaf_kernels.hpp"
 
 #include <algorithm>
@@ -181,10 +182,11 @@ struct StackEntry {
 }
 
 // Single ray against one leaf (closest hit).
-template <class L, class Acc>
+template <class L, class Acc, class Ex = NoExclusion>
 [[gnu::always_inline]] inline void leaf_closest(const Bvh& bvh, const PrimitiveTables& tables, const BvhLeaf& leaf,
                          const RayPacket<float>& ray, const RayPacket<L>& lanes_ray, const Precalcs<L>& pre,
-                         HitPacket<float>& hit, const Acc& acc) noexcept {
+                         HitPacket<float>& hit, const Acc& acc, const Ex& ex = {}) noexcept {
+    static_assert(!Ex::active || !simd::is_simd_v<L>, "exclusion is a scalar leaf test");
     with_kind(leaf.kind, [&](auto kind) {
         using Kind = decltype(kind);
         if constexpr (Kind::bounded) with_kernel_policy<Kind>(acc, [&](auto policy) {
@@ -216,12 +218,12 @@ template <class L, class Acc>
             } else if constexpr (Ops::kEntriesAsLanes) {
                 const auto& p = std::get<kind_id<Kind>>(pre);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                    Ops::template entries_intersect<float, P>(lt, table, p, e, ray, hit);
+                    excluding(ex, hit, [&] { Ops::template entries_intersect<float, P>(lt, table, p, e, ray, hit); });
                 }
             } else {
                 const auto p = Ops::precalc(ray);
                 for (int e = leaf.begin; e < leaf.begin + leaf.count; ++e) {
-                    Ops::template intersect<float, P>(lt, table, p, e, ray, hit);
+                    excluding(ex, hit, [&] { Ops::template intersect<float, P>(lt, table, p, e, ray, hit); });
                 }
             }
         });
@@ -272,10 +274,11 @@ template <class L, class Acc>
 }  // namespace detail
 
 // Closest hit of one ray (narrowing `hit`, which may already hold a hit, e.g. from planes).
-// L = simd::floatv: SIMD node and leaf tests; L = float: the scalar backend.
-template <class L, class Acc = DefaultAccuracy>
+// L = simd::floatv: SIMD node and leaf tests; L = float: the scalar backend, which may skip one
+// primitive (ex: src/render/interfaces.hpp's probe).
+template <class L, class Acc = DefaultAccuracy, class Ex = detail::NoExclusion>
 inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, const RayPacket<float>& ray,
-                             HitPacket<float>& hit, const Acc& acc = {}) noexcept {
+                             HitPacket<float>& hit, const Acc& acc = {}, const Ex& ex = {}) noexcept {
     using namespace detail;
     if (bvh.empty() || !(ray.t_min <= ray.t_max) || !finite_ray(ray)) return;
     const SingleBoxRay br = single_box_ray(ray);
@@ -299,7 +302,7 @@ inline void intersect_single(const Bvh& bvh, const PrimitiveTables& tables, cons
         }
         if (is_leaf_ref(ref)) {
             leaf_closest<L>(bvh, tables, bvh.leaves[static_cast<std::size_t>(leaf_index_of(ref))], ray, lanes_ray, pre,
-                            hit, acc);
+                            hit, acc, ex);
         }
         ref = kEmptyChild;
         while (sp > 0) {

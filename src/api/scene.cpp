@@ -331,7 +331,7 @@ RenderSettings Scene::render_settings() const {
         r.background = {c.background.x, c.background.y, c.background.z};
         r.ambient = {c.lights.ambient.x, c.lights.ambient.y, c.lights.ambient.z};
         r.shadow_offset = c.shadow_offset;
-        r.accuracy = accuracy_mode_name(c.accuracy);
+        r.accuracy = accuracy_spec(c.accuracy);
         r.max_depth = c.max_depth;
         r.min_weight = c.min_weight;
         r.samples_per_pixel = c.samples_per_pixel;
@@ -343,7 +343,7 @@ RenderSettings Scene::render_settings() const {
     r.background = dbl(d.background);
     r.ambient = dbl(d.ambient);
     r.shadow_offset = d.render.shadow_offset;
-    r.accuracy = accuracy_mode_name(d.render.accuracy);
+    r.accuracy = accuracy_spec(d.render.accuracy);
     r.max_depth = d.render.max_depth;
     r.min_weight = d.render.min_weight;
     r.samples_per_pixel = d.render.samples_per_pixel;

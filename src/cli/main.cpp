@@ -187,7 +187,7 @@ void fill_from_scene(lc::RunStats& s, const lc::Scene& scene, const lc::SceneInf
     s.height = info.height;
     s.samples_per_pixel = r.samples_per_pixel;
     s.effects = info.effects;
-    s.accuracy = lc::accuracy_mode_name(lc::parse_accuracy(r.accuracy));
+    s.accuracy = r.accuracy;  // a mode's name, or every knob of a custom setting
     s.accel.present = info.bvh;
     s.accel.build_seconds = info.build_seconds;
     s.accel.nodes = info.bvh_nodes;

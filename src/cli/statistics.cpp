@@ -39,6 +39,7 @@ std::string stats_to_json(const RunStats& s) {
     rays["reflection"] = u64(s.rays.reflection);
     rays["refraction"] = u64(s.rays.refraction);
     rays["transmitted_shadow"] = u64(s.rays.transmitted_shadow);
+    rays["interface_probe"] = u64(s.rays.interface_probe);
     rays["pruned"] = u64(s.rays.pruned);
     rays["total"] = u64(s.rays.total());
     root["rays"] = rays;
@@ -98,11 +99,12 @@ std::string stats_to_text(const RunStats& s) {
     o << "\n";
     std::snprintf(line, sizeof line,
                   "  rays       primary %llu, shadow %llu, area shadow %llu, reflection %llu, refraction %llu, "
-                  "through glass %llu (pruned %llu)\n",
+                  "through glass %llu, interface probes %llu (pruned %llu)\n",
                   static_cast<unsigned long long>(s.rays.primary), static_cast<unsigned long long>(s.rays.shadow),
                   static_cast<unsigned long long>(s.rays.area_shadow), static_cast<unsigned long long>(s.rays.reflection),
                   static_cast<unsigned long long>(s.rays.refraction),
                   static_cast<unsigned long long>(s.rays.transmitted_shadow),
+                  static_cast<unsigned long long>(s.rays.interface_probe),
                   static_cast<unsigned long long>(s.rays.pruned));
     o << line;
     std::snprintf(line, sizeof line, "  checksum   hits %llu, sum t %.9f\n", static_cast<unsigned long long>(s.primary_hits),

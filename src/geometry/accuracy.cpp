@@ -34,6 +34,11 @@ struct KnobNames<OffsetMethod> {
     static constexpr std::array<const char*, 2> values{"fixed", "relative"};
 };
 template <>
+struct KnobNames<InterfaceMethod> {
+    static constexpr const char* knob = "interfaces";
+    static constexpr std::array<const char*, 2> values{"nearest", "merged"};
+};
+template <>
 struct KnobNames<QuadricMethod> {
     static constexpr const char* knob = "quadric";
     static constexpr std::array<const char*, 2> values{"textbook", "stable"};
@@ -75,6 +80,7 @@ const char* knob_value_name(SphereMethod m) noexcept { return name_of(m); }
 const char* knob_value_name(TriangleMethod m) noexcept { return name_of(m); }
 const char* knob_value_name(DivisionMethod m) noexcept { return name_of(m); }
 const char* knob_value_name(OffsetMethod m) noexcept { return name_of(m); }
+const char* knob_value_name(InterfaceMethod m) noexcept { return name_of(m); }
 const char* knob_value_name(QuadricMethod m) noexcept { return name_of(m); }
 const char* knob_value_name(TorusMethod m) noexcept { return name_of(m); }
 
@@ -86,6 +92,7 @@ AccuracyConfig accuracy_mode(const std::string& name) {
         c.triangle = TriangleMethod::moller_trumbore;
         c.division = DivisionMethod::estimate;
         c.offset = OffsetMethod::fixed;
+        c.interfaces = InterfaceMethod::nearest;
         c.quadric = QuadricMethod::textbook;
         c.torus = TorusMethod::ferrari;
         return c;
@@ -117,10 +124,10 @@ AccuracyConfig parse_accuracy(const std::string& spec, const AccuracyConfig& bas
             const std::string_view value(token.data() + eq + 1, token.size() - eq - 1);
             const bool known = set_knob(key, value, c.sphere) || set_knob(key, value, c.triangle) ||
                                set_knob(key, value, c.division) || set_knob(key, value, c.offset) ||
-                               set_knob(key, value, c.quadric) || set_knob(key, value, c.torus);
+                               set_knob(key, value, c.interfaces) || set_knob(key, value, c.quadric) || set_knob(key, value, c.torus);
             if (!known)
                 throw std::invalid_argument("unknown accuracy knob '" + std::string(key) +
-                                            "' (knobs: sphere, triangle, division, offset, quadric, torus)");
+                                            "' (knobs: sphere, triangle, division, offset, interfaces, quadric, torus)");
         }
         first = false;
     }
@@ -129,8 +136,13 @@ AccuracyConfig parse_accuracy(const std::string& spec, const AccuracyConfig& bas
 
 std::string format_accuracy(const AccuracyConfig& c) {
     return std::string("sphere=") + name_of(c.sphere) + ",triangle=" + name_of(c.triangle) + ",division=" +
-           name_of(c.division) + ",offset=" + name_of(c.offset) + ",quadric=" + name_of(c.quadric) + ",torus=" +
+           name_of(c.division) + ",offset=" + name_of(c.offset) + ",interfaces=" + name_of(c.interfaces) + ",quadric=" + name_of(c.quadric) + ",torus=" +
            name_of(c.torus);
+}
+
+std::string accuracy_spec(const AccuracyConfig& c) {
+    const std::string mode = accuracy_mode_name(c);
+    return mode == "custom" ? format_accuracy(c) : mode;
 }
 
 std::string accuracy_mode_name(const AccuracyConfig& c) {

@@ -31,13 +31,16 @@
 //             tested with tolerances.
 //   offset    fixed (shadow-ray origin p + 1e-4 n, POV-Ray-style epsilon) | relative (the default,
 //             src/render/spawn.hpp). Read by the integrator, not by kernels.
+//   interfaces nearest (a ray meets whichever of two touching surfaces rounding puts first) |
+//             merged (the default: the rule of src/render/interfaces.hpp for coincident faces of
+//             transparent solids). Read by the integrator, not by kernels.
 //   quadric   textbook | stable (the default) — see src/geometry/quadric.hpp
 //   torus     isolate (the default) | ferrari — see src/geometry/torus.hpp
 // Lane precision (float lanes, double lanes, the scalar double oracle) is measured at kernel level
 // by `lanecast accuracy` (tools/accuracy_report/report.cpp); the tracers always run float lanes.
 //
-// Named modes: fast (textbook, moller_trumbore, estimate, fixed, ferrari, textbook), default,
-// robust (compensated, watertight, exact, relative, isolate, stable).
+// Named modes: fast (textbook, moller_trumbore, estimate, fixed, nearest, ferrari, textbook),
+// default, robust (compensated, watertight, exact, relative, merged, isolate, stable).
 #pragma once
 
 #include "soa/lanes.hpp"
@@ -52,6 +55,7 @@ enum class SphereMethod : std::uint8_t { textbook, stable, stable_fma, compensat
 enum class TriangleMethod : std::uint8_t { moller_trumbore, watertight };
 enum class DivisionMethod : std::uint8_t { exact, newton, estimate, reciprocal };
 enum class OffsetMethod : std::uint8_t { fixed, relative };
+enum class InterfaceMethod : std::uint8_t { nearest, merged };
 enum class QuadricMethod : std::uint8_t { textbook, stable };
 enum class TorusMethod : std::uint8_t { isolate, ferrari };
 
@@ -66,6 +70,8 @@ template <>
 inline constexpr int kKnobValues<DivisionMethod> = 4;
 template <>
 inline constexpr int kKnobValues<OffsetMethod> = 2;
+template <>
+inline constexpr int kKnobValues<InterfaceMethod> = 2;
 template <>
 inline constexpr int kKnobValues<QuadricMethod> = 2;
 template <>
@@ -97,10 +103,11 @@ struct AccuracyConfig {
     TriangleMethod triangle = DefaultAccuracy::triangle;
     DivisionMethod division = DefaultAccuracy::division;
     OffsetMethod offset = OffsetMethod::relative;
+    InterfaceMethod interfaces = InterfaceMethod::merged;
     QuadricMethod quadric = DefaultAccuracy::quadric;
     TorusMethod torus = DefaultAccuracy::torus;
 
-    // True when every kernel knob is at its default (the offset knob is not a kernel knob).
+    // True when every kernel knob is at its default (offset and interfaces are not kernel knobs).
     bool kernels_default() const noexcept {
         return sphere == DefaultAccuracy::sphere && triangle == DefaultAccuracy::triangle &&
                division == DefaultAccuracy::division && quadric == DefaultAccuracy::quadric &&
@@ -128,12 +135,15 @@ AccuracyConfig parse_accuracy(const std::string& spec, const AccuracyConfig& bas
 std::string format_accuracy(const AccuracyConfig& c);
 // The mode's name when c equals a named mode, else "custom".
 std::string accuracy_mode_name(const AccuracyConfig& c);
+// A spelling parse_accuracy() reads back to c: the mode's name, or format_accuracy(c).
+std::string accuracy_spec(const AccuracyConfig& c);
 AccuracyConfig accuracy_mode(const std::string& name);  // throws std::invalid_argument
 
 const char* knob_value_name(SphereMethod m) noexcept;
 const char* knob_value_name(TriangleMethod m) noexcept;
 const char* knob_value_name(DivisionMethod m) noexcept;
 const char* knob_value_name(OffsetMethod m) noexcept;
+const char* knob_value_name(InterfaceMethod m) noexcept;
 const char* knob_value_name(QuadricMethod m) noexcept;
 const char* knob_value_name(TorusMethod m) noexcept;
 

@@ -31,6 +31,7 @@
 
 #include "src/render/camera.hpp"
 #include "src/render/emitters.hpp"
+#include "src/render/interfaces.hpp"
 #include "src/render/light_through_glass.hpp"
 #include "src/render/spawn.hpp"
 #include "src/render/streams.hpp"
@@ -103,6 +104,8 @@ private:
         const std::size_t np = simd::is_simd_v<V> ? rays.padded() : n;
         hits.resize(n);
         trace_closest<V>(sc_, rays, hits);
+        if (kWithSecondary && on(Effect::refraction) && sc_.accuracy.interfaces == InterfaceMethod::merged)
+            counts_.interface_probe += meet_interfaces<V>(sc_, st, s_.interfaces, s_.ior_from);
 
         const std::size_t padded = rays.padded();
         size_columns(padded, s_.pos_x, s_.pos_y, s_.pos_z, s_.nrm_x, s_.nrm_y, s_.nrm_z, s_.color_r, s_.color_g,
@@ -364,6 +367,7 @@ private:
         const MaterialSoA& mats = sc_.materials;
         const bool reflection = on(Effect::reflection);
         const bool refraction = on(Effect::refraction);
+        const bool merged = sc_.accuracy.interfaces == InterfaceMethod::merged;
         const V floor(sc_.min_weight);
         const auto heavy = [&](const Vec3<V>& wt) { return simd::max(wt.x, simd::max(wt.y, wt.z)) >= floor; };
         alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], wr[w], wg[w], wb[w];
@@ -403,7 +407,8 @@ private:
                 const V ior = simd::gather<V>(mats.ior.data(), mat);
                 const simd::mask_t<V> entering =
                     simd::to_float_mask(simd::load_index<V>(&s_.front[i]) != simd::index_of<V>(0));
-                const V eta = simd::select(entering, V(1) / ior, ior);
+                const V from = merged ? simd::load<V>(&s_.ior_from[i]) : V(1);
+                const V eta = simd::select(entering, from / ior, ior);
                 const Refraction<V> r = refract(ray.dir, nrm, eta);
                 // The refracted ray starts on the far side; a totally reflected one on this side.
                 const Vec3<V> side = select(r.total, nrm, -nrm);

@@ -47,6 +47,15 @@ struct GlassWalk {
     AlignedVector<float> entered;                    // t of the previous crossing (absorption length)
 };
 
+// Per ray of a stream, what the interface probes of src/render/interfaces.hpp (coincident faces
+// of transparent solids) need to know about its hit.
+struct InterfaceProbe {
+    AlignedVector<std::int32_t> glass;     // 1 where the ray hit a transparent surface
+    AlignedVector<std::int32_t> leaving;   // 1 where it hit that surface's back face (it leaves the solid)
+    AlignedVector<std::int32_t> material;  // the surface's material
+    AlignedVector<float> window;           // t + tau: the end of the interface window
+};
+
 // Per-thread working memory reused from tile to tile (no allocation once warmed up).
 struct TileScratch {
     RayStream streams[3];  // generation 0, then generations 1, 2, ... alternating in 1 and 2
@@ -55,6 +64,8 @@ struct TileScratch {
     GlassWalk glass;                                  // transmitted shadows
     AlignedVector<float> light_r, light_g, light_b;   // transmitted shadows: light per shadow ray
     AlignedVector<std::int32_t> front;                // 1 where the ray meets the outside of its surface
+    InterfaceProbe interfaces;                        // coincident faces of transparent solids
+    AlignedVector<float> ior_from;                    // the ior a refraction starts from (1: outside)
     AlignedVector<float> pos_x, pos_y, pos_z, nrm_x, nrm_y, nrm_z, color_r, color_g, color_b;
     AlignedVector<std::int32_t> material;
     AlignedVector<std::int32_t> glow;                 // 1 where the ray sees a visible emitter
