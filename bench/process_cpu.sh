@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # bench/process_cpu.sh — whole-process CPU time of lanecast and POV-Ray 3.7 on the same scenes,
-# measured interleaved in one run: scenes/pov/{torus,csg,lathe}.pov beside scenes/pov/*.json (the
+# measured interleaved in one run: scenes/pov/{torus,csg,lathe,glass-deep}.pov beside scenes/pov/*.json (the
 # same geometry, camera, light and finish) at 640 x 480, and scenes/pov/w1-sphere-grid.pov beside
 # W1 (scenes/bench/w1-sphere-grid.json) at 1920 x 1080; one render thread each.
 #
@@ -22,7 +22,7 @@ command -v povray >/dev/null || fail "povray not found (setup.sh installs it)"
 [[ "$rounds" =~ ^[1-9][0-9]*$ ]] || fail "ROUNDS must be a positive integer, got '$rounds'"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-python3 - "$bin" "$rounds" "$tmp" "$json_out" torus csg lathe w1-sphere-grid <<'PY'
+python3 - "$bin" "$rounds" "$tmp" "$json_out" torus csg lathe glass-deep w1-sphere-grid <<'PY'
 import json, os, resource, subprocess, sys, time
 bin, rounds, tmp, json_out, scenes = os.path.abspath(sys.argv[1]), int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5:]
 root = os.getcwd()

@@ -62,6 +62,11 @@ struct Light {
     // scene::aim_headlight from whichever camera renders (it stays set when disabling spot
     // cones turns the light into a point light).
     bool follows_camera = false;
+    // An area spotlight: each sample point's light is the spot factor of `direction` (the cone's
+    // axis: cos_cone, cos_inner, falloff as a spot's) times Im / samples. centre_highlights: the
+    // highlight is computed from the centre's direction, not each sample's (POV-Ray's default).
+    bool area_cone = false;
+    bool centre_highlights = false;
 };
 
 struct LightTable {

@@ -89,15 +89,25 @@ struct Headlight : LightBase {
 // How an area light is simulated: `samples` points (soft shadows), or one point light at its
 // centre (hard shadows, the same total intensity).
 enum class AreaSampling { area, center };
+// Which direction an area light's highlights come from: each sample's (every sample lights the
+// highlight) or the centre's (POV-Ray's default: one highlight, dimmed by the samples' shadows).
+enum class AreaHighlights { samples, centre };
 struct AreaLightBase : LightBase {
     Double3 position{0, 0, 0};   // the centre
     int samples = 16;            // 1..4096
     AreaSampling sampling = AreaSampling::area;
     bool visible = false;        // rays see the glowing emitter
     Attenuation attenuation;
+    // An area spotlight (POV-Ray's spotlight with area_light): with spot, every sample point
+    // shines only inside the cone around the light's axis (a disc's normal; a rect's
+    // spot_direction, or cross(edge_u, edge_v) when that is zero).
+    bool spot = false;
+    Cone cone;
+    AreaHighlights highlights = AreaHighlights::samples;
 };
 struct RectLight : AreaLightBase {
     Double3 edge_u{1, 0, 0}, edge_v{0, 0, 1};  // full edge vectors: non-zero, not parallel
+    Double3 spot_direction{0, 0, 0};           // the cone's axis; zero: cross(edge_u, edge_v)
 };
 struct DiscLight : AreaLightBase {
     Double3 normal{0, -1, 0};  // non-zero

@@ -223,6 +223,9 @@ void set_area(scene::LightDesc& d, const AreaLightBase& l) {
     d.sampling = l.sampling == AreaSampling::area ? scene::AreaSampling::area : scene::AreaSampling::center;
     d.visible = l.visible;
     d.attenuation = attenuation_of(l.attenuation);
+    d.area_cone = l.spot;
+    if (l.spot) set_cone(d, l.cone);
+    d.centre_highlights = l.highlights == AreaHighlights::centre;
 }
 
 [[noreturn]] void usage_error(const std::string& scene_name, const std::string& message) {
@@ -392,6 +395,8 @@ std::uint32_t Scene::add_light(const RectLight& l) {
     set_area(d, l);
     d.edge_u = vec(l.edge_u);
     d.edge_v = vec(l.edge_v);
+    const bool axis_given = !(l.spot_direction.x == 0 && l.spot_direction.y == 0 && l.spot_direction.z == 0);
+    d.direction = axis_given ? vec(l.spot_direction) : cross(d.edge_u, d.edge_v);
     return add_light_desc(*data_, std::move(d));
 }
 std::uint32_t Scene::add_light(const DiscLight& l) {

@@ -21,7 +21,9 @@
 // order: the same order in both backends (T_c: the transmitted colour, transmit + filter *
 // color; Beer-Lambert absorption multiplies a ray whose segment ends on a back face). Adaptive
 // depth (Hall & Greenberg 1983; POV-Ray's adc_bailout): a child whose weight's largest component
-// is below the scene's min_weight is not traced (RayCounts::pruned counts it). Shadow rays pass
+// is below the scene's min_weight is not traced (RayCounts::pruned counts it) as long as the
+// weight left out of its pixel sample stays within min_weight, so no sample loses more than
+// min_weight of the light its rays bring back, however many faint branches its tree has. Shadow rays pass
 // transparent surfaces multiplied by their transmitted colour (light_through_glass.hpp).
 // A tile's pixels and anti-aliasing: src/render/tile_pixels.hpp; camera streams:
 // src/render/streams.hpp; random numbers: sampling.hpp.
@@ -41,6 +43,7 @@
 #include "src/shading/phong.hpp"
 #include "src/shading/secondary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -75,6 +78,7 @@ public:
     // every ray, times its weight, lands in acc[slot]. Slots of camera rays must be distinct.
     void shade_all(std::size_t slots) {
         size_columns(padded_size(slots), s_.acc_r, s_.acc_g, s_.acc_b);
+        if constexpr (kWithSecondary) s_.pruned_weight.assign(padded_size(slots), 0.0f);
         // Generation 0 stays in streams[0] (its hits give the primary checksum); later ones
         // alternate between streams[1] and streams[2].
         int cur = 0;
@@ -175,7 +179,7 @@ private:
                     if (area) {
                         for (int k = 0; k < light.samples; ++k) {
                             area_offsets(st, light, static_cast<std::uint32_t>(li), k, depth);
-                            add_light(st, light, counts_.area_shadow, [&](std::size_t i, const Vec3<V>& p) {
+                            add_light(st, light, counts_.area_shadow, light.centre_highlights, [&](std::size_t i, const Vec3<V>& p) {
                                 return sample_area_light(light, p, simd::load<V>(&s_.offset_a[i]),
                                                          simd::load<V>(&s_.offset_b[i]));
                             });
@@ -184,7 +188,7 @@ private:
                     }
                 }
                 if (area) continue;  // not reached: compile turns area lights into points without the effect
-                add_light(st, light, counts_.shadow,
+                add_light(st, light, counts_.shadow, false,
                           [&](std::size_t, const Vec3<V>& p) { return sample_light<V, kWithNonLocal>(light, p); });
             }
         }
@@ -248,8 +252,10 @@ private:
 
     // One light (or one sample point of an area light): shadow rays for the lanes it reaches,
     // then the Phong term where unoccluded. `sample(i, p)` gives the LightSample of packet i.
+    // centre_highlight: the highlight's direction is the light's centre's, not the sample's.
     template <class Sampler>
-    void add_light(const RayStream& st, const Light& light, std::uint64_t& shadow_count, const Sampler& sample) {
+    void add_light(const RayStream& st, const Light& light, std::uint64_t& shadow_count, bool centre_highlight,
+                   const Sampler& sample) {
         const RaySoA& rays = st.rays;
         const HitSoA& hits = st.hits;
         const std::size_t n = rays.count;
@@ -307,7 +313,15 @@ private:
             if (simd::none(lit)) continue;
             const MaterialPacket<V> mat = gather_material<V>(sc_.materials, simd::load_index<V>(&s_.material[i]));
             const Vec3<V> to_eye = -ray.dir;
-            const Vec3<V> f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), radiance);
+            Vec3<V> f;
+            if (kWithSpecular && centre_highlight) {
+                const Vec3<V> centre(V(light.position.x), V(light.position.y), V(light.position.z));
+                const Vec3<V> to_centre = normalize(centre - p);
+                f = mul(phong_light<false>(nrm, ls.dir, to_eye, mat) + phong_highlight(nrm, to_centre, to_eye, mat),
+                        radiance);
+            } else {
+                f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), radiance);
+            }
             const Vec3<V> c = load3<V>(s_.color_r, s_.color_g, s_.color_b, i);
             store3(s_.color_r, s_.color_g, s_.color_b, i, select(lit, c + f, c));
         }
@@ -368,8 +382,18 @@ private:
         const bool reflection = on(Effect::reflection);
         const bool refraction = on(Effect::refraction);
         const bool merged = sc_.accuracy.interfaces == InterfaceMethod::merged;
-        const V floor(sc_.min_weight);
-        const auto heavy = [&](const Vec3<V>& wt) { return simd::max(wt.x, simd::max(wt.y, wt.z)) >= floor; };
+        // A child whose weight w (its largest component) is below min_weight is left out while
+        // the weight its pixel sample has left out stays within min_weight: the light lost per
+        // sample is at most min_weight times the brightest radiance a ray brings back.
+        const float floor = sc_.min_weight;
+        const auto keep = [&](std::size_t k, float r, float g, float b) {
+            const float wt = std::max(r, std::max(g, b));
+            float& lost = s_.pruned_weight[static_cast<std::size_t>(st.slot[k])];
+            if (!(wt < floor) || lost + wt > floor) return true;
+            lost += wt;
+            ++counts_.pruned;
+            return false;
+        };
         alignas(64) float ox[w], oy[w], oz[w], dx[w], dy[w], dz[w], wr[w], wg[w], wb[w];
         alignas(64) float tx[w], ty[w], tz[w], ex[w], ey[w], ez[w], vr[w], vg[w], vb[w];
         for (std::size_t i = 0; i < np; i += w) {
@@ -389,10 +413,8 @@ private:
             const Vec3<V> mirror_weight = weight * kr;
             const Vec3<V> glass_weight =
                 refraction ? mul(weight, gather3<V>(mats.transmit_r, mats.transmit_g, mats.transmit_b, mat)) : weight * kt;
-            const simd::mask_t<V> mirror = mirror_wanted && heavy(mirror_weight);
-            const simd::mask_t<V> glass = glass_wanted && heavy(glass_weight);
-            counts_.pruned += static_cast<std::uint64_t>(simd::count(mirror_wanted && simd::mask_not(mirror)) +
-                                                         simd::count(glass_wanted && simd::mask_not(glass)));
+            const simd::mask_t<V> mirror = mirror_wanted;
+            const simd::mask_t<V> glass = glass_wanted;
             const unsigned mirror_bits = simd::bits(mirror);
             if (mirror_bits != 0) {
                 const Vec3<V> org = offset_origin(p, nrm, ray.org, hit.t, rel);
@@ -421,7 +443,7 @@ private:
             const float inf = std::numeric_limits<float>::infinity();
             for (std::size_t lane = 0; lane < w && i + lane < n; ++lane) {
                 const std::size_t k = i + lane;
-                if ((mirror_bits >> lane) & 1u) {
+                if (((mirror_bits >> lane) & 1u) && keep(k, wr[lane], wg[lane], wb[lane])) {
                     next.rays.set(m, {ox[lane], oy[lane], oz[lane]}, {dx[lane], dy[lane], dz[lane]}, 0.0f, inf);
                     next.slot[m] = st.slot[k];
                     next.key[m] = hash2(st.key[k], 1u);
@@ -429,7 +451,7 @@ private:
                     ++m;
                     ++counts_.reflection;
                 }
-                if ((glass_bits >> lane) & 1u) {
+                if (((glass_bits >> lane) & 1u) && keep(k, vr[lane], vg[lane], vb[lane])) {
                     next.rays.set(m, {tx[lane], ty[lane], tz[lane]}, {ex[lane], ey[lane], ez[lane]}, 0.0f, inf);
                     next.slot[m] = st.slot[k];
                     next.key[m] = hash2(st.key[k], 2u);

@@ -71,6 +71,7 @@ struct TileScratch {
     AlignedVector<std::int32_t> glow;                 // 1 where the ray sees a visible emitter
     AlignedVector<float> offset_a, offset_b;          // area-light sample offsets per ray
     AlignedVector<float> acc_r, acc_g, acc_b;         // radiance per slot
+    AlignedVector<float> pruned_weight;               // weight of the rays min_weight left out, per slot
     AlignedVector<float> center_r, center_g, center_b;  // adaptive anti-aliasing: first pass
     AlignedVector<std::int32_t> refine;                 // adaptive: tile pixels to supersample
 };

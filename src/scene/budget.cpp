@@ -188,6 +188,7 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
     for (const ObjectDesc& o : d.objects)
         if (o.material >= 0 && static_cast<std::size_t>(o.material) < used.size()) used[static_cast<std::size_t>(o.material)] = true;
     bool lit_material = false, mirror = false, glass = false, both = false;
+    double most_kr = 0, most_kt = 0;  // the largest weight factor of a reflection and of a refraction
     for (std::size_t i = 0; i < d.materials.size(); ++i) {
         if (!used[i]) continue;
         const MaterialDesc& m = d.materials[i];
@@ -196,6 +197,8 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
         const bool kt = m.kt() > 0 && enabled(Effect::refraction);
         mirror = mirror || kr;
         glass = glass || kt;
+        if (kr) most_kr = std::max(most_kr, m.reflectivity);
+        if (kt) most_kt = std::max(most_kt, m.transparency + m.filter * std::max({1.0, m.color.x, m.color.y, m.color.z}));
         both = both || (kr && kt);
     }
     const bool any_object = !d.objects.empty();
@@ -222,10 +225,25 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
         }
     }
     if ((mirror || glass) && any_object && d.render.max_depth > 0) {
-        const double b = both ? 2.0 : 1.0;
-        double level = 1;
+        // Rays per camera ray at depth k: the paths of k bounces, r reflections and k - r
+        // refractions, C(k, r) of each, whose weight bound most_kr^r most_kt^(k - r) reaches
+        // min_weight (with min_weight 0, every path of the kinds the scene has).
+        const double floor = d.render.min_weight;
+        const auto traced = [&](int reflections, int refractions) {
+            if ((reflections > 0 && !mirror) || (refractions > 0 && !glass)) return false;
+            if (floor <= 0) return true;
+            return reflections * std::log(std::max(most_kr, 1e-300)) + refractions * std::log(std::max(most_kt, 1e-300)) >=
+                   std::log(floor);
+        };
         r.generations = 1;
-        for (int k = 1; k <= d.render.max_depth; ++k) r.generations += (level *= b);
+        for (int k = 1; k <= d.render.max_depth; ++k) {
+            double paths = 0, choose = 1;  // C(k, reflections)
+            for (int reflections = 0; reflections <= k; ++reflections) {
+                if (reflections > 0) choose = choose * (k - reflections + 1) / reflections;
+                if (traced(reflections, k - reflections)) paths += choose;
+            }
+            r.generations += paths;
+        }
     }
     r.rays = r.camera_rays * (1 + r.shadow_per_hit) * r.generations;
     return r;

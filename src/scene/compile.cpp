@@ -79,10 +79,11 @@ void fill_area(const LightDesc& l, Light& out) {
     out.samples = l.samples;
     out.visible = l.visible;
     out.glow = to_float(l.color);
+    out.centre_highlights = l.centre_highlights;
     if (l.type == LightType::rect) {
         out.edge_u = to_float(l.edge_u * 0.5);
         out.edge_v = to_float(l.edge_v * 0.5);
-        out.direction = to_float(unit_vector(cross(l.edge_u, l.edge_v)));
+        out.direction = to_float(unit_vector(l.area_cone ? l.direction : cross(l.edge_u, l.edge_v)));
     } else {
         const Vec3d n = unit_vector(l.direction);
         const Vec3d helper = std::abs(n.x) < 0.9 ? Vec3d{1, 0, 0} : Vec3d{0, 1, 0};
@@ -92,8 +93,13 @@ void fill_area(const LightDesc& l, Light& out) {
         out.edge_v = to_float(b * l.radius);
         out.direction = to_float(n);
     }
-    if (l.sampling == AreaSampling::center) {  // the cheap approximation: a point at the centre
-        out.type = LightType::point;
+    if (l.area_cone) {
+        fill_cone(l, out);
+        out.area_cone = true;
+    }
+    if (l.sampling == AreaSampling::center) {  // the cheap approximation: a point (or spot) at the centre
+        out.type = l.area_cone ? LightType::spot : LightType::point;
+        out.area_cone = false;
         out.samples = 1;
     }
 }
@@ -201,7 +207,7 @@ EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     const bool lit = !d.lights.empty();
     const bool any_shadows = std::any_of(d.lights.begin(), d.lights.end(), [](const LightDesc& l) { return l.shadows; });
     const bool any_cone = std::any_of(d.lights.begin(), d.lights.end(), [](const LightDesc& l) {
-        return l.type == LightType::spot || l.type == LightType::headlight;
+        return l.type == LightType::spot || l.type == LightType::headlight || l.area_cone;
     });
     const bool ambient_light = d.ambient.x > 0 || d.ambient.y > 0 || d.ambient.z > 0;
 
@@ -244,6 +250,7 @@ void switch_off(EffectSet off, CompiledScene& s) {
             l.type = LightType::point;
             l.cos_cone = l.cos_inner = -1.0f;
         }
+        if (off.has(Effect::spot_cones)) l.area_cone = false;
         if (off.has(Effect::area_lights) && (l.type == LightType::rect || l.type == LightType::disc)) {
             l.type = LightType::point;
             l.samples = 1;

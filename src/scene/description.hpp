@@ -85,6 +85,9 @@ struct LightDesc {
     int samples = 16;                // rect, disc: 1..4096
     AreaSampling sampling = AreaSampling::area;
     bool visible = false;            // rect, disc: rays see the glowing emitter
+    bool area_cone = false;          // rect, disc: a cone (cone_angle, falloff, soft_edge) around
+                                     // direction (disc: its normal; rect: given or cross(u, v))
+    bool centre_highlights = false;  // rect, disc: highlights from the centre, not each sample
     SourceLocation where;
 };
 

@@ -65,6 +65,39 @@ void parse_area(const Fields& f, LightDesc& l) {
     }
     if (auto n = f.find("visible")) l.visible = w.boolean(*n);
     parse_attenuation(f, l);
+    l.area_cone = f.find("cone_angle") || f.find("falloff") || f.find("soft_edge");
+    parse_cone(f, l);
+    if (auto n = f.find("area_highlights")) {
+        const std::string s = w.string(*n);
+        if (s == "samples")
+            l.centre_highlights = false;
+        else if (s == "centre")
+            l.centre_highlights = true;
+        else
+            w.fail(*n, "area_highlights must be 'samples' or 'centre', got '" + shortened(s) + "'" +
+                           suggestion(s, std::vector<std::string_view>{"samples", "centre"}));
+    }
+}
+
+// A spot's axis: "direction", or "target" - position; `fallback` when neither is given (null:
+// one is required).
+void parse_axis(const Fields& f, LightDesc& l, const Vec3d* fallback) {
+    const Walker& w = f.walker();
+    const auto direction = f.find("direction");
+    const auto target = f.find("target");
+    if (direction && target) w.fail(*target, "give either 'direction' or 'target', not both");
+    if (direction) {
+        l.direction = w.direction(*direction, "direction");
+    } else if (target) {
+        const Vec3d t = w.vec3(*target);
+        if (t.x == l.position.x && t.y == l.position.y && t.z == l.position.z)
+            w.fail(*target, "target must differ from position");
+        l.direction = t - l.position;
+    } else if (fallback) {
+        l.direction = *fallback;
+    } else {
+        w.fail(f.node(), "missing required key 'direction' (or 'target')");
+    }
 }
 
 void parse_rect(const Fields& f, LightDesc& l) {
@@ -75,6 +108,7 @@ void parse_rect(const Fields& f, LightDesc& l) {
     l.edge_v = w.direction(v, "v");
     const Vec3d n = cross(normalize(l.edge_u), normalize(l.edge_v));
     if (!(length(n) > 1.0e-6)) w.fail(v, "the rect's edges u and v must not be parallel");
+    parse_axis(f, l, &n);  // the cone's axis (used only with a cone)
 }
 
 void parse_disc(const Fields& f, LightDesc& l) {
@@ -91,19 +125,7 @@ void parse_directional(const Fields& f, LightDesc& l) {
 void parse_spot(const Fields& f, LightDesc& l) {
     const Walker& w = f.walker();
     l.position = w.vec3(f.get("position"));
-    const auto direction = f.find("direction");
-    const auto target = f.find("target");
-    if (direction && target) w.fail(*target, "give either 'direction' or 'target', not both");
-    if (direction) {
-        l.direction = w.direction(*direction, "direction");
-    } else if (target) {
-        const Vec3d t = w.vec3(*target);
-        if (t.x == l.position.x && t.y == l.position.y && t.z == l.position.z)
-            w.fail(*target, "target must differ from position");
-        l.direction = t - l.position;
-    } else {
-        w.fail(f.node(), "missing required key 'direction' (or 'target')");
-    }
+    parse_axis(f, l, nullptr);
     parse_cone(f, l);
     parse_attenuation(f, l);
 }
@@ -135,11 +157,12 @@ const std::vector<LightParser>& light_types() {
     {"headlight", LightType::headlight,
      {"type", "color", "intensity", "shadows", "cone_angle", "falloff", "soft_edge", "attenuation"}, parse_headlight},
     {"rect", LightType::rect,
-     {"type", "color", "intensity", "shadows", "position", "u", "v", "samples", "sampling", "visible", "attenuation"},
+     {"type", "color", "intensity", "shadows", "position", "u", "v", "samples", "sampling", "visible", "attenuation",
+      "cone_angle", "falloff", "soft_edge", "direction", "target", "area_highlights"},
      parse_rect},
     {"disc", LightType::disc,
      {"type", "color", "intensity", "shadows", "position", "normal", "radius", "samples", "sampling", "visible",
-      "attenuation"},
+      "attenuation", "cone_angle", "falloff", "soft_edge", "area_highlights"},
      parse_disc},
     };
     return table;

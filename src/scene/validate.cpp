@@ -143,6 +143,10 @@ void check_light(const Checker& c, const LightDesc& l, std::size_t i) {
             break;
         case LightType::rect: {
             check_area(c, p, l);
+            if (l.area_cone) {
+                check_cone(c, p, l);
+                c.direction(key_path(p, "direction"), l.direction, "direction");
+            }
             c.direction(key_path(p, "u"), l.edge_u, "u");
             c.direction(key_path(p, "v"), l.edge_v, "v");
             const Vec3d n = cross(normalize(l.edge_u), normalize(l.edge_v));
@@ -151,6 +155,7 @@ void check_light(const Checker& c, const LightDesc& l, std::size_t i) {
         }
         case LightType::disc:
             check_area(c, p, l);
+            if (l.area_cone) check_cone(c, p, l);
             c.direction(key_path(p, "normal"), l.direction, "normal");
             c.at_least(key_path(p, "radius"), l.radius, 0.0, false, "radius");
             break;

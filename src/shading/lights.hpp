@@ -21,7 +21,8 @@
 // (OpenGL's fixed-function lights), and sample_area_light() for one point of a rect or disc
 // emitter, given per-lane offsets (a, b) of the sample in the emitter's frame: each of a light's
 // N samples is a point light of Im / N (POV-Ray's area_light), so N -> 1 at the centre is the
-// classic point-light approximation.
+// classic point-light approximation. An area spotlight (Light::area_cone) multiplies each
+// sample's light by the spot factor of the direction from that sample point.
 #pragma once
 
 #include "soa/lights.hpp"
@@ -55,6 +56,26 @@ inline void attenuate(const Light& light, LightSample<V>& ls) noexcept {
     ls.radiance = ls.radiance * f;
 }
 
+// A spot's factor for the unit directions `dir` from shading points to the light: cos of the angle
+// between the axis and the light-to-point direction, 0 outside the cone, cos^falloff inside, times
+// the soft edge's smoothstep.
+template <class V>
+inline V spot_factor(const Light& light, const Vec3<V>& dir) noexcept {
+    using S = simd::scalar_t<V>;
+    const Vec3<float> axis_f = normalize(light.direction);
+    const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
+    const V cos_axis = simd::neg(dot(dir, axis));
+    const simd::mask_t<V> in_cone = cos_axis >= V(S(light.cos_cone));
+    const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
+    V factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));
+    if (light.cos_inner > light.cos_cone) {  // soft edge: smoothstep from the cone to the inner cone
+        const V e0 = (cos_axis - V(S(light.cos_cone))) / V(S(light.cos_inner - light.cos_cone));
+        const V e = simd::min(simd::max(e0, V(S(0))), V(S(1)));
+        factor = factor * ((e * e) * (V(S(3)) - V(S(2)) * e));
+    }
+    return factor;
+}
+
 }  // namespace detail
 
 // Attenuation = false compiles distance attenuation out (callers whose plan has none).
@@ -81,21 +102,7 @@ inline LightSample<V> sample_light(const Light& light, const Vec3<V>& p) noexcep
     const V inv = simd::select(apart, V(S(1)) / simd::select(apart, s.distance, V(S(1))), V(S(0)));
     s.dir = to_light * inv;
 
-    V factor = V(S(1));
-    if (light.type != LightType::point) {
-        // Spot and headlight: cos of the angle between the axis and the light-to-point direction.
-        const Vec3<float> axis_f = normalize(light.direction);
-        const Vec3<V> axis(V(S(axis_f.x)), V(S(axis_f.y)), V(S(axis_f.z)));
-        const V cos_axis = simd::neg(dot(s.dir, axis));
-        const simd::mask_t<V> in_cone = cos_axis >= V(S(light.cos_cone));
-        const V c = simd::min(simd::max(cos_axis, V(S(0))), V(S(1)));  // power's domain [0, 1]
-        factor = simd::select(in_cone, power(c, V(S(light.falloff))), V(S(0)));
-        if (light.cos_inner > light.cos_cone) {  // soft edge: smoothstep from the cone to the inner cone
-            const V e0 = (cos_axis - V(S(light.cos_cone))) / V(S(light.cos_inner - light.cos_cone));
-            const V e = simd::min(simd::max(e0, V(S(0))), V(S(1)));
-            factor = factor * ((e * e) * (V(S(3)) - V(S(2)) * e));
-        }
-    }
+    const V factor = light.type != LightType::point ? detail::spot_factor(light, s.dir) : V(S(1));
     const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     s.radiance = lanecast::select(apart, color * factor, zero);
     detail::attenuate<Attenuation>(light, s);
@@ -119,6 +126,7 @@ inline LightSample<V> sample_area_light(const Light& light, const Vec3<V>& p, co
     const V inv = simd::select(apart, V(S(1)) / simd::select(apart, dist, V(S(1))), V(S(0)));
     const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
     LightSample<V> ls{to_light * inv, dist, lanecast::select(apart, color, zero)};
+    if (light.area_cone) ls.radiance = ls.radiance * detail::spot_factor(light, ls.dir);  // an area spotlight
     detail::attenuate<true>(light, ls);
     return ls;
 }

@@ -78,4 +78,19 @@ inline Vec3<V> phong_light(const Vec3<V>& normal, const Vec3<V>& to_light, const
     return lanecast::select(lit, f, zero);
 }
 
+// The highlight alone, ks S (R.V)^q, for a light in direction to_light (0 where N.L <= 0): an
+// area light whose highlight comes from its centre adds this for the centre's direction to the
+// diffuse term of each sample (phong_light<false>).
+template <class V>
+inline Vec3<V> phong_highlight(const Vec3<V>& normal, const Vec3<V>& to_light, const Vec3<V>& to_viewer,
+                               const MaterialPacket<V>& m) noexcept {
+    using S = simd::scalar_t<V>;
+    const V n_dot_l = dot(normal, to_light);
+    const simd::mask_t<V> lit = n_dot_l > V(S(0));
+    const Vec3<V> reflected = (V(S(2)) * n_dot_l) * normal - to_light;
+    const V r_dot_v = simd::min(simd::max(dot(reflected, to_viewer), V(S(0))), V(S(1)));
+    const Vec3<V> zero(V(S(0)), V(S(0)), V(S(0)));
+    return lanecast::select(lit, m.specular * (m.ks * power(r_dot_v, m.shininess)), zero);
+}
+
 }  // namespace lanecast
