@@ -281,6 +281,7 @@ struct ObjectOptions {
     // as id 0.
     MaterialId material = 0;
     std::optional<Transform> transform;    // object -> world; invertible
+    bool no_shadow = false;                // shadow rays pass through it (POV-Ray's no_shadow)
 };
 
 // What a committed scene holds (the CLI's `lanecast info` prints it).

@@ -264,6 +264,7 @@ ObjectId add_object(SceneData& d, Shape shape, const ObjectOptions& o) {
     od.material = static_cast<std::int32_t>(std::min<MaterialId>(o.material, 0x7FFFFFFF));
     od.where.path = "objects[" + std::to_string(id) + "]";
     place(od, o.transform);
+    od.casts_shadow = !o.no_shadow;
     d.description.objects.push_back(std::move(od));
     d.object_of.push_back(id);
     d.first_primitive_of.push_back(0);

@@ -72,7 +72,8 @@ class TileIntegrator {
 
 public:
     TileIntegrator(const CompiledScene& scene, const LightTable& lights, TileScratch& s, RayCounts& counts)
-        : sc_(scene), lights_(lights), s_(s), counts_(counts) {}
+        : sc_(scene), casters_(scene.shadow_casters ? *scene.shadow_casters : scene), lights_(lights), s_(s),
+          counts_(counts) {}
 
     // Traces and shades stream 0 and (with secondary rays) its descendants; the radiance of
     // every ray, times its weight, lands in acc[slot]. Slots of camera rays must be distinct.
@@ -288,11 +289,11 @@ private:
             }
             shadow_count += active;
             s_.occluded.assign(padded, 0);
-            if (active > 0) trace_occluded<V>(sc_, s_.shadow_rays, s_.occluded);
+            if (active > 0) trace_occluded<V>(casters_, s_.shadow_rays, s_.occluded);
         }
         const bool through_glass = kWithSecondary && shadows && on(Effect::transmitted_shadows);
         if (through_glass)
-            counts_.transmitted_shadow += light_through_glass<V>(sc_, s_.shadow_rays, s_.occluded, on(Effect::absorption),
+            counts_.transmitted_shadow += light_through_glass<V>(casters_, s_.shadow_rays, s_.occluded, on(Effect::absorption),
                                                                  s_.glass, s_.light_r, s_.light_g, s_.light_b);
         for (std::size_t i = 0; i < np; i += w) {
             const RayPacket<V> ray = load_rays<V>(rays, i);
@@ -465,6 +466,7 @@ private:
     }
 
     const CompiledScene& sc_;
+    const CompiledScene& casters_;  // what shadow rays meet: the scene, or its shadow-casting objects
     const LightTable& lights_;  // the scene's, or its copy with headlights aimed from the render's camera
     TileScratch& s_;
     RayCounts& counts_;

@@ -13,6 +13,7 @@ namespace lanecast {
 
 void build_bvh_into(CompiledScene& scene) {
     scene.bvh = std::make_shared<const Bvh>(build_bvh(scene.tables));
+    if (scene.shadow_casters) build_bvh_into(*scene.shadow_casters);
 }
 
 AccelStats accel_stats(const CompiledScene& scene) {

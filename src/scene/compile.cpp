@@ -323,6 +323,11 @@ CompiledScene compile(const Description& d) {
     for (const std::string& name : d.render.disable_effects)
         if (const auto e = effect_from_name(name)) off.add(*e);
     switch_off(off, s);
+    if (std::any_of(d.objects.begin(), d.objects.end(), [](const ObjectDesc& o) { return !o.casts_shadow; })) {
+        Description casters = d;
+        std::erase_if(casters.objects, [](const ObjectDesc& o) { return !o.casts_shadow; });
+        s.shadow_casters = std::make_shared<CompiledScene>(compile(casters));
+    }
     return s;
 }
 

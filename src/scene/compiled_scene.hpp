@@ -61,6 +61,10 @@ struct CompiledScene {
     // The BVH over the bounded primitives, built by build_bvh_into()
     // (src/scene/acceleration.hpp); null until then, and the tracers fall back to brute force.
     std::shared_ptr<const Bvh> bvh;
+    // When some object casts no shadow (its "no_shadow"): the scene of the objects that do, with
+    // its own tables and BVH, which shadow rays trace instead (src/render/integrator.hpp). Null
+    // when every object casts shadows. Shared by copies of the scene; never null inside it.
+    std::shared_ptr<CompiledScene> shadow_casters;
     // row_owner[kind_id<Kind>][r]: the index in Description::objects of the object that made row
     // r of Kind's table (the public API names hits by it).
     std::array<std::vector<std::uint32_t>, PrimitiveKinds::size> row_owner;

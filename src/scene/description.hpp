@@ -101,6 +101,7 @@ struct ObjectDesc {
     bool transformed = false;        // a "transform" key was given
     std::string material_name;
     std::int32_t material = 0;       // index into Description::materials
+    bool casts_shadow = true;        // false: "no_shadow", shadow rays pass through it
     SourceLocation where;
 };
 

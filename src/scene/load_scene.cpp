@@ -70,6 +70,7 @@ ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<Mat
         o.transform = parse_transform(w, *t);
         o.transformed = true;
     }
+    if (auto n = f.find("no_shadow")) o.casts_shadow = !w.boolean(*n);
     return o;
 }
 
