@@ -67,6 +67,8 @@ struct Light {
     // highlight is computed from the centre's direction, not each sample's (POV-Ray's default).
     bool area_cone = false;
     bool centre_highlights = false;
+    // Adaptive sampling: the other samples only where the first ones disagree (integrator.hpp).
+    bool adaptive = false;
 };
 
 struct LightTable {

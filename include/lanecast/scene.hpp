@@ -104,6 +104,9 @@ struct AreaLightBase : LightBase {
     bool spot = false;
     Cone cone;
     AreaHighlights highlights = AreaHighlights::samples;
+    // Adaptive sampling: every fourth sample first, the others only where those disagree (the
+    // penumbra); outside it the light is their mean. Deterministic, like every sample.
+    bool adaptive = false;
 };
 struct RectLight : AreaLightBase {
     Double3 edge_u{1, 0, 0}, edge_v{0, 0, 1};  // full edge vectors: non-zero, not parallel

@@ -226,6 +226,7 @@ void set_area(scene::LightDesc& d, const AreaLightBase& l) {
     d.area_cone = l.spot;
     if (l.spot) set_cone(d, l.cone);
     d.centre_highlights = l.highlights == AreaHighlights::centre;
+    d.adaptive = l.adaptive;
 }
 
 [[noreturn]] void usage_error(const std::string& scene_name, const std::string& message) {

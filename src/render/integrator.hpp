@@ -177,6 +177,10 @@ private:
                 const Light& light = lights_.lights[li];
                 const bool area = light.type == LightType::rect || light.type == LightType::disc;
                 if constexpr (kWithArea) {
+                    if (area && light.adaptive) {
+                        adaptive_area_light(st, light, static_cast<std::uint32_t>(li), depth);
+                        continue;
+                    }
                     if (area) {
                         for (int k = 0; k < light.samples; ++k) {
                             area_offsets(st, light, static_cast<std::uint32_t>(li), k, depth);
@@ -257,6 +261,27 @@ private:
     template <class Sampler>
     void add_light(const RayStream& st, const Light& light, std::uint64_t& shadow_count, bool centre_highlight,
                    const Sampler& sample) {
+        add_light(st, light, shadow_count, centre_highlight, sample, LightTarget{&s_.color_r, &s_.color_g, &s_.color_b});
+    }
+
+    // Where add_light puts a light's Phong term (r, g, b) and, for adaptive area lights, which
+    // rays trace shadow rays: those `traced` marks (null: all); the others count as unoccluded
+    // where `clear` marks them, else as occluded. `lit` (if given) counts the samples that lit
+    // each ray.
+    struct LightTarget {
+        AlignedVector<float>*r, *g, *b;
+        AlignedVector<std::int32_t>* lit = nullptr;
+        const AlignedVector<std::int32_t>* traced = nullptr;
+        const AlignedVector<std::int32_t>* clear = nullptr;
+    };
+
+    template <class Sampler>
+    void add_light(const RayStream& st, const Light& light, std::uint64_t& shadow_count, bool centre_highlight,
+                   const Sampler& sample, const LightTarget& target) {
+        const auto marked = [&](const AlignedVector<std::int32_t>* column, std::size_t i) {
+            return column ? simd::to_float_mask(simd::load_index<V>(&(*column)[i]) != simd::index_of<V>(0))
+                          : simd::mask_of<V>(true);
+        };
         const RaySoA& rays = st.rays;
         const HitSoA& hits = st.hits;
         const std::size_t n = rays.count;
@@ -273,7 +298,8 @@ private:
                 const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
                 const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
                 const LightSample<V> ls = sample(i, p);
-                const simd::mask_t<V> lit = hit_lanes(hit) && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
+                const simd::mask_t<V> lit =
+                    hit_lanes(hit) && (dot(nrm, ls.dir) > V(0)) && reaches(ls) && marked(target.traced, i);
                 const Vec3<V> org = offset_origin(sc_.accuracy.offset, p, nrm, ray.org, hit.t, rel);
                 const RayPacket<V> shadow{org, ls.dir, simd::select(lit, V(0), V(1)),
                                           simd::select(lit, ls.distance, V(0))};
@@ -305,12 +331,17 @@ private:
             const LightSample<V> ls = sample(i, p);
             simd::mask_t<V> lit = hit_mask && (dot(nrm, ls.dir) > V(0)) && reaches(ls);
             Vec3<V> radiance = ls.radiance;
+            const simd::mask_t<V> traced = marked(target.traced, i);
             if (through_glass) {
-                radiance = mul(radiance, load3<V>(s_.light_r, s_.light_g, s_.light_b, i));
+                const Vec3<V> through = load3<V>(s_.light_r, s_.light_g, s_.light_b, i);
+                const Vec3<V> one(V(1), V(1), V(1));
+                radiance = mul(radiance, select(traced, through, one));
                 lit = lit && reaches(LightSample<V>{ls.dir, ls.distance, radiance});
             } else if (shadows) {
-                lit = lit && simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) == simd::index_of<V>(0));
+                lit = lit && simd::mask_not(traced && simd::to_float_mask(simd::load_index<V>(&s_.occluded[i]) !=
+                                                                          simd::index_of<V>(0)));
             }
+            if (target.traced) lit = lit && (traced || marked(target.clear, i));
             if (simd::none(lit)) continue;
             const MaterialPacket<V> mat = gather_material<V>(sc_.materials, simd::load_index<V>(&s_.material[i]));
             const Vec3<V> to_eye = -ray.dir;
@@ -323,8 +354,59 @@ private:
             } else {
                 f = mul(phong_light<kWithSpecular>(nrm, ls.dir, to_eye, mat), radiance);
             }
-            const Vec3<V> c = load3<V>(s_.color_r, s_.color_g, s_.color_b, i);
-            store3(s_.color_r, s_.color_g, s_.color_b, i, select(lit, c + f, c));
+            const Vec3<V> c = load3<V>(*target.r, *target.g, *target.b, i);
+            store3(*target.r, *target.g, *target.b, i, select(lit, c + f, c));
+            if (target.lit) {
+                const simd::index_t<V> count = simd::load_index<V>(&(*target.lit)[i]);
+                simd::store_index<V>(&(*target.lit)[i],
+                                     count + simd::select(lit, simd::index_of<V>(1), simd::index_of<V>(0)));
+            }
+        }
+    }
+
+    // An adaptive area light: shadow rays to the first samples first: the strata at the corners and
+    // the centre of its grid of N (and the edges' midpoints from N = 25), spanning the light, as
+    // POV-Ray's adaptive area_light starts from the corners. A ray those all reach (outside every shadow) takes the other samples unshadowed,
+    // a ray none of them reach (the umbra) takes nothing more, and only a ray where they disagree
+    // (the penumbra) traces shadow rays to the other samples too. Every sample's Phong term is
+    // still computed, at the same stratified offsets as the full light, so wherever the first
+    // samples are right about the rest, the image is the full light's.
+    void adaptive_area_light(const RayStream& st, const Light& light, std::uint32_t li, int depth) {
+        const std::size_t n = st.rays.count;
+        const std::size_t padded = st.rays.padded();
+        const int n_samples = light.samples;
+        const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n_samples))));
+        const int rows = (n_samples + cols - 1) / cols;
+        const auto first_sample = [&](int k) {
+            const int col = k % cols, row = k / cols;
+            const bool edge_col = col == 0 || col == cols - 1 || (n_samples >= 25 && col == cols / 2);
+            const bool edge_row = row == 0 || row == rows - 1 || (n_samples >= 25 && row == rows / 2);
+            const bool last = k == n_samples - 1;  // the last row may be short: its last sample is a corner
+            return (edge_col && edge_row) || (col == cols / 2 && row == rows / 2) || last;
+        };
+        s_.area_lit.assign(padded, 0);
+        const auto sampler = [&](std::size_t i, const Vec3<V>& p) {
+            return sample_area_light(light, p, simd::load<V>(&s_.offset_a[i]), simd::load<V>(&s_.offset_b[i]));
+        };
+        int first = 0;
+        for (int k = 0; k < n_samples; ++k) {
+            if (!first_sample(k)) continue;
+            ++first;
+            area_offsets(st, light, li, k, depth);
+            add_light(st, light, counts_.area_shadow, light.centre_highlights, sampler,
+                      LightTarget{&s_.color_r, &s_.color_g, &s_.color_b, &s_.area_lit, nullptr, nullptr});
+        }
+        s_.area_refine.assign(padded, 0);
+        s_.area_clear.assign(padded, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            s_.area_refine[i] = s_.area_lit[i] > 0 && s_.area_lit[i] < first ? 1 : 0;
+            s_.area_clear[i] = s_.area_lit[i] == first ? 1 : 0;
+        }
+        for (int k = 0; k < n_samples; ++k) {
+            if (first_sample(k)) continue;
+            area_offsets(st, light, li, k, depth);
+            add_light(st, light, counts_.area_shadow, light.centre_highlights, sampler,
+                      LightTarget{&s_.color_r, &s_.color_g, &s_.color_b, nullptr, &s_.area_refine, &s_.area_clear});
         }
     }
 

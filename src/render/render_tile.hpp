@@ -70,6 +70,9 @@ struct TileScratch {
     AlignedVector<std::int32_t> material;
     AlignedVector<std::int32_t> glow;                 // 1 where the ray sees a visible emitter
     AlignedVector<float> offset_a, offset_b;          // area-light sample offsets per ray
+    AlignedVector<std::int32_t> area_lit;             // adaptive area lights: first samples that lit
+    AlignedVector<std::int32_t> area_refine;          // adaptive area lights: rays tracing every sample
+    AlignedVector<std::int32_t> area_clear;           // adaptive area lights: rays every first sample lit
     AlignedVector<float> acc_r, acc_g, acc_b;         // radiance per slot
     AlignedVector<float> pruned_weight;               // weight of the rays min_weight left out, per slot
     AlignedVector<float> center_r, center_g, center_b;  // adaptive anti-aliasing: first pass

@@ -80,6 +80,7 @@ void fill_area(const LightDesc& l, Light& out) {
     out.visible = l.visible;
     out.glow = to_float(l.color);
     out.centre_highlights = l.centre_highlights;
+    out.adaptive = l.adaptive;
     if (l.type == LightType::rect) {
         out.edge_u = to_float(l.edge_u * 0.5);
         out.edge_v = to_float(l.edge_v * 0.5);

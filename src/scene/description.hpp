@@ -88,6 +88,7 @@ struct LightDesc {
     bool area_cone = false;          // rect, disc: a cone (cone_angle, falloff, soft_edge) around
                                      // direction (disc: its normal; rect: given or cross(u, v))
     bool centre_highlights = false;  // rect, disc: highlights from the centre, not each sample
+    bool adaptive = false;           // rect, disc: the other samples only where the first disagree
     SourceLocation where;
 };
 

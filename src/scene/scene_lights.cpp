@@ -64,6 +64,7 @@ void parse_area(const Fields& f, LightDesc& l) {
                            suggestion(s, std::vector<std::string_view>{"area", "center"}));
     }
     if (auto n = f.find("visible")) l.visible = w.boolean(*n);
+    if (auto n = f.find("adaptive")) l.adaptive = w.boolean(*n);
     parse_attenuation(f, l);
     l.area_cone = f.find("cone_angle") || f.find("falloff") || f.find("soft_edge");
     parse_cone(f, l);
@@ -158,11 +159,11 @@ const std::vector<LightParser>& light_types() {
      {"type", "color", "intensity", "shadows", "cone_angle", "falloff", "soft_edge", "attenuation"}, parse_headlight},
     {"rect", LightType::rect,
      {"type", "color", "intensity", "shadows", "position", "u", "v", "samples", "sampling", "visible", "attenuation",
-      "cone_angle", "falloff", "soft_edge", "direction", "target", "area_highlights"},
+      "cone_angle", "falloff", "soft_edge", "direction", "target", "area_highlights", "adaptive"},
      parse_rect},
     {"disc", LightType::disc,
      {"type", "color", "intensity", "shadows", "position", "normal", "radius", "samples", "sampling", "visible",
-      "attenuation", "cone_angle", "falloff", "soft_edge", "area_highlights"},
+      "attenuation", "cone_angle", "falloff", "soft_edge", "area_highlights", "adaptive"},
      parse_disc},
     };
     return table;
