@@ -313,6 +313,7 @@ if(LANECAST_BUILD_TESTS)
     tests/main.cpp
     tests/test_render.cpp
     tests/test_effects.cpp
+    tests/test_glass.cpp
     tests/test_quadric.cpp
     tests/test_torus.cpp
     tests/test_polygon.cpp

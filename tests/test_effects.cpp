@@ -68,7 +68,10 @@ const char* const kEffectScenes[] = {"scenes/effects/area-light.json",   "scenes
                                      "scenes/effects/reflection.json",   "scenes/effects/refraction.json",
                                      "scenes/effects/emission.json",     "scenes/effects/lamp.json",
                                      "scenes/effects/attenuation.json",  "scenes/effects/antialias.json",
-                                     "scenes/effects/antialias-adaptive.json", "scenes/showcase.json"};
+                                     "scenes/effects/antialias-adaptive.json", "scenes/showcase.json",
+                                     "scenes/effects/glass-shadow.json",  "scenes/effects/glass-tinted.json",
+                                     "scenes/effects/glass-area-spot.json", "scenes/effects/glass-touching.json",
+                                     "scenes/pov/glass-deep.json"};
 
 }  // namespace
 
@@ -166,6 +169,11 @@ TEST_CASE("compile: the plan of each effect scene names its effect") {
     CHECK(plan("scenes/effects/antialias.json").has(Effect::supersampling));
     CHECK(!plan("scenes/effects/antialias.json").has(Effect::adaptive_aa));
     CHECK(plan("scenes/effects/antialias-adaptive.json").has(Effect::adaptive_aa));
+    CHECK(plan("scenes/effects/glass-shadow.json").has(Effect::transmitted_shadows));
+    CHECK(!plan("scenes/effects/glass-shadow.json").has(Effect::absorption));
+    CHECK(plan("scenes/effects/glass-tinted.json").has(Effect::absorption));
+    CHECK(plan("scenes/effects/glass-area-spot.json").has(Effect::spot_cones));
+    CHECK(!plan("scenes/effects/refraction.json").has(Effect::absorption));
     // max_depth 0: no bounce, so no reflection effect.
     scene::Description d = load_description("scenes/effects/reflection.json", 8, 8);
     d.render.max_depth = 0;
