@@ -280,10 +280,18 @@ struct ImageRow {
     bool estimates = false;
 };
 
+// Adaptive depth: one scene at one render.min_weight against its exhaustive (min_weight 0) image.
+struct DepthRow {
+    std::string scene;
+    double min_weight = 0, seconds = 0, rmse = 0, max_error = 0, over_fraction = 0;  // over: > 1/255
+    std::uint64_t secondary = 0, pruned = 0;  // reflection + refraction rays traced; rays left out
+};
+
 // The rows of each part: sphere and triangle kernels (kernel_rows.cpp), quadric and torus kernels
-// (quadric_torus_rows.cpp), whole images (image_rows.cpp).
+// (quadric_torus_rows.cpp), whole images (image_rows.cpp), adaptive depth (image_rows.cpp).
 void kernel_rows(bool quick, std::vector<Row>& rows);
 void quadric_torus_rows(bool quick, std::vector<Row>& rows);
 void image_rows(const std::string& source_dir, bool quick, std::vector<ImageRow>& rows);
+void depth_rows(const std::string& source_dir, bool quick, std::vector<DepthRow>& rows);
 
 }  // namespace lanecast::accuracy_report

@@ -94,6 +94,8 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     const double kernel_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
     std::vector<ImageRow> images;
     image_rows(options.source_dir, options.quick, images);
+    std::vector<DepthRow> depths;
+    depth_rows(options.source_dir, options.quick, depths);
     const double total_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
     const std::vector<Summary> sums = summarize(rows);
 
@@ -275,10 +277,13 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
        << "| division | exact, newton, estimate, reciprocal | kernels' divisions: exact, rcp estimate + 1 Newton "
           "step, raw rcp estimate (estimates: not bitwise scalar == SIMD), one exact 1/x times each numerator |\n"
        << "| offset | relative, fixed | shadow-ray origin: scale-relative offset vs fixed 1e-4 |\n"
+       << "| interfaces | merged, nearest | touching transparent solids: the interface rule (src/render/interfaces.hpp) "
+          "vs the plain closest hit |\n"
        << "| quadric | stable, textbook | quadric root formula (wired in by the quadric kernel's own policy "
           "parameter) |\n"
        << "| torus | isolate, ferrari | quartic solver (likewise) |\n\n"
        << "Modes: `default`; `fast` = sphere=textbook, triangle=moller_trumbore, division=estimate, offset=fixed, "
+          "interfaces=nearest, "
           "quadric=textbook, torus=ferrari; `robust` = default with sphere=compensated. Lane precision (float x8, "
           "double x4, scalar float, scalar double) is measured per kernel below; the renderer runs float lanes.\n\n";
     md << "Silhouette bands (pairs excluded from the hit/miss count): spheres |rho/r - 1| <= 64u(1 + |o-c|/r), "
@@ -340,6 +345,16 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     for (const ImageRow& r : images)
         md << "| " << r.scene << " | " << r.mode << " | " << fmt(r.seconds, "%.4f") << " | " << fmt(r.rmse, "%.2e") << " | "
            << r.hit_diff << " / " << r.pixels << " | " << (r.estimates ? "yes (not bitwise scalar == SIMD)" : "no") << " |\n";
+    md << "\n## Adaptive depth: time against error (reference: the min_weight 0 render)\n\n"
+       << "render.min_weight leaves out a reflected or refracted ray whose weight is below it, while the weight its "
+          "pixel sample has left out stays within it (src/render/integrator.hpp); 0 traces every branch to "
+          "max_depth. One thread, median of the frames; error in linear radiance.\n\n"
+       << "| scene | min_weight | seconds/frame | RMSE | max error | pixels over 1/255 | secondary rays | pruned |\n"
+       << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const DepthRow& r : depths)
+        md << "| " << r.scene << " | " << (r.min_weight == 0 ? std::string("0") : "1/" + fmt(1.0 / r.min_weight, "%.0f")) << " | "
+           << fmt(r.seconds, "%.4f") << " | " << fmt(r.rmse, "%.2e") << " | " << fmt(r.max_error, "%.2e") << " | "
+           << fmt(100.0 * r.over_fraction, "%.3f") << " % | " << r.secondary << " | " << r.pruned << " |\n";
     write_file(dir / "README.md", md.str());
     std::printf("lanecast accuracy: wrote %s (README.md, kernels.csv, images.csv, plots) in %.1f s\n", dir.string().c_str(),
                 total_seconds);
