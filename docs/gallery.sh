@@ -30,6 +30,11 @@ scenes=(
   scenes/effects/attenuation.json
   scenes/effects/antialias.json
   scenes/effects/antialias-adaptive.json
+  scenes/effects/glass-shadow.json
+  scenes/effects/glass-tinted.json
+  scenes/effects/glass-touching.json
+  scenes/effects/glass-area-spot.json
+  scenes/pov/glass-deep.json
 )
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
