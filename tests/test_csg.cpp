@@ -300,6 +300,27 @@ TEST_CASE("csg: known answers — a bite, a union without internal surfaces, box
     CHECK(h5.kind == kMissKind);
 }
 
+TEST_CASE("csg: a box leaf's entry face is met where its bounds coincide with it (the cut starts before it)") {
+    // Camera rays at an axis-aligned box's front face z = 0.8: the kernel cuts each ray to the
+    // box's bounds and takes the leaf states where the cut starts, so a cut that rounds past the
+    // entry face would meet the exit face (z = 1.6) instead.
+    const CsgSoA box = table_of_one(csg_box({-0.3, 0, 0.8}, {0.5, 1.4, 1.6}, kId));
+    const Vec3<float> eye{0, 4.5f, -8};
+    int wrong = 0, rays = 0;
+    for (int iy = 0; iy < 200; ++iy)
+        for (int ix = 0; ix < 200; ++ix) {
+            const Vec3<float> target{-0.29f + 0.78f * float(ix) / 199, 0.01f + 1.38f * float(iy) / 199, 0.8f};
+            const RayPacket<float> ray{eye, normalize(target - eye), 0.0f, 1e30f};
+            HitPacket<float> h = no_hit(ray);
+            CsgKind::intersect(box, 0, kind_id<CsgKind>, ray, h);
+            ++rays;
+            const float z = ray.org.z + h.t * ray.dir.z;
+            if (h.kind == kMissKind || std::fabs(z - 0.8f) > 1e-4f) ++wrong;
+        }
+    INFO(wrong, " of ", rays, " rays missed the entry face");
+    CHECK(wrong == 0);
+}
+
 TEST_CASE("csg: SIMD equals scalar float bit for bit on adversarial rays (hits, contract, occlusion, normals)") {
     const std::vector<CsgNode> all = expressions();
     for (std::size_t e = 0; e < all.size(); ++e) {

@@ -39,7 +39,9 @@
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -272,6 +274,19 @@ struct CsgKind {
 
 // ---- construction (double, scene compile time) -------------------------------------------------
 
+// The bounds the kernel cuts the ray to, grown by 2^-16 of their largest extent or coordinate
+// on every side. The leaves' states are taken where the cut segment starts, so the cut must
+// start strictly before any surface: a box leaf's faces lie on its own bounds, and the slab test
+// of the bounds and the leaf's crossing round differently, so an unpadded cut can start an ulp
+// past the entry face and the ray meets the exit face instead.
+inline Bounds3f clip_margin(const Bounds3f& b) noexcept {
+    const float scale = std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, b.hi.z - b.lo.z, std::abs(b.lo.x), std::abs(b.lo.y),
+                                  std::abs(b.lo.z), std::abs(b.hi.x), std::abs(b.hi.y), std::abs(b.hi.z)});
+    const float m = scale * 0x1p-16f;
+    if (!(m < std::numeric_limits<float>::infinity())) return b;  // unbounded (or empty) stays so
+    return {{b.lo.x - m, b.lo.y - m, b.lo.z - m}, {b.hi.x + m, b.hi.y + m, b.hi.z + m}};
+}
+
 // World-space axis-aligned bounds in double; nullopt: unbounded.
 using CsgBounds = std::optional<std::pair<Vec3<double>, Vec3<double>>>;
 
@@ -439,7 +454,7 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
         s.program_count[i] = static_cast<std::int32_t>(o.program.size());
         s.program.insert(s.program.end(), o.program.begin(), o.program.end());
         s.material[i] = materials[i];
-        set_stored_bounds(s, i, o.bounds);
+        set_stored_bounds(s, i, clip_margin(o.bounds));
         s.crossings[i] = 2;
         for (const CsgLeaf& leaf : o.leaves) {
             AlignedVector<float>* rows[9] = {&s.frame_r0x, &s.frame_r0y, &s.frame_r0z, &s.frame_r1x, &s.frame_r1y,
