@@ -9,6 +9,20 @@
 
 namespace lanecast::testing {
 
+// A frame and the rays it traced.
+struct Rendered {
+    Framebuffer fb;
+    RayCounts rays;
+};
+inline Rendered render_counted(const CompiledScene& s, Backend backend = Backend::simd, int threads = 2) {
+    Rendered r;
+    RenderOptions o;
+    o.backend = backend;
+    o.threads = threads;
+    r.rays = render_image(s, o, r.fb);
+    return r;
+}
+
 inline Framebuffer render_frame(const CompiledScene& s, Backend backend, int threads) {
     Framebuffer fb;
     RenderOptions o;

@@ -11,6 +11,7 @@
 #include "src/shading/lights.hpp"
 #include "src/shading/secondary.hpp"
 #include "tests/isa.hpp"
+#include "tests/render_fixture.hpp"
 
 #include <doctest/doctest.h>
 
@@ -38,18 +39,9 @@ CompiledScene prepared(const scene::Description& d) {
     return s;
 }
 
-struct Rendered {
-    Framebuffer fb;
-    RayCounts rays;
-};
-
+using testing::Rendered;
 Rendered render(const CompiledScene& s, Backend backend = Backend::simd, int threads = 2) {
-    Rendered r;
-    RenderOptions o;
-    o.backend = backend;
-    o.threads = threads;
-    r.rays = render_image(s, o, r.fb);
-    return r;
+    return testing::render_counted(s, backend, threads);
 }
 
 template <class A, class B>

@@ -11,6 +11,7 @@
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/shading/lights.hpp"
+#include "tests/render_fixture.hpp"
 
 #include <doctest/doctest.h>
 
@@ -23,20 +24,12 @@ using namespace lanecast;
 
 namespace {
 
-struct Rendered {
-    Framebuffer fb;
-    RayCounts rays;
-};
+using testing::Rendered;
 
 Rendered render_text(const std::string& text, Backend backend = Backend::simd, int threads = 1) {
     CompiledScene s = scene::compile(scene::parse_scene(text, "glass.json"));
     build_bvh_into(s);
-    Rendered r;
-    RenderOptions o;
-    o.backend = backend;
-    o.threads = threads;
-    r.rays = render_image(s, o, r.fb);
-    return r;
+    return testing::render_counted(s, backend, threads);
 }
 
 // The floor under a slab of `slab_material` (empty: no slab); `extra` joins the slab object.
@@ -127,11 +120,7 @@ TEST_CASE("min_weight: faint branches are pruned within the budget; 0 traces eve
         e.render.min_weight = min_weight;
         CompiledScene s = scene::compile(e);
         build_bvh_into(s);
-        Rendered r;
-        RenderOptions o;
-        o.threads = 2;
-        r.rays = render_image(s, o, r.fb);
-        return r;
+        return testing::render_counted(s);
     };
     const Rendered exhaustive = run(0.0), adaptive = run(1.0 / 255);
     CHECK(exhaustive.rays.pruned == 0);
