@@ -144,12 +144,13 @@ private:
                     store_hits<V>(hits, i, hit);
                 }
             }
-            const SurfacePacket<V> surf = surface_at(sc_.tables, ray, hit);
+            simd::mask_t<V> front;
+            const SurfacePacket<V> surf = surface_at(sc_.tables, ray, hit, &front);
             store3(s_.pos_x, s_.pos_y, s_.pos_z, i, surf.position);
             store3(s_.nrm_x, s_.nrm_y, s_.nrm_z, i, surf.normal);
             simd::store_index<V>(&s_.material[i], surf.material);
             if (glass)
-                simd::store_index<V>(&s_.front[i], simd::select(surf.front, simd::index_of<V>(1), simd::index_of<V>(0)));
+                simd::store_index<V>(&s_.front[i], simd::select(front, simd::index_of<V>(1), simd::index_of<V>(0)));
             Vec3<V> color(V(0), V(0), V(0));
             if (any_ambient || any_emission) {
                 const MaterialPacket<V> mat = gather_material<V>(sc_.materials, surf.material);

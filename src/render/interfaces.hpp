@@ -78,7 +78,8 @@ std::uint64_t meet_interfaces(const CompiledScene& sc, RayStream& st, InterfaceP
         const HitPacket<V> hit = load_hits<V>(st.hits, i);
         const simd::mask_t<V> met = hit_lanes(hit);
         if (simd::none(met)) continue;
-        const SurfacePacket<V> surf = surface_at(sc.tables, ray, hit);
+        simd::mask_t<V> front;
+        const SurfacePacket<V> surf = surface_at(sc.tables, ray, hit, &front);
         const simd::mask_t<V> glass = met && (simd::gather<V>(mats.transparency.data(), surf.material) > V(0));
         if (simd::none(glass)) continue;
         const V tau = rel * (max_abs_component(surf.position) + max_abs_component(ray.org) + simd::abs(hit.t));
@@ -86,7 +87,7 @@ std::uint64_t meet_interfaces(const CompiledScene& sc, RayStream& st, InterfaceP
         simd::store_index<V>(&probe.glass[i], simd::select(glass, simd::index_of<V>(1), simd::index_of<V>(0)));
         simd::store_index<V>(&probe.material[i], surf.material);
         simd::store_index<V>(&probe.leaving[i],
-                             simd::select(glass && simd::mask_not(surf.front), simd::index_of<V>(1), simd::index_of<V>(0)));
+                             simd::select(glass && simd::mask_not(front), simd::index_of<V>(1), simd::index_of<V>(0)));
         m += static_cast<std::size_t>(simd::count(glass));
     }
     if (m == 0) return 0;
@@ -102,12 +103,13 @@ std::uint64_t meet_interfaces(const CompiledScene& sc, RayStream& st, InterfaceP
                                    std::max(st.rays.t_min[i], h.t[i] - tau), probe.window[i]};
         const HitPacket<float> other = closest_other(sc, ray, detail::ExcludedPrimitive{h.kind[i], h.prim[i]});
         if (!(other.kind != kMissKind)) continue;
-        const SurfacePacket<float> surf = surface_at(sc.tables, ray, other);
+        bool front = false;
+        const SurfacePacket<float> surf = surface_at(sc.tables, ray, other, &front);
         const auto material = static_cast<std::size_t>(surf.material);
-        if (probe.leaving[i] != 0 && surf.front) {  // leave the glass into the surface at the joint
+        if (probe.leaving[i] != 0 && front) {  // leave the glass into the surface at the joint
             ior_from[i] = mats.ior[static_cast<std::size_t>(probe.material[i])];
             h.t[i] = other.t, h.u[i] = other.u, h.v[i] = other.v, h.prim[i] = other.prim, h.kind[i] = other.kind;
-        } else if (probe.leaving[i] == 0 && !surf.front && mats.transparency[material] > 0) {
+        } else if (probe.leaving[i] == 0 && !front && mats.transparency[material] > 0) {
             ior_from[i] = mats.ior[material];  // enter this glass straight from that one
         }
     }

@@ -95,14 +95,15 @@ std::uint64_t light_through_glass(const CompiledScene& sc, const RaySoA& shadow,
             const HitPacket<V> hit = load_hits<V>(g.hits, i);
             const simd::mask_t<V> met = hit_lanes(hit);
             if (simd::none(met)) continue;
-            const SurfacePacket<V> surf = surface_at(sc.tables, ray, hit);
+            simd::mask_t<V> front;
+            const SurfacePacket<V> surf = surface_at(sc.tables, ray, hit, &front);
             const V kt = simd::gather<V>(mats.transparency.data(), surf.material);
             const simd::mask_t<V> clear = met && (kt > V(0));
             Vec3<V> light = load3<V>(g.light_r, g.light_g, g.light_b, i);
             Vec3<V> through = gather3<V>(mats.transmit_r, mats.transmit_g, mats.transmit_b, surf.material);
             const V entered = simd::load<V>(&g.entered[i]);
             if (absorption) {
-                const simd::mask_t<V> leaving = clear && simd::mask_not(surf.front);
+                const simd::mask_t<V> leaving = clear && simd::mask_not(front);
                 const Vec3<V> sigma = gather3<V>(mats.absorb_r, mats.absorb_g, mats.absorb_b, surf.material);
                 const Vec3<V> one(V(1), V(1), V(1));
                 through = mul(through, select(leaving, beer_lambert(sigma, hit.t - entered), one));

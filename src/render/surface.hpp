@@ -15,12 +15,14 @@ struct SurfacePacket {
     Vec3<V> position;           // org + t dir
     Vec3<V> normal;             // unit geometric normal, facing the incoming ray
     simd::index_t<V> material;  // material index (0 in lanes without a hit)
-    simd::mask_t<V> front;      // the ray meets the outside of its primitive (as front_facing())
 };
 
+// `front` (if given) receives the lanes whose ray meets the outside of its primitive (as
+// front_facing(), from the same normal). It is an out-parameter, not a field: the seven vectors
+// of SurfacePacket stay in registers in the tracers' hot loops.
 template <class V>
-inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacket<V>& ray,
-                                   const HitPacket<V>& hit) noexcept {
+inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacket<V>& ray, const HitPacket<V>& hit,
+                                   simd::mask_t<V>* front = nullptr) noexcept {
     SurfacePacket<V> s;
     s.position = point_at(ray.org, ray.dir, hit.t);
     Vec3<V> n(V(0), V(0), V(1));
@@ -37,7 +39,7 @@ inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacke
     const simd::mask_t<V> back = dot(n, ray.dir) > V(0);
     s.normal = select(back, -n, n);
     s.material = material;
-    s.front = simd::mask_not(back);
+    if (front) *front = simd::mask_not(back);
     return s;
 }
 
