@@ -7,33 +7,30 @@
 // (their kernels compute t differently), so a pixel-to-pixel coin toss picks the glass's exit face
 // or the other surface: speckle. The rule here makes the choice geometric, for every ray that
 // hits a transparent surface:
-//  * the interface window after a hit at t is (t, t + tau], tau = rel (max|p| + max|o| + t), the
-//    scale-relative bound on the hit's rounding error that every spawn offset uses
+//  * the interface window of a hit at t is [t - tau, t + tau], tau = rel (max|p| + max|o| + t),
+//    the scale-relative bound on the hit's rounding error that every spawn offset uses
 //    (src/render/spawn.hpp); a surface inside it is at the same place;
 //  * a ray that leaves a transparent solid (back face) and meets the front of another surface in
-//    the window meets that surface: the floor under the glass, the face of the next block (what
-//    POV-Ray shows through the joint, since its tolerance merges the two the same way);
+//    the window meets that surface: the floor under the glass, the face of the next block;
 //  * a ray that enters a transparent solid and leaves another transparent solid in the window
 //    passes from one medium straight into the next: its refraction uses ior_from = the ior of the
 //    solid it leaves (ior_from / ior instead of 1 / ior), so light crosses the joint of two glasses
 //    as it would, not as if through a film of air.
-// The probe is a scalar closest-hit query over [t, t + tau] that skips the primitive the ray hit
+// The probe is a scalar closest-hit query over the window that skips the primitive the ray hit
 // (src/accel/exclusion.hpp), so a surface at exactly the same t (an exact tie, which the total hit
 // order would otherwise always settle the same way, whatever the geometry) is seen too.
 // Cost: one short single-ray query per ray that hits glass; rays that hit opaque surfaces or
 // nothing are not probed, and scenes without refraction never run this.
 #pragma once
 
-#include "src/render/streams.hpp"
-#include "src/render/surface.hpp"
 #include "src/accel/brute_force.hpp"
 #include "src/accel/traverse.hpp"
+#include "src/render/streams.hpp"
+#include "src/render/surface.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
-#include <limits>
 
 namespace lanecast::integrator {
 
