@@ -2,7 +2,7 @@
 // src/render/light_through_glass.hpp — shadow rays through transparent surfaces: the light a
 // blocked shadow ray still delivers, surface by surface (Effect::transmitted_shadows).
 //
-// The shadow model is POV-Ray's (and Whitted's with filtered shadows, Hall & Greenberg 1983):
+// The shadow model is POV-Ray's for filter and transmit (its shadow rays through transparency):
 // walking the segment from the shading point to the light, every surface met multiplies the
 // light by its material's transmitted colour (transmit + filter * color, MaterialSoA), a surface
 // of an opaque material (kt = 0) stops it, and a segment that ends on a back face (it ran inside
