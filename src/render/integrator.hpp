@@ -488,17 +488,15 @@ private:
             const simd::index_t<V> mat = simd::load_index<V>(&s_.material[i]);
             const V kr = reflection ? simd::gather<V>(mats.reflectivity.data(), mat) : V(0);
             const V kt = refraction ? simd::gather<V>(mats.transparency.data(), mat) : V(0);
-            const simd::mask_t<V> mirror_wanted = hit_mask && (kr > V(0));
-            const simd::mask_t<V> glass_wanted = hit_mask && (kt > V(0));
-            if (simd::none(mirror_wanted || glass_wanted)) continue;
+            const simd::mask_t<V> mirror = hit_mask && (kr > V(0));
+            const simd::mask_t<V> glass = hit_mask && (kt > V(0));
+            if (simd::none(mirror || glass)) continue;
             const Vec3<V> p = load3<V>(s_.pos_x, s_.pos_y, s_.pos_z, i);
             const Vec3<V> nrm = load3<V>(s_.nrm_x, s_.nrm_y, s_.nrm_z, i);
             const Vec3<V> weight = load3<V>(st.weight_r, st.weight_g, st.weight_b, i);
             const Vec3<V> mirror_weight = weight * kr;
             const Vec3<V> glass_weight =
                 refraction ? mul(weight, gather3<V>(mats.transmit_r, mats.transmit_g, mats.transmit_b, mat)) : weight * kt;
-            const simd::mask_t<V> mirror = mirror_wanted;
-            const simd::mask_t<V> glass = glass_wanted;
             const unsigned mirror_bits = simd::bits(mirror);
             if (mirror_bits != 0) {
                 const Vec3<V> org = offset_origin(p, nrm, ray.org, hit.t, rel);

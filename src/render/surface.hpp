@@ -17,8 +17,8 @@ struct SurfacePacket {
     simd::index_t<V> material;  // material index (0 in lanes without a hit)
 };
 
-// `front` (if given) receives the lanes whose ray meets the outside of its primitive (as
-// front_facing(), from the same normal). It is an out-parameter, not a field: the seven vectors
+// `front` (if given) receives the lanes whose ray meets the outside of its primitive (the
+// geometric normal, before the face-forward flip, points against the ray). It is an out-parameter, not a field: the seven vectors
 // of SurfacePacket stay in registers in the tracers' hot loops.
 template <class V>
 inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacket<V>& ray, const HitPacket<V>& hit,

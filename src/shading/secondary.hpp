@@ -11,10 +11,8 @@
 // and k < 0 is total internal reflection (the transmitted energy goes along the mirror ray).
 // Only exactly rounded operations: every SIMD lane equals the scalar instantiation.
 //
-// front_facing(): which lanes hit the outside of their primitive (the geometric normal, before
-// surface_at's face-forward flip, points against the ray), so a refracted ray knows whether it
-// enters the medium (eta = 1 / ior) or leaves it (eta = ior). Lane invariants as surface.hpp:
-// each kind's normal runs only if some lane hit that kind (a uniform branch).
+// Whether a refracted ray enters the medium (eta = 1 / ior) or leaves it (eta = ior) is the facing
+// surface_at() reports (src/render/surface.hpp).
 #pragma once
 
 #include "src/geometry/registry.hpp"
@@ -45,23 +43,6 @@ inline Refraction<V> refract(const Vec3<V>& d, const Vec3<V>& n, const V& eta) n
     const V root = simd::sqrt(simd::max(k, V(S(0))));
     const Vec3<V> t = d * eta + n * (eta * cos_i - root);
     return {lanecast::select(total, reflect(d, n), normalize(t)), total};
-}
-
-// True in hit lanes whose ray meets the front (outside) of the primitive.
-template <class V>
-inline simd::mask_t<V> front_facing(const PrimitiveTables& tables, const RayPacket<V>& ray, const HitPacket<V>& hit,
-                                    const Vec3<V>& position) noexcept {
-    using S = simd::scalar_t<V>;
-    simd::mask_t<V> front = simd::mask_of<V>(false);
-    for_each_kind(tables, [&](auto kind, const auto& table) {
-        using Kind = decltype(kind);
-        const simd::mask_t<V> of_kind = simd::to_float_mask(hit.kind == simd::index_of<V>(kind_id<Kind>));
-        if (simd::none(of_kind)) return;
-        const simd::index_t<V> prim = simd::select(of_kind, hit.prim, simd::index_of<V>(0));
-        const Vec3<V> n = Kind::normal(table, prim, position, hit.u, hit.v);
-        front = (of_kind && (dot(n, ray.dir) <= V(S(0)))) || (front && simd::mask_not(of_kind));
-    });
-    return front;
 }
 
 }  // namespace lanecast
