@@ -336,6 +336,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_sphere.cpp
     tests/test_plane.cpp
     tests/test_disc.cpp
+    tests/test_poly.cpp
     tests/test_png.cpp
     tests/test_triangle.cpp
     tests/test_phong.cpp

@@ -23,3 +23,4 @@
 #include "soa/lanes/generic.hpp"  // min, max, mask_eq, is_finite, mask_of, get
 #include "soa/lanes/pair.hpp"     // Lockstep<V>
 #include "soa/lanes/gather.hpp"   // loads, stores, gathers, index lanes
+#include "soa/lanes/widen.hpp"    // float packets in double precision (widen, narrow)

@@ -15,6 +15,7 @@
 #include "src/shapes/lathe.hpp"
 #include "src/shapes/mesh.hpp"
 #include "src/shapes/plane.hpp"
+#include "src/shapes/poly.hpp"
 #include "src/shapes/polygon.hpp"
 #include "src/shapes/prism.hpp"
 #include "src/shapes/quadric.hpp"
@@ -58,6 +59,7 @@ using ShapeList = ShapeTypes<
     , CsgBinding
     , BlobBinding
     , DiscBinding
+    , PolyBinding
     >;
 // clang-format on
 
