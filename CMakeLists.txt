@@ -439,6 +439,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_determinism.cpp
     tests/hard/test_hard_quadric_torus.cpp
     tests/hard/test_hard_glass.cpp
+    tests/hard/test_hard_poly.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
   lanecast_link_internal(lanecast_hard_tests)

@@ -23,6 +23,7 @@
 #include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
+#include "src/geometry/poly.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"
@@ -47,6 +48,7 @@ const int kRegistered = register_shapes("now");
 
 constexpr int kPovQuadricCopies = 33;
 constexpr int kPovTorusCopies = 17;
+constexpr int kPovPolyCopies = 5;  // POV-Ray's poly costs microseconds a test: 5 copies time it well
 
 std::string num(double v) {
     char buf[32];
@@ -166,6 +168,19 @@ std::string pov_blob(const K::BlobPrimitive& b) {
     return s + " " + pov_matrix(b.to_object.inverse()) + translated(b.center);
 }
 
+// The poly lanecast stores: POV's poly of the same (float) coefficients, clipped by the same
+// box, placed by the inverse of the stored frame; degree 4 is POV-Ray's closed-form quartic solver
+// (its default), higher degrees its Sturm sequences (its only choice there).
+std::string pov_poly(const K::PolySoA::Row& r) {
+    std::string s = "poly { " + std::to_string(r.degree) + ", <";
+    for (std::size_t k = 0; k < r.coefficients.size(); ++k) s += (k ? ", " : "") + num(double(r.coefficients[k]));
+    s += "> clipped_by { box { " + vec(to_double(r.box_lo)) + ", " + vec(to_double(r.box_hi)) + " } } bounded_by { clipped_by }";
+    Affine3 to_object = Affine3::identity();
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) to_object.m[a][b] = double(r.rows[3 * a + b]);
+    return s + " " + pov_matrix(to_object.inverse()) + translated(to_double(r.center));
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -204,6 +219,12 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::BlobPrimitive> bl = blob_case();
     cases.push_back({"blob", "blob", kPovQuadricCopies, bl.eye, bl.lo, bl.hi, pov_blob(bl.prim),
                      shifts(bl, kPovQuadricCopies)});
+    const auto poly = [&](const char* shape, const ShapeCase<K::PolySoA::Row>& c) {
+        cases.push_back({shape, shape, kPovPolyCopies, c.eye, c.lo, c.hi, pov_poly(c.prim), shifts(c, kPovPolyCopies)});
+    };
+    poly("poly4", poly4_case());
+    poly("poly6", poly6_case());
+    poly("poly8", poly8_case());
     const ShapeCase<K::CsgPrimitive> cs = csg_case();
     cases.push_back({"csg", "csg", kPovQuadricCopies, cs.eye, cs.lo, cs.hi, pov_csg_demo(kCsgDemoPlacement),
                      shifts(cs, kPovQuadricCopies)});

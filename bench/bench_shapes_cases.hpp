@@ -5,7 +5,9 @@
 // measured in the same run. No include guard on purpose: each including TU defines its own K.
 #include "bench/bench_shapes_common.hpp"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -132,6 +134,74 @@ inline ShapeCase<K::BlobPrimitive> blob_case(const Vec3<double>& shift = {}) {
     return {K::make_blob(0.6, comps, then(turn, Affine3::translate(shift))), {0, 0, -5}, b0.bounds.lo, b0.bounds.hi};
 }
 
+// A trivariate polynomial, exponents (i, j, k) to coefficient: the poly cases expand their
+// surfaces with it, as scenes/generators/implicit_surfaces.py does for scenes/implicit.json.
+using Poly3 = std::map<std::array<int, 3>, double>;
+inline Poly3 p3_term(int i, int j, int k, double c = 1) { return Poly3{{{i, j, k}, c}}; }
+inline Poly3 p3_sum(const Poly3& a, const Poly3& b, double b_scale = 1) {
+    Poly3 out = a;
+    for (const auto& [e, c] : b) out[e] += b_scale * c;
+    return out;
+}
+inline Poly3 p3_product(const Poly3& a, const Poly3& b) {
+    Poly3 out;
+    for (const auto& [ea, ca] : a)
+        for (const auto& [eb, cb] : b) out[{ea[0] + eb[0], ea[1] + eb[1], ea[2] + eb[2]}] += ca * cb;
+    return out;
+}
+inline std::vector<double> p3_coefficients(const Poly3& p, int degree) {
+    std::vector<double> c(static_cast<std::size_t>(K::poly_term_count(degree)), 0.0);
+    for (const auto& [e, v] : p) c[static_cast<std::size_t>(K::poly_term_index(degree, e[0], e[1], e[2]))] += v;
+    return c;
+}
+inline Poly3 p3_radius2() { return p3_sum(p3_sum(p3_term(2, 0, 0), p3_term(0, 2, 0)), p3_term(0, 0, 2)); }
+// Kummer's quartic (16 nodes, mu^2 = 1.69): (r^2 - mu^2)^2 - lambda p q r s, the planes of a
+// tetrahedron, clipped to [-2.2, 2.2]^3, scaled by 0.5 and turned.
+inline ShapeCase<K::PolySoA::Row> poly4_case(const Vec3<double>& shift = {}) {
+    const double mu2 = 1.69, lambda = (3 * mu2 - 1) / (3 - mu2), s2 = std::sqrt(2.0);
+    const Poly3 one = p3_term(0, 0, 0);
+    const Poly3 planes[4] = {p3_sum(p3_sum(one, p3_term(0, 0, 1), -1), p3_term(1, 0, 0), -s2),
+                             p3_sum(p3_sum(one, p3_term(0, 0, 1), -1), p3_term(1, 0, 0), s2),
+                             p3_sum(p3_sum(one, p3_term(0, 0, 1)), p3_term(0, 1, 0), s2),
+                             p3_sum(p3_sum(one, p3_term(0, 0, 1)), p3_term(0, 1, 0), -s2)};
+    const Poly3 q = p3_sum(p3_radius2(), one, -mu2);
+    const Poly3 kummer = p3_sum(p3_product(q, q),
+                                p3_product(p3_product(planes[0], planes[1]), p3_product(planes[2], planes[3])), -lambda);
+    const Affine3 m = then(then(Affine3::scale({0.5, 0.5, 0.5}), Affine3::rotate({0, 1, 0.3}, 20)), Affine3::translate(shift));
+    const auto row = K::make_poly(4, p3_coefficients(kummer, 4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2}, m);
+    const auto row0 = K::make_poly(4, p3_coefficients(kummer, 4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2},
+                                   then(Affine3::scale({0.5, 0.5, 0.5}), Affine3::rotate({0, 1, 0.3}, 20)));
+    return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
+}
+// Barth's sextic (65 nodes): 4 (p^2 x^2 - y^2)(p^2 y^2 - z^2)(p^2 z^2 - x^2) - (1 + 2p)(r^2 - 1)^2,
+// p the golden ratio, clipped to [-1.5, 1.5]^3, scaled by 0.7 and turned.
+inline ShapeCase<K::PolySoA::Row> poly6_case(const Vec3<double>& shift = {}) {
+    const double phi = (1 + std::sqrt(5.0)) / 2, p2 = phi * phi;
+    const Poly3 a = p3_sum(p3_term(2, 0, 0, p2), p3_term(0, 2, 0), -1);
+    const Poly3 b = p3_sum(p3_term(0, 2, 0, p2), p3_term(0, 0, 2), -1);
+    const Poly3 c = p3_sum(p3_term(0, 0, 2, p2), p3_term(2, 0, 0), -1);
+    const Poly3 r = p3_sum(p3_radius2(), p3_term(0, 0, 0), -1);
+    const Poly3 barth = p3_sum(p3_product(p3_product(a, b), p3_product(c, p3_term(0, 0, 0, 4))), p3_product(r, r), -(1 + 2 * phi));
+    const Affine3 place = then(Affine3::scale({0.7, 0.7, 0.7}), Affine3::rotate({1, 1, 0}, 15));
+    const auto row = K::make_poly(6, p3_coefficients(barth, 6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5},
+                                  then(place, Affine3::translate(shift)));
+    const auto row0 = K::make_poly(6, p3_coefficients(barth, 6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}, place);
+    return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
+}
+// Chmutov's octic T8(x) + T8(y) + T8(z) = 0 in [-1, 1]^3, scaled by 0.8 and turned.
+inline ShapeCase<K::PolySoA::Row> poly8_case(const Vec3<double>& shift = {}) {
+    Poly3 chmutov;
+    const double t8[5][2] = {{8, 128}, {6, -256}, {4, 160}, {2, -32}, {0, 1}};
+    for (int axis = 0; axis < 3; ++axis)
+        for (const auto& e : t8) {
+            const int n = static_cast<int>(e[0]);
+            chmutov = p3_sum(chmutov, p3_term(axis == 0 ? n : 0, axis == 1 ? n : 0, axis == 2 ? n : 0, e[1]));
+        }
+    const Affine3 place = then(Affine3::scale({0.8, 0.8, 0.8}), Affine3::rotate({1, 0.5, 0}, 25));
+    const auto row = K::make_poly(8, p3_coefficients(chmutov, 8), {-1, -1, -1}, {1, 1, 1}, then(place, Affine3::translate(shift)));
+    const auto row0 = K::make_poly(8, p3_coefficients(chmutov, 8), {-1, -1, -1}, {1, 1, 1}, place);
+    return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
+}
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object
 // moved kCopyStep * copy_rank(k) along the view direction (eye to box centre), so no two copies
 // give a ray exactly the same distance (1e-4 is ~200 ulp of t ~ 5) and a hit ray finds a nearer
@@ -249,6 +319,17 @@ void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
 }
 
+template <class V, RaySet S, Copies C, auto Make, std::uint32_t Seed>
+void shapes_poly(benchmark::State& state) {
+    const auto c = Make(Vec3<double>{});
+    lanecast::PolySoA table;
+    table.resize(kCopies);
+    for (std::size_t k = 0; k < kCopies; ++k) table.set(k, case_copy(Make, k, C).prim, 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, Seed);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::PolyKind::intersect(table, k, 14, ray, hit);
+    });
+}
 // Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2), floatv_pair
 // (two floatv packets in lockstep) and, compiled for x86-64-v4 (bench_shapes_avx512), floatv16
 // (16 lanes, AVX-512) and floatv16_pair (soa/lanes.hpp).
@@ -277,6 +358,9 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
     lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });
+    lane_types("poly4" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly4_case, 12>; });
+    lane_types("poly6" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly6_case, 13>; });
+    lane_types("poly8" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly8_case, 14>; });
     if (C == Copies::coincident) return;
     lane_types("torus_ferrari", [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::ferrari, C>; });
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism and CSG kernels
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism, blob, poly and CSG kernels
 # against POV-Ray 3.7 in ONE run on this machine (a shared machine's speed drifts, so only figures
 # measured interleaved in the same run compare).
 #
@@ -12,7 +12,7 @@
 # Method (POV-Ray's own cost per ray-object pair, as its micro-benchmarks measure it: the trace time
 # of N copies minus that of one, over N - 1): `bench_shapes --write-pov` writes, per shape, POV scenes of
 # bench_shapes' image set (same camera window, same geometry) with K = 1 and K = N staggered
-# copies (N = 33 quadrics, polygon, lathe and prism, 17 torus), no light, ambient-only finish.
+# copies (N = 33 quadrics, polygon, lathe, prism, blob and CSG, 17 torus, 5 poly), no light, ambient-only finish.
 # Each round, per shape, runs POV at K = 1 and K = N (512 x 512 camera rays, no AA, automatic bounding off, one
 # thread) and then bench_shapes' image entries at every lane type of the build (3 repetitions):
 # float, floatv and floatv_pair, and where the build has BUILD_DIR/bench_shapes_avx512 (an
@@ -99,10 +99,10 @@ def ppm_hit_fraction(path):
     return sum(1 for k in range(0, w * h * step, step) if any(px[k:k + step])) / (w * h)
 
 def pov_tests(log, copies):
-    # POV's primitive counter (Quadric, Torus, Polygon, Prism, Lathe, Blob) per ray-object pair: < 1 where its
+    # POV's primitive counter (Quadric, Torus, Polygon, Prism, Lathe, Blob, Quartic/Poly) per ray-object pair: < 1 where its
     # bbox check rejected.
     for line in open(log, errors="replace"):
-        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe|Blob)\s+(\d+)\s+(\d+)", line)
+        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe|Blob|Quartic/Poly)\s+(\d+)\s+(\d+)", line)
         if m:
             return int(m.group(2)) / (rays * copies)
     return float("nan")
