@@ -21,6 +21,7 @@ scenes=(
   scenes/patches.json
   scenes/csg.json
   scenes/blobs.json
+  scenes/implicit.json
   scenes/effects/lamp.json
   scenes/effects/area-light.json
   scenes/effects/area-light-center.json

@@ -142,6 +142,7 @@ static_assert(static_cast<int>(QuadricType::raw) == static_cast<int>(QuadricShap
               "QuadricType lists the shapes in QuadricShape's order");
 scene::TorusDesc desc_of(const Torus& t) { return {t.major, t.minor}; }
 scene::DiscDesc desc_of(const Disc& d) { return {vec(d.center), vec(d.normal), d.radius, d.hole_radius}; }
+scene::PolyDesc desc_of(const Poly& p) { return {p.degree, p.coefficients, vec(p.clip_min), vec(p.clip_max)}; }
 scene::PolygonDesc desc_of(const Polygon& p) {
     scene::PolygonDesc d;
     for (const auto& loop : p.loops) {
@@ -420,6 +421,7 @@ ObjectId Scene::add(const Lathe& l, const ObjectOptions& o) { return add_object(
 ObjectId Scene::add(const Box& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Blob& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Disc& d, const ObjectOptions& o) { return add_object(*data_, desc_of(d), o); }
+ObjectId Scene::add(const Poly& p, const ObjectOptions& o) { return add_object(*data_, desc_of(p), o); }
 ObjectId Scene::add(const Csg& c, const ObjectOptions& o) {
     require_open(*data_, "add");
     return add_object(*data_, desc_of(c, "objects[" + std::to_string(data_->objects) + "]"), o);
