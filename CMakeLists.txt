@@ -284,6 +284,7 @@ set(LANECAST_CLI_SOURCES
   tools/accuracy_report/report.cpp
   tools/accuracy_report/kernel_rows.cpp
   tools/accuracy_report/quadric_torus_rows.cpp
+  tools/accuracy_report/poly_rows.cpp
   tools/accuracy_report/image_rows.cpp
   src/cli/statistics.cpp
 )
@@ -292,7 +293,7 @@ set(LANECAST_CLI_SOURCES
 # roundings, so these sources are built without it (the report checks its sets and stops if a
 # rounding is lost: tools/accuracy_report/common.hpp, require_widened).
 set_source_files_properties(tools/accuracy_report/report.cpp tools/accuracy_report/kernel_rows.cpp
-  tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/image_rows.cpp
+  tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/poly_rows.cpp tools/accuracy_report/image_rows.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>")
 # The CPU check runs before any code compiled for the baseline (x86-64-v3), so it is compiled for
 # x86-64 (the last -march wins).

@@ -288,9 +288,11 @@ struct DepthRow {
 };
 
 // The rows of each part: sphere and triangle kernels (kernel_rows.cpp), quadric and torus kernels
-// (quadric_torus_rows.cpp), whole images (image_rows.cpp), adaptive depth (image_rows.cpp).
+// (quadric_torus_rows.cpp), polynomial surfaces (poly_rows.cpp), whole images (image_rows.cpp),
+// adaptive depth (image_rows.cpp).
 void kernel_rows(bool quick, std::vector<Row>& rows);
 void quadric_torus_rows(bool quick, std::vector<Row>& rows);
+void poly_rows(bool quick, std::vector<Row>& rows);
 void image_rows(const std::string& source_dir, bool quick, std::vector<ImageRow>& rows);
 void depth_rows(const std::string& source_dir, bool quick, std::vector<DepthRow>& rows);
 

@@ -91,6 +91,7 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     std::vector<Row> rows;
     kernel_rows(options.quick, rows);
     quadric_torus_rows(options.quick, rows);
+    poly_rows(options.quick, rows);
     const double kernel_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
     std::vector<ImageRow> images;
     image_rows(options.source_dir, options.quick, images);
@@ -289,8 +290,10 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     md << "Silhouette bands (pairs excluded from the hit/miss count): spheres |rho/r - 1| <= 64u(1 + |o-c|/r), "
           "triangles |min barycentric| <= 256u(1 + |o-v0|/size)/|cos(ray, normal)|, quadrics |b^2 - ac| <= 64u(B^2 + "
           "|a|C) (B, C: sums of the magnitudes of the terms of b and c), tori: misses whose closest approach to the "
-          "core circle is within 1e-3 r + 64u|o| of r; u = 2^-24. The oracle is long double on the same float "
-          "inputs.\n\n";
+          "core circle is within 1e-3 r + 64u|o| of r, polynomial surfaces: misses whose distance estimate |f| / "
+          "|grad f| comes within 1e-5 of the clip box's size (tools/accuracy_report/poly_rows.cpp); u = 2^-24. The "
+          "oracle is long double on the same float inputs. The poly kernel has no knob: it computes in double (float "
+          "lanes widened), and its float variant is measured to show why.\n\n";
     md << "Quadrics have no origin shift: for far rays c = Q(o - center) carries an error ~u |o - center|^2, so "
           "their band (which scales with it) holds most of the far set; an origin move to the closest approach (as "
           "the torus kernel does) would shrink it. Triangle per-pair sets include the per-ray set-up in ns/test; the "
