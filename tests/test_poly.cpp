@@ -175,6 +175,54 @@ TEST_CASE_TEMPLATE("poly: a sphere written as a poly, known answers", V, LANECAS
     CHECK(std::fabs(double(simd::get(n.x, 0))) < 1e-6);
 }
 
+TEST_CASE_TEMPLATE("poly: an unbounded paraboloid (no clip box), known answers", V, LANECAST_TEST_LANE_TYPES) {
+    // x^2 + z^2 - y = 0, placed 2 up.
+    PolySoA s;
+    s.resize(1);
+    s.set(0, make_poly(2, coefficients(2, {{2, 0, 0, 1}, {0, 0, 2, 1}, {0, 1, 0, -1}}), {}, {}, Affine3::translate({0, 2, 0}), false), 0);
+    const auto probe_open = [&](const RayPacket<V>& r) {
+        HitPacket<V> h = no_hit(r);
+        UnboundedPolyKind::intersect(s, 0, kind_id<UnboundedPolyKind>, r, h);
+        const bool hit = simd::all(hit_lanes(h));
+        CHECK(hit == simd::all(UnboundedPolyKind::occluded(s, 0, r)));
+        return Probe{hit, double(simd::get(h.t, 0))};
+    };
+    Probe p = probe_open(ray_of<V>({3, 50, 0}, {0, -1, 0}));
+    CHECK(p.hit);
+    CHECK(p.t == doctest::Approx(39.0).epsilon(1e-6));
+    p = probe_open(ray_of<V>({-100, 6, 0}, {1, 0, 0}));
+    CHECK(p.hit);
+    CHECK(p.t == doctest::Approx(98.0).epsilon(1e-6));
+    p = probe_open(ray_of<V>({0, 1e5, 0}, {0, -1, 0}));  // along the axis: F is linear in t
+    CHECK(p.hit);
+    CHECK(p.t == doctest::Approx(1e5 - 2).epsilon(1e-6));
+    CHECK(!probe_open(ray_of<V>({3, 50, 0}, {0, 1, 0})).hit);
+    CHECK(!probe_open(ray_of<V>({0, 0, 0}, {0, -1, 0})).hit);  // below the vertex, looking down
+    CHECK(!probe_open(ray_of<V>({3, 50, 0}, {0, -1, 0}, 0, 30)).hit);
+    const Vec3<V> n = UnboundedPolyKind::normal(s, simd::index_of<V>(0), Vec3<V>(V(0), V(2), V(0)), V(0), V(0));
+    CHECK(double(simd::get(n.y, 0)) == doctest::Approx(-1.0));
+}
+
+TEST_CASE("poly: unbounded surfaces, SIMD equals scalar float bit for bit") {
+    PolySoA s;
+    s.resize(2);
+    s.set(0, make_poly(2, coefficients(2, {{2, 0, 0, 1}, {0, 0, 2, 1}, {0, 1, 0, -1}}), {}, {}, Affine3::translate({0, -1, 0}), false), 0);
+    // A cubic saddle (the monkey saddle, z = x^3 - 3 x y^2), turned.
+    s.set(1, make_poly(3, coefficients(3, {{3, 0, 0, 1}, {1, 2, 0, -3}, {0, 0, 1, -1}}), {}, {},
+                       then(Affine3::rotate({1, 0, 0}, -80), Affine3::translate({0.5, 1, 0})), false), 1);
+    const RayTarget target{{0, 0, 0}, 2.0f, [](Rng& rng) {
+                               return Vec3<float>{rng.uniform(-2.0f, 2.0f), rng.uniform(-1.5f, 2.0f), rng.uniform(-2.0f, 2.0f)};
+                           }};
+    constexpr std::int32_t kOpen = kind_id<UnboundedPolyKind>;
+    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) {
+        for (std::size_t i = 0; i < s.count; ++i) UnboundedPolyKind::intersect(s, i, kOpen, ray, hit);
+    };
+    const auto occluded = [&](const auto& ray, std::size_t) {
+        return UnboundedPolyKind::occluded(s, 0, ray) || UnboundedPolyKind::occluded(s, 1, ray);
+    };
+    check_packets_match_scalar(target, {91ull}, kOpen, kernel, occluded, 20000);
+}
+
 TEST_CASE("poly: a double root is a hit (a surface f = g^2 >= 0 touches zero only)") {
     // (x^2 + y^2 + z^2 - 1)^2 = 0: every crossing of the unit sphere is a double root of F.
     std::vector<Term> squared;
@@ -363,7 +411,11 @@ TEST_CASE("poly: the scene format (coefficients and terms, messages)") {
               .find("exceeds the poly's degree") != std::string::npos);
     CHECK(load_error(R"({"type": "poly", "material": "m", "terms": [[0, 0, 0, 0]], )" + clip + "}").find("non-zero") !=
           std::string::npos);
-    CHECK(load_error(R"({"type": "poly", "material": "m", "terms": [[2, 0, 0, 1]]})").find("clip") != std::string::npos);
+    // Without "clip" the surface is unbounded: a row of the unbounded kind, outside the BVH.
+    const CompiledScene open = scene::compile(scene::parse_scene(
+        poly_scene(R"({"type": "poly", "material": "m", "terms": [[2, 0, 0, 1], [0, 0, 2, 1], [0, 1, 0, -1]]})"), "open.json"));
+    CHECK(table_of<PolyKind>(open.tables).count == 0);
+    CHECK(table_of<UnboundedPolyKind>(open.tables).count == 1);
     CHECK(load_error(R"({"type": "poly", "material": "m", "terms": [[2, 0, 0, 1]], "clip": {"min": [1, 1, 1], "max": [0, 2, 2]}})")
               .find("min < max") != std::string::npos);
 

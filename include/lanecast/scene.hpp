@@ -183,7 +183,8 @@ struct Disc {
     double hole_radius = 0.0;
 };
 // A polynomial implicit surface f(x, y, z) = sum c_ijk x^i y^j z^k = 0 (POV-Ray's poly), inside
-// where f < 0, clipped to the box [clip_min, clip_max] (min < max). 2 <= degree <= 8;
+// where f < 0, clipped to the box [clip_min, clip_max] (min < max) when `clipped`, unbounded
+// otherwise (hits farther than 1e6 object units are not reported). 2 <= degree <= 8;
 // `coefficients` lists every term of total degree <= degree in POV-Ray's order (x's exponent
 // descending, then y's, then z's; for degree 2: x^2 xy xz x y^2 yz y z^2 z 1),
 // (degree + 1)(degree + 2)(degree + 3) / 6 of them, not all zero, each within +-1e30.
@@ -191,6 +192,7 @@ struct Poly {
     int degree = 2;
     std::vector<double> coefficients;
     Double3 clip_min{-1, -1, -1}, clip_max{1, 1, 1};
+    bool clipped = true;
 };
 // POV-Ray's polynomial soft objects: threshold > 0, 1..32 components.
 struct Blob {

@@ -142,7 +142,7 @@ static_assert(static_cast<int>(QuadricType::raw) == static_cast<int>(QuadricShap
               "QuadricType lists the shapes in QuadricShape's order");
 scene::TorusDesc desc_of(const Torus& t) { return {t.major, t.minor}; }
 scene::DiscDesc desc_of(const Disc& d) { return {vec(d.center), vec(d.normal), d.radius, d.hole_radius}; }
-scene::PolyDesc desc_of(const Poly& p) { return {p.degree, p.coefficients, vec(p.clip_min), vec(p.clip_max)}; }
+scene::PolyDesc desc_of(const Poly& p) { return {p.degree, p.coefficients, vec(p.clip_min), vec(p.clip_max), p.clipped}; }
 scene::PolygonDesc desc_of(const Polygon& p) {
     scene::PolygonDesc d;
     for (const auto& loop : p.loops) {

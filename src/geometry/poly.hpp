@@ -150,17 +150,37 @@ inline PolyFrame<V> poly_frame_at(const PolySoA& s, std::size_t i) noexcept {
             {column_broadcast<V>(s.box_hi_x, i), column_broadcast<V>(s.box_hi_y, i), column_broadcast<V>(s.box_hi_z, i)}};
 }
 
-// Steps 1-4 for surface i of degree N in the lanes' own precision V: the first hit in [t_min, t_max].
-template <int N, class V>
+template <int N, bool Bounded, class V>
+inline PolyHit<V> poly_solve_segment(const PolySoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max,
+                                     const Vec3<V>& o, const Vec3<V>& d, const V& lo, const V& hi,
+                                     const simd::mask_t<V>& live, const Vec3<V>& center) noexcept;
+
+// Hits of an unbounded surface (no clip box) farther than this from the object's origin, in
+// object units, are not reported: the root search needs a finite interval, and Cauchy's bound on
+// the roots grows without limit where the ray's leading coefficient vanishes (a ray along a
+// paraboloid's axis direction).
+inline constexpr double kPolyFarLimit = 1e6;
+
+// Steps 1-4 for surface i of degree N in the lanes' own precision V: the first hit in [t_min,
+// t_max]. Bounded: clipped to the row's box; otherwise (UnboundedPolyKind) the whole ray, the
+// origin moved to the point closest to the object's origin, the segment cut to Cauchy's bound on
+// F's roots and to kPolyFarLimit.
+template <int N, bool Bounded = true, class V>
 inline PolyHit<V> poly_first_hit_in(const PolySoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using M = simd::mask_t<V>;
     const PolyFrame<V> pf = poly_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(pf.frame, ray.org - pf.frame.center);
     const Vec3<V> d = apply_rows(pf.frame, ray.dir);
+    V lo = ray.t_min, hi = t_max;
+    if constexpr (!Bounded) {
+        const M live = (lo <= hi) && simd::is_finite(lo);  // NaN: false; t_max may be +Inf
+        if (simd::none(live)) return {live, t_max};
+        return poly_solve_segment<N, false>(s, i, ray, t_max, o, d, simd::select(live, lo, V(0)),
+                                            simd::select(live, hi, V(-1)), live, Vec3<V>{V(0), V(0), V(0)});
+    }
     // 1. The clip box's slabs (a zero direction component gives +-Inf or NaN, which the min/max
     // chain and the final comparison turn into an empty segment unless the origin is inside).
     const Vec3<V> inv{V(1) / d.x, V(1) / d.y, V(1) / d.z};
-    V lo = ray.t_min, hi = t_max;
     const auto slab = [&](const V& org, const V& inv_d, const V& b0, const V& b1, const V& dir) {
         const V ta = (b0 - org) * inv_d, tb = (b1 - org) * inv_d;
         const M flat = dir == V(0);
@@ -175,22 +195,42 @@ inline PolyHit<V> poly_first_hit_in(const PolySoA& s, std::size_t i, const RayPa
     slab(o.z, inv.z, pf.box_lo.z, pf.box_hi.z, d.z);
     const M live = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);  // NaN: false
     if (simd::none(live)) return {live, t_max};
-    lo = simd::select(live, lo, V(0));
-    hi = simd::select(live, hi, V(0));
-    // 2. The origin moved to the segment's point closest to the box centre.
+    return poly_solve_segment<N, true>(s, i, ray, t_max, o, d, simd::select(live, lo, V(0)), simd::select(live, hi, V(0)),
+                                       live, (pf.box_lo + pf.box_hi) * lit<V>(0.5));
+}
+
+// Steps 2-4 on the segment [lo, hi] of the ray in object space (o, d), in the lanes of `live`
+// (elsewhere lo and hi are finite and unused); `center` is the point the origin moves closest to.
+template <int N, bool Bounded, class V>
+inline PolyHit<V> poly_solve_segment(const PolySoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max,
+                                     const Vec3<V>& o, const Vec3<V>& d, const V& lo, const V& hi,
+                                     const simd::mask_t<V>& live, const Vec3<V>& center) noexcept {
+    using M = simd::mask_t<V>;
+    // 2. The origin moved to the segment's point closest to the centre.
     const V dd = dot_fma(d, d);
-    const Vec3<V> bc = (pf.box_lo + pf.box_hi) * lit<V>(0.5);
-    const V tc = dot_fma(bc - o, d) / dd;
+    const V tc = dot_fma(center - o, d) / dd;
     const V shift = simd::min(simd::max(simd::select(simd::is_finite(tc), tc, lo), lo), hi);
     const Vec3<V> P{simd::fma(shift, d.x, o.x), simd::fma(shift, d.y, o.y), simd::fma(shift, d.z, o.z)};
     const V len = simd::select(live, simd::sqrt(dd), V(1));
     const V inv_len = V(1) / len;
     const Vec3<V> D = d * inv_len;
-    const V s_lo = (lo - shift) * len, s_hi = (hi - shift) * len;
+    V s_lo = (lo - shift) * len, s_hi = (hi - shift) * len;
     // 3. F(s).
     const float* coef = s.coef.data() + s.coef_begin[i];
     V F[N + 1];
     poly_along_ray<N>(coef, P, D, F);
+    if constexpr (!Bounded) {
+        // Cauchy: every root has |s| <= 1 + max_{j < n} |c_j| / |c_n|, n the highest non-zero term.
+        V prefix = simd::abs(F[0]), bound = lit<V>(kPolyFarLimit);
+        for (int k = 1; k <= N; ++k) {
+            const V ak = simd::abs(F[k]);
+            bound = simd::select(ak > V(0), V(1) + prefix / ak, bound);
+            prefix = simd::max(prefix, ak);
+        }
+        bound = simd::select(bound < lit<V>(kPolyFarLimit), bound, lit<V>(kPolyFarLimit));  // NaN: the limit
+        s_lo = simd::max(s_lo, simd::neg(bound));
+        s_hi = simd::min(s_hi, bound);
+    }
     // 4. Its first root, double roots included.
     const V touch_scale = lit<V>(kPolyTouchUlps<N, V>);
     const auto touch_error = [&](const V& x, const V&) {
@@ -210,7 +250,7 @@ inline PolyHit<V> poly_first_hit_in(const PolySoA& s, std::size_t i, const RayPa
 // f = g^3 - z^3 h), its root is good to about the cube root of the evaluation's relative error,
 // 1e-2 of the surface's size in float (visible as a seam of self-shadowed points) and 1e-5 in
 // double. The float variant stays for comparison (the accuracy report, bench_shapes).
-template <int N, class V>
+template <int N, bool Bounded = true, class V>
 inline PolyHit<V> poly_first_hit(const PolySoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using D = simd::double_part_t<V>;
     constexpr int kParts = simd::kDoubleParts<V>;
@@ -222,7 +262,7 @@ inline PolyHit<V> poly_first_hit(const PolySoA& s, std::size_t i, const RayPacke
             const RayPacket<D> r{{widen<P>(ray.org.x), widen<P>(ray.org.y), widen<P>(ray.org.z)},
                                  {widen<P>(ray.dir.x), widen<P>(ray.dir.y), widen<P>(ray.dir.z)},
                                  widen<P>(ray.t_min), widen<P>(t_max)};
-            const PolyHit<D> h = poly_first_hit_in<N>(s, i, r, r.t_max);
+            const PolyHit<D> h = poly_first_hit_in<N, Bounded>(s, i, r, r.t_max);
             t[P] = simd::select(h.found, h.t, D(0));
             found[P] = h.found;
         };
@@ -233,17 +273,17 @@ inline PolyHit<V> poly_first_hit(const PolySoA& s, std::size_t i, const RayPacke
     return {hit, simd::select(hit, tf, t_max)};
 }
 
-template <class V>
+template <bool Bounded, class V>
 inline PolyHit<V> poly_first_hit_any_degree(const PolySoA& s, std::size_t i, const RayPacket<V>& ray,
                                             const V& t_max) noexcept {
     switch (s.degree[i]) {
-        case 2: return poly_first_hit<2>(s, i, ray, t_max);
-        case 3: return poly_first_hit<3>(s, i, ray, t_max);
-        case 4: return poly_first_hit<4>(s, i, ray, t_max);
-        case 5: return poly_first_hit<5>(s, i, ray, t_max);
-        case 6: return poly_first_hit<6>(s, i, ray, t_max);
-        case 7: return poly_first_hit<7>(s, i, ray, t_max);
-        default: return poly_first_hit<8>(s, i, ray, t_max);
+        case 2: return poly_first_hit<2, Bounded>(s, i, ray, t_max);
+        case 3: return poly_first_hit<3, Bounded>(s, i, ray, t_max);
+        case 4: return poly_first_hit<4, Bounded>(s, i, ray, t_max);
+        case 5: return poly_first_hit<5, Bounded>(s, i, ray, t_max);
+        case 6: return poly_first_hit<6, Bounded>(s, i, ray, t_max);
+        case 7: return poly_first_hit<7, Bounded>(s, i, ray, t_max);
+        default: return poly_first_hit<8, Bounded>(s, i, ray, t_max);
     }
 }
 
@@ -288,22 +328,23 @@ inline Vec3<V> poly_normal_any_degree(const PolySoA& s, std::size_t i, const Vec
     }
 }
 
-struct PolyKind {
+// The kernels of both kinds: Bounded, a clipped surface in the BVH; otherwise an unbounded one,
+// tested against every ray (as planes are).
+template <bool Bounded>
+struct PolyKernels {
     using Table = PolySoA;
-    static constexpr const char* name = "poly";
-    static constexpr bool bounded = true;
     static constexpr unsigned accuracy_knobs = 0;
 
     template <class V>
     static void intersect(const Table& s, std::size_t i, std::int32_t kind, const RayPacket<V>& ray,
                           HitPacket<V>& hit) noexcept {
-        const PolyHit<V> h = poly_first_hit_any_degree(s, i, ray, hit.t);
+        const PolyHit<V> h = poly_first_hit_any_degree<Bounded>(s, i, ray, hit.t);
         const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
         blend_hit_if_any(hit, h.found && closer_than(hit, h.t, prim, kind), h.t, V(0), V(0), prim, kind);
     }
     template <class V>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
-        return poly_first_hit_any_degree(s, i, ray, ray.t_max).found;
+        return poly_first_hit_any_degree<Bounded>(s, i, ray, ray.t_max).found;
     }
     // Lanes may hit different surfaces (of different degrees): one uniform pass per distinct
     // surface in the packet, each lane taking its own surface's pass, so every lane computes
@@ -326,18 +367,28 @@ struct PolyKind {
             return w;
         }
     }
+};
+
+struct PolyKind : PolyKernels<true> {
+    static constexpr const char* name = "poly";
+    static constexpr bool bounded = true;
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
+};
+struct UnboundedPolyKind : PolyKernels<false> {
+    static constexpr const char* name = "poly (unbounded)";
+    static constexpr bool bounded = false;
 };
 
 // ---- construction (double, scene compile time) -------------------------------------------------
 
 // Surface f = sum c_ijk x^i y^j z^k = 0 of the given degree (coefficients in POV-Ray's order),
-// clipped to the object-space box [box_lo, box_hi], placed by object_to_world. Throws
+// clipped to the object-space box [box_lo, box_hi] (unless !clipped: a row of UnboundedPolyKind,
+// the box ignored), placed by object_to_world. Throws
 // std::invalid_argument on a degree outside 2..8, a coefficient count other than
 // poly_term_count(degree), a non-finite coefficient, all coefficients zero, an empty or
 // non-finite box, or a singular transform.
 inline PolySoA::Row make_poly(int degree, const std::vector<double>& coefficients, const Vec3<double>& box_lo,
-                              const Vec3<double>& box_hi, const Affine3& object_to_world) {
+                              const Vec3<double>& box_hi, const Affine3& object_to_world, bool clipped = true) {
     if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");
     if (degree < 2 || degree > kMaxPolyDegree)
         throw std::invalid_argument("a poly's degree must be 2 to " + std::to_string(kMaxPolyDegree));
@@ -352,8 +403,8 @@ inline PolySoA::Row make_poly(int degree, const std::vector<double>& coefficient
     }
     if (!nonzero) throw std::invalid_argument("a poly needs a non-zero coefficient");
     for (double v : {box_lo.x, box_lo.y, box_lo.z, box_hi.x, box_hi.y, box_hi.z})
-        if (!std::isfinite(v) || std::fabs(v) > 1e15) throw std::invalid_argument("a poly's bounds must be finite");
-    if (!(box_lo.x < box_hi.x && box_lo.y < box_hi.y && box_lo.z < box_hi.z))
+        if (clipped && (!std::isfinite(v) || std::fabs(v) > 1e15)) throw std::invalid_argument("a poly's bounds must be finite");
+    if (clipped && !(box_lo.x < box_hi.x && box_lo.y < box_hi.y && box_lo.z < box_hi.z))
         throw std::invalid_argument("a poly's bounds need lo < hi on every axis");
     PolySoA::Row r;
     const Vec3<double> c = object_to_world.translation();
@@ -369,7 +420,12 @@ inline PolySoA::Row make_poly(int degree, const std::vector<double>& coefficient
     r.box_hi = {up(box_hi.x), up(box_hi.y), up(box_hi.z)};
     r.degree = degree;
     r.coefficients.assign(coefficients.begin(), coefficients.end());  // rounded to float
-    r.bounds = placed_box_bounds(object_to_world, {r.box_lo.x, r.box_lo.y, r.box_lo.z}, {r.box_hi.x, r.box_hi.y, r.box_hi.z});
+    if (clipped) {
+        r.bounds = placed_box_bounds(object_to_world, {r.box_lo.x, r.box_lo.y, r.box_lo.z}, {r.box_hi.x, r.box_hi.y, r.box_hi.z});
+    } else {  // UnboundedPolyKind: no box, no bounds
+        r.box_lo = {-INFINITY, -INFINITY, -INFINITY};
+        r.box_hi = {INFINITY, INFINITY, INFINITY};
+    }
     return r;
 }
 

@@ -29,6 +29,7 @@ void PolyBinding::check(const Checker& c, const std::string& p, const PolyDesc& 
         nonzero = nonzero || d.coefficients[k] != 0;
     }
     if (!nonzero) c.fail(at, "a poly needs a non-zero coefficient");
+    if (!d.clipped) return;
     const std::string clip = key_path(p, "clip");
     c.vec3(key_path(clip, "min"), d.clip_min);
     c.vec3(key_path(clip, "max"), d.clip_max);
@@ -37,7 +38,10 @@ void PolyBinding::check(const Checker& c, const std::string& p, const PolyDesc& 
 }
 
 void PolyBinding::compile(const ObjectDesc& o, const PolyDesc& d, RowSink& sink) {
-    sink.add<PolyKind>(make_poly(d.degree, d.coefficients, d.clip_min, d.clip_max, o.transform));
+    if (d.clipped)
+        sink.add<PolyKind>(make_poly(d.degree, d.coefficients, d.clip_min, d.clip_max, o.transform));
+    else
+        sink.add<UnboundedPolyKind>(make_poly(d.degree, d.coefficients, d.clip_min, d.clip_max, o.transform, false));
 }
 
 }  // namespace lanecast::scene

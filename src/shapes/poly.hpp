@@ -19,16 +19,18 @@ namespace lanecast::scene {
 // f(x, y, z) = sum c_ijk x^i y^j z^k = 0, inside where f < 0. `coefficients` holds every term
 // of total degree <= degree in POV-Ray's order (x's exponent descending, then y's, then z's:
 // for degree 2, x^2 xy xz x y^2 yz y z^2 z 1), (degree + 1)(degree + 2)(degree + 3) / 6 of them;
-// 2 <= degree <= 8; the surface is clipped to clip_min < clip_max (object space).
+// 2 <= degree <= 8; when clipped, the surface is kept inside clip_min < clip_max (object space),
+// otherwise it is unbounded.
 struct PolyDesc {
     int degree = 2;
     std::vector<double> coefficients;
     Vec3d clip_min{-1, -1, -1}, clip_max{1, 1, 1};
+    bool clipped = true;
 };
 
 struct PolyBinding {
     using Description = PolyDesc;
-    using Primitives = KindList<PolyKind>;
+    using Primitives = KindList<PolyKind, UnboundedPolyKind>;
     static constexpr std::string_view format_name = "poly";
     static std::vector<ObjectType<PolyDesc>> object_types();
     static void check(const Checker& c, const std::string& path, const PolyDesc& shape);

@@ -19,7 +19,8 @@ namespace lanecast::scene {
 namespace {
 
 // {"type": "poly", "degree": n, "coefficients": [...] | "terms": [[i, j, k, c], ...],
-//  "clip": {"min": [..], "max": [..]}}: the coefficients in POV-Ray's order, or the non-zero
+//  "clip": {"min": [..], "max": [..]} (optional: without it the surface is unbounded)}: the
+// coefficients in POV-Ray's order, or the non-zero
 // terms c x^i y^j z^k (each exponent pair at most once; degree defaults to the highest i + j + k).
 PolyDesc parse_poly(const Fields& f) {
     const Walker& w = f.walker();
@@ -80,12 +81,14 @@ PolyDesc parse_poly(const Fields& f) {
     bool nonzero = false;
     for (double c : d.coefficients) nonzero = nonzero || c != 0;
     if (!nonzero) w.fail(coefficients ? *coefficients : *terms, "a poly needs a non-zero coefficient");
-    const Node clip = f.get("clip");
-    const Fields cf(w, clip, {"min", "max"}, "a clip box");
+    const auto clip = f.find("clip");
+    d.clipped = clip.has_value();
+    if (!clip) return d;
+    const Fields cf(w, *clip, {"min", "max"}, "a clip box");
     d.clip_min = w.vec3(cf.get("min"));
     d.clip_max = w.vec3(cf.get("max"));
     if (!(d.clip_min.x < d.clip_max.x && d.clip_min.y < d.clip_max.y && d.clip_min.z < d.clip_max.z))
-        w.fail(clip, "clip box needs min < max on every axis");
+        w.fail(*clip, "clip box needs min < max on every axis");
     return d;
 }
 
