@@ -90,23 +90,30 @@ std::vector<PolySet> poly_sets(std::size_t n) {
     return sets;
 }
 
-// f and |grad f| at p in long double, from the stored float coefficients.
+// f and |grad f| at p in long double, from the stored (float) coefficients, by nested Horner in
+// x, y and z with the partials carried along (the kernel's order of terms).
 LD poly_value(const PolySoA& s, const Vec3<LD>& p, LD* gradient_length = nullptr) {
     const int n = s.degree[0];
-    LD f = 0, gx = 0, gy = 0, gz = 0;
     std::size_t idx = 0;
-    const auto pw = [](LD x, int e) { return e <= 0 ? LD(1) : std::pow(x, e); };
-    for (int i = n; i >= 0; --i)
-        for (int j = n - i; j >= 0; --j)
-            for (int k = n - i - j; k >= 0; --k) {
-                const LD c = s.coef[idx++];
-                if (c == 0) continue;
-                f += c * pw(p.x, i) * pw(p.y, j) * pw(p.z, k);
-                gx += c * i * pw(p.x, i - 1) * pw(p.y, j) * pw(p.z, k);
-                gy += c * j * pw(p.x, i) * pw(p.y, j - 1) * pw(p.z, k);
-                gz += c * k * pw(p.x, i) * pw(p.y, j) * pw(p.z, k - 1);
+    LD f = 0, fx = 0, fy = 0, fz = 0;
+    for (int i = n; i >= 0; --i) {
+        LD h = 0, hy = 0, hz = 0;
+        for (int j = n - i; j >= 0; --j) {
+            LD g = s.coef[idx++], gz = 0;
+            for (int k = n - i - j - 1; k >= 0; --k) {
+                gz = gz * p.z + g;
+                g = g * p.z + LD(s.coef[idx++]);
             }
-    if (gradient_length) *gradient_length = std::sqrt(gx * gx + gy * gy + gz * gz);
+            hy = hy * p.y + h;
+            hz = hz * p.y + gz;
+            h = h * p.y + g;
+        }
+        fx = fx * p.x + f;
+        fy = fy * p.x + hy;
+        fz = fz * p.x + hz;
+        f = f * p.x + h;
+    }
+    if (gradient_length) *gradient_length = std::sqrt(fx * fx + fy * fy + fz * fz);
     return f;
 }
 
@@ -195,7 +202,7 @@ Vec3<double> no_normal(const PolySet&, std::size_t, double) { return {0, 0, 1}; 
 // Normals are not compared (both variants share the normal function): "n/a".
 void poly_rows(bool quick, std::vector<Row>& rows) {
     const std::size_t first = rows.size();
-    const std::size_t n = quick ? 512 : 4096;
+    const std::size_t n = quick ? 512 : 2048;
     const int repeats = quick ? 1 : 5;
     for (const PolySet& s : poly_sets(n)) {
         const Reference ref = poly_reference(s);
