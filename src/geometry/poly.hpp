@@ -3,13 +3,14 @@
 // the lane type V, and their construction.
 //
 // The surface is f(x, y, z) = sum c_ijk x^i y^j z^k = 0 in the object's own frame x = L (w - c)
-// (own_frame.hpp), clipped to an object-space box; inside is f < 0, as POV-Ray's. Following the
+// (own_frame.hpp), clipped to an object-space box (PolyKind) or unbounded (UnboundedPolyKind);
+// inside is f < 0, as POV-Ray's. Following the
 // classic ray-casting treatment of implicit surfaces (the ray substituted into f gives a
 // univariate polynomial whose least positive root is the hit, as for the sphere; Hanrahan, "Ray
 // tracing algebraic surfaces", SIGGRAPH 1983), the kernel:
 //  1. cuts the ray to the clip box (slabs) and to [t_min, t_max];
-//  2. moves the origin to the point of that segment closest to the box centre (POV-Ray's torus
-//     does the same with its bound), P = o + t0 d, and normalises the direction, D = d / |d|, so
+//  2. moves the origin to the point of that segment closest to the box centre (the object's
+//     origin when unbounded), P = o + t0 d, and normalises the direction, D = d / |d|, so
 //     x = P + s D with |P| no larger than the box and s in object units: the coefficients stay
 //     O(box size^degree) however far the ray starts;
 //  3. forms F(s) = f(P + s D) exactly as a polynomial in s (up to rounding) by nested Horner in
@@ -17,8 +18,9 @@
 //     X^i H_i with X = Px + s Dx etc., POV-Ray's coefficient order being the Horner order;
 //  4. finds F's first root in the segment by recursive derivative isolation (polynomial.hpp),
 //     which also reports double roots, where |F| at a critical point is within the rounding
-//     error of evaluating f there (poly_touch_error: 16 n u sum |c_ijk| |x|^i |y|^j |z|^k);
+//     error of evaluating f there (kPolyTouchUlps: 16 n u sum |c_ijk| |x|^i |y|^j |z|^k);
 //  normal: grad f, by Horner with derivatives, mapped to world space by L^T.
+// Float lanes run steps 1-4 and the normal in double (poly_first_hit, poly_normal_of: why there).
 // Lanes run the same steps (polynomial.hpp's invariants), so SIMD equals scalar bit for bit.
 #pragma once
 
@@ -249,7 +251,8 @@ inline PolyHit<V> poly_solve_segment(const PolySoA& s, std::size_t i, const RayP
 // ray polynomial has a triple root (Taubin's heart meets every ray through its equator so: there
 // f = g^3 - z^3 h), its root is good to about the cube root of the evaluation's relative error,
 // 1e-2 of the surface's size in float (visible as a seam of self-shadowed points) and 1e-5 in
-// double. The float variant stays for comparison (the accuracy report, bench_shapes).
+// double. The float variant, poly_first_hit_in on float lanes, is what the accuracy report and
+// ctest -L hard compare with.
 template <int N, bool Bounded = true, class V>
 inline PolyHit<V> poly_first_hit(const PolySoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
     using D = simd::double_part_t<V>;

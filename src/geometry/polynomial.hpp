@@ -22,7 +22,7 @@
 //    point), because it includes the rounding of the polynomial's own coefficients.
 //  * The refinement is Newton's method safeguarded by bisection inside the sign-changing bracket,
 //    so it always converges (at worst as bisection); it stops when a step inside the bracket is
-//    at most kRootStop of the interval's scale.
+//    at most kPolyRootStop of the interval's scale (max(|lo|, |hi|, hi - lo)).
 #pragma once
 
 #include "soa/lanes.hpp"
