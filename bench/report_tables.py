@@ -112,7 +112,7 @@ if kern:
     w("")
     w(f"Google Benchmark, {meta['kernel_repetitions']} repetition(s) interleaved at random "
       f"(`--benchmark_enable_random_interleaving`), the median; min time {meta['kernel_min_time']} s per entry. "
-      "The per-shape kernels of bench_shapes (quadrics, torus, polygon, lathe, prism, blob, CSG) are timed against "
+      "The per-shape kernels of bench_shapes (quadrics, torus, polygon, lathe, prism, blob, poly, CSG) are timed against "
       "POV-Ray below, with their own scalar and SIMD columns.")
 else:
     w("(bench_kernels did not run.)")
@@ -214,7 +214,10 @@ if pov:
           f"{fmt(100 * s['povray_hit'])} / {fmt(100 * s['lanecast_hit'])} |")
     pov_range = (min(ratios), max(ratios), len(ratios))
     w("")
-    w("SIMD / scalar and POV-Ray / lanecast use each shape's fastest SIMD lane type.")
+    w("SIMD / scalar and POV-Ray / lanecast use each shape's fastest SIMD lane type. poly4, poly6 and poly8 are "
+      "Kummer's quartic, Barth's sextic and Chmutov's octic in a clip box (bench/bench_shapes_cases.hpp), POV-Ray's "
+      "`poly` with the same box as `clipped_by` and `bounded_by` (its closed-form quartic solver at degree 4, Sturm "
+      "sequences above); lanecast's poly computes in double inside its float lanes.")
     for n in pov["notes"]:
         w(f"- {n}")
 else:

@@ -1,6 +1,6 @@
-set terminal pngcairo size 1400,1100 font ',10' noenhanced
+set terminal pngcairo size 2100,1100 font ',10' noenhanced
 set output 'kernel_error_vs_time.png'
-set multiplot layout 2,2 title 'Kernels: error against time, one point per variant (float x8 lanes unless named; red: the default)' font ',13'
+set multiplot layout 2,3 title 'Kernels: error against time, one point per variant (float x8 lanes unless named; red: the default)' font ',13'
 set logscale xy
 set grid
 unset key
@@ -14,82 +14,93 @@ set ytics ('1e-04' 1e-04, '1e-03' 1e-03, '1e-02' 1e-02, '1e-01' 1e-01, '1e+00' 1
 set arrow 1 from graph 0, first 0.0001 to graph 1, first 0.0001 nohead dt 2 lc rgb 'gray40'
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook + division=estimate (fast)" at first 0.707584, first 0.146039 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 3 "textbook" at first 0.741797, first 0.146039 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 4 "stable_fma + division=estimate" at first 1.13601, first 0.104457 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "stable_fma + division=reciprocal" at first 1.23168, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 6 "stable" at first 1.23966, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "stable_fma (default)" at first 1.25486, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 8 "stable_fma + division=newton" at first 1.32809, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "compensated (robust)" at first 1.51184, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "textbook [double x4]" at first 1.98833, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "stable_fma (default) [double x4]" at first 2.92361, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "stable_fma (default) [scalar float]" at first 13.2221, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "stable_fma (default) [scalar double]" at first 14.1977, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "textbook + division=estimate (fast)" at first 0.74791, first 0.146039 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 3 "textbook" at first 0.789096, first 0.146039 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 4 "stable_fma + division=estimate" at first 1.21727, first 0.104457 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "stable_fma + division=reciprocal" at first 1.28488, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 6 "stable" at first 1.30451, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "stable_fma (default)" at first 1.32466, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 8 "stable_fma + division=newton" at first 1.40006, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "compensated (robust)" at first 1.60152, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "textbook [double x4]" at first 1.96396, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "stable_fma (default) [double x4]" at first 2.91368, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "stable_fma (default) [scalar float]" at first 13.2172, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "stable_fma (default) [scalar double]" at first 14.2657, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'sphere' font ',12'
-set xrange [0.544295:106.897]
+set xrange [0.575315:104.336]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.707584 0.146039
-0.741797 0.146039
-1.13601 0.104457
-1.23168 3.33333e-07
-1.23966 8.37295e-07
-1.32809 5.28298e-06
-1.51184 1.32702e-05
-1.98833 3.33333e-07
-2.92361 8.37295e-07
-13.2221 2.10319e-06
-14.1977 5.28298e-06
+0.74791 0.146039
+0.789096 0.146039
+1.21727 0.104457
+1.28488 3.33333e-07
+1.30451 8.37295e-07
+1.40006 5.28298e-06
+1.60152 1.32702e-05
+1.96396 3.33333e-07
+2.91368 8.37295e-07
+13.2172 2.10319e-06
+14.2657 5.28298e-06
 e
-1.25486 2.10319e-06
+1.32466 2.10319e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "moller_trumbore + division=estimate (fast)" at first 1.17446, first 0.0683594 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "moller_trumbore" at first 1.2585, first 0.0427246 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 4 "moller_trumbore + division=newton" at first 1.2728, first 0.0407715 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 5 "watertight + division=estimate" at first 2.55481, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 6 "watertight + division=reciprocal" at first 2.56049, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "watertight + division=newton" at first 2.57939, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "watertight (default)" at first 2.59827, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 9 "watertight (default) [double x4]" at first 5.74814, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "watertight (default) [scalar float]" at first 37.6331, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "watertight (default) [scalar double]" at first 38.0154, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "moller_trumbore + division=estimate (fast)" at first 1.03325, first 0.0683594 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "moller_trumbore" at first 1.06683, first 0.0427246 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 4 "moller_trumbore + division=newton" at first 1.15187, first 0.0407715 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 5 "watertight + division=estimate" at first 2.45033, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "watertight + division=reciprocal" at first 2.46832, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "watertight + division=newton" at first 2.48263, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 8 "watertight (default)" at first 2.49497, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 9 "watertight (default) [double x4]" at first 5.40089, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "watertight (default) [scalar double]" at first 37.8521, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "watertight (default) [scalar float]" at first 38.1023, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'triangle' font ',12'
-set xrange [0.903434:376.456]
+set xrange [0.79481:402.395]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.17446 0.0683594
-1.2585 0.0427246
-1.2728 0.0407715
-2.55481 3.33333e-07
-2.56049 8.37295e-07
-2.57939 2.10319e-06
-5.74814 1.32702e-05
-37.6331 3.33333e-07
-38.0154 8.37295e-07
+1.03325 0.0683594
+1.06683 0.0427246
+1.15187 0.0407715
+2.45033 3.33333e-07
+2.46832 8.37295e-07
+2.48263 2.10319e-06
+5.40089 1.32702e-05
+37.8521 3.33333e-07
+38.1023 8.37295e-07
 e
-2.59827 5.28298e-06
+2.49497 5.28298e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook" at first 1.37937, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "stable (default)" at first 1.38929, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 2 "textbook" at first 1.38419, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "stable (default)" at first 1.39438, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
 set title 'quadric' font ',12'
-set xrange [1.06105:5.51747]
+set xrange [1.06476:5.53676]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.37937 3.33333e-07
+1.38419 3.33333e-07
 e
-1.38929 8.37295e-07
+1.39438 8.37295e-07
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "isolate (default)" at first 22.1361, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 3 "ferrari" at first 25.8414, first 0.510742 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "isolate (default)" at first 22.2204, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 3 "ferrari" at first 25.9593, first 0.510742 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'torus' font ',12'
-set xrange [17.0278:88.5444]
+set xrange [17.0926:88.8816]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-25.8414 0.510742
+25.9593 0.510742
 e
-22.1361 3.33333e-07
+22.2204 3.33333e-07
+e
+unset label
+set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
+set label 2 "float inside" at first 136.739, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "double inside (default)" at first 293.69, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set title 'poly' font ',12'
+set xrange [105.184:546.957]
+plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
+136.739 3.33333e-07
+e
+293.69 8.37295e-07
 e
 unset multiplot
