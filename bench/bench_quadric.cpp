@@ -24,6 +24,7 @@
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/poly.hpp"
+#include "src/geometry/poly_algebra.hpp"
 #include "src/geometry/polygon.hpp"
 #include "src/geometry/prism.hpp"
 #include "src/geometry/quadric.hpp"

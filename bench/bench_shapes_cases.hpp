@@ -5,9 +5,7 @@
 // measured in the same run. No include guard on purpose: each including TU defines its own K.
 #include "bench/bench_shapes_common.hpp"
 
-#include <array>
 #include <cmath>
-#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -134,72 +132,44 @@ inline ShapeCase<K::BlobPrimitive> blob_case(const Vec3<double>& shift = {}) {
     return {K::make_blob(0.6, comps, then(turn, Affine3::translate(shift))), {0, 0, -5}, b0.bounds.lo, b0.bounds.hi};
 }
 
-// A trivariate polynomial, exponents (i, j, k) to coefficient: the poly cases expand their
-// surfaces with it, as scenes/generators/implicit_surfaces.py does for scenes/implicit.json.
-using Poly3 = std::map<std::array<int, 3>, double>;
-inline Poly3 p3_term(int i, int j, int k, double c = 1) { return Poly3{{{i, j, k}, c}}; }
-inline Poly3 p3_sum(const Poly3& a, const Poly3& b, double b_scale = 1) {
-    Poly3 out = a;
-    for (const auto& [e, c] : b) out[e] += b_scale * c;
-    return out;
-}
-inline Poly3 p3_product(const Poly3& a, const Poly3& b) {
-    Poly3 out;
-    for (const auto& [ea, ca] : a)
-        for (const auto& [eb, cb] : b) out[{ea[0] + eb[0], ea[1] + eb[1], ea[2] + eb[2]}] += ca * cb;
-    return out;
-}
-inline std::vector<double> p3_coefficients(const Poly3& p, int degree) {
-    std::vector<double> c(static_cast<std::size_t>(K::poly_term_count(degree)), 0.0);
-    for (const auto& [e, v] : p) c[static_cast<std::size_t>(K::poly_term_index(degree, e[0], e[1], e[2]))] += v;
-    return c;
-}
-inline Poly3 p3_radius2() { return p3_sum(p3_sum(p3_term(2, 0, 0), p3_term(0, 2, 0)), p3_term(0, 0, 2)); }
 // Kummer's quartic (16 nodes, mu^2 = 1.69): (r^2 - mu^2)^2 - lambda p q r s, the planes of a
 // tetrahedron, clipped to [-2.2, 2.2]^3, scaled by 0.5 and turned.
 inline ShapeCase<K::PolySoA::Row> poly4_case(const Vec3<double>& shift = {}) {
+    using K::Poly3;
     const double mu2 = 1.69, lambda = (3 * mu2 - 1) / (3 - mu2), s2 = std::sqrt(2.0);
-    const Poly3 one = p3_term(0, 0, 0);
-    const Poly3 planes[4] = {p3_sum(p3_sum(one, p3_term(0, 0, 1), -1), p3_term(1, 0, 0), -s2),
-                             p3_sum(p3_sum(one, p3_term(0, 0, 1), -1), p3_term(1, 0, 0), s2),
-                             p3_sum(p3_sum(one, p3_term(0, 0, 1)), p3_term(0, 1, 0), s2),
-                             p3_sum(p3_sum(one, p3_term(0, 0, 1)), p3_term(0, 1, 0), -s2)};
-    const Poly3 q = p3_sum(p3_radius2(), one, -mu2);
-    const Poly3 kummer = p3_sum(p3_product(q, q),
-                                p3_product(p3_product(planes[0], planes[1]), p3_product(planes[2], planes[3])), -lambda);
+    const Poly3 one = Poly3::constant(1), x = K::poly_x(), y = K::poly_y(), z = K::poly_z();
+    const Poly3 tetrahedron = (one - z - x * s2) * (one - z + x * s2) * (one + z + y * s2) * (one + z - y * s2);
+    const Poly3 kummer = (K::poly_radius2() - Poly3::constant(mu2)).pow(2) - tetrahedron * lambda;
     const Affine3 m = then(then(Affine3::scale({0.5, 0.5, 0.5}), Affine3::rotate({0, 1, 0.3}, 20)), Affine3::translate(shift));
-    const auto row = K::make_poly(4, p3_coefficients(kummer, 4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2}, m);
-    const auto row0 = K::make_poly(4, p3_coefficients(kummer, 4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2},
+    const auto row = K::make_poly(4, kummer.coefficients(4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2}, m);
+    const auto row0 = K::make_poly(4, kummer.coefficients(4), {-2.2, -2.2, -2.2}, {2.2, 2.2, 2.2},
                                    then(Affine3::scale({0.5, 0.5, 0.5}), Affine3::rotate({0, 1, 0.3}, 20)));
     return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
 }
 // Barth's sextic (65 nodes): 4 (p^2 x^2 - y^2)(p^2 y^2 - z^2)(p^2 z^2 - x^2) - (1 + 2p)(r^2 - 1)^2,
 // p the golden ratio, clipped to [-1.5, 1.5]^3, scaled by 0.7 and turned.
 inline ShapeCase<K::PolySoA::Row> poly6_case(const Vec3<double>& shift = {}) {
+    using K::Poly3;
     const double phi = (1 + std::sqrt(5.0)) / 2, p2 = phi * phi;
-    const Poly3 a = p3_sum(p3_term(2, 0, 0, p2), p3_term(0, 2, 0), -1);
-    const Poly3 b = p3_sum(p3_term(0, 2, 0, p2), p3_term(0, 0, 2), -1);
-    const Poly3 c = p3_sum(p3_term(0, 0, 2, p2), p3_term(2, 0, 0), -1);
-    const Poly3 r = p3_sum(p3_radius2(), p3_term(0, 0, 0), -1);
-    const Poly3 barth = p3_sum(p3_product(p3_product(a, b), p3_product(c, p3_term(0, 0, 0, 4))), p3_product(r, r), -(1 + 2 * phi));
+    const Poly3 x2 = K::poly_x().pow(2), y2 = K::poly_y().pow(2), z2 = K::poly_z().pow(2);
+    const Poly3 barth = (x2 * p2 - y2) * (y2 * p2 - z2) * (z2 * p2 - x2) * 4.0 -
+                        (K::poly_radius2() - Poly3::constant(1)).pow(2) * (1 + 2 * phi);
     const Affine3 place = then(Affine3::scale({0.7, 0.7, 0.7}), Affine3::rotate({1, 1, 0}, 15));
-    const auto row = K::make_poly(6, p3_coefficients(barth, 6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5},
+    const auto row = K::make_poly(6, barth.coefficients(6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5},
                                   then(place, Affine3::translate(shift)));
-    const auto row0 = K::make_poly(6, p3_coefficients(barth, 6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}, place);
+    const auto row0 = K::make_poly(6, barth.coefficients(6), {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}, place);
     return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
 }
 // Chmutov's octic T8(x) + T8(y) + T8(z) = 0 in [-1, 1]^3, scaled by 0.8 and turned.
 inline ShapeCase<K::PolySoA::Row> poly8_case(const Vec3<double>& shift = {}) {
-    Poly3 chmutov;
-    const double t8[5][2] = {{8, 128}, {6, -256}, {4, 160}, {2, -32}, {0, 1}};
-    for (int axis = 0; axis < 3; ++axis)
-        for (const auto& e : t8) {
-            const int n = static_cast<int>(e[0]);
-            chmutov = p3_sum(chmutov, p3_term(axis == 0 ? n : 0, axis == 1 ? n : 0, axis == 2 ? n : 0, e[1]));
-        }
+    using K::Poly3;
+    const auto t8 = [](const Poly3& v) {  // the Chebyshev polynomial 128 v^8 - 256 v^6 + 160 v^4 - 32 v^2 + 1
+        return v.pow(8) * 128.0 - v.pow(6) * 256.0 + v.pow(4) * 160.0 - v.pow(2) * 32.0 + Poly3::constant(1);
+    };
+    const Poly3 chmutov = t8(K::poly_x()) + t8(K::poly_y()) + t8(K::poly_z());
     const Affine3 place = then(Affine3::scale({0.8, 0.8, 0.8}), Affine3::rotate({1, 0.5, 0}, 25));
-    const auto row = K::make_poly(8, p3_coefficients(chmutov, 8), {-1, -1, -1}, {1, 1, 1}, then(place, Affine3::translate(shift)));
-    const auto row0 = K::make_poly(8, p3_coefficients(chmutov, 8), {-1, -1, -1}, {1, 1, 1}, place);
+    const auto row = K::make_poly(8, chmutov.coefficients(8), {-1, -1, -1}, {1, 1, 1}, then(place, Affine3::translate(shift)));
+    const auto row0 = K::make_poly(8, chmutov.coefficients(8), {-1, -1, -1}, {1, 1, 1}, place);
     return {row, {0, 0, -5}, row0.bounds.lo, row0.bounds.hi};
 }
 // The copies every ray is tested against. Staggered (the default): copy k is the case's object

@@ -6,6 +6,7 @@
 // torus kernel, SIMD equals scalar bit for bit on adversarial rays over surfaces of degree 3 to
 // 8 in one table, and the scene side: both input forms, the loader's and validate()'s messages.
 #include "src/geometry/poly.hpp"
+#include "src/geometry/poly_algebra.hpp"
 #include "src/geometry/registry.hpp"
 #include "src/geometry/torus.hpp"
 #include "src/scene/compile.hpp"

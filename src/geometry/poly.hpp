@@ -432,14 +432,4 @@ inline PolySoA::Row make_poly(int degree, const std::vector<double>& coefficient
     return r;
 }
 
-// POV-Ray's term order for degree n: index of x^i y^j z^k (i + j + k <= n).
-inline int poly_term_index(int degree, int i, int j, int k) noexcept {
-    int idx = 0;
-    for (int a = degree; a >= 0; --a)
-        for (int b = degree - a; b >= 0; --b)
-            for (int c = degree - a - b; c >= 0; --c, ++idx)
-                if (a == i && b == j && c == k) return idx;
-    return -1;
-}
-
 }  // namespace lanecast

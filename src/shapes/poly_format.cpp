@@ -7,6 +7,7 @@
 #include "src/shapes/poly.hpp"
 
 #include "src/geometry/poly.hpp"
+#include "src/geometry/poly_algebra.hpp"  // poly_term_index
 #include "src/scene/json_walker.hpp"
 
 #include <algorithm>

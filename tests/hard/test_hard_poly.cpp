@@ -10,13 +10,12 @@
 //    about the cube root of float's rounding error.
 // All through PolyKind's kernels in simd::floatv packets, as the renderer runs them.
 #include "src/geometry/poly.hpp"
+#include "src/geometry/poly_algebra.hpp"
 #include "tests/hard/hard_common.hpp"
 
 #include <doctest/doctest.h>
 
-#include <array>
 #include <cmath>
-#include <map>
 #include <random>
 #include <vector>
 
@@ -26,27 +25,13 @@ using LD = long double;
 
 namespace {
 
-using Poly3 = std::map<std::array<int, 3>, double>;
-Poly3 term(int i, int j, int k, double c = 1) { return Poly3{{{i, j, k}, c}}; }
-Poly3 sum(const Poly3& a, const Poly3& b, double b_scale = 1) {
-    Poly3 out = a;
-    for (const auto& [e, c] : b) out[e] += b_scale * c;
-    return out;
-}
-Poly3 product(const Poly3& a, const Poly3& b) {
-    Poly3 out;
-    for (const auto& [ea, ca] : a)
-        for (const auto& [eb, cb] : b) out[{ea[0] + eb[0], ea[1] + eb[1], ea[2] + eb[2]}] += ca * cb;
-    return out;
-}
-const Poly3 kR2 = sum(sum(term(2, 0, 0), term(0, 2, 0)), term(0, 0, 2));
+Poly3 term(int i, int j, int k, double c = 1) { return Poly3::term(i, j, k, c); }
+const Poly3 kR2 = poly_radius2();
 
 PolySoA table_of(const Poly3& p, int degree, const Vec3<double>& lo, const Vec3<double>& hi) {
-    std::vector<double> c(static_cast<std::size_t>(poly_term_count(degree)), 0.0);
-    for (const auto& [e, v] : p) c[static_cast<std::size_t>(poly_term_index(degree, e[0], e[1], e[2]))] += v;
     PolySoA s;
     s.resize(1);
-    s.set(0, make_poly(degree, c, lo, hi, Affine3::identity()), 0);
+    s.set(0, make_poly(degree, p.coefficients(degree), lo, hi, Affine3::identity()), 0);
     return s;
 }
 // f at a point in long double, from the stored (float) coefficients.
@@ -104,8 +89,7 @@ std::vector<March> kernel_hits(const PolySoA& s, RayColumns rays) {
 }  // namespace
 
 TEST_CASE("poly: rays grazing a degree-6 surface hit it (sign sampling at 64 steps misses)") {
-    Poly3 sextic = product(product(kR2, kR2), kR2);
-    sextic = sum(sextic, term(0, 0, 0), -1);  // (x^2 + y^2 + z^2)^3 - 1
+    const Poly3 sextic = kR2.pow(3) - Poly3::constant(1);  // (x^2 + y^2 + z^2)^3 - 1
     const PolySoA s = table_of(sextic, 6, {-1.2, -1.2, -1.2}, {1.2, 1.2, 1.2});
     RayColumns rays;
     std::vector<LD> expected;
@@ -138,7 +122,7 @@ TEST_CASE("poly: rays grazing a degree-6 surface hit it (sign sampling at 64 ste
 // A sign-only isolation sees such a root only where rounding happens to push the polynomial's
 // minimum below zero: about half of them.
 TEST_CASE("poly: double roots are hits (a sign-only isolation misses many)") {
-    const Poly3 squared = product(sum(kR2, term(0, 0, 0), -1), sum(kR2, term(0, 0, 0), -1));  // (r^2 - 1)^2
+    const Poly3 squared = (kR2 - Poly3::constant(1)).pow(2);  // (r^2 - 1)^2
     const PolySoA s = table_of(squared, 4, {-2, -2, -2}, {2, 2, 2});
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-0.9, 0.9);
@@ -169,8 +153,8 @@ TEST_CASE("poly: double roots are hits (a sign-only isolation misses many)") {
 TEST_CASE("poly: the triple root at Taubin's heart's equator (double inside; float alone is off by ~1e-2)") {
     // (x^2 + 9/4 y^2 + z^2 - 1)^3 - x^2 z^3 - 9/80 y^2 z^3, z up; along its equator (z = 0,
     // x^2 + 9/4 y^2 = 1) every ray meets a triple root of its polynomial.
-    const Poly3 g = sum(sum(sum(term(2, 0, 0), term(0, 2, 0, 9.0 / 4)), term(0, 0, 2)), term(0, 0, 0), -1);
-    const Poly3 heart = sum(product(product(g, g), g), sum(term(2, 0, 3), term(0, 2, 3, 9.0 / 80)), -1);
+    const Poly3 g = term(2, 0, 0) + term(0, 2, 0, 9.0 / 4) + term(0, 0, 2) - Poly3::constant(1);
+    const Poly3 heart = g.pow(3) - term(2, 0, 3) - term(0, 2, 3, 9.0 / 80);
     const PolySoA s = table_of(heart, 6, {-1.3, -0.8, -1.1}, {1.3, 0.8, 1.3});
     RayColumns rays;
     std::mt19937 rng(3);

@@ -211,6 +211,36 @@ KernelResult run_kernel(const Set& set, int repeats, Lanes lanes) {
     return r;
 }
 
+// A kernel over floatv packets of a set's n rays: lanes(i, found, t) for the packet at ray i.
+// The first run records every ray's result; the best of `repeats` timed runs gives ns per test.
+template <class Lanes>
+KernelResult run_packets(std::size_t n, int repeats, Lanes&& lanes) {
+    using V = simd::floatv;
+    constexpr std::size_t w = simd::width_v<V>;
+    KernelResult r;
+    r.hit.resize(n);
+    r.t.resize(n);
+    double best = std::numeric_limits<double>::infinity();
+    volatile float sink = 0;
+    for (int rep = 0; rep < repeats; ++rep) {
+        V acc(0.0f);
+        const auto t0 = Clock::now();
+        for (std::size_t i = 0; i + w <= n; i += w) {
+            simd::mask_t<V> found;
+            V t;
+            lanes(i, found, t);
+            acc = acc + simd::select(found, t, V(0.0f));
+            if (rep == 0)
+                for (std::size_t l = 0; l < w; ++l) r.hit[i + l] = simd::get(found, l), r.t[i + l] = simd::get(t, l);
+        }
+        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+        sink = sink + simd::get(acc, 0);
+    }
+    (void)sink;
+    r.ns_per_test = best * 1e9 / double(n);
+    return r;
+}
+
 // ---- metrics ----------------------------------------------------------------------------------
 
 struct Row {

@@ -13,26 +13,13 @@
 #include "tools/accuracy_report/common.hpp"
 
 #include "src/geometry/poly.hpp"
-
-#include <map>
+#include "src/geometry/poly_algebra.hpp"
 
 namespace lanecast::accuracy_report {
 
 namespace {
 
-using Poly3 = std::map<std::array<int, 3>, double>;
-Poly3 term(int i, int j, int k, double c = 1) { return Poly3{{{i, j, k}, c}}; }
-Poly3 sum(const Poly3& a, const Poly3& b, double b_scale = 1) {
-    Poly3 out = a;
-    for (const auto& [e, c] : b) out[e] += b_scale * c;
-    return out;
-}
-Poly3 product(const Poly3& a, const Poly3& b) {
-    Poly3 out;
-    for (const auto& [ea, ca] : a)
-        for (const auto& [eb, cb] : b) out[{ea[0] + eb[0], ea[1] + eb[1], ea[2] + eb[2]}] += ca * cb;
-    return out;
-}
+Poly3 term(int i, int j, int k, double c = 1) { return Poly3::term(i, j, k, c); }
 
 struct PolySet {
     std::string name;
@@ -44,23 +31,20 @@ struct PolySet {
 };
 
 PolySoA one_poly(const Poly3& p, int degree, const Vec3<double>& lo, const Vec3<double>& hi) {
-    std::vector<double> c(static_cast<std::size_t>(poly_term_count(degree)), 0.0);
-    for (const auto& [e, v] : p) c[static_cast<std::size_t>(poly_term_index(degree, e[0], e[1], e[2]))] += v;
     PolySoA s;
     s.resize(1);
-    s.set(0, make_poly(degree, c, lo, hi, Affine3::identity()), 0);
+    s.set(0, make_poly(degree, p.coefficients(degree), lo, hi, Affine3::identity()), 0);
     return s;
 }
 
 std::vector<PolySet> poly_sets(std::size_t n) {
-    const Poly3 r2 = sum(sum(term(2, 0, 0), term(0, 2, 0)), term(0, 0, 2));
+    const Poly3 r2 = poly_radius2(), one = Poly3::constant(1);
     const double phi = (1 + std::sqrt(5.0)) / 2, p2 = phi * phi;
-    const Poly3 a = sum(term(2, 0, 0, p2), term(0, 2, 0), -1), b = sum(term(0, 2, 0, p2), term(0, 0, 2), -1),
-                c = sum(term(0, 0, 2, p2), term(2, 0, 0), -1), r = sum(r2, term(0, 0, 0), -1);
-    const Poly3 barth = sum(product(product(a, b), product(c, term(0, 0, 0, 4))), product(r, r), -(1 + 2 * phi));
-    const Poly3 g = sum(sum(sum(term(2, 0, 0), term(0, 2, 0, 9.0 / 4)), term(0, 0, 2)), term(0, 0, 0), -1);
-    const Poly3 heart = sum(product(product(g, g), g), sum(term(2, 0, 3), term(0, 2, 3, 9.0 / 80)), -1);
-    const Poly3 sextic = sum(product(product(r2, r2), r2), term(0, 0, 0), -1);
+    const Poly3 a = term(2, 0, 0, p2) - term(0, 2, 0), b = term(0, 2, 0, p2) - term(0, 0, 2), c = term(0, 0, 2, p2) - term(2, 0, 0);
+    const Poly3 barth = a * b * c * 4.0 - (r2 - one).pow(2) * (1 + 2 * phi);
+    const Poly3 g = term(2, 0, 0) + term(0, 2, 0, 9.0 / 4) + term(0, 0, 2) - one;
+    const Poly3 heart = g.pow(3) - term(2, 0, 3) - term(0, 2, 3, 9.0 / 80);
+    const Poly3 sextic = r2.pow(3) - one;
     std::vector<PolySet> sets(3);
     sets[0].name = "uniform", sets[0].lo = {-1.5, -1.5, -1.5}, sets[0].hi = {1.5, 1.5, 1.5};
     sets[0].table = one_poly(barth, 6, sets[0].lo, sets[0].hi);
@@ -167,32 +151,15 @@ Reference poly_reference(const PolySet& s) {
 template <bool InFloat>
 KernelResult run_poly(const PolySet& s, int repeats) {
     using V = simd::floatv;
-    constexpr std::size_t w = simd::width_v<V>;
-    KernelResult r;
-    r.hit.resize(s.n);
-    r.t.resize(s.n);
-    double best = std::numeric_limits<double>::infinity();
-    volatile float sink = 0;
-    for (int rep = 0; rep < repeats; ++rep) {
-        V acc(0.0f);
-        const auto t0 = Clock::now();
-        for (std::size_t i = 0; i + w <= s.n; i += w) {
-            const RayPacket<V> ray{s.o.load<V>(i), s.d.load<V>(i), V(0.0f), V(std::numeric_limits<float>::infinity())};
-            PolyHit<V> h;
-            if constexpr (InFloat)
-                h = poly_first_hit_in<6>(s.table, 0, ray, ray.t_max);
-            else
-                h = poly_first_hit<6>(s.table, 0, ray, ray.t_max);
-            acc = acc + simd::select(h.found, h.t, V(0.0f));
-            if (rep == 0)
-                for (std::size_t l = 0; l < w; ++l) r.hit[i + l] = simd::get(h.found, l), r.t[i + l] = simd::get(h.t, l);
-        }
-        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-        sink = sink + simd::get(acc, 0);
-    }
-    (void)sink;
-    r.ns_per_test = best * 1e9 / double(s.n);
-    return r;
+    return run_packets(s.n, repeats, [&](std::size_t i, simd::mask_t<V>& found, V& t) {
+        const RayPacket<V> ray{s.o.load<V>(i), s.d.load<V>(i), V(0.0f), V(std::numeric_limits<float>::infinity())};
+        PolyHit<V> h;
+        if constexpr (InFloat)
+            h = poly_first_hit_in<6>(s.table, 0, ray, ray.t_max);
+        else
+            h = poly_first_hit<6>(s.table, 0, ray, ray.t_max);
+        found = h.found, t = h.t;
+    });
 }
 
 Vec3<double> no_normal(const PolySet&, std::size_t, double) { return {0, 0, 1}; }

@@ -226,33 +226,16 @@ Reference torus_reference(const TorusSet& s) {
 template <QuarticSolver Solver>
 KernelResult run_torus(const TorusSet& s, int repeats) {
     using V = simd::floatv;
-    constexpr std::size_t w = simd::width_v<V>;
-    KernelResult r;
-    r.hit.resize(s.n);
-    r.t.resize(s.n);
     // The unit torus (R = 1) of the set's float rho, stored as a scene stores it: the same kernel
     // entry the renderer calls.
     TorusSoA tori;
     tori.resize(1);
     store_torus(tori, 0, make_torus(1.0, double(static_cast<float>(s.rho)), Affine3::identity()), 0);
-    double best = std::numeric_limits<double>::infinity();
-    volatile float sink = 0;
-    for (int rep = 0; rep < repeats; ++rep) {
-        V acc(0.0f);
-        const auto t0 = Clock::now();
-        for (std::size_t i = 0; i + w <= s.n; i += w) {
-            const RayPacket<V> ray{s.rays.o.load<V>(i), s.rays.d.load<V>(i), V(0.0f), V(std::numeric_limits<float>::infinity())};
-            const TorusHit<V> h = torus_first_hit<Solver>(ray, tori, 0, ray.t_max);
-            acc = acc + simd::select(h.found, h.t, V(0.0f));
-            if (rep == 0)
-                for (std::size_t l = 0; l < w; ++l) r.hit[i + l] = simd::get(h.found, l), r.t[i + l] = simd::get(h.t, l);
-        }
-        best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-        sink = sink + simd::get(acc, 0);
-    }
-    (void)sink;
-    r.ns_per_test = best * 1e9 / double(s.n);
-    return r;
+    return run_packets(s.n, repeats, [&](std::size_t i, simd::mask_t<V>& found, V& t) {
+        const RayPacket<V> ray{s.rays.o.load<V>(i), s.rays.d.load<V>(i), V(0.0f), V(std::numeric_limits<float>::infinity())};
+        const TorusHit<V> h = torus_first_hit<Solver>(ray, tori, 0, ray.t_max);
+        found = h.found, t = h.t;
+    });
 }
 
 template <class Set>
