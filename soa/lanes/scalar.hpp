@@ -108,7 +108,6 @@ inline double round_even(double x) noexcept { return std::nearbyint(x); }
 // Horizontal minimum / maximum of the lanes: a scalar is its own.
 inline float reduce_min(float x) noexcept { return x; }
 inline float reduce_max(float x) noexcept { return x; }
-inline double reduce_min(double x) noexcept { return x; }
 
 inline bool get(bool m, std::size_t) noexcept { return m; }
 
