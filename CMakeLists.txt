@@ -172,6 +172,7 @@ set(LANECAST_SOURCES
   src/scene/acceleration.cpp
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
+  src/geometry/blob_build.cpp
   src/render/camera.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp
@@ -441,6 +442,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_quadric_torus.cpp
     tests/hard/test_hard_glass.cpp
     tests/hard/test_hard_poly.cpp
+    tests/hard/test_hard_blob.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
   lanecast_link_internal(lanecast_hard_tests)

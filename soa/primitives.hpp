@@ -348,30 +348,40 @@ struct CsgSoA {
     }
 };
 
-// Blobs (src/geometry/blob.hpp): POV-Ray's blob, the surface where the summed field of spherical
-// components reaches `threshold`. Own frame as tori (x = L (w - center)); components in that
-// frame: centre, radius and strength (component field strength (1 - d^2 / radius^2)^2 inside
-// radius, 0 outside). Components of blob i are comp_*[comp_begin[i] .. + comp_count[i]);
-// max_components is the largest comp_count (normals loop to it).
+// Blobs (src/geometry/blob.hpp): the surface where the summed field of a blob's components
+// reaches `threshold`. A blob is stored as cells (rows): each row is one box of the blob's own
+// frame (x = L (w - center), as tori) with the components whose support reaches it, so a ray
+// costs the components of the cells it crosses. Row i: frame, threshold, field (0: POV-Ray's
+// polynomial s (1 - q)^2, 1: Blinn's exponential s (e^-q - floor)), the cell box cell_lo/hi_*,
+// world bounds, and components comp_*[comp_begin[i] .. + comp_count[i]). A component is the
+// segment from (comp_x, comp_y, comp_z) along (comp_ax, comp_ay, comp_az) (zero for a sphere),
+// comp_inv_len2 = 1 / |axis|^2 (0 for a sphere), comp_inv_r2 = 1 / radius^2, strength, and
+// comp_floor (the exponential field's cut-off, 0 for the polynomial one); q = distance^2 to the
+// segment / radius^2; comp_reach: the q at and beyond which the field is 0 (1, or -ln floor
+// rounded up). slack: the rounding allowance of the row's field bounds. max_components
+// is the largest comp_count (normals loop to it).
 struct BlobSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
-    AlignedVector<float> threshold;
+    AlignedVector<float> threshold, slack;
+    AlignedVector<float> cell_lo_x, cell_lo_y, cell_lo_z, cell_hi_x, cell_hi_y, cell_hi_z;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
-    AlignedVector<std::int32_t> comp_begin, comp_count, material;
-    AlignedVector<float> comp_x, comp_y, comp_z, comp_radius, comp_strength;
+    AlignedVector<std::int32_t> field, comp_begin, comp_count, material;
+    AlignedVector<float> comp_x, comp_y, comp_z, comp_ax, comp_ay, comp_az, comp_inv_len2, comp_inv_r2, comp_strength,
+        comp_floor, comp_reach;
     std::size_t count = 0, component_total = 0;
     std::int32_t max_components = 0;
 
     void resize(std::size_t n) {
         count = n;
-        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, threshold,
-                       bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, comp_begin, comp_count,
-                       material);
+        resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, threshold, slack,
+                       cell_lo_x, cell_lo_y, cell_lo_z, cell_hi_x, cell_hi_y, cell_hi_z, bound_lo_x, bound_lo_y,
+                       bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, field, comp_begin, comp_count, material);
     }
     void resize_components(std::size_t n) {
         component_total = n;
-        resize_columns(n, comp_x, comp_y, comp_z, comp_radius, comp_strength);
+        resize_columns(n, comp_x, comp_y, comp_z, comp_ax, comp_ay, comp_az, comp_inv_len2, comp_inv_r2, comp_strength,
+                       comp_floor, comp_reach);
     }
 };
 

@@ -62,6 +62,9 @@ const char* const kJson = R"({
     {"type": "blob", "threshold": 0.5, "components": [{"center": [0, 0, 0], "radius": 0.5, "strength": 1},
                                                       {"center": [0.4, 0, 0], "radius": 0.4, "strength": 1}],
      "material": "red", "transform": [{"translate": [-3, 1.5, 0]}]},
+    {"type": "blob", "field": "exponential", "threshold": 0.4,
+     "components": [{"from": [0, 0, 0], "to": [0.6, 0.3, 0], "radius": 0.3}, {"center": [0, 0.4, 0], "radius": 0.3, "strength": 0.8}],
+     "material": "red", "transform": [{"translate": [-2.5, -1, 0.5]}]},
     {"type": "csg", "operation": "difference", "children": [
         {"type": "sphere", "center": [0, 0, 0], "radius": 0.5},
         {"type": "box", "min": [0, 0, -1], "max": [1, 1, 1]},
@@ -146,6 +149,13 @@ Scene build_in_code() {
     blob.threshold = 0.5;
     blob.components = {{{0, 0, 0}, 0.5, 1}, {{0.4, 0, 0}, 0.4, 1}};
     s.add(blob, with(m_red, Transform::translate({-3, 1.5, 0})));
+    Blob blinn;
+    blinn.field = BlobField::exponential;
+    blinn.threshold = 0.4;
+    Blob::Component bar{{0, 0, 0}, 0.3, 1};
+    bar.cylinder = true, bar.end = {0.6, 0.3, 0};
+    blinn.components = {bar, {{0, 0.4, 0}, 0.3, 0.8}};
+    s.add(blinn, with(m_red, Transform::translate({-2.5, -1, 0.5})));
     Csg inner{CsgOp::union_, {CsgChild::of(Torus{0.4, 0.1})}};
     Csg csg{CsgOp::difference,
             {CsgChild::of(Sphere{{0, 0, 0}, 0.5}), CsgChild::of(Box{{0, 0, -1}, {1, 1, 1}}),
@@ -160,10 +170,10 @@ Scene build_in_code() {
                                {0, 2, 1}, {1, 2, 1}, {2, 2, 1}, {3, 2, 1}, {0, 3, 0}, {1, 3, 0}, {2, 3, 0}, {3, 3, 0}};
     for (int k = 0; k < 16; ++k) patch.points[k] = {pts[k][0], pts[k][1], pts[k][2]};
     patch.subdivisions_u = 4, patch.subdivisions_v = 3;
-    CHECK(s.add(patch, with(m_red, Transform::scale(0.4).then(Transform::translate({1, 0, 3})))) == 14);
-    CHECK(s.add(Disc{{2, -0.5, -2}, {0, 1, -1}, 0.6, 0.2}, with(m_red)) == 15);
+    CHECK(s.add(patch, with(m_red, Transform::scale(0.4).then(Transform::translate({1, 0, 3})))) == 15);
+    CHECK(s.add(Disc{{2, -0.5, -2}, {0, 1, -1}, 0.6, 0.2}, with(m_red)) == 16);
     CHECK(s.add(Poly{2, {1, 0, 0, 0, 1, 0, 0, 1, 0, -1}, {-1, -1, -1}, {1, 1, 0.5}},
-                with(m_red, Transform::scale(0.3).then(Transform::translate({-2, 2, -1})))) == 16);
+                with(m_red, Transform::scale(0.3).then(Transform::translate({-2, 2, -1})))) == 17);
     return s;
 }
 
@@ -192,8 +202,8 @@ TEST_CASE("a scene built in code renders bit-identical to the same scene loaded 
         CHECK(table.count == table_of<Kind>(b.tables).count);
     });
     CHECK(a.effects.names() == b.effects.names());
-    CHECK(from_json.object_count() == 17);
-    CHECK(in_code.object_count() == 17);
+    CHECK(from_json.object_count() == 18);
+    CHECK(in_code.object_count() == 18);
     const Framebuffer fa = testing::render_frame(a, Backend::simd, 1);
     const Framebuffer fb = testing::render_frame(b, Backend::simd, 1);
     CHECK(testing::same_image_bits(fa, fb));

@@ -194,15 +194,23 @@ struct Poly {
     Double3 clip_min{-1, -1, -1}, clip_max{1, 1, 1};
     bool clipped = true;
 };
-// POV-Ray's polynomial soft objects: threshold > 0, 1..32 components.
+// A blob: the surface where the summed field of its components reaches threshold > 0. The field
+// is POV-Ray's polynomial soft objects, s (1 - q)^2 with q = distance^2 / radius^2 (0 beyond the
+// radius), or Blinn's exponential one, s e^-q lowered by 1e-4 threshold and cut at 0 (|s| must
+// exceed 1e-4 threshold). 1 to 2^20 components: spheres (`center`) or, when `cylinder`, cylinders
+// with hemispherical ends from `center` to `end` (the distance is to the segment).
+enum class BlobField { polynomial, exponential };
 struct Blob {
     struct Component {
         Double3 center{0, 0, 0};
         double radius = 1.0;    // > 0
         double strength = 1.0;  // != 0; at least one > 0
+        bool cylinder = false;
+        Double3 end{0, 0, 0};  // a cylinder's other end, apart from center
     };
     double threshold = 0.5;
     std::vector<Component> components;
+    BlobField field = BlobField::polynomial;
 };
 // Constructive solid geometry over spheres, quadrics without a clip box, planes (half-spaces),
 // boxes, tori and CSG solids; each child has its own transform, applied before the parent's.

@@ -157,7 +157,9 @@ scene::BoxDesc desc_of(const Box& b) { return {vec(b.min), vec(b.max)}; }
 scene::BlobDesc desc_of(const Blob& b) {
     scene::BlobDesc d;
     d.threshold = b.threshold;
-    for (const Blob::Component& c : b.components) d.components.push_back({vec(c.center), c.radius, c.strength});
+    d.field = b.field == BlobField::exponential ? BlobFieldKind::exponential : BlobFieldKind::polynomial;
+    for (const Blob::Component& c : b.components)
+        d.components.push_back({vec(c.center), c.radius, c.strength, c.cylinder, vec(c.end)});
     return d;
 }
 
