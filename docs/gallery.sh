@@ -22,6 +22,7 @@ scenes=(
   scenes/csg.json
   scenes/blobs.json
   scenes/implicit.json
+  scenes/blobby.json
   scenes/effects/lamp.json
   scenes/effects/area-light.json
   scenes/effects/area-light-center.json
