@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
-// map; scenes/patches.json: 11 bicubic patches), and the PNG encoding of a W1 frame at
+// map; scenes/patches.json: 11 bicubic patches), a blob of N = 100 to 10,000 exponential
+// components at one density seen through the same window (BM_RenderBlobCloud: its cost per ray
+// should not grow with N, the blob being cut into cells), and the PNG encoding of a W1 frame at
 // 1920 x 1080 per zlib level and row filter (counter `bytes`: the file's size), from which
 // src/io/png_output.hpp's kPngCompression is chosen (encoder, level and filter).
 //
@@ -18,6 +20,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <random>
 #include <string>
 
 using namespace lanecast;
@@ -77,6 +80,35 @@ void BM_RenderPatches(benchmark::State& state) {
     render_rays(state, scene, B);
 }
 
+// A square slab of N exponential spheres (radius 0.12 to 0.2, 25 per unit of area, seeded)
+// whose side grows as sqrt(N), under a camera that sees its central 5 x 3 units from above.
+std::string blob_cloud_scene(int n) {
+    const double side = std::sqrt(n / 25.0);
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::string comps;
+    for (int k = 0; k < n; ++k) {
+        comps += (k ? "," : "") + std::string("{\"center\":[") + std::to_string((u(rng) - 0.5) * side) + "," +
+                 std::to_string(u(rng) * 0.3) + "," + std::to_string((u(rng) - 0.5) * side) + "],\"radius\":" +
+                 std::to_string(0.12 + 0.08 * u(rng)) + "}";
+    }
+    return R"({"lanecast": 1, "image": {"width": 320, "height": 192},
+      "camera": {"eye": [0, 4, -3], "target": [0, 0, 0], "fov": 40},
+      "materials": {"m": {"color": [0.8, 0.7, 0.5], "ks": 0.4}},
+      "lights": [{"type": "point", "position": [-3, 8, -4]}],
+      "objects": [{"type": "blob", "field": "exponential", "threshold": 0.5, "material": "m", "components": [)" +
+           comps + "]}]}";
+}
+
+template <Backend B>
+void BM_RenderBlobCloud(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    CompiledScene scene = scene::compile(scene::parse_scene(blob_cloud_scene(n), "blob cloud"));
+    build_bvh_into(scene);
+    state.counters["cells"] = static_cast<double>(table_of<BlobKind>(scene.tables).count);
+    render_rays(state, scene, B);
+}
+
 // Args: encoder (PngDeflater: 0 libdeflate, 1 zlib through libpng), level, row filter (PngFilter:
 // 0 none, 1 sub, 2 up, 3 paeth, 4 adaptive).
 void BM_EncodePngW1Frame(benchmark::State& state) {
@@ -113,6 +145,7 @@ BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::scalar)->Unit(benchmark::kMill
 BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderBlobCloud, Backend::simd)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1}, {1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{0}, {1, 2, 4, 6}, {0, 2, 3}})->Unit(benchmark::kMillisecond);

@@ -163,9 +163,17 @@ std::string pov_csg_demo(const Affine3& placement) {
 // strength (1 - d^2 / r^2)^2), placed by the inverse of the stored frame.
 std::string pov_blob(const K::BlobPrimitive& b) {
     std::string s = "blob { threshold " + num(double(float(b.threshold)));
-    for (const K::BlobComponent& c : b.components)
-        s += " sphere { " + vec(Vec3<double>{double(float(c.center.x)), double(float(c.center.y)), double(float(c.center.z))}) +
-             ", " + num(std::sqrt(double(float(c.radius * c.radius)))) + ", strength " + num(double(float(c.strength))) + " }";
+    const auto stored = [](const Vec3<double>& v) { return Vec3<double>{double(float(v.x)), double(float(v.y)), double(float(v.z))}; };
+    for (const K::BlobComponent& c : b.components) {
+        // The radius lanecast uses: 1 / sqrt of the stored float 1 / r^2; a cylinder's end as the
+        // stored start plus the stored axis.
+        const std::string tail = num(1 / std::sqrt(double(float(1 / (c.radius * c.radius))))) + ", strength " +
+                                 num(double(float(c.strength))) + " }";
+        if (c.cylinder)
+            s += " cylinder { " + vec(stored(c.center)) + ", " + vec(stored(c.center) + stored(c.end - c.center)) + ", " + tail;
+        else
+            s += " sphere { " + vec(stored(c.center)) + ", " + tail;
+    }
     return s + " " + pov_matrix(b.to_object.inverse()) + translated(b.center);
 }
 
@@ -220,6 +228,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::BlobPrimitive> bl = blob_case();
     cases.push_back({"blob", "blob", kPovQuadricCopies, bl.eye, bl.lo, bl.hi, pov_blob(bl.prim),
                      shifts(bl, kPovQuadricCopies)});
+    const ShapeCase<K::BlobPrimitive> bc = blob_cylinder_case();
+    cases.push_back({"blob_cylinder", "blob_cylinder", kPovQuadricCopies, bc.eye, bc.lo, bc.hi, pov_blob(bc.prim),
+                     shifts(bc, kPovQuadricCopies)});
     const auto poly = [&](const char* shape, const ShapeCase<K::PolySoA::Row>& c) {
         cases.push_back({shape, shape, kPovPolyCopies, c.eye, c.lo, c.hi, pov_poly(c.prim), shifts(c, kPovPolyCopies)});
     };

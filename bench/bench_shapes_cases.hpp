@@ -131,6 +131,26 @@ inline ShapeCase<K::BlobPrimitive> blob_case(const Vec3<double>& shift = {}) {
     const K::BlobPrimitive b0 = K::make_blob(0.6, comps, turn);
     return {K::make_blob(0.6, comps, then(turn, Affine3::translate(shift))), {0, 0, -5}, b0.bounds.lo, b0.bounds.hi};
 }
+// The same components in Blinn's exponential field (radii scaled by 0.53 so one sphere is about
+// the same size; threshold 0.45), which POV-Ray does not have.
+inline ShapeCase<K::BlobPrimitive> blob_exp_case(const Vec3<double>& shift = {}) {
+    const std::vector<K::BlobComponent> comps = {
+        {{-0.7, 0, 0}, 0.64, 1}, {{0.7, 0, 0}, 0.64, 1}, {{0, 0.8, 0}, 0.48, 1}, {{0, 0, -0.9}, 0.37, -1}};
+    const Affine3 turn = Affine3::rotate({0, 1, 0}, 20);
+    const K::BlobPrimitive b0 = K::make_blob(0.45, comps, turn, K::BlobFieldKind::exponential);
+    return {K::make_blob(0.45, comps, then(turn, Affine3::translate(shift)), K::BlobFieldKind::exponential), {0, 0, -5},
+            b0.bounds.lo, b0.bounds.hi};
+}
+// Cylinder components: a bent bar of two cylinders and a sphere at the bend (threshold 0.5).
+inline ShapeCase<K::BlobPrimitive> blob_cylinder_case(const Vec3<double>& shift = {}) {
+    K::BlobComponent left{{-1.0, -0.5, 0}, 0.7, 1}, right{{1.0, -0.5, 0.2}, 0.7, 1};
+    left.cylinder = true, left.end = {0, 0.6, 0};
+    right.cylinder = true, right.end = {0, 0.6, 0};
+    const std::vector<K::BlobComponent> comps = {left, right, {{0, 0.6, 0}, 0.8, 0.8}};
+    const Affine3 turn = Affine3::rotate({0, 1, 0}, 20);
+    const K::BlobPrimitive b0 = K::make_blob(0.5, comps, turn);
+    return {K::make_blob(0.5, comps, then(turn, Affine3::translate(shift))), {0, 0, -5}, b0.bounds.lo, b0.bounds.hi};
+}
 
 // Kummer's quartic (16 nodes, mu^2 = 1.69): (r^2 - mu^2)^2 - lambda p q r s, the planes of a
 // tetrahedron, clipped to [-2.2, 2.2]^3, scaled by 0.5 and turned.
@@ -288,6 +308,14 @@ template <class V, RaySet S, Copies C>
 void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
 }
+template <class V, RaySet S, Copies C>
+void shapes_blob_exp(benchmark::State& state) {
+    shapes_built<V, S, C, K::BlobKind, &blob_exp_case, &K::blob_table, 10, 11>(state);
+}
+template <class V, RaySet S, Copies C>
+void shapes_blob_cylinder(benchmark::State& state) {
+    shapes_built<V, S, C, K::BlobKind, &blob_cylinder_case, &K::blob_table, 10, 11>(state);
+}
 
 template <class V, RaySet S, Copies C, auto Make, std::uint32_t Seed>
 void shapes_poly(benchmark::State& state) {
@@ -328,6 +356,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
     lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });
+    lane_types("blob_exp" + suffix, [](auto v) { return &shapes_blob_exp<typename decltype(v)::type, S, C>; });
+    lane_types("blob_cylinder" + suffix, [](auto v) { return &shapes_blob_cylinder<typename decltype(v)::type, S, C>; });
     lane_types("poly4" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly4_case, 12>; });
     lane_types("poly6" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly6_case, 13>; });
     lane_types("poly8" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly8_case, 14>; });

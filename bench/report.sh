@@ -87,7 +87,7 @@ step "whole frames (bench_frames, lanecast render --stats-json)"
 "$build_dir/bench_frames" --benchmark_min_time="$frame_min_time" --benchmark_repetitions="$frame_reps" \
     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only="$([ "$frame_reps" -gt 1 ] && echo true || echo false)" \
     --benchmark_format=json --benchmark_out="$raw/frames.json" --benchmark_out_format=json >/dev/null
-frame_scenes=(showcase quadrics tori polygons lathes prisms blobs csg heightfield patches)
+frame_scenes=(showcase quadrics tori polygons lathes prisms blobs blobby csg heightfield patches)
 for ((r = 1; r <= cli_rounds; ++r)); do
     for s in "${frame_scenes[@]}"; do
         "$bin" render "scenes/$s.json" -o "$raw/$s.png" -q --stats-json "$raw/cli/${s}_r$r.json"

@@ -217,7 +217,8 @@ if pov:
     w("SIMD / scalar and POV-Ray / lanecast use each shape's fastest SIMD lane type. poly4, poly6 and poly8 are "
       "Kummer's quartic, Barth's sextic and Chmutov's octic in a clip box (bench/bench_shapes_cases.hpp), POV-Ray's "
       "`poly` with the same box as `clipped_by` and `bounded_by` (its closed-form quartic solver at degree 4, Sturm "
-      "sequences above); lanecast's poly computes in double inside its float lanes.")
+      "sequences above); lanecast's poly computes in double inside its float lanes. blob_cylinder: two cylinder "
+      "components and a sphere, POV-Ray's blob `cylinder` (hemispherical ends).")
     for n in pov["notes"]:
         w(f"- {n}")
 else:
@@ -244,6 +245,20 @@ if frames:
             w(f"| {label} | {fmt(sc['items_per_second'] / 1e6)} | {fmt(sv['items_per_second'] / 1e6)} | "
               f"{fmt(sv['items_per_second'] / sc['items_per_second'], 1)}x |")
     w("")
+    cloud = sorted(((int(m.group(1)), b) for n, b in rows.items()
+                    for m in [re.match(r"BM_RenderBlobCloud<Backend::simd>/(\d+)", n)] if m))
+    if cloud:
+        w("`BM_RenderBlobCloud/N`: one exponential blob of N spheres at a fixed density (25 per unit of area) in a "
+          "square slab whose side grows as sqrt(N), the same 320 x 192 window of it rendered (primary and shadow "
+          "rays, SIMD, one thread). The blob is cut into cells (rows of the scene BVH), so a ray's cost follows the "
+          "components near it, not N.")
+        w("")
+        w("| components | cells | Mrays/s | ns/ray | vs N = " + str(cloud[0][0]) + " |")
+        w("| ---: | ---: | ---: | ---: | ---: |")
+        for n, b in cloud:
+            w(f"| {n:,} | {int(b.get('cells', 0)):,} | {fmt(b['items_per_second'] / 1e6)} | "
+              f"{fmt(1e9 / b['items_per_second'], 1)} | {fmt(cloud[0][1]['items_per_second'] / b['items_per_second'], 2)}x |")
+        w("")
     png = {}
     for n, b in rows.items():
         m = re.match(r"BM_EncodePngW1Frame/(\d+)/(\d+)/(\d+)", n)
