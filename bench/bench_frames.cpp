@@ -81,7 +81,8 @@ void BM_RenderPatches(benchmark::State& state) {
 }
 
 // A square slab of N exponential spheres (radius 0.12 to 0.2, 25 per unit of area, seeded)
-// whose side grows as sqrt(N), under a camera that sees its central 5 x 3 units from above.
+// whose side grows as sqrt(N), under a camera that sees the same central 2 x 1.2 units of it
+// from above (inside the slab of the smallest N).
 std::string blob_cloud_scene(int n) {
     const double side = std::sqrt(n / 25.0);
     std::mt19937 rng(2026);
@@ -93,7 +94,7 @@ std::string blob_cloud_scene(int n) {
                  std::to_string(0.12 + 0.08 * u(rng)) + "}";
     }
     return R"({"lanecast": 1, "image": {"width": 320, "height": 192},
-      "camera": {"eye": [0, 4, -3], "target": [0, 0, 0], "fov": 40},
+      "camera": {"eye": [0, 1.6, -0.5], "target": [0, 0, 0], "fov": 40},
       "materials": {"m": {"color": [0.8, 0.7, 0.5], "ks": 0.4}},
       "lights": [{"type": "point", "position": [-3, 8, -4]}],
       "objects": [{"type": "blob", "field": "exponential", "threshold": 0.5, "material": "m", "components": [)" +
@@ -145,7 +146,7 @@ BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::scalar)->Unit(benchmark::kMill
 BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_RenderBlobCloud, Backend::simd)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderBlobCloud, Backend::simd)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1}, {1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{0}, {1, 2, 4, 6}, {0, 2, 3}})->Unit(benchmark::kMillisecond);

@@ -249,7 +249,7 @@ if frames:
                     for m in [re.match(r"BM_RenderBlobCloud<Backend::simd>/(\d+)", n)] if m))
     if cloud:
         w("`BM_RenderBlobCloud/N`: one exponential blob of N spheres at a fixed density (25 per unit of area) in a "
-          "square slab whose side grows as sqrt(N), the same 320 x 192 window of it rendered (primary and shadow "
+          "square slab whose side grows as sqrt(N), the same 2 x 1.2 window of it rendered at 320 x 192 (primary and shadow "
           "rays, SIMD, one thread). The blob is cut into cells (rows of the scene BVH), so a ray's cost follows the "
           "components near it, not N.")
         w("")

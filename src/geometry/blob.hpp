@@ -16,8 +16,8 @@
 //    the summed field differs by at most kBlobCutoff threshold per component reaching a point.
 // The blob is {x : F(x) = sum of fields - threshold > 0}.
 //
-// Cells. split_blob() cuts the blob's box into cells (octree-like halving along the longest
-// side) until a cell holds few components: each cell is a row of the scene BVH with its box and
+// Cells. split_blob() cuts the blob's box into cells (halving across the side that separates its
+// components best) until a cell holds few components: each cell is a row of the scene BVH with its box and
 // the components whose support reaches it, so a ray through a blob of 10,000 components costs
 // the components near it, not all of them. Any surface point lies in a cell that lists every
 // component whose support holds it, so each cell finds the surface inside it exactly.
@@ -398,11 +398,11 @@ LANECAST_INTERNAL_API BlobPrimitive make_blob(double threshold, const std::vecto
                                               const Affine3& object_to_world,
                                               BlobFieldKind field = BlobFieldKind::polynomial);
 
-// The cells of a blob (make_blob's one cell): its box halved along the longest side while a
-// cell holds more than kBlobCellTarget components, is wider than twice their mean support radius
-// and halving leaves a half with fewer; each cell keeps the components whose (padded) support
-// box meets it, shrunk to the box of its positive components' supports (the surface lies inside
-// them); cells without one are dropped.
+// The cells of a blob (make_blob's one cell): while a cell lists more than kBlobCellTarget
+// components, it is halved across the side (one wider than twice their mean support radius)
+// whose halves list the fewest components in all, if any halving lists fewer in one half; each
+// cell lists the components whose (padded) support box meets it, and is shrunk to the box of its
+// positive components' supports (the surface lies inside them); cells without one are dropped.
 LANECAST_INTERNAL_API std::vector<BlobPrimitive> split_blob(const BlobPrimitive& blob);
 
 // The table of cells (one row each), with their materials.

@@ -113,9 +113,11 @@ std::vector<BlobPrimitive> split_blob(const BlobPrimitive& blob) {
             if (blob_boxes_overlap(boxes[k], box)) out.push_back(k);
         return out;
     };
+    BlobPrimitive shell = blob;  // the blob's fields without its components (a cell lists its own)
+    shell.components = {};
     const auto emit = [&](const BlobBox& box, const std::vector<std::uint32_t>& list) {
-        BlobPrimitive cell = blob;
-        cell.components.clear();
+        BlobPrimitive cell = shell;
+        cell.components.reserve(list.size());
         for (std::uint32_t k : list) cell.components.push_back(blob.components[k]);
         cell.box_lo = box.lo, cell.box_hi = box.hi;
         cell.bounds = placed_box_bounds(blob.to_world, box.lo, box.hi);
@@ -139,19 +141,31 @@ std::vector<BlobPrimitive> split_blob(const BlobPrimitive& blob) {
         double support_sum = 0;
         for (std::uint32_t k : list) support_sum += supports[k];
         const Vec3<double> size = shrunk.hi - shrunk.lo;
-        const double longest = std::max({size.x, size.y, size.z});
-        // Halving a cell narrower than the supports reaching it only copies them into both halves.
-        if (list.size() > kBlobCellTarget && w.depth < kBlobCellDepth && longest > 2 * support_sum / double(list.size())) {
-            const int axis = (size.x >= size.y && size.x >= size.z) ? 0 : (size.y >= size.z ? 1 : 2);
-            const double mid = 0.5 * (axis == 0 ? shrunk.lo.x + shrunk.hi.x
-                                                : axis == 1 ? shrunk.lo.y + shrunk.hi.y : shrunk.lo.z + shrunk.hi.z);
-            BlobBox left = shrunk, right = shrunk;
-            (axis == 0 ? left.hi.x : axis == 1 ? left.hi.y : left.hi.z) = mid;
-            (axis == 0 ? right.lo.x : axis == 1 ? right.lo.y : right.lo.z) = mid;
-            std::vector<std::uint32_t> l = overlapping(left, list), r = overlapping(right, list);
-            if (l.size() < list.size() || r.size() < list.size()) {  // halving helps
-                stack.push_back({right, std::move(r), w.depth + 1});
-                stack.push_back({left, std::move(l), w.depth + 1});
+        const double sides[3] = {size.x, size.y, size.z};
+        const double lows[3] = {shrunk.lo.x, shrunk.lo.y, shrunk.lo.z}, highs[3] = {shrunk.hi.x, shrunk.hi.y, shrunk.hi.z};
+        const double mean_support = support_sum / double(list.size());
+        if (list.size() > kBlobCellTarget && w.depth < kBlobCellDepth) {
+            // The halving (of a side wider than twice the mean support: halving a narrower one
+            // only copies the supports into both halves) that leaves the fewest listed in all.
+            int best_axis = -1;
+            std::vector<std::uint32_t> best_l, best_r;
+            BlobBox best_left, best_right;
+            for (int axis = 0; axis < 3; ++axis) {
+                if (!(sides[axis] > 2 * mean_support)) continue;
+                const double mid = 0.5 * (lows[axis] + highs[axis]);
+                BlobBox left = shrunk, right = shrunk;
+                (axis == 0 ? left.hi.x : axis == 1 ? left.hi.y : left.hi.z) = mid;
+                (axis == 0 ? right.lo.x : axis == 1 ? right.lo.y : right.lo.z) = mid;
+                std::vector<std::uint32_t> l = overlapping(left, list), r = overlapping(right, list);
+                if (l.size() == list.size() && r.size() == list.size()) continue;  // halving does not help
+                if (best_axis < 0 || l.size() + r.size() < best_l.size() + best_r.size()) {
+                    best_axis = axis, best_left = left, best_right = right;
+                    best_l = std::move(l), best_r = std::move(r);
+                }
+            }
+            if (best_axis >= 0) {
+                stack.push_back({best_right, std::move(best_r), w.depth + 1});
+                stack.push_back({best_left, std::move(best_l), w.depth + 1});
                 continue;
             }
         }
