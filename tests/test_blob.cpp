@@ -309,8 +309,9 @@ void check_split(BlobFieldKind field, unsigned seed) {
     const BlobPrimitive whole = make_blob(0.5, comps, Affine3::rotate({0, 1, 0}, 10), field);
     const std::vector<BlobPrimitive> cells = split_blob(whole);
     const BlobSoA one = table_of(whole), split = blob_table(cells, std::vector<std::int32_t>(cells.size(), 0));
-    std::size_t listed = 0;
-    for (const BlobPrimitive& c : cells) listed += c.components.size();
+    std::size_t listed = 0, held = 0;  // components listed, and the room the cells' lists hold
+    for (const BlobPrimitive& c : cells) listed += c.components.size(), held += c.components.capacity();
+    CHECK(held <= 2 * listed);  // memory follows what the cells list, not cells x the blob
     INFO("cells ", cells.size(), ", largest ", split.max_components, ", listed ", listed);
     // The exponential supports are about 3 radii: cells stop at twice that, with more components.
     const bool exponential = field == BlobFieldKind::exponential;
