@@ -90,6 +90,19 @@ RayTarget surface_target(const BlobSoA& s) {
                            }};
 }
 
+// SIMD against scalar on row 0 (a blob of one cell), from three seeds on: hits and the hit
+// contract on adversarial rays, occlusion, normals.
+void check_simd_matches_scalar(const BlobSoA& s, std::uint64_t seed) {
+    const RayTarget target = surface_target(s);
+    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { BlobKind::intersect(s, 0, kKind, ray, hit); };
+    const auto occluded = [&](const auto& ray, std::size_t) { return BlobKind::occluded(s, 0, ray); };
+    check_packets_match_scalar(target, {seed, seed + 1}, kKind, kernel, occluded, 5000);
+    check_occlusion_and_normals(target, seed + 2, kKind, kernel, occluded,
+                                [&](const auto& p, const auto& prim, const auto& u, const auto& v) {
+                                    return BlobKind::normal(s, prim, p, u, v);
+                                });
+}
+
 BlobPrimitive three_with_a_dent(const Affine3& m) {
     return make_blob(0.6,
                      {{{-0.7, 1, 0}, 1.2, 1}, {{0.7, 1, 0}, 1.2, 1}, {{0, 1.8, 0}, 0.9, 1}, {{0, 1, -0.9}, 0.7, -1}}, m);
@@ -269,14 +282,7 @@ TEST_CASE("blob: several components, one negative, match a sampling double oracl
 
 TEST_CASE("blob: SIMD equals scalar float bit for bit on adversarial rays (hits, contract, occlusion, normals)") {
     const BlobSoA s = table_of(three_with_a_dent(then(Affine3::scale({1, 1.2, 0.8}), Affine3::rotate({1, 0, 1}, 25))));
-    const RayTarget target = surface_target(s);
-    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { BlobKind::intersect(s, 0, kKind, ray, hit); };
-    const auto occluded = [&](const auto& ray, std::size_t) { return BlobKind::occluded(s, 0, ray); };
-    check_packets_match_scalar(target, {71ull, 72ull}, kKind, kernel, occluded, 5000);
-    check_occlusion_and_normals(target, 73, kKind, kernel, occluded,
-                                [&](const auto& p, const auto& prim, const auto& u, const auto& v) {
-                                    return BlobKind::normal(s, prim, p, u, v);
-                                });
+    check_simd_matches_scalar(s, 71);
 }
 
 TEST_CASE("blob: SIMD equals scalar bit for bit for the exponential field and cylinder components") {
@@ -284,14 +290,7 @@ TEST_CASE("blob: SIMD equals scalar bit for bit for the exponential field and cy
     bar.cylinder = true, bar.end = {0.9, 1.3, 0.2};
     const BlobSoA s = table_of(make_blob(0.6, {{{-0.7, 1, 0}, 0.8, 1}, {{0.7, 1, 0}, 0.8, 1}, bar, {{0, 1, -0.6}, 0.4, -0.8}},
                                          Affine3::rotate({1, 0, 1}, 25), BlobFieldKind::exponential));
-    const RayTarget target = surface_target(s);
-    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { BlobKind::intersect(s, 0, kKind, ray, hit); };
-    const auto occluded = [&](const auto& ray, std::size_t) { return BlobKind::occluded(s, 0, ray); };
-    check_packets_match_scalar(target, {74ull, 75ull}, kKind, kernel, occluded, 5000);
-    check_occlusion_and_normals(target, 76, kKind, kernel, occluded,
-                                [&](const auto& p, const auto& prim, const auto& u, const auto& v) {
-                                    return BlobKind::normal(s, prim, p, u, v);
-                                });
+    check_simd_matches_scalar(s, 74);
 }
 
 // The blob split into cells (each a row, traced brute force: the closest hit over rows) against
