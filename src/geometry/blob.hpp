@@ -280,20 +280,10 @@ inline BlobHit<V> blob_first_hit(const BlobSoA& s, std::size_t i, const RayPacke
     const ObjectFrame<V> fr = object_frame_at<V>(s, i);
     const Vec3<V> o = apply_rows(fr, ray.org - fr.center);
     const Vec3<V> d = apply_rows(fr, ray.dir);
-    // The cell box's slabs (a zero direction component gives +-Inf or NaN, which the min/max
-    // chain and the final comparison turn into an empty segment unless the origin is inside).
+    // The cell box's slabs.
     V lo = ray.t_min, hi = t_max;
-    const auto slab = [&](const V& org, const V& dir, float b0, float b1) {
-        const V inv = V(1.0f) / dir;
-        const V ta = (V(b0) - org) * inv, tb = (V(b1) - org) * inv;
-        const M flat = dir == V(0.0f);
-        const M in = (org >= V(b0)) && (org <= V(b1));
-        lo = simd::max(lo, simd::select(flat, simd::select(in, lo, hi + V(1.0f)), simd::min(ta, tb)));
-        hi = simd::min(hi, simd::select(flat, simd::select(in, hi, lo - V(1.0f)), simd::max(ta, tb)));
-    };
-    slab(o.x, d.x, s.cell_lo_x[i], s.cell_hi_x[i]);
-    slab(o.y, d.y, s.cell_lo_y[i], s.cell_hi_y[i]);
-    slab(o.z, d.z, s.cell_lo_z[i], s.cell_hi_z[i]);
+    clip_to_box(o, d, Vec3<V>{V(s.cell_lo_x[i]), V(s.cell_lo_y[i]), V(s.cell_lo_z[i])},
+                Vec3<V>{V(s.cell_hi_x[i]), V(s.cell_hi_y[i]), V(s.cell_hi_z[i])}, lo, hi);
     const M live = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi) && simd::is_finite(dot_fma(d, d));
     if (simd::none(live)) return {live, t_max};
     const V seg_lo = simd::select(live, lo, V(0.0f)), seg_hi = simd::select(live, hi, V(0.0f));

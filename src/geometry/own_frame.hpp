@@ -63,6 +63,28 @@ inline void store_object_frame(Table& s, std::size_t i, const Vec3<double>& cent
     s.l2x[i] = float(m[2][0]), s.l2y[i] = float(m[2][1]), s.l2z[i] = float(m[2][2]);
 }
 
+// The ray x = o + t d (object space) cut to the box [box_lo, box_hi]: [lo, hi] narrowed in place
+// by the three slabs. A zero direction component gives +-Inf or NaN, which the min/max chain and
+// the caller's final lo <= hi (and finiteness) test turn into an empty segment unless the origin
+// lies inside that slab.
+template <class V>
+inline void clip_to_box(const Vec3<V>& o, const Vec3<V>& d, const Vec3<V>& box_lo, const Vec3<V>& box_hi, V& lo,
+                        V& hi) noexcept {
+    const auto slab = [&](const V& org, const V& dir, const V& b0, const V& b1) {
+        const V inv_d = V(1) / dir;
+        const V ta = (b0 - org) * inv_d, tb = (b1 - org) * inv_d;
+        const simd::mask_t<V> flat = dir == V(0);
+        const simd::mask_t<V> in = (org >= b0) && (org <= b1);
+        const V near = simd::select(flat, simd::select(in, lo, hi + V(1)), simd::min(ta, tb));
+        const V far = simd::select(flat, simd::select(in, hi, lo - V(1)), simd::max(ta, tb));
+        lo = simd::max(lo, near);
+        hi = simd::min(hi, far);
+    };
+    slab(o.x, d.x, box_lo.x, box_hi.x);
+    slab(o.y, d.y, box_lo.y, box_hi.y);
+    slab(o.z, d.z, box_lo.z, box_hi.z);
+}
+
 // The ray x = o + t d (object space) against the slab y_lo <= y <= y_hi: its planes' distances
 // t_lo, t_hi (+-Inf or NaN where d.y == 0) and the interval [t0, t1] inside it (where d.y == 0:
 // the whole line when o.y is inside, empty otherwise). inv_dy = 1 / d.y for other planes y = c.

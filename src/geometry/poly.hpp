@@ -180,21 +180,8 @@ inline PolyHit<V> poly_first_hit_in(const PolySoA& s, std::size_t i, const RayPa
         return poly_solve_segment<N, false>(s, i, ray, t_max, o, d, simd::select(live, lo, V(0)),
                                             simd::select(live, hi, V(-1)), live, Vec3<V>{V(0), V(0), V(0)});
     } else {
-        // 1. The clip box's slabs (a zero direction component gives +-Inf or NaN, which the min/max
-        // chain and the final comparison turn into an empty segment unless the origin is inside).
-        const Vec3<V> inv{V(1) / d.x, V(1) / d.y, V(1) / d.z};
-        const auto slab = [&](const V& org, const V& inv_d, const V& b0, const V& b1, const V& dir) {
-            const V ta = (b0 - org) * inv_d, tb = (b1 - org) * inv_d;
-            const M flat = dir == V(0);
-            const M in = (org >= b0) && (org <= b1);
-            const V near = simd::select(flat, simd::select(in, lo, hi + V(1)), simd::min(ta, tb));
-            const V far = simd::select(flat, simd::select(in, hi, lo - V(1)), simd::max(ta, tb));
-            lo = simd::max(lo, near);
-            hi = simd::min(hi, far);
-        };
-        slab(o.x, inv.x, pf.box_lo.x, pf.box_hi.x, d.x);
-        slab(o.y, inv.y, pf.box_lo.y, pf.box_hi.y, d.y);
-        slab(o.z, inv.z, pf.box_lo.z, pf.box_hi.z, d.z);
+        // 1. The clip box's slabs.
+        clip_to_box(o, d, pf.box_lo, pf.box_hi, lo, hi);
         const M live = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);  // NaN: false
         if (simd::none(live)) return {live, t_max};
         return poly_solve_segment<N, true>(s, i, ray, t_max, o, d, simd::select(live, lo, V(0)), simd::select(live, hi, V(0)),
