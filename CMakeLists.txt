@@ -173,6 +173,7 @@ set(LANECAST_SOURCES
   src/accel/bvh_build.cpp
   src/geometry/tessellate.cpp
   src/geometry/blob_build.cpp
+  src/geometry/patch_build.cpp
   src/render/camera.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp
@@ -286,6 +287,7 @@ set(LANECAST_CLI_SOURCES
   tools/accuracy_report/kernel_rows.cpp
   tools/accuracy_report/quadric_torus_rows.cpp
   tools/accuracy_report/poly_rows.cpp
+  tools/accuracy_report/patch_rows.cpp
   tools/accuracy_report/image_rows.cpp
   src/cli/statistics.cpp
 )
@@ -294,7 +296,8 @@ set(LANECAST_CLI_SOURCES
 # roundings, so these sources are built without it (the report checks its sets and stops if a
 # rounding is lost: tools/accuracy_report/common.hpp, require_widened).
 set_source_files_properties(tools/accuracy_report/report.cpp tools/accuracy_report/kernel_rows.cpp
-  tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/poly_rows.cpp tools/accuracy_report/image_rows.cpp
+  tools/accuracy_report/quadric_torus_rows.cpp tools/accuracy_report/poly_rows.cpp tools/accuracy_report/patch_rows.cpp
+  tools/accuracy_report/image_rows.cpp
   PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>")
 # The CPU check runs before any code compiled for the baseline (x86-64-v3), so it is compiled for
 # x86-64 (the last -march wins).
@@ -325,6 +328,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_tessellate.cpp
     tests/test_csg.cpp
     tests/test_blob.cpp
+    tests/test_patch.cpp
     tests/test_bvh.cpp
     tests/test_image_output.cpp
     tests/test_mesh_import.cpp
@@ -418,7 +422,7 @@ if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
       tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_triangle.cpp
       tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_lathe.cpp
-      tests/test_csg.cpp tests/test_blob.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
+      tests/test_csg.cpp tests/test_blob.cpp tests/test_patch.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
       tests/test_lights.cpp scenes/generators/terrain.cpp)
     set_target_properties(lanecast_tests_avx512 PROPERTIES LANECAST_AVX512_COPY ON)
     target_link_libraries(lanecast_tests_avx512 PRIVATE lanecast_internal lanecast_objects lanecast_io_objects
@@ -443,6 +447,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_glass.cpp
     tests/hard/test_hard_poly.cpp
     tests/hard/test_hard_blob.cpp
+    tests/hard/test_hard_patch.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
   lanecast_link_internal(lanecast_hard_tests)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/bench_frames.cpp — whole-frame throughput: W1's primary rays, the showcase render, and
 // the tessellated surfaces (scenes/heightfield.json: 131,072 smooth-shaded triangles of a height
-// map; scenes/patches.json: 11 bicubic patches), a blob of N = 100 to 10,000 exponential
+// map; scenes/patches.json: 11 bicubic patches, intersected directly and, in
+// BM_RenderPatchesTessellated, all tessellated), a blob of N = 100 to 10,000 exponential
 // components at one density seen through the same window (BM_RenderBlobCloud: its cost per ray
 // should not grow with N, the blob being cut into cells), and the PNG encoding of a W1 frame at
 // 1920 x 1080 per zlib level and row filter (counter `bytes`: the file's size), from which
@@ -20,6 +21,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -77,6 +80,26 @@ void BM_RenderHeightField(benchmark::State& state) {
 template <Backend B>
 void BM_RenderPatches(benchmark::State& state) {
     static const CompiledScene scene = load("scenes/patches.json");
+    render_rays(state, scene, B);
+}
+
+// scenes/patches.json with every patch tessellated (the default tolerance, 1e-3 of a patch's
+// size, where no grid is given): the other side of BM_RenderPatches, whose patches are
+// intersected directly, in the same run.
+template <Backend B>
+void BM_RenderPatchesTessellated(benchmark::State& state) {
+    static const CompiledScene scene = [] {
+        const std::string path = std::string(LANECAST_SOURCE_DIR) + "/scenes/patches.json";
+        std::ifstream in(path);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string from = "\"type\": \"bicubic_patch\"", to = from + ", \"method\": \"tessellated\"";
+        for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+            text.replace(at, from.size(), to);
+        CompiledScene s = scene::compile(scene::parse_scene(text, path));
+        build_bvh_into(s);
+        return s;
+    }();
+    state.counters["triangles"] = static_cast<double>(table_of<TriangleKind>(scene.tables).count);
     render_rays(state, scene, B);
 }
 
@@ -146,6 +169,7 @@ BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::scalar)->Unit(benchmark::kMill
 BENCHMARK_TEMPLATE(BM_RenderHeightField, Backend::simd)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::scalar)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderPatches, Backend::simd)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_RenderPatchesTessellated, Backend::simd)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_RenderBlobCloud, Backend::simd)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_EncodePngW1Frame)->ArgsProduct({{1}, {1, 2, 3, 6}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMillisecond);

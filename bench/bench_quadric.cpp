@@ -23,6 +23,7 @@
 #include "src/geometry/blob.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
+#include "src/geometry/patch.hpp"
 #include "src/geometry/poly.hpp"
 #include "src/geometry/poly_algebra.hpp"
 #include "src/geometry/polygon.hpp"
@@ -190,6 +191,16 @@ std::string pov_poly(const K::PolySoA::Row& r) {
     return s + " " + pov_matrix(to_object.inverse()) + translated(to_double(r.center));
 }
 
+// The patch lanecast intersects: POV-Ray's bicubic_patch type 1 (its sub-patches kept in memory)
+// of the same points, placed by the same turn; POV-Ray subdivides it u_steps and v_steps times
+// (2^3 = 8 cells a side, its documentation's usual value) into triangles with interpolated
+// normals, flatness 0 (subdivide always).
+std::string pov_patch(const PatchCase& c, const Affine3& placement) {
+    std::string s = "bicubic_patch { type 1 flatness 0 u_steps 3 v_steps 3";
+    for (std::size_t k = 0; k < 16; ++k) s += (k ? ", " : " ") + vec(c.points[k]);
+    return s + " " + pov_matrix(placement);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -237,6 +248,9 @@ std::vector<PovCase> pov_cases() {
     poly("poly4", poly4_case());
     poly("poly6", poly6_case());
     poly("poly8", poly8_case());
+    const ShapeCase<PatchCase> pa = patch_case();
+    cases.push_back({"patch", "patch", kPovQuadricCopies, pa.eye, pa.lo, pa.hi,
+                     pov_patch(pa.prim, Affine3::rotate({1, 0.5, 0}, 35)), shifts(pa, kPovQuadricCopies)});
     const ShapeCase<K::CsgPrimitive> cs = csg_case();
     cases.push_back({"csg", "csg", kPovQuadricCopies, cs.eye, cs.lo, cs.hi, pov_csg_demo(kCsgDemoPlacement),
                      shifts(cs, kPovQuadricCopies)});

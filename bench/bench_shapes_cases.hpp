@@ -328,6 +328,50 @@ void shapes_poly(benchmark::State& state) {
         K::PolyKind::intersect(table, k, 14, ray, hit);
     });
 }
+// A bicubic patch: a dome with a twisted rim (no two control rows alike), turned so its
+// silhouette crosses the window; the rows lanecast intersects directly (patch_rows), and
+// POV-Ray's bicubic_patch of the same (float) points (bench_quadric.cpp).
+struct PatchCase {
+    K::PatchControlPoints points;
+    std::vector<lanecast::PatchSoA::Row> rows;
+};
+inline ShapeCase<PatchCase> patch_case(const Vec3<double>& shift = {}) {
+    K::PatchControlPoints p;
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+            const double x = (i - 1.5) / 1.5, y = (j - 1.5) / 1.5;
+            const double rim = (i == 0 || i == 3) + (j == 0 || j == 3);
+            p[4 * j + i] = {x, y, double(float(-1.1 + 0.55 * rim + 0.25 * x * y))};
+        }
+    const Affine3 turn = Affine3::rotate({1, 0.5, 0}, 35);
+    for (auto& q : p) q = Vec3<double>{double(float(q.x)), double(float(q.y)), double(float(q.z))};
+    const auto rows0 = K::patch_rows(p, turn);
+    lanecast::Bounds3f b;
+    for (const auto& r : rows0) b.extend(r.bounds);
+    return {{p, K::patch_rows(p, then(turn, Affine3::translate(shift)))}, {0, 0, -5}, b.lo, b.hi};
+}
+
+// Each copy's rows, tested one after another (a patch's own loop, as a BVH leaf of its rows).
+template <class V, RaySet S, Copies C>
+void shapes_patch(benchmark::State& state) {
+    const auto c = patch_case();
+    std::vector<lanecast::PatchSoA::Row> rows;
+    std::vector<std::size_t> begin;
+    for (std::size_t k = 0; k < kCopies; ++k) {
+        begin.push_back(rows.size());
+        const auto copy = case_copy(patch_case, k, C).prim.rows;
+        rows.insert(rows.end(), copy.begin(), copy.end());
+    }
+    begin.push_back(rows.size());
+    lanecast::PatchSoA table;
+    table.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) table.set(i, rows[i], 0);
+    state.counters["rows"] = static_cast<double>(c.prim.rows.size());
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 15);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        for (std::size_t i = begin[k]; i < begin[k + 1]; ++i) K::PatchKind::intersect(table, i, 15, ray, hit);
+    });
+}
 // Each shape at every lane type: float (the scalar fallback), floatv (8 lanes, AVX2), floatv_pair
 // (two floatv packets in lockstep) and, compiled for x86-64-v4 (bench_shapes_avx512), floatv16
 // (16 lanes, AVX-512) and floatv16_pair (soa/lanes.hpp).
@@ -361,6 +405,7 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("poly4" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly4_case, 12>; });
     lane_types("poly6" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly6_case, 13>; });
     lane_types("poly8" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly8_case, 14>; });
+    lane_types("patch" + suffix, [](auto v) { return &shapes_patch<typename decltype(v)::type, S, C>; });
     if (C == Copies::coincident) return;
     lane_types("torus_ferrari", [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::ferrari, C>; });
 }

@@ -78,7 +78,10 @@ const char* const kJson = R"({
      "subdivisions": [4, 3], "material": "red", "transform": [{"scale": 0.4}, {"translate": [1, 0, 3]}]},
     {"type": "disc", "center": [2, -0.5, -2], "normal": [0, 1, -1], "radius": 0.6, "hole_radius": 0.2, "material": "red"},
     {"type": "poly", "degree": 2, "coefficients": [1, 0, 0, 0, 1, 0, 0, 1, 0, -1], "clip": {"min": [-1, -1, -1], "max": [1, 1, 0.5]},
-     "material": "red", "transform": [{"scale": 0.3}, {"translate": [-2, 2, -1]}]}
+     "material": "red", "transform": [{"scale": 0.3}, {"translate": [-2, 2, -1]}]},
+    {"type": "bicubic_patch", "points": [[0,0,0],[1,0,0],[2,0,0],[3,0,0],[0,1,1],[1,1,1],[2,1,1],[3,1,1],
+                                          [0,2,1],[1,2,1],[2,2,1],[3,2,1],[0,3,0],[1,3,0],[2,3,0],[3,3,0]],
+     "material": "red", "transform": [{"scale": 0.4}, {"rotate": [0, 30, 0]}, {"translate": [-1, -0.5, 3]}]}
   ],
   "render": {"max_depth": 3, "samples_per_pixel": 2, "shadow_offset": 2e-5}
 })";
@@ -169,11 +172,17 @@ Scene build_in_code() {
     const double pts[16][3] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {0, 1, 1}, {1, 1, 1}, {2, 1, 1}, {3, 1, 1},
                                {0, 2, 1}, {1, 2, 1}, {2, 2, 1}, {3, 2, 1}, {0, 3, 0}, {1, 3, 0}, {2, 3, 0}, {3, 3, 0}};
     for (int k = 0; k < 16; ++k) patch.points[k] = {pts[k][0], pts[k][1], pts[k][2]};
+    patch.method = PatchMethod::tessellated;
     patch.subdivisions_u = 4, patch.subdivisions_v = 3;
     CHECK(s.add(patch, with(m_red, Transform::scale(0.4).then(Transform::translate({1, 0, 3})))) == 15);
     CHECK(s.add(Disc{{2, -0.5, -2}, {0, 1, -1}, 0.6, 0.2}, with(m_red)) == 16);
     CHECK(s.add(Poly{2, {1, 0, 0, 0, 1, 0, 0, 1, 0, -1}, {-1, -1, -1}, {1, 1, 0.5}},
                 with(m_red, Transform::scale(0.3).then(Transform::translate({-2, 2, -1})))) == 17);
+    BicubicPatch direct;  // intersected directly: PatchMethod::direct is the default
+    for (int k = 0; k < 16; ++k) direct.points[k] = patch.points[k];
+    CHECK(s.add(direct, with(m_red, Transform::scale(0.4)
+                                        .then(Transform::rotate_y(30))
+                                        .then(Transform::translate({-1, -0.5, 3})))) == 18);
     return s;
 }
 
@@ -202,8 +211,9 @@ TEST_CASE("a scene built in code renders bit-identical to the same scene loaded 
         CHECK(table.count == table_of<Kind>(b.tables).count);
     });
     CHECK(a.effects.names() == b.effects.names());
-    CHECK(from_json.object_count() == 18);
-    CHECK(in_code.object_count() == 18);
+    CHECK(from_json.object_count() == 19);
+    CHECK(in_code.object_count() == 19);
+    CHECK(table_of<PatchKind>(b.tables).count > 0);
     const Framebuffer fa = testing::render_frame(a, Backend::simd, 1);
     const Framebuffer fb = testing::render_frame(b, Backend::simd, 1);
     CHECK(testing::same_image_bits(fa, fb));

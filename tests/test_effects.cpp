@@ -64,7 +64,8 @@ const char* const kEffectScenes[] = {"scenes/effects/area-light.json",   "scenes
                                      "scenes/effects/glass-shadow.json",  "scenes/effects/glass-tinted.json",
                                      "scenes/effects/glass-area-spot.json", "scenes/effects/glass-touching.json",
                                      "scenes/pov/glass-deep.json",         "scenes/implicit.json",
-                                     "scenes/blobs.json",                  "scenes/blobby.json"};
+                                     "scenes/blobs.json",                  "scenes/blobby.json",
+                                     "scenes/patches.json"};
 
 }  // namespace
 

@@ -247,11 +247,17 @@ struct HeightField {
     double water_level = 0;
     bool smooth = false;  // interpolated vertex normals
 };
-// A bicubic Bezier patch, points[4 * j + i] = P[i][j], tessellated on a grid of `subdivisions`
+// How a bicubic patch is traced: intersected directly (Newton on the ray's two planes, with
+// exact silhouettes and normals), or tessellated into triangles.
+enum class PatchMethod { direct, tessellated };
+// A bicubic Bezier patch, points[4 * j + i] = P[i][j]. Tessellated: on a grid of `subdivisions`
 // cells (each 1..1024), or, when subdivisions are 0, to `tolerance` (0: 1e-3 of the points'
-// bounding-box diagonal), with the error bound of Filip et al. 1986.
+// bounding-box diagonal), with the error bound of Filip et al. 1986, and shaded with
+// interpolated normals when `smooth`; subdivisions, tolerance and smooth = false apply to
+// PatchMethod::tessellated only.
 struct BicubicPatch {
     Double3 points[16];
+    PatchMethod method = PatchMethod::direct;
     int subdivisions_u = 0, subdivisions_v = 0;
     double tolerance = 0;
     bool smooth = true;

@@ -460,9 +460,16 @@ ObjectId Scene::add(const BicubicPatch& p, const ObjectOptions& o) {
     const auto fail = [&](const std::string& message) -> void {
         throw scene::SceneError(data_->name, scene::SceneErrorKind::invalid, {0, 0, path}, message);
     };
+    scene::PatchDesc d;
+    for (std::size_t k = 0; k < 16; ++k) d.points[k] = vec(p.points[k]);
+    d.direct = p.method == PatchMethod::direct;
+    if (d.direct) {
+        if (p.subdivisions_u != 0 || p.subdivisions_v != 0 || p.tolerance != 0 || !p.smooth)
+            fail("subdivisions, tolerance and smooth = false apply to PatchMethod::tessellated");
+        return add_object(*data_, std::move(d), o);
+    }
     constexpr int kMaxPatchCells = 1024;  // as the JSON loader
-    PatchPoints points;
-    for (std::size_t k = 0; k < 16; ++k) points[k] = vec(p.points[k]);
+    const PatchPoints& points = d.points;
     std::array<int, 2> grid{p.subdivisions_u, p.subdivisions_v};
     if (p.subdivisions_u != 0 || p.subdivisions_v != 0) {
         for (int n : grid)
@@ -476,8 +483,8 @@ ObjectId Scene::add(const BicubicPatch& p, const ObjectOptions& o) {
                 lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
                 hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
             }
-            const Vec3<double> d = hi - lo;
-            tolerance = 1e-3 * std::sqrt(dot(d, d));
+            const Vec3<double> diag = hi - lo;
+            tolerance = 1e-3 * std::sqrt(dot(diag, diag));
             if (!(tolerance > 0)) fail("the 16 control points are all the same point");
         }
         try {
@@ -488,7 +495,8 @@ ObjectId Scene::add(const BicubicPatch& p, const ObjectOptions& o) {
     }
     TessellatedMesh t = bezier_patch_mesh(points, grid[0], grid[1], p.smooth);
     if (t.faces.empty()) fail("the patch has no area (its control points are collinear or coincide)");
-    return add_object(*data_, mesh_of(std::move(t)), o);
+    d.mesh = mesh_of(std::move(t));
+    return add_object(*data_, std::move(d), o);
 }
 
 ObjectId Scene::add_spheres(const SpheresView& s, const ObjectOptions& o) {

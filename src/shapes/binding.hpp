@@ -47,6 +47,7 @@ namespace lanecast::scene {
 using Vec3d = Vec3<double>;
 
 class Fields;        // src/scene/json_walker.hpp: a JSON object whose keys have been checked
+struct Node;         // src/scene/json_walker.hpp: a JSON value and where it was written
 class Checker;       // src/scene/checker.hpp: validate()'s value checks
 class RowSink;       // src/shapes/row_sink.hpp: the rows compile() collects per primitive kind
 struct ObjectDesc;   // src/scene/description.hpp

@@ -5,6 +5,7 @@
 // every registered type through object_types() (src/scene/object_types.hpp). Each parser sees
 // its object's keys already checked (Fields) and fails at the offending value.
 #include "src/shapes/mesh.hpp"
+#include "src/shapes/patch.hpp"  // tessellated_patch
 
 #include "src/geometry/triangle.hpp"
 #include "src/scene/json_walker.hpp"
@@ -238,18 +239,15 @@ MeshDesc parse_height_field(const Fields& f) {
     return mesh_of(std::move(t));
 }
 
-// {"type": "bicubic_patch", "points": [16 x [x, y, z]], "subdivisions": [nu, nv] | "tolerance": e,
-//  "smooth": bool (default true)}: a Bezier patch tessellated as tessellate.hpp describes; without
-// either option the tolerance is 1e-3 of the control points' bounding-box diagonal.
+}  // namespace
+
+// The tessellated "bicubic_patch" (PatchBinding's parser, patch_format.cpp, reads the points and
+// the method): "subdivisions": [nu, nv] | "tolerance": e, "smooth": bool (default true); a
+// Bezier patch tessellated as tessellate.hpp describes; without either option the tolerance is
+// 1e-3 of the control points' bounding-box diagonal. `list` is the points' node, for messages.
 inline constexpr int kMaxPatchCells = 1024;
-MeshDesc parse_bicubic_patch(const Fields& f) {
+MeshDesc tessellated_patch(const Fields& f, const Node& list, const PatchPoints& p) {
     const Walker& w = f.walker();
-    const Node list = f.get("points");
-    const std::vector<Node> pts = w.array(list);
-    if (pts.size() != 16)
-        w.fail(list, "a bicubic patch needs 16 control points (4 rows of 4), got " + std::to_string(pts.size()));
-    PatchPoints p;
-    for (std::size_t k = 0; k < 16; ++k) p[k] = w.vec3(pts[k]);
     const auto sub = f.find("subdivisions");
     const auto tol = f.find("tolerance");
     if (sub && tol) w.fail(*tol, "give either \"subdivisions\" or \"tolerance\", not both");
@@ -296,14 +294,11 @@ MeshDesc parse_bicubic_patch(const Fields& f) {
     return mesh_of(std::move(t));
 }
 
-}  // namespace
-
 std::vector<ObjectType<MeshDesc>> MeshBinding::object_types() {
     return {
         {"triangles", {"vertices", "faces", "normals", "smooth"}, parse_triangles},
         {"mesh", {"file", "smooth"}, parse_mesh},
         {"height_field", {"image", "heights", "smooth", "water_level"}, parse_height_field},
-        {"bicubic_patch", {"points", "subdivisions", "tolerance", "smooth"}, parse_bicubic_patch},
     };
 }
 

@@ -14,6 +14,7 @@
 #include "src/shapes/disc.hpp"
 #include "src/shapes/lathe.hpp"
 #include "src/shapes/mesh.hpp"
+#include "src/shapes/patch.hpp"
 #include "src/shapes/plane.hpp"
 #include "src/shapes/poly.hpp"
 #include "src/shapes/polygon.hpp"
@@ -60,6 +61,7 @@ using ShapeList = ShapeTypes<
     , BlobBinding
     , DiscBinding
     , PolyBinding
+    , PatchBinding
     >;
 // clang-format on
 

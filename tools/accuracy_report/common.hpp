@@ -323,6 +323,7 @@ struct DepthRow {
 void kernel_rows(bool quick, std::vector<Row>& rows);
 void quadric_torus_rows(bool quick, std::vector<Row>& rows);
 void poly_rows(bool quick, std::vector<Row>& rows);
+void patch_rows(bool quick, std::vector<Row>& rows);
 void image_rows(const std::string& source_dir, bool quick, std::vector<ImageRow>& rows);
 void depth_rows(const std::string& source_dir, bool quick, std::vector<DepthRow>& rows);
 

@@ -92,6 +92,7 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
     kernel_rows(options.quick, rows);
     quadric_torus_rows(options.quick, rows);
     poly_rows(options.quick, rows);
+    patch_rows(options.quick, rows);
     const double kernel_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
     std::vector<ImageRow> images;
     image_rows(options.source_dir, options.quick, images);
@@ -293,7 +294,10 @@ int run_accuracy_report(const AccuracyReportOptions& options) {
           "core circle is within 1e-3 r + 64u|o| of r, polynomial surfaces: misses whose distance estimate |f| / "
           "|grad f| comes within 1e-5 of the clip box's size (tools/accuracy_report/poly_rows.cpp); u = 2^-24. The "
           "oracle is long double on the same float inputs. The poly kernel has no knob: it computes in double (float "
-          "lanes widened), and its float variant is measured to show why.\n\n";
+          "lanes widened), and its float variant is measured to show why. Bicubic patches: one wavy patch intersected "
+          "directly (the default) and tessellated to 1e-3, 1e-4 and 1e-5 of its size, each traced through its BVH "
+          "(ns/test is a ray's whole cost against the patch); band: misses where the ray's height over the patch "
+          "comes within 1e-5 of its size (tools/accuracy_report/patch_rows.cpp).\n\n";
     md << "Quadrics have no origin shift: for far rays c = Q(o - center) carries an error ~u |o - center|^2, so "
           "their band (which scales with it) holds most of the far set; an origin move to the closest approach (as "
           "the torus kernel does) would shrink it. Triangle per-pair sets include the per-ray set-up in ns/test; the "
