@@ -218,7 +218,9 @@ if pov:
       "Kummer's quartic, Barth's sextic and Chmutov's octic in a clip box (bench/bench_shapes_cases.hpp), POV-Ray's "
       "`poly` with the same box as `clipped_by` and `bounded_by` (its closed-form quartic solver at degree 4, Sturm "
       "sequences above); lanecast's poly computes in double inside its float lanes. blob_cylinder: two cylinder "
-      "components and a sphere, POV-Ray's blob `cylinder` (hemispherical ends).")
+      "components and a sphere, POV-Ray's blob `cylinder` (hemispherical ends). patch: one bicubic patch, its "
+      "rows tested one after another (lanecast, intersected directly), against POV-Ray's `bicubic_patch` type 1 "
+      "with `u_steps 3 v_steps 3` (8 x 8 cells of two triangles) and `flatness 0`.")
     for n in pov["notes"]:
         w(f"- {n}")
 else:
@@ -258,6 +260,20 @@ if frames:
         for n, b in cloud:
             w(f"| {n:,} | {int(b.get('cells', 0)):,} | {fmt(b['items_per_second'] / 1e6)} | "
               f"{fmt(1e9 / b['items_per_second'], 1)} | {fmt(cloud[0][1]['items_per_second'] / b['items_per_second'], 2)}x |")
+        w("")
+    direct = next((b for n, b in rows.items() if "BM_RenderPatches<Backend::simd>" in n), None)
+    tess = next((b for n, b in rows.items() if "BM_RenderPatchesTessellated<Backend::simd>" in n), None)
+    if direct and tess:
+        w("scenes/patches.json with its patches intersected directly (the default) and all tessellated (the "
+          "default tolerance, 1e-3 of a patch's size: " + f"{int(tess.get('triangles', 0)):,}" + " triangles), SIMD, "
+          "one thread, in the same run; the accuracy of each is the accuracy report's (docs/accuracy/README.md, "
+          "kernel `patch`).")
+        w("")
+        w("| patches | Mrays/s | ns/ray | time vs tessellated |")
+        w("| --- | ---: | ---: | ---: |")
+        for label, b in (("intersected directly", direct), ("tessellated (1e-3)", tess)):
+            w(f"| {label} | {fmt(b['items_per_second'] / 1e6)} | {fmt(1e9 / b['items_per_second'], 1)} | "
+              f"{fmt(tess['items_per_second'] / b['items_per_second'], 2)}x |")
         w("")
     png = {}
     for n, b in rows.items():

@@ -272,10 +272,9 @@ TEST_CASE("patch: normals are S_u x S_v, and a transformed patch is the patch of
         ++checked;
         const Vec3<float> nf = PatchKind::normal<float>(s, h.prim, ray.org + ray.dir * h.t, h.u, h.v);
         CHECK(dot(Vec3<double>{nf.x, nf.y, nf.z}, n) >= 1 - 1e-4);
-        // The row's (s, r) is the patch's (u, v).
-        const std::size_t r = static_cast<std::size_t>(h.prim);
-        CHECK(std::fabs(s.u0[r] + s.du[r] * h.u - u) <= 1e-4);
-        CHECK(std::fabs(s.v0[r] + s.dv[r] * h.v - v) <= 1e-4);
+        // The hit's (u, v) are the patch's.
+        CHECK(std::fabs(h.u - u) <= 1e-4);
+        CHECK(std::fabs(h.v - v) <= 1e-4);
     }
     CHECK(checked > 400);
 }

@@ -33,8 +33,9 @@
 // points split once per packet) and the scalar instantiation visits, per lane, the same pieces.
 // Newton always runs on the row's own polynomial from the piece's centre, so adjacent pieces
 // agree on the surface and no crack opens between them.
-// Normals: S_u x S_v at the hit's (s, t), from the partial derivatives (S_u x S_v is the
-// tessellated mesh's winding too); where it vanishes (a collapsed edge), the row's cone axis.
+// A hit's (u, v) are the patch's parameters. Normals: S_u x S_v there, from the partial
+// derivatives (the tessellated mesh's winding too); where it vanishes (a collapsed edge), the
+// row's cone axis.
 #pragma once
 
 #include "soa/bounds.hpp"
@@ -404,12 +405,14 @@ inline PatchHit<V> patch_first_hit(const PatchSoA& s, std::size_t i, const RayPa
     return out;
 }
 
-// The unit normal S_u x S_v at each lane's row and (s, r).
+// The unit normal S_u x S_v at each lane's row and patch (u, v).
 template <class V>
-inline Vec3<V> patch_normal(const PatchSoA& s, const simd::index_t<V>& prim, const V& u, const V& w) noexcept {
+inline Vec3<V> patch_normal(const PatchSoA& s, const simd::index_t<V>& prim, const V& u, const V& v) noexcept {
+    const V su_ = (u - simd::gather<V>(s.u0.data(), prim)) / simd::gather<V>(s.du.data(), prim);
+    const V sv_ = (v - simd::gather<V>(s.v0.data(), prim)) / simd::gather<V>(s.dv.data(), prim);
     V bu[4], dbu[4], bv[4], dbv[4];
-    detail::patch_basis(u, bu, dbu);
-    detail::patch_basis(w, bv, dbv);
+    detail::patch_basis(su_, bu, dbu);
+    detail::patch_basis(sv_, bv, dbv);
     const simd::index_t<V> base = prim * simd::index_of<V>(static_cast<std::int32_t>(kPatchRowFloats));
     V su[3], sv[3];
     for (int axis = 0; axis < 3; ++axis) {
@@ -437,7 +440,9 @@ struct PatchKind {
                           HitPacket<V>& hit) noexcept {
         const PatchHit<V> h = patch_first_hit(s, i, ray, hit.t);
         const simd::index_t<V> prim = simd::index_of<V>(static_cast<std::int32_t>(i));
-        blend_hit_if_any(hit, h.found && closer_than(hit, h.t, prim, kind), h.t, h.s, h.r, prim, kind);
+        // The hit's (u, v) are the patch's own: the row's (s, r) placed in its patch.
+        const V u = simd::fma(V(s.du[i]), h.s, V(s.u0[i])), v = simd::fma(V(s.dv[i]), h.r, V(s.v0[i]));
+        blend_hit_if_any(hit, h.found && closer_than(hit, h.t, prim, kind), h.t, u, v, prim, kind);
     }
     template <class V>
     static simd::mask_t<V> occluded(const Table& s, std::size_t i, const RayPacket<V>& ray) noexcept {
