@@ -408,11 +408,11 @@ inline PatchHit<V> patch_first_hit(const PatchSoA& s, std::size_t i, const RayPa
 // The unit normal S_u x S_v at each lane's row and patch (u, v).
 template <class V>
 inline Vec3<V> patch_normal(const PatchSoA& s, const simd::index_t<V>& prim, const V& u, const V& v) noexcept {
-    const V su_ = (u - simd::gather<V>(s.u0.data(), prim)) / simd::gather<V>(s.du.data(), prim);
-    const V sv_ = (v - simd::gather<V>(s.v0.data(), prim)) / simd::gather<V>(s.dv.data(), prim);
+    const V row_s = (u - simd::gather<V>(s.u0.data(), prim)) / simd::gather<V>(s.du.data(), prim);
+    const V row_r = (v - simd::gather<V>(s.v0.data(), prim)) / simd::gather<V>(s.dv.data(), prim);
     V bu[4], dbu[4], bv[4], dbv[4];
-    detail::patch_basis(su_, bu, dbu);
-    detail::patch_basis(sv_, bv, dbv);
+    detail::patch_basis(row_s, bu, dbu);
+    detail::patch_basis(row_r, bv, dbv);
     const simd::index_t<V> base = prim * simd::index_of<V>(static_cast<std::int32_t>(kPatchRowFloats));
     V su[3], sv[3];
     for (int axis = 0; axis < 3; ++axis) {
@@ -467,6 +467,9 @@ using PatchControlPoints = std::array<Vec3<double>, 16>;
 inline constexpr double kPatchFlatness = 1.0 / 16;
 inline constexpr double kPatchConeSine = 0.5;
 inline constexpr int kPatchBuildSplits = 12;
+
+// The diagonal of the control points' bounding box (0: they all coincide).
+LANECAST_INTERNAL_API double patch_points_diagonal(const PatchControlPoints& points) noexcept;
 
 // The rows of a patch placed by object_to_world (control points mapped: Bezier patches are
 // affinely invariant). Throws std::invalid_argument on a non-finite point or transform, or a

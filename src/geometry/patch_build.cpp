@@ -37,14 +37,7 @@ void halve(const Points& p, bool along_u, Points& lo, Points& hi) {
     }
 }
 
-double diagonal(const Points& p) {
-    Vec3d lo = p[0], hi = p[0];
-    for (const Vec3d& q : p) {
-        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-    }
-    return length(hi - lo);
-}
+double diagonal(const Points& p) { return patch_points_diagonal(p); }
 
 // The largest distance of a control point from the bilinear surface of the corners at its
 // Greville abscissae (i / 3, j / 3).
@@ -157,6 +150,15 @@ void subdivide(const Points& p, double u0, double v0, double du, double dv, int 
 }
 
 }  // namespace
+
+double patch_points_diagonal(const PatchControlPoints& p) noexcept {
+    Vec3d lo = p[0], hi = p[0];
+    for (const Vec3d& q : p) {
+        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
+        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
+    }
+    return length(hi - lo);
+}
 
 std::vector<PatchSoA::Row> patch_rows(const PatchControlPoints& points, const Affine3& object_to_world) {
     if (!object_to_world.invertible()) throw std::invalid_argument("transform is singular or not finite");

@@ -15,24 +15,19 @@
 
 namespace lanecast::scene {
 
-namespace {
-
-double points_diagonal(const PatchControlPoints& p) {
-    Vec3d lo = p[0], hi = p[0];
-    for (const Vec3d& q : p) {
-        lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-        hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-    }
-    return length(hi - lo);
-}
-
-}  // namespace
-
 void PatchBinding::check(const Checker& c, const std::string& p, const PatchDesc& d) {
     const std::string at = key_path(p, "points");
     for (std::size_t k = 0; k < 16; ++k) c.vec3(index_path(at, k), d.points[k]);
-    if (!(points_diagonal(d.points) > 0)) c.fail(at, "the 16 control points are all the same point");
-    if (!d.direct) MeshBinding::check(c, p, d.mesh);
+    if (!(patch_points_diagonal(d.points) > 0)) c.fail(at, "the 16 control points are all the same point");
+    if (!d.direct) {
+        MeshBinding::check(c, p, d.mesh);
+        return;
+    }
+    for (std::size_t k = 0; k < 16; ++k) {
+        const Vec3d& q = d.points[k];
+        if (!(std::fabs(q.x) <= 1e30 && std::fabs(q.y) <= 1e30 && std::fabs(q.z) <= 1e30))
+            c.fail(index_path(at, k), "a control point must lie within +-1e30");
+    }
 }
 
 void PatchBinding::reserve(const ObjectDesc& o, const PatchDesc& d, RowSink& sink) {

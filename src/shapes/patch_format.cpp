@@ -8,7 +8,6 @@
 
 #include "src/scene/json_walker.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -45,12 +44,7 @@ PatchDesc parse_bicubic_patch(const Fields& f) {
         d.direct = !tessellation_key;
     }
     if (d.direct) {
-        Vec3d lo = d.points[0], hi = d.points[0];
-        for (const Vec3d& q : d.points) {
-            lo = {std::min(lo.x, q.x), std::min(lo.y, q.y), std::min(lo.z, q.z)};
-            hi = {std::max(hi.x, q.x), std::max(hi.y, q.y), std::max(hi.z, q.z)};
-        }
-        if (!(length(hi - lo) > 0)) w.fail(list, "the 16 control points are all the same point");
+        if (!(patch_points_diagonal(d.points) > 0)) w.fail(list, "the 16 control points are all the same point");
         for (std::size_t k = 0; k < 16; ++k) {
             const Vec3d& q = d.points[k];
             if (!(std::fabs(q.x) <= 1e30 && std::fabs(q.y) <= 1e30 && std::fabs(q.z) <= 1e30))
