@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/shapes/mesh.hpp — triangle meshes: "triangles", "mesh", "height_field", "bicubic_patch": description, parser, checks, compile step.
+// src/shapes/mesh.hpp — triangle meshes: "triangles", "mesh", "height_field": description, parser, checks, compile step.
 //
-// Four scene-format types read into one MeshDesc (an inline "triangles" list, a "mesh" file read
-// with assimp, a tessellated "height_field" or "bicubic_patch"), or a mesh of the caller's
-// buffers (lanecast::Scene::add_mesh); compiled to TriangleKind rows, vertices by M v and shading
-// normals by (M^-1)^T n.
+// Three scene-format types read into one MeshDesc (an inline "triangles" list, a "mesh" file read
+// with assimp, a tessellated "height_field"), the mesh of a tessellated "bicubic_patch"
+// (src/shapes/patch.hpp), or a mesh of the caller's buffers (lanecast::Scene::add_mesh);
+// compiled to TriangleKind rows, vertices by M v and shading normals by (M^-1)^T n.
 // The binding contract: src/shapes/binding.hpp; the parser: mesh_format.cpp; checks and compile
 // step: mesh.cpp.
 #pragma once

@@ -239,13 +239,14 @@ MeshDesc parse_height_field(const Fields& f) {
     return mesh_of(std::move(t));
 }
 
+inline constexpr int kMaxPatchCells = 1024;
+
 }  // namespace
 
 // The tessellated "bicubic_patch" (PatchBinding's parser, patch_format.cpp, reads the points and
 // the method): "subdivisions": [nu, nv] | "tolerance": e, "smooth": bool (default true); a
 // Bezier patch tessellated as tessellate.hpp describes; without either option the tolerance is
 // 1e-3 of the control points' bounding-box diagonal. `list` is the points' node, for messages.
-inline constexpr int kMaxPatchCells = 1024;
 MeshDesc tessellated_patch(const Fields& f, const Node& list, const PatchPoints& p) {
     const Walker& w = f.walker();
     const auto sub = f.find("subdivisions");
