@@ -319,20 +319,22 @@ struct LatheSoA {
 // kCsgBox, a box {|u_a| <= 1 for a = 0, 1, 2} with u = R (w - centre), R's rows frame_r0*,
 // frame_r1*, frame_r2* (the box's own frame scaled to [-1, 1]^3); kCsgTorus, a solid torus in its
 // unit frame x = R (w - centre) (torus.hpp's TorusFrame: tube radius torus_rho, bound stretch
-// torus_y_scale). Columns a kind does not use are zero. crossings[i] is 4 for an object with a
+// torus_y_scale); kCsgCapped, a capped cylinder or cone in its canonical frame x = R (w - centre)
+// (src/geometry/capped.hpp: x^2 + z^2 <= (1 + capped_slope y)^2, 0 <= y <= 1). Columns a kind
+// does not use are zero. crossings[i] is 4 for an object with a
 // torus leaf (a torus has up to four crossings along a line), else 2. Leaves of object i are
 // leaves[leaf_begin[i] .. + leaf_count[i]); its expression is program[program_begin[i] ..
 // + program_count[i]) in postfix: a value k >= 0 pushes "inside leaf k" (k local to the object),
 // kCsgUnion / kCsgIntersection / kCsgDifference pop two and push the result.
 inline constexpr std::int32_t kCsgUnion = -1, kCsgIntersection = -2, kCsgDifference = -3;
-inline constexpr std::int32_t kCsgQuadric = 0, kCsgBox = 1, kCsgTorus = 2;
+inline constexpr std::int32_t kCsgQuadric = 0, kCsgBox = 1, kCsgTorus = 2, kCsgCapped = 3;
 struct CsgSoA {
     AlignedVector<std::int32_t> leaf_begin, leaf_count, program_begin, program_count, crossings, material;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     QuadricSoA leaves;  // material unused; the centre of every leaf kind
     AlignedVector<std::int32_t> leaf_solid;
     AlignedVector<float> frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x, frame_r2y,
-        frame_r2z, torus_rho, torus_y_scale;
+        frame_r2z, torus_rho, torus_y_scale, capped_slope;
     std::vector<std::int32_t> program;  // read as one uniform sequence per object, never per lane
     std::size_t count = 0;
 
@@ -344,7 +346,7 @@ struct CsgSoA {
     void resize_leaves(std::size_t n) {
         leaves.resize(n);
         resize_columns(n, leaf_solid, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
-                       frame_r2y, frame_r2z, torus_rho, torus_y_scale);
+                       frame_r2y, frame_r2z, torus_rho, torus_y_scale, capped_slope);
     }
 };
 

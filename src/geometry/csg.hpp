@@ -36,6 +36,7 @@
 #include "soa/bounds.hpp"
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
+#include "src/geometry/capped.hpp"
 #include "src/geometry/quadric.hpp"
 #include "src/geometry/torus.hpp"
 
@@ -140,6 +141,16 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
             inside[k] = box && (lo <= tl) && (tl < hi);
             x[0] = simd::select(box, lo, inf);
             x[1] = simd::select(box, hi, inf);
+        } else if (leaf_solid == kCsgCapped) {
+            // capped.hpp's span: the convex frustum's entry and exit (a cylinder is slope 0).
+            const TorusFrame<V> tf = csg_leaf_frame<V>(s, leaf);
+            const CappedSpan<V> sp =
+                capped_span<true>(ObjectFrame<V>{tf.center, tf.l0, tf.l1, tf.l2}, column_broadcast<V>(s.capped_slope, leaf), ray);
+            const V lo = sp.shift + sp.lo, hi = sp.shift + sp.hi;
+            const M span = sp.valid && simd::is_finite(lo) && simd::is_finite(hi) && (lo < hi);
+            inside[k] = span && (lo <= tl) && (tl < hi);
+            x[0] = simd::select(span, lo, inf);
+            x[1] = simd::select(span, hi, inf);
         } else if (leaf_solid == kCsgTorus) {
             if constexpr (Crossings == 4) {
                 // The torus kernel's bound, origin move and isolating solver (torus.hpp) on the cut
@@ -264,10 +275,21 @@ struct CsgKind {
         const V along = simd::select(pick0, u0, simd::select(pick1, u1, u2));
         const Vec3<V> n_box = normalize(row * simd::copysign(V(1.0f), along));
         const Vec3<V> n_torus = torus_normal(fr, p);
+        // Capped cylinder or cone: the part the point is nearest to in the canonical frame (u0, u1,
+        // u2) = (x, y, z), wall or cap, as capped.hpp's hit record would mark it.
+        const V slope = g(s.capped_slope);
+        const V wall_gap = simd::abs(simd::sqrt(simd::fma(u0, u0, u2 * u2)) - simd::fma(slope, u1, V(1.0f)));
+        const simd::mask_t<V> top = u1 > V(0.5f);
+        const V cap_gap = simd::select(top, simd::abs(u1 - V(1.0f)), simd::abs(u1));
+        const simd::mask_t<V> on_cap = cap_gap < wall_gap;
+        const Vec3<V> n_capped =
+            capped_normal<true>(ObjectFrame<V>{fr.center, fr.l0, fr.l1, fr.l2}, slope, simd::select(on_cap, V(0.0f), u0),
+                                simd::select(on_cap, simd::select(top, V(4.0f), V(-4.0f)), u2));
         const simd::index_t<V> solid = simd::gather_index<V>(s.leaf_solid.data(), leaf);
         const simd::mask_t<V> box = simd::to_float_mask(solid == simd::index_of<V>(kCsgBox));
         const simd::mask_t<V> torus = simd::to_float_mask(solid == simd::index_of<V>(kCsgTorus));
-        return select(box, n_box, select(torus, n_torus, n_quadric)) * v;
+        const simd::mask_t<V> capped = simd::to_float_mask(solid == simd::index_of<V>(kCsgCapped));
+        return select(box, n_box, select(torus, n_torus, select(capped, n_capped, n_quadric))) * v;
     }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
@@ -297,6 +319,7 @@ struct CsgLeaf {
     Vec3<double> center{0, 0, 0};             // kCsgBox
     std::array<double, 9> rows{};             // kCsgBox: row-major 3 x 3
     TorusPrimitive torus;                     // kCsgTorus
+    CappedPrimitive capped;                   // kCsgCapped
 };
 
 // A node of the expression: a leaf or an operation over children (n-ary: union and intersection
@@ -366,6 +389,16 @@ inline CsgNode csg_torus(double major, double minor, const Affine3& object_to_wo
     n.leaf.solid = kCsgTorus;
     n.leaf.torus = make_torus(major, minor, object_to_world);
     const Bounds3f& b = n.leaf.torus.bounds;
+    n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
+    return n;
+}
+
+// A closed capped cylinder or cone (make_capped) as a solid.
+inline CsgNode csg_capped(const CappedPrimitive& p) {
+    CsgNode n;
+    n.leaf.solid = kCsgCapped;
+    n.leaf.capped = p;
+    const Bounds3f& b = p.bounds;
     n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
     return n;
 }
@@ -464,11 +497,15 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
                 store_quadric(s.leaves, next, leaf.quadric, 0);
             } else {
                 QuadricPrimitive centre_only;  // zero coefficients: only the centre is used
-                centre_only.center = leaf.solid == kCsgBox ? leaf.center : leaf.torus.center;
+                centre_only.center = leaf.solid == kCsgBox ? leaf.center
+                                     : leaf.solid == kCsgCapped ? leaf.capped.center : leaf.torus.center;
                 store_quadric(s.leaves, next, centre_only, 0);
                 for (std::size_t k = 0; k < 9; ++k)
-                    (*rows[k])[next] = static_cast<float>(leaf.solid == kCsgBox ? leaf.rows[k] : leaf.torus.to_unit.m[k / 3][k % 3]);
+                    (*rows[k])[next] = static_cast<float>(leaf.solid == kCsgBox      ? leaf.rows[k]
+                                                          : leaf.solid == kCsgCapped ? leaf.capped.to_object.m[k / 3][k % 3]
+                                                                                     : leaf.torus.to_unit.m[k / 3][k % 3]);
             }
+            if (leaf.solid == kCsgCapped) s.capped_slope[next] = static_cast<float>(leaf.capped.slope);
             if (leaf.solid == kCsgTorus) {
                 s.torus_rho[next] = static_cast<float>(leaf.torus.rho);
                 s.torus_y_scale[next] = static_cast<float>(torus_bound_y_scale(leaf.torus.rho));

@@ -34,7 +34,7 @@ struct CsgDesc {
 
 // The types a CSG child may be, in the order messages list them; each has a csg_node() step
 // (binding.hpp) but "csg" itself.
-inline constexpr std::string_view kCsgChildTypes[] = {"sphere", "quadric", "plane", "box", "torus", "csg"};
+inline constexpr std::string_view kCsgChildTypes[] = {"sphere", "quadric", "plane", "box", "torus", "cylinder", "cone", "csg"};
 
 struct CsgBinding {
     using Description = CsgDesc;

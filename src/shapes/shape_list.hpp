@@ -10,7 +10,9 @@
 #include "src/shapes/binding.hpp"
 #include "src/shapes/blob.hpp"
 #include "src/shapes/box.hpp"
+#include "src/shapes/cone.hpp"
 #include "src/shapes/csg.hpp"
+#include "src/shapes/cylinder.hpp"
 #include "src/shapes/disc.hpp"
 #include "src/shapes/lathe.hpp"
 #include "src/shapes/mesh.hpp"
@@ -62,6 +64,8 @@ using ShapeList = ShapeTypes<
     , DiscBinding
     , PolyBinding
     , PatchBinding
+    , CylinderBinding
+    , ConeBinding
     >;
 // clang-format on
 
