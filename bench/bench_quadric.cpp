@@ -21,6 +21,9 @@
 // *_case() functions, which the benchmarks use too. The side-by-side script compares both hit
 // rates as the check that POV's reading of that geometry matches.
 #include "src/geometry/blob.hpp"
+#include "src/geometry/cone.hpp"
+#include "src/geometry/cylinder.hpp"
+#include "src/geometry/disc.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/patch.hpp"
@@ -201,6 +204,18 @@ std::string pov_patch(const PatchCase& c, const Affine3& placement) {
     return s + " " + pov_matrix(placement);
 }
 
+// The cylinder or cone lanecast stores: POV-Ray's of the canonical frustum (radius 1 at y = 0,
+// 1 + slope at y = 1), placed by the inverse of the stored frame.
+std::string pov_capped(const K::CappedPrimitive& p) {
+    std::string s = p.cone ? "cone { <0, 0, 0>, 1, <0, 1, 0>, " + num(double(float(1 + p.slope)))
+                           : std::string("cylinder { <0, 0, 0>, <0, 1, 0>, 1");
+    return s + " " + pov_matrix(p.to_object.inverse()) + translated(p.center);
+}
+// The disc: POV-Ray's disc of the same centre, normal and radii.
+std::string pov_disc(const DiscCase& d) {
+    return "disc { " + vec(d.center) + ", " + vec(d.normal) + ", " + num(d.radius) + ", " + num(d.hole);
+}
+
 struct PovCase {
     std::string shape, bench_prefix;
     int copies;
@@ -251,6 +266,12 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<PatchCase> pa = patch_case();
     cases.push_back({"patch", "patch", kPovQuadricCopies, pa.eye, pa.lo, pa.hi,
                      pov_patch(pa.prim, Affine3::rotate({1, 0.5, 0}, 35)), shifts(pa, kPovQuadricCopies)});
+    const ShapeCase<K::CappedPrimitive> cy = cylinder_case(), co = cone_case();
+    cases.push_back({"cylinder", "cylinder", kPovQuadricCopies, cy.eye, cy.lo, cy.hi, pov_capped(cy.prim),
+                     shifts(cy, kPovQuadricCopies)});
+    cases.push_back({"cone", "cone", kPovQuadricCopies, co.eye, co.lo, co.hi, pov_capped(co.prim), shifts(co, kPovQuadricCopies)});
+    const ShapeCase<DiscCase> di = disc_case();
+    cases.push_back({"disc", "disc", kPovQuadricCopies, di.eye, di.lo, di.hi, pov_disc(di.prim), shifts(di, kPovQuadricCopies)});
     const ShapeCase<K::CsgPrimitive> cs = csg_case();
     cases.push_back({"csg", "csg", kPovQuadricCopies, cs.eye, cs.lo, cs.hi, pov_csg_demo(kCsgDemoPlacement),
                      shifts(cs, kPovQuadricCopies)});

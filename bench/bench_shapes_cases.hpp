@@ -98,6 +98,29 @@ inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
     return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
 }
 
+// A capped cylinder and a frustum (a cone from radius 0.7 to 0.25) of height 1.6, tilted so the
+// wall and a cap face the camera; and a disc with a hole, tilted.
+inline ShapeCase<K::CappedPrimitive> capped_case(bool cone, const Vec3<double>& shift) {
+    const Affine3 tilt = then(Affine3::rotate({1, 0, 0}, -50), Affine3::rotate({0, 1, 0}, 20));
+    const auto make = [&](const Affine3& m) {
+        return K::make_capped({0, -0.8, 0}, {0, 0.8, 0}, 0.7, cone ? 0.25 : 0.7, false, cone, m);
+    };
+    const K::CappedPrimitive p0 = make(tilt);
+    return {make(then(tilt, Affine3::translate(shift))), {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
+}
+inline ShapeCase<K::CappedPrimitive> cylinder_case(const Vec3<double>& shift = {}) { return capped_case(false, shift); }
+inline ShapeCase<K::CappedPrimitive> cone_case(const Vec3<double>& shift = {}) { return capped_case(true, shift); }
+struct DiscCase {
+    Vec3<double> center, normal;
+    double radius, hole;
+};
+inline ShapeCase<DiscCase> disc_case(const Vec3<double>& shift = {}) {
+    const Vec3<double> n = normalize(Vec3<double>{0.3, 0.5, -0.8});
+    const double e[3] = {std::sqrt(1 - n.x * n.x), std::sqrt(1 - n.y * n.y), std::sqrt(1 - n.z * n.z)};
+    const Vec3<float> lo{float(-e[0]), float(-e[1]), float(-e[2])}, hi{float(e[0]), float(e[1]), float(e[2])};
+    return {{shift, n, 1.0, 0.4}, {0, 0, -5}, lo, hi};
+}
+
 // POV-Ray's CSG demo: (box [-1, 1]^3 and a sphere of radius 1.35) minus three cylinders of radius
 // 0.55 along the axes, turned 25 degrees about (1, 0.3, 0) (24 leaves: the box is 6 half-spaces).
 inline const Affine3 kCsgDemoPlacement = Affine3::rotate({1, 0.3, 0}, 25);
@@ -279,6 +302,37 @@ void shapes_csg(benchmark::State& state) {
     });
 }
 
+// Each copy a row of the capped kind's table (the kernel reads one row per test).
+template <class V, RaySet S, Copies C, class Kind, auto Make, std::uint32_t Seed>
+void shapes_capped(benchmark::State& state) {
+    const auto c = Make(Vec3<double>{});
+    typename Kind::Table table;
+    table.resize(kCopies);
+    for (std::size_t k = 0; k < kCopies; ++k) table.set(k, K::capped_row(case_copy(Make, k, C).prim), 0);
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, Seed);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        Kind::intersect(table, k, 16, ray, hit);
+    });
+}
+template <class V, RaySet S, Copies C>
+void shapes_disc(benchmark::State& state) {
+    const auto c = disc_case();
+    lanecast::DiscSoA table;
+    table.resize(kCopies);
+    for (std::size_t k = 0; k < kCopies; ++k) {
+        const DiscCase d = case_copy(disc_case, k, C).prim;
+        lanecast::DiscSoA::Row r;
+        r.center = {float(d.center.x), float(d.center.y), float(d.center.z)};
+        r.normal = {float(d.normal.x), float(d.normal.y), float(d.normal.z)};
+        r.radius2 = float(d.radius * d.radius), r.hole2 = float(d.hole * d.hole);
+        table.set(k, r, 0);
+    }
+    const RaySoA rays = shape_rays(S, c.eye, c.lo, c.hi, 18);
+    run_rays<V>(state, rays, [&](std::size_t k, const RayPacket<V>& ray, HitPacket<V>& hit) {
+        K::DiscKind::intersect(table, k, 17, ray, hit);
+    });
+}
+
 // A case whose primitives a table builder lays out (polygon, prism, lathe: each keeps an edge or
 // segment list): the copies built by Make, laid out by Table, tested as Kind with kind id Id.
 template <class V, RaySet S, Copies C, class Kind, auto Make, auto Table, std::uint32_t Seed, std::int32_t Id>
@@ -406,6 +460,11 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("poly6" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly6_case, 13>; });
     lane_types("poly8" + suffix, [](auto v) { return &shapes_poly<typename decltype(v)::type, S, C, &poly8_case, 14>; });
     lane_types("patch" + suffix, [](auto v) { return &shapes_patch<typename decltype(v)::type, S, C>; });
+    lane_types("cylinder" + suffix, [](auto v) {
+        return &shapes_capped<typename decltype(v)::type, S, C, K::CylinderKind, &cylinder_case, 16>;
+    });
+    lane_types("cone" + suffix, [](auto v) { return &shapes_capped<typename decltype(v)::type, S, C, K::ConeKind, &cone_case, 17>; });
+    lane_types("disc" + suffix, [](auto v) { return &shapes_disc<typename decltype(v)::type, S, C>; });
     if (C == Copies::coincident) return;
     lane_types("torus_ferrari", [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::ferrari, C>; });
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism, blob, poly and CSG kernels
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism, blob, poly, patch,
+# cylinder, cone, disc and CSG kernels
 # against POV-Ray 3.7 in ONE run on this machine (a shared machine's speed drifts, so only figures
 # measured interleaved in the same run compare).
 #
@@ -99,10 +100,10 @@ def ppm_hit_fraction(path):
     return sum(1 for k in range(0, w * h * step, step) if any(px[k:k + step])) / (w * h)
 
 def pov_tests(log, copies):
-    # POV's primitive counter (Quadric, Torus, Polygon, Prism, Lathe, Blob, Quartic/Poly) per ray-object pair: < 1 where its
+    # POV's primitive counter (Quadric, Torus, Polygon, Prism, Lathe, Blob, Quartic/Poly, Cone/Cylinder, Disc) per ray-object pair: < 1 where its
     # bbox check rejected.
     for line in open(log, errors="replace"):
-        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe|Blob|Quartic/Poly)\s+(\d+)\s+(\d+)", line)
+        m = re.match(r"(Quadric|Torus|Polygon|Prism|Lathe|Blob|Quartic/Poly|Cone/Cylinder|Disc)\s+(\d+)\s+(\d+)", line)
         if m:
             return int(m.group(2)) / (rays * copies)
     return float("nan")

@@ -112,7 +112,8 @@ if kern:
     w("")
     w(f"Google Benchmark, {meta['kernel_repetitions']} repetition(s) interleaved at random "
       f"(`--benchmark_enable_random_interleaving`), the median; min time {meta['kernel_min_time']} s per entry. "
-      "The per-shape kernels of bench_shapes (quadrics, torus, polygon, lathe, prism, blob, poly, CSG) are timed against "
+      "The per-shape kernels of bench_shapes (quadrics, torus, polygon, lathe, prism, blob, poly, patch, cylinder, cone, "
+      "disc, CSG) are timed against "
       "POV-Ray below, with their own scalar and SIMD columns.")
 else:
     w("(bench_kernels did not run.)")
@@ -220,7 +221,9 @@ if pov:
       "sequences above); lanecast's poly computes in double inside its float lanes. blob_cylinder: two cylinder "
       "components and a sphere, POV-Ray's blob `cylinder` (hemispherical ends). patch: one bicubic patch, its "
       "rows tested one after another (lanecast, intersected directly), against POV-Ray's `bicubic_patch` type 1 "
-      "with `u_steps 3 v_steps 3` (8 x 8 cells of two triangles) and `flatness 0`.")
+      "with `u_steps 3 v_steps 3` (8 x 8 cells of two triangles) and `flatness 0`. cylinder and cone: a capped "
+      "cylinder and a frustum (radii 0.7 and 0.25), tilted, against POV-Ray's `cylinder` and `cone` of the same "
+      "frame; disc: a tilted disc with a hole, POV-Ray's `disc`.")
     for n in pov["notes"]:
         w(f"- {n}")
 else:

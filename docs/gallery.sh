@@ -20,6 +20,7 @@ scenes=(
   scenes/heightfield.json
   scenes/patches.json
   scenes/csg.json
+  scenes/capped.json
   scenes/blobs.json
   scenes/implicit.json
   scenes/blobby.json

@@ -81,7 +81,15 @@ const char* const kJson = R"({
      "material": "red", "transform": [{"scale": 0.3}, {"translate": [-2, 2, -1]}]},
     {"type": "bicubic_patch", "points": [[0,0,0],[1,0,0],[2,0,0],[3,0,0],[0,1,1],[1,1,1],[2,1,1],[3,1,1],
                                           [0,2,1],[1,2,1],[2,2,1],[3,2,1],[0,3,0],[1,3,0],[2,3,0],[3,3,0]],
-     "material": "red", "transform": [{"scale": 0.4}, {"rotate": [0, 30, 0]}, {"translate": [-1, -0.5, 3]}]}
+     "material": "red", "transform": [{"scale": 0.4}, {"rotate": [0, 30, 0]}, {"translate": [-1, -0.5, 3]}]},
+    {"type": "cylinder", "base": [3, -1, -1], "cap": [3.5, 0, -1.5], "radius": 0.3, "material": "red"},
+    {"type": "cone", "base": [-3, -1, -1], "base_radius": 0.5, "cap": [-3, 0, -1], "cap_radius": 0.1, "open": true,
+     "material": "red", "transform": [{"scale": [1, 1.5, 1]}]},
+    {"type": "csg", "operation": "difference", "children": [
+        {"type": "box", "min": [-0.4, -0.4, -0.4], "max": [0.4, 0.4, 0.4]},
+        {"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.2},
+        {"type": "cone", "base": [-1, 0, 0], "base_radius": 0.3, "cap": [1, 0, 0], "cap_radius": 0}],
+     "material": "red", "transform": [{"translate": [1.5, 2, -1]}]}
   ],
   "render": {"max_depth": 3, "samples_per_pixel": 2, "shadow_offset": 2e-5}
 })";
@@ -183,6 +191,12 @@ Scene build_in_code() {
     CHECK(s.add(direct, with(m_red, Transform::scale(0.4)
                                         .then(Transform::rotate_y(30))
                                         .then(Transform::translate({-1, -0.5, 3})))) == 18);
+    CHECK(s.add(Cylinder{{3, -1, -1}, {3.5, 0, -1.5}, 0.3}, with(m_red)) == 19);
+    CHECK(s.add(CappedCone{{-3, -1, -1}, 0.5, {-3, 0, -1}, 0.1, true}, with(m_red, Transform::scale({1, 1.5, 1}))) == 20);
+    Csg drilled{CsgOp::difference,
+                {CsgChild::of(Box{{-0.4, -0.4, -0.4}, {0.4, 0.4, 0.4}}), CsgChild::of(Cylinder{{0, -1, 0}, {0, 1, 0}, 0.2}),
+                 CsgChild::of(CappedCone{{-1, 0, 0}, 0.3, {1, 0, 0}, 0})}};
+    CHECK(s.add(drilled, with(m_red, Transform::translate({1.5, 2, -1}))) == 21);
     return s;
 }
 
@@ -211,9 +225,11 @@ TEST_CASE("a scene built in code renders bit-identical to the same scene loaded 
         CHECK(table.count == table_of<Kind>(b.tables).count);
     });
     CHECK(a.effects.names() == b.effects.names());
-    CHECK(from_json.object_count() == 19);
-    CHECK(in_code.object_count() == 19);
+    CHECK(from_json.object_count() == 22);
+    CHECK(in_code.object_count() == 22);
     CHECK(table_of<PatchKind>(b.tables).count > 0);
+    CHECK(table_of<CylinderKind>(b.tables).count == 1);
+    CHECK(table_of<ConeKind>(b.tables).count == 1);
     const Framebuffer fa = testing::render_frame(a, Backend::simd, 1);
     const Framebuffer fb = testing::render_frame(b, Backend::simd, 1);
     CHECK(testing::same_image_bits(fa, fb));

@@ -182,6 +182,23 @@ struct Disc {
     double radius = 1.0;
     double hole_radius = 0.0;
 };
+// POV-Ray's capped cylinder from `base` to `cap` (apart) of radius > 0, a closed solid; `open`
+// leaves its end caps off (a tube: then not a solid, and not a CSG child).
+struct Cylinder {
+    Double3 base{0, 0, 0}, cap{0, 1, 0};
+    double radius = 1.0;
+    bool open = false;
+};
+// POV-Ray's cone (CappedCone: Cone is a spot light's): the frustum from `base` (base_radius) to
+// `cap` (cap_radius), radii >= 0 and not both 0 (0 at one end: a pointed cone), a closed solid;
+// `open` as for Cylinder.
+struct CappedCone {
+    Double3 base{0, 0, 0};
+    double base_radius = 1.0;
+    Double3 cap{0, 1, 0};
+    double cap_radius = 0.0;
+    bool open = false;
+};
 // A polynomial implicit surface f(x, y, z) = sum c_ijk x^i y^j z^k = 0 (POV-Ray's poly), inside
 // where f < 0, clipped to the box [clip_min, clip_max] (min < max) when `clipped`, unbounded
 // otherwise (hits farther than 1e6 object units are not reported). 2 <= degree <= 8;
@@ -213,7 +230,7 @@ struct Blob {
     BlobField field = BlobField::polynomial;
 };
 // Constructive solid geometry over spheres, quadrics without a clip box, planes (half-spaces),
-// boxes, tori and CSG solids; each child has its own transform, applied before the parent's.
+// boxes, tori, closed cylinders and cones, and CSG solids; each child has its own transform, applied before the parent's.
 // union and intersection: >= 1 child; difference: >= 2 (the first minus the others).
 enum class CsgOp { union_, intersection, difference };
 struct CsgChild;
@@ -222,7 +239,7 @@ struct Csg {
     std::vector<CsgChild> children;
 };
 struct LANECAST_API CsgChild {
-    enum class Kind { sphere, quadric, plane, box, torus, csg } kind = Kind::sphere;
+    enum class Kind { sphere, quadric, plane, box, torus, csg, cylinder, cone } kind = Kind::sphere;
     Sphere sphere;
     Quadric quadric;
     Plane plane;
@@ -230,6 +247,8 @@ struct LANECAST_API CsgChild {
     Torus torus;
     std::shared_ptr<Csg> csg;  // Kind::csg
     std::optional<Transform> transform;
+    Cylinder cylinder;  // closed (open = false)
+    CappedCone cone;    // closed (open = false)
 
     static CsgChild of(const Sphere& s, std::optional<Transform> t = {});
     static CsgChild of(const Quadric& q, std::optional<Transform> t = {});
@@ -237,6 +256,8 @@ struct LANECAST_API CsgChild {
     static CsgChild of(const Box& b, std::optional<Transform> t = {});
     static CsgChild of(const Torus& t, std::optional<Transform> tr = {});
     static CsgChild of(Csg c, std::optional<Transform> t = {});
+    static CsgChild of(const Cylinder& c, std::optional<Transform> t = {});
+    static CsgChild of(const CappedCone& c, std::optional<Transform> t = {});
 };
 // POV-Ray's height_field: heights[j * width + i] in [0, 1] at x = i / (width - 1),
 // z = j / (depth - 1), so the field fills the unit box; width, depth >= 2; cells wholly below
@@ -404,6 +425,8 @@ public:
     ObjectId add(const BicubicPatch& p, const ObjectOptions& o = {});
     ObjectId add(const Disc& d, const ObjectOptions& o = {});
     ObjectId add(const Poly& p, const ObjectOptions& o = {});
+    ObjectId add(const Cylinder& c, const ObjectOptions& o = {});
+    ObjectId add(const CappedCone& c, const ObjectOptions& o = {});
     // Caller arrays (see Sharing for who owns them).
     ObjectId add_spheres(const SpheresView& spheres, const ObjectOptions& o = {});
     ObjectId add_mesh(const MeshView& mesh, const ObjectOptions& o = {}, Sharing sharing = Sharing::copy);

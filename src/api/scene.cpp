@@ -110,6 +110,10 @@ CsgChild CsgChild::of(const Box& b, std::optional<Transform> t) { return csg_chi
 CsgChild CsgChild::of(const Torus& t, std::optional<Transform> tr) {
     return csg_child(Kind::torus, &CsgChild::torus, t, tr);
 }
+CsgChild CsgChild::of(const Cylinder& c, std::optional<Transform> t) {
+    return csg_child(Kind::cylinder, &CsgChild::cylinder, c, t);
+}
+CsgChild CsgChild::of(const CappedCone& c, std::optional<Transform> t) { return csg_child(Kind::cone, &CsgChild::cone, c, t); }
 CsgChild CsgChild::of(Csg csg, std::optional<Transform> t) {
     CsgChild c;
     c.kind = Kind::csg, c.csg = std::make_shared<Csg>(std::move(csg)), c.transform = t;
@@ -142,6 +146,8 @@ static_assert(static_cast<int>(QuadricType::raw) == static_cast<int>(QuadricShap
               "QuadricType lists the shapes in QuadricShape's order");
 scene::TorusDesc desc_of(const Torus& t) { return {t.major, t.minor}; }
 scene::DiscDesc desc_of(const Disc& d) { return {vec(d.center), vec(d.normal), d.radius, d.hole_radius}; }
+scene::CylinderDesc desc_of(const Cylinder& c) { return {vec(c.base), vec(c.cap), c.radius, c.open}; }
+scene::ConeDesc desc_of(const CappedCone& c) { return {vec(c.base), c.base_radius, vec(c.cap), c.cap_radius, c.open}; }
 scene::PolyDesc desc_of(const Poly& p) { return {p.degree, p.coefficients, vec(p.clip_min), vec(p.clip_max), p.clipped}; }
 scene::PolygonDesc desc_of(const Polygon& p) {
     scene::PolygonDesc d;
@@ -190,6 +196,8 @@ ObjectDesc child_of(const CsgChild& c, const std::string& path) {
         case CsgChild::Kind::plane: o.shape = desc_of(c.plane); break;
         case CsgChild::Kind::box: o.shape = desc_of(c.box); break;
         case CsgChild::Kind::torus: o.shape = desc_of(c.torus); break;
+        case CsgChild::Kind::cylinder: o.shape = desc_of(c.cylinder); break;
+        case CsgChild::Kind::cone: o.shape = desc_of(c.cone); break;
         case CsgChild::Kind::csg:
             o.shape = c.csg ? desc_of(*c.csg, path) : scene::CsgDesc{};
             break;
@@ -423,6 +431,8 @@ ObjectId Scene::add(const Lathe& l, const ObjectOptions& o) { return add_object(
 ObjectId Scene::add(const Box& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Blob& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Disc& d, const ObjectOptions& o) { return add_object(*data_, desc_of(d), o); }
+ObjectId Scene::add(const Cylinder& c, const ObjectOptions& o) { return add_object(*data_, desc_of(c), o); }
+ObjectId Scene::add(const CappedCone& c, const ObjectOptions& o) { return add_object(*data_, desc_of(c), o); }
 ObjectId Scene::add(const Poly& p, const ObjectOptions& o) { return add_object(*data_, desc_of(p), o); }
 ObjectId Scene::add(const Csg& c, const ObjectOptions& o) {
     require_open(*data_, "add");
