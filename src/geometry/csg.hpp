@@ -3,11 +3,12 @@
 // quadric solids and boxes, as one kernel over the lane type V, and the compile-time construction.
 //
 // A CSG object is a Boolean expression over leaf solids (CsgSoA): general quadrics {Q <= 0} (a
-// sphere or any named quadric, or a half-space), boxes (any affine image of a cube) and solid
-// tori. The kernel is the classic ray-classification method (S. D. Roth, "Ray casting for
+// sphere or any named quadric, or a half-space), boxes (any affine image of a cube), solid tori
+// and capped cylinders and cones (capped.hpp's convex frustum in its own frame). The kernel is the classic ray-classification method (S. D. Roth, "Ray casting for
 // modeling solids", CGIP 18, 1982) in its event form, written for packets: along the ray every
 // leaf has at most two boundary crossings (a quadric's roots of a t^2 + 2 b t + c, quadric.hpp's
-// stable citardauq form, the linear root where a == 0; a box's slab entry and exit) or four (a
+// stable citardauq form, the linear root where a == 0; a box's slab entry and exit; a capped
+// cylinder's or cone's entry and exit, capped.hpp's span) or four (a
 // torus: torus.hpp's bound, origin move and isolating solver, all roots); the kernel knows
 // each leaf's inside state just after the segment start, steps through the crossings in
 // increasing t (the smallest remaining crossing over all leaves, every leaf crossing at exactly
@@ -28,7 +29,8 @@
 // composite's outward normal is the leaf's outward normal where the leaf changed the same way as
 // the composite (both entered or both left), and its negation where they changed oppositely
 // (leaving a subtracted solid enters the difference). A box leaf's normal is its face's, the face
-// of the largest |u_a| at the hit. Cost: O(leaves^2) per ray (2 steps per leaf, each visiting
+// of the largest |u_a| at the hit; a capped leaf's is its wall's or cap's, whichever the hit
+// point lies nearer to in the leaf's frame. Cost: O(leaves^2) per ray (2 steps per leaf, each visiting
 // every leaf and the program); objects are limited to kMaxCsgLeaves leaves. Boxes are one leaf,
 // not six half-spaces, for that reason: the six would bring twelve crossings into every step.
 #pragma once
@@ -459,7 +461,7 @@ inline CsgPrimitive make_csg(const CsgNode& root) {
     if (!b)
         throw std::invalid_argument(
             "the csg solid is unbounded: a union needs every operand bounded, an intersection at least one, a "
-            "difference its first (planes, cylinders, cones, paraboloids and hyperboloids are unbounded)");
+            "difference its first (planes and quadric cylinders, cones, paraboloids and hyperboloids are unbounded)");
     if (!(b->first.x <= b->second.x && b->first.y <= b->second.y && b->first.z <= b->second.z))
         throw std::invalid_argument("the csg intersection is empty: its operands' bounds do not overlap");
     const double pad = 1e-6 * std::max({std::abs(b->first.x), std::abs(b->first.y), std::abs(b->first.z),
