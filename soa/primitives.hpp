@@ -322,7 +322,8 @@ struct LatheSoA {
 // torus_y_scale); kCsgCapped, a capped cylinder or cone in its canonical frame x = R (w - centre)
 // (src/geometry/capped.hpp: x^2 + z^2 <= (1 + capped_slope y)^2, 0 <= y <= 1). Columns a kind
 // does not use are zero. crossings[i] is 4 for an object with a
-// torus leaf (a torus has up to four crossings along a line), else 2. Leaves of object i are
+// torus leaf (a torus has up to four crossings along a line), else 2. leaf_material: the material
+// a leaf's surface shows (its own child's, or the object's). Leaves of object i are
 // leaves[leaf_begin[i] .. + leaf_count[i]); its expression is program[program_begin[i] ..
 // + program_count[i]) in postfix: a value k >= 0 pushes "inside leaf k" (k local to the object),
 // kCsgUnion / kCsgIntersection / kCsgDifference pop two and push the result.
@@ -332,7 +333,7 @@ struct CsgSoA {
     AlignedVector<std::int32_t> leaf_begin, leaf_count, program_begin, program_count, crossings, material;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     QuadricSoA leaves;  // material unused; the centre of every leaf kind
-    AlignedVector<std::int32_t> leaf_solid;
+    AlignedVector<std::int32_t> leaf_solid, leaf_material;
     AlignedVector<float> frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x, frame_r2y,
         frame_r2z, torus_rho, torus_y_scale, capped_slope;
     std::vector<std::int32_t> program;  // read as one uniform sequence per object, never per lane
@@ -345,7 +346,7 @@ struct CsgSoA {
     }
     void resize_leaves(std::size_t n) {
         leaves.resize(n);
-        resize_columns(n, leaf_solid, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
+        resize_columns(n, leaf_solid, leaf_material, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
                        frame_r2y, frame_r2z, torus_rho, torus_y_scale, capped_slope);
     }
 };

@@ -87,7 +87,7 @@ const char* const kJson = R"({
      "material": "red", "transform": [{"scale": [1, 1.5, 1]}]},
     {"type": "csg", "operation": "difference", "children": [
         {"type": "box", "min": [-0.4, -0.4, -0.4], "max": [0.4, 0.4, 0.4]},
-        {"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.2},
+        {"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.2, "material": "mirror"},
         {"type": "cone", "base": [-1, 0, 0], "base_radius": 0.3, "cap": [1, 0, 0], "cap_radius": 0}],
      "material": "red", "transform": [{"translate": [1.5, 2, -1]}]}
   ],
@@ -196,6 +196,7 @@ Scene build_in_code() {
     Csg drilled{CsgOp::difference,
                 {CsgChild::of(Box{{-0.4, -0.4, -0.4}, {0.4, 0.4, 0.4}}), CsgChild::of(Cylinder{{0, -1, 0}, {0, 1, 0}, 0.2}),
                  CsgChild::of(CappedCone{{-1, 0, 0}, 0.3, {1, 0, 0}, 0})}};
+    drilled.children[1].material = m_mirror;
     CHECK(s.add(drilled, with(m_red, Transform::translate({1.5, 2, -1}))) == 21);
     return s;
 }

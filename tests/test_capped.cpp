@@ -10,6 +10,7 @@
 #include "src/geometry/csg.hpp"
 #include "src/geometry/cylinder.hpp"
 #include "src/geometry/registry.hpp"
+#include "src/render/surface.hpp"
 #include "src/scene/compile.hpp"
 #include "src/scene/load_scene.hpp"
 #include "src/scene/validate.hpp"
@@ -450,4 +451,45 @@ TEST_CASE("cylinder and cone: refused values, with the loader's and validate()'s
     std::get<scene::CylinderDesc>(d.objects[0].shape).cap = {0, 1, 0};
     std::get<scene::ConeDesc>(d.objects[1].shape).base_radius = 0;
     CHECK(refused(message([&] { scene::validate(d); }), "objects[1].cap_radius", "a cone needs a radius > 0 at one end"));
+}
+
+TEST_CASE("csg: each child's surface shows its own material, or its nearest ancestor's") {
+    // A box (no material: the object's, red) united with a CSG union (green) holding a sphere
+    // (no material: green), minus a cylinder (blue): the hole's wall is blue.
+    const scene::Description d = scene::parse_scene(
+        R"({"lanecast": 1, "camera": {"eye": [0, 3, -6], "target": [0, 0, 0]},
+ "materials": {"red": {"color": [1, 0, 0]}, "green": {"color": [0, 1, 0]}, "blue": {"color": [0, 0, 1]}},
+ "lights": [{"type": "point", "position": [2, 5, -3]}],
+ "objects": [{"type": "csg", "operation": "difference", "material": "red", "children": [
+   {"type": "csg", "operation": "union", "children": [
+     {"type": "box", "min": [-1, -1, -1], "max": [1, 1, 1]},
+     {"type": "csg", "operation": "union", "material": "green", "children": [
+       {"type": "sphere", "center": [1.5, 0, 0], "radius": 0.8}]}]},
+   {"type": "cylinder", "base": [0, -2, 0], "cap": [0, 2, 0], "radius": 0.3, "material": "blue"}]}]})",
+        "materials.json");
+    const CompiledScene s = scene::compile(d);
+    REQUIRE(table_of<CsgKind>(s.tables).count == 1);
+    const auto material_at = [&](Vec3<double> o, Vec3<double> dir) {
+        const RayPacket<float> r = ray_of<float>(o, dir);
+        HitPacket<float> h = no_hit(r);
+        CsgKind::intersect(table_of<CsgKind>(s.tables), 0, kind_id<CsgKind>, r, h);
+        REQUIRE(h.kind == kind_id<CsgKind>);
+        return surface_at(s.tables, r, h).material;
+    };
+    CHECK(material_at({0.7, 5, 0}, {0, -1, 0}) == 0);   // the box's top: red
+    CHECK(material_at({0, 0, 0}, {1, 0, 0}) == 2);      // the hole's wall: blue
+    CHECK(material_at({5, 0, 0}, {-1, 0, 0}) == 1);     // the sphere: green, from its parent
+    CHECK(material_at({0.7, 0, -5}, {0, 0, 1}) == 0);   // the box's front: red
+    // Effects planning sees the children's materials (validate() checks their indices).
+    scene::Description bad = d;
+    auto& outer = std::get<scene::CsgDesc>(bad.objects[0].shape);
+    outer.children[1].material = 7;
+    bool refused_index = false;
+    try {
+        scene::validate(bad);
+    } catch (const scene::SceneError& e) {
+        refused_index = e.where().path == "objects[0].children[1].material" &&
+                        std::string(e.what()).find("material index 7 is out of range") != std::string::npos;
+    }
+    CHECK(refused_index);
 }

@@ -65,7 +65,8 @@ const char* const kEffectScenes[] = {"scenes/effects/area-light.json",   "scenes
                                      "scenes/effects/glass-area-spot.json", "scenes/effects/glass-touching.json",
                                      "scenes/pov/glass-deep.json",         "scenes/implicit.json",
                                      "scenes/blobs.json",                  "scenes/blobby.json",
-                                     "scenes/patches.json",                "scenes/capped.json"};
+                                     "scenes/patches.json",                "scenes/capped.json",
+                                     "scenes/csg.json"};
 
 }  // namespace
 

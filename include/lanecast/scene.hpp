@@ -249,6 +249,9 @@ struct LANECAST_API CsgChild {
     std::optional<Transform> transform;
     Cylinder cylinder;  // closed (open = false)
     CappedCone cone;    // closed (open = false)
+    // The material this child's surfaces show (and its own children's that set none); empty:
+    // its parent's, up to the object's ObjectOptions::material.
+    std::optional<MaterialId> material;
 
     static CsgChild of(const Sphere& s, std::optional<Transform> t = {});
     static CsgChild of(const Quadric& q, std::optional<Transform> t = {});

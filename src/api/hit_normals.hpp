@@ -34,7 +34,9 @@ inline Vec3<V> geometric_normals(const PrimitiveTables& tables, const RayPacket<
                                        Vec3<V>{g(table.v2_x), g(table.v2_y), g(table.v2_z)}),
                        n);
         } else {
-            n = select(of_kind, Kind::normal(table, prim, p, hit.u, hit.v), n);
+            // Other kinds' lanes get u = v = 0 (surface.hpp: CSG indexes its leaves by u).
+            const V u = simd::select(of_kind, hit.u, V(0)), v = simd::select(of_kind, hit.v, V(0));
+            n = select(of_kind, Kind::normal(table, prim, p, u, v), n);
         }
     });
     return n;

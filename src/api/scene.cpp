@@ -190,6 +190,8 @@ ObjectDesc child_of(const CsgChild& c, const std::string& path) {
     ObjectDesc o;
     o.where.path = path;
     place(o, c.transform);
+    o.has_material = c.material.has_value();
+    if (c.material) o.material = static_cast<std::int32_t>(std::min<MaterialId>(*c.material, 0x7FFFFFFF));
     switch (c.kind) {
         case CsgChild::Kind::sphere: o.shape = desc_of(c.sphere); break;
         case CsgChild::Kind::quadric: o.shape = desc_of(c.quadric); break;

@@ -293,6 +293,12 @@ struct CsgKind {
         const simd::mask_t<V> capped = simd::to_float_mask(solid == simd::index_of<V>(kCsgCapped));
         return select(box, n_box, select(torus, n_torus, select(capped, n_capped, n_quadric))) * v;
     }
+    // The material of the leaf whose surface was hit (u: its global index; 0 in lanes of other
+    // kinds, surface.hpp), not the object's: each child shows its own.
+    template <class V>
+    static simd::index_t<V> material(const Table& s, const simd::index_t<V>&, const V& u, const V&) noexcept {
+        return simd::gather_index<V>(s.leaf_material.data(), simd::index_from_float(u));
+    }
     static Bounds3f bounds(const Table& s, std::size_t i) noexcept { return stored_bounds(s, i); }
 };
 
@@ -322,6 +328,7 @@ struct CsgLeaf {
     std::array<double, 9> rows{};             // kCsgBox: row-major 3 x 3
     TorusPrimitive torus;                     // kCsgTorus
     CappedPrimitive capped;                   // kCsgCapped
+    std::int32_t material = -1;               // its surface's material; -1: the object's
 };
 
 // A node of the expression: a leaf or an operation over children (n-ary: union and intersection
@@ -495,6 +502,7 @@ inline CsgSoA csg_table(const std::vector<CsgPrimitive>& objects, const std::vec
             AlignedVector<float>* rows[9] = {&s.frame_r0x, &s.frame_r0y, &s.frame_r0z, &s.frame_r1x, &s.frame_r1y,
                                              &s.frame_r1z, &s.frame_r2x, &s.frame_r2y, &s.frame_r2z};
             s.leaf_solid[next] = leaf.solid;
+            s.leaf_material[next] = leaf.material >= 0 ? leaf.material : materials[i];
             if (leaf.solid == kCsgQuadric) {
                 store_quadric(s.leaves, next, leaf.quadric, 0);
             } else {

@@ -3,7 +3,7 @@
 //
 // Computed once per packet after tracing, from the HitPacket's (kind, prim, u, v): each kind's
 // normal<V>() runs only if some lane hit that kind (a uniform branch), with the primitive index
-// gathered per lane (lanes of other kinds use index 0 and are discarded by select).
+// gathered per lane (lanes of other kinds use index 0 and u = v = 0, and are discarded by select).
 #pragma once
 
 #include "src/geometry/registry.hpp"
@@ -31,9 +31,17 @@ inline SurfacePacket<V> surface_at(const PrimitiveTables& tables, const RayPacke
         using Kind = decltype(kind);
         const simd::mask_t<V> of_kind = simd::to_float_mask(hit.kind == simd::index_of<V>(kind_id<Kind>));
         if (simd::none(of_kind)) return;
+        // Lanes of other kinds get primitive 0 and u = v = 0: a kind may index by them (CSG's
+        // leaf in u), and another kind's u, v are no index of its table.
         const simd::index_t<V> prim = simd::select(of_kind, hit.prim, simd::index_of<V>(0));
-        n = select(of_kind, Kind::normal(table, prim, s.position, hit.u, hit.v), n);
-        material = simd::select(of_kind, simd::gather_index<V>(table.material.data(), prim), material);
+        const V u = simd::select(of_kind, hit.u, V(0)), v = simd::select(of_kind, hit.v, V(0));
+        n = select(of_kind, Kind::normal(table, prim, s.position, u, v), n);
+        // A kind whose primitives show more than one material (CSG: each child its own) says
+        // which from the hit record; the others have one per primitive.
+        if constexpr (requires { Kind::template material<V>(table, prim, u, v); })
+            material = simd::select(of_kind, Kind::template material<V>(table, prim, u, v), material);
+        else
+            material = simd::select(of_kind, simd::gather_index<V>(table.material.data(), prim), material);
     });
     // Face forward: the normal on the side the ray came from.
     const simd::mask_t<V> back = dot(n, ray.dir) > V(0);

@@ -185,8 +185,7 @@ RayEstimate estimated_rays(const Description& d, int width, int height) {
     const auto enabled = [&](Effect e) { return (off & static_cast<std::uint32_t>(e)) == 0; };
 
     std::vector<bool> used(d.materials.size(), false);
-    for (const ObjectDesc& o : d.objects)
-        if (o.material >= 0 && static_cast<std::size_t>(o.material) < used.size()) used[static_cast<std::size_t>(o.material)] = true;
+    for (const ObjectDesc& o : d.objects) mark_used_materials(o, used);
     bool lit_material = false, mirror = false, glass = false, both = false;
     double most_kr = 0, most_kt = 0;  // the largest weight factor of a reflection and of a refraction
     for (std::size_t i = 0; i < d.materials.size(); ++i) {

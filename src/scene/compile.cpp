@@ -190,7 +190,7 @@ std::size_t primitive_count(const CompiledScene& s) {
 // Only materials some object uses count: an unused material cannot change a pixel.
 EffectSet plan_effects(const Description& d, const CompiledScene& s) {
     std::vector<bool> used(d.materials.size(), false);
-    for (const ObjectDesc& o : d.objects) used[static_cast<std::size_t>(o.material)] = true;
+    for (const ObjectDesc& o : d.objects) mark_used_materials(o, used);
     bool any_ka = false, any_kd = false, any_ks = false, any_emission = false, any_kr = false, any_kt = false;
     bool any_absorption = false;
     for (std::size_t i = 0; i < d.materials.size(); ++i) {

@@ -102,9 +102,19 @@ struct ObjectDesc {
     bool transformed = false;        // a "transform" key was given
     std::string material_name;
     std::int32_t material = 0;       // index into Description::materials
+    bool has_material = true;        // a CSG child: false takes its parent's material
     bool casts_shadow = true;        // false: "no_shadow", shadow rays pass through it
     SourceLocation where;
 };
+
+// Marks in `used` every material the object's surfaces show: its own and, for a CSG object,
+// those its children name (indices out of range are skipped: validate() reports them).
+inline void mark_used_materials(const ObjectDesc& o, std::vector<bool>& used) {
+    if (o.has_material && o.material >= 0 && static_cast<std::size_t>(o.material) < used.size())
+        used[static_cast<std::size_t>(o.material)] = true;
+    if (const auto* c = std::get_if<CsgDesc>(&o.shape))
+        for (const ObjectDesc& child : c->children) mark_used_materials(child, used);
+}
 
 struct RenderDesc {
     double shadow_offset = 1.0e-5;   // >= 0; see CompiledScene::shadow_offset

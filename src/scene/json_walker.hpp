@@ -106,6 +106,22 @@ class Walker {
 public:
     explicit Walker(const Source& src) : src_(src) {}
 
+    // The scene's materials, once read (object and CSG child parsers name them).
+    void set_materials(const std::vector<MaterialDesc>* materials) noexcept { materials_ = materials; }
+    // The index of the material a string value names; fails at the value with the known names.
+    std::int32_t material_index(const Node& n, std::string& name) const {
+        name = string(n);
+        static const std::vector<MaterialDesc> none;
+        const std::vector<MaterialDesc>& all = materials_ ? *materials_ : none;
+        const auto it = std::find_if(all.begin(), all.end(), [&](const MaterialDesc& m) { return m.name == name; });
+        if (it == all.end()) {
+            std::vector<std::string> names;
+            for (const MaterialDesc& m : all) names.push_back(m.name);
+            fail(n, "unknown material '" + shortened(name) + "'" + suggestion(name, names));
+        }
+        return static_cast<std::int32_t>(it - all.begin());
+    }
+
     [[noreturn]] void fail_at(std::size_t offset, std::string path, const std::string& message) const {
         throw SceneError(src_.name(), SceneErrorKind::invalid, src_.at(offset, std::move(path)), message);
     }
@@ -225,6 +241,7 @@ public:
 
 private:
     const Source& src_;
+    const std::vector<MaterialDesc>* materials_ = nullptr;
 };
 
 // An object's members in the order they appear in the file (JsonCpp keeps them sorted by key).

@@ -50,21 +50,12 @@ namespace {
 
 // ---- top level ------------------------------------------------------------------------------
 
-ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<MaterialDesc>& materials) {
+ObjectDesc parse_object(const Walker& w, const Node& node) {
     const ObjectParser& type = lookup_type(w, node, object_parsers(), "object");
     const Fields f(w, node, type.keys, "an object");
     ObjectDesc o;
     o.where = w.source().at(static_cast<std::size_t>(node->getOffsetStart()), node.path);
-    const Node mat = f.get("material");
-    o.material_name = w.string(mat);
-    const auto it = std::find_if(materials.begin(), materials.end(),
-                                 [&](const MaterialDesc& m) { return m.name == o.material_name; });
-    if (it == materials.end()) {
-        std::vector<std::string> names;
-        for (const MaterialDesc& m : materials) names.push_back(m.name);
-        w.fail(mat, "unknown material '" + shortened(o.material_name) + "'" + suggestion(o.material_name, names));
-    }
-    o.material = static_cast<std::int32_t>(it - materials.begin());
+    o.material = w.material_index(f.get("material"), o.material_name);
     o.shape = type.parse(f);
     if (auto t = f.find("transform")) {
         o.transform = parse_transform(w, *t);
@@ -74,7 +65,7 @@ ObjectDesc parse_object(const Walker& w, const Node& node, const std::vector<Mat
     return o;
 }
 
-Description parse_root(const Walker& w, const Json::Value& root, const std::string& name) {
+Description parse_root(Walker& w, const Json::Value& root, const std::string& name) {
     const Node top{&root, ""};
     if (!root.isObject()) w.fail(top, std::string("a scene must be a JSON object, got ") + type_name(root));
     // The version first: a file for another version may well use keys this one does not know.
@@ -127,8 +118,9 @@ Description parse_root(const Walker& w, const Json::Value& root, const std::stri
             }
         }
     }
+    w.set_materials(&d.materials);  // complete: objects and CSG children name them
     if (auto n = f.find("objects"))
-        for (const Node& o : w.array(*n)) d.objects.push_back(parse_object(w, o, d.materials));
+        for (const Node& o : w.array(*n)) d.objects.push_back(parse_object(w, o));
     if (auto n = f.find("render")) d.render = parse_render(w, *n);
     return d;
 }
@@ -198,7 +190,8 @@ static Description parse_text(std::string_view text, const std::string& name) {
         throw SceneError(name, SceneErrorKind::syntax, src.at(0, ""), std::string("invalid JSON: ") + e.what());
     }
     if (!ok) throw syntax_error(src, errors);
-    return parse_root(Walker(src), root, name);
+    Walker w(src);
+    return parse_root(w, root, name);
 }
 
 namespace {

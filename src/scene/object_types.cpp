@@ -19,8 +19,7 @@ std::vector<ObjectParser> make_parsers(bool child) {
         using Binding = typename decltype(binding)::type;
         using Desc = typename Binding::Description;
         for (const ObjectType<Desc>& type : Binding::object_types()) {
-            std::vector<std::string_view> keys = {"type"};
-            if (!child) keys.push_back("material");
+            std::vector<std::string_view> keys = {"type", "material"};  // a CSG child's is optional
             const auto& own = child && !type.child_keys.empty() ? type.child_keys : type.keys;
             keys.insert(keys.end(), own.begin(), own.end());
             keys.push_back("transform");

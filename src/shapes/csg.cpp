@@ -48,13 +48,20 @@ void CsgBinding::check(const Checker& c, const std::string& p, const CsgDesc& g)
         }
         if (const auto* q = std::get_if<QuadricDesc>(&child.shape); q != nullptr && q->clipped)
             c.fail(key_path(cp, "clip"),
-                   "unknown key 'clip' (accepted: 'type', 'shape', 'radii', 'coefficients', 'transform')");
+                   "unknown key 'clip' (accepted: 'type', 'material', 'shape', 'radii', 'coefficients', 'transform')");
+        if (child.has_material) {
+            const std::size_t materials = c.description().materials.size();
+            if (child.material < 0 || static_cast<std::size_t>(child.material) >= materials)
+                c.fail(key_path(cp, "material"), "material index " + std::to_string(child.material) +
+                                                     " is out of range: the scene has " + std::to_string(materials) + " materials");
+        }
         check_shape(c, cp, child.shape);
         check_transform(c, cp, child.transform);
     }
 }
 
-CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3& parent) {
+CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3& parent, std::int32_t inherited) {
+    const std::int32_t material = o.has_material ? o.material : inherited;
     const Affine3 m = then(o.transform, parent);
     // The loader bounds each object's own transform; the composition with the parents' is only
     // known here, and must stay in float range both ways (the kernels run in float).
@@ -79,12 +86,15 @@ CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3&
     } catch (const std::invalid_argument& e) {
         throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
     }
-    if (leaf) return std::move(*leaf);
+    if (leaf) {
+        leaf->leaf.material = material;
+        return std::move(*leaf);
+    }
     const CsgDesc& c = std::get<CsgDesc>(o.shape);  // the loader and validate() admit no other child
     CsgNode n;
     n.op = c.op == CsgOp::union_ ? CsgNode::Op::union_
            : c.op == CsgOp::intersection ? CsgNode::Op::intersection : CsgNode::Op::difference;
-    for (const ObjectDesc& child : c.children) n.children.push_back(csg_expression(d, child, m));
+    for (const ObjectDesc& child : c.children) n.children.push_back(csg_expression(d, child, m, material));
     return n;
 }
 

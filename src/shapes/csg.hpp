@@ -22,8 +22,9 @@ namespace lanecast::scene {
 struct Description;  // src/scene/description.hpp
 
 // A CSG solid (src/geometry/csg.hpp): the operation over its children, which are spheres,
-// quadrics without a clip box, planes (the half-space behind them), boxes, tori or CSG solids, each with
-// its own transform (applied before the parent's) and the parent's material. union: >= 1 child
+// quadrics without a clip box, planes (the half-space behind them), boxes, tori, closed cylinders
+// and cones or CSG solids, each with its own transform (applied before the parent's) and its own
+// material or else its parent's (has_material). union: >= 1 child
 // (POV-Ray's merge is the same here); intersection: >= 1; difference: >= 2 (the first minus all
 // the others).
 enum class CsgOp { union_, intersection, difference };
@@ -49,7 +50,9 @@ struct CsgBinding {
 // The CSG expression of an object (a CSG solid, or a shape with a csg_node() step) placed by
 // `parent` (object to world); its own transform applies first. Errors in a child (a singular
 // transform, bad radii) are SceneErrors at that child.
-CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3& parent);
+// Each leaf carries the material of the nearest of o and its ancestors below the object that
+// has one (`inherited`, or -1: the object's own).
+CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3& parent, std::int32_t inherited = -1);
 // One CsgKind row for the object (a CSG solid or a box) RowSink is compiling.
 void add_csg_row(const ObjectDesc& o, RowSink& sink);
 

@@ -47,13 +47,14 @@ CsgDesc parse_csg(const Fields& f) {
         w.fail(list, "a csg " + op + " needs at least " + std::to_string(least) + " children, got " +
                          std::to_string(children.size()));
     for (const Node& child : children) {
-        if (child->isObject() && child->isMember("material"))
-            w.fail(Node{&(*child)["material"], member_path(child.path, "material")},
-                   "csg children take the csg object's material; give \"material\" on the csg object only");
         const ObjectParser& type = lookup_type(w, child, csg_child_parsers(), "csg child");
         const Fields cf(w, child, type.keys, "a csg child");
         ObjectDesc o;
         o.where = w.source().at(static_cast<std::size_t>(child->getOffsetStart()), child.path);
+        // A child's own material (its surfaces, and those of its children that name none);
+        // without one it has its parent's.
+        o.has_material = false;
+        if (auto m = cf.find("material")) o.material = w.material_index(*m, o.material_name), o.has_material = true;
         o.shape = type.parse(cf);
         if (auto t = cf.find("transform")) {
             o.transform = parse_transform(w, *t);
