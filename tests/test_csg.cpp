@@ -354,3 +354,42 @@ TEST_CASE("make_csg: unbounded, empty and oversized solids are refused") {
     many.pop_back();
     CHECK_NOTHROW(make_csg(op(O::union_, many)));
 }
+
+TEST_CASE("make_csg: infinite cylinders whose axes cross bound their intersection without a box") {
+    using O = CsgNode::Op;
+    // Two and three crossed cylinders (Steinmetz solids), turned and moved as a whole: bounded
+    // by the crossing pairs, their box within a few radii; parallel axes stay unbounded.
+    const Affine3 place = then(Affine3::rotate({1, 2, 3}, 37), Affine3::translate({4, -2, 1}));
+    const auto along = [&](const Affine3& r, double radius) {
+        return csg_quadric(QuadricShape::cylinder, {radius, 1, radius}, {}, then(r, place));
+    };
+    const CsgNode two = op(O::intersection, {along(kId, 0.5), along(Affine3::rotate({1, 0, 0}, 90), 0.5)});
+    const CsgNode three = op(O::intersection, {along(kId, 0.5), along(Affine3::rotate({1, 0, 0}, 90), 0.5),
+                                               along(Affine3::rotate({0, 0, 1}, 90), 0.5)});
+    for (const CsgNode* n : {&two, &three}) {
+        const CsgPrimitive p = make_csg(*n);
+        const Vec3<float> size = p.bounds.hi - p.bounds.lo;
+        CHECK(std::max({size.x, size.y, size.z}) < 3.01f);  // radius 0.5: the axis segment 2 (0.5 + 0.5) / sin 90 long, grown by 0.5
+        // The same solid with a generous box: the same hits.
+        std::vector<CsgNode> with_box = n->children;
+        with_box.push_back(csg_box({-10, -10, -10}, {10, 10, 10}, place));
+        const CsgSoA a = table_of_one(*n), b = table_of_one(op(O::intersection, with_box));
+        const RaySoA rays = random_rays(77, 20000);
+        std::size_t differ = 0, hits = 0;
+        for (std::size_t i = 0; i < rays.count; ++i) {
+            RayPacket<float> ray = load_rays<float>(rays, i);
+            ray.org = ray.org * 0.5f + Vec3<float>{4, -2, 1};  // about the placed solid
+            HitPacket<float> ha = no_hit(ray), hb = no_hit(ray);
+            CsgKind::intersect(a, 0, kind_id<CsgKind>, ray, ha);
+            CsgKind::intersect(b, 0, kind_id<CsgKind>, ray, hb);
+            hits += ha.kind == kind_id<CsgKind>;
+            differ += (ha.kind == kind_id<CsgKind>) != (hb.kind == kind_id<CsgKind>) ||
+                      (ha.kind == kind_id<CsgKind> && std::abs(ha.t - hb.t) > 1e-5f * (1 + std::abs(hb.t)));
+        }
+        INFO("hits " << hits << ", differ " << differ);
+        CHECK(hits > 500);
+        CHECK(differ == 0);
+    }
+    CHECK_THROWS_AS(make_csg(op(O::intersection, {along(kId, 0.5), along(Affine3::translate({0.2, 0, 0}), 0.5)})),
+                    std::invalid_argument);
+}

@@ -331,6 +331,13 @@ struct CsgLeaf {
     std::int32_t material = -1;               // its surface's material; -1: the object's
 };
 
+// An infinite cylinder leaf's axis (a unit direction through a point) and a radius no point of
+// the solid lies farther from it: two such leaves whose axes cross bound their intersection.
+struct CsgAxis {
+    Vec3<double> point, direction;
+    double radius;
+};
+
 // A node of the expression: a leaf or an operation over children (n-ary: union and intersection
 // of all, difference = the first minus all the others).
 struct CsgNode {
@@ -338,6 +345,7 @@ struct CsgNode {
     Op op = Op::leaf;
     CsgLeaf leaf;            // Op::leaf
     CsgBounds leaf_bounds;   // Op::leaf: the solid's bounds (ellipsoids, boxes, tori), nullopt if unbounded
+    std::optional<CsgAxis> leaf_axis;  // Op::leaf: a quadric cylinder's axis
     std::vector<CsgNode> children;
 };
 
@@ -357,7 +365,33 @@ inline CsgNode csg_quadric(QuadricShape shape, const Vec3<double>& radii, const 
         const Bounds3f& b = n.leaf.quadric.bounds;
         n.leaf_bounds = std::make_pair(Vec3<double>{b.lo.x, b.lo.y, b.lo.z}, Vec3<double>{b.hi.x, b.hi.y, b.hi.z});
     }
+    if (shape == QuadricShape::cylinder) {
+        // The object's y axis placed; a cross-section's point (a cos f, 0, c sin f) maps to
+        // cos f u + sin f w from it (u = M (a, 0, 0), w = M (0, 0, c)), at most sqrt of the largest
+        // eigenvalue of the Gram matrix of u and w away.
+        const Vec3<double> up = object_to_world.vector({0, 1, 0});
+        const Vec3<double> u = object_to_world.vector({radii.x, 0, 0}), w = object_to_world.vector({0, 0, radii.z});
+        const double uu = dot(u, u), ww = dot(w, w), uw = dot(u, w);
+        const double largest = 0.5 * (uu + ww + std::sqrt((uu - ww) * (uu - ww) + 4 * uw * uw));
+        n.leaf_axis = CsgAxis{object_to_world.translation(), up * (1.0 / length(up)), std::sqrt(largest) * (1 + 1e-9)};
+    }
     return n;
+}
+
+// The box of the points within a.radius of axis a and within b.radius of axis b: for axes at an
+// angle theta, the points of a's axis within a.radius + b.radius of b's lie within
+// (a.radius + b.radius) / sin theta of its point nearest b's axis, so the box is that segment's,
+// grown by a.radius. nullopt for (nearly) parallel axes, whose intersection may be unbounded.
+inline CsgBounds csg_crossed_axes_bounds(const CsgAxis& a, const CsgAxis& b) noexcept {
+    const Vec3<double> w = a.point - b.point;
+    const double cos_ab = dot(a.direction, b.direction), sin2 = 1 - cos_ab * cos_ab;
+    if (!(sin2 > 1e-12)) return std::nullopt;
+    const double s_near = (cos_ab * dot(b.direction, w) - dot(a.direction, w)) / sin2;
+    const double reach = (a.radius + b.radius) / std::sqrt(sin2);
+    const Vec3<double> p0 = a.point + a.direction * (s_near - reach), p1 = a.point + a.direction * (s_near + reach);
+    const double g = a.radius * (1 + 1e-9);
+    return std::make_pair(Vec3<double>{std::min(p0.x, p1.x) - g, std::min(p0.y, p1.y) - g, std::min(p0.z, p1.z) - g},
+                          Vec3<double>{std::max(p0.x, p1.x) + g, std::max(p0.y, p1.y) + g, std::max(p0.z, p1.z) + g});
 }
 // The half-space behind a plane {p : normal . (p - point) <= 0} (normal != 0).
 inline CsgNode csg_half_space(const Vec3<double>& point, const Vec3<double>& normal, const Affine3& object_to_world) {
@@ -427,7 +461,23 @@ inline CsgBounds csg_emit(const CsgNode& node, CsgPrimitive& out) {
                             : node.op == CsgNode::Op::intersection ? kCsgIntersection : kCsgDifference;
     CsgBounds b;
     bool all_bounded = true, any_bounded = false;
-    for (std::size_t c = 0; c < node.children.size(); ++c) {
+    // An intersection of infinite cylinders whose axes cross is bounded by any crossing pair.
+    std::vector<CsgBounds> crossed;
+    if (node.op == CsgNode::Op::intersection)
+        for (std::size_t i = 0; i < node.children.size(); ++i)
+            for (std::size_t j = i + 1; j < node.children.size(); ++j)
+                if (node.children[i].leaf_axis && node.children[j].leaf_axis)
+                    if (CsgBounds x = csg_crossed_axes_bounds(*node.children[i].leaf_axis, *node.children[j].leaf_axis)) crossed.push_back(x);
+    for (std::size_t c = 0; c < node.children.size() + crossed.size(); ++c) {
+        if (c >= node.children.size()) {  // the crossing pairs' boxes, after the operands
+            const CsgBounds& cb = crossed[c - node.children.size()];
+            b = !any_bounded ? cb : std::make_pair(Vec3<double>{std::max(b->first.x, cb->first.x), std::max(b->first.y, cb->first.y),
+                                                                std::max(b->first.z, cb->first.z)},
+                                                   Vec3<double>{std::min(b->second.x, cb->second.x), std::min(b->second.y, cb->second.y),
+                                                                std::min(b->second.z, cb->second.z)});
+            any_bounded = true;
+            continue;
+        }
         const CsgBounds cb = csg_emit(node.children[c], out);
         // Difference: a - b - c = a - (b u c) as a chain of binary differences.
         if (c > 0) out.program.push_back(op);
