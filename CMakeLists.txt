@@ -174,6 +174,7 @@ set(LANECAST_SOURCES
   src/geometry/tessellate.cpp
   src/geometry/blob_build.cpp
   src/geometry/patch_build.cpp
+  src/geometry/heightfield_build.cpp
   src/render/camera.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp

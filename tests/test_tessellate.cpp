@@ -6,6 +6,7 @@
 // surface than flat ones, the (T^-1)^T rule for shading normals, and SIMD == scalar shading.
 #include "scenes/generators/terrain.hpp"
 #include "src/accel/brute_force.hpp"
+#include "src/geometry/heightfield.hpp"
 #include "src/geometry/tessellate.hpp"
 #include "src/render/surface.hpp"
 #include "src/scene/compile.hpp"
@@ -68,7 +69,15 @@ std::string heights_json(int width, int depth, double (*h)(double, double)) {
     return rows + "]";
 }
 
-double ramp(double x, double z) { return 0.2 + 0.3 * x + 0.1 * z; }
+// A plane whose heights on the 9 x 7 and 5 x 5 grids below are exact 16-bit codes k / 65535, so
+// the grid path (soa/heightfield.hpp) holds them exactly and both paths trace the same plane.
+constexpr double kRampX = 19664.0 / 65535.0, kRampZ = 6552.0 / 65535.0;
+double ramp(double x, double z) { return (13107.0 + 19664.0 * x + 6552.0 * z) / 65535.0; }
+constexpr const char* kMethods[] = {"grid", "mesh"};
+// The rows a field compiled to: triangles (the mesh) or one HeightFieldKind row (the grid).
+std::size_t field_rows(const CompiledScene& s, const std::string& method) {
+    return method == "mesh" ? table_of<TriangleKind>(s.tables).count : table_of<HeightFieldKind>(s.tables).count;
+}
 double spherical_cap(double x, double z) { return std::sqrt(1 - (x - 0.5) * (x - 0.5) - (z - 0.5) * (z - 0.5)) - 0.5; }
 
 // A bulging, twisted patch: no two rows alike, so every second partial is non-zero.
@@ -85,13 +94,14 @@ PatchPoints curved_patch() {
 
 }  // namespace
 
-TEST_CASE("height_field: a planar field is hit on its plane, with the plane's normal, flat or smooth") {
-    const Vec3<double> n = unit({-0.3, 1, -0.1});
+TEST_CASE("height_field: a planar field is hit on its plane, with the plane's normal, flat or smooth, grid or mesh") {
+    const Vec3<double> n = unit({-kRampX, 1, -kRampZ});
+    for (const std::string method : kMethods)
     for (const std::string smooth : {"false", "true"}) {
-        INFO("smooth ", smooth);
-        const CompiledScene s = scene_of(R"({"type": "height_field", "material": "m", "smooth": )" + smooth + R"(, "heights": )" +
-                                         heights_json(9, 7, ramp) + "}");
-        CHECK(table_of<TriangleKind>(s.tables).count == 2 * 8 * 6);
+        INFO("smooth ", smooth, ", method ", method);
+        const CompiledScene s = scene_of(R"({"type": "height_field", "material": "m", "smooth": )" + smooth +
+                                         R"(, "method": ")" + method + R"(", "heights": )" + heights_json(9, 7, ramp) + "}");
+        CHECK(field_rows(s, method) == (method == "mesh" ? 2 * 8 * 6 : 1));
         std::mt19937 rng(41);
         std::uniform_real_distribution<float> u(0.001f, 0.9f);  // the slanted rays stay over the field
         for (int k = 0; k < 2000; ++k) {
@@ -104,17 +114,27 @@ TEST_CASE("height_field: a planar field is hit on its plane, with the plane's no
     }
 }
 
-TEST_CASE("height_field: water_level drops the cells lying wholly below it") {
+TEST_CASE("height_field: water_level drops the cells lying wholly below it, grid or mesh") {
     // ramp is below 0.35 only near x = 0, z = 0: count the cells whose highest corner is below.
     int kept = 0;
+    std::vector<bool> land;  // per cell, row-major
     for (int j = 0; j + 1 < 7; ++j)
-        for (int i = 0; i + 1 < 9; ++i) kept += ramp((i + 1) / 8.0, (j + 1) / 6.0) >= 0.35;
+        for (int i = 0; i + 1 < 9; ++i) {
+            land.push_back(ramp((i + 1) / 8.0, (j + 1) / 6.0) >= 0.35);
+            kept += land.back();
+        }
     REQUIRE(kept < 48);
-    const CompiledScene s = scene_of(R"({"type": "height_field", "material": "m", "water_level": 0.35, "heights": )" +
-                                     heights_json(9, 7, ramp) + "}");
-    CHECK(table_of<TriangleKind>(s.tables).count == std::size_t(2 * kept));
-    CHECK(!trace(s, {0.02f, 2.0f, 0.02f}, {0, -1, 0}).hit);
-    CHECK(trace(s, {0.9f, 2.0f, 0.9f}, {0, -1, 0}).hit);
+    REQUIRE(kept > 24);
+    for (const std::string method : kMethods) {
+        INFO("method ", method);
+        const CompiledScene s = scene_of(R"({"type": "height_field", "material": "m", "water_level": 0.35, "method": ")" +
+                                         method + R"(", "heights": )" + heights_json(9, 7, ramp) + "}");
+        if (method == "mesh") CHECK(table_of<TriangleKind>(s.tables).count == std::size_t(2 * kept));
+        // Straight down through every cell's centre: a hit exactly where the cell is land.
+        for (int j = 0; j + 1 < 7; ++j)
+            for (int i = 0; i + 1 < 9; ++i)
+                CHECK(trace(s, {(i + 0.5f) / 8, 2.0f, (j + 0.5f) / 6}, {0, -1, 0}).hit == land[std::size_t(j * 8 + i)]);
+    }
 }
 
 TEST_CASE("height_field: image rows run down the picture, the bottom row at z = 0 (POV-Ray)") {
@@ -164,13 +184,16 @@ TEST_CASE("smooth normals: interpolated normals follow a spherical cap closer th
 }
 
 TEST_CASE("smooth normals: a non-uniformly scaled smooth field keeps them perpendicular ((T^-1)^T rule)") {
-    const std::string field = R"({"type": "height_field", "material": "m", "smooth": true, "heights": )" +
-                              heights_json(5, 5, ramp) + R"(, "transform": [{"scale": [1, 3, 0.5]}, {"rotate": [0, 30, 0]}]})";
+  for (const std::string method : kMethods) {
+    INFO("method ", method);
+    const std::string field = R"({"type": "height_field", "material": "m", "smooth": true, "method": ")" + method +
+                              R"(", "heights": )" + heights_json(5, 5, ramp) +
+                              R"(, "transform": [{"scale": [1, 3, 0.5]}, {"rotate": [0, 30, 0]}]})";
     const CompiledScene s = scene_of(field);
-    // The transformed plane's tangents: T applied to object tangents (1, 0.3, 0) and (0, 0.1, 1).
+    // The transformed plane's tangents: T applied to the object tangents (1, sx, 0) and (0, sz, 1).
     const Affine3 m = then(Affine3::scale({1, 3, 0.5}), Affine3::rotate({0, 1, 0}, 30));
-    const Vec3<double> t1 = unit(m.vector({1, 0.3, 0})), t2 = unit(m.vector({0, 0.1, 1}));
-    const Vec3<double> naive = unit(m.vector(unit({-0.3, 1, -0.1})));
+    const Vec3<double> t1 = unit(m.vector({1, kRampX, 0})), t2 = unit(m.vector({0, kRampZ, 1}));
+    const Vec3<double> naive = unit(m.vector(unit({-kRampX, 1, -kRampZ})));
     CHECK(std::max(std::fabs(dot(naive, t1)), std::fabs(dot(naive, t2))) > 0.1);  // what T n would give
     int hits = 0;
     for (float a = 0.1f; a < 0.9f; a += 0.05f) {
@@ -182,6 +205,7 @@ TEST_CASE("smooth normals: a non-uniformly scaled smooth field keeps them perpen
         CHECK(std::fabs(dot(t.normal, t2)) <= 1e-5);
     }
     CHECK(hits > 10);
+  }
 }
 
 TEST_CASE("bicubic_patch: points and partials of the Bernstein form") {

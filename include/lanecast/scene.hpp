@@ -262,14 +262,20 @@ struct LANECAST_API CsgChild {
     static CsgChild of(const Cylinder& c, std::optional<Transform> t = {});
     static CsgChild of(const CappedCone& c, std::optional<Transform> t = {});
 };
+// How a height field is traced: walked on its own grid (16-bit samples and a min-max hierarchy,
+// up to 32768 heights a side, memory about 3.3 bytes per height), or tessellated into two
+// triangles per cell (up to 2048 a side, heights kept in full precision).
+enum class HeightFieldMethod { grid, mesh };
 // POV-Ray's height_field: heights[j * width + i] in [0, 1] at x = i / (width - 1),
-// z = j / (depth - 1), so the field fills the unit box; width, depth >= 2; cells wholly below
-// water_level are left out. Tessellated into two triangles per cell at commit.
+// z = j / (depth - 1), so the field fills the unit box; width, depth >= 2; each cell is two
+// triangles (split from (i, j) to (i + 1, j + 1)), and cells wholly below water_level are left
+// out. Heights outside [0, 1] are allowed; the grid then spreads its 16 bits over their range.
 struct HeightField {
     const float* heights = nullptr;  // borrowed: read by add(), not kept
     int width = 0, depth = 0;
     double water_level = 0;
     bool smooth = false;  // interpolated vertex normals
+    HeightFieldMethod method = HeightFieldMethod::grid;
 };
 // How a bicubic patch is traced: intersected directly (Newton on the ray's two planes, with
 // exact silhouettes and normals), or tessellated into triangles.

@@ -179,6 +179,47 @@ inline index_t<V> gather_index(const std::int32_t* base, const index_t<V>& index
     }
 }
 
+// The two consecutive 16-bit values base[index] and base[index + 1] per lane, as floats (exact:
+// every uint16 is a float): one 32-bit gather at 2-byte granularity (vpgatherdd, scale 2), split
+// into its halves (x86 is little-endian: base[index] is the low half). Both elements must be
+// valid for every lane (inactive lanes use 0). Height fields read a cell's two corners of one
+// row, and a min-max node's (min, max), with one gather.
+template <class V>
+inline void gather_u16_pair(const std::uint16_t* base, const index_t<V>& index, V& first, V& second) noexcept {
+    if constexpr (is_lockstep_v<V>) {
+        using H = decltype(V::lo);
+        gather_u16_pair<H>(base, index.lo, first.lo, second.lo);
+        gather_u16_pair<H>(base, index.hi, first.hi, second.hi);
+    } else if constexpr (std::is_same_v<V, floatv>) {
+        const __m256i w = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), index, 2);
+        first = floatv(_mm256_cvtepi32_ps(_mm256_and_si256(w, _mm256_set1_epi32(0xFFFF))));
+        second = floatv(_mm256_cvtepi32_ps(_mm256_srli_epi32(w, 16)));
+#if LANECAST_HAS_LANES16
+    } else if constexpr (std::is_same_v<V, floatv16>) {
+        const __m512i w = _mm512_i32gather_epi32(index, reinterpret_cast<const int*>(base), 2);
+        first = floatv16(_mm512_cvtepi32_ps(_mm512_and_si512(w, _mm512_set1_epi32(0xFFFF))));
+        second = floatv16(_mm512_cvtepi32_ps(_mm512_srli_epi32(w, 16)));
+#endif
+    } else {
+        static_assert(!is_simd_v<V>, "16-bit pairs are gathered for float lanes");
+        first = static_cast<float>(base[index]);
+        second = static_cast<float>(base[index + 1]);
+    }
+}
+// Float lanes from index lanes (exact below 2^24).
+template <class V>
+inline V float_from_index(const index_t<V>& i) noexcept {
+    if constexpr (is_lockstep_v<V>) {
+        using H = decltype(V::lo);
+        return {float_from_index<H>(i.lo), float_from_index<H>(i.hi)};
+    } else if constexpr (is_simd_v<V>) {
+        static_assert(sizeof(scalar_t<V>) == 4, "float lanes are converted from int32 index lanes");
+        return xsimd::to_float(i);
+    } else {
+        return static_cast<scalar_t<V>>(i);
+    }
+}
+
 // Index lanes paired with V: broadcast, load/store of int32 columns, and the lane sequence.
 template <class V>
 inline index_t<V> index_of(std::int32_t i) noexcept {

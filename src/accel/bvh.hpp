@@ -97,7 +97,7 @@ struct BvhStats {
     std::size_t primitives = 0;  // bounded primitives in the tree
     std::size_t nodes = 0;       // wide (inner) nodes
     std::size_t leaves = 0;
-    std::size_t memory_bytes = 0;  // nodes + leaves + leaf tables
+    std::size_t memory_bytes = 0;  // nodes + leaves + leaf tables + data of kinds with bytes() (height grids)
     double bytes_per_primitive() const noexcept {
         return primitives ? double(memory_bytes) / double(primitives) : 0.0;
     }

@@ -697,6 +697,9 @@ Bvh build_bvh(const PrimitiveTables& tables, const BvhBuildOptions& options) {
         using Kind = decltype(kind);
         bytes += leaf_table.ids.capacity() * sizeof(std::int32_t);
         if constexpr (Kind::bounded) bytes += LeafOps<Kind>::bytes(leaf_table.table);
+        // A kind whose rows point into data of their own (a height field's grid) counts it.
+        if constexpr (requires(const typename Kind::Table& t) { t.bytes(); })
+            bytes += std::get<kind_id<Kind>>(tables).bytes();
     });
     bvh.stats.memory_bytes = bytes;
     bvh.stats.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -169,14 +169,6 @@ scene::BlobDesc desc_of(const Blob& b) {
     return d;
 }
 
-scene::MeshDesc mesh_of(TessellatedMesh&& t) {
-    scene::MeshDesc m;
-    m.vertices = std::move(t.vertices);
-    m.faces = std::move(t.faces);
-    m.normals = std::move(t.normals);
-    return m;
-}
-
 void place(ObjectDesc& o, const std::optional<Transform>& t) {
     if (t) {
         o.transform = affine(*t);
@@ -449,21 +441,28 @@ ObjectId Scene::add(const HeightField& h, const ObjectOptions& o) {
     const auto fail = [&](const std::string& message) -> void {
         throw scene::SceneError(data_->name, scene::SceneErrorKind::invalid, {0, 0, path}, message);
     };
-    constexpr int kMaxSide = 2048;  // as the JSON loader's "heights"
-    if (h.width < 2 || h.depth < 2 || h.width > kMaxSide || h.depth > kMaxSide)
-        fail("a height field needs 2.." + std::to_string(kMaxSide) + " heights along x and z, got " +
+    const bool grid = h.method == HeightFieldMethod::grid;
+    const int max_side = grid ? kMaxHeightGridSide : scene::kMaxMeshHeightFieldSide;  // as the JSON loader's
+    if (h.width < 2 || h.depth < 2 || h.width > max_side || h.depth > max_side)
+        fail("a height field needs 2.." + std::to_string(max_side) + " heights along x and z, got " +
              std::to_string(h.width) + " x " + std::to_string(h.depth));
     if (h.heights == nullptr) fail("a height field needs its heights");
-    std::vector<double> heights(static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.depth));
-    for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = h.heights[i];
-    TessellatedMesh t;
+    const std::size_t n = static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.depth);
+    scene::HeightFieldDesc d;
     try {
-        t = height_field_mesh(heights, h.width, h.depth, h.water_level, h.smooth);
+        if (grid) {
+            d.grid = make_height_grid(std::vector<float>(h.heights, h.heights + n), h.width, h.depth, h.water_level, h.smooth);
+            if (!(d.grid->q_max >= d.grid->water)) fail("the whole height field lies below water_level");
+        } else {
+            TessellatedMesh t = height_field_mesh(std::vector<double>(h.heights, h.heights + n), h.width, h.depth,
+                                                  h.water_level, h.smooth);
+            if (t.faces.empty()) fail("the whole height field lies below water_level");
+            d.mesh = scene::mesh_of(std::move(t));
+        }
     } catch (const std::invalid_argument& e) {
         fail(e.what());
     }
-    if (t.faces.empty()) fail("the whole height field lies below water_level");
-    return add_object(*data_, mesh_of(std::move(t)), o);
+    return add_object(*data_, std::move(d), o);
 }
 
 ObjectId Scene::add(const BicubicPatch& p, const ObjectOptions& o) {
@@ -507,7 +506,7 @@ ObjectId Scene::add(const BicubicPatch& p, const ObjectOptions& o) {
     }
     TessellatedMesh t = bezier_patch_mesh(points, grid[0], grid[1], p.smooth);
     if (t.faces.empty()) fail("the patch has no area (its control points are collinear or coincide)");
-    d.mesh = mesh_of(std::move(t));
+    d.mesh = scene::mesh_of(std::move(t));
     return add_object(*data_, std::move(d), o);
 }
 

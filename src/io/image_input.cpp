@@ -85,10 +85,15 @@ HeightImage read_height_image(const std::string& path, int max_side) {
     HeightImage out;
     out.width = image.width;
     out.height = image.height;
+    if (channels == 1) {  // the pixels are the heights
+        out.values = std::move(image.pixels);
+        out.values.resize(static_cast<std::size_t>(image.width) * image.height);
+        return out;
+    }
     out.values.resize(static_cast<std::size_t>(image.width) * image.height);
     for (std::size_t p = 0; p < out.values.size(); ++p) {
         const float* px = &image.pixels[p * channels];
-        out.values[p] = channels >= 3 ? 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2] : double(px[0]);
+        out.values[p] = channels >= 3 ? static_cast<float>(0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2]) : px[0];
     }
     return out;
 }

@@ -22,7 +22,7 @@ struct ImageInputError : std::runtime_error {
 
 struct HeightImage {
     int width = 0, height = 0;
-    std::vector<double> values;  // row-major, row 0 = the image's top row
+    std::vector<float> values;  // row-major, row 0 = the image's top row
 };
 
 // The size of the image at `path` from its header alone (no pixels are read), so a caller can

@@ -148,8 +148,8 @@ double tessellated_mesh_bytes(double vertices, double faces, bool smooth) {
 }
 
 double height_image_bytes(double pixels, int channels) {
-    // OpenImageIO's float pixels, then the double values (HeightImage).
-    return pixels * (4.0 * std::max(channels, 1) + 8.0);
+    // OpenImageIO's float pixels, then the float heights (HeightImage; one channel: the same buffer).
+    return pixels * (4.0 * std::max(channels, 1) + (channels == 1 ? 0.0 : 4.0));
 }
 
 double imported_mesh_bytes(double vertices, double faces, bool smooth) {

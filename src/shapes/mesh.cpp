@@ -5,6 +5,7 @@
 // Description built in code fails where and as a file would.
 #include "src/shapes/mesh.hpp"
 
+#include "src/geometry/tessellate.hpp"
 #include "src/geometry/triangle.hpp"
 #include "src/scene/checker.hpp"
 #include "src/shapes/row_sink.hpp"
@@ -128,6 +129,14 @@ void MeshBinding::compile(const ObjectDesc& o, const MeshDesc& shape, RowSink& s
         if (normals) rows.set_next_shading_normals(placed_normal(f[0]), placed_normal(f[1]), placed_normal(f[2]));
         rows.add(placed_vertex(f[0]), placed_vertex(f[1]), placed_vertex(f[2]), sink.material(), sink.owner());
     }
+}
+
+MeshDesc mesh_of(TessellatedMesh&& t) {
+    MeshDesc m;
+    m.vertices = std::move(t.vertices);
+    m.faces = std::move(t.faces);
+    m.normals = std::move(t.normals);
+    return m;
 }
 
 void MeshBinding::estimate(const MeshDesc& m, PrimitiveEstimate& e) {

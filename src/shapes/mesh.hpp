@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/shapes/mesh.hpp — triangle meshes: "triangles", "mesh", "height_field": description, parser, checks, compile step.
+// src/shapes/mesh.hpp — triangle meshes: "triangles", "mesh": description, parser, checks, compile step.
 //
-// Three scene-format types read into one MeshDesc (an inline "triangles" list, a "mesh" file read
-// with assimp, a tessellated "height_field"), the mesh of a tessellated "bicubic_patch"
-// (src/shapes/patch.hpp), or a mesh of the caller's buffers (lanecast::Scene::add_mesh);
+// Two scene-format types read into one MeshDesc (an inline "triangles" list, a "mesh" file read
+// with assimp), the mesh of a tessellated "bicubic_patch" or "height_field" (src/shapes/patch.hpp,
+// src/shapes/heightfield.hpp), or a mesh of the caller's buffers (lanecast::Scene::add_mesh);
 // compiled to TriangleKind rows, vertices by M v and shading normals by (M^-1)^T n.
 // The binding contract: src/shapes/binding.hpp; the parser: mesh_format.cpp; checks and compile
 // step: mesh.cpp.
@@ -20,7 +20,8 @@
 #include <vector>
 
 namespace lanecast {
-struct TriangleKind;  // src/geometry/triangle.hpp
+struct TriangleKind;     // src/geometry/triangle.hpp
+struct TessellatedMesh;  // src/geometry/tessellate.hpp
 }  // namespace lanecast
 
 namespace lanecast::scene {
@@ -83,6 +84,9 @@ inline std::array<std::int32_t, 3> MeshDesc::face(std::size_t k) const noexcept 
     const auto f = buffers->index(k);
     return {static_cast<std::int32_t>(f[0]), static_cast<std::int32_t>(f[1]), static_cast<std::int32_t>(f[2])};
 }
+
+// A tessellation's mesh (its vertices, faces and normals moved in).
+MeshDesc mesh_of(TessellatedMesh&& t);
 
 struct MeshBinding {
     using Description = MeshDesc;

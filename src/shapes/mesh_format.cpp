@@ -10,7 +10,6 @@
 #include "src/geometry/triangle.hpp"
 #include "src/scene/json_walker.hpp"
 #include "src/geometry/tessellate.hpp"
-#include "src/io/image_input.hpp"
 #include "src/io/mesh_import.hpp"
 #include "src/scene/budget.hpp"
 
@@ -133,110 +132,9 @@ MeshDesc parse_mesh(const Fields& f) {
     return m;
 }
 
-MeshDesc mesh_of(TessellatedMesh&& t) {
-    MeshDesc m;
-    m.vertices = std::move(t.vertices);
-    m.faces = std::move(t.faces);
-    m.normals = std::move(t.normals);
-    return m;
-}
-
-// {"type": "height_field", "image": FILE | "heights": [[row], ...], "smooth": bool,
-//  "water_level": h}: the unit-box height field of tessellate.hpp. Image row 0 is the top of the
-// picture and lies at z = 1 (POV-Ray: the picture's lower left corner at the origin); inline
-// rows run from z = 0 upward.
-inline constexpr int kMaxHeightFieldSide = 2048;
 // " (W x D NOUN)" for messages.
 std::string grid_of(long long a, long long b, const char* noun) {
     return " (" + std::to_string(a) + " x " + std::to_string(b) + " " + noun + ")";
-}
-// Memory of a W x D height field's mesh (two triangles per cell; budget.cpp), and its share of
-// the compiled tables and BVH.
-double height_field_bytes(int width, int depth, bool smooth) {
-    return tessellated_mesh_bytes(double(width) * depth, 2.0 * (width - 1) * (depth - 1), smooth);
-}
-double height_field_compiled_bytes(int width, int depth, bool smooth) {
-    return mesh_compiled_bytes(2.0 * (width - 1) * (depth - 1), smooth);
-}
-MeshDesc parse_height_field(const Fields& f) {
-    const Walker& w = f.walker();
-    const bool smooth = smooth_option(f);
-    const auto image = f.find("image");
-    const auto rows = f.find("heights");
-    if (image && rows) w.fail(*rows, "give either \"image\" or \"heights\", not both");
-    if (!image && !rows) w.fail(f.node(), "a height_field needs \"image\" (a file) or \"heights\" (rows of numbers)");
-    std::vector<double> heights;
-    int width = 0, depth = 0;
-    if (image) {
-        const std::string name = w.string(*image);
-        if (name.empty()) w.fail(*image, "the image file name is empty");
-        std::filesystem::path path(name);
-        if (path.is_relative()) path = std::filesystem::path(w.source_name()).parent_path() / path;
-        HeightImage img;
-        try {
-            const ImageSize size = read_image_size(path.string());
-            if (size.width <= kMaxHeightFieldSide && size.height <= kMaxHeightFieldSide) {
-                const double cells = double(size.width) * double(size.height);
-                const double compiled = height_field_compiled_bytes(size.width, size.height, smooth);
-                const std::string why = charge_memory(
-                    height_image_bytes(cells, size.channels) + height_field_bytes(size.width, size.height, smooth) + compiled,
-                    "this height field" + grid_of(size.width, size.height, "heights"), compiled);
-                if (!why.empty()) w.fail(f.node(), why);
-            }
-            img = read_height_image(path.string(), kMaxHeightFieldSide);
-        } catch (const ImageInputError& e) {
-            w.fail(*image, "cannot load height map '" + name + "': " + e.what());
-        } catch (const std::bad_alloc&) {
-            w.fail(f.node(), "out of memory while reading height map '" + name + "'");
-        }
-        width = img.width, depth = img.height;
-        if (width < 2 || depth < 2)
-            w.fail(*image, "a height map needs at least 2 x 2 pixels, got " + std::to_string(width) + " x " + std::to_string(depth));
-        // Bottom picture row first (z grows up the picture): the rows reversed in place.
-        heights = std::move(img.values);
-        for (int j = 0; j < depth / 2; ++j)
-            std::swap_ranges(heights.begin() + static_cast<std::ptrdiff_t>(j) * width,
-                             heights.begin() + static_cast<std::ptrdiff_t>(j + 1) * width,
-                             heights.begin() + static_cast<std::ptrdiff_t>(depth - 1 - j) * width);
-        for (std::size_t k = 0; k < heights.size(); ++k)
-            if (!std::isfinite(heights[k]))
-                w.fail(*image, "height map '" + name + "' has a pixel that is not finite (NaN or Inf)");
-    } else {
-        const std::vector<Node> r = w.array(*rows);
-        if (r.size() < 2) w.fail(*rows, "\"heights\" needs at least 2 rows, got " + std::to_string(r.size()));
-        if (r.size() > std::size_t{kMaxHeightFieldSide})
-            w.fail(*rows, "\"heights\" may have at most " + std::to_string(kMaxHeightFieldSide) + " rows");
-        depth = static_cast<int>(r.size());
-        for (const Node& row : r) {
-            const std::vector<Node> e = w.array(row);
-            if (width == 0) {
-                if (e.size() < 2) w.fail(row, "a row of \"heights\" needs at least 2 numbers, got " + std::to_string(e.size()));
-                if (e.size() > std::size_t{kMaxHeightFieldSide})
-                    w.fail(row, "a row of \"heights\" may have at most " + std::to_string(kMaxHeightFieldSide) + " numbers");
-                width = static_cast<int>(e.size());
-            } else if (e.size() != static_cast<std::size_t>(width)) {
-                w.fail(row, "every row of \"heights\" needs " + std::to_string(width) + " numbers (as the first), got " +
-                                std::to_string(e.size()));
-            }
-            for (const Node& h : e) heights.push_back(w.number(h));
-        }
-    }
-    double water_level = -std::numeric_limits<double>::infinity();
-    if (auto n = f.find("water_level")) water_level = w.number(*n);
-    if (!image) {  // an image's grid was charged before it was read
-        const double compiled = height_field_compiled_bytes(width, depth, smooth);
-        const std::string why = charge_memory(height_field_bytes(width, depth, smooth) + compiled,
-                                              "this height field" + grid_of(width, depth, "heights"), compiled);
-        if (!why.empty()) w.fail(f.node(), why);
-    }
-    TessellatedMesh t;
-    try {
-        t = height_field_mesh(heights, width, depth, water_level, smooth);
-    } catch (const std::bad_alloc&) {
-        w.fail(f.node(), "out of memory while tessellating this height field" + grid_of(width, depth, "heights"));
-    }
-    if (t.faces.empty()) w.fail(f.find("water_level").value_or(f.node()), "the whole height field lies below water_level");
-    return mesh_of(std::move(t));
 }
 
 inline constexpr int kMaxPatchCells = 1024;
@@ -299,7 +197,6 @@ std::vector<ObjectType<MeshDesc>> MeshBinding::object_types() {
     return {
         {"triangles", {"vertices", "faces", "normals", "smooth"}, parse_triangles},
         {"mesh", {"file", "smooth"}, parse_mesh},
-        {"height_field", {"image", "heights", "smooth", "water_level"}, parse_height_field},
     };
 }
 

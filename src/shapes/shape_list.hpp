@@ -14,6 +14,7 @@
 #include "src/shapes/csg.hpp"
 #include "src/shapes/cylinder.hpp"
 #include "src/shapes/disc.hpp"
+#include "src/shapes/heightfield.hpp"
 #include "src/shapes/lathe.hpp"
 #include "src/shapes/mesh.hpp"
 #include "src/shapes/patch.hpp"
@@ -66,6 +67,7 @@ using ShapeList = ShapeTypes<
     , PatchBinding
     , CylinderBinding
     , ConeBinding
+    , HeightFieldBinding
     >;
 // clang-format on
 

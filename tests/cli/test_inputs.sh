@@ -124,7 +124,7 @@ cat >"$work/big_field.json" <<EOF
   "materials": {"ground": {"color": [0.6, 0.5, 0.4]}},
   "lights": [{"type": "directional", "direction": [0, -1, 1]}],
   "objects": [
-    {"type": "height_field", "material": "ground", "image": "$src/tests/data/flat-height-2048.png", "smooth": true}
+    {"type": "height_field", "material": "ground", "image": "$src/tests/data/flat-height-2048.png", "smooth": true, "method": "mesh"}
   ]
 }
 EOF
