@@ -344,6 +344,8 @@ if(LANECAST_BUILD_TESTS)
     tests/test_plane.cpp
     tests/test_disc.cpp
     tests/test_capped.cpp
+    tests/test_heightfield.cpp
+    tests/test_heightfield_large.cpp
     tests/test_poly.cpp
     tests/test_png.cpp
     tests/test_triangle.cpp
@@ -422,7 +424,7 @@ endif()
 if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
   if(LANECAST_BUILD_MACHINE_HAS_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
-      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_triangle.cpp
+      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_triangle.cpp
       tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_lathe.cpp
       tests/test_csg.cpp tests/test_blob.cpp tests/test_patch.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
       tests/test_lights.cpp scenes/generators/terrain.cpp)
@@ -451,6 +453,8 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_blob.cpp
     tests/hard/test_hard_patch.cpp
     tests/hard/test_hard_capped.cpp
+    tests/hard/test_hard_heightfield.cpp
+    scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})
   lanecast_link_internal(lanecast_hard_tests)
