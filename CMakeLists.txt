@@ -276,6 +276,18 @@ add_custom_command(
   COMMENT "Generating the W2 and W3 benchmark scenes")
 add_custom_target(workload_scenes ALL DEPENDS ${LANECAST_WORKLOAD_DIR}/w2-random-spheres-64k.json
   ${LANECAST_WORKLOAD_DIR}/w3-icosphere.ply ${LANECAST_WORKLOAD_DIR}/w3-icosphere-1.3M.json)
+# The large height field (scenes/generators/heightfield-large.json.in, copied as heightfield-large.json) beside its 4096 x 4096 map.
+set(LANECAST_GENERATED_SCENE_DIR ${PROJECT_BINARY_DIR}/scenes)
+add_custom_command(
+  OUTPUT ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.pgm ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.json
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LANECAST_GENERATED_SCENE_DIR}
+  COMMAND make_terrain ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.pgm 4096
+  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/scenes/generators/heightfield-large.json.in
+          ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.json
+  DEPENDS make_terrain ${PROJECT_SOURCE_DIR}/scenes/generators/heightfield-large.json.in
+  COMMENT "Generating the large height field scene (4096 x 4096)")
+add_custom_target(heightfield_large_scene ALL DEPENDS ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.pgm
+  ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.json)
 endif()
 
 # ---- the command-line renderer --------------------------------------------------------------
@@ -361,7 +373,11 @@ if(LANECAST_BUILD_TESTS)
   lanecast_link_internal(lanecast_tests)
   target_link_libraries(lanecast_tests PRIVATE doctest::doctest PNG::PNG)
   target_compile_definitions(lanecast_tests PRIVATE
-    LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LANECAST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(LANECAST_BUILD_GENERATORS)  # the generated scenes the tests render (build/scenes/)
+    target_compile_definitions(lanecast_tests PRIVATE LANECAST_GENERATED_SCENES=1)
+    add_dependencies(lanecast_tests heightfield_large_scene)
+  endif()
   include(doctest)
   # The tests run under a fixed memory budget (src/scene/budget.hpp), not half of whatever
   # machine runs them, so the bad scenes over the budget fail at the same element everywhere.

@@ -18,6 +18,7 @@ scenes=(
   scenes/prisms.json
   scenes/lathes.json
   scenes/heightfield.json
+  "$build/scenes/heightfield-large.json"
   scenes/patches.json
   scenes/csg.json
   scenes/capped.json

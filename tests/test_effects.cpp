@@ -66,7 +66,7 @@ const char* const kEffectScenes[] = {"scenes/effects/area-light.json",   "scenes
                                      "scenes/pov/glass-deep.json",         "scenes/implicit.json",
                                      "scenes/blobs.json",                  "scenes/blobby.json",
                                      "scenes/patches.json",                "scenes/capped.json",
-                                     "scenes/csg.json"};
+                                     "scenes/csg.json",                    "scenes/heightfield.json"};
 
 }  // namespace
 
@@ -149,6 +149,23 @@ TEST_CASE("render_image: every effect scene is bit-identical scalar vs SIMD (eve
         });
     }
 }
+
+#if LANECAST_GENERATED_SCENES
+TEST_CASE("render_image: the generated large height field is bit-identical scalar vs SIMD (every ISA) and at 1 and 2 threads") {
+    // build/scenes/heightfield-large.json, beside its 4096 x 4096 map (CMakeLists.txt builds both).
+    scene::Description d = scene::load_scene(std::string(LANECAST_BINARY_DIR) + "/scenes/heightfield-large.json");
+    d.image.width = 96, d.image.height = 54;
+    const CompiledScene s = prepared(d);
+    const Rendered scalar1 = render(s, Backend::scalar, 1);
+    test::for_each_isa([&](platform::Isa) {
+        const Rendered simd2 = render(s, Backend::simd, 2);
+        const Rendered simd1 = render(s, Backend::simd, 1);
+        CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
+        CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
+        CHECK(simd2.rays.total() == scalar1.rays.total());
+    });
+}
+#endif
 
 TEST_CASE("compile: the plan of each effect scene names its effect") {
     const auto plan = [](const char* path) { return scene::compile(load_description(path, 8, 8)).effects; };

@@ -224,12 +224,12 @@ TEST_CASE("height_field grid: the same surface as the mesh path (hits, t, flat a
             HitPacket<float> hg = no_hit(ray), hm = no_hit(ray);
             closest_brute_force(grid.tables, ray, hg, [](auto) { return true; });
             closest_brute_force(mesh.tables, ray, hm, [](auto) { return true; });
-            const bool a = hg.kind != kMissKind, c = hm.kind != kMissKind;
-            if (a != c) {
+            const bool grid_hit = hg.kind != kMissKind, mesh_hit = hm.kind != kMissKind;
+            if (grid_hit != mesh_hit) {
                 ++disagree;
                 continue;
             }
-            if (!a) continue;
+            if (!grid_hit) continue;
             ++hits;
             far_t += std::fabs(hg.t - hm.t) > 1e-4f * std::max(1.0f, hm.t);
             const SurfacePacket<float> sg = surface_at(grid.tables, ray, hg), sm = surface_at(mesh.tables, ray, hm);

@@ -35,11 +35,14 @@ double value_noise(double x, double y, std::uint32_t octave) {
 
 std::vector<std::uint16_t> terrain_heights(int side) {
     std::vector<double> h(static_cast<std::size_t>(side) * side);
+    // 6 octaves at kTerrainSide, one more per doubling beyond it: finer maps get finer detail.
+    std::uint32_t octaves = 6;
+    for (int s = kTerrainSide - 1; 2 * s <= side - 1; s *= 2) ++octaves;
     for (int r = 0; r < side; ++r)
         for (int c = 0; c < side; ++c) {
             const double x = double(c) / (side - 1), y = double(r) / (side - 1);
             double base = 0, ridges = 0, amp = 0.5, freq = 3;
-            for (std::uint32_t o = 0; o < 6; ++o, amp *= 0.5, freq *= 2) {
+            for (std::uint32_t o = 0; o < octaves; ++o, amp *= 0.5, freq *= 2) {
                 const double n = value_noise(x * freq, y * freq, o);
                 base += amp * n;
                 ridges += amp * (1 - std::abs(2 * n - 1));  // creases along the noise's mid level
