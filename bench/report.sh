@@ -55,7 +55,7 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
 elif ! grep -q '^LANECAST_BUILD_BENCH:BOOL=ON' "$build_dir/CMakeCache.txt"; then
     cmake -S . -B "$build_dir" -DLANECAST_BUILD_BENCH=ON >/dev/null  # keeps the tree's other settings
 fi
-targets=(lanecast_cli bench_kernels bench_shapes bench_frames)
+targets=(lanecast_cli bench_kernels bench_shapes bench_frames make_terrain)
 [ ! -f "$build_dir/build.ninja" ] || grep -q '^build bench_embree:' "$build_dir/build.ninja" ||
     fail "bench_embree is not configured: Embree 3 not found (apt-get install libembree-dev, then rerun)"
 targets+=(bench_embree)
@@ -81,6 +81,10 @@ step "workloads with Embree (bench_embree --reps $embree_reps)"
 # ---- shapes with POV-Ray ---------------------------------------------------------------------
 step "shapes with POV-Ray ($pov_rounds round(s))"
 bench/povray_side_by_side.sh "$build_dir" "$pov_rounds" "$raw/povray.json" >"$raw/povray.md"
+
+# ---- the height field with POV-Ray ----------------------------------------------------------
+step "height field with POV-Ray ($pov_rounds round(s), 4096 x 4096)"
+bench/heightfield_side_by_side.sh "$build_dir" "$pov_rounds" "$raw/heightfield.json" 4096 >"$raw/heightfield.md"
 
 # ---- whole frames ----------------------------------------------------------------------------
 step "whole frames (bench_frames, lanecast render --stats-json)"

@@ -230,6 +230,32 @@ else:
     w("(povray_side_by_side.sh did not run: `apt-get install povray`.)")
 w("")
 
+# ---- Height field with POV-Ray -------------------------------------------------------------------
+w("## Height field with POV-Ray")
+w("")
+field = load("heightfield.json")
+if field:
+    side = field[0]["side"]
+    w(f"bench/heightfield_side_by_side.sh: one {side} x {side} 16-bit map (make_terrain's island), the same "
+      "scene in both (the field in the unit box scaled by <10, 2, 10>, seen obliquely, no light), 512 x 512 "
+      "primary rays, one thread, interleaved round by round, "
+      f"{field[0]['rounds']} round(s). ns per ray: the field's time minus an empty scene's, over the rays "
+      "(POV-Ray: trace CPU-seconds, the minimum over rounds; lanecast: `trace --repeat 5`, the median). "
+      "Memory: the statistics' `memory_bytes` (the grid, its hierarchy and the BVH) over the map's own "
+      "width x depth x 2 bytes; peak RSS of each whole process.")
+    w("")
+    w("| height field | POV-Ray ns/ray | lanecast ns/ray | POV-Ray / lanecast | hit % POV-Ray / lanecast | "
+      "memory_bytes / map | peak RSS POV-Ray / lanecast MiB |")
+    w("| --- | ---: | ---: | ---: | --- | ---: | --- |")
+    for r in field:
+        w(f"| {r['row']} | {fmt(r['povray_ns_per_ray'], 1)} | {fmt(r['lanecast_ns_per_ray'], 1)} | "
+          f"{fmt(r['ratio'], 1)}x | {fmt(100 * r['povray_hit'])} / {fmt(100 * r['lanecast_hit'])} | "
+          f"{fmt(r['memory_ratio'])}x | {fmt(r['povray_peak_rss_mib'], 0)} / {fmt(r['lanecast_peak_rss_mib'], 0)} |")
+    w("")
+else:
+    w("(heightfield_side_by_side.sh did not run: `apt-get install povray`.)")
+    w("")
+
 # ---- Whole frames --------------------------------------------------------------------------------
 w("## Whole frames")
 w("")
