@@ -14,126 +14,126 @@ set ytics ('1e-09' 1e-09, '1e-08' 1e-08, '1e-07' 1e-07, '1e-06' 1e-06, '1e-05' 1
 set arrow 1 from graph 0, first 1e-09 to graph 1, first 1e-09 nohead dt 2 lc rgb 'gray40'
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ offset=fixed" at first 0.111013, first 0.000263231 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ division=newton" at first 0.112854, first 5.89375e-07 left offset 0.8,2 font ',8' tc rgb 'gray10'
-set label 4 "+ division=reciprocal" at first 0.114352, first 5.89503e-07 left offset 0.8,-3 font ',8' tc rgb 'gray10'
-set label 5 "+ division=estimate" at first 0.117646, first 0.0465677 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 6 "+ interfaces=nearest" at first 0.149658, first 1.53858e-07 right offset -0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "+ quadric=textbook" at first 0.153022, first 7.38501e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "+ torus=ferrari" at first 0.160606, first 1.54041e-07 left offset 0.8,-3 font ',8' tc rgb 'gray10'
-set label 9 "+ triangle=moller_trumbore" at first 0.208718, first 1.59295e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 10 "default" at first 0.231125, first 1.53858e-07 left offset 0.8,1 font ',8' tc rgb '#b01010'
-set label 11 "+ sphere=stable" at first 0.231482, first 1.93053e-07 left offset 0.8,2 font ',8' tc rgb 'gray10'
-set label 12 "+ sphere=textbook" at first 0.231559, first 1.48619e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "fast" at first 0.236253, first 0.0690737 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "+ interfaces=nearest" at first 0.108778, first 1.53858e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 3 "+ offset=fixed" at first 0.110692, first 0.000263231 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "+ triangle=moller_trumbore" at first 0.112457, first 1.59295e-07 left offset 0.8,-3 font ',8' tc rgb 'gray10'
+set label 5 "fast" at first 0.115131, first 0.0690737 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "+ sphere=textbook" at first 0.11528, first 1.48619e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "default" at first 0.115641, first 1.53858e-07 right offset -0.8,1 font ',8' tc rgb '#b01010'
+set label 8 "+ sphere=stable" at first 0.119247, first 1.93053e-07 left offset 0.8,3 font ',8' tc rgb 'gray10'
+set label 9 "+ division=reciprocal" at first 0.122315, first 5.89503e-07 right offset -0.8,1 font ',8' tc rgb 'gray10'
+set label 10 "+ quadric=textbook" at first 0.125326, first 7.38501e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "+ division=newton" at first 0.125885, first 5.89375e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ torus=ferrari" at first 0.132382, first 1.54041e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "+ division=estimate" at first 0.147053, first 0.0465677 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'showcase.json' font ',12'
-set xrange [0.0853943:0.44405]
+set xrange [0.0836757:0.435114]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.111013 0.000263231
-0.112854 5.89375e-07
-0.114352 5.89503e-07
-0.117646 0.0465677
-0.149658 1.53858e-07
-0.153022 7.38501e-07
-0.160606 1.54041e-07
-0.208718 1.59295e-07
-0.231482 1.93053e-07
-0.231559 1.48619e-05
-0.236253 0.0690737
+0.108778 1.53858e-07
+0.110692 0.000263231
+0.112457 1.59295e-07
+0.115131 0.0690737
+0.11528 1.48619e-05
+0.119247 1.93053e-07
+0.122315 5.89503e-07
+0.125326 7.38501e-07
+0.125885 5.89375e-07
+0.132382 1.54041e-07
+0.147053 0.0465677
 e
-0.231125 1.53858e-07
+0.115641 1.53858e-07
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ offset=fixed" at first 0.00170378, first 0.00121314 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ torus=ferrari" at first 0.00170485, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 4 "+ interfaces=nearest" at first 0.00173276, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "+ quadric=textbook" at first 0.00174151, first 3.27192e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 6 "default" at first 0.00263534, first 2.10319e-11 right offset -0.8,0 font ',8' tc rgb '#b01010'
-set label 7 "fast" at first 0.00264288, first 0.00197102 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "+ sphere=textbook" at first 0.00278119, first 5.28298e-11 right offset -0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "+ division=reciprocal" at first 0.00286291, first 1.32702e-10 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "+ division=estimate" at first 0.0028755, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "+ division=newton" at first 0.00293478, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "+ sphere=stable" at first 0.00293642, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "+ triangle=moller_trumbore" at first 0.00294866, first 5.28298e-11 left offset 0.8,2 font ',8' tc rgb 'gray10'
+set label 2 "+ torus=ferrari" at first 0.00175253, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ sphere=stable" at first 0.00176258, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "+ interfaces=nearest" at first 0.00178136, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "+ sphere=textbook" at first 0.0018284, first 5.28298e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "+ quadric=textbook" at first 0.00183251, first 3.27192e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "+ offset=fixed" at first 0.00249467, first 0.00121314 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 8 "+ division=estimate" at first 0.00257183, first 1.32702e-10 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "+ division=reciprocal" at first 0.00258799, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "+ triangle=moller_trumbore" at first 0.00260274, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "+ division=newton" at first 0.00261668, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "fast" at first 0.0026916, first 0.00197102 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "default" at first 0.00271531, first 5.28298e-11 left offset 0.8,2 font ',8' tc rgb '#b01010'
 set title 'quadrics.json' font ',12'
-set xrange [0.0013106:0.00681513]
+set xrange [0.0013481:0.00701014]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.00170378 0.00121314
-0.00170485 3.33333e-12
-0.00173276 8.37295e-12
-0.00174151 3.27192e-06
-0.00264288 0.00197102
-0.00278119 5.28298e-11
-0.00286291 1.32702e-10
-0.0028755 3.33333e-12
-0.00293478 8.37295e-12
-0.00293642 2.10319e-11
-0.00294866 5.28298e-11
+0.00175253 3.33333e-12
+0.00176258 8.37295e-12
+0.00178136 2.10319e-11
+0.0018284 5.28298e-11
+0.00183251 3.27192e-06
+0.00249467 0.00121314
+0.00257183 1.32702e-10
+0.00258799 3.33333e-12
+0.00260274 8.37295e-12
+0.00261668 2.10319e-11
+0.0026916 0.00197102
 e
-0.00263534 2.10319e-11
+0.00271531 5.28298e-11
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ triangle=moller_trumbore" at first 0.0017992, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ sphere=stable" at first 0.00181259, first 8.37295e-12 right offset -0.8,0 font ',8' tc rgb 'gray10'
-set label 4 "+ division=estimate" at first 0.00182103, first 2.10319e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 5 "+ interfaces=nearest" at first 0.00182164, first 5.28298e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 6 "+ offset=fixed" at first 0.00182403, first 0.0255463 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 7 "default" at first 0.00182561, first 1.32702e-10 right offset -0.8,0 font ',8' tc rgb '#b01010'
-set label 8 "+ division=newton" at first 0.00183164, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "+ division=reciprocal" at first 0.00184495, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "+ sphere=textbook" at first 0.00185724, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "fast" at first 0.00194383, first 0.0255463 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "+ quadric=textbook" at first 0.00265981, first 5.28298e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "+ torus=ferrari" at first 0.00274419, first 7.78221e-08 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "+ division=estimate" at first 0.00173605, first 3.33333e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "+ quadric=textbook" at first 0.00173924, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "+ interfaces=nearest" at first 0.00175281, first 2.10319e-11 left offset 0.8,3 font ',8' tc rgb 'gray10'
+set label 5 "+ sphere=textbook" at first 0.00181154, first 5.28298e-11 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 6 "+ sphere=stable" at first 0.00181526, first 1.32702e-10 right offset -0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "default" at first 0.0018304, first 3.33333e-12 left offset 0.8,3 font ',8' tc rgb '#b01010'
+set label 8 "+ torus=ferrari" at first 0.00185683, first 7.78221e-08 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "+ division=newton" at first 0.00185921, first 8.37295e-12 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "+ triangle=moller_trumbore" at first 0.0018787, first 2.10319e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "fast" at first 0.0018797, first 0.0255463 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "+ division=reciprocal" at first 0.00217268, first 5.28298e-11 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "+ offset=fixed" at first 0.00218502, first 0.0255463 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'tori.json' font ',12'
-set xrange [0.001384:0.00719681]
+set xrange [0.00133542:0.0069442]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.0017992 3.33333e-12
-0.00181259 8.37295e-12
-0.00182103 2.10319e-11
-0.00182164 5.28298e-11
-0.00182403 0.0255463
-0.00183164 3.33333e-12
-0.00184495 8.37295e-12
-0.00185724 2.10319e-11
-0.00194383 0.0255463
-0.00265981 5.28298e-11
-0.00274419 7.78221e-08
+0.00173605 3.33333e-12
+0.00173924 8.37295e-12
+0.00175281 2.10319e-11
+0.00181154 5.28298e-11
+0.00181526 1.32702e-10
+0.00185683 7.78221e-08
+0.00185921 8.37295e-12
+0.0018787 2.10319e-11
+0.0018797 0.0255463
+0.00217268 5.28298e-11
+0.00218502 0.0255463
 e
-0.00182561 1.32702e-10
+0.0018304 3.33333e-12
 e
 unset label
 set label 1 'floor 1e-09: points below it are exact (zero), staggered apart' at graph 0.02, first 1.6e-09 font ',8' tc rgb 'gray40'
-set label 2 "+ division=estimate" at first 0.00143229, first 0.00791349 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "+ division=reciprocal" at first 0.00144065, first 6.49424e-05 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 4 "+ offset=fixed" at first 0.00144651, first 0.133782 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 5 "+ torus=ferrari" at first 0.00145032, first 6.25825e-05 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 6 "+ sphere=stable" at first 0.00145112, first 6.25931e-05 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 7 "default" at first 0.00145764, first 6.25825e-05 left offset 0.8,2 font ',8' tc rgb '#b01010'
-set label 8 "fast" at first 0.00146353, first 0.139827 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 9 "+ quadric=textbook" at first 0.00146681, first 6.25825e-05 left offset 0.8,-3 font ',8' tc rgb 'gray10'
-set label 10 "+ triangle=moller_trumbore" at first 0.00147131, first 6.25825e-05 left offset 0.8,3 font ',8' tc rgb 'gray10'
-set label 11 "+ interfaces=nearest" at first 0.00147163, first 6.25825e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "+ division=newton" at first 0.00148067, first 6.49424e-05 right offset -0.8,-1 font ',8' tc rgb 'gray10'
-set label 13 "+ sphere=textbook" at first 0.00148503, first 0.025402 right offset -0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "+ offset=fixed" at first 0.00139171, first 0.133782 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 3 "fast" at first 0.00140138, first 0.139827 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 4 "+ division=reciprocal" at first 0.00140811, first 6.49424e-05 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 5 "+ interfaces=nearest" at first 0.00141324, first 6.25825e-05 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 6 "+ division=estimate" at first 0.00141679, first 0.00791349 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "+ quadric=textbook" at first 0.00142732, first 6.25825e-05 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 8 "+ sphere=textbook" at first 0.00142794, first 0.025402 left offset 0.8,-3 font ',8' tc rgb 'gray10'
+set label 9 "+ division=newton" at first 0.00143285, first 6.49424e-05 left offset 0.8,2 font ',8' tc rgb 'gray10'
+set label 10 "+ triangle=moller_trumbore" at first 0.00144365, first 6.25825e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "+ torus=ferrari" at first 0.00145853, first 6.25825e-05 right offset -0.8,-1 font ',8' tc rgb 'gray10'
+set label 12 "default" at first 0.00145894, first 6.25825e-05 right offset -0.8,1 font ',8' tc rgb '#b01010'
+set label 13 "+ sphere=stable" at first 0.00150248, first 6.25931e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'far-and-grazing.json' font ',12'
-set xrange [0.00110176:0.00572914]
+set xrange [0.00107054:0.00556682]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-0.00143229 0.00791349
-0.00144065 6.49424e-05
-0.00144651 0.133782
-0.00145032 6.25825e-05
-0.00145112 6.25931e-05
-0.00146353 0.139827
-0.00146681 6.25825e-05
-0.00147131 6.25825e-05
-0.00147163 6.25825e-05
-0.00148067 6.49424e-05
-0.00148503 0.025402
+0.00139171 0.133782
+0.00140138 0.139827
+0.00140811 6.49424e-05
+0.00141324 6.25825e-05
+0.00141679 0.00791349
+0.00142732 6.25825e-05
+0.00142794 0.025402
+0.00143285 6.49424e-05
+0.00144365 6.25825e-05
+0.00145853 6.25825e-05
+0.00150248 6.25931e-05
 e
-0.00145764 6.25825e-05
+0.00145894 6.25825e-05
 e
 unset multiplot
