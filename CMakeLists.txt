@@ -358,6 +358,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_capped.cpp
     tests/test_heightfield.cpp
     tests/test_heightfield_large.cpp
+    tests/test_sor.cpp
     tests/test_poly.cpp
     tests/test_png.cpp
     tests/test_triangle.cpp
@@ -440,7 +441,7 @@ endif()
 if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
   if(LANECAST_BUILD_MACHINE_HAS_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
-      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_triangle.cpp
+      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_sor.cpp tests/test_triangle.cpp
       tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_lathe.cpp
       tests/test_csg.cpp tests/test_blob.cpp tests/test_patch.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
       tests/test_lights.cpp scenes/generators/terrain.cpp)
@@ -470,6 +471,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_patch.cpp
     tests/hard/test_hard_capped.cpp
     tests/hard/test_hard_heightfield.cpp
+    tests/hard/test_hard_sor.cpp
     scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})

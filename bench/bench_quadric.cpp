@@ -26,6 +26,7 @@
 #include "src/geometry/disc.hpp"
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
+#include "src/geometry/sor.hpp"
 #include "src/geometry/patch.hpp"
 #include "src/geometry/poly.hpp"
 #include "src/geometry/poly_algebra.hpp"
@@ -155,6 +156,14 @@ std::string pov_lathe(const K::LathePrimitive& l) {
     return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
 }
 
+// The sor lanecast stores: POV's sor of the same (float-rounded) points, placed by the inverse of
+// the stored frame.
+std::string pov_sor(const K::LathePrimitive& l) {
+    std::string s = "sor { " + std::to_string(l.profile.size());
+    for (const auto& [r, y] : l.profile) s += ", <" + num(double(float(r))) + ", " + num(double(float(y))) + ">";
+    return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
+}
+
 // The CSG demo as a POV-Ray user writes it (native box, sphere and capped cylinders reaching past
 // the box: inside the intersection the same solid as lanecast's infinite quadric cylinders).
 std::string pov_csg_demo(const Affine3& placement) {
@@ -248,6 +257,8 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::LathePrimitive> la = lathe_case();
     cases.push_back({"lathe", "lathe", kPovQuadricCopies, la.eye, la.lo, la.hi, pov_lathe(la.prim),
                      shifts(la, kPovQuadricCopies)});
+    const ShapeCase<K::LathePrimitive> so = sor_case();
+    cases.push_back({"sor", "sor", kPovQuadricCopies, so.eye, so.lo, so.hi, pov_sor(so.prim), shifts(so, kPovQuadricCopies)});
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});

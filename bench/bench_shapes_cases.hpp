@@ -98,6 +98,16 @@ inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
     return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
 }
 
+// A vase sor (POV-Ray's surface of revolution) of 6 cubic segments, tilted towards the camera.
+inline ShapeCase<K::LathePrimitive> sor_case(const Vec3<double>& shift = {}) {
+    const std::vector<std::pair<double, double>> vase = {{0.3, -1.0}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
+                                                          {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}, {0.5, 0.9}};
+    const Affine3 tilt = Affine3::rotate({1, 0, 0}, -30);
+    const K::LathePrimitive l0 = K::make_sor(vase, false, tilt);
+    const K::LathePrimitive l = K::make_sor(vase, false, then(tilt, Affine3::translate(shift)));
+    return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
+}
+
 // A capped cylinder and a frustum (a cone from radius 0.7 to 0.25) of height 1.6, tilted so the
 // wall and a cap face the camera; and a disc with a hole, tilted.
 inline ShapeCase<K::CappedPrimitive> capped_case(bool cone, const Vec3<double>& shift) {
@@ -359,6 +369,10 @@ void shapes_lathe(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &lathe_case, &K::lathe_table, 8, 9>(state);
 }
 template <class V, RaySet S, Copies C>
+void shapes_sor(benchmark::State& state) {
+    shapes_built<V, S, C, K::LatheKind, &sor_case, &K::lathe_table, 19, 9>(state);
+}
+template <class V, RaySet S, Copies C>
 void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
 }
@@ -452,6 +466,7 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("polygon" + suffix, [](auto v) { return &shapes_polygon<typename decltype(v)::type, S, C>; });
     lane_types("prism" + suffix, [](auto v) { return &shapes_prism<typename decltype(v)::type, S, C>; });
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
+    lane_types("sor" + suffix, [](auto v) { return &shapes_sor<typename decltype(v)::type, S, C>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
     lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });
     lane_types("blob_exp" + suffix, [](auto v) { return &shapes_blob_exp<typename decltype(v)::type, S, C>; });

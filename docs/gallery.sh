@@ -19,6 +19,7 @@ scenes=(
   scenes/lathes.json
   scenes/heightfield.json
   "$build/scenes/heightfield-large.json"
+  scenes/sweeps.json
   scenes/patches.json
   scenes/csg.json
   scenes/capped.json

@@ -285,11 +285,14 @@ struct PrismSoA {
 };
 
 // Lathes (src/geometry/lathe.hpp): a surface of revolution about the object's y axis, the sweep
-// of a polyline profile of (r, y) points. Own frame as tori and prisms (x = L (w - center)).
-// Segment columns (segment_total entries, segment_begin/segment_count per lathe) hold each
-// profile segment (r0, y0) -> (r1, y1) as its y range [y_min, y_max], its radius line
-// r(y) = r_at0 + slope y (a cone frustum; for a flat segment, y0 == y1, an annulus: slope 0 and
-// radii [r_min, r_max]), and the unit meridian normal (n_radial, n_axial) of the segment.
+// of a profile of (r, y) points (a polyline, or POV-Ray's sor curve). Own frame as tori and
+// prisms (x = L (w - center)). Segment columns (segment_total entries, segment_begin/segment_count
+// per lathe) hold each profile segment as its y range [y_min, y_max] and its type: a frustum, the
+// radius line r(y) = r_at0 + slope y with its unit meridian normal (n_radial, n_axial); an
+// annulus (a flat segment, y0 == y1) of radii [r_min, r_max] in the plane y = y_min, its normal
+// (0, n_axial); or a cubic, r^2 as a cubic in y - y_min (coefficients c0..c3), r_max its largest
+// radius on the range.
+inline constexpr std::int32_t kLatheFrustum = 0, kLatheAnnulus = 1, kLatheCubic = 2;
 struct LatheSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
@@ -297,7 +300,9 @@ struct LatheSoA {
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> segment_begin, segment_count, material;
     AlignedVector<float> seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial;
-    AlignedVector<std::int32_t> seg_flat;
+    // kLatheCubic segments: r^2 = c0 + c1 s + c2 s^2 + c3 s^3, s = y - seg_y_min (POV-Ray's sor).
+    AlignedVector<float> seg_c0, seg_c1, seg_c2, seg_c3;
+    AlignedVector<std::int32_t> seg_type;  // kLatheFrustum, kLatheAnnulus or kLatheCubic
     std::size_t count = 0, segment_total = 0;
 
     void resize(std::size_t n) {
@@ -309,7 +314,7 @@ struct LatheSoA {
     void resize_segments(std::size_t n) {
         segment_total = n;
         resize_columns(n, seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial,
-                       seg_flat);
+                       seg_c0, seg_c1, seg_c2, seg_c3, seg_type);
     }
 };
 

@@ -66,7 +66,8 @@ const char* const kEffectScenes[] = {"scenes/effects/area-light.json",   "scenes
                                      "scenes/pov/glass-deep.json",         "scenes/implicit.json",
                                      "scenes/blobs.json",                  "scenes/blobby.json",
                                      "scenes/patches.json",                "scenes/capped.json",
-                                     "scenes/csg.json",                    "scenes/heightfield.json"};
+                                     "scenes/csg.json",                    "scenes/heightfield.json",
+                                     "scenes/sweeps.json"};
 
 }  // namespace
 

@@ -52,8 +52,9 @@ struct RayView {
 // object = the ObjectId (kNoObject where it missed), primitive = the index within the object
 // (sphere i of add_spheres, triangle k of add_mesh; 0 for single shapes; kNoObject where it
 // missed), u, v = barycentrics
-// of the vertices 1 and 2 for triangles, the kind's surface parameters otherwise (a bicubic
-// patch's (u, v); 0 for kinds without them), ng = the unit geometric normal as the primitive defines it (outward for solids,
+// of the vertices 1 and 2 for triangles, a bicubic patch's (u, v), a height field's grid
+// coordinates (x and z in cells); for other kinds what the kind keeps to compute its normal
+// (unspecified; 0 for kinds that keep nothing), ng = the unit geometric normal as the primitive defines it (outward for solids,
 // cross(b - a, c - a) for triangles), not turned to face the ray; 0 where it missed.
 struct HitView {
     float* t = nullptr;

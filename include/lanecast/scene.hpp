@@ -171,6 +171,13 @@ struct Prism {
 struct Lathe {
     std::vector<std::pair<double, double>> profile;
 };
+// POV-Ray's sor: (r, y) points (r >= 0, at least 4, y strictly increasing) turned about the y
+// axis, r^2 a cubic in y between the second point and the last but one (the first and last set
+// the end slopes); closed by discs at both ends unless `open`.
+struct Sor {
+    std::vector<std::pair<double, double>> points;
+    bool open = false;
+};
 struct Box {
     Double3 min{-1, -1, -1}, max{1, 1, 1};  // min < max
 };
@@ -427,6 +434,7 @@ public:
     ObjectId add(const Polygon& p, const ObjectOptions& o = {});
     ObjectId add(const Prism& p, const ObjectOptions& o = {});
     ObjectId add(const Lathe& l, const ObjectOptions& o = {});
+    ObjectId add(const Sor& s, const ObjectOptions& o = {});
     ObjectId add(const Box& b, const ObjectOptions& o = {});
     ObjectId add(const Blob& b, const ObjectOptions& o = {});
     ObjectId add(const Csg& c, const ObjectOptions& o = {});

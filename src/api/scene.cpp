@@ -422,6 +422,7 @@ ObjectId Scene::add(const Torus& t, const ObjectOptions& o) { return add_object(
 ObjectId Scene::add(const Polygon& p, const ObjectOptions& o) { return add_object(*data_, desc_of(p), o); }
 ObjectId Scene::add(const Prism& p, const ObjectOptions& o) { return add_object(*data_, desc_of(p), o); }
 ObjectId Scene::add(const Lathe& l, const ObjectOptions& o) { return add_object(*data_, desc_of(l), o); }
+ObjectId Scene::add(const Sor& s, const ObjectOptions& o) { return add_object(*data_, scene::SorDesc{s.points, s.open}, o); }
 ObjectId Scene::add(const Box& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Blob& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Disc& d, const ObjectOptions& o) { return add_object(*data_, desc_of(d), o); }

@@ -34,6 +34,7 @@
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
 #include "src/geometry/own_frame.hpp"
+#include "src/geometry/polynomial.hpp"
 #include "src/geometry/quadric.hpp"
 
 #include <algorithm>
@@ -48,6 +49,72 @@
 namespace lanecast {
 
 // ---- kernels ----------------------------------------------------------------------------------
+
+// A cubic segment (POV-Ray's sor): x^2 + z^2 = P(s), s = y - y_min, on the segment's y range.
+// Along the ray F(t) = x(t)^2 + z(t)^2 - P(s(t)) is a cubic; it is formed about the midpoint t_c
+// of the ray's part inside the segment's slab and its bounding cylinder (so its coefficients stay
+// the size of the segment however far the ray starts) and its first root on that part is found
+// by derivative isolation (polynomial.hpp; a tangent ray's double root counts). The part is
+// widened by 2^-18 of itself each way, so a root at a joint, where the two segments' cubics
+// round differently, is found by one of them (the curve is C1 there, so either root is the
+// joint's). The meridian normal is (2 rho, -P'(s)), normalised.
+template <class V>
+struct CubicSegmentHit {
+    simd::mask_t<V> found;
+    V t, n_radial, n_axial;
+};
+template <class V>
+inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, const Vec3<V>& o, const Vec3<V>& d,
+                                            const V& dd, const V& od, const V& oo, const V& inv_dy, const V& t_min,
+                                            const V& t_max, const simd::mask_t<V>& live) noexcept {
+    const V inf = lit<V>(std::numeric_limits<double>::infinity());
+    const V y_min(s.seg_y_min[e]), y_max(s.seg_y_max[e]);
+    CubicSegmentHit<V> h{simd::mask_of<V>(false), inf, V(0), V(1)};
+    // The slab (a horizontal ray inside it: the whole line), then the cylinder r <= r_max.
+    const simd::mask_t<V> level = d.y == V(0);
+    const simd::mask_t<V> in_slab = (o.y >= y_min) && (o.y <= y_max);
+    const V ta = (y_min - o.y) * inv_dy, tb = (y_max - o.y) * inv_dy;
+    V lo = simd::select(level, simd::select(in_slab, simd::neg(inf), inf), simd::min(ta, tb));
+    V hi = simd::select(level, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ta, tb));
+    const V r_bound = V(s.seg_r_max[e]) * lit<V>(1.000001);
+    const V c_bound = simd::fma(simd::neg(r_bound), r_bound, oo);
+    const V disc = quadric_difference_of_products(od, od, dd, c_bound);
+    const V root = simd::sqrt(simd::max(disc, V(0)));
+    const simd::mask_t<V> moving = dd > V(0);
+    const V inv_dd = V(1) / simd::select(moving, dd, V(1));
+    lo = simd::select(moving, simd::max(lo, (simd::neg(od) - root) * inv_dd), lo);
+    hi = simd::select(moving, simd::min(hi, (root - od) * inv_dd), hi);
+    lo = simd::max(lo, t_min), hi = simd::min(hi, t_max);
+    const simd::mask_t<V> part = live && (disc >= V(0)) && (moving || (c_bound <= V(0))) && (lo <= hi) &&
+                                 simd::is_finite(lo) && simd::is_finite(hi);
+    if (simd::none(part)) return h;
+    const V t_c = simd::select(part, V(0.5f) * (lo + hi), V(0));
+    const V half = simd::select(part, V(0.5f) * (hi - lo) * lit<V>(1.0 + 0x1p-18), V(0));
+    const V px = simd::fma(t_c, d.x, o.x), pz = simd::fma(t_c, d.z, o.z), s0 = simd::fma(t_c, d.y, o.y) - y_min;
+    const V c0(s.seg_c0[e]), c1(s.seg_c1[e]), c2(s.seg_c2[e]), c3(s.seg_c3[e]);
+    // P(s0 + d.y u) = e0 + e1 u + e2 u^2 + e3 u^3 (Taylor at s0).
+    const V e0 = simd::fma(simd::fma(simd::fma(c3, s0, c2), s0, c1), s0, c0);
+    const V e1 = d.y * simd::fma(simd::fma(V(3) * c3, s0, V(2) * c2), s0, c1);
+    const V e2 = d.y * d.y * simd::fma(V(3) * c3, s0, c2);
+    const V e3 = d.y * d.y * d.y * c3;
+    const V a0 = simd::fma(px, px, pz * pz), a1 = V(2) * simd::fma(px, d.x, pz * d.z);
+    const V coef[4] = {a0 - e0, a1 - e1, dd - e2, simd::neg(e3)};
+    const V mag[4] = {a0 + simd::abs(e0), simd::abs(a1) + simd::abs(e1), dd + simd::abs(e2), simd::abs(e3)};
+    const auto touch_error = [&](const V& x, const V&) { return lit<V>(64 * 0x1p-24) * poly_value<3>(mag, simd::abs(x)); };
+    const PolyRoot<V> r = polynomial_first_root<3>(coef, simd::neg(half), half, touch_error);
+    h.found = part && r.found;
+    const V u = simd::select(h.found, r.x, V(0));
+    h.t = t_c + u;
+    h.found = h.found && (h.t >= t_min) && (h.t <= t_max);
+    const V x = simd::fma(u, d.x, px), z = simd::fma(u, d.z, pz), sh = simd::fma(u, d.y, s0);
+    const V nr = V(2) * simd::sqrt(simd::fma(x, x, z * z));
+    const V na = simd::neg(simd::fma(simd::fma(V(3) * c3, sh, V(2) * c2), sh, c1));
+    const V len = simd::sqrt(simd::fma(nr, nr, na * na));
+    const simd::mask_t<V> has = len > V(0);
+    h.n_radial = simd::select(has, nr / simd::select(has, len, V(1)), V(0));
+    h.n_axial = simd::select(has, na / simd::select(has, len, V(1)), V(1));
+    return h;
+}
 
 template <class V>
 inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& s, std::size_t i,
@@ -84,8 +151,8 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     for (std::size_t e = first; e < last; ++e) {
         const V y_min(s.seg_y_min[e]), y_max(s.seg_y_max[e]);
         simd::mask_t<V> take;
-        V t;
-        if (s.seg_flat[e] != 0) {
+        V t, seg_radial(s.seg_n_radial[e]), seg_axial(s.seg_n_axial[e]);
+        if (s.seg_type[e] == kLatheAnnulus) {
             // Annulus in the plane y = y_min.
             t = (y_min - o.y) * inv_dy;
             const V x = simd::fma(t, d.x, o.x), z = simd::fma(t, d.z, o.z);
@@ -93,7 +160,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
             const V r_min(s.seg_r_min[e]), r_max(s.seg_r_max[e]);
             take = simd::is_finite(t) && (t >= ray.t_min) && (t < best) && (rho2 >= r_min * r_min) &&
                    (rho2 <= r_max * r_max);
-        } else {
+        } else if (s.seg_type[e] == kLatheFrustum) {
             const V slope(s.seg_slope[e]);
             const V c0 = simd::fma(slope, o.y, V(s.seg_r_at0[e]));
             const V c1 = slope * d.y;
@@ -105,10 +172,15 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
             const V ta = simd::select(ok0, r.t0, inf), tb = simd::select(ok1, r.t1, inf);
             t = simd::min(ta, tb);
             take = (ok0 || ok1) && (t < best);
+        } else {
+            const CubicSegmentHit<V> h = cubic_segment_hit(s, e, o, d, dd, od, oo, inv_dy, ray.t_min,
+                                                           simd::min(best, t_limit), c.found);
+            t = h.t, take = h.found && (t < best);
+            seg_radial = h.n_radial, seg_axial = h.n_axial;
         }
         best = simd::select(take, t, best);
-        n_radial = simd::select(take, V(s.seg_n_radial[e]), n_radial);
-        n_axial = simd::select(take, V(s.seg_n_axial[e]), n_axial);
+        n_radial = simd::select(take, seg_radial, n_radial);
+        n_axial = simd::select(take, seg_axial, n_axial);
     }
     c.found = c.found && simd::is_finite(best) && (best <= t_limit);
     c.t = simd::select(c.found, best, V(0));
@@ -169,7 +241,8 @@ struct LatheKind {
 
 struct LatheSegment {
     double y_min, y_max, r_at0, slope, r_min, r_max, n_radial, n_axial;
-    bool flat;
+    std::int32_t type;  // kLatheFrustum, kLatheAnnulus, kLatheCubic
+    double c[4];        // kLatheCubic: r^2 = c0 + c1 s + c2 s^2 + c3 s^3, s = y - y_min
 };
 
 struct LathePrimitive {
@@ -205,9 +278,10 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
         if ((r0 == r1 && y0 == y1) || (r0 == 0 && r1 == 0)) continue;
         LatheSegment g{};
         g.y_min = std::min(y0, y1), g.y_max = std::max(y0, y1);
-        g.flat = y0 == y1;
-        g.slope = g.flat ? 0.0 : (r1 - r0) / (y1 - y0);
-        g.r_at0 = g.flat ? 0.0 : r0 - g.slope * y0;
+        const bool flat = y0 == y1;
+        g.type = flat ? kLatheAnnulus : kLatheFrustum;
+        g.slope = flat ? 0.0 : (r1 - r0) / (y1 - y0);
+        g.r_at0 = flat ? 0.0 : r0 - g.slope * y0;
         g.r_min = std::min(r0, r1), g.r_max = std::max(r0, r1);
         const double dr = r1 - r0, dy = y1 - y0, len = std::hypot(dr, dy);
         g.n_radial = dy / len, g.n_axial = -dr / len;
@@ -244,7 +318,9 @@ inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std
             s.seg_r_at0[next] = float(g.r_at0), s.seg_slope[next] = float(g.slope);
             s.seg_r_min[next] = float(g.r_min), s.seg_r_max[next] = float(g.r_max);
             s.seg_n_radial[next] = float(g.n_radial), s.seg_n_axial[next] = float(g.n_axial);
-            s.seg_flat[next] = g.flat ? 1 : 0;
+            s.seg_type[next] = g.type;
+            s.seg_c0[next] = float(g.c[0]), s.seg_c1[next] = float(g.c[1]), s.seg_c2[next] = float(g.c[2]);
+            s.seg_c3[next] = float(g.c[3]);
             ++next;
         }
     }

@@ -81,7 +81,7 @@ template <int D, int M, class V>
             if (simd::none(simd::mask_not(done[j]))) continue;  // uniform: every lane of bracket j is done
             V d1;
             const V fx = poly_value_slope<D>(c, x[j], d1);
-            const simd::mask_t<V> same = (fx > V(0)) == left_pos[j];  // p(x) has p(l)'s sign
+            const simd::mask_t<V> same = simd::mask_eq(fx > V(0), left_pos[j]);  // p(x) has p(l)'s sign
             l[j] = simd::select(same, x[j], l[j]);
             r[j] = simd::select(same, r[j], x[j]);
             const V xn = x[j] - fx / d1;

@@ -23,6 +23,7 @@
 #include "src/shapes/polygon.hpp"
 #include "src/shapes/prism.hpp"
 #include "src/shapes/quadric.hpp"
+#include "src/shapes/sor.hpp"
 #include "src/shapes/sphere.hpp"
 #include "src/shapes/torus.hpp"
 #include "src/shapes/triangle.hpp"
@@ -68,6 +69,7 @@ using ShapeList = ShapeTypes<
     , CylinderBinding
     , ConeBinding
     , HeightFieldBinding
+    , SorBinding
     >;
 // clang-format on
 
