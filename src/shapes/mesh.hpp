@@ -9,6 +9,7 @@
 // step: mesh.cpp.
 #pragma once
 
+#include "src/internal_api.hpp"
 #include "src/shapes/binding.hpp"
 
 #include <array>
@@ -86,7 +87,7 @@ inline std::array<std::int32_t, 3> MeshDesc::face(std::size_t k) const noexcept 
 }
 
 // A tessellation's mesh (its vertices, faces and normals moved in).
-MeshDesc mesh_of(TessellatedMesh&& t);
+LANECAST_INTERNAL_API MeshDesc mesh_of(TessellatedMesh&& t);
 
 struct MeshBinding {
     using Description = MeshDesc;
