@@ -32,18 +32,29 @@ skip() { echo "skipped: $*"; skipped=$((skipped + 1)); }
 small=(--width 64 --height 36)
 
 # evex_count FILE: the number of EVEX-encoded instructions (first opcode byte 0x62, which in
-# 64-bit mode is only the EVEX prefix; 0x67 and segment prefixes may precede it). Bytes objdump
-# cannot decode ("(bad)": data embedded in code, such as UBSan's function signatures) are not
-# instructions.
-evex_awk='NF >= 3 && $3 !~ /^\(bad\)/ && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 /'
+# 64-bit mode is only the EVEX prefix; 0x67 and segment prefixes may precede it). Data embedded
+# in code is not instructions: bytes objdump cannot decode ("(bad)", possibly after a prefix), and
+# UBSan's function signature, which -fsanitize=function places at a function's entry behind a
+# two-byte `jmp` over it (eb 06, then 6 data bytes), skipped by address since objdump
+# may decode them into the first real instruction.
+evex_awk='
+function hex(s,    i, n, c) { n = 0; s = tolower(s)
+    for (i = 1; i <= length(s); i++) { c = index("0123456789abcdef", substr(s, i, 1)); if (c == 0) break; n = n * 16 + c - 1 }
+    return n }
+/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/>:$/, "", fn); start = hex($0); first = 1; data_end = 0; next }
+NF >= 3 {
+    at = $1; sub(/^ +/, "", at); at = hex(at)
+    if (first && $2 ~ /^eb 06 /) data_end = at + 8
+    first = 0
+    if (at < data_end && at > start) next
+    if ($3 !~ /\(bad\)/ && $2 ~ /^((26|2e|36|3e|64|65|67) )*62 /) n[fn]++
+}'
 evex_count() {
-    objdump -d --insn-width=16 "$1" | awk -F'\t' "$evex_awk { n++ } END { print n + 0 }"
+    objdump -d --insn-width=16 "$1" | awk -F'\t' "$evex_awk END { t = 0; for (f in n) t += n[f]; print t }"
 }
 # evex_by_function FILE: "COUNT FUNCTION" for every function holding EVEX instructions.
 evex_by_function() {
-    objdump -d --insn-width=16 "$1" |
-        awk -F'\t' "/^[0-9a-f]+ <.*>:\$/ { fn = \$0; sub(/^[0-9a-f]+ </, \"\", fn); sub(/>:\$/, \"\", fn); next }
-                    $evex_awk { n[fn]++ } END { for (f in n) print n[f], f }"
+    objdump -d --insn-width=16 "$1" | awk -F'\t' "$evex_awk END { for (f in n) print n[f], f }"
 }
 
 # ---- disassembly -----------------------------------------------------------------------------
