@@ -162,10 +162,21 @@ struct Torus {
 struct Polygon {
     std::vector<std::vector<Double3>> loops;
 };
-// Profile loops of (x, z) points in the object's xz plane swept along y over [y_lo, y_hi].
+// How a prism's profile loops are read (POV-Ray's prism splines; docs/scene-format.md, prisms):
+// linear, the vertices (at least 3); quadratic, a guide point then on-curve points whose last
+// repeats the first; cubic (Catmull-Rom), a control point, on-curve points whose last repeats
+// the first, a control point; bezier, groups of 4 (start, two controls, end) joined end to start.
+enum class PrismSpline { linear, quadratic, cubic, bezier };
+// linear: extruded along y over [y_lo, y_hi]; conic: the profile scaled by y toward the origin
+// (0 <= y_lo; no bottom cap when y_lo = 0).
+enum class PrismSweep { linear, conic };
+// Profile loops of (x, z) points in the object's xz plane, even-odd filled, swept over
+// [y_lo, y_hi].
 struct Prism {
     std::vector<std::vector<std::pair<double, double>>> loops;
     double y_lo = 0, y_hi = 1;
+    PrismSpline spline = PrismSpline::linear;
+    PrismSweep sweep = PrismSweep::linear;
 };
 // A polyline profile of (r, y) points (r >= 0, at least 2) turned about the y axis.
 struct Lathe {

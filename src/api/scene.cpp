@@ -157,7 +157,13 @@ scene::PolygonDesc desc_of(const Polygon& p) {
     }
     return d;
 }
-scene::PrismDesc desc_of(const Prism& p) { return {p.loops, p.y_lo, p.y_hi}; }
+static_assert(static_cast<int>(PrismSpline::bezier) == static_cast<int>(ProfileSpline::bezier) &&
+                  static_cast<int>(PrismSpline::cubic) == static_cast<int>(ProfileSpline::cubic) &&
+                  static_cast<int>(PrismSweep::conic) == static_cast<int>(ProfileSweep::conic),
+              "PrismSpline and PrismSweep list their values in ProfileSpline's and ProfileSweep's order");
+scene::PrismDesc desc_of(const Prism& p) {
+    return {p.loops, p.y_lo, p.y_hi, static_cast<ProfileSpline>(p.spline), static_cast<ProfileSweep>(p.sweep)};
+}
 scene::LatheDesc desc_of(const Lathe& l) { return {l.profile}; }
 scene::BoxDesc desc_of(const Box& b) { return {vec(b.min), vec(b.max)}; }
 scene::BlobDesc desc_of(const Blob& b) {

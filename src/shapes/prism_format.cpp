@@ -22,19 +22,35 @@ namespace lanecast::scene {
 namespace {
 
 // {"type": "prism", "profile": [[x, z], ...] (one loop) or "loops": [[[x, z], ...], ...],
-// "height": [y_lo, y_hi]}: the profile (in the object's xz plane, even-odd filled) swept along
-// y from y_lo to y_hi, a closed solid (walls and caps).
+// "height": [y_lo, y_hi], "spline": "linear" | "quadratic" | "cubic" | "bezier",
+// "sweep": "linear" | "conic"}: the profile (in the object's xz plane, even-odd filled, each
+// loop read as the spline says: src/geometry/spline_prism.hpp) swept along y from y_lo to y_hi,
+// or scaled by y toward the origin (conic), a closed solid (walls and caps).
 PrismDesc parse_prism(const Fields& f) {
     const Walker& w = f.walker();
+    PrismDesc p;
+    if (auto n = f.find("spline")) {
+        const std::string name = w.string(*n);
+        if (name == "linear") p.spline = ProfileSpline::linear;
+        else if (name == "quadratic") p.spline = ProfileSpline::quadratic;
+        else if (name == "cubic") p.spline = ProfileSpline::cubic;
+        else if (name == "bezier") p.spline = ProfileSpline::bezier;
+        else w.fail(*n, "unknown spline \"" + name + "\" (known: \"linear\", \"quadratic\", \"cubic\", \"bezier\")");
+    }
+    if (auto n = f.find("sweep")) {
+        const std::string name = w.string(*n);
+        if (name == "linear") p.sweep = ProfileSweep::linear;
+        else if (name == "conic") p.sweep = ProfileSweep::conic;
+        else w.fail(*n, "unknown sweep \"" + name + "\" (known: \"linear\", \"conic\")");
+    }
     const auto loops_node = f.find("loops");
     if (loops_node && f.find("profile")) w.fail(*loops_node, "a prism takes \"profile\" (one loop) or \"loops\", not both");
     const Node where = loops_node ? *loops_node : f.get("profile");
     const std::vector<Node> loop_nodes = loops_node ? w.array(where) : std::vector<Node>{where};
     if (loop_nodes.empty()) w.fail(where, "a prism needs at least one profile loop");
-    PrismDesc p;
     for (const Node& loop : loop_nodes) {
         const std::vector<Node> vertices = w.array(loop);
-        if (vertices.size() < 3)
+        if (is_straight(p) && vertices.size() < 3)
             w.fail(loop, "a prism profile loop needs at least 3 vertices, got " + std::to_string(vertices.size()));
         p.loops.emplace_back();
         for (const Node& v : vertices) {
@@ -47,8 +63,13 @@ PrismDesc parse_prism(const Fields& f) {
     p.y_lo = w.number(lo);
     p.y_hi = w.number(hi);
     if (!(p.y_lo < p.y_hi)) w.fail(height, "height needs y_lo < y_hi, got " + w.literal(height));
+    if (p.sweep == ProfileSweep::conic && !(p.y_lo >= 0))
+        w.fail(height, "a conic prism needs 0 <= y_lo (the apex is at y = 0), got " + w.literal(height));
     try {
-        make_prism(p.loops, p.y_lo, p.y_hi, Affine3::identity());
+        if (is_straight(p))
+            make_prism(p.loops, p.y_lo, p.y_hi, Affine3::identity());
+        else
+            make_spline_prism(p.loops, p.spline, p.sweep, p.y_lo, p.y_hi, Affine3::identity());
     } catch (const std::invalid_argument& e) {
         w.fail(where, e.what());
     }
@@ -58,7 +79,7 @@ PrismDesc parse_prism(const Fields& f) {
 }  // namespace
 
 std::vector<ObjectType<PrismDesc>> PrismBinding::object_types() {
-    return {{"prism", {"profile", "loops", "height"}, parse_prism}};
+    return {{"prism", {"profile", "loops", "height", "spline", "sweep"}, parse_prism}};
 }
 
 }  // namespace lanecast::scene
