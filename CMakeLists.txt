@@ -474,6 +474,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_capped.cpp
     tests/hard/test_hard_heightfield.cpp
     tests/hard/test_hard_sor.cpp
+    tests/hard/test_hard_spline_prism.cpp
     scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})

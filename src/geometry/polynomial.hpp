@@ -62,7 +62,11 @@ template <int D, class V>
 
 // Refines M brackets [l[j], r[j]] in lockstep (their latency chains overlap), in the lanes of
 // active[j] (where the sign of p changes across it: fl = p(l)); x[j] starts at the secant point.
-template <int D, int M, class V>
+// SideChange: the bracket holds a change of side, p > 0 against p <= 0, whose ends may be exact
+// zeros (p(l) = 0 on the <= 0 side while p dips below 0 before it rises): the refinement then
+// starts at the midpoint where an end value is 0, and takes a Newton step only strictly inside
+// the bracket, so it converges to the change of side, never to a zero at an end (spline_prism.hpp).
+template <int D, int M, bool SideChange = false, class V>
 [[gnu::always_inline]] inline void refine_roots(const V* c, V (&l)[M], V (&r)[M], const V (&fl)[M], const V (&fr)[M],
                                                 const simd::mask_t<V> (&active)[M], const V& stop, V (&x)[M]) noexcept {
     simd::mask_t<V> left_pos[M], done[M];
@@ -72,7 +76,9 @@ template <int D, int M, class V>
         done[j] = simd::mask_not(active[j]);
         any |= simd::bits(active[j]);
         const V secant = l[j] - fl[j] * (r[j] - l[j]) / (fr[j] - fl[j]);
-        x[j] = simd::select((secant >= l[j]) && (secant <= r[j]), secant, (l[j] + r[j]) * lit<V>(0.5));
+        simd::mask_t<V> use_secant = (secant >= l[j]) && (secant <= r[j]);
+        if constexpr (SideChange) use_secant = use_secant && (fl[j] != V(0)) && (fr[j] != V(0));
+        x[j] = simd::select(use_secant, secant, (l[j] + r[j]) * lit<V>(0.5));
     }
     if (any == 0u) return;
     for (int it = 0; it < kPolyRootSteps<V>; ++it) {
@@ -85,7 +91,8 @@ template <int D, int M, class V>
             l[j] = simd::select(same, x[j], l[j]);
             r[j] = simd::select(same, r[j], x[j]);
             const V xn = x[j] - fx / d1;
-            const simd::mask_t<V> inside = (xn >= l[j]) && (xn <= r[j]);  // NaN (0 / 0) is false
+            const simd::mask_t<V> inside = SideChange ? (xn > l[j]) && (xn < r[j])
+                                                      : (xn >= l[j]) && (xn <= r[j]);  // NaN (0 / 0) is false
             const V next = simd::select(inside, xn, (l[j] + r[j]) * lit<V>(0.5));
             const V step = simd::abs(next - x[j]);
             x[j] = simd::select(done[j], x[j], next);

@@ -15,7 +15,8 @@
 //           (a, b, c) = (m.x, m.z, m.y) (a point (X, Y, Z) projects to (X / Y, Z / Y)).
 // On segment k, f(s) = a X(s) + b Z(s) + c is a cubic whose Bernstein coefficients are L at the
 // four control points. Its roots on [0, 1] are found by derivative isolation (Yuksel 2022, as
-// polynomial.hpp; refine_roots), each root where f changes side (f > 0 against f <= 0): the
+// polynomial.hpp; refine_roots, converging to the change of side even where an end value is an
+// exact 0), each root where f changes side (f > 0 against f <= 0): the
 // side at s = 0 and s = 1 is read from the control points themselves, the same floats on both
 // sides of a joint, so every crossing of L by a closed loop is counted exactly once whatever the
 // rounding inside a segment (a wrong interior sign adds or drops crossings in pairs).
@@ -87,7 +88,7 @@ inline UnitCubicRoots<V> unit_cubic_roots(const V (&b)[4], simd::mask_t<V> activ
         V l[1] = {V(0)}, r[1] = {V(1)}, x[1];
         const V fl[1] = {b[0]}, fr[1] = {b[3]};
         const M go[1] = {single};
-        refine_roots<3, 1>(c, l, r, fl, fr, go, stop, x);
+        refine_roots<3, 1, true>(c, l, r, fl, fr, go, stop, x);
         out.found[0] = single;
         out.s[0] = simd::select(single, x[0], V(0));
     }
@@ -102,7 +103,7 @@ inline UnitCubicRoots<V> unit_cubic_roots(const V (&b)[4], simd::mask_t<V> activ
     const V dfl[2] = {d[0], dm}, dfr[2] = {dm, d1};
     const M dgo[2] = {multiple && ((d[0] > V(0)) != (dm > V(0))) && (V(0) < m),
                       multiple && ((dm > V(0)) != (d1 > V(0))) && (m < V(1))};
-    refine_roots<2, 2>(d, dl, dr, dfl, dfr, dgo, stop, dx);
+    refine_roots<2, 2, true>(d, dl, dr, dfl, dfr, dgo, stop, dx);
     const V pts[4] = {V(0), simd::select(dgo[0], dx[0], V(0)), simd::select(dgo[1], dx[1], m), V(1)};
     V val[4];
     for (int j = 0; j < 4; ++j)
@@ -113,7 +114,7 @@ inline UnitCubicRoots<V> unit_cubic_roots(const V (&b)[4], simd::mask_t<V> activ
         l[j] = pts[j], r[j] = pts[j + 1], fl[j] = val[j], fr[j] = val[j + 1];
         go[j] = multiple && ((val[j] > V(0)) != (val[j + 1] > V(0))) && (pts[j] < pts[j + 1]);
     }
-    refine_roots<3, 3>(c, l, r, fl, fr, go, stop, x);
+    refine_roots<3, 3, true>(c, l, r, fl, fr, go, stop, x);
     for (int j = 0; j < 3; ++j) {
         out.found[j] = out.found[j] || go[j];
         out.s[j] = simd::select(go[j], x[j], out.s[j]);
