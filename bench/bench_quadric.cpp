@@ -27,6 +27,7 @@
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/sor.hpp"
+#include "src/geometry/spline_prism.hpp"
 #include "src/geometry/patch.hpp"
 #include "src/geometry/poly.hpp"
 #include "src/geometry/poly_algebra.hpp"
@@ -148,6 +149,20 @@ std::string pov_prism(const K::PrismPrimitive& p) {
            " " + pov_matrix(p.to_object.inverse()) + translated(p.center);
 }
 
+// The curved prism lanecast stores: POV's bezier_spline prism of the same (float) control points,
+// conic_sweep where it is conic, placed by the inverse of the stored frame.
+std::string pov_spline_prism(const K::SplinePrismSoA::Row& p) {
+    std::string pts;
+    for (const auto& seg : p.segments)
+        for (int k = 0; k < 4; ++k) pts += ", <" + num(seg.x[k]) + ", " + num(seg.z[k]) + ">";
+    Affine3 to_object;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) to_object.m[r][c] = p.rows[std::size_t(3 * r + c)];
+    return std::string("prism { bezier_spline ") + (p.conic ? "conic_sweep " : "linear_sweep ") + num(p.y_lo) + ", " +
+           num(p.y_hi) + ", " + std::to_string(4 * p.segments.size()) + pts + " " + pov_matrix(to_object.inverse()) +
+           translated({p.center.x, p.center.y, p.center.z});
+}
+
 // The lathe lanecast stores: POV's linear-spline lathe of the profile (the float-rounded points
 // the segments were built from), placed by the inverse of the stored frame.
 std::string pov_lathe(const K::LathePrimitive& l) {
@@ -262,6 +277,12 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});
+    for (const bool conic : {false, true}) {
+        const ShapeCase<K::SplinePrismSoA::Row> sp = conic ? conic_prism_case() : spline_prism_case();
+        const char* name = conic ? "conic_prism" : "spline_prism";
+        cases.push_back({name, name, kPovQuadricCopies, sp.eye, sp.lo, sp.hi, pov_spline_prism(sp.prim),
+                         shifts(sp, kPovQuadricCopies)});
+    }
     const ShapeCase<K::BlobPrimitive> bl = blob_case();
     cases.push_back({"blob", "blob", kPovQuadricCopies, bl.eye, bl.lo, bl.hi, pov_blob(bl.prim),
                      shifts(bl, kPovQuadricCopies)});

@@ -88,6 +88,34 @@ inline ShapeCase<K::PrismPrimitive> prism_case(const Vec3<double>& shift = {}) {
     return {p, {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
 }
 
+// The same star as a smooth Catmull-Rom loop (POV-Ray's cubic_spline point list), swept linearly
+// or, conic, from y = 0.5 to 1 toward the apex; tilted as the prism.
+inline ShapeCase<K::SplinePrismSoA::Row> curved_prism_case(bool conic, const Vec3<double>& shift) {
+    std::vector<std::pair<double, double>> points;
+    for (int k = 0; k < 10; ++k) {
+        const double a = 1.5707963267948966 + k * 3.141592653589793 / 5, r = (k % 2 == 0) ? 1.0 : 0.42;
+        points.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    std::vector<std::pair<double, double>> loop{points.back()};
+    loop.insert(loop.end(), points.begin(), points.end());
+    loop.push_back(points[0]);
+    loop.push_back(points[1]);
+    const Affine3 tilt = then(Affine3::rotate({1, 0, 0}, -60), Affine3::rotate({0, 1, 0}, 20));
+    const Affine3 frame = conic ? then(Affine3::translate({0, -0.75, 0}), tilt) : tilt;
+    const auto make = [&](const Affine3& m) {
+        return K::make_spline_prism({loop}, K::ProfileSpline::cubic, conic ? K::ProfileSweep::conic : K::ProfileSweep::linear,
+                                    conic ? 0.5 : -0.25, conic ? 1.0 : 0.25, m);
+    };
+    const K::SplinePrismSoA::Row p0 = make(frame);
+    return {make(then(frame, Affine3::translate(shift))), {0, 0, -5}, p0.bounds.lo, p0.bounds.hi};
+}
+inline ShapeCase<K::SplinePrismSoA::Row> spline_prism_case(const Vec3<double>& shift = {}) {
+    return curved_prism_case(false, shift);
+}
+inline ShapeCase<K::SplinePrismSoA::Row> conic_prism_case(const Vec3<double>& shift = {}) {
+    return curved_prism_case(true, shift);
+}
+
 // A vase lathe of 6 segments, tilted towards the camera.
 inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
     const std::vector<std::pair<double, double>> vase = {{0, -0.8}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
@@ -365,6 +393,14 @@ void shapes_prism(benchmark::State& state) {
     shapes_built<V, S, C, K::PrismKind, &prism_case, &K::prism_table, 7, 8>(state);
 }
 template <class V, RaySet S, Copies C>
+void shapes_spline_prism(benchmark::State& state) {
+    shapes_built<V, S, C, K::SplinePrismKind, &spline_prism_case, &K::spline_prism_table, 23, 20>(state);
+}
+template <class V, RaySet S, Copies C>
+void shapes_conic_prism(benchmark::State& state) {
+    shapes_built<V, S, C, K::SplinePrismKind, &conic_prism_case, &K::spline_prism_table, 24, 20>(state);
+}
+template <class V, RaySet S, Copies C>
 void shapes_lathe(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &lathe_case, &K::lathe_table, 8, 9>(state);
 }
@@ -465,6 +501,8 @@ void register_set(const std::string& tag, const std::string& set, const std::str
                [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::isolate, C>; });
     lane_types("polygon" + suffix, [](auto v) { return &shapes_polygon<typename decltype(v)::type, S, C>; });
     lane_types("prism" + suffix, [](auto v) { return &shapes_prism<typename decltype(v)::type, S, C>; });
+    lane_types("spline_prism" + suffix, [](auto v) { return &shapes_spline_prism<typename decltype(v)::type, S, C>; });
+    lane_types("conic_prism" + suffix, [](auto v) { return &shapes_conic_prism<typename decltype(v)::type, S, C>; });
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
     lane_types("sor" + suffix, [](auto v) { return &shapes_sor<typename decltype(v)::type, S, C>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });

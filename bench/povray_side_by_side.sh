@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, prism, blob, poly, patch,
-# cylinder, cone, disc and CSG kernels
+# bench/povray_side_by_side.sh — lanecast's quadric, torus, polygon, lathe, sor, prism (straight,
+# curved, conic), blob, poly, patch, cylinder, cone, disc and CSG kernels
 # against POV-Ray 3.7 in ONE run on this machine (a shared machine's speed drifts, so only figures
 # measured interleaved in the same run compare).
 #
@@ -9,6 +9,7 @@
 #        relative to the repository root; JSON_OUT: also write the figures there for bench/report.sh)
 #   Needs BUILD_DIR/bench_shapes (ninja -C BUILD_DIR bench_shapes), povray (Debian package
 #   `povray`, listed in setup.sh) and python3. Takes about a minute per round.
+#   LANECAST_POV_SHAPES="sor spline_prism": only those shapes (default: every one).
 #
 # Method (POV-Ray's own cost per ray-object pair, as its micro-benchmarks measure it: the trace time
 # of N copies minus that of one, over N - 1): `bench_shapes --write-pov` writes, per shape, POV scenes of
@@ -40,6 +41,11 @@ command -v python3 >/dev/null || fail "python3 not found"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 "$bench" --write-pov "$tmp" >"$tmp/manifest" || fail "$bench --write-pov failed (an older build? rebuild bench_shapes)"
+if [ -n "${LANECAST_POV_SHAPES:-}" ]; then
+    grep -E "^($(echo "$LANECAST_POV_SHAPES" | tr -s ' ' '|')) " "$tmp/manifest" >"$tmp/manifest.some" ||
+        fail "no shape of LANECAST_POV_SHAPES='$LANECAST_POV_SHAPES' in the manifest"
+    mv "$tmp/manifest.some" "$tmp/manifest"
+fi
 
 # povray SCENE LOG [options...]: one render, its log kept; fails loudly if POV does.
 povray_run() {
