@@ -203,3 +203,27 @@ TEST_CASE("sor: construction and loader errors") {
     REQUIRE(t.count == 1);
     CHECK(t.segment_count[0] == 3 + 2);
 }
+
+TEST_CASE("sor: rays from far away meet the widest ring (the bounding cylinder's margin)") {
+    // scenes/sweeps.json's vase: the upper segment's r_max is reached at its joint (0.75, 1), where
+    // the curve touches the segment's bounding cylinder. From 9 units away the rounding of the
+    // origin's x^2 + z^2 moves the cylinder's entry past the crossing unless the bound has a margin;
+    // float must then agree with double on hit and t.
+    const Points p = {{0.2, -0.3}, {0.45, 0}, {0.7, 0.5}, {0.75, 1.0}, {0.45, 1.6}, {0.3, 1.9}, {0.42, 2.1}, {0.5, 2.3}};
+    const LatheSoA s = sor_of(p);
+    Rng rng(5);
+    int apart = 0, both = 0;
+    for (int k = 0; k < 100000; ++k) {
+        const Vec3<double> o{rng.uniform(-0.5, 0.5), 3.2, -9.0};
+        const double phi = rng.uniform(-1.4, 1.4) - 1.5707963267948966;
+        const Vec3<double> at{0.75 * std::cos(phi), 1.0 + rng.uniform(-0.02, 0.02), 0.75 * std::sin(phi)};
+        const Vec3<double> d = normalize(at - o);
+        const HitPacket<float> hf = trace_one<float>(s, o, d);
+        const HitPacket<double> hd = trace_one<double>(s, o, d);
+        if (hf.kind != kKind || hd.kind != kKind) continue;
+        ++both;
+        apart += std::fabs(double(hf.t) - hd.t) > 1e-4;
+    }
+    CHECK(both > 90000);
+    CHECK(apart == 0);
+}

@@ -63,6 +63,16 @@ struct CubicSegmentHit {
     simd::mask_t<V> found;
     V t, n_radial, n_axial;
 };
+// oo - r^2 of a bounding cylinder r, lowered by 2^-19 oo: oo = x^2 + z^2 of a far origin carries a
+// rounding error of a few ulp(oo), which moves the cylinder's entry and exit t by more than the
+// gap between the cylinder and a surface that touches it (a sor's widest ring, where the curve
+// meets its segment's r_max): without the margin a ray crossing the surface there starts its part
+// past the crossing and passes through.
+template <class V>
+inline V bound_cylinder_c(const V& r_bound, const V& oo) noexcept {
+    return simd::fma(simd::neg(r_bound), r_bound, oo) - lit<V>(0x1p-19) * oo;
+}
+
 template <class V>
 inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, const Vec3<V>& o, const Vec3<V>& d,
                                             const V& dd, const V& od, const V& oo, const V& inv_dy, const V& t_min,
@@ -77,7 +87,7 @@ inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, co
     V lo = simd::select(level, simd::select(in_slab, simd::neg(inf), inf), simd::min(ta, tb));
     V hi = simd::select(level, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ta, tb));
     const V r_bound = V(s.seg_r_max[e]) * lit<V>(1.000001);
-    const V c_bound = simd::fma(simd::neg(r_bound), r_bound, oo);
+    const V c_bound = bound_cylinder_c(r_bound, oo);
     const V disc = quadric_difference_of_products(od, od, dd, c_bound);
     const V root = simd::sqrt(simd::max(disc, V(0)));
     const simd::mask_t<V> moving = dd > V(0);
@@ -139,7 +149,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     const V oo = simd::fma(o.x, o.x, o.z * o.z);
     {
         const V r_bound = column_broadcast<V>(s.r_max, i) * lit<V>(1.000001);
-        const V c_bound = simd::fma(simd::neg(r_bound), r_bound, oo);
+        const V c_bound = bound_cylinder_c(r_bound, oo);
         c.found = c.found && (quadric_difference_of_products(od, od, dd, c_bound) >= V(0)) &&
                   ((dd > V(0)) || (c_bound <= V(0)));
         if (simd::none(c.found)) return c;
