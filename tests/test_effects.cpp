@@ -135,19 +135,26 @@ TEST_CASE("render_image: switching on an effect the scene does not use leaves ev
     }
 }
 
+namespace {
+// The SIMD image at every ISA, at 1 and 2 threads, equals the scalar one bit for bit, with
+// the same ray counts and no NaN or Inf.
+void check_bit_identical(const CompiledScene& s) {
+    const Rendered scalar1 = render(s, Backend::scalar, 1);
+    test::for_each_isa([&](platform::Isa) {
+        const Rendered simd2 = render(s, Backend::simd, 2);
+        const Rendered simd1 = render(s, Backend::simd, 1);
+        CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
+        CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
+        CHECK(simd2.rays.total() == scalar1.rays.total());
+        for (float v : simd2.fb.rgb) REQUIRE(std::isfinite(v));
+    });
+}
+}  // namespace
+
 TEST_CASE("render_image: every effect scene is bit-identical scalar vs SIMD (every ISA) and at 1 and 2 threads") {
     for (const char* path : kEffectScenes) {
-        const CompiledScene s = prepared(load_description(path, 72, 40));
-        const Rendered scalar1 = render(s, Backend::scalar, 1);
         INFO(path);
-        test::for_each_isa([&](platform::Isa) {
-            const Rendered simd2 = render(s, Backend::simd, 2);
-            const Rendered simd1 = render(s, Backend::simd, 1);
-            CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
-            CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
-            CHECK(simd2.rays.total() == scalar1.rays.total());
-            for (float v : simd2.fb.rgb) REQUIRE(std::isfinite(v));
-        });
+        check_bit_identical(prepared(load_description(path, 72, 40)));
     }
 }
 
@@ -156,15 +163,7 @@ TEST_CASE("render_image: the generated large height field is bit-identical scala
     // build/scenes/heightfield-large.json, beside its 4096 x 4096 map (CMakeLists.txt builds both).
     scene::Description d = scene::load_scene(std::string(LANECAST_BINARY_DIR) + "/scenes/heightfield-large.json");
     d.image.width = 96, d.image.height = 54;
-    const CompiledScene s = prepared(d);
-    const Rendered scalar1 = render(s, Backend::scalar, 1);
-    test::for_each_isa([&](platform::Isa) {
-        const Rendered simd2 = render(s, Backend::simd, 2);
-        const Rendered simd1 = render(s, Backend::simd, 1);
-        CHECK(same_bits(simd2.fb.rgb, scalar1.fb.rgb));
-        CHECK(same_bits(simd2.fb.rgb, simd1.fb.rgb));
-        CHECK(simd2.rays.total() == scalar1.rays.total());
-    });
+    check_bit_identical(prepared(d));
 }
 #endif
 
