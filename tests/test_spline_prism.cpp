@@ -106,58 +106,21 @@ Clip clip_convex(const std::vector<std::pair<Vec3<double>, double>>& planes, Vec
 
 }  // namespace
 
-TEST_CASE("spline prism: straight Bezier edges agree with an analytic box in double") {
-    const SplinePrismSoA s = table_of_one({bezier_square()}, ProfileSpline::bezier, ProfileSweep::linear, -1, 1);
-    Rng rng(71);
-    std::size_t tested = 0, hits = 0;
-    for (int n = 0; n < 20000; ++n) {
-        const Vec3<double> o{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
-        const Vec3<double> target{rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)};
-        const Vec3<double> dv = normalize(target - o);
-        const Vec3<double> od{float(o.x), float(o.y), float(o.z)}, dd{float(dv.x), float(dv.y), float(dv.z)};
-        std::vector<std::pair<Vec3<double>, double>> planes;
-        for (int a = 0; a < 3; ++a)
-            for (double sgn : {1.0, -1.0}) {
-                Vec3<double> nrm{0, 0, 0};
-                (a == 0 ? nrm.x : a == 1 ? nrm.y : nrm.z) = sgn;
-                planes.push_back({nrm, 1.0});
-            }
-        const Clip c = clip_convex(planes, od, dd);
-        const bool expect = c.t0 <= c.t1 && c.t1 > 0;
-        const double t_expect = c.inside ? c.t1 : c.t0;
-        const Vec3<double> p = od + dd * t_expect;
-        int near_faces = 0;
-        for (double v : {p.x, p.y, p.z}) near_faces += std::fabs(std::fabs(v) - 1) < 1e-4;
-        if (expect && near_faces >= 2) continue;
-        if (!expect && c.t1 - c.t0 > -1e-4) continue;
-        ++tested;
-        INFO("ray " << n);
-        const HitPacket<float> h = trace_one(s, od, dd);
-        REQUIRE(hit_lanes(h) == expect);
-        if (!expect) continue;
-        ++hits;
-        CHECK(std::fabs(h.t - t_expect) <= 1e-5 * (1 + t_expect));
-        if (!c.inside) {
-            const Vec3<double> nv = normal_at(s, h, od, dd);
-            CHECK(dot(nv, planes[std::size_t(c.entry_plane)].first) > 0.999999);
-        }
-    }
-    CHECK(tested > 15000);
-    CHECK(hits > 5000);
-}
+namespace {
 
-TEST_CASE("spline prism: a conic square agrees with an analytic pyramid frustum") {
-    // {0.5 <= y <= 1.5, |x| <= y, |z| <= y}.
-    const Loop square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    const SplinePrismSoA s = table_of_one({square}, ProfileSpline::linear, ProfileSweep::conic, 0.5, 1.5);
-    const double r = 1 / std::sqrt(2.0);
-    const std::vector<std::pair<Vec3<double>, double>> planes = {
-        {{r, -r, 0}, 0}, {{-r, -r, 0}, 0}, {{0, -r, r}, 0}, {{0, -r, -r}, 0}, {{0, -1, 0}, -0.5}, {{0, 1, 0}, 1.5}};
-    Rng rng(72);
-    std::size_t tested = 0, hits = 0, walls = 0;
+// The solid s against the convex polyhedron `planes` on 20,000 random rays from [-4, 4] x y_from
+// x [-4, 4] at targets in `box` (rays within 1e-4 of an edge, or grazing, are skipped): hit or
+// miss, t, and at entries the entering plane's normal. Returns how many entries were through one
+// of the first `side_planes` planes.
+using Planes = std::vector<std::pair<Vec3<double>, double>>;
+std::size_t check_against_polyhedron(const SplinePrismSoA& s, const Planes& planes, std::uint64_t seed,
+                                     std::pair<double, double> y_from, Vec3<double> box_lo, Vec3<double> box_hi,
+                                     std::size_t side_planes, double normal_cos) {
+    Rng rng(seed);
+    std::size_t tested = 0, hits = 0, sides = 0;
     for (int n = 0; n < 20000; ++n) {
-        const Vec3<double> o{rng.uniform(-4, 4), rng.uniform(-3, 5), rng.uniform(-4, 4)};
-        const Vec3<double> target{rng.uniform(-1.6, 1.6), rng.uniform(0.3, 1.7), rng.uniform(-1.6, 1.6)};
+        const Vec3<double> o{rng.uniform(-4, 4), rng.uniform(y_from.first, y_from.second), rng.uniform(-4, 4)};
+        const Vec3<double> target{rng.uniform(box_lo.x, box_hi.x), rng.uniform(box_lo.y, box_hi.y), rng.uniform(box_lo.z, box_hi.z)};
         const Vec3<double> dv = normalize(target - o);
         const Vec3<double> od{float(o.x), float(o.y), float(o.z)}, dd{float(dv.x), float(dv.y), float(dv.z)};
         const Clip c = clip_convex(planes, od, dd);
@@ -176,13 +139,36 @@ TEST_CASE("spline prism: a conic square agrees with an analytic pyramid frustum"
         ++hits;
         CHECK(std::fabs(h.t - t_expect) <= 1e-5 * (1 + t_expect));
         if (!c.inside) {
-            const Vec3<double> nv = normal_at(s, h, od, dd);
-            CHECK(dot(nv, planes[std::size_t(c.entry_plane)].first) > 0.99999);
-            walls += c.entry_plane < 4;
+            CHECK(dot(normal_at(s, h, od, dd), planes[std::size_t(c.entry_plane)].first) > normal_cos);
+            sides += std::size_t(c.entry_plane) < side_planes;
         }
     }
     CHECK(tested > 15000);
     CHECK(hits > 5000);
+    return sides;
+}
+
+}  // namespace
+
+TEST_CASE("spline prism: straight Bezier edges agree with an analytic box in double") {
+    const SplinePrismSoA s = table_of_one({bezier_square()}, ProfileSpline::bezier, ProfileSweep::linear, -1, 1);
+    Planes planes;
+    for (int a = 0; a < 3; ++a)
+        for (double sgn : {1.0, -1.0}) {
+            Vec3<double> nrm{0, 0, 0};
+            (a == 0 ? nrm.x : a == 1 ? nrm.y : nrm.z) = sgn;
+            planes.push_back({nrm, 1.0});
+        }
+    check_against_polyhedron(s, planes, 71, {-4, 4}, {-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}, 6, 0.999999);
+}
+
+TEST_CASE("spline prism: a conic square agrees with an analytic pyramid frustum") {
+    // {0.5 <= y <= 1.5, |x| <= y, |z| <= y}.
+    const Loop square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    const SplinePrismSoA s = table_of_one({square}, ProfileSpline::linear, ProfileSweep::conic, 0.5, 1.5);
+    const double r = 1 / std::sqrt(2.0);
+    const Planes planes = {{{r, -r, 0}, 0}, {{-r, -r, 0}, 0}, {{0, -r, r}, 0}, {{0, -r, -r}, 0}, {{0, -1, 0}, -0.5}, {{0, 1, 0}, 1.5}};
+    const std::size_t walls = check_against_polyhedron(s, planes, 72, {-3, 5}, {-1.6, 0.3, -1.6}, {1.6, 1.7, 1.6}, 4, 0.99999);
     CHECK(walls > 1000);
 }
 
