@@ -176,6 +176,7 @@ set(LANECAST_SOURCES
   src/geometry/patch_build.cpp
   src/geometry/heightfield_build.cpp
   src/geometry/spline_prism_build.cpp
+  src/geometry/lathe_spline_build.cpp
   src/render/camera.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp
@@ -339,6 +340,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_prism.cpp
     tests/test_spline_prism.cpp
     tests/test_lathe.cpp
+    tests/test_lathe_spline.cpp
     tests/test_transform.cpp
     tests/test_tessellate.cpp
     tests/test_csg.cpp
@@ -444,7 +446,7 @@ if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
   if(LANECAST_BUILD_MACHINE_HAS_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
       tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_sor.cpp tests/test_triangle.cpp
-      tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_spline_prism.cpp tests/test_lathe.cpp
+      tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_spline_prism.cpp tests/test_lathe.cpp tests/test_lathe_spline.cpp
       tests/test_csg.cpp tests/test_blob.cpp tests/test_patch.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
       tests/test_lights.cpp scenes/generators/terrain.cpp)
     set_target_properties(lanecast_tests_avx512 PROPERTIES LANECAST_AVX512_COPY ON)
@@ -475,6 +477,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_heightfield.cpp
     tests/hard/test_hard_sor.cpp
     tests/hard/test_hard_spline_prism.cpp
+    tests/hard/test_hard_lathe_spline.cpp
     scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})

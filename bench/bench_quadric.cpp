@@ -171,6 +171,16 @@ std::string pov_lathe(const K::LathePrimitive& l) {
     return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
 }
 
+// A spline lathe lanecast stores: POV's bezier_spline lathe of the same float controls, placed by
+// the inverse of the stored frame.
+std::string pov_spline_lathe(const K::LathePrimitive& l) {
+    std::string pts;
+    for (const auto& g : l.segments)
+        for (int k = 0; k < 4; ++k) pts += ", <" + num(double(g.ctrl_r[k])) + ", " + num(double(g.ctrl_y[k])) + ">";
+    return "lathe { bezier_spline " + std::to_string(4 * l.segments.size()) + pts + " " + pov_matrix(l.to_object.inverse()) +
+           translated(l.center);
+}
+
 // The sor lanecast stores: POV's sor of the same (float-rounded) points, placed by the inverse of
 // the stored frame.
 std::string pov_sor(const K::LathePrimitive& l) {
@@ -272,6 +282,9 @@ std::vector<PovCase> pov_cases() {
     const ShapeCase<K::LathePrimitive> la = lathe_case();
     cases.push_back({"lathe", "lathe", kPovQuadricCopies, la.eye, la.lo, la.hi, pov_lathe(la.prim),
                      shifts(la, kPovQuadricCopies)});
+    const ShapeCase<K::LathePrimitive> sl = spline_lathe_case();
+    cases.push_back({"spline_lathe", "spline_lathe", kPovQuadricCopies, sl.eye, sl.lo, sl.hi, pov_spline_lathe(sl.prim),
+                     shifts(sl, kPovQuadricCopies)});
     const ShapeCase<K::LathePrimitive> so = sor_case();
     cases.push_back({"sor", "sor", kPovQuadricCopies, so.eye, so.lo, so.hi, pov_sor(so.prim), shifts(so, kPovQuadricCopies)});
     const ShapeCase<K::PrismPrimitive> pr = prism_case();

@@ -126,6 +126,18 @@ inline ShapeCase<K::LathePrimitive> lathe_case(const Vec3<double>& shift = {}) {
     return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
 }
 
+// A vase lathe of 5 Catmull-Rom segments (POV-Ray's cubic_spline lathe), tilted towards the
+// camera; stored as Bézier segments, traced by POV-Ray as the bezier_spline lathe of the same
+// float controls (bench_quadric.cpp).
+inline ShapeCase<K::LathePrimitive> spline_lathe_case(const Vec3<double>& shift = {}) {
+    const std::vector<std::pair<double, double>> vase = {{0.3, -1.0}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
+                                                          {0.5, 0.5}, {0.35, 0.7}, {0.45, 0.8}, {0.5, 0.9}};
+    const Affine3 tilt = Affine3::rotate({1, 0, 0}, -30);
+    const K::LathePrimitive l0 = K::make_spline_lathe(vase, K::ProfileSpline::cubic, tilt);
+    const K::LathePrimitive l = K::make_spline_lathe(vase, K::ProfileSpline::cubic, then(tilt, Affine3::translate(shift)));
+    return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
+}
+
 // A vase sor (POV-Ray's surface of revolution) of 6 cubic segments, tilted towards the camera.
 inline ShapeCase<K::LathePrimitive> sor_case(const Vec3<double>& shift = {}) {
     const std::vector<std::pair<double, double>> vase = {{0.3, -1.0}, {0.5, -0.8}, {0.7, -0.4}, {0.8, 0.1},
@@ -405,6 +417,10 @@ void shapes_lathe(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &lathe_case, &K::lathe_table, 8, 9>(state);
 }
 template <class V, RaySet S, Copies C>
+void shapes_spline_lathe(benchmark::State& state) {
+    shapes_built<V, S, C, K::LatheKind, &spline_lathe_case, &K::lathe_table, 25, 9>(state);
+}
+template <class V, RaySet S, Copies C>
 void shapes_sor(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &sor_case, &K::lathe_table, 19, 9>(state);
 }
@@ -504,6 +520,7 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("spline_prism" + suffix, [](auto v) { return &shapes_spline_prism<typename decltype(v)::type, S, C>; });
     lane_types("conic_prism" + suffix, [](auto v) { return &shapes_conic_prism<typename decltype(v)::type, S, C>; });
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
+    lane_types("spline_lathe" + suffix, [](auto v) { return &shapes_spline_lathe<typename decltype(v)::type, S, C>; });
     lane_types("sor" + suffix, [](auto v) { return &shapes_sor<typename decltype(v)::type, S, C>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
     lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });

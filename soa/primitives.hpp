@@ -292,7 +292,7 @@ struct PrismSoA {
 // annulus (a flat segment, y0 == y1) of radii [r_min, r_max] in the plane y = y_min, its normal
 // (0, n_axial); or a cubic, r^2 as a cubic in y - y_min (coefficients c0..c3), r_max its largest
 // radius on the range.
-inline constexpr std::int32_t kLatheFrustum = 0, kLatheAnnulus = 1, kLatheCubic = 2;
+inline constexpr std::int32_t kLatheFrustum = 0, kLatheAnnulus = 1, kLatheCubic = 2, kLatheSpline = 3;
 struct LatheSoA {
     AlignedVector<float> center_x, center_y, center_z;
     AlignedVector<float> l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z;
@@ -302,7 +302,11 @@ struct LatheSoA {
     AlignedVector<float> seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial;
     // kLatheCubic segments: r^2 = c0 + c1 s + c2 s^2 + c3 s^3, s = y - seg_y_min (POV-Ray's sor).
     AlignedVector<float> seg_c0, seg_c1, seg_c2, seg_c3;
-    AlignedVector<std::int32_t> seg_type;  // kLatheFrustum, kLatheAnnulus or kLatheCubic
+    // kLatheSpline segments: the cubic Bézier (r(s), y(s)), s in [0, 1], by its 4 control points
+    // (POV-Ray's lathe splines; src/geometry/lathe_spline.hpp). seg_y_min/max and seg_r_min/max
+    // hold the controls' ranges.
+    AlignedVector<float> seg_ctrl_r[4], seg_ctrl_y[4];
+    AlignedVector<std::int32_t> seg_type;  // kLatheFrustum, kLatheAnnulus, kLatheCubic or kLatheSpline
     std::size_t count = 0, segment_total = 0;
 
     void resize(std::size_t n) {
@@ -314,7 +318,8 @@ struct LatheSoA {
     void resize_segments(std::size_t n) {
         segment_total = n;
         resize_columns(n, seg_y_min, seg_y_max, seg_r_at0, seg_slope, seg_r_min, seg_r_max, seg_n_radial, seg_n_axial,
-                       seg_c0, seg_c1, seg_c2, seg_c3, seg_type);
+                       seg_c0, seg_c1, seg_c2, seg_c3, seg_ctrl_r[0], seg_ctrl_r[1], seg_ctrl_r[2], seg_ctrl_r[3],
+                       seg_ctrl_y[0], seg_ctrl_y[1], seg_ctrl_y[2], seg_ctrl_y[3], seg_type);
     }
 };
 

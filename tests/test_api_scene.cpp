@@ -55,7 +55,7 @@ const char* const kJson = R"({
     {"type": "polygon", "vertices": [[-1, -0.9, -2], [0, -0.9, -2.5], [1, -0.9, -2]], "material": "red"},
     {"type": "prism", "profile": [[0, 0], [0.4, 0], [0.2, 0.4]], "height": [0, 0.5], "material": "red",
      "transform": [{"translate": [-1, -1, -1]}]},
-    {"type": "lathe", "profile": [[0.2, 0], [0.3, 0.4], [0.1, 0.8]], "material": "red",
+    {"type": "lathe", "spline": "quadratic", "profile": [[0.2, 0], [0.3, 0.4], [0.1, 0.8]], "material": "red",
      "transform": [{"translate": [1, -1, -2]}]},
     {"type": "box", "min": [-0.3, -0.3, -0.3], "max": [0.3, 0.3, 0.3], "material": "mirror",
      "transform": [{"rotate": {"axis": [1, 1, 0], "angle": 25}}, {"translate": [3, 1, 1]}]},
@@ -153,7 +153,7 @@ Scene build_in_code() {
     s.add(Torus{0.6, 0.15}, with(m_red, Transform::rotate_x(30).then(Transform::translate({0, 1.5, 0}))));
     s.add(Polygon{{{{-1, -0.9, -2}, {0, -0.9, -2.5}, {1, -0.9, -2}}}}, with(m_red));
     s.add(Prism{{{{0, 0}, {0.4, 0}, {0.2, 0.4}}}, 0, 0.5}, with(m_red, Transform::translate({-1, -1, -1})));
-    s.add(Lathe{{{0.2, 0}, {0.3, 0.4}, {0.1, 0.8}}}, with(m_red, Transform::translate({1, -1, -2})));
+    s.add(Lathe{{{0.2, 0}, {0.3, 0.4}, {0.1, 0.8}}, LatheSpline::quadratic}, with(m_red, Transform::translate({1, -1, -2})));
     s.add(Box{{-0.3, -0.3, -0.3}, {0.3, 0.3, 0.3}},
           with(m_mirror, Transform::rotate({1, 1, 0}, 25).then(Transform::translate({3, 1, 1}))));
     Blob blob;

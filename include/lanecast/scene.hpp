@@ -178,9 +178,15 @@ struct Prism {
     PrismSpline spline = PrismSpline::linear;
     PrismSweep sweep = PrismSweep::linear;
 };
-// A polyline profile of (r, y) points (r >= 0, at least 2) turned about the y axis.
+// How a lathe's profile is read (POV-Ray's lathe splines; docs/scene-format.md, lathes):
+// linear, a polyline (at least 2 points); quadratic, a guide point then on-curve points (at
+// least 3 in all); cubic (Catmull-Rom), a control point, on-curve points, a control point (at
+// least 4); bezier, groups of 4 (start, two controls, end).
+enum class LatheSpline { linear, quadratic, cubic, bezier };
+// A profile of (r, y) points (r >= 0) read as `spline` says, turned about the y axis.
 struct Lathe {
     std::vector<std::pair<double, double>> profile;
+    LatheSpline spline = LatheSpline::linear;
 };
 // POV-Ray's sor: (r, y) points (r >= 0, at least 4, y strictly increasing) turned about the y
 // axis, r^2 a cubic in y between the second point and the last but one (the first and last set

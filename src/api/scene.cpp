@@ -164,7 +164,11 @@ static_assert(static_cast<int>(PrismSpline::bezier) == static_cast<int>(ProfileS
 scene::PrismDesc desc_of(const Prism& p) {
     return {p.loops, p.y_lo, p.y_hi, static_cast<ProfileSpline>(p.spline), static_cast<ProfileSweep>(p.sweep)};
 }
-scene::LatheDesc desc_of(const Lathe& l) { return {l.profile}; }
+static_assert(static_cast<int>(LatheSpline::bezier) == static_cast<int>(ProfileSpline::bezier) &&
+                  static_cast<int>(LatheSpline::cubic) == static_cast<int>(ProfileSpline::cubic) &&
+                  static_cast<int>(LatheSpline::quadratic) == static_cast<int>(ProfileSpline::quadratic),
+              "LatheSpline lists its values in ProfileSpline's order");
+scene::LatheDesc desc_of(const Lathe& l) { return {l.profile, static_cast<ProfileSpline>(l.spline)}; }
 scene::BoxDesc desc_of(const Box& b) { return {vec(b.min), vec(b.max)}; }
 scene::BlobDesc desc_of(const Blob& b) {
     scene::BlobDesc d;

@@ -33,9 +33,12 @@
 #include "soa/primitives.hpp"
 #include "soa/rays.hpp"
 #include "soa/transform.hpp"
+#include "src/geometry/lathe_spline.hpp"
 #include "src/geometry/own_frame.hpp"
 #include "src/geometry/polynomial.hpp"
+#include "src/geometry/profile_spline.hpp"
 #include "src/geometry/quadric.hpp"
+#include "src/internal_api.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,16 +66,6 @@ struct CubicSegmentHit {
     simd::mask_t<V> found;
     V t, n_radial, n_axial;
 };
-// oo - r^2 of a bounding cylinder r, lowered by 2^-19 oo: oo = x^2 + z^2 of a far origin carries a
-// rounding error of a few ulp(oo), which moves the cylinder's entry and exit t by more than the
-// gap between the cylinder and a surface that touches it (a sor's widest ring, where the curve
-// meets its segment's r_max): without the margin a ray crossing the surface there starts its part
-// past the crossing and passes through.
-template <class V>
-inline V bound_cylinder_c(const V& r_bound, const V& oo) noexcept {
-    return simd::fma(simd::neg(r_bound), r_bound, oo) - lit<V>(0x1p-19) * oo;
-}
-
 template <class V>
 inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, const Vec3<V>& o, const Vec3<V>& d,
                                             const V& dd, const V& od, const V& oo, const V& inv_dy, const V& t_min,
@@ -182,6 +175,10 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
             const V ta = simd::select(ok0, r.t0, inf), tb = simd::select(ok1, r.t1, inf);
             t = simd::min(ta, tb);
             take = (ok0 || ok1) && (t < best);
+        } else if (s.seg_type[e] == kLatheSpline) {
+            const SplineSegmentHit<V> h = spline_segment_hit(s, e, o, d, ray.t_min, simd::min(best, t_limit), c.found);
+            t = h.t, take = h.found && (t < best);
+            seg_radial = h.n_radial, seg_axial = h.n_axial;
         } else {
             const CubicSegmentHit<V> h = cubic_segment_hit(s, e, o, d, dd, od, oo, inv_dy, ray.t_min,
                                                            simd::min(best, t_limit), c.found);
@@ -251,8 +248,9 @@ struct LatheKind {
 
 struct LatheSegment {
     double y_min, y_max, r_at0, slope, r_min, r_max, n_radial, n_axial;
-    std::int32_t type;  // kLatheFrustum, kLatheAnnulus, kLatheCubic
+    std::int32_t type;  // kLatheFrustum, kLatheAnnulus, kLatheCubic, kLatheSpline
     double c[4];        // kLatheCubic: r^2 = c0 + c1 s + c2 s^2 + c3 s^3, s = y - y_min
+    float ctrl_r[4], ctrl_y[4];  // kLatheSpline: the Bézier's controls
 };
 
 struct LathePrimitive {
@@ -306,6 +304,20 @@ inline LathePrimitive make_lathe(const std::vector<std::pair<double, double>>& p
     return l;
 }
 
+// The lathe of a spline profile of (r, y) points (POV-Ray's lathe splines), placed by
+// object_to_world:
+//   linear:    the polyline (make_lathe);
+//   quadratic: a guide point, then the on-curve points (at least 3 in all); each segment runs
+//              between consecutive on-curve points, its start tangent half the difference of
+//              its neighbours;
+//   cubic:     a control point, the on-curve points, a control point (at least 4): Catmull-Rom;
+//   bezier:    groups of four (start, two controls, end); a group's start may repeat the previous
+//              end (within 1e-9 of the profile's size, then made equal) or begin a new piece.
+// Radii are >= 0 at the given points; where a spline dips below 0 between them the surface turns
+// as |r|. Throws std::invalid_argument naming the first rule broken.
+LANECAST_INTERNAL_API LathePrimitive make_spline_lathe(const std::vector<std::pair<double, double>>& points,
+                                                       ProfileSpline spline, const Affine3& object_to_world);
+
 // A table of the given lathes (tests, benchmarks, the scene compiler).
 inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std::vector<std::int32_t>& materials) {
     LatheSoA s;
@@ -331,6 +343,7 @@ inline LatheSoA lathe_table(const std::vector<LathePrimitive>& lathes, const std
             s.seg_type[next] = g.type;
             s.seg_c0[next] = float(g.c[0]), s.seg_c1[next] = float(g.c[1]), s.seg_c2[next] = float(g.c[2]);
             s.seg_c3[next] = float(g.c[3]);
+            for (int k = 0; k < 4; ++k) s.seg_ctrl_r[k][next] = g.ctrl_r[k], s.seg_ctrl_y[k][next] = g.ctrl_y[k];
             ++next;
         }
     }

@@ -109,18 +109,14 @@ struct PolyRoot {
     V x;
 };
 
-// The first root in [lo, hi] of p = sum_{k <= D} c[k] x^k (found lanes; x unspecified elsewhere).
-// touch_error(x, p(x)) is the caller's bound on the rounding error of p(x) at a critical point x
-// of p; where |p(x)| is within it, x is a root (a double root, see the header).
-// Lanes with lo > hi or non-finite ends find nothing.
-template <int D, class V, class TouchError>
-inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const V& hi,
-                                          TouchError&& touch_error) noexcept {
-    static_assert(D >= 1 && D <= 8, "degree 1 to 8");
+// The split points of level 0 for p = sum_{k <= D} c[k] x^k on [lo_safe, hi_safe]: pts[0] =
+// lo_safe, pts[D] = hi_safe, interior pts[1 .. D - 1] p's critical points where genuine (else a
+// piece's left end, harmless). Shared by polynomial_first_root and polynomial_roots.
+template <int D, class V>
+[[gnu::always_inline]] inline void polynomial_critical_points(const V (&c)[D + 1], const V& lo_safe, const V& hi_safe,
+                                                              const simd::mask_t<V>& valid, const V& stop, V (&pts)[D + 1],
+                                                              simd::mask_t<V> (&genuine)[D + 1]) noexcept {
     using M = simd::mask_t<V>;
-    const M valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);  // NaN: false
-    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
-    const V stop = lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1));
     // q[k] = p^(k) / k!, of degree D - k: q[k][j] = binom(j + k, k) c[j + k].
     V q[D][D + 1];
     for (int j = 0; j <= D; ++j) q[0][j] = c[j];
@@ -133,11 +129,7 @@ inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const
     }
     // Split points of the current level: pts[0] = lo, pts[m] = hi, interior pts[1 .. m - 1];
     // genuine[j]: pts[j] is a root of the level above in that lane (not a piece's left end).
-    V pts[D + 1];
-    M genuine[D + 1];
-    for (int j = 0; j <= D; ++j) pts[j] = lo, genuine[j] = simd::mask_of<V>(false);
-    const V lo_safe = simd::select(valid, lo, V(0)), hi_safe = simd::select(valid, hi, V(0));
-    pts[0] = lo_safe;
+    for (int j = 0; j <= D; ++j) pts[j] = lo_safe, genuine[j] = simd::mask_of<V>(false);
     if constexpr (D >= 2) {
         // Level D - 1 (linear q[D-1][0] + q[D-1][1] x): its root, clamped, is the one split point.
         const V root = simd::neg(q[D - 1][0]) / q[D - 1][1];
@@ -175,6 +167,24 @@ inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const
     [&]<int... Ks>(std::integer_sequence<int, Ks...>) {
         (level(std::integral_constant<int, D - 2 - Ks>{}), ...);
     }(std::make_integer_sequence<int, (D >= 2 ? D - 2 : 0)>{});
+}
+
+// The first root in [lo, hi] of p = sum_{k <= D} c[k] x^k (found lanes; x unspecified elsewhere).
+// touch_error(x, p(x)) is the caller's bound on the rounding error of p(x) at a critical point x
+// of p; where |p(x)| is within it, x is a root (a double root, see the header).
+// Lanes with lo > hi or non-finite ends find nothing.
+template <int D, class V, class TouchError>
+inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const V& hi,
+                                          TouchError&& touch_error) noexcept {
+    static_assert(D >= 1 && D <= 8, "degree 1 to 8");
+    using M = simd::mask_t<V>;
+    const M valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);  // NaN: false
+    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
+    const V stop = lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1));
+    const V lo_safe = simd::select(valid, lo, V(0)), hi_safe = simd::select(valid, hi, V(0));
+    V pts[D + 1];
+    M genuine[D + 1];
+    polynomial_critical_points<D>(c, lo_safe, hi_safe, valid, stop, pts, genuine);
     // Level 0: D pieces pts[0 .. D]; interior points pts[1 .. D - 1] are p's critical points
     // where genuine.
     V val[D + 1];
@@ -210,6 +220,47 @@ inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const
     V x[1];
     refine_roots<D, 1>(c, bl, br, bfl, bfr, refine, stop, x);
     return {found, simd::select(at_touch, tx, x[0])};
+}
+
+// Every root in [lo, hi] of p = sum_{k <= D} c[k] x^k, in increasing order: slot 2 j holds the
+// root of level-0 piece j (where p changes sign across it), slot 2 j - 1 the touch at the
+// critical point between pieces j - 1 and j (|p| within touch_error, as polynomial_first_root's;
+// a root next to it may be reported twice, once in each). Lanes with lo > hi or non-finite ends
+// find nothing.
+template <class V, int D>
+struct PolyRoots {
+    static constexpr int kSlots = 2 * D - 1;
+    simd::mask_t<V> found[kSlots];
+    V x[kSlots];
+};
+template <int D, class V, class TouchError>
+inline PolyRoots<V, D> polynomial_roots(const V (&c)[D + 1], const V& lo, const V& hi, TouchError&& touch_error) noexcept {
+    static_assert(D >= 1 && D <= 8, "degree 1 to 8");
+    using M = simd::mask_t<V>;
+    const M valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);
+    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
+    const V stop = lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1));
+    const V lo_safe = simd::select(valid, lo, V(0)), hi_safe = simd::select(valid, hi, V(0));
+    V pts[D + 1];
+    M genuine[D + 1];
+    polynomial_critical_points<D>(c, lo_safe, hi_safe, valid, stop, pts, genuine);
+    V val[D + 1];
+    for (int j = 0; j <= D; ++j) val[j] = poly_value<D>(c, pts[j]);
+    PolyRoots<V, D> out;
+    V l[D], r[D], fl[D], fr[D], x[D];
+    M change[D];
+    for (int j = 0; j < D; ++j) {
+        l[j] = pts[j], r[j] = pts[j + 1], fl[j] = val[j], fr[j] = val[j + 1];
+        change[j] = valid && ((val[j] > V(0)) != (val[j + 1] > V(0))) && (pts[j] < pts[j + 1]);
+    }
+    refine_roots<D, D>(c, l, r, fl, fr, change, stop, x);
+    for (int j = 0; j < D; ++j) out.found[2 * j] = change[j], out.x[2 * j] = x[j];
+    for (int j = 1; j < D; ++j) {
+        out.found[2 * j - 1] = simd::mask_of<V>(false), out.x[2 * j - 1] = pts[j];
+        if (simd::none(genuine[j])) continue;  // uniform: no lane has a critical point here
+        out.found[2 * j - 1] = valid && genuine[j] && (simd::abs(val[j]) <= touch_error(pts[j], val[j]));
+    }
+    return out;
 }
 
 }  // namespace lanecast

@@ -45,6 +45,7 @@
 #include "soa/transform.hpp"
 #include "src/geometry/own_frame.hpp"
 #include "src/geometry/polynomial.hpp"
+#include "src/geometry/profile_spline.hpp"
 #include "src/internal_api.hpp"
 
 #include <cstdint>
@@ -296,7 +297,6 @@ struct SplinePrismKind {
 
 // ---- construction (scene compile time; spline_prism_build.cpp) --------------------------------
 
-enum class ProfileSpline { linear, quadratic, cubic, bezier };
 enum class ProfileSweep { linear, conic };
 
 // A prism of the profile `loops` ((x, z) points, each loop as POV-Ray lists one sub-shape):

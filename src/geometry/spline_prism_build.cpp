@@ -2,10 +2,8 @@
 // src/geometry/spline_prism_build.cpp — make_spline_prism: a curved or conic prism's segments,
 // outward sides, rectangle and bounds (src/geometry/spline_prism.hpp).
 //
-// Every profile segment becomes a cubic Bézier (a quadratic or Catmull-Rom segment's power form
-// A s^3 + B s^2 + C s + D converted exactly in double, a straight one with controls at its
-// thirds), its end points taken from the input as they are, so that a joint's two sides round
-// to the same float. A segment's outward side is found at its midpoint by the even-odd rule in
+// Every profile segment becomes a cubic Bézier (profile_spline.hpp), its end points taken from
+// the input as they are, so that a joint's two sides round to the same float. A segment's outward side is found at its midpoint by the even-odd rule in
 // double, counted with the kernel's own root finder on the float control points, so the solid
 // the construction orients is the one the kernel intersects.
 #include "src/geometry/spline_prism.hpp"
@@ -20,38 +18,14 @@ namespace lanecast {
 
 namespace {
 
-using Point = std::pair<double, double>;
-struct Bezier {
-    Point p[4];
-};
-
-Point lerp(const Point& a, const Point& b, double s) { return {a.first + (b.first - a.first) * s, a.second + (b.second - a.second) * s}; }
-Point combo(double wa, const Point& a, double wb, const Point& b, double wc, const Point& c, double wd, const Point& d) {
-    return {wa * a.first + wb * b.first + wc * c.first + wd * d.first, wa * a.second + wb * b.second + wc * c.second + wd * d.second};
-}
-// The Bézier of A s^3 + B s^2 + C s + D on [0, 1] with its ends given exactly.
-// (A enters only through the end point, b3 = A + B + C + D.)
-Bezier from_power(const Point& B, const Point& C, const Point& D, const Point& start, const Point& end) {
-    const Point b1{D.first + C.first / 3, D.second + C.second / 3};
-    const Point b2{D.first + (2 * C.first + B.first) / 3, D.second + (2 * C.second + B.second) / 3};
-    return {{start, b1, b2, end}};
-}
-
-const char* spline_name(ProfileSpline s) {
-    switch (s) {
-        case ProfileSpline::linear: return "linear";
-        case ProfileSpline::quadratic: return "quadratic";
-        case ProfileSpline::cubic: return "cubic";
-        case ProfileSpline::bezier: return "bezier";
-    }
-    return "?";
-}
+using Point = ProfilePoint;
+using Bezier = ProfileBezier;
 
 // One loop's segments; `close` tells whether two points are the same within the tolerance.
 template <class Close>
 std::vector<Bezier> loop_segments(std::vector<Point> q, ProfileSpline spline, std::size_t loop, Close&& close) {
     const std::size_t n = q.size();
-    const std::string which = "a " + std::string(spline_name(spline)) + " prism loop" + (loop > 0 ? " (loop " + std::to_string(loop) + ")" : "");
+    const std::string which = "a " + std::string(profile_spline_name(spline)) + " prism loop" + (loop > 0 ? " (loop " + std::to_string(loop) + ")" : "");
     const auto too_few = [&](std::size_t least, const char* what) {
         throw std::invalid_argument(which + " needs at least " + std::to_string(least) + " points (" + what + "), got " +
                                     std::to_string(n));
@@ -67,28 +41,19 @@ std::vector<Bezier> loop_segments(std::vector<Point> q, ProfileSpline spline, st
         case ProfileSpline::linear:
             if (n < 3) too_few(3, "its vertices");
             for (std::size_t k = 0; k < n; ++k) {
-                const Point& a = q[k];
-                const Point& b = q[(k + 1) % n];
-                out.push_back({{a, lerp(a, b, 1.0 / 3), lerp(a, b, 2.0 / 3), b}});
+                out.push_back(linear_profile_segment(q[k], q[(k + 1) % n]));
             }
             break;
         case ProfileSpline::quadratic:
             if (n < 4) too_few(4, "a guide point, then on-curve points whose last repeats the first");
             must_repeat(n - 1, 1);
-            for (std::size_t k = 1; k + 1 < n; ++k) {
-                const Point &p0 = q[k - 1], &p1 = q[k], &p2 = q[k + 1];
-                const Point B = combo(0.5, p0, -1, p1, 0.5, p2, 0, p2), C = combo(-0.5, p0, 0, p1, 0.5, p2, 0, p2);
-                out.push_back(from_power(B, C, p1, p1, p2));
-            }
+            for (std::size_t k = 1; k + 1 < n; ++k) out.push_back(quadratic_profile_segment(q[k - 1], q[k], q[k + 1]));
             break;
         case ProfileSpline::cubic:
             if (n < 5) too_few(5, "a control point, on-curve points whose last repeats the first, a control point");
             must_repeat(n - 2, 1);
-            for (std::size_t k = 1; k + 2 < n; ++k) {
-                const Point &p0 = q[k - 1], &p1 = q[k], &p2 = q[k + 1], &p3 = q[k + 2];
-                const Point B = combo(1, p0, -2.5, p1, 2, p2, -0.5, p3), C = combo(-0.5, p0, 0, p1, 0.5, p2, 0, p3);
-                out.push_back(from_power(B, C, p1, p1, p2));
-            }
+            for (std::size_t k = 1; k + 2 < n; ++k)
+                out.push_back(cubic_profile_segment(q[k - 1], q[k], q[k + 1], q[k + 2]));
             break;
         case ProfileSpline::bezier:
             if (n < 4 || n % 4 != 0)

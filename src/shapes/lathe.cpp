@@ -29,15 +29,18 @@ void LatheBinding::check(const Checker& c, const std::string& p, const LatheDesc
         c.number(index_path(pp, 1), g.profile[k].second);
         if (r < 0) c.fail(index_path(pp, 0), "a lathe radius must be >= 0, got " + format_number(r));
     }
+    if (g.spline != ProfileSpline::linear && g.spline != ProfileSpline::quadratic && g.spline != ProfileSpline::cubic &&
+        g.spline != ProfileSpline::bezier)
+        c.fail(key_path(p, "spline"), "unknown lathe spline " + std::to_string(static_cast<int>(g.spline)));
     try {
-        make_lathe(g.profile, Affine3::identity());
+        make_spline_lathe(g.profile, g.spline, Affine3::identity());
     } catch (const std::invalid_argument& e) {
         c.fail(at, e.what());
     }
 }
 
 void LatheBinding::compile(const ObjectDesc& o, const LatheDesc& l, RowSink& sink) {
-    sink.add<LatheKind>(make_lathe(l.profile, o.transform));
+    sink.add<LatheKind>(make_spline_lathe(l.profile, l.spline, o.transform));
 }
 
 }  // namespace lanecast::scene

@@ -6,6 +6,7 @@
 // step: lathe.cpp.
 #pragma once
 
+#include "src/geometry/profile_spline.hpp"
 #include "src/shapes/binding.hpp"
 
 #include <utility>
@@ -19,10 +20,11 @@ struct LatheKind;  // src/geometry/lathe.hpp
 
 namespace lanecast::scene {
 
-// A lathe (src/geometry/lathe.hpp): a polyline profile of (r, y) points (r >= 0, at least 2)
-// turned about the object's y axis.
+// A lathe (src/geometry/lathe.hpp): a profile of (r, y) points (r >= 0) read as `spline` says
+// (make_spline_lathe; linear: a polyline of at least 2) turned about the object's y axis.
 struct LatheDesc {
     std::vector<std::pair<double, double>> profile;
+    ProfileSpline spline = ProfileSpline::linear;
 };
 
 struct LatheBinding {

@@ -8,6 +8,7 @@
 
 #include "src/geometry/lathe.hpp"
 #include "src/scene/json_walker.hpp"
+#include "src/shapes/profile_spline_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,14 +22,17 @@ namespace lanecast::scene {
 
 namespace {
 
-// {"type": "lathe", "profile": [[r, y], ...]}: the polyline of (radius, height) points, at least
-// 2, r >= 0, turned about the object's y axis.
+// {"type": "lathe", "profile": [[r, y], ...], "spline": "linear" | "quadratic" | "cubic" |
+// "bezier"}: the (radius, height) points, r >= 0, read as the spline says (make_spline_lathe,
+// src/geometry/lathe.hpp; linear, the default: a polyline of at least 2), turned about the
+// object's y axis.
 LatheDesc parse_lathe(const Fields& f) {
     const Walker& w = f.walker();
     const Node list = f.get("profile");
     const std::vector<Node> points = w.array(list);
     if (points.size() < 2) w.fail(list, "a lathe profile needs at least 2 points, got " + std::to_string(points.size()));
     LatheDesc l;
+    if (auto n = f.find("spline")) l.spline = read_profile_spline(w, *n);
     for (const Node& p : points) {
         const auto [r_node, y_node] = two_numbers(w, p, "a lathe profile point is [r, y]");
         const double r = w.number(r_node);
@@ -36,7 +40,7 @@ LatheDesc parse_lathe(const Fields& f) {
         l.profile.push_back({r, w.number(y_node)});
     }
     try {
-        make_lathe(l.profile, Affine3::identity());
+        make_spline_lathe(l.profile, l.spline, Affine3::identity());
     } catch (const std::invalid_argument& e) {
         w.fail(list, e.what());
     }
@@ -46,7 +50,7 @@ LatheDesc parse_lathe(const Fields& f) {
 }  // namespace
 
 std::vector<ObjectType<LatheDesc>> LatheBinding::object_types() {
-    return {{"lathe", {"profile"}, parse_lathe}};
+    return {{"lathe", {"profile", "spline"}, parse_lathe}};
 }
 
 }  // namespace lanecast::scene

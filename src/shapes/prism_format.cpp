@@ -8,6 +8,7 @@
 
 #include "src/geometry/prism.hpp"
 #include "src/scene/json_walker.hpp"
+#include "src/shapes/profile_spline_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,14 +30,7 @@ namespace {
 PrismDesc parse_prism(const Fields& f) {
     const Walker& w = f.walker();
     PrismDesc p;
-    if (auto n = f.find("spline")) {
-        const std::string name = w.string(*n);
-        if (name == "linear") p.spline = ProfileSpline::linear;
-        else if (name == "quadratic") p.spline = ProfileSpline::quadratic;
-        else if (name == "cubic") p.spline = ProfileSpline::cubic;
-        else if (name == "bezier") p.spline = ProfileSpline::bezier;
-        else w.fail(*n, "unknown spline \"" + name + "\" (known: \"linear\", \"quadratic\", \"cubic\", \"bezier\")");
-    }
+    if (auto n = f.find("spline")) p.spline = read_profile_spline(w, *n);
     if (auto n = f.find("sweep")) {
         const std::string name = w.string(*n);
         if (name == "linear") p.sweep = ProfileSweep::linear;
