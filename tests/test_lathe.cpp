@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // tests/test_lathe.cpp — ray/lathe kernels (src/geometry/lathe.hpp): a closed cylinder lathe
 // against an analytic cylinder in double (distances and normals, from outside and inside), a
-// cone's other nappe never hit, rays along the axis and parallel to a wall, no crack where
-// segments meet, SIMD == scalar float bit for bit with the hit-record contract on adversarial
+// cone's other nappe never hit, rays along the axis and parallel to a wall, rays near a pole and
+// across nearly flat segments, no crack where segments meet, SIMD == scalar float bit for bit with the hit-record contract on adversarial
 // rays, normals of a non-uniformly scaled lathe (the (T^-1)^T rule), and construction errors.
 #include "src/geometry/registry.hpp"
 #include "tests/oracle.hpp"
@@ -191,4 +191,25 @@ TEST_CASE("make_lathe: rejects bad profiles") {
     CHECK_THROWS_AS(make_lathe({{1, 0}, {1, 1}}, Affine3::scale({1, 0, 1})), std::invalid_argument);
     // Degenerate segments are dropped, the rest kept.
     CHECK(make_lathe({{0, 0}, {0, 1}, {1, 1}, {1, 1}, {1, 2}}, Affine3::identity()).segments.size() == 2);
+}
+
+TEST_CASE("intersect_lathe: rays near a pole and across nearly flat segments hit (the double cone in double)") {
+    // A bottom cone from the axis at y = -1 up to r = 0.5 at y = -1 + dy, then a tube: rays from
+    // below hit the bottom. The double cone's two roots are 2 rho / |slope d.y| apart there, which
+    // float cannot tell apart for small radii or steep slopes.
+    Rng rng(3);
+    for (const double dy : {0.5, 0.1, 1e-2, 1e-4, 1e-6}) {
+        const LatheSoA s = table_of_one({{0, -1}, {0.5, -1 + dy}, {0.5, 0}});
+        int wrong = 0;
+        for (int k = 0; k < 2000; ++k) {
+            const double r = k < 1000 ? rng.uniform(0.01f, 0.45f) : rng.decades(-5.0f, -1.0f), phi = rng.uniform(0, 6.28f);
+            const Vec3<double> o{r * std::cos(phi) + 0.3, -16, r * std::sin(phi)};
+            const Vec3<double> target{r * std::cos(phi), -1, r * std::sin(phi)};
+            const Vec3<double> d = normalize(target - o);
+            const HitPacket<float> h = trace_one(s, o, d);
+            wrong += !hit_lanes(h) || (o.y + d.y * double(h.t)) > -1 + dy + 1e-5;
+        }
+        INFO("dy " << dy);
+        CHECK(wrong == 0);
+    }
 }

@@ -15,9 +15,9 @@
 //     r <= r_max reject first (a packet with no live lane returns).
 //  2. Frustum: along the ray, r(y(t)) = c0 + c1 t with c0 = r_at0 + slope o.y, c1 = slope d.y, so
 //     a t^2 + 2 b t + c = 0 with a = d.x^2 + d.z^2 - c1^2, b = o.x d.x + o.z d.z - c0 c1,
-//     c = o.x^2 + o.z^2 - c0^2, solved as the quadric kernel does (quadric.hpp: Kahan's fma
-//     discriminant, Citardauq roots: stable as a -> 0, rays along a cylinder or a cone's
-//     slant); each root counts when its y lies on the segment (where r(y) >= 0, so the other
+//     c = o.x^2 + o.z^2 - c0^2, solved in double as the quadric kernel does (quadric.hpp: Kahan's
+//     fma discriminant, Citardauq roots: stable as a -> 0, rays along a cylinder or a cone's
+//     slant; double because the two nappes' roots meet at the apex); each root counts when its y lies on the segment (where r(y) >= 0, so the other
 //     nappe of the double cone is never taken). Neighbouring segments share their joint's float
 //     y, so rays at a joint find one of them (test_lathe.cpp, "no crack"). Annulus: the plane's t and the radius test in
 //     squares. The nearest accepted root of all segments wins (segment order on exact ties).
@@ -71,25 +71,13 @@ inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, co
                                             const V& dd, const V& od, const V& oo, const V& inv_dy, const V& t_min,
                                             const V& t_max, const simd::mask_t<V>& live) noexcept {
     const V inf = lit<V>(std::numeric_limits<double>::infinity());
-    const V y_min(s.seg_y_min[e]), y_max(s.seg_y_max[e]);
+    const V y_min(s.seg_y_min[e]);
     CubicSegmentHit<V> h{simd::mask_of<V>(false), inf, V(0), V(1)};
     // The slab (a horizontal ray inside it: the whole line), then the cylinder r <= r_max.
-    const simd::mask_t<V> level = d.y == V(0);
-    const simd::mask_t<V> in_slab = (o.y >= y_min) && (o.y <= y_max);
-    const V ta = (y_min - o.y) * inv_dy, tb = (y_max - o.y) * inv_dy;
-    V lo = simd::select(level, simd::select(in_slab, simd::neg(inf), inf), simd::min(ta, tb));
-    V hi = simd::select(level, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ta, tb));
-    const V r_bound = V(s.seg_r_max[e]) * lit<V>(1.000001);
-    const V c_bound = bound_cylinder_c(r_bound, oo);
-    const V disc = quadric_difference_of_products(od, od, dd, c_bound);
-    const V root = simd::sqrt(simd::max(disc, V(0)));
-    const simd::mask_t<V> moving = dd > V(0);
-    const V inv_dd = V(1) / simd::select(moving, dd, V(1));
-    lo = simd::select(moving, simd::max(lo, (simd::neg(od) - root) * inv_dd), lo);
-    hi = simd::select(moving, simd::min(hi, (root - od) * inv_dd), hi);
-    lo = simd::max(lo, t_min), hi = simd::min(hi, t_max);
-    const simd::mask_t<V> part = live && (disc >= V(0)) && (moving || (c_bound <= V(0))) && (lo <= hi) &&
-                                 simd::is_finite(lo) && simd::is_finite(hi);
+    const LatheSegmentPart<V> seg = lathe_segment_part<V>(y_min, V(s.seg_y_max[e]), V(s.seg_r_max[e]) * lit<V>(1.000001), o, d,
+                                                          inv_dy, dd, od, oo, t_min, t_max, live);
+    const simd::mask_t<V> part = seg.live;
+    const V lo = seg.lo, hi = seg.hi;
     if (simd::none(part)) return h;
     const V t_c = simd::select(part, V(0.5f) * (lo + hi), V(0));
     const V half = simd::select(part, V(0.5f) * (hi - lo) * lit<V>(1.0 + 0x1p-18), V(0));
@@ -117,6 +105,59 @@ inline CubicSegmentHit<V> cubic_segment_hit(const LatheSoA& s, std::size_t e, co
     h.n_radial = simd::select(has, nr / simd::select(has, len, V(1)), V(0));
     h.n_axial = simd::select(has, na / simd::select(has, len, V(1)), V(1));
     return h;
+}
+
+// A frustum segment's nearest root in [t_min, t_max] (+Inf where none). The double cone's
+// quadratic is formed about the middle of the ray's part in the segment's slab and cylinder and
+// solved in double (float lanes widened, soa/lanes/widen.hpp): near the apex the two nappes
+// meet, and so do their roots, about 2 rho / |c1| apart at the crossing's radius rho; the
+// discriminant is (rho / size)^2 of its terms there, below float's rounding for a ray passing
+// near a pole (a profile point on the axis) or crossing a nearly flat segment, where it turns
+// negative and the ray passes through (tests/test_lathe.cpp, "near a pole").
+template <class W>
+inline W frustum_segment_t_in(const LatheSoA& s, std::size_t e, const Vec3<W>& o, const Vec3<W>& d, const W& t_min,
+                              const W& t_max, const simd::mask_t<W>& live) noexcept {
+    const W inf(std::numeric_limits<double>::infinity());
+    const W y_min(double(s.seg_y_min[e])), y_max(double(s.seg_y_max[e]));
+    const W dd = simd::fma(d.x, d.x, d.z * d.z);
+    const LatheSegmentPart<W> seg = lathe_segment_part<W>(
+        y_min, y_max, W(double(s.seg_r_max[e]) * (1 + 0x1p-20)), o, d, W(1) / d.y, dd, simd::fma(o.x, d.x, o.z * d.z),
+        simd::fma(o.x, o.x, o.z * o.z), t_min, t_max, live);
+    if (simd::none(seg.live)) return inf;
+    // About the part's middle t_c: p = o + t_c d, u = t - t_c.
+    const W t_c = simd::select(seg.live, W(0.5) * (seg.lo + seg.hi), W(0));
+    const Vec3<W> p{simd::fma(t_c, d.x, o.x), simd::fma(t_c, d.y, o.y), simd::fma(t_c, d.z, o.z)};
+    const W od = simd::fma(p.x, d.x, p.z * d.z), oo = simd::fma(p.x, p.x, p.z * p.z);
+    const W slope(double(s.seg_slope[e]));
+    const W c0 = simd::fma(slope, p.y, W(double(s.seg_r_at0[e])));
+    const W c1 = slope * d.y;
+    const RayQuadratic<W> q{simd::fma(simd::neg(c1), c1, dd), simd::fma(simd::neg(c0), c1, od), simd::fma(simd::neg(c0), c0, oo)};
+    const RootCandidates<W> r = quadratic_candidates_stable(q);
+    const W ya = simd::fma(r.t0, d.y, p.y), yb = simd::fma(r.t1, d.y, p.y);
+    const W ta = t_c + r.t0, tb = t_c + r.t1;
+    const simd::mask_t<W> ok0 = seg.live && r.ok0 && (ta >= t_min) && (ya >= y_min) && (ya <= y_max);
+    const simd::mask_t<W> ok1 = seg.live && r.ok1 && (tb >= t_min) && (yb >= y_min) && (yb <= y_max);
+    return simd::min(simd::select(ok0, ta, inf), simd::select(ok1, tb, inf));
+}
+template <class V>
+inline V frustum_segment_t(const LatheSoA& s, std::size_t e, const Vec3<V>& o, const Vec3<V>& d, const V& t_min,
+                           const V& t_max, const simd::mask_t<V>& live) noexcept {
+    using W = simd::double_part_t<V>;
+    constexpr int kParts = simd::kDoubleParts<V>;
+    W t[kParts];
+    const V live_v = simd::select(live, V(1), V(0));
+    [&]<int... Part>(std::integer_sequence<int, Part...>) {
+        const auto part = [&]<int P>(std::integral_constant<int, P>) {
+            using simd::widen;
+            t[P] = frustum_segment_t_in<W>(s, e, {widen<P>(o.x), widen<P>(o.y), widen<P>(o.z)},
+                                           {widen<P>(d.x), widen<P>(d.y), widen<P>(d.z)}, widen<P>(t_min),
+                                           widen<P>(t_max), widen<P>(live_v) != W(0));
+        };
+        (part(std::integral_constant<int, Part>{}), ...);
+    }(std::make_integer_sequence<int, kParts>{});
+    // A root just below t_min in double may round up to it: compare again in float.
+    const V tf = simd::narrow<V>(t);
+    return simd::select(tf >= t_min, tf, V(std::numeric_limits<float>::infinity()));
 }
 
 template <class V>
@@ -164,17 +205,8 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
             take = simd::is_finite(t) && (t >= ray.t_min) && (t < best) && (rho2 >= r_min * r_min) &&
                    (rho2 <= r_max * r_max);
         } else if (s.seg_type[e] == kLatheFrustum) {
-            const V slope(s.seg_slope[e]);
-            const V c0 = simd::fma(slope, o.y, V(s.seg_r_at0[e]));
-            const V c1 = slope * d.y;
-            const RayQuadratic<V> q{simd::fma(simd::neg(c1), c1, dd), simd::fma(simd::neg(c0), c1, od), simd::fma(simd::neg(c0), c0, oo)};
-            const RootCandidates<V> r = quadratic_candidates_stable(q);
-            const V ya = simd::fma(r.t0, d.y, o.y), yb = simd::fma(r.t1, d.y, o.y);
-            const simd::mask_t<V> ok0 = r.ok0 && (r.t0 >= ray.t_min) && (ya >= y_min) && (ya <= y_max);
-            const simd::mask_t<V> ok1 = r.ok1 && (r.t1 >= ray.t_min) && (yb >= y_min) && (yb <= y_max);
-            const V ta = simd::select(ok0, r.t0, inf), tb = simd::select(ok1, r.t1, inf);
-            t = simd::min(ta, tb);
-            take = (ok0 || ok1) && (t < best);
+            t = frustum_segment_t(s, e, o, d, ray.t_min, simd::min(best, t_limit), c.found);
+            take = (t < best);
         } else if (s.seg_type[e] == kLatheSpline) {
             const SplineSegmentHit<V> h = spline_segment_hit(s, e, o, d, ray.t_min, simd::min(best, t_limit), c.found);
             t = h.t, take = h.found && (t < best);

@@ -54,6 +54,40 @@ inline V bound_cylinder_c(const V& r_bound, const V& oo) noexcept {
     return simd::fma(simd::neg(r_bound), r_bound, oo) - lit<V>(0x1p-19) * oo;
 }
 
+// The part [lo, hi] of the ray inside a segment's slab y_min <= y <= y_max (for a horizontal ray
+// inside it, the whole line) and its bounding cylinder x^2 + z^2 <= r_bound^2, cut to [t_min,
+// t_max]; `live` where it is not empty. dd, od, oo: the ray's d.x^2 + d.z^2, o.x d.x + o.z d.z,
+// o.x^2 + o.z^2. Shared by the lathe's curved and straight segments (lathe.hpp): their
+// equations are formed about the part's middle, so their coefficients stay the segment's size
+// however far the ray starts.
+template <class V>
+struct LatheSegmentPart {
+    simd::mask_t<V> live;
+    V lo, hi;
+};
+template <class V>
+inline LatheSegmentPart<V> lathe_segment_part(const V& y_min, const V& y_max, const V& r_bound, const Vec3<V>& o,
+                                              const Vec3<V>& d, const V& inv_dy, const V& dd, const V& od, const V& oo,
+                                              const V& t_min, const V& t_max, const simd::mask_t<V>& live) noexcept {
+    const V inf(std::numeric_limits<simd::scalar_t<V>>::infinity());
+    const simd::mask_t<V> level = d.y == V(0);
+    const simd::mask_t<V> in_slab = (o.y >= y_min) && (o.y <= y_max);
+    const V ta = (y_min - o.y) * inv_dy, tb = (y_max - o.y) * inv_dy;
+    V lo = simd::select(level, simd::select(in_slab, simd::neg(inf), inf), simd::min(ta, tb));
+    V hi = simd::select(level, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ta, tb));
+    const V c_bound = bound_cylinder_c(r_bound, oo);
+    const V disc = quadric_difference_of_products(od, od, dd, c_bound);
+    const V root = simd::sqrt(simd::max(disc, V(0)));
+    const simd::mask_t<V> moving = dd > V(0);
+    const V inv_dd = V(1) / simd::select(moving, dd, V(1));
+    lo = simd::select(moving, simd::max(lo, (simd::neg(od) - root) * inv_dd), lo);
+    hi = simd::select(moving, simd::min(hi, (root - od) * inv_dd), hi);
+    lo = simd::max(lo, t_min), hi = simd::min(hi, t_max);
+    const simd::mask_t<V> part = live && (disc >= V(0)) && (moving || (c_bound <= V(0))) && (lo <= hi) &&
+                                 simd::is_finite(lo) && simd::is_finite(hi);
+    return {part, lo, hi};
+}
+
 template <class V>
 struct SplineSegmentHit {
     simd::mask_t<V> found;
@@ -77,33 +111,14 @@ inline SplineSegmentHit<W> spline_segment_hit_in(const LatheSoA& s, std::size_t 
     const W inf(std::numeric_limits<double>::infinity());
     SplineSegmentHit<W> h{simd::mask_of<W>(false), inf, W(0), W(1)};
     // The part of the ray inside the segment's slab and its bounding cylinder (the controls' hull
-    // holds the curve), as the cubic segment's (lathe.hpp).
-    const W y_min(double(s.seg_y_min[e])), y_max(double(s.seg_y_max[e]));
-    const M level = d.y == W(0);
-    const M in_slab = (o.y >= y_min) && (o.y <= y_max);
-    const W inv_dy = W(1) / d.y;
-    const W ta = (y_min - o.y) * inv_dy, tb = (y_max - o.y) * inv_dy;
-    W lo = simd::select(level, simd::select(in_slab, simd::neg(inf), inf), simd::min(ta, tb));
-    W hi = simd::select(level, simd::select(in_slab, inf, simd::neg(inf)), simd::max(ta, tb));
+    // holds the curve).
     const W dd = simd::fma(d.x, d.x, d.z * d.z);
-    {
-        const W od = simd::fma(o.x, d.x, o.z * d.z), oo = simd::fma(o.x, o.x, o.z * o.z);
-        const W r_bound = W(double(s.seg_r_max[e]) * (1 + 0x1p-20));
-        const W c_bound = bound_cylinder_c(r_bound, oo);
-        const W disc = quadric_difference_of_products(od, od, dd, c_bound);
-        const W root = simd::sqrt(simd::max(disc, W(0)));
-        const M moving = dd > W(0);
-        const W inv_dd = W(1) / simd::select(moving, dd, W(1));
-        lo = simd::select(moving, simd::max(lo, (simd::neg(od) - root) * inv_dd), lo);
-        hi = simd::select(moving, simd::min(hi, (root - od) * inv_dd), hi);
-        lo = simd::max(lo, t_min), hi = simd::min(hi, t_max);
-        const M part = live && (disc >= W(0)) && (moving || (c_bound <= W(0))) && (lo <= hi) && simd::is_finite(lo) &&
-                       simd::is_finite(hi);
-        if (simd::none(part)) return h;
-        h.found = part;  // the lanes that look further
-    }
-    const M part = h.found;
-    h.found = simd::mask_of<W>(false);
+    const LatheSegmentPart<W> seg = lathe_segment_part<W>(
+        W(double(s.seg_y_min[e])), W(double(s.seg_y_max[e])), W(double(s.seg_r_max[e]) * (1 + 0x1p-20)), o, d, W(1) / d.y, dd,
+        simd::fma(o.x, d.x, o.z * d.z), simd::fma(o.x, o.x, o.z * o.z), t_min, t_max, live);
+    if (simd::none(seg.live)) return h;
+    const M part = seg.live;
+    const W lo = seg.lo, hi = seg.hi;
     const W t_c = simd::select(part, W(0.5) * (lo + hi), W(0));
     const Vec3<W> p{simd::fma(t_c, d.x, o.x), simd::fma(t_c, d.y, o.y), simd::fma(t_c, d.z, o.z)};
     const W od = simd::fma(p.x, d.x, p.z * d.z), oo = simd::fma(p.x, p.x, p.z * p.z);

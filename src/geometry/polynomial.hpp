@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/geometry/polynomial.hpp — the first real root of a polynomial of degree N (1 to 8) on an
-// interval, over the lane type V, by recursive derivative isolation.
+// src/geometry/polynomial.hpp — the first real root, or every real root, of a polynomial of
+// degree N (1 to 8) on an interval, over the lane type V, by recursive derivative isolation.
 //
 // The method is C. Yuksel, "High-Performance Polynomial Root Finding for Graphics", Proc. ACM
 // CGIT 5(3), 2022, for any degree: the roots of p^(k+1) split [lo, hi] into pieces on which
