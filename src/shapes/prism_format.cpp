@@ -8,7 +8,7 @@
 
 #include "src/geometry/prism.hpp"
 #include "src/scene/json_walker.hpp"
-#include "src/shapes/profile_spline_format.hpp"
+#include "src/scene/profile_spline_format.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// src/shapes/profile_spline_format.hpp — the scene format's "spline" key of prisms and lathes:
+// src/scene/profile_spline_format.hpp — the scene format's "spline" key of prisms and lathes:
 // "linear" | "quadratic" | "cubic" | "bezier" (src/geometry/profile_spline.hpp).
 //
 // Part of the JSON component (lanecast_scene_json), included by the parsers only.
