@@ -184,31 +184,30 @@ inline SplineSegmentHit<W> spline_segment_hit_in(const LatheSoA& s, std::size_t 
         if (simd::none(take_flat)) continue;
         for (const double side : {-1.0, 1.0}) {
             const W sgn(side);
-            W x = sk, q = W(0), G = W(0);
-            for (int it = 0; it < 4; ++it) {
+            // The half's equation G(x) = y(x) - y* - sgn d.y q(x), its slope, q, w = r^2 - h^2, |r|.
+            struct HalfValue {
+                W G, slope, q, w, r_abs;
+            };
+            const auto half = [&](const W& x) {
                 W r1, y1;
                 const W r = poly_value_slope<3>(raw, x, r1);
                 const W y = poly_value_slope<3>(yaw, x, y1);
                 const W w = simd::fma(r, r, simd::neg(h2));
-                q = simd::sqrt(simd::max(w, W(0)) / dd_safe);
-                G = y - y_star - sgn * d.y * q;
+                const W q = simd::sqrt(simd::max(w, W(0)) / dd_safe);
                 const M has_q = q > W(0);
                 const W q1 = simd::select(has_q, r * r1 / (dd_safe * simd::select(has_q, q, W(1))), W(0));
-                const W slope = y1 - sgn * d.y * q1;
-                const W step = G / slope;
+                return HalfValue{y - y_star - sgn * d.y * q, y1 - sgn * d.y * q1, q, w, simd::abs(r)};
+            };
+            W x = sk;
+            for (int it = 0; it < 4; ++it) {
+                const HalfValue v = half(x);
+                const W step = v.G / v.slope;
                 x = simd::select(take_flat && simd::is_finite(step), x - step, x);
             }
-            {
-                W r1, y1;
-                const W r = poly_value_slope<3>(raw, x, r1);
-                const W y = poly_value_slope<3>(yaw, x, y1);
-                const W w = simd::fma(r, r, simd::neg(h2));
-                q = simd::sqrt(simd::max(w, W(0)) / dd_safe);
-                G = y - y_star - sgn * d.y * q;
-                const M ok = take_flat && (x >= s_lo) && (x <= s_hi) && (w >= simd::neg(g_tolerance) * r) &&
-                             (simd::abs(G) <= g_tolerance);
-                consider(ok, simd::fma(sgn, q, u_star), x);
-            }
+            const HalfValue v = half(x);
+            const M ok = take_flat && (x >= s_lo) && (x <= s_hi) && (v.w >= simd::neg(g_tolerance) * v.r_abs) &&
+                         (simd::abs(v.G) <= g_tolerance);
+            consider(ok, simd::fma(sgn, v.q, u_star), x);
         }
     }
     h.found = simd::is_finite(best);

@@ -109,6 +109,21 @@ struct PolyRoot {
     V x;
 };
 
+// [lo, hi] checked (valid: lo <= hi, both finite; NaN is not), the ends made safe (0 where not
+// valid) and the refinement's stop step (kPolyRootStop of max(|lo|, |hi|, hi - lo)).
+template <class V>
+struct PolyInterval {
+    simd::mask_t<V> valid;
+    V lo, hi, stop;
+};
+template <class V>
+inline PolyInterval<V> poly_interval(const V& lo, const V& hi) noexcept {
+    const simd::mask_t<V> valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);
+    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
+    return {valid, simd::select(valid, lo, V(0)), simd::select(valid, hi, V(0)),
+            lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1))};
+}
+
 // The split points of level 0 for p = sum_{k <= D} c[k] x^k on [lo_safe, hi_safe]: pts[0] =
 // lo_safe, pts[D] = hi_safe, interior pts[1 .. D - 1] p's critical points where genuine (else a
 // piece's left end, harmless). Shared by polynomial_first_root and polynomial_roots.
@@ -178,10 +193,9 @@ inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const
                                           TouchError&& touch_error) noexcept {
     static_assert(D >= 1 && D <= 8, "degree 1 to 8");
     using M = simd::mask_t<V>;
-    const M valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);  // NaN: false
-    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
-    const V stop = lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1));
-    const V lo_safe = simd::select(valid, lo, V(0)), hi_safe = simd::select(valid, hi, V(0));
+    const PolyInterval<V> iv = poly_interval(lo, hi);
+    const M valid = iv.valid;
+    const V stop = iv.stop, lo_safe = iv.lo, hi_safe = iv.hi;
     V pts[D + 1];
     M genuine[D + 1];
     polynomial_critical_points<D>(c, lo_safe, hi_safe, valid, stop, pts, genuine);
@@ -237,10 +251,9 @@ template <int D, class V, class TouchError>
 inline PolyRoots<V, D> polynomial_roots(const V (&c)[D + 1], const V& lo, const V& hi, TouchError&& touch_error) noexcept {
     static_assert(D >= 1 && D <= 8, "degree 1 to 8");
     using M = simd::mask_t<V>;
-    const M valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);
-    const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
-    const V stop = lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1));
-    const V lo_safe = simd::select(valid, lo, V(0)), hi_safe = simd::select(valid, hi, V(0));
+    const PolyInterval<V> iv = poly_interval(lo, hi);
+    const M valid = iv.valid;
+    const V stop = iv.stop, lo_safe = iv.lo, hi_safe = iv.hi;
     V pts[D + 1];
     M genuine[D + 1];
     polynomial_critical_points<D>(c, lo_safe, hi_safe, valid, stop, pts, genuine);
