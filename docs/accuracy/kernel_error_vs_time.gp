@@ -14,108 +14,108 @@ set ytics ('1e-04' 1e-04, '1e-03' 1e-03, '1e-02' 1e-02, '1e-01' 1e-01, '1e+00' 1
 set arrow 1 from graph 0, first 0.0001 to graph 1, first 0.0001 nohead dt 2 lc rgb 'gray40'
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook + division=estimate (fast)" at first 1.05119, first 0.146039 left offset 0.8,1 font ',8' tc rgb 'gray10'
-set label 3 "textbook" at first 1.22736, first 0.146039 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 4 "stable_fma + division=estimate" at first 2.12594, first 0.104457 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "stable_fma (default)" at first 2.14758, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb '#b01010'
-set label 6 "stable_fma + division=reciprocal" at first 2.24077, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "stable" at first 2.32451, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "stable_fma + division=newton" at first 2.3603, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 9 "compensated (robust)" at first 2.81639, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "textbook [double x4]" at first 2.9299, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "stable_fma (default) [double x4]" at first 3.88415, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 12 "stable_fma (default) [scalar float]" at first 19.1184, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 13 "stable_fma (default) [scalar double]" at first 20.7369, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "textbook + division=estimate (fast)" at first 0.668753, first 0.146039 left offset 0.8,1 font ',8' tc rgb 'gray10'
+set label 3 "textbook" at first 0.716049, first 0.146039 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 4 "stable_fma + division=estimate" at first 1.12498, first 0.104457 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 5 "stable_fma + division=reciprocal" at first 1.2028, first 3.33333e-07 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 6 "stable" at first 1.2281, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "stable_fma (default)" at first 1.24508, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 8 "stable_fma + division=newton" at first 1.31226, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "compensated (robust)" at first 1.50822, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "textbook [double x4]" at first 1.79881, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "stable_fma (default) [double x4]" at first 2.48154, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 12 "stable_fma (default) [scalar float]" at first 13.2157, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 13 "stable_fma (default) [scalar double]" at first 14.2025, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'sphere' font ',12'
-set xrange [0.808608:154.62]
+set xrange [0.514425:110.47]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.05119 0.146039
-1.22736 0.146039
-2.12594 0.104457
-2.24077 8.37295e-07
-2.32451 2.10319e-06
-2.3603 5.28298e-06
-2.81639 1.32702e-05
-2.9299 3.33333e-07
-3.88415 8.37295e-07
-19.1184 2.10319e-06
-20.7369 5.28298e-06
+0.668753 0.146039
+0.716049 0.146039
+1.12498 0.104457
+1.2028 3.33333e-07
+1.2281 8.37295e-07
+1.31226 5.28298e-06
+1.50822 1.32702e-05
+1.79881 3.33333e-07
+2.48154 8.37295e-07
+13.2157 2.10319e-06
+14.2025 5.28298e-06
 e
-2.14758 3.33333e-07
+1.24508 2.10319e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "moller_trumbore + division=estimate (fast)" at first 1.73016, first 0.0683594 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "moller_trumbore" at first 1.79323, first 0.0427246 left offset 0.8,-1 font ',8' tc rgb 'gray10'
-set label 4 "moller_trumbore + division=newton" at first 1.85863, first 0.0407715 left offset 0.8,-2 font ',8' tc rgb 'gray10'
-set label 5 "watertight + division=estimate" at first 3.71639, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 6 "watertight + division=newton" at first 3.71781, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 7 "watertight + division=reciprocal" at first 3.74419, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 8 "watertight (default)" at first 3.74995, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 9 "watertight (default) [double x4]" at first 8.08384, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 10 "watertight (default) [scalar float]" at first 51.8924, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 11 "watertight (default) [scalar double]" at first 52.6612, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "moller_trumbore + division=estimate (fast)" at first 0.967376, first 0.0683594 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "moller_trumbore" at first 1.07631, first 0.0427246 left offset 0.8,-1 font ',8' tc rgb 'gray10'
+set label 4 "moller_trumbore + division=newton" at first 1.15908, first 0.0407715 left offset 0.8,-2 font ',8' tc rgb 'gray10'
+set label 5 "watertight + division=reciprocal" at first 2.45243, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 6 "watertight + division=estimate" at first 2.46294, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 7 "watertight (default)" at first 2.49686, first 2.10319e-06 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 8 "watertight + division=newton" at first 2.51765, first 5.28298e-06 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 9 "watertight (default) [double x4]" at first 5.41181, first 1.32702e-05 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 10 "watertight (default) [scalar double]" at first 37.5844, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 11 "watertight (default) [scalar float]" at first 38.1732, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'triangle' font ',12'
-set xrange [1.33089:503.428]
+set xrange [0.744135:413.238]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.73016 0.0683594
-1.79323 0.0427246
-1.85863 0.0407715
-3.71639 3.33333e-07
-3.71781 8.37295e-07
-3.74419 2.10319e-06
-8.08384 1.32702e-05
-51.8924 3.33333e-07
-52.6612 8.37295e-07
+0.967376 0.0683594
+1.07631 0.0427246
+1.15908 0.0407715
+2.45243 3.33333e-07
+2.46294 8.37295e-07
+2.51765 5.28298e-06
+5.41181 1.32702e-05
+37.5844 3.33333e-07
+38.1732 8.37295e-07
 e
-3.74995 5.28298e-06
+2.49686 2.10319e-06
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "textbook" at first 1.8274, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "stable (default)" at first 1.90096, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 2 "textbook" at first 1.3897, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "stable (default)" at first 1.40092, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
 set title 'quadric' font ',12'
-set xrange [1.40569:7.3096]
+set xrange [1.069:5.55878]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1.8274 3.33333e-07
+1.3897 3.33333e-07
 e
-1.90096 8.37295e-07
+1.40092 8.37295e-07
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "isolate (default)" at first 28.2894, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 3 "ferrari" at first 30.8743, first 0.510742 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "isolate (default)" at first 22.3258, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 3 "ferrari" at first 26.0366, first 0.510742 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'torus' font ',12'
-set xrange [21.7611:113.157]
+set xrange [17.1737:89.3032]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-30.8743 0.510742
+26.0366 0.510742
 e
-28.2894 3.33333e-07
+22.3258 3.33333e-07
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "float inside" at first 156.299, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "double inside (default)" at first 357.829, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 2 "float inside" at first 130.158, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "double inside (default)" at first 282.37, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
 set title 'poly' font ',12'
-set xrange [120.23:625.197]
+set xrange [100.122:520.633]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-156.299 3.33333e-07
+130.158 3.33333e-07
 e
-357.829 8.37295e-07
+282.37 8.37295e-07
 e
 unset label
 set label 1 'floor 1e-04: points below it are exact (zero), staggered apart' at graph 0.02, first 0.00016 font ',8' tc rgb 'gray40'
-set label 2 "tessellated 1e-3" at first 1003.88, first 0.0366103 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 3 "direct (default)" at first 3072, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
-set label 4 "tessellated 1e-4" at first 3389.44, first 0.00486431 left offset 0.8,0 font ',8' tc rgb 'gray10'
-set label 5 "tessellated 1e-5" at first 7323.96, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 2 "tessellated 1e-3" at first 848.911, first 0.0366103 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 3 "tessellated 1e-4" at first 1558.64, first 0.00486431 left offset 0.8,0 font ',8' tc rgb 'gray10'
+set label 4 "direct (default)" at first 2668.12, first 3.33333e-07 left offset 0.8,0 font ',8' tc rgb '#b01010'
+set label 5 "tessellated 1e-5" at first 4383.44, first 8.37295e-07 left offset 0.8,0 font ',8' tc rgb 'gray10'
 set title 'patch' font ',12'
-set xrange [772.215:12929.1]
+set xrange [653.009:7217]
 plot '-' using 1:2 with points pt 7 ps 1.3 lc rgb '#3060c0', '-' using 1:2 with points pt 9 ps 2.6 lc rgb '#d02020'
-1003.88 0.0366103
-3389.44 0.00486431
-7323.96 8.37295e-07
+848.911 0.0366103
+1558.64 0.00486431
+4383.44 8.37295e-07
 e
-3072 3.33333e-07
+2668.12 3.33333e-07
 e
 unset multiplot
