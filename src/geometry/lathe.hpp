@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/geometry/lathe.hpp — ray/lathe intersection over the lane type V, and lathe construction.
 //
-// A lathe is a surface of revolution: a polyline profile of (r, y) points (r >= 0) turned about
-// the object's y axis, POV-Ray's `lathe` with `linear_spline`. Each profile segment sweeps a
-// cone frustum, x^2 + z^2 = r(y)^2 with r(y) = r_at0 + slope y on its y range (a cylinder where
-// slope = 0), or, when it is flat (y0 == y1), an annulus r_min <= sqrt(x^2 + z^2) <= r_max in
+// A lathe is a surface of revolution: a profile of (r, y) points (r >= 0) turned about the
+// object's y axis, POV-Ray's `lathe`. A linear_spline profile's segments are the frusta and
+// annuli below; quadratic, cubic and Bézier profiles have curved segments (kLatheSpline,
+// lathe_spline.hpp), and POV-Ray's sor cubic ones (kLatheCubic, sor.hpp), all in one kernel.
+// Each straight segment sweeps a cone frustum, x^2 + z^2 = r(y)^2 with r(y) = r_at0 + slope y on
+// its y range (a cylinder where slope = 0), or, when it is flat (y0 == y1), an annulus r_min <= sqrt(x^2 + z^2) <= r_max in
 // the plane y = y0. A profile that starts and ends on the axis (or closes on itself) bounds a
 // solid; an open one is a surface (a vase, a lampshade). Own frame as tori and prisms
 // (own_frame.hpp): x = L (w - center), t unchanged, normals back by L^T.
@@ -17,8 +19,9 @@
 //     a t^2 + 2 b t + c = 0 with a = d.x^2 + d.z^2 - c1^2, b = o.x d.x + o.z d.z - c0 c1,
 //     c = o.x^2 + o.z^2 - c0^2, solved in double as the quadric kernel does (quadric.hpp: Kahan's
 //     fma discriminant, Citardauq roots: stable as a -> 0, rays along a cylinder or a cone's
-//     slant; double because the two nappes' roots meet at the apex); each root counts when its y lies on the segment (where r(y) >= 0, so the other
-//     nappe of the double cone is never taken). Neighbouring segments share their joint's float
+//     slant; double because the two nappes' roots meet at the apex); each root counts when its
+//     y lies on the segment (where r(y) >= 0, so the other nappe of the double cone is never
+//     taken). Neighbouring segments share their joint's float
 //     y, so rays at a joint find one of them (test_lathe.cpp, "no crack"). Annulus: the plane's t and the radius test in
 //     squares. The nearest accepted root of all segments wins (segment order on exact ties).
 // The hit record's u, v carry the segment's unit meridian normal (n_radial, n_axial): the
