@@ -177,6 +177,7 @@ set(LANECAST_SOURCES
   src/geometry/heightfield_build.cpp
   src/geometry/spline_prism_build.cpp
   src/geometry/lathe_spline_build.cpp
+  src/geometry/sphere_sweep_build.cpp
   src/render/camera.cpp
   src/render/trace_workload.cpp
   src/render/render_tile.cpp
@@ -363,6 +364,7 @@ if(LANECAST_BUILD_TESTS)
     tests/test_heightfield.cpp
     tests/test_heightfield_large.cpp
     tests/test_sor.cpp
+    tests/test_sphere_sweep.cpp
     tests/test_poly.cpp
     tests/test_png.cpp
     tests/test_triangle.cpp
@@ -445,7 +447,7 @@ endif()
 if(LANECAST_BUILD_TESTS AND LANECAST_AVX512)
   if(LANECAST_BUILD_MACHINE_HAS_AVX512)
     add_executable(lanecast_tests_avx512 tests/main.cpp
-      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_sor.cpp tests/test_triangle.cpp
+      tests/test_lanes.cpp tests/test_sphere.cpp tests/test_plane.cpp tests/test_disc.cpp tests/test_capped.cpp tests/test_heightfield.cpp tests/test_sor.cpp tests/test_sphere_sweep.cpp tests/test_triangle.cpp
       tests/test_quadric.cpp tests/test_torus.cpp tests/test_polygon.cpp tests/test_prism.cpp tests/test_spline_prism.cpp tests/test_lathe.cpp tests/test_lathe_spline.cpp
       tests/test_csg.cpp tests/test_blob.cpp tests/test_patch.cpp tests/test_bvh.cpp tests/test_tessellate.cpp tests/test_phong.cpp
       tests/test_lights.cpp scenes/generators/terrain.cpp)
@@ -478,6 +480,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_sor.cpp
     tests/hard/test_hard_spline_prism.cpp
     tests/hard/test_hard_lathe_spline.cpp
+    tests/hard/test_hard_sphere_sweep.cpp
     scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})

@@ -195,6 +195,19 @@ struct Sor {
     std::vector<std::pair<double, double>> points;
     bool open = false;
 };
+// How a sphere sweep's path runs through its spheres (POV-Ray's sphere_sweep): linear (at
+// least 2 spheres), cubic (Catmull-Rom, at least 4; from the second sphere to the last but one)
+// or b_spline (uniform cubic B-spline, at least 4; near the spheres, not through them).
+enum class SphereSweepSpline { linear, cubic, b_spline };
+// The union of the spheres along the path, the radius interpolated as the centre is.
+struct SphereSweep {
+    struct Control {
+        Double3 center;
+        double radius = 1;  // > 0
+    };
+    std::vector<Control> spheres;
+    SphereSweepSpline spline = SphereSweepSpline::linear;
+};
 struct Box {
     Double3 min{-1, -1, -1}, max{1, 1, 1};  // min < max
 };
@@ -452,6 +465,7 @@ public:
     ObjectId add(const Prism& p, const ObjectOptions& o = {});
     ObjectId add(const Lathe& l, const ObjectOptions& o = {});
     ObjectId add(const Sor& s, const ObjectOptions& o = {});
+    ObjectId add(const SphereSweep& s, const ObjectOptions& o = {});
     ObjectId add(const Box& b, const ObjectOptions& o = {});
     ObjectId add(const Blob& b, const ObjectOptions& o = {});
     ObjectId add(const Csg& c, const ObjectOptions& o = {});

@@ -170,6 +170,15 @@ static_assert(static_cast<int>(LatheSpline::bezier) == static_cast<int>(ProfileS
               "LatheSpline lists its values in ProfileSpline's order");
 scene::LatheDesc desc_of(const Lathe& l) { return {l.profile, static_cast<ProfileSpline>(l.spline)}; }
 scene::BoxDesc desc_of(const Box& b) { return {vec(b.min), vec(b.max)}; }
+static_assert(static_cast<int>(SphereSweepSpline::cubic) == static_cast<int>(SweepSpline::cubic) &&
+                  static_cast<int>(SphereSweepSpline::b_spline) == static_cast<int>(SweepSpline::b_spline),
+              "SphereSweepSpline lists its values in SweepSpline's order");
+scene::SphereSweepDesc desc_of(const SphereSweep& s) {
+    scene::SphereSweepDesc d;
+    d.spline = static_cast<SweepSpline>(s.spline);
+    for (const SphereSweep::Control& c : s.spheres) d.spheres.push_back({c.center.x, c.center.y, c.center.z, c.radius});
+    return d;
+}
 scene::BlobDesc desc_of(const Blob& b) {
     scene::BlobDesc d;
     d.threshold = b.threshold;
@@ -433,6 +442,7 @@ ObjectId Scene::add(const Polygon& p, const ObjectOptions& o) { return add_objec
 ObjectId Scene::add(const Prism& p, const ObjectOptions& o) { return add_object(*data_, desc_of(p), o); }
 ObjectId Scene::add(const Lathe& l, const ObjectOptions& o) { return add_object(*data_, desc_of(l), o); }
 ObjectId Scene::add(const Sor& s, const ObjectOptions& o) { return add_object(*data_, scene::SorDesc{s.points, s.open}, o); }
+ObjectId Scene::add(const SphereSweep& s, const ObjectOptions& o) { return add_object(*data_, desc_of(s), o); }
 ObjectId Scene::add(const Box& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Blob& b, const ObjectOptions& o) { return add_object(*data_, desc_of(b), o); }
 ObjectId Scene::add(const Disc& d, const ObjectOptions& o) { return add_object(*data_, desc_of(d), o); }

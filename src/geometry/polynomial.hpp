@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // src/geometry/polynomial.hpp — the first real root, or every real root, of a polynomial of
-// degree N (1 to 8) on an interval, over the lane type V, by recursive derivative isolation.
+// degree N (1 to 10) on an interval, over the lane type V, by recursive derivative isolation.
 //
 // The method is C. Yuksel, "High-Performance Polynomial Root Finding for Graphics", Proc. ACM
 // CGIT 5(3), 2022, for any degree: the roots of p^(k+1) split [lo, hi] into pieces on which
 // p^(k) is monotone, so each piece holds at most one root of p^(k), present exactly when the
 // piece's end values differ in sign; found for k = N - 1 (linear: closed form) down to 0, each
 // level's roots are the next level's split points. quartic.hpp is the same idea specialised to
-// the monic quartic; this header is the general one (poly.hpp's surfaces of degree 2 to 8).
+// the monic quartic; this header is the general one (poly.hpp's surfaces of degree 2 to 8,
+// sphere_sweep.hpp's envelope of degree 10).
 //
 // What must stay true:
 //  * Every lane runs the same instruction path: each level has a fixed number of pieces (a piece
@@ -191,7 +192,7 @@ template <int D, class V>
 template <int D, class V, class TouchError>
 inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const V& hi,
                                           TouchError&& touch_error) noexcept {
-    static_assert(D >= 1 && D <= 8, "degree 1 to 8");
+    static_assert(D >= 1 && D <= 10, "degree 1 to 10");
     using M = simd::mask_t<V>;
     const PolyInterval<V> iv = poly_interval(lo, hi);
     const M valid = iv.valid;
@@ -249,7 +250,7 @@ struct PolyRoots {
 };
 template <int D, class V, class TouchError>
 inline PolyRoots<V, D> polynomial_roots(const V (&c)[D + 1], const V& lo, const V& hi, TouchError&& touch_error) noexcept {
-    static_assert(D >= 1 && D <= 8, "degree 1 to 8");
+    static_assert(D >= 1 && D <= 10, "degree 1 to 10");
     using M = simd::mask_t<V>;
     const PolyInterval<V> iv = poly_interval(lo, hi);
     const M valid = iv.valid;

@@ -25,6 +25,7 @@
 #include "src/shapes/quadric.hpp"
 #include "src/shapes/sor.hpp"
 #include "src/shapes/sphere.hpp"
+#include "src/shapes/sphere_sweep.hpp"
 #include "src/shapes/torus.hpp"
 #include "src/shapes/triangle.hpp"
 
@@ -70,6 +71,7 @@ using ShapeList = ShapeTypes<
     , ConeBinding
     , HeightFieldBinding
     , SorBinding
+    , SphereSweepBinding
     >;
 // clang-format on
 
