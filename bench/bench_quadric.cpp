@@ -27,6 +27,7 @@
 #include "src/geometry/csg.hpp"
 #include "src/geometry/lathe.hpp"
 #include "src/geometry/sor.hpp"
+#include "src/geometry/sphere_sweep.hpp"
 #include "src/geometry/spline_prism.hpp"
 #include "src/geometry/patch.hpp"
 #include "src/geometry/poly.hpp"
@@ -189,6 +190,16 @@ std::string pov_sor(const K::LathePrimitive& l) {
     return s + " " + pov_matrix(l.to_object.inverse()) + translated(l.center);
 }
 
+// A sphere sweep lanecast builds: POV's sphere_sweep of the same spheres and spline, placed by
+// the same transform.
+std::string pov_sphere_sweep(K::SweepSpline spline, const Affine3& placement) {
+    const auto spheres = sweep_spheres();
+    const char* kind = spline == K::SweepSpline::linear ? "linear_spline" : spline == K::SweepSpline::cubic ? "cubic_spline" : "b_spline";
+    std::string s = std::string("sphere_sweep { ") + kind + " " + std::to_string(spheres.size());
+    for (const auto& b : spheres) s += ", <" + num(b[0]) + ", " + num(b[1]) + ", " + num(b[2]) + ">, " + num(b[3]);
+    return s + " " + pov_matrix(placement);
+}
+
 // The CSG demo as a POV-Ray user writes it (native box, sphere and capped cylinders reaching past
 // the box: inside the intersection the same solid as lanecast's infinite quadric cylinders).
 std::string pov_csg_demo(const Affine3& placement) {
@@ -287,6 +298,12 @@ std::vector<PovCase> pov_cases() {
                      shifts(sl, kPovQuadricCopies)});
     const ShapeCase<K::LathePrimitive> so = sor_case();
     cases.push_back({"sor", "sor", kPovQuadricCopies, so.eye, so.lo, so.hi, pov_sor(so.prim), shifts(so, kPovQuadricCopies)});
+    for (const K::SweepSpline spline : {K::SweepSpline::linear, K::SweepSpline::cubic, K::SweepSpline::b_spline}) {
+        const ShapeCase<K::SphereSweepSoA::Row> sw = sweep_case(spline, {});
+        const char* name = spline == K::SweepSpline::linear ? "sweep_linear" : spline == K::SweepSpline::cubic ? "sweep_cubic" : "sweep_b_spline";
+        cases.push_back({name, name, kPovQuadricCopies, sw.eye, sw.lo, sw.hi, pov_sphere_sweep(spline, sweep_tilt()),
+                         shifts(sw, kPovQuadricCopies)});
+    }
     const ShapeCase<K::PrismPrimitive> pr = prism_case();
     cases.push_back({"prism", "prism", kPovQuadricCopies, pr.eye, pr.lo, pr.hi, pov_prism(pr.prim),
                      shifts(pr, kPovQuadricCopies)});

@@ -5,6 +5,7 @@
 // measured in the same run. No include guard on purpose: each including TU defines its own K.
 #include "bench/bench_shapes_common.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -146,6 +147,28 @@ inline ShapeCase<K::LathePrimitive> sor_case(const Vec3<double>& shift = {}) {
     const K::LathePrimitive l0 = K::make_sor(vase, false, tilt);
     const K::LathePrimitive l = K::make_sor(vase, false, then(tilt, Affine3::translate(shift)));
     return {l, {0, 0, -5}, l0.bounds.lo, l0.bounds.hi};
+}
+
+// Sphere sweeps (POV-Ray's sphere_sweep): a wavy path of 7 spheres whose radius swells and
+// shrinks, tilted towards the camera; linear (6 segments), Catmull-Rom (4) and B-spline (4).
+inline std::vector<std::array<double, 4>> sweep_spheres() {
+    return {{-1.1, -0.6, 0.0, 0.22}, {-0.7, 0.3, 0.2, 0.3}, {-0.3, -0.2, -0.1, 0.18}, {0.0, 0.5, 0.0, 0.28},
+            {0.4, -0.3, 0.2, 0.2}, {0.8, 0.4, -0.1, 0.3}, {1.1, -0.5, 0.0, 0.22}};
+}
+inline Affine3 sweep_tilt() { return Affine3::rotate({1, 0, 0}, -30); }
+inline ShapeCase<K::SphereSweepSoA::Row> sweep_case(K::SweepSpline spline, const Vec3<double>& shift) {
+    const K::SphereSweepSoA::Row r0 = K::make_sphere_sweep(sweep_spheres(), spline, sweep_tilt());
+    const K::SphereSweepSoA::Row r = K::make_sphere_sweep(sweep_spheres(), spline, then(sweep_tilt(), Affine3::translate(shift)));
+    return {r, {0, 0, -5}, r0.bounds.lo, r0.bounds.hi};
+}
+inline ShapeCase<K::SphereSweepSoA::Row> sweep_linear_case(const Vec3<double>& shift = {}) {
+    return sweep_case(K::SweepSpline::linear, shift);
+}
+inline ShapeCase<K::SphereSweepSoA::Row> sweep_cubic_case(const Vec3<double>& shift = {}) {
+    return sweep_case(K::SweepSpline::cubic, shift);
+}
+inline ShapeCase<K::SphereSweepSoA::Row> sweep_b_spline_case(const Vec3<double>& shift = {}) {
+    return sweep_case(K::SweepSpline::b_spline, shift);
 }
 
 // A capped cylinder and a frustum (a cone from radius 0.7 to 0.25) of height 1.6, tilted so the
@@ -424,6 +447,10 @@ template <class V, RaySet S, Copies C>
 void shapes_sor(benchmark::State& state) {
     shapes_built<V, S, C, K::LatheKind, &sor_case, &K::lathe_table, 19, 9>(state);
 }
+template <class V, RaySet S, Copies C, auto Make, std::uint32_t Seed>
+void shapes_sweep(benchmark::State& state) {
+    shapes_built<V, S, C, K::SphereSweepKind, Make, &K::sphere_sweep_table, Seed, 21>(state);
+}
 template <class V, RaySet S, Copies C>
 void shapes_blob(benchmark::State& state) {
     shapes_built<V, S, C, K::BlobKind, &blob_case, &K::blob_table, 10, 11>(state);
@@ -522,6 +549,12 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("lathe" + suffix, [](auto v) { return &shapes_lathe<typename decltype(v)::type, S, C>; });
     lane_types("spline_lathe" + suffix, [](auto v) { return &shapes_spline_lathe<typename decltype(v)::type, S, C>; });
     lane_types("sor" + suffix, [](auto v) { return &shapes_sor<typename decltype(v)::type, S, C>; });
+    lane_types("sweep_linear" + suffix,
+               [](auto v) { return &shapes_sweep<typename decltype(v)::type, S, C, &sweep_linear_case, 26>; });
+    lane_types("sweep_cubic" + suffix,
+               [](auto v) { return &shapes_sweep<typename decltype(v)::type, S, C, &sweep_cubic_case, 27>; });
+    lane_types("sweep_b_spline" + suffix,
+               [](auto v) { return &shapes_sweep<typename decltype(v)::type, S, C, &sweep_b_spline_case, 28>; });
     lane_types("csg" + suffix, [](auto v) { return &shapes_csg<typename decltype(v)::type, S, C>; });
     lane_types("blob" + suffix, [](auto v) { return &shapes_blob<typename decltype(v)::type, S, C>; });
     lane_types("blob_exp" + suffix, [](auto v) { return &shapes_blob_exp<typename decltype(v)::type, S, C>; });

@@ -118,11 +118,11 @@ struct PolyInterval {
     V lo, hi, stop;
 };
 template <class V>
-inline PolyInterval<V> poly_interval(const V& lo, const V& hi) noexcept {
+inline PolyInterval<V> poly_interval(const V& lo, const V& hi, double relative_stop = kPolyRootStop<V>) noexcept {
     const simd::mask_t<V> valid = (lo <= hi) && simd::is_finite(lo) && simd::is_finite(hi);
     const V span = simd::max(simd::max(simd::abs(lo), simd::abs(hi)), hi - lo);
     return {valid, simd::select(valid, lo, V(0)), simd::select(valid, hi, V(0)),
-            lit<V>(kPolyRootStop<V>) * simd::select(valid, span, V(1))};
+            lit<V>(relative_stop) * simd::select(valid, span, V(1))};
 }
 
 // The split points of level 0 for p = sum_{k <= D} c[k] x^k on [lo_safe, hi_safe]: pts[0] =
@@ -241,7 +241,9 @@ inline PolyRoot<V> polynomial_first_root(const V (&c)[D + 1], const V& lo, const
 // root of level-0 piece j (where p changes sign across it), slot 2 j - 1 the touch at the
 // critical point between pieces j - 1 and j (|p| within touch_error, as polynomial_first_root's;
 // a root next to it may be reported twice, once in each). Lanes with lo > hi or non-finite ends
-// find nothing.
+// find nothing. relative_stop replaces kPolyRootStop where the caller needs less: a root at
+// which what it computes is stationary (sphere_sweep.hpp's envelope) needs only the square root
+// of the final accuracy.
 template <class V, int D>
 struct PolyRoots {
     static constexpr int kSlots = 2 * D - 1;
@@ -249,10 +251,11 @@ struct PolyRoots {
     V x[kSlots];
 };
 template <int D, class V, class TouchError>
-inline PolyRoots<V, D> polynomial_roots(const V (&c)[D + 1], const V& lo, const V& hi, TouchError&& touch_error) noexcept {
+inline PolyRoots<V, D> polynomial_roots(const V (&c)[D + 1], const V& lo, const V& hi, TouchError&& touch_error,
+                                        double relative_stop = kPolyRootStop<V>) noexcept {
     static_assert(D >= 1 && D <= 10, "degree 1 to 10");
     using M = simd::mask_t<V>;
-    const PolyInterval<V> iv = poly_interval(lo, hi);
+    const PolyInterval<V> iv = poly_interval(lo, hi, relative_stop);
     const M valid = iv.valid;
     const V stop = iv.stop, lo_safe = iv.lo, hi_safe = iv.hi;
     V pts[D + 1];

@@ -28,11 +28,14 @@
 //    bounding sphere holds the point at X. So joints and overlapping segments never show an
 //    inner surface, from outside or inside.
 //
-// Every root of D and P on [0, 1] is found by polynomial.hpp's derivative isolation in double
-// (float lanes widened), about the ray's closest approach to the segment's bounding sphere so the
-// coefficients keep the segment's size wherever the ray starts. Packet-uniform choices (a segment
-// no lane's ray meets is skipped; the following runs while any lane needs it) change no lane's
-// bits, so SIMD equals scalar bit for bit.
+// Every root of D and P on [0, 1] is found in double (float lanes widened), by polynomial.hpp's
+// derivative isolation for cubic paths and in closed form for straight ones (both quadratics),
+// about the ray's closest approach to the segment's bounding sphere so the coefficients keep the
+// segment's size wherever the ray starts. A segment is skipped before any root is sought where
+// D's Bernstein coefficients are all negative (no sphere of it meets the line), and P is solved
+// only where D is positive somewhere. Packet-uniform choices (a segment no lane needs is
+// skipped; the following pass runs while any lane needs it) change no lane's bits, so SIMD
+// equals scalar bit for bit.
 //
 // Hits record the segment's s in u and the segment's number in the sweep in v; the normal is the
 // direction from c(s) to the hit point, outward from the sphere that the hit lies on.
@@ -65,12 +68,49 @@ struct SweepIntervals {
     W entry[K], exit[K], s_entry[K], s_exit[K];
 };
 
+// The roots of D and P are refined to 2^-30 of the segment: an interval's end is stationary in s
+// at a root of P (an error e in s moves it by O(e^2)), and a root of D only separates chords, its
+// own touching point moving by O(e).
+inline constexpr double kSweepRootStop = 0x1p-30;
+
+inline constexpr double binomial(int n, int k) noexcept {
+    double b = 1;
+    for (int j = 1; j <= k; ++j) b = b * (n - k + j) / j;
+    return b;
+}
+
+// The roots on [0, 1] of c0 + c1 s + c2 s^2 in closed form, laid out as polynomial_roots<2>
+// lays them out with every critical point taken: slots 0 and 2 the roots in increasing order
+// (where the sign changes), slot 1 the vertex -c1 / (2 c2) where it lies inside. Straight
+// segments' D and P are quadratics.
+template <class W>
+inline PolyRoots<W, 2> quadratic_roots_01(const W (&c)[3], const simd::mask_t<W>& live) noexcept {
+    using M = simd::mask_t<W>;
+    const W zero(0), one(1);
+    const M square = c[2] != zero;
+    const W disc = simd::fma(c[1], c[1], W(-4) * c[0] * c[2]);
+    const W root = simd::sqrt(simd::max(disc, zero));
+    // q = -(c1 + sign(c1) sqrt(disc)) / 2: the roots q / c2 and c0 / q without cancellation.
+    const W q = W(-0.5) * (c[1] + simd::select(c[1] < zero, simd::neg(root), root));
+    const W r1 = q / simd::select(square, c[2], one), r2 = c[0] / simd::select(q != zero, q, one);
+    const W lin = simd::neg(c[0]) / simd::select(c[1] != zero, c[1], one);
+    const M two = live && square && (disc > zero) && (q != zero);
+    const M one_root = live && simd::mask_not(square) && (c[1] != zero);
+    const W a = simd::select(two, simd::min(r1, r2), lin), b = simd::max(r1, r2);
+    const W vertex = W(-0.5) * c[1] / simd::select(square, c[2], one);
+    PolyRoots<W, 2> out;
+    out.x[0] = a, out.found[0] = (two || one_root) && (a >= zero) && (a <= one);
+    out.x[1] = vertex, out.found[1] = live && square && (vertex > zero) && (vertex < one);
+    out.x[2] = b, out.found[2] = two && (b >= zero) && (b <= one);
+    return out;
+}
+
 // Segment e's intervals for rays p + u d (p relative to the segment's bounding-sphere centre),
 // in double lanes W, for a path of degree Deg (1 or 3), in the lanes of `live`.
 template <int Deg, class W>
 inline SweepIntervals<W, 2 * Deg + 1> sweep_segment_intervals(const SphereSweepSoA& sw, std::size_t e, const Vec3<W>& p,
                                                               const Vec3<W>& d, const W& dd,
-                                                              const simd::mask_t<W>& live) noexcept {
+                                                              const simd::mask_t<W>& live_in) noexcept {
     using M = simd::mask_t<W>;
     constexpr int K = 2 * Deg + 1;
     constexpr int DegD = 2 * Deg, DegP = 4 * Deg - 2;
@@ -104,6 +144,19 @@ inline SweepIntervals<W, 2 * Deg + 1> sweep_segment_intervals(const SphereSweepS
     for (int j = 0; j <= DegD; ++j) D[j] = simd::neg(dd * G[j]);
     for (int a = 0; a <= Deg; ++a)
         for (int b = 0; b <= Deg; ++b) D[a + b] = simd::fma(Q[a], Q[b], D[a + b]);
+    SweepIntervals<W, K> out;
+    for (int c = 0; c < K; ++c) out.entry[c] = inf, out.exit[c] = simd::neg(inf), out.s_entry[c] = out.s_exit[c] = W(0);
+    // D's Bernstein coefficients bound it on [0, 1] (b_i = sum_{j <= i} C(i, j) / C(n, j) D_j):
+    // where all are negative no sphere of the segment meets the line, as for most rays through a
+    // segment's bounding sphere, and the segment is done without solving anything.
+    M meets = simd::mask_of<W>(false);
+    for (int i = 0; i <= DegD; ++i) {
+        W b(0);
+        for (int j = 0; j <= i; ++j) b = simd::fma(W(binomial(i, j) / binomial(DegD, j)), D[j], b);
+        meets = meets || (b >= W(0));
+    }
+    const M live = live_in && meets;
+    if (simd::none(live)) return out;
     for (int j = 0; j < DegD; ++j) A[j] = W(CdC[j]);
     for (int j = 0; j < Deg; ++j) A[j] = simd::fma(W(double(-(j + 1))), pc[j + 1], A[j]);
     for (int j = 0; j < Deg; ++j) B[j] = W(double(j + 1)) * cd[j + 1];
@@ -126,13 +179,17 @@ inline SweepIntervals<W, 2 * Deg + 1> sweep_segment_intervals(const SphereSweepS
         for (int a = 0; a < 2 * Deg - 1; ++a)
             for (int b = 0; b <= DegD; ++b) P[a + b] = simd::fma(BB[a], G[b], P[a + b]);
     }
-    SweepIntervals<W, K> out;
-    for (int c = 0; c < K; ++c) out.entry[c] = inf, out.exit[c] = simd::neg(inf), out.s_entry[c] = out.s_exit[c] = W(0);
     // Only sign changes split the s-range; touches do not (a double root of D that is a minimum
     // joins its two sides, a maximum at 0 is a single grazing point).
     const auto no_touch = [](const W&, const W&) { return W(0); };
     const W zero(0), one(1);
-    const PolyRoots<W, DegD> d_roots = polynomial_roots<DegD>(D, simd::select(live, zero, one), simd::select(live, one, zero), no_touch);
+    const W lo = simd::select(live, zero, one), hi = simd::select(live, one, zero);
+    const PolyRoots<W, DegD> d_roots = [&] {
+        if constexpr (Deg == 1)
+            return quadratic_roots_01(D, live);
+        else
+            return polynomial_roots<DegD>(D, lo, hi, no_touch, kSweepRootStop);
+    }();
     const W inv_dd = W(1) / dd;
     // Component of s: the number of D's roots (sign changes, even slots) before it.
     const auto component = [&](const W& s) {
@@ -173,10 +230,19 @@ inline SweepIntervals<W, 2 * Deg + 1> sweep_segment_intervals(const SphereSweepS
     // not show and rounding may lift off zero; a critical point is an s like any other, whose
     // chord (where D >= 0) lies in the sweep, so taking them all costs no accuracy.
     const auto every_critical_point = [](const W&, const W&) { return W(std::numeric_limits<double>::infinity()); };
-    const PolyRoots<W, DegP> p_roots =
-        polynomial_roots<DegP>(P, simd::select(live, zero, one), simd::select(live, one, zero), every_critical_point);
+    // Only lanes whose line meets some sphere of the segment (D > 0 at s = 0, or a sign change).
+    M any_chord = live && (D[0] > zero);
+    for (int j = 0; j < PolyRoots<W, DegD>::kSlots; j += 2) any_chord = any_chord || (live && d_roots.found[j]);
+    if (simd::none(any_chord)) return out;
+    const W p_lo = simd::select(any_chord, zero, one), p_hi = simd::select(any_chord, one, zero);
+    const PolyRoots<W, DegP> p_roots = [&] {
+        if constexpr (Deg == 1)
+            return quadratic_roots_01(P, any_chord);
+        else
+            return polynomial_roots<DegP>(P, p_lo, p_hi, every_critical_point, kSweepRootStop);
+    }();
     for (int j = 0; j < PolyRoots<W, DegP>::kSlots; ++j) {
-        const M root = live && p_roots.found[j];
+        const M root = any_chord && p_roots.found[j];
         if (simd::none(root)) continue;  // uniform: no lane has a root in this slot
         add(root, p_roots.x[j], component(p_roots.x[j]), false);
     }
