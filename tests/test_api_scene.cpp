@@ -89,7 +89,9 @@ const char* const kJson = R"({
         {"type": "box", "min": [-0.4, -0.4, -0.4], "max": [0.4, 0.4, 0.4]},
         {"type": "cylinder", "base": [0, -1, 0], "cap": [0, 1, 0], "radius": 0.2, "material": "mirror"},
         {"type": "cone", "base": [-1, 0, 0], "base_radius": 0.3, "cap": [1, 0, 0], "cap_radius": 0}],
-     "material": "red", "transform": [{"translate": [1.5, 2, -1]}]}
+     "material": "red", "transform": [{"translate": [1.5, 2, -1]}]},
+    {"type": "sphere_sweep", "spline": "cubic", "material": "red", "transform": [{"rotate": [0, 20, 0]}],
+     "spheres": [[-1, -0.8, -3, 0.05], [-0.5, -0.6, -3, 0.1], [0, -0.5, -3.2, 0.12], [0.5, -0.6, -3, 0.1], [1, -0.8, -3, 0.05]]}
   ],
   "render": {"max_depth": 3, "samples_per_pixel": 2, "shadow_offset": 2e-5}
 })";
@@ -198,6 +200,10 @@ Scene build_in_code() {
                  CsgChild::of(CappedCone{{-1, 0, 0}, 0.3, {1, 0, 0}, 0})}};
     drilled.children[1].material = m_mirror;
     CHECK(s.add(drilled, with(m_red, Transform::translate({1.5, 2, -1}))) == 21);
+    SphereSweep sweep;
+    sweep.spline = SphereSweepSpline::cubic;
+    sweep.spheres = {{{-1, -0.8, -3}, 0.05}, {{-0.5, -0.6, -3}, 0.1}, {{0, -0.5, -3.2}, 0.12}, {{0.5, -0.6, -3}, 0.1}, {{1, -0.8, -3}, 0.05}};
+    CHECK(s.add(sweep, with(m_red, Transform::rotate_y(20))) == 22);
     return s;
 }
 
@@ -226,8 +232,8 @@ TEST_CASE("a scene built in code renders bit-identical to the same scene loaded 
         CHECK(table.count == table_of<Kind>(b.tables).count);
     });
     CHECK(a.effects.names() == b.effects.names());
-    CHECK(from_json.object_count() == 22);
-    CHECK(in_code.object_count() == 22);
+    CHECK(from_json.object_count() == 23);
+    CHECK(in_code.object_count() == 23);
     CHECK(table_of<PatchKind>(b.tables).count > 0);
     CHECK(table_of<CylinderKind>(b.tables).count == 1);
     CHECK(table_of<ConeKind>(b.tables).count == 1);
