@@ -291,6 +291,15 @@ add_custom_command(
   COMMENT "Generating the large height field scene (4096 x 4096)")
 add_custom_target(heightfield_large_scene ALL DEPENDS ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.pgm
   ${LANECAST_GENERATED_SCENE_DIR}/heightfield-large.json)
+# A cube with 1,000 spheres subtracted and a ball with an inverse union of 400 (scenes/generators/make_csg_cheese.cpp).
+add_executable(make_csg_cheese scenes/generators/make_csg_cheese.cpp)
+add_custom_command(
+  OUTPUT ${LANECAST_GENERATED_SCENE_DIR}/csg-cheese.json
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LANECAST_GENERATED_SCENE_DIR}
+  COMMAND make_csg_cheese ${LANECAST_GENERATED_SCENE_DIR}/csg-cheese.json
+  DEPENDS make_csg_cheese
+  COMMENT "Generating the large CSG scene (1,000 spheres from a cube)")
+add_custom_target(csg_cheese_scene ALL DEPENDS ${LANECAST_GENERATED_SCENE_DIR}/csg-cheese.json)
 endif()
 
 # ---- the command-line renderer --------------------------------------------------------------
@@ -383,7 +392,7 @@ if(LANECAST_BUILD_TESTS)
     LANECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LANECAST_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(LANECAST_BUILD_GENERATORS)  # the generated scenes the tests render (build/scenes/)
     target_compile_definitions(lanecast_tests PRIVATE LANECAST_GENERATED_SCENES=1)
-    add_dependencies(lanecast_tests heightfield_large_scene)
+    add_dependencies(lanecast_tests heightfield_large_scene csg_cheese_scene)
   endif()
   include(doctest)
   # The tests run under a fixed memory budget (src/scene/budget.hpp), not half of whatever
@@ -481,6 +490,7 @@ if(LANECAST_BUILD_TESTS)
     tests/hard/test_hard_spline_prism.cpp
     tests/hard/test_hard_lathe_spline.cpp
     tests/hard/test_hard_sphere_sweep.cpp
+    tests/hard/test_hard_csg.cpp
     scenes/generators/terrain.cpp
   )
   add_executable(lanecast_hard_tests ${LANECAST_HARD_TEST_SOURCES})

@@ -375,6 +375,40 @@ void shapes_csg(benchmark::State& state) {
     });
 }
 
+// A plate (a thin box) perforated by n x n spheres, one difference of n^2 + 1 leaves, seen
+// face-on: a ray meets the few holes near it, so its cost should stay flat as n^2 grows.
+inline K::CsgPrimitive csg_plate(int n) {
+    const double step = 2.0 / n;  // the holes (radius 0.4 step) go through the plate (0.6 step thick)
+    std::vector<K::CsgNode> children{K::csg_box({-1, -1, -0.3 * step}, {1, 1, 0.3 * step}, Affine3::identity())};
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            children.push_back(K::csg_quadric(K::QuadricShape::ellipsoid, {0.4 * step, 0.4 * step, 0.4 * step}, {},
+                                              Affine3::translate({-1 + step * (i + 0.5), -1 + step * (j + 0.5), 0})));
+    K::CsgNode d;
+    d.op = K::CsgNode::Op::difference;
+    d.children = std::move(children);
+    return K::make_csg(d);
+}
+template <class V, RaySet S, int N>
+void shapes_csg_plate(benchmark::State& state) {
+    const K::CsgPrimitive p = csg_plate(N);
+    const lanecast::CsgSoA table = K::csg_table({p}, {0});
+    const RaySoA rays = shape_rays(S, {0.1f, 0.2f, -5}, p.bounds.lo, p.bounds.hi, 29);
+    std::size_t hits = 0;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < lanecast::bench_shapes::kRays; i += simd::width_v<V>) {
+            const RayPacket<V> ray = load_rays<V>(rays, i);
+            HitPacket<V> hit = no_hit(ray);
+            K::CsgKind::intersect(table, 0, 10, ray, hit);
+            hits += static_cast<std::size_t>(simd::count(hit_lanes(hit)));
+            benchmark::DoNotOptimize(hit.t);
+        }
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * lanecast::bench_shapes::kRays));
+    state.counters["hit_rate"] = double(hits) / double(state.iterations() * lanecast::bench_shapes::kRays);
+    state.counters["leaves"] = double(N * N + 1);
+}
+
 // Each copy a row of the capped kind's table (the kernel reads one row per test).
 template <class V, RaySet S, Copies C, class Kind, auto Make, std::uint32_t Seed>
 void shapes_capped(benchmark::State& state) {
@@ -569,6 +603,11 @@ void register_set(const std::string& tag, const std::string& set, const std::str
     lane_types("cone" + suffix, [](auto v) { return &shapes_capped<typename decltype(v)::type, S, C, K::ConeKind, &cone_case, 17>; });
     lane_types("disc" + suffix, [](auto v) { return &shapes_disc<typename decltype(v)::type, S, C>; });
     if (C == Copies::coincident) return;
+    if (S == RaySet::image) {
+        lane_types("csg_plate_16", [](auto v) { return &shapes_csg_plate<typename decltype(v)::type, S, 4>; });
+        lane_types("csg_plate_256", [](auto v) { return &shapes_csg_plate<typename decltype(v)::type, S, 16>; });
+        lane_types("csg_plate_4096", [](auto v) { return &shapes_csg_plate<typename decltype(v)::type, S, 64>; });
+    }
     lane_types("torus_ferrari", [](auto v) { return &shapes_torus<typename decltype(v)::type, S, QuarticSolver::ferrari, C>; });
 }
 

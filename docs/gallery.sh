@@ -22,6 +22,7 @@ scenes=(
   scenes/sweeps.json
   scenes/patches.json
   scenes/csg.json
+  "$build/scenes/csg-cheese.json"
   scenes/capped.json
   scenes/blobs.json
   scenes/implicit.json

@@ -331,33 +331,52 @@ struct LatheSoA {
 // unit frame x = R (w - centre) (torus.hpp's TorusFrame: tube radius torus_rho, bound stretch
 // torus_y_scale); kCsgCapped, a capped cylinder or cone in its canonical frame x = R (w - centre)
 // (src/geometry/capped.hpp: x^2 + z^2 <= (1 + capped_slope y)^2, 0 <= y <= 1). Columns a kind
-// does not use are zero. crossings[i] is 4 for an object with a
-// torus leaf (a torus has up to four crossings along a line), else 2. leaf_material: the material
-// a leaf's surface shows (its own child's, or the object's). Leaves of object i are
-// leaves[leaf_begin[i] .. + leaf_count[i]); its expression is program[program_begin[i] ..
-// + program_count[i]) in postfix: a value k >= 0 pushes "inside leaf k" (k local to the object),
-// kCsgUnion / kCsgIntersection / kCsgDifference pop two and push the result.
-inline constexpr std::int32_t kCsgUnion = -1, kCsgIntersection = -2, kCsgDifference = -3;
+// does not use are zero. crossings[i] is 4 for an object with a torus leaf (a torus has up to
+// four crossings along a line), else 2. leaf_material: the material a leaf's surface shows (its
+// own child's, or the object's). Leaves of object i are leaves[leaf_begin[i] .. + leaf_count[i]).
+//
+// Its expression is a binary tree of nodes[node_begin[i] .. + node_count[i]), children before
+// parents, the root last. node_op: kCsgNodeLeaf (node_a: the global leaf index), kCsgNodeUnion,
+// kCsgNodeIntersection, kCsgNodeDifference (node_a minus node_b, global node indices) or
+// kCsgNodeComplement (of node_a). Every node has a box (node_lo_*, node_hi_*, grown outward)
+// outside which its value is node_outside (1: inside, the complement of a bounded solid; 0:
+// outside); node_bounded is 0 where the box is the whole space, 2 where it is empty, else 1. The kernel prunes, per packet,
+// every node whose box the ray segment misses.
+inline constexpr std::int32_t kCsgNodeLeaf = 0, kCsgNodeUnion = 1, kCsgNodeIntersection = 2, kCsgNodeDifference = 3,
+                              kCsgNodeComplement = 4;
 inline constexpr std::int32_t kCsgQuadric = 0, kCsgBox = 1, kCsgTorus = 2, kCsgCapped = 3;
 struct CsgSoA {
-    AlignedVector<std::int32_t> leaf_begin, leaf_count, program_begin, program_count, crossings, material;
+    AlignedVector<std::int32_t> leaf_begin, leaf_count, node_begin, node_count, crossings, material;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     QuadricSoA leaves;  // material unused; the centre of every leaf kind
     AlignedVector<std::int32_t> leaf_solid, leaf_material;
     AlignedVector<float> frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x, frame_r2y,
         frame_r2z, torus_rho, torus_y_scale, capped_slope;
-    std::vector<std::int32_t> program;  // read as one uniform sequence per object, never per lane
+    // Each leaf's reach: its node's box met with every ancestor's (leaf_reach: 0 the whole
+    // space, 1 the box, 2 empty); the kernel holds the leaf outside beyond it.
+    AlignedVector<std::int32_t> leaf_reach;
+    AlignedVector<float> leaf_reach_lo_x, leaf_reach_lo_y, leaf_reach_lo_z, leaf_reach_hi_x, leaf_reach_hi_y, leaf_reach_hi_z;
+    // Read as uniform values per node, never per lane.
+    std::vector<std::int32_t> node_op, node_a, node_b, node_outside, node_bounded;
+    std::vector<float> node_lo_x, node_lo_y, node_lo_z, node_hi_x, node_hi_y, node_hi_z;
+    // An object of few leaves (whole_slots[i] >= 0) runs its whole tree's program: whole_program
+    // [whole_program_begin[i] .. + whole_length[i]) over slots whole_leaf[whole_leaf_begin[i] ..
+    // + whole_slots[i]) (each a global leaf index).
+    AlignedVector<std::int32_t> whole_slots, whole_length, whole_leaf_begin, whole_program_begin;
+    std::vector<std::int32_t> whole_leaf, whole_program;
     std::size_t count = 0;
 
     void resize(std::size_t n) {
         count = n;
-        resize_columns(n, leaf_begin, leaf_count, program_begin, program_count, crossings, material, bound_lo_x,
-                       bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z);
+        resize_columns(n, leaf_begin, leaf_count, node_begin, node_count, crossings, material, bound_lo_x,
+                       bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z, whole_slots, whole_length,
+                       whole_leaf_begin, whole_program_begin);
     }
     void resize_leaves(std::size_t n) {
         leaves.resize(n);
         resize_columns(n, leaf_solid, leaf_material, frame_r0x, frame_r0y, frame_r0z, frame_r1x, frame_r1y, frame_r1z, frame_r2x,
-                       frame_r2y, frame_r2z, torus_rho, torus_y_scale, capped_slope);
+                       frame_r2y, frame_r2z, torus_rho, torus_y_scale, capped_slope, leaf_reach, leaf_reach_lo_x,
+                       leaf_reach_lo_y, leaf_reach_lo_z, leaf_reach_hi_x, leaf_reach_hi_y, leaf_reach_hi_z);
     }
 };
 

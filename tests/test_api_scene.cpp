@@ -170,9 +170,11 @@ Scene build_in_code() {
     blinn.components = {bar, {{0, 0.4, 0}, 0.3, 0.8}};
     s.add(blinn, with(m_red, Transform::translate({-2.5, -1, 0.5})));
     Csg inner{CsgOp::union_, {CsgChild::of(Torus{0.4, 0.1})}};
-    Csg csg{CsgOp::difference,
+    // A difference written as an intersection with inverse children.
+    Csg csg{CsgOp::intersection,
             {CsgChild::of(Sphere{{0, 0, 0}, 0.5}), CsgChild::of(Box{{0, 0, -1}, {1, 1, 1}}),
              CsgChild::of(inner, Transform::rotate_x(90))}};
+    csg.children[1].inverse = csg.children[2].inverse = true;
     s.add(csg, with(m_red, Transform::translate({0, 2.5, 1})));
     const float heights[] = {0, 0.5f, 0, 0.25f, 1, 0.25f, 0, 0.5f, 0.1f};
     HeightField hf;

@@ -164,6 +164,7 @@ void q_roots(const LeafD& l, const Vec3<double>& o, const Vec3<double>& d, std::
 // The tree's value at point w; leaves are numbered in depth-first order (make_csg's order).
 bool inside(const CsgNode& n, const std::vector<LeafD>& leaves, std::size_t& next, const Vec3<double>& w) {
     if (n.op == CsgNode::Op::leaf) return leaf_inside(leaves[next++], w);
+    if (n.op == CsgNode::Op::complement) return !inside(n.children.front(), leaves, next, w);
     bool v = false;
     for (std::size_t c = 0; c < n.children.size(); ++c) {
         const bool x = inside(n.children[c], leaves, next, w);  // every child consumes its leaves
@@ -342,17 +343,183 @@ TEST_CASE("csg: SIMD equals scalar float bit for bit on adversarial rays (hits, 
     }
 }
 
-TEST_CASE("make_csg: unbounded, empty and oversized solids are refused") {
+TEST_CASE("make_csg: unbounded, empty, crowded and too deep solids are refused") {
     using O = CsgNode::Op;
     CHECK_THROWS_AS(make_csg(op(O::union_, {sphere({0, 0, 0}, 1), csg_half_space({0, 0, 0}, {0, 1, 0}, kId)})),
                     std::invalid_argument);
     CHECK_THROWS_AS(make_csg(op(O::difference, {cylinder(1, kId), sphere({0, 0, 0}, 1)})), std::invalid_argument);
     CHECK_THROWS_AS(make_csg(op(O::intersection, {sphere({0, 0, 0}, 1), sphere({5, 0, 0}, 1)})), std::invalid_argument);
     CHECK_NOTHROW(make_csg(op(O::intersection, {cylinder(1, kId), sphere({0, 0, 0}, 2)})));
-    std::vector<CsgNode> many(kMaxCsgLeaves + 1, sphere({0, 0, 0}, 1));
+    // The inverse of a bounded solid is unbounded; inside an intersection it subtracts.
+    CHECK_THROWS_AS(make_csg(op(O::complement, {sphere({0, 0, 0}, 1)})), std::invalid_argument);
+    CHECK_NOTHROW(make_csg(op(O::intersection, {sphere({0, 0, 0}, 1), op(O::complement, {sphere({1, 0, 0}, 1)})})));
+    // More than kCsgPieceLeaves leaves whose boxes share a point: refused; that many, accepted.
+    std::vector<CsgNode> crowd(kCsgPieceLeaves + 1, sphere({0, 0, 0}, 1));
+    CHECK_THROWS_AS(make_csg(op(O::union_, crowd)), std::invalid_argument);
+    crowd.pop_back();
+    CHECK_NOTHROW(make_csg(op(O::union_, crowd)));
+    // More than kMaxCsgLeaves leaves, apart: refused.
+    std::vector<CsgNode> many;
+    for (int k = 0; k <= kMaxCsgLeaves; ++k) many.push_back(sphere({3.0 * k, 0, 0}, 1));
     CHECK_THROWS_AS(make_csg(op(O::union_, many)), std::invalid_argument);
     many.pop_back();
     CHECK_NOTHROW(make_csg(op(O::union_, many)));
+    // Alternating operations nest without flattening: deeper than kCsgMaxDepth is refused.
+    CsgNode deep = sphere({0, 0, 0}, 1);
+    for (int level = 0; level < kCsgMaxDepth; ++level)
+        deep = op(level % 2 ? O::union_ : O::intersection, {deep, sphere({0.01 * level, 0, 0}, 1)});
+    CHECK_THROWS_AS(make_csg(deep), std::invalid_argument);
+}
+
+namespace {
+// A cube with per_axis^3 spheres on a jittered grid subtracted: each sphere overlaps its
+// neighbours', and the rays meet a few dozen of them at most.
+CsgNode swiss_cheese(int per_axis, std::uint32_t seed) {
+    using O = CsgNode::Op;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.25, 0.25);
+    const double step = 2.0 / per_axis;
+    std::vector<CsgNode> children{csg_box({-1, -1, -1}, {1, 1, 1}, kId)};
+    for (int i = 0; i < per_axis; ++i)
+        for (int j = 0; j < per_axis; ++j)
+            for (int k = 0; k < per_axis; ++k) {
+                const Vec3<double> c{-1 + step * (i + 0.5 + jitter(rng)), -1 + step * (j + 0.5 + jitter(rng)),
+                                     -1 + step * (k + 0.5 + jitter(rng))};
+                children.push_back(sphere(c, step * (0.35 + 0.2 * (jitter(rng) + 0.25))));
+            }
+    return op(O::difference, children);
+}
+// The fraction of the kernel's oracle disagreements, and the hits, over `count` rays.
+void check_against_oracle(const CsgNode& n, std::uint32_t seed, std::size_t count, int min_hits) {
+    const CsgSoA s = table_of_one(n);
+    const std::vector<LeafD> leaves = stored_leaves(s);
+    const RaySoA rays = random_rays(seed, count);
+    int hits = 0, disagree = 0, far = 0;
+    for (std::size_t i = 0; i < rays.count; ++i) {
+        const RayPacket<float> ray = load_rays<float>(rays, i);
+        HitPacket<float> h = no_hit(ray);
+        CsgKind::intersect(s, 0, kKind, ray, h);
+        double t_ref = 0;
+        const bool ref = oracle_first(n, leaves, {ray.org.x, ray.org.y, ray.org.z}, {ray.dir.x, ray.dir.y, ray.dir.z}, t_ref);
+        if ((h.kind != kMissKind) != ref) {
+            ++disagree;
+            continue;
+        }
+        if (!ref) continue;
+        ++hits;
+        if (std::fabs(h.t - t_ref) > 1e-4 * t_ref) ++far;
+    }
+    INFO("hits ", hits, ", disagreements ", disagree, ", off by more than 1e-4: ", far);
+    CHECK(hits >= min_hits);
+    CHECK(disagree <= 2);
+    CHECK(far <= 2);
+}
+}  // namespace
+
+TEST_CASE("csg: 1,000 spheres subtracted from a box, against the oracle and SIMD == scalar") {
+    const CsgNode cheese = swiss_cheese(10, 7);
+    check_against_oracle(cheese, 61, 4000, 2500);
+    const CsgSoA s = table_of_one(cheese);
+    CHECK(s.leaf_count[0] == 1001);
+    const Bounds3f b = CsgKind::bounds(s, 0);
+    const RayTarget target{(b.lo + b.hi) * 0.5f, 0.5f * length(b.hi - b.lo), [b](Rng& rng) {
+                               return Vec3<float>{float(rng.uniform(b.lo.x, b.hi.x)), float(rng.uniform(b.lo.y, b.hi.y)),
+                                                  float(rng.uniform(b.lo.z, b.hi.z))};
+                           }};
+    // Incoherent packets meet more than kCsgPieceLeaves leaves together: pieces and lanes one at
+    // a time, with the one-pass hits bit for bit.
+    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { CsgKind::intersect(s, 0, kKind, ray, hit); };
+    const auto occluded = [&](const auto& ray, std::size_t) { return CsgKind::occluded(s, 0, ray); };
+    check_packets_match_scalar(target, {83ull}, kKind, kernel, occluded, 5000);
+}
+
+TEST_CASE("csg: a ray keeps state for the leaves near it only (the program of its piece)") {
+    const CsgSoA s = table_of_one(swiss_cheese(10, 7));
+    const RaySoA rays = random_rays(62, 2000);
+    double slots = 0;
+    int most = 0, far_kept = 0;
+    for (std::size_t i = 0; i < rays.count; ++i) {
+        const RayPacket<float> ray = load_rays<float>(rays, i);
+        const Vec3<float> inv{1 / ray.dir.x, 1 / ray.dir.y, 1 / ray.dir.z};
+        float lo = 0, hi = 1e30f;
+        const float blo[3] = {s.bound_lo_x[0], s.bound_lo_y[0], s.bound_lo_z[0]};
+        const float bhi[3] = {s.bound_hi_x[0], s.bound_hi_y[0], s.bound_hi_z[0]};
+        csg_clip_to_box(ray.org, inv, blo, bhi, lo, hi);
+        if (!(lo <= hi)) continue;
+        CsgPieceProgram pc;
+        const bool lane = true;
+        CsgPruner<float> pruner{s, ray.org, inv, lo, hi, lane, pc};
+        pruner.emit(s.node_begin[0] + s.node_count[0] - 1);
+        // Every sphere kept is one whose box the ray meets: its centre within sqrt(3) of its
+        // largest radius (0.12) of the ray's line.
+        for (std::int32_t k = 0; k < pc.slots; ++k) {
+            if (pc.leaf[k] == 0) continue;  // the cube
+            const Vec3<float> c = s.leaves.center(static_cast<std::size_t>(pc.leaf[k])) - ray.org;
+            const Vec3<float> off = c - ray.dir * dot(c, ray.dir);
+            if (length(off) > 0.25f) ++far_kept;
+        }
+        slots += pc.slots;
+        most = std::max(most, pc.slots);
+        CHECK_FALSE(pc.overflow);
+    }
+    INFO("mean slots ", slots / 2000, ", most ", most, " of 1,001 leaves");
+    CHECK(far_kept == 0);
+    CHECK(slots / 2000 < 30);
+    CHECK(most <= kCsgPieceLeaves);
+}
+
+TEST_CASE("csg: a ray along 300 spheres in a row is run in pieces, against the oracle") {
+    using O = CsgNode::Op;
+    std::vector<CsgNode> row;
+    for (int k = 0; k < 300; ++k) row.push_back(sphere({-1.5 + 0.01 * k, 0.002 * std::sin(k), 0}, 0.006 + 0.001 * (k % 3)));
+    const CsgNode n = op(O::difference, {csg_box({-1.6, -0.05, -0.05}, {1.6, 0.05, 0.05}, kId), op(O::union_, row)});
+    const CsgSoA s = table_of_one(n);
+    const std::vector<LeafD> leaves = stored_leaves(s);
+    int wrong = 0, hits = 0;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1, 1);
+    for (int i = 0; i < 400; ++i) {
+        // Nearly along the row, from beyond either end: hundreds of leaves on one ray.
+        const float side = i % 2 ? 1.0f : -1.0f;
+        const Vec3<float> o{3 * side, 0.004f * u(rng), 0.004f * u(rng)};
+        const Vec3<float> d = normalize(Vec3<float>{-side, 0.0005f * u(rng), 0.0005f * u(rng)});
+        const RayPacket<float> ray{o, d, 0.0f, 1e30f};
+        HitPacket<float> h = no_hit(ray);
+        CsgKind::intersect(s, 0, kKind, ray, h);
+        double t_ref = 0;
+        const bool ref = oracle_first(n, leaves, {o.x, o.y, o.z}, {d.x, d.y, d.z}, t_ref);
+        if ((h.kind != kMissKind) != ref || (ref && std::fabs(h.t - t_ref) > 1e-4 * t_ref)) ++wrong;
+        hits += ref;
+    }
+    INFO(wrong, " wrong of 400, ", hits, " hits");
+    CHECK(hits > 300);
+    CHECK(wrong == 0);
+}
+
+TEST_CASE("csg: an inverse child subtracts — the same hits as the difference, bit for bit") {
+    using O = CsgNode::Op;
+    const std::vector<CsgNode> all = expressions();
+    for (std::size_t e = 0; e < all.size(); ++e) {
+        if (all[e].op != O::difference) continue;
+        INFO("expression ", e);
+        std::vector<CsgNode> meet{all[e].children.front()};
+        for (std::size_t c = 1; c < all[e].children.size(); ++c) meet.push_back(op(O::complement, {all[e].children[c]}));
+        const CsgNode inverted = op(O::intersection, meet);
+        const CsgSoA a = table_of_one(all[e]), b = table_of_one(inverted);
+        const RaySoA rays = random_rays(70 + std::uint32_t(e), 20000);
+        int differ = 0, hits = 0;
+        for (std::size_t i = 0; i < rays.count; ++i) {
+            const RayPacket<float> ray = load_rays<float>(rays, i);
+            HitPacket<float> ha = no_hit(ray), hb = no_hit(ray);
+            CsgKind::intersect(a, 0, kKind, ray, ha);
+            CsgKind::intersect(b, 0, kKind, ray, hb);
+            hits += ha.kind != kMissKind;
+            if (ha.kind != hb.kind || std::memcmp(&ha.t, &hb.t, sizeof ha.t) != 0 || ha.v != hb.v) ++differ;
+        }
+        CHECK(hits > 2000);
+        CHECK(differ == 0);
+        check_against_oracle(inverted, 90 + std::uint32_t(e), 3000, 300);
+    }
 }
 
 TEST_CASE("make_csg: infinite cylinders whose axes cross bound their intersection without a box") {

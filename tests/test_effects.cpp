@@ -165,6 +165,12 @@ TEST_CASE("render_image: the generated large height field is bit-identical scala
     d.image.width = 96, d.image.height = 54;
     check_bit_identical(prepared(d));
 }
+TEST_CASE("render_image: the generated CSG of 1,000 spheres from a cube is bit-identical scalar vs SIMD and at 1 and 2 threads") {
+    // build/scenes/csg-cheese.json (scenes/generators/make_csg_cheese.cpp): 1,001 and 401 leaves.
+    scene::Description d = scene::load_scene(std::string(LANECAST_BINARY_DIR) + "/scenes/csg-cheese.json");
+    d.image.width = 96, d.image.height = 54;
+    check_bit_identical(prepared(d));
+}
 #endif
 
 TEST_CASE("compile: the plan of each effect scene names its effect") {

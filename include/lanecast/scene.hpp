@@ -289,6 +289,9 @@ struct LANECAST_API CsgChild {
     // The material this child's surfaces show (and its own children's that set none); empty:
     // its parent's, up to the object's ObjectOptions::material.
     std::optional<MaterialId> material;
+    // The complement of this child's solid (POV-Ray's inverse): everything outside it. An
+    // intersection with an inverse child subtracts it; the object as a whole must stay bounded.
+    bool inverse = false;
 
     static CsgChild of(const Sphere& s, std::optional<Transform> t = {});
     static CsgChild of(const Quadric& q, std::optional<Transform> t = {});

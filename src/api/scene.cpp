@@ -202,6 +202,7 @@ ObjectDesc child_of(const CsgChild& c, const std::string& path) {
     o.where.path = path;
     place(o, c.transform);
     o.has_material = c.material.has_value();
+    o.inverse = c.inverse;
     if (c.material) o.material = static_cast<std::int32_t>(std::min<MaterialId>(*c.material, 0x7FFFFFFF));
     switch (c.kind) {
         case CsgChild::Kind::sphere: o.shape = desc_of(c.sphere); break;

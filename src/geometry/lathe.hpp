@@ -196,7 +196,7 @@ inline HitCandidate<V> lathe_candidate(const RayPacket<V>& ray, const LatheSoA& 
     const auto first = static_cast<std::size_t>(s.segment_begin[i]);
     const std::size_t last = first + static_cast<std::size_t>(s.segment_count[i]);
     for (std::size_t e = first; e < last; ++e) {
-        const V y_min(s.seg_y_min[e]), y_max(s.seg_y_max[e]);
+        const V y_min(s.seg_y_min[e]);
         simd::mask_t<V> take;
         V t, seg_radial(s.seg_n_radial[e]), seg_axial(s.seg_n_axial[e]);
         if (s.seg_type[e] == kLatheAnnulus) {

@@ -103,6 +103,7 @@ struct ObjectDesc {
     std::string material_name;
     std::int32_t material = 0;       // index into Description::materials
     bool has_material = true;        // a CSG child: false takes its parent's material
+    bool inverse = false;            // a CSG child: its complement (POV-Ray's inverse)
     bool casts_shadow = true;        // false: "no_shadow", shadow rays pass through it
     SourceLocation where;
 };

@@ -23,6 +23,7 @@ std::vector<ObjectParser> make_parsers(bool child) {
             const auto& own = child && !type.child_keys.empty() ? type.child_keys : type.keys;
             keys.insert(keys.end(), own.begin(), own.end());
             keys.push_back("transform");
+            if (child) keys.push_back("inverse");
             if (!child) keys.push_back("no_shadow");
             out.push_back({type.name, std::move(keys), [parse = type.parse](const Fields& f) { return Shape(parse(f)); }});
         }

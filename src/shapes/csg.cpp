@@ -48,7 +48,7 @@ void CsgBinding::check(const Checker& c, const std::string& p, const CsgDesc& g)
         }
         if (const auto* q = std::get_if<QuadricDesc>(&child.shape); q != nullptr && q->clipped)
             c.fail(key_path(cp, "clip"),
-                   "unknown key 'clip' (accepted: 'type', 'material', 'shape', 'radii', 'coefficients', 'transform')");
+                   "unknown key 'clip' (accepted: 'type', 'material', 'shape', 'radii', 'coefficients', 'transform', 'inverse')");
         if (child.has_material) {
             const std::size_t materials = c.description().materials.size();
             if (child.material < 0 || static_cast<std::size_t>(child.material) >= materials)
@@ -86,16 +86,24 @@ CsgNode csg_expression(const Description& d, const ObjectDesc& o, const Affine3&
     } catch (const std::invalid_argument& e) {
         throw SceneError(d.name, SceneErrorKind::invalid, o.where, e.what());
     }
+    // An inverse child is the complement of its solid: everything outside it.
+    const auto inverted = [&](CsgNode n) {
+        if (!o.inverse) return n;
+        CsgNode c;
+        c.op = CsgNode::Op::complement;
+        c.children.push_back(std::move(n));
+        return c;
+    };
     if (leaf) {
         leaf->leaf.material = material;
-        return std::move(*leaf);
+        return inverted(std::move(*leaf));
     }
     const CsgDesc& c = std::get<CsgDesc>(o.shape);  // the loader and validate() admit no other child
     CsgNode n;
     n.op = c.op == CsgOp::union_ ? CsgNode::Op::union_
            : c.op == CsgOp::intersection ? CsgNode::Op::intersection : CsgNode::Op::difference;
     for (const ObjectDesc& child : c.children) n.children.push_back(csg_expression(d, child, m, material));
-    return n;
+    return inverted(std::move(n));
 }
 
 void add_csg_row(const ObjectDesc& o, RowSink& sink) {

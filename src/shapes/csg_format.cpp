@@ -56,6 +56,7 @@ CsgDesc parse_csg(const Fields& f) {
         o.has_material = false;
         if (auto m = cf.find("material")) o.material = w.material_index(*m, o.material_name), o.has_material = true;
         o.shape = type.parse(cf);
+        if (auto inv = cf.find("inverse")) o.inverse = w.boolean(*inv);
         if (auto t = cf.find("transform")) {
             o.transform = parse_transform(w, *t);
             o.transformed = true;
