@@ -269,6 +269,7 @@ struct PrismSoA {
     AlignedVector<float> rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z;  // the profile's bounding rectangle
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
     AlignedVector<std::int32_t> edge_begin, edge_count, material;
+    AlignedVector<std::int32_t> open;  // 1: no caps (POV-Ray's open prism, not a solid)
     AlignedVector<float> edge_x0, edge_z0, edge_x1, edge_z1, edge_slope, edge_nx, edge_nz;
     std::size_t count = 0, edge_total = 0;
 
@@ -276,7 +277,7 @@ struct PrismSoA {
         count = n;
         resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi,
                        rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x,
-                       bound_hi_y, bound_hi_z, edge_begin, edge_count, material);
+                       bound_hi_y, bound_hi_z, edge_begin, edge_count, material, open);
     }
     void resize_edges(std::size_t n) {
         edge_total = n;

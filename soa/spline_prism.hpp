@@ -14,7 +14,8 @@
 // The sweep: linear (the profile extruded along y over [y_lo, y_hi]) or conic (conic = 1: the
 // profile scaled by y toward the apex at the origin, 0 <= y_lo < y_hi; no bottom cap when
 // y_lo = 0). rect_* is the xz rectangle of the whole swept solid. Like a prism, each keeps its
-// own frame: x = L (w - center) maps world to object space (L's rows l0, l1, l2).
+// own frame: x = L (w - center) maps world to object space (L's rows l0, l1, l2). open = 1: no
+// caps (POV-Ray's open prism, not a solid).
 #pragma once
 
 #include "soa/aligned.hpp"
@@ -34,7 +35,7 @@ struct SplinePrismSoA {
     AlignedVector<float> y_lo, y_hi, conic;
     AlignedVector<float> rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z;
     AlignedVector<float> bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x, bound_hi_y, bound_hi_z;
-    AlignedVector<std::int32_t> segment_begin, segment_count, material;
+    AlignedVector<std::int32_t> segment_begin, segment_count, material, open;
     std::vector<float> seg_x0, seg_x1, seg_x2, seg_x3, seg_z0, seg_z1, seg_z2, seg_z3, seg_side;
     std::size_t count = 0;
 
@@ -48,6 +49,7 @@ struct SplinePrismSoA {
         std::array<float, 9> rows{};  // L, row-major: world to object
         float y_lo = 0, y_hi = 1;
         bool conic = false;
+        bool open = false;
         float rect_lo_x = 0, rect_lo_z = 0, rect_hi_x = 0, rect_hi_z = 0;
         std::vector<Segment> segments;
         Bounds3f bounds;
@@ -57,7 +59,7 @@ struct SplinePrismSoA {
         count = n;
         resize_columns(n, center_x, center_y, center_z, l0x, l0y, l0z, l1x, l1y, l1z, l2x, l2y, l2z, y_lo, y_hi, conic,
                        rect_lo_x, rect_lo_z, rect_hi_x, rect_hi_z, bound_lo_x, bound_lo_y, bound_lo_z, bound_hi_x,
-                       bound_hi_y, bound_hi_z, segment_begin, segment_count, material);
+                       bound_hi_y, bound_hi_z, segment_begin, segment_count, material, open);
         for (std::vector<float>* c : {&seg_x0, &seg_x1, &seg_x2, &seg_x3, &seg_z0, &seg_z1, &seg_z2, &seg_z3, &seg_side})
             c->clear();
     }
@@ -72,6 +74,7 @@ struct SplinePrismSoA {
         segment_begin[i] = static_cast<std::int32_t>(seg_side.size());
         segment_count[i] = static_cast<std::int32_t>(r.segments.size());
         material[i] = mat;
+        open[i] = r.open ? 1 : 0;
         for (const Segment& s : r.segments) {
             seg_x0.push_back(s.x[0]), seg_x1.push_back(s.x[1]), seg_x2.push_back(s.x[2]), seg_x3.push_back(s.x[3]);
             seg_z0.push_back(s.z[0]), seg_z1.push_back(s.z[1]), seg_z2.push_back(s.z[2]), seg_z3.push_back(s.z[3]);

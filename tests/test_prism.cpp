@@ -158,6 +158,37 @@ TEST_CASE("intersect_prism: SIMD equals scalar float bit for bit, and the hit co
     check_packets_match_scalar(target, {41ull, 42ull}, kKind, kernel, occluded, 10000);
 }
 
+TEST_CASE("intersect_prism: an open prism has walls only — rays through its ends meet the inner walls or nothing") {
+    PrismPrimitive closed = make_prism(kSquare, -1, 1, Affine3::identity());
+    PrismPrimitive tube = closed;
+    tube.open = true;
+    const PrismSoA s = prism_table({closed, tube}, {0, 0});
+    const auto trace = [&](std::size_t i, Vec3<float> o, Vec3<float> d) {
+        const RayPacket<float> ray{o, d, 0.0f, 1e30f};
+        HitPacket<float> h = no_hit(ray);
+        intersect_prism(s, i, kKind, ray, h);
+        CHECK(hit_lanes(h) == occluded_prism(s, i, ray));
+        return h;
+    };
+    // Straight down the axis: the closed prism's top cap, nothing in the tube.
+    CHECK(trace(0, {0.2f, 5, 0.3f}, {0, -1, 0}).t == 4.0f);
+    CHECK(trace(1, {0.2f, 5, 0.3f}, {0, -1, 0}).kind == kMissKind);
+    // Slanting in through the top: the cap at y = 1 (t = 2), or the wall x = 1 inside (t = 2.5),
+    // its normal the wall's outward one.
+    CHECK(trace(0, {0, 3, 0}, {0.4f, -1, 0}).t == 2.0f);
+    const HitPacket<float> inner = trace(1, {0, 3, 0}, {0.4f, -1, 0});
+    CHECK(inner.t == doctest::Approx(2.5f).epsilon(1e-6));
+    CHECK(PrismKind::normal(s, 1, Vec3<float>{0, 0, 0}, inner.u, inner.v).x == 1.0f);
+    // Walls are unchanged.
+    CHECK(trace(1, {0.2f, 0.3f, -5}, {0, 0, 1}).t == 4.0f);
+    const RayTarget target{Vec3<float>{0, 0, 0}, 2.0f, [](Rng& rng) {
+                               return Vec3<float>{float(rng.uniform(-1, 1)), rng.coin() ? 1.0f : -1.0f, float(rng.uniform(-1, 1))};
+                           }};
+    const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { intersect_prism(s, 1, kKind, ray, hit); };
+    const auto occluded = [&](const auto& ray, std::size_t) { return occluded_prism(s, 1, ray); };
+    check_packets_match_scalar(target, {43ull}, kKind, kernel, occluded, 5000);
+}
+
 TEST_CASE("PrismKind::normal: a non-uniformly scaled prism has normals perpendicular to its faces") {
     // The cube rotated, scaled by (3, 1, 0.5) across the rotated axes (a shear of its faces) and
     // rotated again: at a hit on each face the world normal is perpendicular to both of that

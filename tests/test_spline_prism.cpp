@@ -299,6 +299,41 @@ TEST_CASE("spline prism: SIMD equals scalar float bit for bit, and the hit contr
     }
 }
 
+TEST_CASE("spline prism: an open prism has walls only — rays through its ends meet the inner walls or nothing") {
+    for (const ProfileSweep sweep : {ProfileSweep::linear, ProfileSweep::conic}) {
+        INFO("conic " << (sweep == ProfileSweep::conic));
+        const double y_lo = sweep == ProfileSweep::conic ? 0.5 : -1;
+        SplinePrismSoA::Row closed = make_spline_prism({bezier_square()}, ProfileSpline::bezier, sweep, y_lo, 1, Affine3::identity());
+        SplinePrismSoA::Row tube = closed;
+        tube.open = true;
+        const SplinePrismSoA s = spline_prism_table({closed, tube}, {0, 0});
+        const auto trace = [&](std::size_t i, Vec3<float> o, Vec3<float> d) {
+            const RayPacket<float> ray{o, d, 0.0f, 1e30f};
+            HitPacket<float> h = no_hit(ray);
+            SplinePrismKind::intersect(s, i, kKind, ray, h);
+            CHECK(hit_lanes(h) == SplinePrismKind::occluded(s, i, ray));
+            return h;
+        };
+        // Down the axis: the top cap, or through the tube (the conic one narrows: no wall on the axis).
+        CHECK(trace(0, {0.05f, 5, 0.1f}, {0, -1, 0}).t == doctest::Approx(4.0f).epsilon(1e-6));
+        CHECK(trace(1, {0.05f, 5, 0.1f}, {0, -1, 0}).kind == kMissKind);
+        // Slanting in through the top, on to the inner wall x = scale (the cap at y = 1 when closed).
+        CHECK(trace(0, {0, 3, 0.1f}, {0.4f, -1, 0}).t == doctest::Approx(2.0f).epsilon(1e-6));
+        const HitPacket<float> inner = trace(1, {0, 3, 0.1f}, {0.4f, -1, 0});
+        CHECK(inner.kind != kMissKind);
+        CHECK(inner.t > 2.0f);
+        const float x = 0.4f * inner.t, y = 3 - inner.t;
+        CHECK(x == doctest::Approx(sweep == ProfileSweep::conic ? y : 1.0f).epsilon(1e-5));
+        const RayTarget target{Vec3<float>{0, 0.5f, 0}, 2.0f, [&](Rng& rng) {
+                                   const float yy = rng.coin() ? 1.0f : float(y_lo), scale = sweep == ProfileSweep::conic ? yy : 1.0f;
+                                   return Vec3<float>{float(rng.uniform(-1, 1)) * scale, yy, float(rng.uniform(-1, 1)) * scale};
+                               }};
+        const auto kernel = [&](const auto& ray, auto& hit, std::size_t) { SplinePrismKind::intersect(s, 1, kKind, ray, hit); };
+        const auto occluded = [&](const auto& ray, std::size_t) { return SplinePrismKind::occluded(s, 1, ray); };
+        check_packets_match_scalar(target, {83ull}, kKind, kernel, occluded, 5000);
+    }
+}
+
 TEST_CASE("make_spline_prism: rejects bad prisms, with the rule broken") {
     const auto fails = [](const Profile& p, ProfileSpline spline, ProfileSweep sweep, double lo, double hi,
                           const char* what) {

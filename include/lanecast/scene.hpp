@@ -177,6 +177,7 @@ struct Prism {
     double y_lo = 0, y_hi = 1;
     PrismSpline spline = PrismSpline::linear;
     PrismSweep sweep = PrismSweep::linear;
+    bool open = false;  // walls only (POV-Ray's open): a tube, not a solid
 };
 // How a lathe's profile is read (POV-Ray's lathe splines; docs/scene-format.md, lathes):
 // linear, a polyline (at least 2 points); quadratic, a guide point then on-curve points (at

@@ -162,7 +162,7 @@ static_assert(static_cast<int>(PrismSpline::bezier) == static_cast<int>(ProfileS
                   static_cast<int>(PrismSweep::conic) == static_cast<int>(ProfileSweep::conic),
               "PrismSpline and PrismSweep list their values in ProfileSpline's and ProfileSweep's order");
 scene::PrismDesc desc_of(const Prism& p) {
-    return {p.loops, p.y_lo, p.y_hi, static_cast<ProfileSpline>(p.spline), static_cast<ProfileSweep>(p.sweep)};
+    return {p.loops, p.y_lo, p.y_hi, static_cast<ProfileSpline>(p.spline), static_cast<ProfileSweep>(p.sweep), p.open};
 }
 static_assert(static_cast<int>(LatheSpline::bezier) == static_cast<int>(ProfileSpline::bezier) &&
                   static_cast<int>(LatheSpline::cubic) == static_cast<int>(ProfileSpline::cubic) &&

@@ -4,7 +4,8 @@
 // A prism is the linear sweep (extrusion) of a profile: closed loops in the object's xz plane,
 // filled by the even-odd rule as polygon.hpp's polygons (holes, islands, concave and
 // self-intersecting loops), swept along y from y_lo to y_hi: a closed solid bounded by one wall
-// per profile edge and two caps. POV-Ray's `prism` with `linear_spline` and `linear_sweep`.
+// per profile edge and two caps, or only the walls when open (POV-Ray's `open`: a tube, not a
+// solid). POV-Ray's `prism` with `linear_spline` and `linear_sweep`.
 // Like a torus (torus.hpp), a prism keeps its own frame: the ray is taken into object space by
 // x = L (w - center) (any affine transform folded into L at compile time; t is unchanged, since
 // the direction is mapped but not normalised), and normals go back by L^T n ((T^-1)^T rule).
@@ -108,11 +109,13 @@ inline HitCandidate<V> prism_candidate(const RayPacket<V>& ray, const PrismSoA& 
         nx = simd::select(wall, V(s.edge_nx[e]), nx);
         nz = simd::select(wall, V(s.edge_nz[e]), nz);
     }
-    const simd::mask_t<V> bottom = odd_bottom && simd::is_finite(t_bottom) && (t_bottom >= ray.t_min) && (t_bottom < best);
+    const simd::mask_t<V> capped = simd::mask_of<V>(s.open[i] == 0);  // uniform: the prism's own
+    const simd::mask_t<V> bottom =
+        capped && odd_bottom && simd::is_finite(t_bottom) && (t_bottom >= ray.t_min) && (t_bottom < best);
     best = simd::select(bottom, t_bottom, best);
     nx = simd::select(bottom, V(0), nx);
     nz = simd::select(bottom, V(-2), nz);
-    const simd::mask_t<V> top = odd_top && simd::is_finite(t_top) && (t_top >= ray.t_min) && (t_top < best);
+    const simd::mask_t<V> top = capped && odd_top && simd::is_finite(t_top) && (t_top >= ray.t_min) && (t_top < best);
     best = simd::select(top, t_top, best);
     nx = simd::select(top, V(0), nx);
     nz = simd::select(top, V(2), nz);
@@ -178,6 +181,7 @@ struct PrismPrimitive {
     std::vector<PrismEdge> edges;       // the profile loops' edges, loop after loop
     std::vector<std::size_t> loop_sizes;  // edges (= vertices) per loop
     Bounds3f bounds;
+    bool open = false;  // no caps
 };
 
 // The even-odd rule on profile loops, in double (the construction's outward test).
@@ -264,6 +268,7 @@ inline PrismSoA prism_table(const std::vector<PrismPrimitive>& prisms, const std
         s.edge_begin[i] = static_cast<std::int32_t>(next);
         s.edge_count[i] = static_cast<std::int32_t>(p.edges.size());
         s.material[i] = i < materials.size() ? materials[i] : 0;
+        s.open[i] = p.open ? 1 : 0;
         for (const PrismEdge& e : p.edges) {
             s.edge_x0[next] = float(e.x0), s.edge_z0[next] = float(e.z0), s.edge_x1[next] = float(e.x1);
             s.edge_z1[next] = float(e.z1), s.edge_slope[next] = float(e.slope);

@@ -231,13 +231,14 @@ inline HitCandidate<V> spline_prism_candidate_swept(const RayPacket<V>& ray, con
             nz = simd::select(wall, simd::neg(tx) * side, nz);
         }
     }
-    const M has_bottom = Conic ? M(y_lo > V(0)) : simd::mask_of<V>(true);
+    const M capped = simd::mask_of<V>(s.open[i] == 0);  // uniform: the prism's own
+    const M has_bottom = capped && (Conic ? M(y_lo > V(0)) : simd::mask_of<V>(true));
     const M bottom = c.found && odd_bottom && has_bottom && simd::is_finite(slab.t_lo) && (slab.t_lo >= ray.t_min) &&
                      (slab.t_lo < best);
     best = simd::select(bottom, slab.t_lo, best);
     nx = simd::select(bottom, V(0), nx);
     nz = simd::select(bottom, V(-2), nz);
-    const M top = c.found && odd_top && simd::is_finite(slab.t_hi) && (slab.t_hi >= ray.t_min) && (slab.t_hi < best);
+    const M top = capped && c.found && odd_top && simd::is_finite(slab.t_hi) && (slab.t_hi >= ray.t_min) && (slab.t_hi < best);
     best = simd::select(top, slab.t_hi, best);
     nx = simd::select(top, V(0), nx);
     nz = simd::select(top, V(2), nz);

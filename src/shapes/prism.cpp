@@ -58,10 +58,15 @@ void PrismBinding::check(const Checker& c, const std::string& p, const PrismDesc
 }
 
 void PrismBinding::compile(const ObjectDesc& o, const PrismDesc& p, RowSink& sink) {
-    if (is_straight(p))
-        sink.add<PrismKind>(make_prism(p.loops, p.y_lo, p.y_hi, o.transform));
-    else
-        sink.add<SplinePrismKind>(make_spline_prism(p.loops, p.spline, p.sweep, p.y_lo, p.y_hi, o.transform));
+    if (is_straight(p)) {
+        PrismPrimitive prim = make_prism(p.loops, p.y_lo, p.y_hi, o.transform);
+        prim.open = p.open;
+        sink.add<PrismKind>(std::move(prim));
+    } else {
+        SplinePrismSoA::Row row = make_spline_prism(p.loops, p.spline, p.sweep, p.y_lo, p.y_hi, o.transform);
+        row.open = p.open;
+        sink.add<SplinePrismKind>(std::move(row));
+    }
 }
 
 }  // namespace lanecast::scene

@@ -32,6 +32,7 @@ struct PrismDesc {
     double y_lo = 0, y_hi = 1;
     ProfileSpline spline = ProfileSpline::linear;
     ProfileSweep sweep = ProfileSweep::linear;
+    bool open = false;  // walls only (POV-Ray's open): a tube, not a solid
 };
 // Straight edges swept linearly: PrismKind's rows; any other prism: SplinePrismKind's.
 inline bool is_straight(const PrismDesc& p) noexcept {

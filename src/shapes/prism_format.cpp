@@ -26,11 +26,13 @@ namespace {
 // "height": [y_lo, y_hi], "spline": "linear" | "quadratic" | "cubic" | "bezier",
 // "sweep": "linear" | "conic"}: the profile (in the object's xz plane, even-odd filled, each
 // loop read as the spline says: src/geometry/spline_prism.hpp) swept along y from y_lo to y_hi,
-// or scaled by y toward the origin (conic), a closed solid (walls and caps).
+// or scaled by y toward the origin (conic), a closed solid (walls and caps); "open": true leaves
+// the caps off.
 PrismDesc parse_prism(const Fields& f) {
     const Walker& w = f.walker();
     PrismDesc p;
     if (auto n = f.find("spline")) p.spline = read_profile_spline(w, *n);
+    if (auto n = f.find("open")) p.open = w.boolean(*n);
     if (auto n = f.find("sweep")) {
         const std::string name = w.string(*n);
         if (name == "linear") p.sweep = ProfileSweep::linear;
@@ -73,7 +75,7 @@ PrismDesc parse_prism(const Fields& f) {
 }  // namespace
 
 std::vector<ObjectType<PrismDesc>> PrismBinding::object_types() {
-    return {{"prism", {"profile", "loops", "height", "spline", "sweep"}, parse_prism}};
+    return {{"prism", {"profile", "loops", "height", "spline", "sweep", "open"}, parse_prism}};
 }
 
 }  // namespace lanecast::scene
