@@ -496,6 +496,27 @@ TEST_CASE("csg: a ray along 300 spheres in a row is run in pieces, against the o
     CHECK(wrong == 0);
 }
 
+TEST_CASE("csg: 4,000 leaves along 1 of a segment 400,000 long: pieces shrink until one lane's fits") {
+    using O = CsgNode::Op;
+    // Small spheres in a row along x from 0 to 1, and a sphere far away: the segment is 4e5 long,
+    // so its first piece that holds at most kCsgPieceLeaves of the row is about 2^-25 of it.
+    std::vector<CsgNode> row;
+    for (int k = 0; k < 4000; ++k) row.push_back(sphere({2.5e-4 * k, 0, 0}, 1e-4));
+    row.push_back(sphere({4e5, 0, 0}, 1000));
+    const CsgSoA s = table_of_one(op(O::union_, row));
+    int hits = 0;
+    for (int i = 0; i < 16; ++i) {
+        const RayPacket<float> ray{{-0.05f, 1e-5f * float(i % 4), -1e-5f * float(i / 4)}, {1, 0, 0}, 0.0f, 1e30f};
+        HitPacket<float> h = no_hit(ray);
+        CsgKind::intersect(s, 0, kKind, ray, h);
+        // The first sphere, entered at x = -sqrt(r^2 - y^2 - z^2).
+        const double yz2 = double(ray.org.y) * ray.org.y + double(ray.org.z) * ray.org.z;
+        const double want = 0.05 - std::sqrt(1e-8 - yz2);
+        if (h.kind != kMissKind && std::fabs(h.t - want) < 1e-6) ++hits;
+    }
+    CHECK(hits == 16);
+}
+
 TEST_CASE("csg: an inverse child subtracts — the same hits as the difference, bit for bit") {
     using O = CsgNode::Op;
     const std::vector<CsgNode> all = expressions();

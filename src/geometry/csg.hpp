@@ -414,11 +414,13 @@ inline void csg_run_piece(const CsgSoA& s, const std::int32_t* slot_leaf, std::i
 //
 // The segment is run in pieces, each with at most kCsgPieceLeaves leaves met: one piece, the
 // whole cut segment, unless the packet meets more; then the piece is halved, and past
-// kCsgPieceHalvings halvings the lanes go one at a time. make_csg refuses objects where more than
-// kCsgPieceLeaves leaves' boxes can hold one point, so one lane's short enough piece always fits.
+// kCsgPieceHalvings halvings the lanes go one at a time, each piece halved until it fits.
+// make_csg refuses objects where more than kCsgPieceLeaves leaves' boxes can hold one point, so
+// one lane's short enough piece always fits.
 // Pieces partition the segment and every piece sees the same crossings (csg_leaf_crossings), so
 // the hits are those of one pass over all leaves, bit for bit, however the segment was cut.
-inline constexpr int kCsgPieceHalvings = 12;
+inline constexpr int kCsgPieceHalvings = 12;  // a packet's piece; then one lane at a time
+inline constexpr int kCsgLaneHalvings = 160;   // one lane's: down to a float step of any t
 inline constexpr int kCsgMaxRounds = 1 << 14;  // a bound for termination only
 template <int Crossings, class V>
 inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayPacket<V>& ray, const V& t_max) noexcept {
@@ -454,18 +456,21 @@ inline CsgHit<V> csg_first_crossing_n(const CsgSoA& s, std::size_t i, const RayP
         CsgPruner<V> pruner{s, ray.org, inv, piece_lo, piece_hi, group, pc};
         const int value = pruner.emit(root);
         if (pc.overflow) {
-            if (halvings < kCsgPieceHalvings) {
+            const M first = csg_first_lane<V>(group);
+            const bool one_lane = simd::none(group && simd::mask_not(first));
+            if (halvings < (one_lane ? kCsgLaneHalvings : kCsgPieceHalvings)) {
                 piece_hi = simd::select(group, piece_lo + (piece_hi - piece_lo) * V(0.5f), piece_hi);
                 ++halvings;
                 continue;
             }
-            const M first = csg_first_lane<V>(group);
-            if (simd::any(group && simd::mask_not(first))) {
+            if (!one_lane) {
                 group = first;
                 halvings = 0;
                 continue;
             }
-            todo = todo && simd::mask_not(group);  // not reached (make_csg's overlap bound)
+            // Reached only with more than kCsgPieceLeaves leaves' boxes within one float step of
+            // the ray (make_csg's overlap bound): that lane ends without a hit.
+            todo = todo && simd::mask_not(group);
             group = todo;
             halvings = 0;
             continue;
